@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(mintime VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Numerical verification of minimum-time control laws")
+
+option(MINTIME_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MINTIME_BUILD_BENCHMARKS "Build the Google Benchmark suites" OFF)
+option(MINTIME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Warnings for the project's own targets only (system headers stay quiet).
+add_library(mintime_warnings INTERFACE)
+target_compile_options(mintime_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(MINTIME_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(verify)
+
+if(MINTIME_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS mintime_core mintime_verify mintime mintime_warnings EXPORT mintimeTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY lib/include/ verify/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT mintimeTargets NAMESPACE mintime:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mintime)

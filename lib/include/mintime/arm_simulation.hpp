@@ -1,0 +1,94 @@
+#pragma once
+// The full nonlinear arm under a digital controller: per joint a feedback law on (e, ė), the
+// feedback linearization (4), zero-order hold of the torque over each sample period.
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "mintime/arm_parameters.hpp"
+#include "mintime/coriolis_model.hpp"
+#include "mintime/double_integrator.hpp"
+#include "mintime/joint_laws.hpp"
+#include "mintime/paper_case.hpp"
+
+namespace mintime {
+
+/// The band a joint must enter and stay in to have arrived: |e| ≤ position, |ė| ≤ velocity.
+/// Entering it at speed U = 1 on the last arc happens min(velocity/U, √(2·position/U)) before the
+/// exact arrival, 1 ms with the defaults.
+struct ArrivalTolerance {
+  double position = 1e-4;  ///< rad
+  double velocity = 1e-3;  ///< rad/s
+};
+
+/// What the controller does with a joint once it has seen it inside the arrival band: hold it
+/// with v = sat(−ω²e − 2ωė), a critically damped linear law, so the bang-bang law does not chatter
+/// about the target. Disabled, the joint's law keeps running.
+struct HoldOptions {
+  bool enabled = true;
+  double bandwidth = 10.0;  ///< ω, rad/s; with Ts = 1 ms, ωTs ≪ 1 keeps the discrete loop damped
+};
+
+/// Where the controller evaluates the torque (4) that it holds over a sample period.
+/// SampleStart uses the sampled state; with τ held, θ̈ then drifts from v during the sample by
+/// about (d/dt M⁻¹(τ − C − G))·t, a bias of O(Ts) that the paper's case turns into ≈ 5 mm-rad of
+/// error and a late arrival. PredictedMidpoint evaluates (4) at the state the linearized model
+/// predicts for mid-sample, θ + θ̇Ts/2 + vTs²/8 and θ̇ + vTs/2, which cancels that bias to first
+/// order (the mean of θ̈ − v over the sample becomes O(Ts²)).
+enum class TorqueEvaluation { SampleStart, PredictedMidpoint };
+
+/// Everything a simulation run needs. Plant and controller models are separate so that a
+/// mismatch (e.g. the paper's printed C in the controller) can be studied.
+struct ArmSimulationOptions {
+  ArmParameters plant = paper::arm();
+  CoriolisModel plant_coriolis = CoriolisModel::EulerLagrange;
+  ArmParameters controller_model = paper::arm();
+  CoriolisModel controller_coriolis = CoriolisModel::EulerLagrange;
+  Eigen::Vector2d start = paper::start();             ///< θ(0), rad
+  Eigen::Vector2d start_velocity = Eigen::Vector2d::Zero();  ///< θ̇(0), rad/s
+  Eigen::Vector2d target = paper::target();           ///< θd, rad
+  ControlBounds bounds;                               ///< on each vᵢ, rad/s²
+  double sample_period = 1e-3;                        ///< Ts, s
+  TorqueEvaluation torque_evaluation = TorqueEvaluation::PredictedMidpoint;
+  int substeps = 10;          ///< RK4 steps per sample period
+  double duration = 0.0;      ///< s; 0 picks max_i T_i + 1 s (closed-form T)
+  ArrivalTolerance tolerance;
+  HoldOptions hold;
+};
+
+/// Throws InvalidInput naming the first field that is out of range.
+void validate(const ArmSimulationOptions& options);
+
+/// The state at one sample instant and the controls held from it until the next.
+struct ArmSample {
+  double t;
+  Eigen::Vector2d theta;
+  Eigen::Vector2d theta_dot;
+  Eigen::Vector2d v;    ///< synthetic control, saturated to the bounds
+  Eigen::Vector2d tau;  ///< torque (4) from the controller's model
+};
+
+/// What happened to one joint.
+struct JointOutcome {
+  std::vector<double> switch_times;   ///< sample instants where v changed sign, before the hold
+  std::optional<double> arrival_time; ///< first sample from which the true state stays in band
+  std::optional<double> hold_time;    ///< sample at which the controller started holding
+  int sign_changes_after_hold = 0;    ///< chatter that the hold did not remove
+};
+
+/// A whole run: every sample, and per joint its outcome.
+struct ArmSimulationResult {
+  std::vector<ArmSample> samples;
+  std::array<JointOutcome, 2> joints;
+  double duration;  ///< simulated horizon, s
+};
+
+/// The horizon used when options.duration is 0: the slower joint's closed-form time plus 1 s.
+double default_duration(const ArmSimulationOptions& options);
+
+/// Simulates the arm with `law` on each joint; validates the options first.
+ArmSimulationResult simulate_arm(const ArmSimulationOptions& options, const JointLaw& law);
+
+}  // namespace mintime

@@ -1,0 +1,164 @@
+#include "mintime/arm_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mintime/arm_dynamics.hpp"
+#include "mintime/error.hpp"
+#include "mintime/feedback_linearization.hpp"
+
+namespace mintime {
+namespace {
+
+using PlantState = Eigen::Matrix<double, 4, 1>;  // (θ1, θ2, θ̇1, θ̇2)
+
+// Guards against a horizon so long that the sample log would not fit in memory.
+constexpr double max_samples = 5e7;
+
+PlantState plant_derivative(const ArmParameters& p, CoriolisModel c, const PlantState& x,
+                            const Eigen::Vector2d& tau) {
+  PlantState dx;
+  dx.head<2>() = x.tail<2>();
+  dx.tail<2>() = forward_dynamics<double>(p, x.head<2>(), x.tail<2>(), tau, c);
+  return dx;
+}
+
+// Classical fourth-order Runge–Kutta step with the torque held constant (zero-order hold).
+PlantState rk4_step(const ArmParameters& p, CoriolisModel c, const PlantState& x,
+                    const Eigen::Vector2d& tau, double h) {
+  const PlantState k1 = plant_derivative(p, c, x, tau);
+  const PlantState k2 = plant_derivative(p, c, x + 0.5 * h * k1, tau);
+  const PlantState k3 = plant_derivative(p, c, x + 0.5 * h * k2, tau);
+  const PlantState k4 = plant_derivative(p, c, x + h * k3, tau);
+  return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+int sign_of(double v) { return (v > 0.0) - (v < 0.0); }
+
+bool inside_band(const Eigen::Vector2d& error_state, const ArrivalTolerance& tol) {
+  return std::abs(error_state(0)) <= tol.position && std::abs(error_state(1)) <= tol.velocity;
+}
+
+// Index of the first sample from which joint i's true state stays in the band, if any.
+std::optional<std::size_t> first_index_staying_inside(const std::vector<ArmSample>& samples,
+                                                      const Eigen::Vector2d& target, int i,
+                                                      const ArrivalTolerance& tol) {
+  std::optional<std::size_t> first;
+  for (std::size_t k = samples.size(); k-- > 0;) {
+    const Eigen::Vector2d e(samples[k].theta(i) - target(i), samples[k].theta_dot(i));
+    if (!inside_band(e, tol)) break;
+    first = k;
+  }
+  return first;
+}
+
+// The torque (4) the controller holds over the sample starting at (θ, θ̇) with control v.
+Eigen::Vector2d held_torque(const ArmSimulationOptions& o, const Eigen::Vector2d& theta,
+                            const Eigen::Vector2d& theta_dot, const Eigen::Vector2d& v) {
+  if (o.torque_evaluation == TorqueEvaluation::SampleStart)
+    return feedback_linearization_torque<double>(o.controller_model, theta, theta_dot, v,
+                                                 o.controller_coriolis);
+  const double half = 0.5 * o.sample_period;
+  const Eigen::Vector2d theta_mid = theta + theta_dot * half + 0.5 * v * half * half;
+  const Eigen::Vector2d theta_dot_mid = theta_dot + v * half;
+  return feedback_linearization_torque<double>(o.controller_model, theta_mid, theta_dot_mid, v,
+                                               o.controller_coriolis);
+}
+
+}  // namespace
+
+void validate(const ArmSimulationOptions& o) {
+  validate(o.plant, "plant.");
+  validate(o.controller_model, "controller_model.");
+  for (int i = 0; i < 2; ++i) {
+    const std::string joint = "theta" + std::to_string(i + 1);
+    require_finite(joint + "_start", o.start(i));
+    require_finite(joint + "_start_velocity", o.start_velocity(i));
+    require_finite(joint + "_target", o.target(i));
+  }
+  validate(o.bounds, "bounds.");
+  require_positive("sample_period", o.sample_period);
+  if (o.substeps < 1 || o.substeps > 10000)
+    throw InvalidInput("substeps", std::to_string(o.substeps), "must be between 1 and 10000");
+  require_non_negative("duration", o.duration);
+  require_positive("tolerance.position", o.tolerance.position);
+  require_positive("tolerance.velocity", o.tolerance.velocity);
+  require_positive("hold.bandwidth", o.hold.bandwidth);
+  const double horizon = o.duration > 0.0 ? o.duration : default_duration(o);
+  if (horizon / o.sample_period > max_samples)
+    throw InvalidInput("duration", format_value(horizon),
+                       "needs more than 5e7 samples at sample_period " +
+                           format_value(o.sample_period));
+}
+
+double default_duration(const ArmSimulationOptions& o) {
+  double slowest = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector2d e(o.start(i) - o.target(i), o.start_velocity(i));
+    slowest = std::max(slowest, time_to_go(e, o.bounds));
+  }
+  return slowest + 1.0;
+}
+
+ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const JointLaw& law) {
+  validate(o);
+  ArmSimulationResult result;
+  result.duration = o.duration > 0.0 ? o.duration : default_duration(o);
+  // The last sample lands on the horizon (the 1e-9 absorbs rounding of duration / Ts).
+  const auto periods = static_cast<std::size_t>(std::ceil(result.duration / o.sample_period - 1e-9));
+  result.samples.reserve(periods + 1);
+
+  PlantState x;
+  x << o.start, o.start_velocity;
+  std::array<bool, 2> holding{false, false};
+  std::array<int, 2> last_sign{0, 0};
+  const double w = o.hold.bandwidth;
+  const double h = o.sample_period / o.substeps;
+
+  for (std::size_t k = 0;; ++k) {
+    const double t = static_cast<double>(k) * o.sample_period;
+    const Eigen::Vector2d theta = x.head<2>();
+    const Eigen::Vector2d theta_dot = x.tail<2>();
+    Eigen::Vector2d v;
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector2d e(theta(i) - o.target(i), theta_dot(i));
+      JointOutcome& joint = result.joints[static_cast<std::size_t>(i)];
+      bool& held = holding[static_cast<std::size_t>(i)];
+      if (o.hold.enabled && !held && inside_band(e, o.tolerance)) {
+        held = true;
+        joint.hold_time = t;
+      }
+      const double raw = held ? -(w * w * e(0) + 2.0 * w * e(1)) : law(e);
+      if (!std::isfinite(raw))
+        throw std::runtime_error("the law returned " + format_value(raw) + " for joint " +
+                                 std::to_string(i + 1) + " at t = " + format_value(t));
+      v(i) = std::clamp(raw, o.bounds.lower, o.bounds.upper);
+      const int s = sign_of(v(i));
+      int& last = last_sign[static_cast<std::size_t>(i)];
+      if (s != 0) {
+        if (last != 0 && s != last) {
+          if (held) {
+            ++joint.sign_changes_after_hold;
+          } else {
+            joint.switch_times.push_back(t);
+          }
+        }
+        last = s;
+      }
+    }
+    const Eigen::Vector2d tau = held_torque(o, theta, theta_dot, v);
+    result.samples.push_back({t, theta, theta_dot, v, tau});
+    if (k == periods) break;
+    for (int s = 0; s < o.substeps; ++s) x = rk4_step(o.plant, o.plant_coriolis, x, tau, h);
+  }
+
+  for (int i = 0; i < 2; ++i) {
+    const auto first = first_index_staying_inside(result.samples, o.target, i, o.tolerance);
+    if (first) result.joints[static_cast<std::size_t>(i)].arrival_time = result.samples[*first].t;
+  }
+  return result;
+}
+
+}  // namespace mintime

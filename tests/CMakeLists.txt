@@ -1,0 +1,19 @@
+# GoogleTest suites, one executable per source folder, discovered by CTest.
+include(GoogleTest)
+
+add_executable(mintime_lib_tests
+  lib/double_integrator_test.cpp
+  lib/arm_dynamics_test.cpp
+  lib/energy_check_test.cpp
+  lib/arm_simulation_test.cpp)
+target_link_libraries(mintime_lib_tests PRIVATE mintime::core GTest::gtest_main mintime_warnings)
+gtest_discover_tests(mintime_lib_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(mintime_verify_tests
+  verify/angle_parse_test.cpp
+  verify/atomic_file_test.cpp
+  verify/reproduce_cli_test.cpp)
+target_link_libraries(mintime_verify_tests PRIVATE mintime::verify GTest::gtest_main mintime_warnings)
+target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>")
+add_dependencies(mintime_verify_tests mintime)
+gtest_discover_tests(mintime_verify_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,170 @@
+// `mintime reproduce` end to end: the "must show" figures, bad input, and the CSV.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
+std::filesystem::path scratch_dir() {
+  static const auto dir = [] {
+    const auto d = std::filesystem::temp_directory_path() /
+                   ("mintime-cli-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// Runs the mintime binary with `arguments` (shell words), capturing output and exit status.
+Outcome mintime(const std::string& arguments) {
+  const auto out = scratch_dir() / "stdout", err = scratch_dir() / "stderr";
+  const std::string command = std::string("'") + MINTIME_CLI + "' " + arguments + " >'" +
+                              out.string() + "' 2>'" + err.string() + "' </dev/null";
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
+}
+
+TEST(ReproduceCli, JsonReportsThePaperTimes) {
+  // The closed form: 2√(5π/6) = 3.23604 s and 2√π = 3.54491 s, switching at half of each.
+  // 0.003 s is three sample periods (see ArmSimulation.PaperCaseArrivesAtTheClosedFormTimes).
+  const Outcome r = mintime("reproduce --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  // (√(5π/6) = 1.618022; the 1.61803 is within its own 0.003 s.)
+  const double arrival[] = {3.23604, 3.54491}, switching[] = {1.61803, 1.77245};
+  const double distance[] = {5 * std::numbers::pi / 6, std::numbers::pi};
+  ASSERT_EQ(report["joints"].size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& joint = report["joints"][i];
+    EXPECT_NEAR(joint["arrival_time"].get<double>(), arrival[i], 0.003);
+    ASSERT_EQ(joint["switch_times"].size(), 1u);
+    EXPECT_NEAR(joint["switch_times"][0].get<double>(), switching[i], 0.003);
+    EXPECT_NEAR(joint["closed_form_arrival_time"].get<double>(), 2 * std::sqrt(distance[i]), 1e-12);
+    EXPECT_NEAR(joint["closed_form_switch_time"].get<double>(), std::sqrt(distance[i]), 1e-12);
+    EXPECT_TRUE(joint["paper_arrival_time"].is_number());
+  }
+  EXPECT_EQ(report["parameters"]["law"], "switching-curve");
+  EXPECT_EQ(report["parameters"]["plant"]["coriolis"], "euler-lagrange");
+  EXPECT_TRUE(report["software"]["mintime"].is_string());
+}
+
+TEST(ReproduceCli, TableIsTheDefault) {
+  const Outcome r = mintime("reproduce");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("theta1"), std::string::npos);
+  EXPECT_NE(r.out.find("theta2"), std::string::npos);
+  EXPECT_NE(r.out.find("3.23604"), std::string::npos);
+}
+
+TEST(ReproduceCli, BadParametersExitTwoNamingTheField) {
+  struct Case {
+    const char* arguments;
+    const char* field;
+  };
+  for (const Case c : {Case{"--m1 -1", "--m1"}, Case{"--m1=-1", "--m1"}, Case{"--l2 0", "--l2"},
+                       Case{"--theta1-start nan", "--theta1-start"},
+                       Case{"--theta2-target inf", "--theta2-target"},
+                       Case{"--theta1-start abc", "--theta1-start"},
+                       Case{"--sample-period 0", "--sample-period"}, Case{"--g nan", "--g"},
+                       Case{"--controller-m2 -3", "--controller-m2"},
+                       Case{"--v-min 1", "--v-min"}, Case{"--law bogus", "--law"},
+                       Case{"--plant-coriolis wrong", "--plant-coriolis"},
+                       Case{"--bogus-option 1", "--bogus-option"},
+                       Case{"--duration 1e9", "duration"}}) {
+    const Outcome r = mintime(std::string("reproduce ") + c.arguments);
+    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.arguments << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.arguments;
+  }
+}
+
+TEST(ReproduceCli, BadInputLeavesNoCsv) {
+  const auto csv = scratch_dir() / "bad.csv";
+  std::filesystem::remove(csv);
+  const Outcome r = mintime("reproduce --m2 -1 --csv '" + csv.string() + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(csv));
+}
+
+TEST(ReproduceCli, UnwritableCsvIsAnErrorAndLeavesNothing) {
+  const auto csv = scratch_dir() / "missing-folder" / "out.csv";
+  const Outcome r = mintime("reproduce --csv '" + csv.string() + "'");
+  EXPECT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.err.find("missing-folder"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(csv.parent_path()));
+}
+
+TEST(ReproduceCli, CsvHasEverySample) {
+  const auto csv = scratch_dir() / "trajectory.csv";
+  const Outcome r = mintime("reproduce --json --csv '" + csv.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  std::ifstream in(csv);
+  std::string header, line, last;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,theta1,theta2,theta1_dot,theta2_dot,v1,v2,tau1,tau2,x,y");
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  // One row per sample: t = 0, Ts, …, duration.
+  const double duration = report["parameters"]["duration"].get<double>();
+  const double ts = report["parameters"]["sample_period"].get<double>();
+  EXPECT_EQ(rows, static_cast<std::size_t>(std::ceil(duration / ts - 1e-9)) + 1);
+  // The last row is at the target: θ = (π/2, −π/2), so the end effector is at (1, 1).
+  std::stringstream fields(last);
+  std::vector<double> values;
+  for (std::string cell; std::getline(fields, cell, ',');) values.push_back(std::stod(cell));
+  ASSERT_EQ(values.size(), 11u);
+  EXPECT_NEAR(values[1], std::numbers::pi / 2, 1e-4);
+  EXPECT_NEAR(values[2], -std::numbers::pi / 2, 1e-4);
+  EXPECT_NEAR(values[9], 1.0, 2e-4);
+  EXPECT_NEAR(values[10], 1.0, 2e-4);
+}
+
+TEST(ReproduceCli, HelpAndNoSubcommand) {
+  const Outcome help = mintime("reproduce --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--theta1-start"), std::string::npos);
+  const Outcome top = mintime("--help");
+  EXPECT_EQ(top.status, 0);
+  EXPECT_NE(top.out.find("reproduce"), std::string::npos);
+  const Outcome none = mintime("");
+  EXPECT_EQ(none.status, 2);
+}
+
+TEST(ReproduceCli, UserCaseHasNoPaperValue) {
+  const Outcome r = mintime("reproduce --json --theta1-target 0 --theta2-start 0.5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto report = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(report["paper_case"].get<bool>());
+  EXPECT_TRUE(report["joints"][0]["paper_arrival_time"].is_null());
+  // Joint 1 from −π/3 to 0: T = 2√(π/3).
+  EXPECT_NEAR(report["joints"][0]["arrival_time"].get<double>(), 2 * std::sqrt(std::numbers::pi / 3), 0.003);
+}
+
+}  // namespace

@@ -1,0 +1,22 @@
+#pragma once
+// Subcommands of the `mintime` command line. Each adds itself to the app and sets `run`, which
+// main calls after parsing; run returns the exit status.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace mintime::cli {
+
+/// Exit statuses shared by every subcommand.
+enum ExitStatus : int {
+  exit_ok = 0,
+  exit_check_failed = 1,
+  exit_bad_input = 2,
+  exit_solver_failed = 3,
+  exit_io_error = 4,
+};
+
+/// Adds `mintime reproduce`; `run` is set when it is the chosen subcommand.
+void add_reproduce_command(CLI::App& app, std::function<int()>& run);
+
+}  // namespace mintime::cli

@@ -1,0 +1,58 @@
+#pragma once
+// `mintime reproduce`: the paper's noise-free run on the full nonlinear arm, compared per joint with
+// the closed form and with the paper's printed arrival times.
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mintime/arm_simulation.hpp"
+
+namespace mintime {
+
+/// What to simulate, and with which named law (joint_laws.hpp).
+struct ReproductionRequest {
+  ArmSimulationOptions simulation;
+  std::string law = "switching-curve";
+};
+
+/// One joint's figures: closed form, simulated, printed in the paper.
+struct JointReproduction {
+  double start;
+  double target;
+  double closed_form_switch_time;   ///< √… : switch_time of (θ0 − θd, θ̇0)
+  double closed_form_arrival_time;  ///< T(θ0 − θd, θ̇0)
+  std::vector<double> switch_times;
+  std::optional<double> arrival_time;
+  std::optional<double> paper_arrival_time;  ///< only for the paper's own case
+  std::optional<double> hold_time;
+  int sign_changes_after_hold;
+  double peak_abs_torque;  ///< max |τᵢ| over the run, N·m
+};
+
+/// The request, the run, and the per-joint figures.
+struct ReproductionReport {
+  ReproductionRequest request;
+  ArmSimulationResult simulation;
+  std::array<JointReproduction, 2> joints;
+};
+
+/// True when arm, start, target and start velocity are the paper's (so its printed times apply).
+bool is_paper_case(const ArmSimulationOptions& options);
+
+/// Runs the simulation and gathers the figures; throws InvalidInput for bad options or law name.
+ReproductionReport run_reproduction(const ReproductionRequest& request);
+
+/// The report as JSON: parameters, software versions and per joint `switch_times`,
+/// `arrival_time`, `closed_form_switch_time`, `closed_form_arrival_time` and the differences.
+nlohmann::json to_json(const ReproductionReport& report);
+
+/// A readable table, one row per joint.
+std::string format_table(const ReproductionReport& report);
+
+/// The trajectory as CSV: t, θ, θ̇, v, τ and the end effector's x and y, one row per sample.
+std::string trajectory_csv(const ReproductionReport& report);
+
+}  // namespace mintime
