@@ -37,9 +37,17 @@ if(MINTIME_BUILD_TESTS)
 endif()
 
 include(GNUInstallDirs)
-install(TARGETS mintime_core mintime_verify mintime mintime_warnings EXPORT mintimeTargets
+include(CMakePackageConfigHelpers)
+install(TARGETS mintime_core mintime_verify mintime EXPORT mintimeTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY lib/include/ verify/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT mintimeTargets NAMESPACE mintime:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mintime)
+configure_package_config_file(cmake/mintimeConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/mintimeConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mintime)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mintimeConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/mintimeConfig.cmake ${PROJECT_BINARY_DIR}/mintimeConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mintime)
