@@ -47,9 +47,13 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
     require_positive(a.controller_arm_options[k]->get_name(), a.controller_arm[k]);
     *model[k] = a.controller_arm[k];
   }
-  o.start << parse_angle("--theta1-start", a.angles[0]), parse_angle("--theta2-start", a.angles[1]);
-  o.target << parse_angle("--theta1-target", a.angles[2]),
-      parse_angle("--theta2-target", a.angles[3]);
+  // Parsed one at a time: a throw inside an Eigen comma initializer trips its assertion.
+  const double theta1_start = parse_angle("--theta1-start", a.angles[0]);
+  const double theta2_start = parse_angle("--theta2-start", a.angles[1]);
+  const double theta1_target = parse_angle("--theta1-target", a.angles[2]);
+  const double theta2_target = parse_angle("--theta2-target", a.angles[3]);
+  o.start = Eigen::Vector2d(theta1_start, theta2_start);
+  o.target = Eigen::Vector2d(theta1_target, theta2_target);
   if (!std::isfinite(o.bounds.lower) || o.bounds.lower >= 0.0)
     throw InvalidInput("--v-min", format_value(o.bounds.lower), "must be finite and negative");
   require_positive("--v-max", o.bounds.upper);
