@@ -28,6 +28,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(lib)
+add_subdirectory(solvers)
 add_subdirectory(verify)
 
 if(MINTIME_BUILD_TESTS)
@@ -38,11 +39,11 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS mintime_core mintime_verify mintime EXPORT mintimeTargets
+install(TARGETS mintime_core mintime_solvers mintime_verify mintime EXPORT mintimeTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY lib/include/ verify/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY lib/include/ solvers/include/ verify/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT mintimeTargets NAMESPACE mintime:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mintime)
 configure_package_config_file(cmake/mintimeConfig.cmake.in
   ${PROJECT_BINARY_DIR}/mintimeConfig.cmake

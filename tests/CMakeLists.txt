@@ -9,6 +9,12 @@ add_executable(mintime_lib_tests
 target_link_libraries(mintime_lib_tests PRIVATE mintime::core GTest::gtest_main mintime_warnings)
 gtest_discover_tests(mintime_lib_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(mintime_solvers_tests
+  solvers/transcription_test.cpp
+  solvers/double_integrator_solve_test.cpp)
+target_link_libraries(mintime_solvers_tests PRIVATE mintime::solvers GTest::gtest_main mintime_warnings)
+gtest_discover_tests(mintime_solvers_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(mintime_verify_tests
   verify/angle_parse_test.cpp
   verify/atomic_file_test.cpp

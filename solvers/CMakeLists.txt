@@ -1,0 +1,17 @@
+# solvers/: optimal-control problems, their transcriptions, and the Ipopt back end.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+add_library(mintime_solvers
+  src/problem.cpp
+  src/transcription.cpp
+  src/double_integrator_problem.cpp
+  src/ipopt_solver.cpp)
+add_library(mintime::solvers ALIAS mintime_solvers)
+set_target_properties(mintime_solvers PROPERTIES EXPORT_NAME solvers)
+target_include_directories(mintime_solvers PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(mintime_solvers
+  PUBLIC mintime::core
+  PRIVATE PkgConfig::IPOPT $<BUILD_INTERFACE:mintime_warnings>)

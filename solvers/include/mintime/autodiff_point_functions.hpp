@@ -1,0 +1,161 @@
+#pragma once
+// PointFunctions for a user's model, with derivatives from Eigen's forward-mode AutoDiff: first
+// derivatives from one pass with nz directions, the weighted Hessian from AutoDiff nested in
+// AutoDiff (forward over forward). No finite differences anywhere.
+//
+// A model is a struct with
+//   static constexpr int state_count, control_count;
+//   template <class S> Eigen::Matrix<S, state_count, 1> dynamics(x, u) const;
+// and optionally
+//   static constexpr int path_count;
+//   template <class S> Eigen::Matrix<S, path_count, 1> path(x, u) const;
+//   template <class S> S running_cost(x, u) const;
+// with x an Eigen::Matrix<S, state_count, 1> and u an Eigen::Matrix<S, control_count, 1>.
+
+#include <Eigen/Core>
+#include <concepts>
+#include <unsupported/Eigen/AutoDiff>
+#include <utility>
+
+#include "mintime/problem.hpp"
+
+namespace mintime {
+
+/// What make_problem() needs of a model.
+template <class M>
+concept DynamicsModel = requires(const M& model, const Eigen::Matrix<double, M::state_count, 1>& x,
+                                 const Eigen::Matrix<double, M::control_count, 1>& u) {
+  { model.template dynamics<double>(x, u) } -> std::convertible_to<Eigen::Matrix<double, M::state_count, 1>>;
+};
+
+namespace detail {
+
+template <class M>
+constexpr int path_count_of() {
+  if constexpr (requires { M::path_count; }) {
+    return M::path_count;
+  } else {
+    return 0;
+  }
+}
+
+template <class M, class S>
+constexpr bool has_path = requires(const M& m, const Eigen::Matrix<S, M::state_count, 1>& x,
+                                   const Eigen::Matrix<S, M::control_count, 1>& u) {
+  m.template path<S>(x, u);
+};
+
+template <class M, class S>
+constexpr bool has_cost = requires(const M& m, const Eigen::Matrix<S, M::state_count, 1>& x,
+                                   const Eigen::Matrix<S, M::control_count, 1>& u) {
+  m.template running_cost<S>(x, u);
+};
+
+}  // namespace detail
+
+/// The model's functions with exact derivatives, behind the PointFunctions interface.
+template <DynamicsModel M>
+class AutoDiffPointFunctions final : public PointFunctions {
+ public:
+  static constexpr int n = M::state_count;
+  static constexpr int m = M::control_count;
+  static constexpr int nc = detail::path_count_of<M>();
+  static constexpr int nz = n + m;
+
+  explicit AutoDiffPointFunctions(M model) : model_(std::move(model)) {}
+
+  int state_count() const override { return n; }
+  int control_count() const override { return m; }
+  int path_count() const override { return nc; }
+  bool has_running_cost() const override { return detail::has_cost<M, double>; }
+
+  void values(const double* z, double* f, double* c, double* cost) const override {
+    const Eigen::Map<const Eigen::Matrix<double, nz, 1>> zz(z);
+    const auto out = evaluate<double>(zz.template head<n>(), zz.template tail<m>());
+    for (int i = 0; i < n; ++i) f[i] = out.f(i);
+    for (int i = 0; i < nc; ++i) c[i] = out.c(i);
+    *cost = out.cost;
+  }
+
+  void first_derivatives(const double* z, double* f, double* jf, double* c, double* jc,
+                         double* cost, double* gcost) const override {
+    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, nz, 1>>;
+    Eigen::Matrix<AD, nz, 1> zz;
+    for (int i = 0; i < nz; ++i) zz(i) = AD(z[i], nz, i);
+    const auto out = evaluate<AD>(zz.template head<n>(), zz.template tail<m>());
+    for (int i = 0; i < n; ++i) {
+      f[i] = out.f(i).value();
+      for (int j = 0; j < nz; ++j) jf[i * nz + j] = derivative(out.f(i), j);
+    }
+    for (int i = 0; i < nc; ++i) {
+      c[i] = out.c(i).value();
+      for (int j = 0; j < nz; ++j) jc[i * nz + j] = derivative(out.c(i), j);
+    }
+    *cost = out.cost.value();
+    for (int j = 0; j < nz; ++j) gcost[j] = derivative(out.cost, j);
+  }
+
+  void weighted_hessian(const double* z, const double* wf, const double* wc, double wcost,
+                        double* hessian) const override {
+    using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, nz, 1>>;
+    using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, nz, 1>>;
+    Eigen::Matrix<Outer, nz, 1> zz;
+    for (int i = 0; i < nz; ++i) {
+      zz(i) = Outer{Inner(z[i], nz, i)};  // derivatives zero
+      zz(i).derivatives()(i) = Inner{1.0};
+    }
+    const auto out = evaluate<Outer>(zz.template head<n>(), zz.template tail<m>());
+    Outer sum{Inner{0.0}};
+    for (int i = 0; i < n; ++i) sum += wf[i] * out.f(i);
+    for (int i = 0; i < nc; ++i) sum += wc[i] * out.c(i);
+    if (wcost != 0.0) sum += wcost * out.cost;
+    int k = 0;
+    for (int r = 0; r < nz; ++r)
+      for (int col = 0; col <= r; ++col) hessian[k++] = second_derivative(sum, r, col);
+  }
+
+ private:
+  template <class S>
+  struct Outputs {
+    Eigen::Matrix<S, n, 1> f;
+    Eigen::Matrix<S, nc, 1> c;
+    S cost;
+  };
+
+  template <class S>
+  Outputs<S> evaluate(const Eigen::Matrix<S, n, 1>& x, const Eigen::Matrix<S, m, 1>& u) const {
+    Outputs<S> out;
+    out.f = model_.template dynamics<S>(x, u);
+    if constexpr (nc > 0) out.c = model_.template path<S>(x, u);
+    if constexpr (detail::has_cost<M, S>) {
+      out.cost = model_.template running_cost<S>(x, u);
+    } else {
+      out.cost = S(0.0);
+    }
+    return out;
+  }
+
+  // A constant (an output that does not depend on z) has an empty derivative vector.
+  template <class AD>
+  static double derivative(const AD& y, int j) {
+    return y.derivatives().size() == 0 ? 0.0 : y.derivatives()(j);
+  }
+
+  template <class Outer>
+  static double second_derivative(const Outer& y, int r, int c) {
+    if (y.derivatives().size() == 0) return 0.0;
+    const auto& inner = y.derivatives()(r);
+    return inner.derivatives().size() == 0 ? 0.0 : inner.derivatives()(c);
+  }
+
+  M model_;
+};
+
+/// Wraps a model and its bounds into a Problem with exact derivatives.
+template <DynamicsModel M>
+Problem make_problem(std::string name, M model, ProblemBounds bounds) {
+  return Problem{std::move(name), std::make_shared<AutoDiffPointFunctions<M>>(std::move(model)),
+                 std::move(bounds)};
+}
+
+}  // namespace mintime

@@ -1,0 +1,68 @@
+#pragma once
+// Solves a Transcription with Ipopt (exact Jacobian and Hessian), reporting Ipopt's status.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mintime/solve_result.hpp"
+#include "mintime/transcription.hpp"
+
+namespace mintime {
+
+/// MUMPS fill-reducing ordering (mumps_pivot_order). Amd makes runs reproducible; the build's
+/// default (Automatic) may choose a randomized ordering and vary the iteration count.
+enum class MumpsOrdering { Amd = 0, Amf = 2, Scotch = 3, Pord = 4, Metis = 5, Qamd = 6, Automatic = 7 };
+
+/// Ipopt's barrier parameter update (mu_strategy).
+enum class MuStrategy { Monotone, Adaptive };
+
+/// How the solve starts. Direct hands the guess to Ipopt as it is. FeasibleFirst first solves
+/// for any trajectory meeting every constraint at the guessed tf held fixed (for linear dynamics
+/// a convex problem), multiplying tf by final_time_growth while that is infeasible, then
+/// minimizes from the feasible trajectory. On the double integrator from random states Direct
+/// fell into local infeasibility (tf → 0) from 11% of starts even with five tf guesses;
+/// FeasibleFirst converged from all, at about three times the iterations (docs/solvers.md).
+/// DirectThenFeasibleFirst, the default, tries Direct and falls back on FeasibleFirst.
+enum class StartStrategy { Direct, FeasibleFirst, DirectThenFeasibleFirst };
+
+/// Typed Ipopt options; each maps to the Ipopt option of the same name.
+struct IpoptOptions {
+  double tolerance = 1e-10;           ///< tol
+  double constraint_tolerance = 1e-10;  ///< constr_viol_tol
+  int max_iterations = 3000;          ///< max_iter
+  double max_cpu_seconds = 600.0;     ///< max_cpu_time
+  int print_level = 0;                ///< print_level (0 silent … 12)
+  MumpsOrdering mumps_ordering = MumpsOrdering::Amd;
+  /// mu_strategy. Adaptive converged from more starting points in fewer iterations on the
+  /// double integrator (docs/solvers.md), so it is the default.
+  MuStrategy mu_strategy = MuStrategy::Adaptive;
+  bool check_derivatives = false;     ///< derivative_test second-order (then check the output)
+  double derivative_test_tolerance = 1e-4;  ///< derivative_test_tol
+  StartStrategy start = StartStrategy::DirectThenFeasibleFirst;
+  double final_time_growth = 2.0;     ///< FeasibleFirst: tf factor after an infeasible phase 1
+  int final_time_growth_steps = 12;   ///< FeasibleFirst: at most this many growths (capped at tf_max)
+  std::string output_file;            ///< output_file (Ipopt's log), empty for none
+  int file_print_level = 5;           ///< file_print_level
+};
+
+/// Solves from `guess` (the transcription's default guess when empty).
+SolveResult solve_with_ipopt(const Transcription& transcription, const IpoptOptions& options = {},
+                             std::vector<double> guess = {});
+
+/// Every attempt of a multi-start solve, and which one is kept.
+struct MultiStartResult {
+  std::vector<double> final_time_guesses;
+  std::vector<SolveResult> attempts;  ///< one per guess, in order
+  int best = -1;                      ///< the converged attempt with the least objective; −1: none
+  /// The kept attempt, or the first one when none converged (whose status says so).
+  [[nodiscard]] const SolveResult& result() const { return attempts[best < 0 ? 0 : static_cast<std::size_t>(best)]; }
+};
+
+/// Solves from the default guess once per final-time guess and keeps the best converged solve:
+/// the way to step around local minima and local infeasibility from a poor start.
+MultiStartResult solve_multistart(const Transcription& transcription,
+                                  const std::vector<double>& final_time_guesses,
+                                  const IpoptOptions& options = {});
+
+}  // namespace mintime

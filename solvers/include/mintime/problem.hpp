@@ -1,0 +1,88 @@
+#pragma once
+// A typed description of a minimum-time optimal-control problem:
+//   minimize tf (+ ∫ L(x, u) dt)  subject to  ẋ = f(x, u),  box bounds on x and u,
+//   c_lo ≤ c(x, u) ≤ c_hi,  initial and final conditions,  tf_min ≤ tf ≤ tf_max.
+//
+// A user writes the dynamics once, as a template on the scalar type, in a small struct (see
+// docs/examples/); make_problem() wraps it with its bounds into a Problem, which the
+// transcriptions use through exact first and second derivatives from automatic differentiation.
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mintime {
+
+inline constexpr double infinity = std::numeric_limits<double>::infinity();
+
+/// lower ≤ value ≤ upper; either side may be infinite.
+struct Bound {
+  double lower = -infinity;
+  double upper = infinity;
+};
+
+/// A boundary condition on one state component: fixed to a value, or free within bounds.
+struct BoundaryCondition {
+  double lower = -infinity;
+  double upper = infinity;
+  /// The component is fixed to `value`.
+  static BoundaryCondition fixed(double value) { return {value, value}; }
+  /// The component is free within [lower, upper].
+  static BoundaryCondition free(double lower = -infinity, double upper = infinity) {
+    return {lower, upper};
+  }
+  /// True when lower == upper.
+  [[nodiscard]] bool is_fixed() const { return lower == upper; }
+};
+
+/// Everything but the dynamics: bounds, boundary conditions and the final time.
+struct ProblemBounds {
+  std::vector<Bound> states;            ///< n: box bounds on x(t)
+  std::vector<Bound> controls;          ///< m: box bounds on u(t)
+  std::vector<Bound> path;              ///< nc: c_lo ≤ c(x, u) ≤ c_hi
+  std::vector<BoundaryCondition> initial;  ///< n: x(0)
+  std::vector<BoundaryCondition> final;    ///< n: x(tf)
+  double final_time_min = 0.0;
+  double final_time_max = 100.0;
+  double final_time_guess = 1.0;
+  double running_cost_weight = 0.0;  ///< multiplies ∫ L dt when the model has a running cost
+};
+
+/// Pointwise functions of z = (x, u) and their exact derivatives: what a transcription needs.
+/// Matrices are row-major; `hessian` fills the lower triangle packed row by row.
+class PointFunctions {
+ public:
+  virtual ~PointFunctions() = default;
+  /// n, m, nc, and whether there is a running cost L.
+  [[nodiscard]] virtual int state_count() const = 0;
+  [[nodiscard]] virtual int control_count() const = 0;
+  [[nodiscard]] virtual int path_count() const = 0;
+  [[nodiscard]] virtual bool has_running_cost() const = 0;
+  /// f(z) (n), c(z) (nc), L(z) (1).
+  virtual void values(const double* z, double* f, double* c, double* cost) const = 0;
+  /// Values and first derivatives: jf (n × nz), jc (nc × nz), gcost (nz).
+  virtual void first_derivatives(const double* z, double* f, double* jf, double* c, double* jc,
+                                 double* cost, double* gcost) const = 0;
+  /// Lower triangle of Σ wf_i ∇²f_i + Σ wc_j ∇²c_j + wcost ∇²L at z.
+  virtual void weighted_hessian(const double* z, const double* wf, const double* wc, double wcost,
+                                double* hessian) const = 0;
+};
+
+/// A problem ready to transcribe: the pointwise functions, the bounds and a name.
+struct Problem {
+  std::string name;
+  std::shared_ptr<const PointFunctions> functions;
+  ProblemBounds bounds;
+  /// n, m, nc.
+  [[nodiscard]] int state_count() const { return functions->state_count(); }
+  [[nodiscard]] int control_count() const { return functions->control_count(); }
+  [[nodiscard]] int path_count() const { return functions->path_count(); }
+};
+
+/// Throws InvalidInput naming the first inconsistent field: sizes that disagree with the model,
+/// NaN, lower above upper, tf_min < 0, a guess outside [tf_min, tf_max].
+void validate(const Problem& problem);
+
+}  // namespace mintime

@@ -1,0 +1,58 @@
+#pragma once
+// What a collocation solve returns. A solve that did not converge says so; it is never an optimum.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "mintime/transcription.hpp"
+
+namespace mintime {
+
+/// How the solver ended, reduced to what a caller acts on.
+enum class SolveStatus {
+  Converged,           ///< Ipopt's Solve_Succeeded
+  Acceptable,          ///< Solved_To_Acceptable_Level: looser tolerances; not an optimum to verify
+  Infeasible,          ///< Infeasible_Problem_Detected
+  IterationLimit,      ///< Maximum_Iterations_Exceeded or the CPU time limit
+  Failed,              ///< anything else: restoration failure, bad numbers, exceptions
+};
+
+/// "converged", "acceptable", "infeasible", "iteration-limit", "failed".
+std::string to_string(SolveStatus status);
+
+/// A collocation solution with Ipopt's diagnostics and costate estimates.
+struct SolveResult {
+  SolveStatus status = SolveStatus::Failed;
+  std::string solver_status;  ///< Ipopt's own name for it, e.g. "Solve_Succeeded"
+  int iterations = 0;           ///< all Ipopt iterations, the feasibility phase included
+  int feasibility_iterations = 0;  ///< of them, in the fixed-tf feasibility phase
+  double feasible_final_time = 0.0;  ///< tf at which the feasibility phase succeeded (0: none run)
+  std::string direct_attempt_status;  ///< Ipopt's status for a failed direct attempt before it
+  double solve_seconds = 0.0;  ///< wall time of the Ipopt call
+  double final_time = 0.0;
+  double objective = 0.0;
+  double max_violation = 0.0;  ///< of constraints and bounds, recomputed at the solution
+
+  CollocationMethod method = CollocationMethod::Trapezoidal;
+  Eigen::VectorXd times;       ///< every collocation point, nodes and midpoints, in order
+  Eigen::MatrixXd states;      ///< one row per point
+  Eigen::MatrixXd controls;    ///< one row per point
+  std::vector<bool> is_node;   ///< false for Hermite–Simpson midpoints
+
+  /// Costate estimate per interval, at the interval's midpoint time: λ = −μ, μ the multipliers
+  /// of the trapezoidal (or Simpson) defects written as x_{k+1} − x_k − h(…) = 0 (Ipopt's
+  /// Lagrangian f + μᵀg). With this scaling the Hamiltonian 1 + λᵀf of a free-final-time
+  /// problem is ≈ 0 (docs/solvers.md).
+  Eigen::VectorXd costate_times;
+  Eigen::MatrixXd costates;    ///< one row per interval
+
+  /// True only for SolveStatus::Converged.
+  [[nodiscard]] bool converged() const { return status == SolveStatus::Converged; }
+};
+
+/// Times where control component j changes sign between consecutive points, interpolated linearly.
+std::vector<double> control_switch_times(const SolveResult& result, int component,
+                                         double threshold = 0.0);
+
+}  // namespace mintime

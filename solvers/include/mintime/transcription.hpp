@@ -1,0 +1,137 @@
+#pragma once
+// Direct collocation of a Problem on a mesh of N intervals with free final time, as a sparse NLP.
+//
+// Variables z = (x_p, u_p for each collocation point p in time order, tf). Points are the N + 1
+// nodes (trapezoidal), or the nodes and the N interval midpoints (Hermite–Simpson, separated
+// form: midpoint states and controls are variables). With h_k = τ_k tf (τ_k the mesh fractions):
+//   trapezoidal     x_{k+1} − x_k − h_k (f_k + f_{k+1})/2 = 0
+//   Simpson         x_{k+1} − x_k − h_k (f_k + 4 f_m + f_{k+1})/6 = 0
+//   Hermite         x_m − (x_k + x_{k+1})/2 − h_k (f_k − f_{k+1})/8 = 0
+// (Betts, "Practical Methods for Optimal Control Using Nonlinear Programming", 2nd ed., 2010,
+// §4.6), each row divided by τ_k (defect_scale). Each defect depends only on its own interval's
+// points and tf; path constraints only on
+// their point. Derivatives are exact: the PointFunctions' AD Jacobians and Hessians, assembled.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "mintime/problem.hpp"
+
+namespace mintime {
+
+/// The collocation scheme.
+enum class CollocationMethod { Trapezoidal, HermiteSimpson };
+
+/// "trapezoidal" or "hermite-simpson".
+std::string_view to_string(CollocationMethod method);
+/// Parses a command-line name; nullopt for anything else.
+std::optional<CollocationMethod> parse_collocation_method(std::string_view name);
+
+/// The mesh: N intervals, uniform unless fractions (positive, summing to 1) are given.
+struct MeshOptions {
+  CollocationMethod method = CollocationMethod::Trapezoidal;
+  int intervals = 100;
+  std::vector<double> fractions;  ///< τ_k; empty means uniform 1/N
+};
+
+/// A trajectory to start from, interpolated linearly onto the collocation points.
+struct TrajectoryGuess {
+  double final_time;
+  Eigen::VectorXd times;     ///< increasing, from 0 to final_time
+  Eigen::MatrixXd states;    ///< one row per time
+  Eigen::MatrixXd controls;  ///< one row per time
+};
+
+/// The NLP of one problem on one mesh: sizes, bounds, sparsity, and exact evaluation.
+class Transcription {
+ public:
+  /// Validates the problem and the mesh (InvalidInput naming the field).
+  Transcription(Problem problem, MeshOptions mesh);
+
+  [[nodiscard]] const Problem& problem() const { return problem_; }
+  [[nodiscard]] CollocationMethod method() const { return mesh_.method; }
+  [[nodiscard]] int intervals() const { return mesh_.intervals; }
+  /// τ_k of each interval.
+  [[nodiscard]] const std::vector<double>& fractions() const { return fractions_; }
+
+  /// Collocation points: N + 1 (trapezoidal) or 2N + 1 (Hermite–Simpson), in time order.
+  [[nodiscard]] int point_count() const { return static_cast<int>(point_fraction_.size()); }
+  /// t/tf of point p.
+  [[nodiscard]] double point_fraction(int p) const { return point_fraction_[static_cast<std::size_t>(p)]; }
+  /// True for mesh nodes, false for Hermite–Simpson midpoints.
+  [[nodiscard]] bool is_node(int p) const;
+  /// Index of x_p[i], u_p[j] and tf in z.
+  [[nodiscard]] int state_index(int p, int i) const { return p * nz_ + i; }
+  [[nodiscard]] int control_index(int p, int j) const { return p * nz_ + n_ + j; }
+  [[nodiscard]] int final_time_index() const { return point_count() * nz_; }
+
+  [[nodiscard]] int variable_count() const { return final_time_index() + 1; }
+  /// Defect rows first (per interval: trapezoidal; or Simpson then Hermite), then path rows.
+  [[nodiscard]] int constraint_count() const;
+  /// Rows of the defects of interval k (n rows from this one; Hermite–Simpson: Simpson rows).
+  [[nodiscard]] int defect_row(int interval) const;
+  /// Each defect row of interval k is stored multiplied by 1/τ_k (a difference quotient rather
+  /// than a difference), which keeps rows of every interval at the size of f and made Ipopt
+  /// converge from far more starts; multipliers of the unscaled defect are this times Ipopt's.
+  [[nodiscard]] double defect_scale(int interval) const;
+  [[nodiscard]] int jacobian_nonzeros() const { return static_cast<int>(jac_rows_.size()); }
+  [[nodiscard]] int hessian_nonzeros() const { return static_cast<int>(hess_rows_.size()); }
+
+  void variable_bounds(double* lower, double* upper) const;
+  void constraint_bounds(double* lower, double* upper) const;
+  /// Row and column of every Jacobian / lower-triangle Hessian nonzero.
+  void jacobian_structure(int* rows, int* cols) const;
+  void hessian_structure(int* rows, int* cols) const;
+
+  [[nodiscard]] double objective(const double* z) const;
+  void objective_gradient(const double* z, double* gradient) const;
+  void constraints(const double* z, double* values) const;
+  void jacobian_values(const double* z, double* values) const;
+  /// σ ∇²(objective) + Σ μ_r ∇²(constraint r), lower triangle, in hessian_structure order.
+  void hessian_values(const double* z, double objective_factor, const double* multipliers,
+                      double* values) const;
+
+  /// Linear interpolation between the boundary conditions (free ones: the middle of their
+  /// bounds, or of the state bounds, or 0), controls at the middle of their bounds (0 when
+  /// unbounded), tf from final_time_guess.
+  [[nodiscard]] std::vector<double> default_guess() const;
+  /// A caller's trajectory on the points, clipped into the bounds.
+  [[nodiscard]] std::vector<double> guess_from(const TrajectoryGuess& trajectory) const;
+
+  /// Largest violation of the constraints (defects unscaled, in state units) and the variable
+  /// bounds at z.
+  [[nodiscard]] double max_violation(const double* z) const;
+
+ private:
+  struct Term {
+    int point;
+    double coefficient;
+  };
+  struct DefectBlock {
+    int interval;
+    int row;
+    std::vector<Term> linear;  // Σ α x_p
+    std::vector<Term> dynamics;  // − tf τ_k Σ β f(z_p)
+    std::vector<int> points;   // distinct points, in Jacobian order
+  };
+
+  [[nodiscard]] double row_scale(const DefectBlock& block) const;
+  void build_points();
+  void build_blocks();
+  void build_sparsity();
+  [[nodiscard]] double bound_middle(double lower, double upper) const;
+
+  Problem problem_;
+  MeshOptions mesh_;
+  std::vector<double> fractions_;
+  std::vector<double> point_fraction_;
+  std::vector<double> quadrature_;  // running-cost weight of each point (Σ = 1)
+  std::vector<DefectBlock> blocks_;
+  int n_, m_, nc_, nz_;
+  std::vector<int> jac_rows_, jac_cols_;
+  std::vector<int> hess_rows_, hess_cols_;
+};
+
+}  // namespace mintime

@@ -1,0 +1,323 @@
+#include "mintime/ipopt_solver.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+
+namespace mintime {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// The Ipopt view of a Transcription; keeps the final iterate and multipliers.
+class TranscriptionNlp final : public Ipopt::TNLP {
+ public:
+  /// objective_weight 0 turns the solve into a feasibility problem (any point meeting the
+  /// constraints); 1 is the problem itself.
+  TranscriptionNlp(const Transcription& t, std::vector<double> start, double objective_weight = 1.0,
+                   bool fix_final_time = false)
+      : t_(t), start_(std::move(start)), weight_(objective_weight), fix_final_time_(fix_final_time) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+    n = t_.variable_count();
+    m = t_.constraint_count();
+    nnz_jac = t_.jacobian_nonzeros();
+    nnz_h = t_.hessian_nonzeros();
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
+    t_.variable_bounds(x_l, x_u);
+    t_.constraint_bounds(g_l, g_u);
+    if (fix_final_time_) {
+      const auto tf = static_cast<std::size_t>(t_.final_time_index());
+      x_l[tf] = x_u[tf] = start_[tf];
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
+    if (init_z || init_lambda) return false;  // only primal starts are supported
+    if (init_x) std::copy(start_.begin(), start_.begin() + n, x);
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& value) override {
+    value = weight_ * t_.objective(x);
+    return true;
+  }
+
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
+    t_.objective_gradient(x, grad);
+    for (Index i = 0; i < t_.variable_count(); ++i) grad[i] *= weight_;
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    t_.constraints(x, g);
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols,
+                  Number* values) override {
+    if (values == nullptr) {
+      t_.jacobian_structure(rows, cols);
+    } else {
+      t_.jacobian_values(x, values);
+    }
+    return true;
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      t_.hessian_structure(rows, cols);
+    } else {
+      t_.hessian_values(x, weight_ * obj_factor, lambda, values);
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
+                         const Number*, Index m, const Number*, const Number* lambda,
+                         Number objective, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    solution_.assign(x, x + n);
+    multipliers_.assign(lambda, lambda + m);
+    objective_ = objective;
+  }
+
+  const std::vector<double>& solution() const { return solution_; }
+  const std::vector<double>& multipliers() const { return multipliers_; }
+  double objective() const { return objective_; }
+
+ private:
+  const Transcription& t_;
+  std::vector<double> start_;
+  double weight_;
+  bool fix_final_time_;
+  std::vector<double> solution_;
+  std::vector<double> multipliers_;
+  double objective_ = 0.0;
+};
+
+std::string status_name(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Status_" + std::to_string(static_cast<int>(s));
+}
+
+SolveStatus classify(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return SolveStatus::Converged;
+    case Ipopt::Solved_To_Acceptable_Level: return SolveStatus::Acceptable;
+    case Ipopt::Infeasible_Problem_Detected: return SolveStatus::Infeasible;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded: return SolveStatus::IterationLimit;
+    default: return SolveStatus::Failed;
+  }
+}
+
+void fill_trajectory(const Transcription& t, const std::vector<double>& z,
+                     const std::vector<double>& lambda, SolveResult& r) {
+  const int points = t.point_count();
+  const int n = t.problem().state_count(), m = t.problem().control_count();
+  r.final_time = z[static_cast<std::size_t>(t.final_time_index())];
+  r.times.resize(points);
+  r.states.resize(points, n);
+  r.controls.resize(points, m);
+  r.is_node.resize(static_cast<std::size_t>(points));
+  for (int p = 0; p < points; ++p) {
+    r.times(p) = t.point_fraction(p) * r.final_time;
+    r.is_node[static_cast<std::size_t>(p)] = t.is_node(p);
+    for (int i = 0; i < n; ++i) r.states(p, i) = z[static_cast<std::size_t>(t.state_index(p, i))];
+    for (int j = 0; j < m; ++j) r.controls(p, j) = z[static_cast<std::size_t>(t.control_index(p, j))];
+  }
+  r.costate_times.resize(t.intervals());
+  r.costates.resize(t.intervals(), n);
+  double start = 0.0;
+  for (int k = 0; k < t.intervals(); ++k) {
+    const double tau = t.fractions()[static_cast<std::size_t>(k)];
+    r.costate_times(k) = (start + 0.5 * tau) * r.final_time;
+    start += tau;
+    for (int i = 0; i < n; ++i)
+      r.costates(k, i) = lambda.empty() ? 0.0
+                                        : -t.defect_scale(k) * lambda[static_cast<std::size_t>(t.defect_row(k) + i)];
+  }
+}
+
+}  // namespace
+
+std::string to_string(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::Converged: return "converged";
+    case SolveStatus::Acceptable: return "acceptable";
+    case SolveStatus::Infeasible: return "infeasible";
+    case SolveStatus::IterationLimit: return "iteration-limit";
+    case SolveStatus::Failed: return "failed";
+  }
+  return "failed";
+}
+
+std::vector<double> control_switch_times(const SolveResult& r, int component, double threshold) {
+  std::vector<double> switches;
+  int last_sign = 0;
+  double last_t = 0.0, last_u = 0.0;
+  for (Eigen::Index p = 0; p < r.controls.rows(); ++p) {
+    const double u = r.controls(p, component);
+    const int s = u > threshold ? 1 : (u < -threshold ? -1 : 0);
+    if (s == 0) continue;
+    if (last_sign != 0 && s != last_sign)
+      switches.push_back(last_t + (r.times(p) - last_t) * last_u / (last_u - u));
+    last_sign = s;
+    last_t = r.times(p);
+    last_u = u;
+  }
+  return switches;
+}
+
+namespace {
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->RethrowNonIpoptException(false);
+  Ipopt::OptionsList& opts = *app->Options();
+  opts.SetNumericValue("tol", o.tolerance);
+  opts.SetNumericValue("constr_viol_tol", o.constraint_tolerance);
+  opts.SetIntegerValue("max_iter", o.max_iterations);
+  opts.SetNumericValue("max_cpu_time", o.max_cpu_seconds);
+  opts.SetIntegerValue("print_level", o.print_level);
+  opts.SetStringValue("sb", "yes");  // no banner
+  opts.SetIntegerValue("mumps_pivot_order", static_cast<int>(o.mumps_ordering));
+  opts.SetStringValue("hessian_approximation", "exact");
+  opts.SetStringValue("mu_strategy", o.mu_strategy == MuStrategy::Adaptive ? "adaptive" : "monotone");
+  if (o.check_derivatives) {
+    opts.SetStringValue("derivative_test", "second-order");
+    opts.SetNumericValue("derivative_test_tol", o.derivative_test_tolerance);
+  }
+  if (!o.output_file.empty()) {
+    opts.SetStringValue("output_file", o.output_file);
+    opts.SetIntegerValue("file_print_level", o.file_print_level);
+  }
+  return app;
+}
+
+int iteration_count(Ipopt::IpoptApplication& app) {
+  Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app.Statistics();
+  return Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+}
+
+}  // namespace
+
+SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess) {
+  if (o.start == StartStrategy::DirectThenFeasibleFirst) {
+    IpoptOptions direct = o, feasible = o;
+    direct.start = StartStrategy::Direct;
+    feasible.start = StartStrategy::FeasibleFirst;
+    SolveResult first = solve_with_ipopt(t, direct, guess);
+    if (first.converged()) return first;
+    SolveResult second = solve_with_ipopt(t, feasible, std::move(guess));
+    second.iterations += first.iterations;
+    second.solve_seconds += first.solve_seconds;
+    second.direct_attempt_status = first.solver_status;
+    return second;
+  }
+  if (guess.empty()) guess = t.default_guess();
+  if (guess.size() != static_cast<std::size_t>(t.variable_count()))
+    throw std::invalid_argument("guess has " + std::to_string(guess.size()) + " values, the NLP " +
+                                std::to_string(t.variable_count()));
+  SolveResult result;
+  result.method = t.method();
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o);
+  const Ipopt::ApplicationReturnStatus init = app->Initialize();
+  if (init != Ipopt::Solve_Succeeded) {
+    result.solver_status = status_name(init);
+    return result;
+  }
+  const auto begin = std::chrono::steady_clock::now();
+  const auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  };
+  const auto tf = static_cast<std::size_t>(t.final_time_index());
+  const double tf_max = t.problem().bounds.final_time_max;
+  if (o.start == StartStrategy::FeasibleFirst) {
+    // Phase 1: a feasible trajectory at fixed tf, growing tf until one exists.
+    for (int step = 0;; ++step) {
+      Ipopt::SmartPtr<TranscriptionNlp> phase1 = new TranscriptionNlp(t, guess, 0.0, true);
+      const Ipopt::ApplicationReturnStatus s1 = app->OptimizeTNLP(Ipopt::GetRawPtr(phase1));
+      result.feasibility_iterations += iteration_count(*app);
+      if (s1 == Ipopt::Solve_Succeeded) {
+        guess = phase1->solution();
+        result.feasible_final_time = guess[tf];
+        break;
+      }
+      const bool grow = s1 == Ipopt::Infeasible_Problem_Detected && step < o.final_time_growth_steps &&
+                        guess[tf] < tf_max;
+      if (!grow) {
+        result.solver_status = status_name(s1);
+        result.status = classify(s1);
+        if (result.status == SolveStatus::Converged) result.status = SolveStatus::Failed;
+        result.iterations = result.feasibility_iterations;
+        result.solve_seconds = seconds();
+        return result;
+      }
+      guess[tf] = std::min(tf_max, guess[tf] * o.final_time_growth);
+    }
+  }
+  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(t, std::move(guess));
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  result.solve_seconds = seconds();
+  result.solver_status = status_name(status);
+  result.status = classify(status);
+  result.iterations = result.feasibility_iterations + iteration_count(*app);
+  if (!nlp->solution().empty()) {
+    fill_trajectory(t, nlp->solution(), nlp->multipliers(), result);
+    result.objective = nlp->objective();
+    result.max_violation = t.max_violation(nlp->solution().data());
+  }
+  return result;
+}
+
+MultiStartResult solve_multistart(const Transcription& t, const std::vector<double>& guesses,
+                                  const IpoptOptions& options) {
+  if (guesses.empty()) throw std::invalid_argument("solve_multistart needs at least one final-time guess");
+  MultiStartResult out;
+  out.final_time_guesses = guesses;
+  for (const double guess : guesses) {
+    Problem p = t.problem();
+    p.bounds.final_time_guess = guess;
+    const Transcription attempt(std::move(p), MeshOptions{t.method(), t.intervals(), t.fractions()});
+    out.attempts.push_back(solve_with_ipopt(attempt, options));
+    const SolveResult& r = out.attempts.back();
+    if (r.converged() && (out.best < 0 || r.objective < out.attempts[static_cast<std::size_t>(out.best)].objective))
+      out.best = static_cast<int>(out.attempts.size()) - 1;
+  }
+  return out;
+}
+
+}  // namespace mintime

@@ -1,0 +1,412 @@
+#include "mintime/transcription.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "mintime/error.hpp"
+
+namespace mintime {
+
+std::string_view to_string(CollocationMethod method) {
+  return method == CollocationMethod::Trapezoidal ? "trapezoidal" : "hermite-simpson";
+}
+
+std::optional<CollocationMethod> parse_collocation_method(std::string_view name) {
+  if (name == "trapezoidal") return CollocationMethod::Trapezoidal;
+  if (name == "hermite-simpson") return CollocationMethod::HermiteSimpson;
+  return std::nullopt;
+}
+
+Transcription::Transcription(Problem problem, MeshOptions mesh)
+    : problem_(std::move(problem)), mesh_(std::move(mesh)) {
+  validate(problem_);
+  if (mesh_.intervals < 1 || mesh_.intervals > 1000000)
+    throw InvalidInput("intervals", std::to_string(mesh_.intervals), "must be between 1 and 1000000");
+  const auto count = static_cast<std::size_t>(mesh_.intervals);
+  if (mesh_.fractions.empty()) {
+    fractions_.assign(count, 1.0 / mesh_.intervals);
+  } else {
+    if (mesh_.fractions.size() != count)
+      throw InvalidInput("fractions.size()", std::to_string(mesh_.fractions.size()),
+                         "must equal intervals = " + std::to_string(count));
+    for (std::size_t k = 0; k < count; ++k)
+      require_positive("fractions[" + std::to_string(k) + "]", mesh_.fractions[k]);
+    const double sum = std::accumulate(mesh_.fractions.begin(), mesh_.fractions.end(), 0.0);
+    if (std::abs(sum - 1.0) > 1e-9)
+      throw InvalidInput("fractions", "sum " + format_value(sum), "must sum to 1");
+    fractions_ = mesh_.fractions;
+    for (double& f : fractions_) f /= sum;
+  }
+  n_ = problem_.state_count();
+  m_ = problem_.control_count();
+  nc_ = problem_.path_count();
+  nz_ = n_ + m_;
+  build_points();
+  build_blocks();
+  build_sparsity();
+}
+
+double Transcription::defect_scale(int interval) const {
+  return 1.0 / fractions_[static_cast<std::size_t>(interval)];
+}
+
+double Transcription::row_scale(const DefectBlock& block) const { return defect_scale(block.interval); }
+
+bool Transcription::is_node(int p) const {
+  return mesh_.method == CollocationMethod::Trapezoidal || p % 2 == 0;
+}
+
+int Transcription::constraint_count() const {
+  return static_cast<int>(blocks_.size()) * n_ + point_count() * nc_;
+}
+
+int Transcription::defect_row(int interval) const {
+  return mesh_.method == CollocationMethod::Trapezoidal ? interval * n_ : 2 * interval * n_;
+}
+
+void Transcription::build_points() {
+  const bool hs = mesh_.method == CollocationMethod::HermiteSimpson;
+  double t = 0.0;
+  point_fraction_.clear();
+  point_fraction_.push_back(0.0);
+  for (const double tau : fractions_) {
+    if (hs) point_fraction_.push_back(t + 0.5 * tau);
+    t += tau;
+    point_fraction_.push_back(t);
+  }
+  point_fraction_.back() = 1.0;
+  quadrature_.assign(point_fraction_.size(), 0.0);
+  for (std::size_t k = 0; k < fractions_.size(); ++k) {
+    const double tau = fractions_[k];
+    if (hs) {
+      quadrature_[2 * k] += tau / 6.0;
+      quadrature_[2 * k + 1] += 4.0 * tau / 6.0;
+      quadrature_[2 * k + 2] += tau / 6.0;
+    } else {
+      quadrature_[k] += 0.5 * tau;
+      quadrature_[k + 1] += 0.5 * tau;
+    }
+  }
+}
+
+void Transcription::build_blocks() {
+  blocks_.clear();
+  for (int k = 0; k < mesh_.intervals; ++k) {
+    if (mesh_.method == CollocationMethod::Trapezoidal) {
+      blocks_.push_back({k, k * n_, {{k + 1, 1.0}, {k, -1.0}}, {{k, 0.5}, {k + 1, 0.5}}, {k, k + 1}});
+    } else {
+      const int a = 2 * k, mid = 2 * k + 1, b = 2 * k + 2;
+      blocks_.push_back({k, a * n_, {{b, 1.0}, {a, -1.0}},
+                         {{a, 1.0 / 6.0}, {mid, 4.0 / 6.0}, {b, 1.0 / 6.0}}, {a, mid, b}});
+      blocks_.push_back({k, mid * n_, {{mid, 1.0}, {a, -0.5}, {b, -0.5}},
+                         {{a, 0.125}, {b, -0.125}}, {a, mid, b}});
+    }
+  }
+}
+
+void Transcription::build_sparsity() {
+  jac_rows_.clear();
+  jac_cols_.clear();
+  const int tf = final_time_index();
+  for (const DefectBlock& block : blocks_) {
+    for (int i = 0; i < n_; ++i) {
+      for (const int p : block.points)
+        for (int j = 0; j < nz_; ++j) {
+          jac_rows_.push_back(block.row + i);
+          jac_cols_.push_back(p * nz_ + j);
+        }
+      jac_rows_.push_back(block.row + i);
+      jac_cols_.push_back(tf);
+    }
+  }
+  const int path_row = static_cast<int>(blocks_.size()) * n_;
+  for (int p = 0; p < point_count(); ++p)
+    for (int i = 0; i < nc_; ++i)
+      for (int j = 0; j < nz_; ++j) {
+        jac_rows_.push_back(path_row + p * nc_ + i);
+        jac_cols_.push_back(p * nz_ + j);
+      }
+  hess_rows_.clear();
+  hess_cols_.clear();
+  for (int p = 0; p < point_count(); ++p) {
+    for (int r = 0; r < nz_; ++r)
+      for (int c = 0; c <= r; ++c) {
+        hess_rows_.push_back(p * nz_ + r);
+        hess_cols_.push_back(p * nz_ + c);
+      }
+    for (int j = 0; j < nz_; ++j) {
+      hess_rows_.push_back(tf);
+      hess_cols_.push_back(p * nz_ + j);
+    }
+  }
+}
+
+double Transcription::bound_middle(double lower, double upper) const {
+  if (std::isfinite(lower) && std::isfinite(upper)) return 0.5 * (lower + upper);
+  if (std::isfinite(lower)) return std::max(lower, 0.0);
+  if (std::isfinite(upper)) return std::min(upper, 0.0);
+  return 0.0;
+}
+
+void Transcription::variable_bounds(double* lower, double* upper) const {
+  const ProblemBounds& b = problem_.bounds;
+  const int last = point_count() - 1;
+  for (int p = 0; p <= last; ++p) {
+    for (int i = 0; i < n_; ++i) {
+      double lo = b.states[static_cast<std::size_t>(i)].lower;
+      double hi = b.states[static_cast<std::size_t>(i)].upper;
+      const auto narrow = [&](const BoundaryCondition& c) {
+        lo = std::max(lo, c.lower);
+        hi = std::min(hi, c.upper);
+      };
+      if (p == 0) narrow(b.initial[static_cast<std::size_t>(i)]);
+      if (p == last) narrow(b.final[static_cast<std::size_t>(i)]);
+      lower[state_index(p, i)] = lo;
+      upper[state_index(p, i)] = hi;
+    }
+    for (int j = 0; j < m_; ++j) {
+      lower[control_index(p, j)] = b.controls[static_cast<std::size_t>(j)].lower;
+      upper[control_index(p, j)] = b.controls[static_cast<std::size_t>(j)].upper;
+    }
+  }
+  lower[final_time_index()] = b.final_time_min;
+  upper[final_time_index()] = b.final_time_max;
+}
+
+void Transcription::constraint_bounds(double* lower, double* upper) const {
+  const int defects = static_cast<int>(blocks_.size()) * n_;
+  std::fill(lower, lower + defects, 0.0);
+  std::fill(upper, upper + defects, 0.0);
+  for (int p = 0; p < point_count(); ++p)
+    for (int i = 0; i < nc_; ++i) {
+      lower[defects + p * nc_ + i] = problem_.bounds.path[static_cast<std::size_t>(i)].lower;
+      upper[defects + p * nc_ + i] = problem_.bounds.path[static_cast<std::size_t>(i)].upper;
+    }
+}
+
+void Transcription::jacobian_structure(int* rows, int* cols) const {
+  std::copy(jac_rows_.begin(), jac_rows_.end(), rows);
+  std::copy(jac_cols_.begin(), jac_cols_.end(), cols);
+}
+
+void Transcription::hessian_structure(int* rows, int* cols) const {
+  std::copy(hess_rows_.begin(), hess_rows_.end(), rows);
+  std::copy(hess_cols_.begin(), hess_cols_.end(), cols);
+}
+
+double Transcription::objective(const double* z) const {
+  const double tf = z[final_time_index()];
+  const double w = problem_.bounds.running_cost_weight;
+  if (w == 0.0 || !problem_.functions->has_running_cost()) return tf;
+  std::vector<double> f(static_cast<std::size_t>(n_)), c(static_cast<std::size_t>(nc_));
+  double integral = 0.0;
+  for (int p = 0; p < point_count(); ++p) {
+    double cost = 0.0;
+    problem_.functions->values(z + p * nz_, f.data(), c.data(), &cost);
+    integral += quadrature_[static_cast<std::size_t>(p)] * cost;
+  }
+  return tf * (1.0 + w * integral);
+}
+
+void Transcription::objective_gradient(const double* z, double* gradient) const {
+  std::fill(gradient, gradient + variable_count(), 0.0);
+  gradient[final_time_index()] = 1.0;
+  const double w = problem_.bounds.running_cost_weight;
+  if (w == 0.0 || !problem_.functions->has_running_cost()) return;
+  const double tf = z[final_time_index()];
+  std::vector<double> f(static_cast<std::size_t>(n_)), jf(static_cast<std::size_t>(n_ * nz_)),
+      c(static_cast<std::size_t>(nc_)), jc(static_cast<std::size_t>(nc_ * nz_)),
+      g(static_cast<std::size_t>(nz_));
+  for (int p = 0; p < point_count(); ++p) {
+    double cost = 0.0;
+    problem_.functions->first_derivatives(z + p * nz_, f.data(), jf.data(), c.data(), jc.data(),
+                                          &cost, g.data());
+    const double q = quadrature_[static_cast<std::size_t>(p)];
+    gradient[final_time_index()] += w * q * cost;
+    for (int j = 0; j < nz_; ++j) gradient[p * nz_ + j] += w * tf * q * g[static_cast<std::size_t>(j)];
+  }
+}
+
+void Transcription::constraints(const double* z, double* values) const {
+  const double tf = z[final_time_index()];
+  const auto points = static_cast<std::size_t>(point_count());
+  std::vector<double> f(points * static_cast<std::size_t>(n_));
+  std::vector<double> c(std::max<std::size_t>(1, points * static_cast<std::size_t>(nc_)));
+  for (int p = 0; p < point_count(); ++p) {
+    double cost = 0.0;
+    problem_.functions->values(z + p * nz_, f.data() + p * n_, c.data() + p * nc_, &cost);
+  }
+  for (const DefectBlock& block : blocks_) {
+    const double tau = fractions_[static_cast<std::size_t>(block.interval)];
+    const double rs = row_scale(block);
+    for (int i = 0; i < n_; ++i) {
+      double value = 0.0;
+      for (const Term& t : block.linear) value += t.coefficient * z[state_index(t.point, i)];
+      for (const Term& t : block.dynamics) value -= tf * tau * t.coefficient * f[static_cast<std::size_t>(t.point * n_ + i)];
+      values[block.row + i] = rs * value;
+    }
+  }
+  const int defects = static_cast<int>(blocks_.size()) * n_;
+  std::copy(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(points * static_cast<std::size_t>(nc_)),
+            values + defects);
+}
+
+void Transcription::jacobian_values(const double* z, double* values) const {
+  const double tf = z[final_time_index()];
+  const auto points = static_cast<std::size_t>(point_count());
+  const auto n = static_cast<std::size_t>(n_), nz = static_cast<std::size_t>(nz_),
+             nc = static_cast<std::size_t>(nc_);
+  std::vector<double> f(points * n), jf(points * n * nz), c(std::max<std::size_t>(1, points * nc)),
+      jc(std::max<std::size_t>(1, points * nc * nz)), g(nz);
+  for (std::size_t p = 0; p < points; ++p) {
+    double cost = 0.0;
+    problem_.functions->first_derivatives(z + p * nz, f.data() + p * n, jf.data() + p * n * nz,
+                                          c.data() + p * nc, jc.data() + p * nc * nz, &cost, g.data());
+  }
+  std::size_t k = 0;
+  for (const DefectBlock& block : blocks_) {
+    const double tau = fractions_[static_cast<std::size_t>(block.interval)];
+    const double rs = row_scale(block);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (const int point : block.points) {
+        const auto p = static_cast<std::size_t>(point);
+        double linear = 0.0, beta = 0.0;
+        for (const Term& t : block.linear)
+          if (t.point == point) linear += t.coefficient;
+        for (const Term& t : block.dynamics)
+          if (t.point == point) beta += t.coefficient;
+        for (std::size_t j = 0; j < nz; ++j)
+          values[k++] = rs * ((j == i ? linear : 0.0) - tf * tau * beta * jf[(p * n + i) * nz + j]);
+      }
+      double d_tf = 0.0;
+      for (const Term& t : block.dynamics)
+        d_tf -= tau * t.coefficient * f[static_cast<std::size_t>(t.point) * n + i];
+      values[k++] = rs * d_tf;
+    }
+  }
+  std::copy(jc.begin(), jc.begin() + static_cast<std::ptrdiff_t>(points * nc * nz), values + k);
+}
+
+void Transcription::hessian_values(const double* z, double objective_factor,
+                                   const double* multipliers, double* values) const {
+  const double tf = z[final_time_index()];
+  const auto points = static_cast<std::size_t>(point_count());
+  const auto n = static_cast<std::size_t>(n_), nz = static_cast<std::size_t>(nz_),
+             nc = static_cast<std::size_t>(nc_);
+  // Per point: weights on f (from the defects) and the tf cross term Σ −τβ μᵀ∂f/∂z.
+  std::vector<double> wf(points * n, 0.0);
+  std::vector<double> mu_f(points * n, 0.0);  // Σ −τβ μ, so that cross = J_fᵀ mu_f
+  for (const DefectBlock& block : blocks_) {
+    const double tau = fractions_[static_cast<std::size_t>(block.interval)];
+    const double rs = row_scale(block);
+    for (const Term& t : block.dynamics)
+      for (std::size_t i = 0; i < n; ++i) {
+        const double mu = rs * multipliers[static_cast<std::size_t>(block.row) + i];
+        mu_f[static_cast<std::size_t>(t.point) * n + i] -= tau * t.coefficient * mu;
+      }
+  }
+  for (std::size_t i = 0; i < wf.size(); ++i) wf[i] = tf * mu_f[i];
+  const bool cost = problem_.bounds.running_cost_weight != 0.0 && problem_.functions->has_running_cost();
+  const double w = problem_.bounds.running_cost_weight;
+  const std::size_t defects = blocks_.size() * n;
+  std::vector<double> f(n), jf(n * nz), c(std::max<std::size_t>(1, nc)), jc(std::max<std::size_t>(1, nc * nz)),
+      g(nz), h(nz * (nz + 1) / 2);
+  std::size_t k = 0;
+  for (std::size_t p = 0; p < points; ++p) {
+    const double wcost = cost ? objective_factor * w * tf * quadrature_[p] : 0.0;
+    problem_.functions->weighted_hessian(z + p * nz, wf.data() + p * n,
+                                         nc > 0 ? multipliers + defects + p * nc : nullptr, wcost,
+                                         h.data());
+    std::copy(h.begin(), h.end(), values + k);
+    k += h.size();
+    double ignored = 0.0;
+    problem_.functions->first_derivatives(z + p * nz, f.data(), jf.data(), c.data(), jc.data(),
+                                          &ignored, g.data());
+    for (std::size_t j = 0; j < nz; ++j) {
+      double cross = 0.0;
+      for (std::size_t i = 0; i < n; ++i) cross += jf[i * nz + j] * mu_f[p * n + i];
+      if (cost) cross += objective_factor * w * quadrature_[p] * g[j];
+      values[k++] = cross;
+    }
+  }
+}
+
+std::vector<double> Transcription::default_guess() const {
+  const ProblemBounds& b = problem_.bounds;
+  std::vector<double> z(static_cast<std::size_t>(variable_count()));
+  std::vector<double> lower(z.size()), upper(z.size());
+  variable_bounds(lower.data(), upper.data());
+  const auto end_value = [&](const BoundaryCondition& c, const Bound& s) {
+    if (c.is_fixed()) return c.lower;
+    if (std::isfinite(c.lower) || std::isfinite(c.upper)) return bound_middle(c.lower, c.upper);
+    return bound_middle(s.lower, s.upper);
+  };
+  for (int p = 0; p < point_count(); ++p) {
+    const double s = point_fraction(p);
+    for (int i = 0; i < n_; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      const double x0 = end_value(b.initial[u], b.states[u]);
+      const double x1 = end_value(b.final[u], b.states[u]);
+      z[static_cast<std::size_t>(state_index(p, i))] = x0 + s * (x1 - x0);
+    }
+    for (int j = 0; j < m_; ++j) {
+      const Bound& c = b.controls[static_cast<std::size_t>(j)];
+      z[static_cast<std::size_t>(control_index(p, j))] = bound_middle(c.lower, c.upper);
+    }
+  }
+  z.back() = b.final_time_guess;
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
+  return z;
+}
+
+std::vector<double> Transcription::guess_from(const TrajectoryGuess& g) const {
+  const auto rows = g.times.size();
+  if (rows < 2) throw InvalidInput("guess.times.size()", std::to_string(rows), "must be at least 2");
+  if (g.states.rows() != rows || g.states.cols() != n_)
+    throw InvalidInput("guess.states", std::to_string(g.states.rows()) + "x" + std::to_string(g.states.cols()),
+                       "must be times.size() x " + std::to_string(n_));
+  if (g.controls.rows() != rows || g.controls.cols() != m_)
+    throw InvalidInput("guess.controls", std::to_string(g.controls.rows()) + "x" + std::to_string(g.controls.cols()),
+                       "must be times.size() x " + std::to_string(m_));
+  require_positive("guess.final_time", g.final_time);
+  for (Eigen::Index r = 1; r < rows; ++r)
+    if (!(g.times(r) > g.times(r - 1)))
+      throw InvalidInput("guess.times[" + std::to_string(r) + "]", format_value(g.times(r)), "must increase");
+  if (!g.states.allFinite()) throw InvalidInput("guess.states", "non-finite", "must be finite");
+  if (!g.controls.allFinite()) throw InvalidInput("guess.controls", "non-finite", "must be finite");
+  std::vector<double> z(static_cast<std::size_t>(variable_count()));
+  std::vector<double> lower(z.size()), upper(z.size());
+  variable_bounds(lower.data(), upper.data());
+  for (int p = 0; p < point_count(); ++p) {
+    const double t = std::clamp(point_fraction(p) * g.final_time, g.times(0), g.times(rows - 1));
+    Eigen::Index r = 0;
+    while (r + 2 < rows && g.times(r + 1) < t) ++r;
+    const double a = (t - g.times(r)) / (g.times(r + 1) - g.times(r));
+    for (int i = 0; i < n_; ++i)
+      z[static_cast<std::size_t>(state_index(p, i))] = (1 - a) * g.states(r, i) + a * g.states(r + 1, i);
+    for (int j = 0; j < m_; ++j)
+      z[static_cast<std::size_t>(control_index(p, j))] = (1 - a) * g.controls(r, j) + a * g.controls(r + 1, j);
+  }
+  z.back() = g.final_time;
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
+  return z;
+}
+
+double Transcription::max_violation(const double* z) const {
+  const auto vars = static_cast<std::size_t>(variable_count());
+  const auto rows = static_cast<std::size_t>(constraint_count());
+  std::vector<double> lo(std::max(vars, rows)), hi(lo.size()), g(rows);
+  double worst = 0.0;
+  variable_bounds(lo.data(), hi.data());
+  for (std::size_t i = 0; i < vars; ++i) worst = std::max({worst, lo[i] - z[i], z[i] - hi[i]});
+  constraints(z, g.data());
+  for (const DefectBlock& block : blocks_)  // report defects in state units, unscaled
+    for (int i = 0; i < n_; ++i) g[static_cast<std::size_t>(block.row + i)] /= row_scale(block);
+  constraint_bounds(lo.data(), hi.data());
+  for (std::size_t i = 0; i < rows; ++i) worst = std::max({worst, lo[i] - g[i], g[i] - hi[i]});
+  return worst;
+}
+
+}  // namespace mintime

@@ -1,0 +1,123 @@
+// Collocation of the double integrator against its closed form: final time, switch, costates.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "mintime/double_integrator.hpp"
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/ipopt_solver.hpp"
+#include "mintime/random.hpp"
+
+namespace mintime {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+SolveResult solve(const DoubleIntegratorProblemOptions& o, CollocationMethod method, int intervals) {
+  const Transcription t(double_integrator_problem(o), MeshOptions{method, intervals, {}});
+  return solve_with_ipopt(t);
+}
+
+DoubleIntegratorProblemOptions from(double x1, double x2) {
+  DoubleIntegratorProblemOptions o;
+  o.start = {x1, x2};
+  return o;
+}
+
+TEST(DoubleIntegratorSolve, TrapezoidalFinalTimeWithinTwoTOverNSquared) {
+  // From (π, 0) at |u| ≤ 1 the minimum time is 2√π. The trapezoidal rule cannot represent the
+  // jump of u and overestimates tf by about T/N²; the issue allows 2T/N².
+  const double exact = 2.0 * std::sqrt(pi);
+  const int n = 100;
+  const SolveResult r = solve(from(pi, 0.0), CollocationMethod::Trapezoidal, n);
+  ASSERT_TRUE(r.converged()) << r.solver_status;
+  EXPECT_NEAR(r.final_time, exact, 2.0 * exact / (n * n));
+  EXPECT_GT(r.final_time, exact - 1e-8);  // an overestimate, up to the solver tolerance
+  const std::vector<double> switches = control_switch_times(r, 0);
+  ASSERT_EQ(switches.size(), 1u);
+  EXPECT_NEAR(switches[0], std::sqrt(pi), r.final_time / n);  // within one interval
+  EXPECT_LT(r.max_violation, 1e-8);
+}
+
+TEST(DoubleIntegratorSolve, HermiteSimpsonFinalTimeWithin1e5AtFiftyIntervals) {
+  // With N even the switch at tf/2 falls on a node, where the separated Hermite–Simpson form
+  // represents the piecewise-quadratic optimum exactly: tf is exact up to the NLP tolerances.
+  const double exact = 2.0 * std::sqrt(pi);
+  const SolveResult r = solve(from(pi, 0.0), CollocationMethod::HermiteSimpson, 50);
+  ASSERT_TRUE(r.converged()) << r.solver_status;
+  EXPECT_NEAR(r.final_time, exact, 1e-5);
+  const std::vector<double> switches = control_switch_times(r, 0);
+  ASSERT_EQ(switches.size(), 1u);
+  EXPECT_NEAR(switches[0], std::sqrt(pi), r.final_time / 50);
+}
+
+TEST(DoubleIntegratorSolve, CostatesAreConstantAndAffineWithTheKnownValues) {
+  // Pontryagin: λ̇1 = 0, λ̇2 = −λ1; H = 1 + λ1x2 + λ2u ≡ 0 with free tf. At t = 0, x2 = 0 and
+  // u = −1, so λ2(0) = 1; λ2 vanishes at the switch √π, so λ1 = 1/√π and λ2(t) = 1 − t/√π.
+  for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
+    const SolveResult r = solve(from(pi, 0.0), method, 100);
+    ASSERT_TRUE(r.converged()) << r.solver_status;
+    const double lambda1 = 1.0 / std::sqrt(pi);
+    // Discretization error in tf is ~T/N² ≈ 4e-4 (trapezoidal); λ inherits it.
+    for (Eigen::Index k = 0; k < r.costates.rows(); ++k) {
+      ASSERT_NEAR(r.costates(k, 0), lambda1, 1e-3) << to_string(method) << " interval " << k;
+      ASSERT_NEAR(r.costates(k, 1), 1.0 - r.costate_times(k) / std::sqrt(pi), 2e-3)
+          << to_string(method) << " interval " << k;
+    }
+    // λ1 is constant to the solver's precision, not merely close to 1/√π.
+    EXPECT_LT(r.costates.col(0).maxCoeff() - r.costates.col(0).minCoeff(), 1e-8);
+  }
+}
+
+TEST(DoubleIntegratorSolve, RandomStatesAndAsymmetricBoundsMatchTheClosedForm) {
+  // Hermite–Simpson on N = 60 from random states: the switch generally falls inside an interval,
+  // where the cubic cannot follow the kink; the error is then O(h²) in tf with h = T/60, ≲ 1e-3
+  // here. The closed form is T(x0) from lib/. Guesses tf = 1, 3, 9 (the best converged is kept)
+  // step around the local infeasibility some starts fall into.
+  RandomEngine engine(41);
+  for (int n = 0; n < 12; ++n) {
+    DoubleIntegratorProblemOptions o;
+    o.start = {uniform(engine, -3.0, 3.0), uniform(engine, -2.0, 2.0)};
+    o.bounds = {-uniform(engine, 0.5, 2.0), uniform(engine, 0.5, 2.0)};
+    const double exact = time_to_go(Eigen::Vector2d(o.start), o.bounds);
+    const Transcription t(double_integrator_problem(o), MeshOptions{CollocationMethod::HermiteSimpson, 60, {}});
+    const MultiStartResult m = solve_multistart(t, {1.0, 3.0, 9.0});
+    const SolveResult& r = m.result();
+    ASSERT_TRUE(r.converged()) << r.solver_status << " from " << o.start.transpose();
+    // Not one-sided: midpoint states are free, so the discrete problem is no restriction of the
+    // continuous one and may come out slightly below T.
+    EXPECT_NEAR(r.final_time, exact, 1e-3) << o.start.transpose();
+  }
+}
+
+TEST(DoubleIntegratorSolve, TooShortAFinalTimeIsInfeasibleNotAnOptimum) {
+  DoubleIntegratorProblemOptions o = from(pi, 0.0);
+  o.final_time_max = 2.0;  // the minimum is 3.545
+  const SolveResult r = solve(o, CollocationMethod::Trapezoidal, 50);
+  EXPECT_FALSE(r.converged());
+  EXPECT_EQ(r.status, SolveStatus::Infeasible) << r.solver_status;
+  EXPECT_EQ(r.solver_status, "Infeasible_Problem_Detected");
+}
+
+TEST(DoubleIntegratorSolve, NonUniformMeshAndSuppliedGuess) {
+  // A mesh with a node at the switch time (fractions 0.3, 0.2, 0.5 scaled to 50 intervals puts
+  // none there) still converges; a supplied trajectory guess converges to the same tf.
+  const Problem p = double_integrator_problem(from(pi, 0.0));
+  std::vector<double> fractions;
+  for (int k = 0; k < 50; ++k) fractions.push_back(k < 25 ? 0.6 / 25 : 0.4 / 25);
+  const Transcription t(p, MeshOptions{CollocationMethod::HermiteSimpson, 50, fractions});
+  const SolveResult a = solve_with_ipopt(t);
+  ASSERT_TRUE(a.converged()) << a.solver_status;
+  EXPECT_NEAR(a.final_time, 2.0 * std::sqrt(pi), 2e-3);
+  TrajectoryGuess g{3.0, Eigen::VectorXd::LinSpaced(3, 0.0, 3.0), Eigen::MatrixXd(3, 2), Eigen::MatrixXd(3, 1)};
+  g.states << pi, 0.0, pi / 2, -1.0, 0.0, 0.0;
+  g.controls << -1.0, 0.0, 1.0;
+  const SolveResult b = solve_with_ipopt(t, IpoptOptions{}, t.guess_from(g));
+  ASSERT_TRUE(b.converged()) << b.solver_status;
+  EXPECT_NEAR(b.final_time, a.final_time, 1e-7);
+}
+
+}  // namespace
+}  // namespace mintime

@@ -1,0 +1,69 @@
+#pragma once
+// Every problem the solver tests run through the same checks (derivatives, sparsity, Ipopt's
+// derivative checker), built here by name.
+
+#include <Eigen/Core>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mintime/autodiff_point_functions.hpp"
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/problem.hpp"
+
+namespace mintime::testing {
+
+/// A model with no physical meaning whose f, c and L exercise every derivative path: products,
+/// trigonometry, a path constraint and a running cost.
+struct NonlinearTestModel {
+  static constexpr int state_count = 3;
+  static constexpr int control_count = 2;
+  static constexpr int path_count = 1;
+  template <class S>
+  Eigen::Matrix<S, 3, 1> dynamics(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u) const {
+    using std::cos;
+    using std::sin;
+    return {x(1) * cos(x(2)) + u(0), sin(x(0)) * u(1) - x(1) * x(1), x(0) * x(2) + u(0) * u(1)};
+  }
+  template <class S>
+  Eigen::Matrix<S, 1, 1> path(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u) const {
+    return Eigen::Matrix<S, 1, 1>(x(0) * x(0) + u(1) * u(1));
+  }
+  template <class S>
+  S running_cost(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u) const {
+    return u(0) * u(0) + x(2) * u(1);
+  }
+};
+
+inline Problem nonlinear_test_problem() {
+  ProblemBounds b;
+  b.states = {Bound{-5, 5}, Bound{-5, 5}, Bound{}};
+  b.controls = {Bound{-1, 1}, Bound{-2, 2}};
+  b.path = {Bound{0, 4}};
+  b.initial = {BoundaryCondition::fixed(0.1), BoundaryCondition::fixed(0.0), BoundaryCondition::free(-1, 1)};
+  b.final = {BoundaryCondition::fixed(1.0), BoundaryCondition::free(), BoundaryCondition::free()};
+  b.running_cost_weight = 0.1;
+  return make_problem("nonlinear-test", NonlinearTestModel{}, b);
+}
+
+/// The names below, each a problem that every transcription check runs on.
+inline std::vector<std::string> factory_problem_names() {
+  return {"double-integrator", "double-integrator-asymmetric", "nonlinear-test"};
+}
+
+inline Problem factory_problem(const std::string& name) {
+  if (name == "double-integrator") {
+    DoubleIntegratorProblemOptions o;
+    o.start = {std::acos(-1.0), 0.0};
+    return double_integrator_problem(o);
+  }
+  if (name == "double-integrator-asymmetric") {
+    DoubleIntegratorProblemOptions o;
+    o.start = {-3.0, 0.5};
+    o.bounds = {-2.0, 0.5};
+    return double_integrator_problem(o);
+  }
+  return nonlinear_test_problem();
+}
+
+}  // namespace mintime::testing

@@ -1,0 +1,244 @@
+// Transcription derivatives and structure, for every factory problem and both methods: the
+// Jacobian and Hessian against central differences, the sparsity against the interval structure,
+// and Ipopt's own derivative checker.
+
+#include "mintime/transcription.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "mintime/error.hpp"
+#include "mintime/ipopt_solver.hpp"
+#include "mintime/random.hpp"
+#include "problem_factory.hpp"
+
+namespace mintime {
+namespace {
+
+struct Case {
+  std::string problem;
+  CollocationMethod method;
+};
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  std::string name = info.param.problem + "_" + std::string(to_string(info.param.method));
+  for (char& c : name)
+    if (c == '-') c = '_';
+  return name;
+}
+
+std::vector<Case> all_cases() {
+  std::vector<Case> cases;
+  for (const std::string& p : testing::factory_problem_names())
+    for (const CollocationMethod m : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson})
+      cases.push_back({p, m});
+  return cases;
+}
+
+class TranscriptionChecks : public ::testing::TestWithParam<Case> {
+ protected:
+  // A small non-uniform mesh, so that τ_k enters every derivative.
+  Transcription make() const {
+    return Transcription(testing::factory_problem(GetParam().problem),
+                         MeshOptions{GetParam().method, 4, {0.1, 0.3, 0.2, 0.4}});
+  }
+  // A random point away from the bounds' special values, tf in [0.5, 2].
+  static std::vector<double> random_point(const Transcription& t, RandomEngine& engine) {
+    std::vector<double> z(static_cast<std::size_t>(t.variable_count()));
+    for (double& v : z) v = uniform(engine, -1.0, 1.0);
+    z.back() = uniform(engine, 0.5, 2.0);
+    return z;
+  }
+};
+
+TEST_P(TranscriptionChecks, JacobianMatchesCentralDifferences) {
+  // Central differences at h = 1e-6 are accurate to ~h² f''' + ε/h ≈ 1e-10 for these smooth
+  // functions of O(1) values; 1e-7 leaves margin and still fails any wrong entry.
+  const Transcription t = make();
+  RandomEngine engine(31);
+  const auto rows = static_cast<std::size_t>(t.constraint_count());
+  std::vector<int> r(static_cast<std::size_t>(t.jacobian_nonzeros())), c(r.size());
+  t.jacobian_structure(r.data(), c.data());
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<double> z = random_point(t, engine);
+    std::vector<double> values(r.size());
+    t.jacobian_values(z.data(), values.data());
+    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows), t.variable_count());
+    for (std::size_t k = 0; k < r.size(); ++k) dense(r[k], c[k]) += values[k];
+    const double h = 1e-6;
+    std::vector<double> plus(rows), minus(rows);
+    for (int j = 0; j < t.variable_count(); ++j) {
+      const double saved = z[static_cast<std::size_t>(j)];
+      z[static_cast<std::size_t>(j)] = saved + h;
+      t.constraints(z.data(), plus.data());
+      z[static_cast<std::size_t>(j)] = saved - h;
+      t.constraints(z.data(), minus.data());
+      z[static_cast<std::size_t>(j)] = saved;
+      for (std::size_t i = 0; i < rows; ++i)
+        ASSERT_NEAR(dense(static_cast<Eigen::Index>(i), j), (plus[i] - minus[i]) / (2 * h), 1e-7)
+            << "row " << i << " column " << j;
+    }
+  }
+}
+
+TEST_P(TranscriptionChecks, HessianMatchesDifferencesOfTheLagrangianGradient) {
+  // ∇²L by central differences of ∇L = σ∇J + Jᵀμ, both exact; same accuracy argument as above.
+  const Transcription t = make();
+  RandomEngine engine(32);
+  const auto nv = static_cast<std::size_t>(t.variable_count());
+  const auto rows = static_cast<std::size_t>(t.constraint_count());
+  std::vector<int> jr(static_cast<std::size_t>(t.jacobian_nonzeros())), jc(jr.size());
+  t.jacobian_structure(jr.data(), jc.data());
+  std::vector<int> hr(static_cast<std::size_t>(t.hessian_nonzeros())), hc(hr.size());
+  t.hessian_structure(hr.data(), hc.data());
+  const double sigma = 0.7;
+  std::vector<double> mu(rows);
+  for (double& v : mu) v = uniform(engine, -1.0, 1.0);
+  const auto lagrangian_gradient = [&](const std::vector<double>& z) {
+    std::vector<double> g(nv), values(jr.size());
+    t.objective_gradient(z.data(), g.data());
+    for (double& v : g) v *= sigma;
+    t.jacobian_values(z.data(), values.data());
+    for (std::size_t k = 0; k < jr.size(); ++k) g[static_cast<std::size_t>(jc[k])] += mu[static_cast<std::size_t>(jr[k])] * values[k];
+    return g;
+  };
+  std::vector<double> z = random_point(t, engine);
+  std::vector<double> values(hr.size());
+  t.hessian_values(z.data(), sigma, mu.data(), values.data());
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(nv), static_cast<Eigen::Index>(nv));
+  for (std::size_t k = 0; k < hr.size(); ++k) {
+    ASSERT_GE(hr[k], hc[k]) << "not in the lower triangle";
+    dense(hr[k], hc[k]) += values[k];
+    if (hr[k] != hc[k]) dense(hc[k], hr[k]) += values[k];
+  }
+  const double h = 1e-6;
+  for (std::size_t j = 0; j < nv; ++j) {
+    const double saved = z[j];
+    z[j] = saved + h;
+    const std::vector<double> plus = lagrangian_gradient(z);
+    z[j] = saved - h;
+    const std::vector<double> minus = lagrangian_gradient(z);
+    z[j] = saved;
+    for (std::size_t i = 0; i < nv; ++i)
+      ASSERT_NEAR(dense(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)), (plus[i] - minus[i]) / (2 * h), 1e-7)
+          << "entry " << i << ", " << j;
+  }
+}
+
+TEST_P(TranscriptionChecks, EachDefectDependsOnlyOnItsIntervalAndTheFinalTime) {
+  const Transcription t = make();
+  const int n = t.problem().state_count();
+  const int nz = n + t.problem().control_count();
+  const bool hs = t.method() == CollocationMethod::HermiteSimpson;
+  const int defect_rows = t.intervals() * n * (hs ? 2 : 1);
+  std::vector<int> r(static_cast<std::size_t>(t.jacobian_nonzeros())), c(r.size());
+  t.jacobian_structure(r.data(), c.data());
+  std::set<std::pair<int, int>> seen;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    ASSERT_TRUE(seen.insert({r[k], c[k]}).second) << "duplicate entry";
+    if (c[k] == t.final_time_index()) continue;
+    const int point = c[k] / nz;
+    if (r[k] < defect_rows) {
+      const int interval = hs ? r[k] / (2 * n) : r[k] / n;
+      const int first = hs ? 2 * interval : interval, last = hs ? first + 2 : first + 1;
+      ASSERT_GE(point, first);
+      ASSERT_LE(point, last);
+    } else {
+      ASSERT_EQ(point, (r[k] - defect_rows) / std::max(1, t.problem().path_count()));
+    }
+  }
+}
+
+TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoError) {
+  const Transcription t = make();
+  RandomEngine engine(33);
+  const auto log = std::filesystem::temp_directory_path() /
+                   ("mintime-derivative-check-" + std::to_string(::getpid()) + ".log");
+  IpoptOptions o;
+  o.check_derivatives = true;
+  o.max_iterations = 0;  // check at the starting point, do not solve
+  o.output_file = log.string();
+  o.file_print_level = 4;
+  std::vector<double> z = random_point(t, engine);
+  std::vector<double> lo(z.size()), hi(z.size());
+  t.variable_bounds(lo.data(), hi.data());
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lo[i], hi[i]);
+  (void)solve_with_ipopt(t, o, z);
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::filesystem::remove(log);
+  EXPECT_NE(text.str().find("Starting derivative checker for second derivatives"), std::string::npos);
+  EXPECT_NE(text.str().find("No errors detected by derivative checker."), std::string::npos) << text.str();
+}
+
+INSTANTIATE_TEST_SUITE_P(Factory, TranscriptionChecks, ::testing::ValuesIn(all_cases()), case_name);
+
+TEST(Transcription, PointsAndSizes) {
+  const Problem p = testing::factory_problem("double-integrator");
+  const Transcription trap(p, MeshOptions{CollocationMethod::Trapezoidal, 10, {}});
+  const Transcription hs(p, MeshOptions{CollocationMethod::HermiteSimpson, 10, {}});
+  EXPECT_EQ(trap.point_count(), 11);
+  EXPECT_EQ(hs.point_count(), 21);
+  EXPECT_EQ(trap.variable_count(), 11 * 3 + 1);
+  EXPECT_EQ(trap.constraint_count(), 10 * 2);
+  EXPECT_EQ(hs.constraint_count(), 20 * 2);
+  EXPECT_DOUBLE_EQ(hs.point_fraction(1), 0.05);
+  EXPECT_FALSE(hs.is_node(1));
+  EXPECT_EQ(hs.point_fraction(20), 1.0);
+}
+
+TEST(Transcription, BadMeshNamesTheField) {
+  const Problem p = testing::factory_problem("double-integrator");
+  const auto field_of = [&](MeshOptions mesh) -> std::string {
+    try {
+      Transcription t(p, mesh);
+    } catch (const InvalidInput& e) {
+      return e.field();
+    }
+    return "";
+  };
+  EXPECT_EQ(field_of({CollocationMethod::Trapezoidal, 0, {}}), "intervals");
+  EXPECT_EQ(field_of({CollocationMethod::Trapezoidal, 2, {0.5}}), "fractions.size()");
+  EXPECT_EQ(field_of({CollocationMethod::Trapezoidal, 2, {0.5, -0.5}}), "fractions[1]");
+  EXPECT_EQ(field_of({CollocationMethod::Trapezoidal, 2, {0.5, 0.6}}), "fractions");
+}
+
+TEST(Problem, ValidationNamesTheField) {
+  const auto field_of = [](Problem p) -> std::string {
+    try {
+      validate(p);
+    } catch (const InvalidInput& e) {
+      return e.field();
+    }
+    return "";
+  };
+  Problem p = testing::factory_problem("double-integrator");
+  EXPECT_EQ(field_of(p), "");
+  Problem q = p;
+  q.bounds.controls[0] = Bound{1.0, -1.0};
+  EXPECT_EQ(field_of(q), "controls[0]");
+  q = p;
+  q.bounds.states.pop_back();
+  EXPECT_EQ(field_of(q), "states.size()");
+  q = p;
+  q.bounds.final_time_min = -1.0;
+  EXPECT_EQ(field_of(q), "final_time_min");
+  q = p;
+  q.bounds.initial[1] = BoundaryCondition::fixed(NAN);
+  EXPECT_EQ(field_of(q), "initial[1].lower");
+  q = p;
+  q.bounds.states[0] = Bound{-1.0, 1.0};  // the start π lies outside
+  EXPECT_EQ(field_of(q), "initial[0]");
+  q = p;
+  q.bounds.final_time_guess = 200.0;
+  EXPECT_EQ(field_of(q), "final_time_guess");
+}
+
+}  // namespace
+}  // namespace mintime
