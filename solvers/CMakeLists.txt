@@ -6,6 +6,7 @@ add_library(mintime_solvers
   src/problem.cpp
   src/transcription.cpp
   src/double_integrator_problem.cpp
+  src/arm_problems.cpp
   src/ipopt_solver.cpp)
 add_library(mintime::solvers ALIAS mintime_solvers)
 set_target_properties(mintime_solvers PROPERTIES EXPORT_NAME solvers)

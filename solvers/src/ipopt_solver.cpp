@@ -158,6 +158,14 @@ void fill_trajectory(const Transcription& t, const std::vector<double>& z,
     for (int i = 0; i < n; ++i) r.states(p, i) = z[static_cast<std::size_t>(t.state_index(p, i))];
     for (int j = 0; j < m; ++j) r.controls(p, j) = z[static_cast<std::size_t>(t.control_index(p, j))];
   }
+  const int nc = t.problem().path_count();
+  r.path_values.resize(points, nc);
+  std::vector<double> f(static_cast<std::size_t>(n)), c(static_cast<std::size_t>(std::max(1, nc)));
+  for (int p = 0; p < points && nc > 0; ++p) {
+    double cost = 0.0;
+    t.problem().functions->values(z.data() + t.state_index(p, 0), f.data(), c.data(), &cost);
+    for (int i = 0; i < nc; ++i) r.path_values(p, i) = c[static_cast<std::size_t>(i)];
+  }
   r.costate_times.resize(t.intervals());
   r.costates.resize(t.intervals(), n);
   double start = 0.0;
@@ -184,21 +192,26 @@ std::string to_string(SolveStatus status) {
   return "failed";
 }
 
-std::vector<double> control_switch_times(const SolveResult& r, int component, double threshold) {
+std::vector<double> sign_change_times(const Eigen::VectorXd& times, const Eigen::VectorXd& values,
+                                      double threshold) {
   std::vector<double> switches;
   int last_sign = 0;
   double last_t = 0.0, last_u = 0.0;
-  for (Eigen::Index p = 0; p < r.controls.rows(); ++p) {
-    const double u = r.controls(p, component);
+  for (Eigen::Index p = 0; p < values.size(); ++p) {
+    const double u = values(p);
     const int s = u > threshold ? 1 : (u < -threshold ? -1 : 0);
     if (s == 0) continue;
     if (last_sign != 0 && s != last_sign)
-      switches.push_back(last_t + (r.times(p) - last_t) * last_u / (last_u - u));
+      switches.push_back(last_t + (times(p) - last_t) * last_u / (last_u - u));
     last_sign = s;
-    last_t = r.times(p);
+    last_t = times(p);
     last_u = u;
   }
   return switches;
+}
+
+std::vector<double> control_switch_times(const SolveResult& r, int component, double threshold) {
+  return sign_change_times(r.times, r.controls.col(component), threshold);
 }
 
 namespace {

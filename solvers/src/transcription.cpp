@@ -335,6 +335,7 @@ void Transcription::hessian_values(const double* z, double objective_factor,
 
 std::vector<double> Transcription::default_guess() const {
   const ProblemBounds& b = problem_.bounds;
+  if (problem_.guess) return guess_from(problem_.guess(b.final_time_guess));
   std::vector<double> z(static_cast<std::size_t>(variable_count()));
   std::vector<double> lower(z.size()), upper(z.size());
   variable_bounds(lower.data(), upper.data());

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mintime/arm_problems.hpp"
 #include "mintime/autodiff_point_functions.hpp"
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/problem.hpp"
@@ -48,7 +49,8 @@ inline Problem nonlinear_test_problem() {
 
 /// The names below, each a problem that every transcription check runs on.
 inline std::vector<std::string> factory_problem_names() {
-  return {"double-integrator", "double-integrator-asymmetric", "nonlinear-test"};
+  return {"double-integrator", "double-integrator-asymmetric", "nonlinear-test", "arm-acceleration",
+          "arm-acceleration-joint2", "arm-torque"};
 }
 
 inline Problem factory_problem(const std::string& name) {
@@ -63,6 +65,9 @@ inline Problem factory_problem(const std::string& name) {
     o.bounds = {-2.0, 0.5};
     return double_integrator_problem(o);
   }
+  if (name == "arm-acceleration") return arm_acceleration_problem(ArmCase{});
+  if (name == "arm-acceleration-joint2") return arm_acceleration_problem(ArmCase{}, {}, ArmJoints::Joint2);
+  if (name == "arm-torque") return arm_torque_problem(ArmCase{}, Eigen::Vector2d(30.0, 30.0));
   return nonlinear_test_problem();
 }
 

@@ -18,5 +18,7 @@ enum ExitStatus : int {
 
 /// Adds `mintime reproduce`; `run` is set when it is the chosen subcommand.
 void add_reproduce_command(CLI::App& app, std::function<int()>& run);
+/// Adds `mintime solve`.
+void add_solve_command(CLI::App& app, std::function<int()>& run);
 
 }  // namespace mintime::cli

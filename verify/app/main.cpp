@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::function<int()> run;
   add_reproduce_command(app, run);
+  add_solve_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "arm_options.hpp"
 #include "commands.hpp"
-#include "mintime/angle_parse.hpp"
 #include "mintime/atomic_file.hpp"
 #include "mintime/error.hpp"
 #include "mintime/reproduction.hpp"
@@ -16,12 +16,12 @@ namespace mintime::cli {
 namespace {
 
 struct ReproduceArguments {
+  ArmArguments arm;
   ArmSimulationOptions sim;
   std::string law = "switching-curve";
   std::string plant_coriolis = "euler-lagrange";
   std::string controller_coriolis = "euler-lagrange";
   std::string torque_at = "midpoint";
-  std::array<std::string, 4> angles = {"-pi/3", "pi/2", "pi/2", "-pi/2"};
   std::array<double, 4> controller_arm = {1.0, 1.0, 1.0, 1.0};
   std::array<CLI::Option*, 4> controller_arm_options{};
   bool no_hold = false;
@@ -33,11 +33,10 @@ struct ReproduceArguments {
 ReproductionRequest to_request(const ReproduceArguments& a) {
   ReproductionRequest request{a.sim, a.law};
   ArmSimulationOptions& o = request.simulation;
-  require_positive("--m1", o.plant.m1);
-  require_positive("--m2", o.plant.m2);
-  require_positive("--l1", o.plant.l1);
-  require_positive("--l2", o.plant.l2);
-  require_non_negative("--g", o.plant.g);
+  const ArmCaseValues arm = to_values(a.arm);
+  o.plant = arm.arm;
+  o.start = arm.start;
+  o.target = arm.target;
   // The controller's model is the plant unless a --controller-* flag says otherwise.
   o.controller_model = o.plant;
   double* model[] = {&o.controller_model.m1, &o.controller_model.m2, &o.controller_model.l1,
@@ -47,13 +46,6 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
     require_positive(a.controller_arm_options[k]->get_name(), a.controller_arm[k]);
     *model[k] = a.controller_arm[k];
   }
-  // Parsed one at a time: a throw inside an Eigen comma initializer trips its assertion.
-  const double theta1_start = parse_angle("--theta1-start", a.angles[0]);
-  const double theta2_start = parse_angle("--theta2-start", a.angles[1]);
-  const double theta1_target = parse_angle("--theta1-target", a.angles[2]);
-  const double theta2_target = parse_angle("--theta2-target", a.angles[3]);
-  o.start = Eigen::Vector2d(theta1_start, theta2_start);
-  o.target = Eigen::Vector2d(theta1_target, theta2_target);
   if (!std::isfinite(o.bounds.lower) || o.bounds.lower >= 0.0)
     throw InvalidInput("--v-min", format_value(o.bounds.lower), "must be finite and negative");
   require_positive("--v-max", o.bounds.upper);
@@ -93,22 +85,13 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
       "Simulate the paper's case on the full nonlinear arm (feedback linearization, switching-"
       "curve law per joint, zero-order-hold controller) and compare switch and arrival times "
       "with the closed form and the paper.");
-  cmd->add_option("--m1", a.sim.plant.m1, "mass at the elbow, kg")->capture_default_str();
-  cmd->add_option("--m2", a.sim.plant.m2, "mass at the end effector, kg")->capture_default_str();
-  cmd->add_option("--l1", a.sim.plant.l1, "length of link 1, m")->capture_default_str();
-  cmd->add_option("--l2", a.sim.plant.l2, "length of link 2, m")->capture_default_str();
-  cmd->add_option("--g", a.sim.plant.g, "gravity, m/s^2 (0: horizontal arm)")->capture_default_str();
+  add_arm_options(*cmd, a.arm);
   const char* names[] = {"--controller-m1", "--controller-m2", "--controller-l1",
                          "--controller-l2"};
   for (std::size_t k = 0; k < 4; ++k)
     a.controller_arm_options[k] =
         cmd->add_option(names[k], a.controller_arm[k],
                         "the controller model's value, for mismatch studies (default: the plant's)");
-  const char* angle_names[] = {"--theta1-start", "--theta2-start", "--theta1-target",
-                               "--theta2-target"};
-  for (std::size_t k = 0; k < 4; ++k)
-    cmd->add_option(angle_names[k], a.angles[k], "rad, a number or a multiple of pi such as -pi/3")
-        ->capture_default_str();
   cmd->add_option("--v-min", a.sim.bounds.lower, "lower bound on each v_i, rad/s^2")
       ->capture_default_str();
   cmd->add_option("--v-max", a.sim.bounds.upper, "upper bound on each v_i, rad/s^2")

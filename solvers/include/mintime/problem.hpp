@@ -8,6 +8,7 @@
 // transcriptions use through exact first and second derivatives from automatic differentiation.
 
 #include <Eigen/Core>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -70,11 +71,23 @@ class PointFunctions {
                                 double* hessian) const = 0;
 };
 
+/// A trajectory to start from: states and controls at increasing times from 0 to final_time,
+/// interpolated linearly onto the collocation points.
+struct TrajectoryGuess {
+  double final_time;
+  Eigen::VectorXd times;     ///< increasing, from 0 to final_time
+  Eigen::MatrixXd states;    ///< one row per time
+  Eigen::MatrixXd controls;  ///< one row per time
+};
+
 /// A problem ready to transcribe: the pointwise functions, the bounds and a name.
 struct Problem {
   std::string name;
   std::shared_ptr<const PointFunctions> functions;
   ProblemBounds bounds;
+  /// Optional: the problem's own starting trajectory for a given tf, used by the default guess
+  /// instead of plain linear interpolation (e.g. the arm's torques from inverse dynamics).
+  std::function<TrajectoryGuess(double final_time)> guess;
   /// n, m, nc.
   [[nodiscard]] int state_count() const { return functions->state_count(); }
   [[nodiscard]] int control_count() const { return functions->control_count(); }

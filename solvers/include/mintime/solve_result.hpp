@@ -38,6 +38,7 @@ struct SolveResult {
   Eigen::VectorXd times;       ///< every collocation point, nodes and midpoints, in order
   Eigen::MatrixXd states;      ///< one row per point
   Eigen::MatrixXd controls;    ///< one row per point
+  Eigen::MatrixXd path_values; ///< c(x, u) at each point, one row per point (nc columns)
   std::vector<bool> is_node;   ///< false for Hermite–Simpson midpoints
 
   /// Costate estimate per interval, at the interval's midpoint time: λ = −μ, μ the multipliers
@@ -51,7 +52,12 @@ struct SolveResult {
   [[nodiscard]] bool converged() const { return status == SolveStatus::Converged; }
 };
 
-/// Times where control component j changes sign between consecutive points, interpolated linearly.
+/// Times where `values` changes sign between consecutive samples (values within ±threshold
+/// count as zero and are skipped), interpolated linearly.
+std::vector<double> sign_change_times(const Eigen::VectorXd& times, const Eigen::VectorXd& values,
+                                      double threshold = 0.0);
+
+/// sign_change_times of control component j.
 std::vector<double> control_switch_times(const SolveResult& result, int component,
                                          double threshold = 0.0);
 

@@ -36,14 +36,6 @@ struct MeshOptions {
   std::vector<double> fractions;  ///< τ_k; empty means uniform 1/N
 };
 
-/// A trajectory to start from, interpolated linearly onto the collocation points.
-struct TrajectoryGuess {
-  double final_time;
-  Eigen::VectorXd times;     ///< increasing, from 0 to final_time
-  Eigen::MatrixXd states;    ///< one row per time
-  Eigen::MatrixXd controls;  ///< one row per time
-};
-
 /// The NLP of one problem on one mesh: sizes, bounds, sparsity, and exact evaluation.
 class Transcription {
  public:
@@ -93,7 +85,8 @@ class Transcription {
   void hessian_values(const double* z, double objective_factor, const double* multipliers,
                       double* values) const;
 
-  /// Linear interpolation between the boundary conditions (free ones: the middle of their
+  /// The problem's own guess (Problem::guess) at final_time_guess when it has one; otherwise
+  /// linear interpolation between the boundary conditions (free ones: the middle of their
   /// bounds, or of the state bounds, or 0), controls at the middle of their bounds (0 when
   /// unbounded), tf from final_time_guess.
   [[nodiscard]] std::vector<double> default_guess() const;

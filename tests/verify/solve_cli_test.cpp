@@ -1,0 +1,112 @@
+// `mintime solve` end to end: JSON fields, the issue's figures, solver failure and bad input.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
+std::filesystem::path scratch_dir() {
+  static const auto dir = [] {
+    const auto d = std::filesystem::temp_directory_path() / ("mintime-solve-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+Outcome mintime(const std::string& arguments) {
+  const auto out = scratch_dir() / "stdout", err = scratch_dir() / "stderr";
+  const std::string command = std::string("'") + MINTIME_CLI + "' " + arguments + " >'" + out.string() +
+                              "' 2>'" + err.string() + "' </dev/null";
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
+}
+
+const double t2_closed = 2.0 * std::sqrt(std::numbers::pi);
+
+TEST(SolveCli, DoubleIntegratorJsonHasTheIssueFields) {
+  // From (π, 0): tf = 2√π; trapezoidal at N = 100 within 2T/N², one switch near √π.
+  const Outcome r = mintime("solve --problem double-integrator --x1 pi --method trapezoidal --intervals 100 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* field : {"status", "final_time", "iterations", "solve_seconds", "max_violation", "switch_times"})
+    EXPECT_TRUE(j.contains(field)) << field;
+  EXPECT_EQ(j["status"], "converged");
+  EXPECT_NEAR(j["final_time"].get<double>(), t2_closed, 2 * t2_closed / 1e4);
+  ASSERT_EQ(j["switch_times"]["u"].size(), 1u);
+  EXPECT_NEAR(j["switch_times"]["u"][0].get<double>(), t2_closed / 2, t2_closed / 100);
+}
+
+TEST(SolveCli, HermiteSimpsonAtFiftyIntervalsIsWithin1e5) {
+  const Outcome r = mintime("solve --x1 pi --method hermite-simpson --intervals 50 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["final_time"].get<double>(), t2_closed, 1e-5);
+}
+
+TEST(SolveCli, ArmAccelerationJointTwo) {
+  const Outcome r = mintime("solve --problem arm-acceleration --joints 2 --method hermite-simpson --intervals 50 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["final_time"].get<double>(), t2_closed, 1e-5);
+  EXPECT_EQ(j["switch_times"]["theta2_ddot"].size(), 1u);
+}
+
+TEST(SolveCli, InfeasibleExitsThreeNamingIpoptsStatus) {
+  // The minimum is 3.545 s; no trajectory reaches the origin by tf_max = 2.
+  const Outcome r = mintime("solve --x1 pi --tf-max 2 --json");
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("Infeasible_Problem_Detected"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "infeasible");
+  EXPECT_EQ(j["solver_status"], "Infeasible_Problem_Detected");
+}
+
+TEST(SolveCli, CsvOnlyWhenConverged) {
+  const auto good = scratch_dir() / "good.csv", bad = scratch_dir() / "bad.csv";
+  ASSERT_EQ(mintime("solve --intervals 20 --csv '" + good.string() + "'").status, 0);
+  const std::string text = read_file(good);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "kind,t,x1,x2,u,lambda_x1,lambda_x2");
+  EXPECT_NE(text.find("\ncostate,"), std::string::npos);
+  EXPECT_EQ(mintime("solve --tf-max 2 --csv '" + bad.string() + "'").status, 3);
+  EXPECT_FALSE(std::filesystem::exists(bad));
+}
+
+TEST(SolveCli, BadInputExitsTwoNamingTheOption) {
+  struct Case {
+    const char* arguments;
+    const char* field;
+  };
+  for (const Case c : {Case{"--intervals 0", "--intervals"}, Case{"--tf-guess -1", "--tf-guess"},
+                       Case{"--tf-guess 1,abc", "--tf-guess"}, Case{"--problem bogus", "--problem"},
+                       Case{"--x1 nan", "--x1"}, Case{"--v-max 0", "--v-max"},
+                       Case{"--problem arm-torque --tau1-max -5", "--tau1-max"},
+                       Case{"--problem arm-torque --m2 0", "--m2"}, Case{"--tf-guess 200", "--tf-guess"}}) {
+    const Outcome r = mintime(std::string("solve ") + c.arguments);
+    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.arguments << "\n" << r.err;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,34 @@
+#include "arm_options.hpp"
+
+#include "mintime/angle_parse.hpp"
+#include "mintime/error.hpp"
+
+namespace mintime::cli {
+
+void add_arm_options(CLI::App& cmd, ArmArguments& a) {
+  cmd.add_option("--m1", a.arm.m1, "mass at the elbow, kg")->capture_default_str();
+  cmd.add_option("--m2", a.arm.m2, "mass at the end effector, kg")->capture_default_str();
+  cmd.add_option("--l1", a.arm.l1, "length of link 1, m")->capture_default_str();
+  cmd.add_option("--l2", a.arm.l2, "length of link 2, m")->capture_default_str();
+  cmd.add_option("--g", a.arm.g, "gravity, m/s^2 (0: horizontal arm)")->capture_default_str();
+  const char* names[] = {"--theta1-start", "--theta2-start", "--theta1-target", "--theta2-target"};
+  for (std::size_t k = 0; k < 4; ++k)
+    cmd.add_option(names[k], a.angles[k], "rad, a number or a multiple of pi such as -pi/3")
+        ->capture_default_str();
+}
+
+ArmCaseValues to_values(const ArmArguments& a) {
+  require_positive("--m1", a.arm.m1);
+  require_positive("--m2", a.arm.m2);
+  require_positive("--l1", a.arm.l1);
+  require_positive("--l2", a.arm.l2);
+  require_non_negative("--g", a.arm.g);
+  // Parsed one at a time: a throw inside an Eigen comma initializer trips its assertion.
+  const double theta1_start = parse_angle("--theta1-start", a.angles[0]);
+  const double theta2_start = parse_angle("--theta2-start", a.angles[1]);
+  const double theta1_target = parse_angle("--theta1-target", a.angles[2]);
+  const double theta2_target = parse_angle("--theta2-target", a.angles[3]);
+  return {a.arm, Eigen::Vector2d(theta1_start, theta2_start), Eigen::Vector2d(theta1_target, theta2_target)};
+}
+
+}  // namespace mintime::cli

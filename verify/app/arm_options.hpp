@@ -1,0 +1,32 @@
+#pragma once
+// Command-line options shared by the subcommands that take the arm's case.
+
+#include <CLI/CLI.hpp>
+#include <array>
+#include <string>
+
+#include "mintime/arm_parameters.hpp"
+#include "mintime/paper_case.hpp"
+
+namespace mintime::cli {
+
+/// The arm and its start and target, as typed on the command line.
+struct ArmArguments {
+  ArmParameters arm = paper::arm();
+  std::array<std::string, 4> angles = {"-pi/3", "pi/2", "pi/2", "-pi/2"};
+};
+
+/// The validated values.
+struct ArmCaseValues {
+  ArmParameters arm;
+  Eigen::Vector2d start;
+  Eigen::Vector2d target;
+};
+
+/// Adds --m1 --m2 --l1 --l2 --g and --theta{1,2}-{start,target}.
+void add_arm_options(CLI::App& command, ArmArguments& arguments);
+
+/// Checks each value under its flag's name (InvalidInput) and parses the angles.
+ArmCaseValues to_values(const ArmArguments& arguments);
+
+}  // namespace mintime::cli

@@ -1,0 +1,211 @@
+// `mintime solve`: a minimum-time problem transcribed by collocation and solved by Ipopt.
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "arm_options.hpp"
+#include "commands.hpp"
+#include "mintime/angle_parse.hpp"
+#include "mintime/arm_problems.hpp"
+#include "mintime/atomic_file.hpp"
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/error.hpp"
+#include "mintime/solve_report.hpp"
+
+namespace mintime::cli {
+namespace {
+
+struct SolveArguments {
+  std::string problem = "double-integrator";
+  std::string method = "trapezoidal";
+  int intervals = 100;
+  // double integrator
+  std::string x1 = "pi";
+  double x2 = 0.0;
+  // arm
+  ArmArguments arm;
+  std::string coriolis = "euler-lagrange";
+  std::string joints = "both";
+  double tau1_max = 30.0, tau2_max = 30.0;
+  // both
+  double v_min = -1.0, v_max = 1.0;
+  std::vector<double> tf_guesses = {1.0};
+  double tf_max = 100.0;
+  // Ipopt
+  IpoptOptions ipopt;
+  std::string mumps_ordering = "amd";
+  std::string mu_strategy = "adaptive";
+  std::string start = "direct-then-feasible";
+  bool json = false;
+  std::string csv;
+};
+
+ControlBounds checked_bounds(const SolveArguments& a) {
+  if (!std::isfinite(a.v_min) || a.v_min >= 0.0)
+    throw InvalidInput("--v-min", format_value(a.v_min), "must be finite and negative");
+  require_positive("--v-max", a.v_max);
+  return {a.v_min, a.v_max};
+}
+
+SolveReport build(const SolveArguments& a, Problem& problem) {
+  if (a.intervals < 1 || a.intervals > 100000)
+    throw InvalidInput("--intervals", std::to_string(a.intervals), "must be between 1 and 100000");
+  for (const double g : a.tf_guesses) require_positive("--tf-guess", g);
+  require_positive("--tf-max", a.tf_max);
+  for (const double g : a.tf_guesses)
+    if (g > a.tf_max)
+      throw InvalidInput("--tf-guess", format_value(g), "is above --tf-max = " + format_value(a.tf_max));
+  require_positive("--tolerance", a.ipopt.tolerance);
+  if (a.ipopt.max_iterations < 0)
+    throw InvalidInput("--max-iterations", std::to_string(a.ipopt.max_iterations), "must not be negative");
+  SolveReport report;
+  report.problem = a.problem;
+  report.mesh = {*parse_collocation_method(a.method), a.intervals, {}};
+  const ControlBounds bounds = checked_bounds(a);
+  if (a.problem == "double-integrator") {
+    DoubleIntegratorProblemOptions o;
+    o.start = {parse_angle("--x1", a.x1), a.x2};
+    require_finite("--x2", a.x2);
+    o.bounds = bounds;
+    o.final_time_guess = a.tf_guesses.front();
+    o.final_time_max = a.tf_max;
+    problem = double_integrator_problem(o);
+    report.parameters = {{"start", {o.start(0), o.start(1)}}, {"v_min", bounds.lower}, {"v_max", bounds.upper}};
+    report.state_names = {"x1", "x2"};
+    report.control_names = {"u"};
+    report.signals = {{"u", false, 0}};
+  } else {
+    const ArmCaseValues values = to_values(a.arm);
+    ArmCase c{values.arm, *parse_coriolis_model(a.coriolis), values.start, values.target,
+              a.tf_guesses.front(), a.tf_max};
+    report.parameters = {{"m1", c.arm.m1}, {"m2", c.arm.m2}, {"l1", c.arm.l1}, {"l2", c.arm.l2},
+                         {"g", c.arm.g}, {"coriolis", a.coriolis},
+                         {"start", {c.start(0), c.start(1)}}, {"target", {c.target(0), c.target(1)}}};
+    report.state_names = {"theta1", "theta2", "theta1_dot", "theta2_dot"};
+    report.control_names = {"tau1", "tau2"};
+    if (a.problem == "arm-acceleration") {
+      const ArmJoints joints = a.joints == "1" ? ArmJoints::Joint1 : a.joints == "2" ? ArmJoints::Joint2 : ArmJoints::Both;
+      problem = arm_acceleration_problem(c, bounds, joints);
+      report.parameters["joints"] = a.joints;
+      report.parameters["v_min"] = bounds.lower;
+      report.parameters["v_max"] = bounds.upper;
+      report.path_names = {"theta1_ddot", "theta2_ddot"};
+      report.signals = {{"theta1_ddot", true, 0}, {"theta2_ddot", true, 1}};
+    } else {
+      require_positive("--tau1-max", a.tau1_max);
+      require_positive("--tau2-max", a.tau2_max);
+      problem = arm_torque_problem(c, Eigen::Vector2d(a.tau1_max, a.tau2_max));
+      report.parameters["tau_max"] = {a.tau1_max, a.tau2_max};
+      report.signals = {{"tau1", false, 0}, {"tau2", false, 1}};
+    }
+  }
+  return report;
+}
+
+int run_solve(SolveArguments a) {
+  Problem problem;
+  SolveReport report = build(a, problem);
+  a.ipopt.mumps_ordering = a.mumps_ordering == "amd" ? MumpsOrdering::Amd
+                           : a.mumps_ordering == "metis" ? MumpsOrdering::Metis
+                           : a.mumps_ordering == "pord" ? MumpsOrdering::Pord
+                           : a.mumps_ordering == "scotch" ? MumpsOrdering::Scotch
+                                                          : MumpsOrdering::Automatic;
+  a.ipopt.mu_strategy = a.mu_strategy == "monotone" ? MuStrategy::Monotone : MuStrategy::Adaptive;
+  a.ipopt.start = a.start == "direct" ? StartStrategy::Direct
+                  : a.start == "feasible-first" ? StartStrategy::FeasibleFirst
+                                                : StartStrategy::DirectThenFeasibleFirst;
+  const Transcription transcription(problem, report.mesh);
+  report.run = solve_multistart(transcription, a.tf_guesses, a.ipopt);
+  const bool converged = report.run.best >= 0;
+  if (!a.csv.empty() && converged) write_file_atomically(a.csv, solution_csv(report));
+  if (a.json) {
+    std::cout << to_json(report).dump(2) << "\n";
+  } else {
+    std::cout << format_table(report);
+  }
+  if (!converged) {
+    std::cerr << "mintime: error: the solver did not converge (" << report.run.result().solver_status
+              << "); the result is unverified" << (a.csv.empty() ? "" : " and no CSV was written") << "\n";
+    return exit_solver_failed;
+  }
+  return exit_ok;
+}
+
+std::vector<double> parse_guesses(const std::string& text) {
+  std::vector<double> guesses;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0') throw InvalidInput("--tf-guess", "'" + text + "'", "must be numbers separated by commas");
+    guesses.push_back(v);
+  }
+  if (guesses.empty()) throw InvalidInput("--tf-guess", "''", "needs at least one value");
+  return guesses;
+}
+
+}  // namespace
+
+void add_solve_command(CLI::App& app, std::function<int()>& run) {
+  auto arguments = std::make_shared<SolveArguments>();
+  auto guesses = std::make_shared<std::string>("1");
+  SolveArguments& a = *arguments;
+  CLI::App* cmd = app.add_subcommand(
+      "solve",
+      "Solve a minimum-time problem by direct collocation (free final time, exact derivatives) "
+      "with Ipopt. Exit status 3 when the solver does not converge.");
+  cmd->add_option("--problem", a.problem, "the problem")
+      ->check(CLI::IsMember({"double-integrator", "arm-acceleration", "arm-torque"}))
+      ->capture_default_str();
+  cmd->add_option("--method", a.method, "the transcription")
+      ->check(CLI::IsMember({"trapezoidal", "hermite-simpson"}))
+      ->capture_default_str();
+  cmd->add_option("--intervals", a.intervals, "mesh intervals N")->capture_default_str();
+  cmd->add_option("--x1", a.x1, "double integrator: initial position (pi forms accepted); target 0")
+      ->capture_default_str();
+  cmd->add_option("--x2", a.x2, "double integrator: initial velocity")->capture_default_str();
+  cmd->add_option("--v-min", a.v_min, "lower bound on u (double integrator) or on each joint acceleration")
+      ->capture_default_str();
+  cmd->add_option("--v-max", a.v_max, "upper bound on u or on each joint acceleration")->capture_default_str();
+  add_arm_options(*cmd, a.arm);
+  cmd->add_option("--coriolis", a.coriolis, "arm: the Coriolis vector of the model")
+      ->check(CLI::IsMember({"euler-lagrange", "paper"}))
+      ->capture_default_str();
+  cmd->add_option("--joints", a.joints, "arm-acceleration: which joints must reach their targets")
+      ->check(CLI::IsMember({"both", "1", "2"}))
+      ->capture_default_str();
+  cmd->add_option("--tau1-max", a.tau1_max, "arm-torque: |tau1| bound, N*m")->capture_default_str();
+  cmd->add_option("--tau2-max", a.tau2_max, "arm-torque: |tau2| bound, N*m")->capture_default_str();
+  cmd->add_option("--tf-guess", *guesses,
+                  "final-time guesses, comma-separated: one solve each, the best converged kept")
+      ->capture_default_str();
+  cmd->add_option("--tf-max", a.tf_max, "upper bound on the final time, s")->capture_default_str();
+  cmd->add_option("--tolerance", a.ipopt.tolerance, "Ipopt tol")->capture_default_str();
+  cmd->add_option("--max-iterations", a.ipopt.max_iterations, "Ipopt max_iter")->capture_default_str();
+  cmd->add_option("--ipopt-print-level", a.ipopt.print_level, "Ipopt print_level")
+      ->check(CLI::Range(0, 12))
+      ->capture_default_str();
+  cmd->add_option("--mumps-ordering", a.mumps_ordering, "MUMPS ordering (amd is reproducible)")
+      ->check(CLI::IsMember({"amd", "metis", "pord", "scotch", "automatic"}))
+      ->capture_default_str();
+  cmd->add_option("--mu-strategy", a.mu_strategy, "Ipopt mu_strategy")
+      ->check(CLI::IsMember({"adaptive", "monotone"}))
+      ->capture_default_str();
+  cmd->add_option("--start", a.start,
+                  "direct, feasible-first (fixed-tf feasibility, tf grown until feasible), or "
+                  "direct then feasible-first on failure")
+      ->check(CLI::IsMember({"direct", "feasible-first", "direct-then-feasible"}))
+      ->capture_default_str();
+  cmd->add_flag("--json", a.json, "print the results as JSON instead of a table");
+  cmd->add_option("--csv", a.csv, "write the solution and costates here (only when converged)");
+  cmd->callback([&run, arguments, guesses] {
+    run = [arguments, guesses] {
+      arguments->tf_guesses = parse_guesses(*guesses);
+      return run_solve(*arguments);
+    };
+  });
+}
+
+}  // namespace mintime::cli

@@ -1,0 +1,124 @@
+#include "mintime/solve_report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "mintime/error.hpp"
+#include "mintime/version.hpp"
+
+namespace mintime {
+namespace {
+
+nlohmann::json attempt_json(double guess, const SolveResult& r) {
+  return {{"final_time_guess", guess},
+          {"status", to_string(r.status)},
+          {"solver_status", r.solver_status},
+          {"direct_attempt_status", r.direct_attempt_status},
+          {"final_time", r.final_time},
+          {"iterations", r.iterations},
+          {"feasibility_iterations", r.feasibility_iterations},
+          {"solve_seconds", r.solve_seconds},
+          {"max_violation", r.max_violation}};
+}
+
+}  // namespace
+
+nlohmann::json switch_times_json(const SolveReport& report) {
+  const SolveResult& r = report.run.result();
+  nlohmann::json out = nlohmann::json::object();
+  for (const SwitchingSignal& s : report.signals) {
+    if (r.times.size() == 0) {
+      out[s.name] = nlohmann::json::array();
+      continue;
+    }
+    const Eigen::VectorXd values = s.is_path ? Eigen::VectorXd(r.path_values.col(s.column))
+                                             : Eigen::VectorXd(r.controls.col(s.column));
+    // Values within 1e-6 of zero are skipped: a bang-bang signal only changes sign at a switch.
+    out[s.name] = sign_change_times(r.times, values, 1e-6);
+  }
+  return out;
+}
+
+nlohmann::json to_json(const SolveReport& report) {
+  const SolveResult& r = report.run.result();
+  nlohmann::json attempts = nlohmann::json::array();
+  for (std::size_t i = 0; i < report.run.attempts.size(); ++i)
+    attempts.push_back(attempt_json(report.run.final_time_guesses[i], report.run.attempts[i]));
+  return {
+      {"command", "solve"},
+      {"problem", report.problem},
+      {"method", std::string(to_string(report.mesh.method))},
+      {"intervals", report.mesh.intervals},
+      {"parameters", report.parameters},
+      {"software", {{"mintime", mintime_version()}, {"eigen", eigen_version()}, {"compiler", compiler_version()}}},
+      {"status", report.run.best >= 0 ? "converged" : to_string(r.status)},
+      {"solver_status", r.solver_status},
+      {"final_time", r.final_time},
+      {"objective", r.objective},
+      {"iterations", r.iterations},
+      {"solve_seconds", r.solve_seconds},
+      {"max_violation", r.max_violation},
+      {"switch_times", switch_times_json(report)},
+      {"attempts", attempts},
+  };
+}
+
+std::string format_table(const SolveReport& report) {
+  const SolveResult& r = report.run.result();
+  std::ostringstream out;
+  char line[512];
+  std::snprintf(line, sizeof line, "mintime solve: %s, %s, %d intervals\n", report.problem.c_str(),
+                std::string(to_string(report.mesh.method)).c_str(), report.mesh.intervals);
+  out << line;
+  for (std::size_t i = 0; i < report.run.attempts.size(); ++i) {
+    const SolveResult& a = report.run.attempts[i];
+    std::snprintf(line, sizeof line, "  guess tf = %-8g %-28s tf = %.9f  %4d iterations  %8.1f ms%s\n",
+                  report.run.final_time_guesses[i], a.solver_status.c_str(), a.final_time,
+                  a.iterations, a.solve_seconds * 1e3,
+                  static_cast<int>(i) == report.run.best ? "  <- kept" : "");
+    out << line;
+  }
+  if (report.run.best < 0) {
+    out << "no attempt converged: the result is unverified\n";
+    return out.str();
+  }
+  std::snprintf(line, sizeof line, "final time   %.9f s\nmax violation %.2e\n", r.final_time, r.max_violation);
+  out << line;
+  const nlohmann::json switches = switch_times_json(report);
+  for (const SwitchingSignal& s : report.signals) {
+    out << "switches of " << s.name << ":";
+    for (const auto& t : switches[s.name]) {
+      std::snprintf(line, sizeof line, " %.6f", t.get<double>());
+      out << line;
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string solution_csv(const SolveReport& report) {
+  const SolveResult& r = report.run.result();
+  std::string csv = "kind,t";
+  for (const auto& n : report.state_names) csv.append(",").append(n);
+  for (const auto& n : report.control_names) csv.append(",").append(n);
+  for (const auto& n : report.path_names) csv.append(",").append(n);
+  for (const auto& n : report.state_names) csv.append(",lambda_").append(n);
+  csv += "\n";
+  const std::size_t blanks_after_t = report.state_names.size() + report.control_names.size() + report.path_names.size();
+  for (Eigen::Index p = 0; p < r.times.size(); ++p) {
+    csv += r.is_node[static_cast<std::size_t>(p)] ? "node," : "midpoint,";
+    csv += format_value(r.times(p));
+    for (Eigen::Index i = 0; i < r.states.cols(); ++i) csv.append(",").append(format_value(r.states(p, i)));
+    for (Eigen::Index j = 0; j < r.controls.cols(); ++j) csv.append(",").append(format_value(r.controls(p, j)));
+    for (Eigen::Index j = 0; j < r.path_values.cols(); ++j) csv.append(",").append(format_value(r.path_values(p, j)));
+    csv.append(report.state_names.size(), ',').append("\n");
+  }
+  for (Eigen::Index k = 0; k < r.costate_times.size(); ++k) {
+    csv.append("costate,").append(format_value(r.costate_times(k))).append(blanks_after_t, ',');
+    for (Eigen::Index i = 0; i < r.costates.cols(); ++i) csv.append(",").append(format_value(r.costates(k, i)));
+    csv += "\n";
+  }
+  return csv;
+}
+
+}  // namespace mintime
