@@ -36,6 +36,7 @@ if(MINTIME_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+add_subdirectory(docs/examples)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -1,0 +1,13 @@
+# Numbered runnable examples; each is also run by CTest and checked against its known answer.
+foreach(example 01_dubins_car 02_triple_integrator)
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE mintime::solvers mintime_warnings)
+endforeach()
+if(MINTIME_BUILD_TESTS)
+  # 2 + atan(4/3) = 2.927295; Hermite–Simpson at N = 40 is within 1e-5 of it.
+  add_test(NAME example_01_dubins_car COMMAND example_01_dubins_car)
+  set_tests_properties(example_01_dubins_car PROPERTIES PASS_REGULAR_EXPRESSION "tf = 2\\.92729[0-9]")
+  # Exact up to the NLP tolerance: 4.000000 printed.
+  add_test(NAME example_02_triple_integrator COMMAND example_02_triple_integrator)
+  set_tests_properties(example_02_triple_integrator PROPERTIES PASS_REGULAR_EXPRESSION "tf = 4\\.000000")
+endif()
