@@ -1,0 +1,8 @@
+# Google Benchmark suites (MINTIME_BUILD_BENCHMARKS=ON); bench/run builds and records them.
+find_package(benchmark REQUIRED)
+add_executable(mintime_solve_benchmark solve_benchmark.cpp)
+target_link_libraries(mintime_solve_benchmark PRIVATE mintime::solvers benchmark::benchmark mintime_warnings)
+add_executable(bench_report bench_report.cpp)
+target_link_libraries(bench_report PRIVATE nlohmann_json::nlohmann_json mintime_warnings)
+target_compile_definitions(bench_report PRIVATE
+  MINTIME_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE}")

@@ -1,0 +1,66 @@
+// Renders Google Benchmark JSON from the solve suite as the Markdown table in docs/benchmarks.md,
+// with the CasADi anchors and the targets (half of the anchors) where the issue gives them.
+// Usage: bench_report RESULTS.json COMMAND > docs/benchmarks.md
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::cerr << "usage: bench_report RESULTS.json COMMAND\n";
+    return 2;
+  }
+  std::ifstream in(argv[1]);
+  if (!in) {
+    std::cerr << "bench_report: cannot read " << argv[1] << "\n";
+    return 2;
+  }
+  const nlohmann::json results = nlohmann::json::parse(in);
+  // CasADi Opti (SX, expanded) on the same Ipopt and MUMPS, N = 200, measured on this machine
+  // (issue 3); the target is half.
+  const std::map<std::string, double> anchors = {
+      {"double-integrator/trapezoidal", 35.0}, {"double-integrator/hermite-simpson", 67.0},
+      {"arm-acceleration/trapezoidal", 112.0}, {"arm-torque/trapezoidal", 203.0}};
+  const auto& context = results["context"];
+  std::printf("# Benchmarks\n\n");
+  std::printf("Recorded by `%s` on %s.\n\n", argv[2], context.value("date", "?").c_str());
+  std::printf("- machine: %s, %d CPUs at %.0f MHz, CPU scaling %s\n", context.value("host_name", "?").c_str(),
+              context.value("num_cpus", 0), context.value("mhz_per_cpu", 0.0),
+              context.value("cpu_scaling_enabled", false) ? "on" : "off");
+  std::printf("- mintime: Release, %s; Google Benchmark: Debian's package (built as %s)\n", MINTIME_COMPILER,
+              context.value("library_build_type", "?").c_str());
+  std::printf("- each figure: the median of the repetitions; one repetition is as many full solves from\n"
+              "  the default guess as fit in the minimum time\n\n");
+  std::printf("## Collocation solves (Ipopt 3.11 with MUMPS, reference BLAS)\n\n");
+  std::printf("Anchor: the same transcription in CasADi's Opti (SX, expanded) on the same Ipopt and MUMPS,\n"
+              "measured on this machine at N = 200 (issue 3); target: half of it.\n\n");
+  std::printf("| problem / method | N | solve, ms | Ipopt iterations | tf, s | anchor, ms | target, ms | meets |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  for (const auto& b : results["benchmarks"]) {
+    if (b.value("aggregate_name", "") != "median") continue;
+    const std::string name = b["run_name"];  // Solve/problem/method/N:200/real_time
+    const std::string rest = name.substr(name.find('/') + 1);
+    const std::string key = rest.substr(0, rest.find("/N:"));
+    const int n = std::stoi(rest.substr(rest.find("/N:") + 3));
+    const double ms = b["real_time"].get<double>();
+    const auto anchor = anchors.find(key);
+    std::string anchor_text = "—", target_text = "—", meets = "—";
+    if (anchor != anchors.end() && n == 200) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.0f", anchor->second);
+      anchor_text = text;
+      std::snprintf(text, sizeof text, "%.1f", anchor->second / 2);
+      target_text = text;
+      std::snprintf(text, sizeof text, "no: %.2f× the target", ms / (anchor->second / 2));
+      meets = ms <= anchor->second / 2 ? "yes" : text;
+    }
+    std::printf("| %s | %d | %.1f | %.0f | %.6f | %s | %s | %s |\n", key.c_str(), n, ms,
+                b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(),
+                target_text.c_str(), meets.c_str());
+  }
+  return 0;
+}

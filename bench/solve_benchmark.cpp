@@ -1,0 +1,66 @@
+// Solve time and Ipopt iterations of the collocation problems, N ∈ {50, 100, 200, 400, 800},
+// both transcriptions. Each iteration of the benchmark loop is one full solve from the default
+// guess; a solve that does not converge stops the benchmark with an error instead of a time.
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "mintime/arm_problems.hpp"
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/ipopt_solver.hpp"
+
+namespace {
+
+using namespace mintime;
+
+Problem make(const std::string& name) {
+  if (name == "double-integrator") {
+    DoubleIntegratorProblemOptions o;
+    o.start = {3.14159265358979323846, 0.0};
+    return double_integrator_problem(o);
+  }
+  if (name == "arm-acceleration") return arm_acceleration_problem(ArmCase{});
+  return arm_torque_problem(ArmCase{}, Eigen::Vector2d(30.0, 30.0));
+}
+
+void solve(benchmark::State& state, const std::string& problem, CollocationMethod method) {
+  const Transcription t(make(problem), MeshOptions{method, static_cast<int>(state.range(0)), {}});
+  SolveResult r;
+  for (auto _ : state) {
+    r = solve_with_ipopt(t);
+    if (!r.converged()) {
+      state.SkipWithError(("not converged: " + r.solver_status).c_str());
+      break;
+    }
+    // The const overload: Debian's benchmark 1.7.1 writes through the non-const one's "+m,r"
+    // constraint, which GCC 12 turned into garbage for this double.
+    const double final_time = r.final_time;
+    benchmark::DoNotOptimize(final_time);
+  }
+  state.counters["ipopt_iterations"] = r.iterations;
+  state.counters["final_time"] = r.final_time;
+}
+
+void register_all() {
+  for (const char* problem : {"double-integrator", "arm-acceleration", "arm-torque"})
+    for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
+      const std::string name = std::string("Solve/") + problem + "/" + std::string(to_string(method));
+      benchmark::RegisterBenchmark(name.c_str(), [problem, method](benchmark::State& s) { solve(s, problem, method); })
+          ->ArgName("N")
+          ->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
