@@ -20,7 +20,9 @@ add_executable(mintime_verify_tests
   verify/angle_parse_test.cpp
   verify/atomic_file_test.cpp
   verify/reproduce_cli_test.cpp
-  verify/solve_cli_test.cpp)
+  verify/solve_cli_test.cpp
+  verify/verification_test.cpp
+  verify/verify_cli_test.cpp)
 target_link_libraries(mintime_verify_tests PRIVATE mintime::verify GTest::gtest_main mintime_warnings)
 target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>")
 add_dependencies(mintime_verify_tests mintime)

@@ -4,7 +4,8 @@ add_library(mintime_verify
   src/atomic_file.cpp
   src/version.cpp
   src/reproduction.cpp
-  src/solve_report.cpp)
+  src/solve_report.cpp
+  src/verification.cpp)
 add_library(mintime::verify ALIAS mintime_verify)
 set_target_properties(mintime_verify PROPERTIES EXPORT_NAME verify)
 target_include_directories(mintime_verify PUBLIC
@@ -15,5 +16,5 @@ target_link_libraries(mintime_verify
   PRIVATE $<BUILD_INTERFACE:mintime_warnings>)
 target_compile_definitions(mintime_verify PRIVATE MINTIME_VERSION="${PROJECT_VERSION}")
 
-add_executable(mintime app/main.cpp app/arm_options.cpp app/reproduce_command.cpp app/solve_command.cpp)
+add_executable(mintime app/main.cpp app/arm_options.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp)
 target_link_libraries(mintime PRIVATE mintime::verify CLI11::CLI11 mintime_warnings)

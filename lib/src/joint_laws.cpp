@@ -1,5 +1,8 @@
 #include "mintime/joint_laws.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "mintime/sampled_switching_curve_law.hpp"
 
 namespace mintime {
@@ -12,6 +15,46 @@ JointLaw make_sampled_switching_curve_law(const ControlBounds& bounds, double sa
   return [bounds, sample_period](const Eigen::Vector2d& x) {
     return sample_mean_control(x, sample_period, bounds);
   };
+}
+
+JointLaw make_switching_curve_law(const ControlBounds& bounds) { return make_sign_at_sample_law(bounds); }
+
+JointLaw make_scaled_curve_law(const ControlBounds& bounds, double scale) {
+  return [bounds, scale](const Eigen::Vector2d& x) {
+    const double x2 = x(1);
+    const double a = x2 >= 0.0 ? -bounds.lower : bounds.upper;  // the arc's bound
+    const double sigma = x(0) + scale * x2 * std::abs(x2) / (2.0 * a);
+    if (sigma > 0.0) return bounds.lower;
+    if (sigma < 0.0) return bounds.upper;
+    return 0.0;
+  };
+}
+
+JointLaw make_sign_error_law(const ControlBounds& bounds) {
+  return [bounds](const Eigen::Vector2d& x) {
+    const double sigma = switching_function(x, bounds);
+    if (sigma > 0.0) return bounds.upper;
+    if (sigma < 0.0) return bounds.lower;
+    return 0.0;
+  };
+}
+
+JointLaw make_saturated_pd_law(const ControlBounds& bounds, double kp, double kd) {
+  return [bounds, kp, kd](const Eigen::Vector2d& x) {
+    return std::clamp(-kp * x(0) - kd * x(1), bounds.lower, bounds.upper);
+  };
+}
+
+std::vector<std::string> verification_law_names() {
+  return {"switching-curve", "scaled-curve", "sign-error", "saturated-pd"};
+}
+
+std::optional<JointLaw> make_verification_law(std::string_view name, const ControlBounds& bounds) {
+  if (name == "switching-curve") return make_switching_curve_law(bounds);
+  if (name == "scaled-curve") return make_scaled_curve_law(bounds, 1.3);
+  if (name == "sign-error") return make_sign_error_law(bounds);
+  if (name == "saturated-pd") return make_saturated_pd_law(bounds, 1.0, 2.0);
+  return std::nullopt;
 }
 
 std::vector<std::string> law_names() { return {"switching-curve", "sign-at-sample"}; }

@@ -18,6 +18,8 @@ enum ExitStatus : int {
 
 /// Adds `mintime reproduce`; `run` is set when it is the chosen subcommand.
 void add_reproduce_command(CLI::App& app, std::function<int()>& run);
+/// Adds `mintime verify`.
+void add_verify_command(CLI::App& app, std::function<int()>& run);
 /// Adds `mintime solve`.
 void add_solve_command(CLI::App& app, std::function<int()>& run);
 

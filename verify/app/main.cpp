@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", mintime::mintime_version());
   app.require_subcommand(1);
   std::function<int()> run;
+  add_verify_command(app, run);
   add_reproduce_command(app, run);
   add_solve_command(app, run);
   try {

@@ -20,6 +20,23 @@ JointLaw make_sign_at_sample_law(const ControlBounds& bounds);
 /// The sample mean of law (22)'s control (sampled_switching_curve_law.hpp): the default.
 JointLaw make_sampled_switching_curve_law(const ControlBounds& bounds, double sample_period);
 
+/// Law (22) as pure state feedback, lower/upper by the sign of σ: the law a verifier tests.
+JointLaw make_switching_curve_law(const ControlBounds& bounds);
+
+/// Deliberately wrong laws, which a verifier must reject.
+/// The switching curve scaled: −sgn(x1 + scale·x2|x2|/(2U)), switching early (scale > 1) or late.
+JointLaw make_scaled_curve_law(const ControlBounds& bounds, double scale);
+/// A sign error: +sgn σ, which drives the state away.
+JointLaw make_sign_error_law(const ControlBounds& bounds);
+/// A linear PD law saturated at the bounds, v = sat(−kp x1 − kd x2): stable, but not time-optimal.
+JointLaw make_saturated_pd_law(const ControlBounds& bounds, double kp, double kd);
+
+/// The law names `mintime verify --law` accepts, the paper's first.
+std::vector<std::string> verification_law_names();
+/// The verification law of that name (wrong ones with fixed parameters: scale 1.3, kp = 1,
+/// kd = 2); nullopt for an unknown name.
+std::optional<JointLaw> make_verification_law(std::string_view name, const ControlBounds& bounds);
+
 /// The law names the command line accepts, default first.
 std::vector<std::string> law_names();
 /// The law of that name for these bounds and sample period; nullopt for an unknown name.

@@ -1,0 +1,91 @@
+// The verifier against every shipped law: the paper's law (22) passes every check, and each
+// deliberately wrong law fails checks that name what is wrong with it.
+
+#include "mintime/verification.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "mintime/error.hpp"
+
+namespace mintime {
+namespace {
+
+// Names of the checks with the given status, over both joints and the shared checks.
+std::set<std::string> named(const VerificationReport& r, CheckStatus status) {
+  std::set<std::string> names;
+  for (const auto& j : r.joints)
+    for (const Check& c : j.checks)
+      if (c.status == status) names.insert(c.name);
+  for (const Check& c : r.shared_checks)
+    if (c.status == status) names.insert(c.name);
+  return names;
+}
+
+VerificationReport run(const std::string& law) {
+  VerificationOptions o;
+  o.law = law;
+  return verify(o);
+}
+
+TEST(Verification, PaperLawPassesEveryCheck) {
+  const VerificationReport r = run("switching-curve");
+  EXPECT_EQ(r.verdict, CheckStatus::Pass);
+  EXPECT_TRUE(named(r, CheckStatus::Fail).empty());
+  EXPECT_TRUE(named(r, CheckStatus::Unverified).empty());
+  ASSERT_EQ(r.joints.size(), 2u);
+  // The closed form the checks compare against: 2√(5π/6) and 2√π.
+  EXPECT_NEAR(r.joints[0].closed_form_time, 3.23604, 1e-5);
+  EXPECT_NEAR(r.joints[1].closed_form_time, 3.54491, 1e-5);
+  // Every optimality condition of the issue is there: time, switches, costates, H, HJB, arm, torque.
+  const std::set<std::string> passed = named(r, CheckStatus::Pass);
+  for (const char* name :
+       {"time.closed_loop_double_integrator", "time.closed_loop_arm", "time.collocation_trapezoidal",
+        "time.collocation_hermite_simpson", "switch.closed_loop_double_integrator", "switch.closed_loop_arm",
+        "switch.collocation", "switch.costate_root", "pontryagin.lambda1_constant", "pontryagin.lambda2_affine",
+        "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero", "hjb.closed_form", "hjb.law_attains_minimum",
+        "arm.collocation", "torque_budget"})
+    EXPECT_TRUE(passed.count(name)) << name;
+}
+
+TEST(Verification, ScaledCurveFailsOnTimeSwitchesAndHjb) {
+  // Switching on x1 + 1.3·½x2|x2| = 0 reaches the true curve late and slides along it.
+  const VerificationReport r = run("scaled-curve");
+  EXPECT_EQ(r.verdict, CheckStatus::Fail);
+  const std::set<std::string> failed = named(r, CheckStatus::Fail);
+  EXPECT_TRUE(failed.count("time.closed_loop_double_integrator"));
+  EXPECT_TRUE(failed.count("time.closed_loop_arm"));
+  EXPECT_TRUE(failed.count("hjb.law_attains_minimum"));
+  // The checks that do not involve the law still pass: the closed form is still the optimum.
+  EXPECT_FALSE(failed.count("time.collocation_trapezoidal"));
+  EXPECT_FALSE(failed.count("hjb.closed_form"));
+}
+
+TEST(Verification, SignErrorNeverArrives) {
+  const VerificationReport r = run("sign-error");
+  EXPECT_EQ(r.verdict, CheckStatus::Fail);
+  const std::set<std::string> failed = named(r, CheckStatus::Fail);
+  EXPECT_TRUE(failed.count("time.closed_loop_double_integrator"));
+  EXPECT_TRUE(failed.count("hjb.law_attains_minimum"));
+  EXPECT_TRUE(named(r, CheckStatus::Unverified).count("torque_budget"));
+}
+
+TEST(Verification, SaturatedPdIsNotTimeOptimal) {
+  const VerificationReport r = run("saturated-pd");
+  EXPECT_EQ(r.verdict, CheckStatus::Fail);
+  const std::set<std::string> failed = named(r, CheckStatus::Fail);
+  EXPECT_TRUE(failed.count("time.closed_loop_double_integrator"));
+  EXPECT_TRUE(failed.count("switch.closed_loop_double_integrator"));
+  EXPECT_TRUE(failed.count("hjb.law_attains_minimum"));
+}
+
+TEST(Verification, UnknownLawIsBadInput) {
+  VerificationOptions o;
+  o.law = "bang-bang-ish";
+  EXPECT_THROW(verify(o), InvalidInput);
+}
+
+}  // namespace
+}  // namespace mintime

@@ -1,0 +1,68 @@
+// `mintime verify` end to end: exit statuses, JSON, wrong laws named in the failure.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
+Outcome mintime(const std::string& arguments) {
+  const auto dir = std::filesystem::temp_directory_path() / ("mintime-verify-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto out = dir / "stdout", err = dir / "stderr";
+  const std::string command = std::string("'") + MINTIME_CLI + "' " + arguments + " >'" + out.string() + "' 2>'" +
+                              err.string() + "' </dev/null";
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
+}
+
+TEST(VerifyCli, PaperCasePassesAndJsonListsEveryCheck) {
+  const Outcome r = mintime("verify --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["verdict"], "pass");
+  ASSERT_GE(j["checks"].size(), 16u);
+  for (const auto& c : j["checks"]) {
+    for (const char* field : {"name", "status", "value", "tolerance"}) EXPECT_TRUE(c.contains(field)) << field;
+    EXPECT_EQ(c["status"], "pass") << c["name"];
+  }
+  EXPECT_TRUE(j.contains("seed"));
+  EXPECT_TRUE(j["software"].contains("mintime"));
+}
+
+TEST(VerifyCli, WrongLawsExitOneNamingTheFailedCheck) {
+  for (const char* law : {"scaled-curve", "sign-error", "saturated-pd"}) {
+    const Outcome r = mintime(std::string("verify --no-torque-budget --law ") + law);
+    EXPECT_EQ(r.status, 1) << law;
+    EXPECT_NE(r.err.find("time.closed_loop_double_integrator"), std::string::npos) << law << ": " << r.err;
+    EXPECT_NE(r.out.find("verdict: fail"), std::string::npos) << law;
+  }
+}
+
+TEST(VerifyCli, BadInputExitsTwo) {
+  for (const char* arguments : {"--law nope", "--meshes 50,75", "--m1 -2", "--closed-loop-step 0", "--v-max nan"}) {
+    const Outcome r = mintime(std::string("verify ") + arguments);
+    EXPECT_EQ(r.status, 2) << arguments << "\n" << r.err;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,115 @@
+// `mintime verify`: every optimality check on the paper's case (or a user's), with a verdict.
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "arm_options.hpp"
+#include "commands.hpp"
+#include "mintime/atomic_file.hpp"
+#include "mintime/error.hpp"
+#include "mintime/joint_laws.hpp"
+#include "mintime/verification.hpp"
+
+namespace mintime::cli {
+namespace {
+
+struct VerifyArguments {
+  ArmArguments arm;
+  std::string coriolis = "euler-lagrange";
+  VerificationOptions options;
+  std::string meshes = "50,100,200,400";
+  bool no_torque_budget = false;
+  bool json = false;
+};
+
+std::vector<int> parse_meshes(const std::string& text) {
+  std::vector<int> meshes;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || v < 2 || v > 100000)
+      throw InvalidInput("--meshes", "'" + text + "'", "must be whole numbers from 2 to 100000, separated by commas");
+    if (!meshes.empty() && v != 2 * meshes.back())
+      throw InvalidInput("--meshes", "'" + text + "'", "each mesh must have twice the intervals of the one before");
+    meshes.push_back(static_cast<int>(v));
+  }
+  if (meshes.empty()) throw InvalidInput("--meshes", "''", "needs at least one mesh");
+  return meshes;
+}
+
+int run_verify(VerifyArguments a) {
+  const ArmCaseValues values = to_values(a.arm);
+  VerificationOptions& o = a.options;
+  o.arm_case.arm = values.arm;
+  o.arm_case.start = values.start;
+  o.arm_case.target = values.target;
+  o.arm_case.coriolis = *parse_coriolis_model(a.coriolis);
+  if (!std::isfinite(o.bounds.lower) || o.bounds.lower >= 0.0)
+    throw InvalidInput("--v-min", format_value(o.bounds.lower), "must be finite and negative");
+  require_positive("--v-max", o.bounds.upper);
+  require_positive("--closed-loop-step", o.closed_loop_step);
+  require_positive("--arm-sample-period", o.arm_sample_period);
+  if (o.hermite_simpson_intervals < 2 || o.hermite_simpson_intervals > 100000)
+    throw InvalidInput("--hs-intervals", std::to_string(o.hermite_simpson_intervals), "must be between 2 and 100000");
+  o.trapezoidal_meshes = parse_meshes(a.meshes);
+  o.torque_budget = !a.no_torque_budget;
+  const VerificationReport report = verify(o);
+  if (a.json) {
+    std::cout << to_json(report).dump(2) << "\n";
+  } else {
+    std::cout << format_table(report);
+  }
+  if (report.verdict == CheckStatus::Fail) {
+    std::cerr << "mintime: verification failed:";
+    for (const auto& j : report.joints)
+      for (const Check& c : j.checks)
+        if (c.status == CheckStatus::Fail) std::cerr << " " << c.name << " (joint " << j.joint << ")";
+    for (const Check& c : report.shared_checks)
+      if (c.status == CheckStatus::Fail) std::cerr << " " << c.name;
+    std::cerr << "\n";
+    return exit_check_failed;
+  }
+  if (report.verdict == CheckStatus::Unverified) {
+    std::cerr << "mintime: unverified: a solver did not converge or a check could not be made\n";
+    return exit_solver_failed;
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app, std::function<int()>& run) {
+  auto arguments = std::make_shared<VerifyArguments>();
+  VerifyArguments& a = *arguments;
+  CLI::App* cmd = app.add_subcommand(
+      "verify",
+      "Cross-check a joint law against the closed form, collocation optima, Pontryagin's and the HJB "
+      "conditions, the closed-loop arm and its torque budget; a verdict per check. Exit status 0 all "
+      "pass, 1 a check failed, 3 unverified.");
+  cmd->add_option("--law", a.options.law, "the law under test (the wrong ones must fail)")
+      ->check(CLI::IsMember(verification_law_names()))
+      ->capture_default_str();
+  add_arm_options(*cmd, a.arm);
+  cmd->add_option("--coriolis", a.coriolis, "the arm's Coriolis vector")
+      ->check(CLI::IsMember({"euler-lagrange", "paper"}))
+      ->capture_default_str();
+  cmd->add_option("--v-min", a.options.bounds.lower, "lower bound on each v_i, rad/s^2")->capture_default_str();
+  cmd->add_option("--v-max", a.options.bounds.upper, "upper bound on each v_i, rad/s^2")->capture_default_str();
+  cmd->add_option("--closed-loop-step", a.options.closed_loop_step, "sample step of the double-integrator run, s")
+      ->capture_default_str();
+  cmd->add_option("--arm-sample-period", a.options.arm_sample_period, "sample period of the closed-loop arm, s")
+      ->capture_default_str();
+  cmd->add_option("--meshes", a.meshes, "trapezoidal mesh sequence, each twice the last")->capture_default_str();
+  cmd->add_option("--hs-intervals", a.options.hermite_simpson_intervals, "Hermite–Simpson intervals")
+      ->capture_default_str();
+  cmd->add_option("--hjb-grid", a.options.hjb_grid, "HJB grid points per side")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  cmd->add_flag("--no-torque-budget", a.no_torque_budget, "skip the torque-budget solve");
+  cmd->add_flag("--json", a.json, "print verdict and checks as JSON");
+  cmd->callback([&run, arguments] { run = [arguments] { return run_verify(*arguments); }; });
+}
+
+}  // namespace mintime::cli

@@ -1,0 +1,71 @@
+#pragma once
+// `mintime verify`: the closed-form law cross-checked against numerical optima, with a verdict per
+// optimality condition. The law under test is a parameter, so that a wrong law can fail.
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "mintime/arm_problems.hpp"
+#include "mintime/double_integrator.hpp"
+
+namespace mintime {
+
+/// pass, fail, or unverified (a solver did not converge, so the check could not be made).
+enum class CheckStatus { Pass, Fail, Unverified };
+
+/// "pass", "fail", "unverified".
+std::string to_string(CheckStatus status);
+
+/// One optimality condition checked: the measured figure, its tolerance and where that comes from.
+struct Check {
+  std::string name;
+  CheckStatus status;
+  double value;          ///< NaN when it could not be measured
+  double tolerance;
+  std::string tolerance_source;
+  std::string detail;
+};
+
+/// What to verify. Defaults: the paper's case, law (22), |v| ≤ 1.
+struct VerificationOptions {
+  ArmCase arm_case;
+  ControlBounds bounds;
+  std::string law = "switching-curve";        ///< a name from verification_law_names()
+  double closed_loop_step = 1e-5;             ///< h of the sampled double-integrator run, s
+  double arm_sample_period = 1e-5;            ///< Ts of the closed-loop arm run, s
+  std::vector<int> trapezoidal_meshes = {50, 100, 200, 400};  ///< N, each twice the last
+  int hermite_simpson_intervals = 50;
+  int hjb_grid = 21;                          ///< points per side of the HJB grid
+  bool torque_budget = true;
+};
+
+/// The checks of one joint's double-integrator problem, x0 = (θ0 − θd, 0).
+struct JointVerification {
+  int joint;
+  Eigen::Vector2d initial_state;
+  double closed_form_time;
+  double closed_form_switch_time;
+  std::vector<Check> checks;
+};
+
+/// Everything verified, and the overall verdict: fail if any check failed, else unverified if
+/// any was, else pass.
+struct VerificationReport {
+  VerificationOptions options;
+  std::vector<JointVerification> joints;
+  std::vector<Check> shared_checks;  ///< not tied to one joint: HJB over the phase plane, torque budget
+  CheckStatus verdict;
+};
+
+/// Runs every check; throws InvalidInput for bad options or an unknown law.
+VerificationReport verify(const VerificationOptions& options);
+
+/// `verdict` and `checks` (each with `name`, `status`, `value`, `tolerance`), the parameters,
+/// the seed and the software versions.
+nlohmann::json to_json(const VerificationReport& report);
+/// A readable table, one row per check.
+std::string format_table(const VerificationReport& report);
+
+}  // namespace mintime

@@ -1,0 +1,419 @@
+#include "mintime/verification.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <Eigen/QR>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "mintime/arm_simulation.hpp"
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/error.hpp"
+#include "mintime/ipopt_solver.hpp"
+#include "mintime/joint_laws.hpp"
+#include "mintime/version.hpp"
+
+namespace mintime {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+Check make_check(std::string name, bool ok, double value, double tolerance, std::string source,
+                 std::string detail = "") {
+  return {std::move(name), ok ? CheckStatus::Pass : CheckStatus::Fail, value, tolerance, std::move(source),
+          std::move(detail)};
+}
+
+Check unverified(std::string name, double tolerance, std::string source, std::string detail) {
+  return {std::move(name), CheckStatus::Unverified, nan, tolerance, std::move(source), std::move(detail)};
+}
+
+std::string text(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, format, a, b, c);
+  return buffer;
+}
+
+// The double integrator under `law`, sampled every h and integrated exactly; arrival is the first
+// entry into the band the sampling analysis gives (tests/lib/double_integrator_test.cpp).
+struct SampledRun {
+  std::optional<double> arrival;
+  std::vector<double> switches;
+};
+
+SampledRun sampled_double_integrator(const JointLaw& law, const Eigen::Vector2d& x0, const ControlBounds& b,
+                                     double h, double horizon) {
+  const double big = std::max(-b.lower, b.upper), small = std::min(-b.lower, b.upper);
+  SampledRun run;
+  Eigen::Vector2d x = x0;
+  double speed = std::abs(x(1));
+  int last = 0;
+  const auto steps = static_cast<long>(horizon / h);
+  for (long k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * h;
+    speed = std::max(speed, std::abs(x(1)));
+    if (std::abs(x(0)) <= speed * h * (1.0 + big / small) + big * h * h && std::abs(x(1)) <= big * h) {
+      run.arrival = t;
+      break;
+    }
+    const double u = std::clamp(law(x), b.lower, b.upper);
+    const int s = (u > 0.0) - (u < 0.0);
+    if (s != 0) {
+      if (last != 0 && s != last) run.switches.push_back(t);
+      last = s;
+    }
+    x = propagate_constant_control(x, u, h);
+  }
+  return run;
+}
+
+// Least-squares line through (t, y): returns (a, b) with y ≈ a + b t and the max residual.
+struct Line {
+  double a, b, max_residual;
+};
+
+Line fit_line(const Eigen::VectorXd& t, const Eigen::VectorXd& y) {
+  Eigen::MatrixXd design(t.size(), 2);
+  design.col(0).setOnes();
+  design.col(1) = t;
+  const Eigen::Vector2d coef = design.colPivHouseholderQr().solve(y);
+  return {coef(0), coef(1), (design * coef - y).cwiseAbs().maxCoeff()};
+}
+
+void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, double closed_time,
+                            double closed_switch, std::vector<Check>& checks) {
+  DoubleIntegratorProblemOptions po;
+  po.start = x0;
+  po.bounds = o.bounds;
+  po.final_time_guess = std::max(1.0, closed_time);  // any positive guess; this one saves iterations
+  const Problem problem = double_integrator_problem(po);
+
+  // Minimum time by trapezoidal collocation over a mesh sequence, Richardson-extrapolated.
+  std::vector<double> tf;
+  SolveResult finest;
+  for (const int n : o.trapezoidal_meshes) {
+    SolveResult r = solve_with_ipopt(Transcription(problem, MeshOptions{CollocationMethod::Trapezoidal, n, {}}));
+    if (!r.converged()) {
+      const std::string why = "trapezoidal N = " + std::to_string(n) + ": " + r.solver_status;
+      for (const char* name : {"time.collocation_trapezoidal", "switch.costate_root", "pontryagin.lambda1_constant",
+                               "pontryagin.lambda2_affine", "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero"})
+        checks.push_back(unverified(name, nan, "", why));
+      tf.clear();
+      break;
+    }
+    tf.push_back(r.final_time);
+    finest = std::move(r);
+  }
+  if (!tf.empty()) {
+    const std::size_t k = tf.size() - 1;
+    double extrapolated = tf[k], order = nan;
+    if (k >= 2) {
+      const double d1 = tf[k - 2] - tf[k - 1], d2 = tf[k - 1] - tf[k];
+      if (std::abs(d2) > 1e-12 && d1 / d2 > 1.0) {
+        order = std::log2(d1 / d2);
+        extrapolated = tf[k] + (tf[k] - tf[k - 1]) / (std::pow(2.0, order) - 1.0);
+      }
+    }
+    const double finest_error = std::abs(tf[k] - closed_time);
+    const double tolerance = std::max(1e-7, 0.1 * finest_error);
+    checks.push_back(make_check(
+        "time.collocation_trapezoidal", std::abs(extrapolated - closed_time) <= tolerance, extrapolated - closed_time,
+        tolerance, "a tenth of the finest mesh's own error, floored at 1e-7 (NLP tolerances)",
+        text("Richardson tf = %.10f from N up to %.0f, observed order %.3f", extrapolated, o.trapezoidal_meshes.back(),
+             order)));
+
+    const SolveResult& r = finest;
+    const double h = r.final_time / o.trapezoidal_meshes.back();
+    const Line l1 = fit_line(r.costate_times, r.costates.col(0));
+    const Line l2 = fit_line(r.costate_times, r.costates.col(1));
+    const double lambda1_spread = (r.costates.col(0).maxCoeff() - r.costates.col(0).minCoeff()) /
+                                  std::max(1e-300, std::abs(r.costates.col(0).mean()));
+    checks.push_back(make_check("pontryagin.lambda1_constant", lambda1_spread <= 1e-6, lambda1_spread, 1e-6,
+                                "relative spread; 1e-6 is four orders above the NLP tolerance",
+                                text("lambda1 = %.9f", r.costates.col(0).mean())));
+    const double lambda2_scale = std::max(1e-300, r.costates.col(1).cwiseAbs().maxCoeff());
+    checks.push_back(make_check("pontryagin.lambda2_affine", l2.max_residual / lambda2_scale <= 1e-6,
+                                l2.max_residual / lambda2_scale, 1e-6,
+                                "residual of a straight-line fit over max |lambda2|",
+                                text("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
+    const double root = -l2.a / l2.b;
+    checks.push_back(make_check("switch.costate_root", std::abs(root - closed_switch) <= h, root - closed_switch, h,
+                                "one mesh interval of the finest trapezoidal mesh",
+                                text("lambda2 vanishes at t = %.6f", root)));
+    double worst_u = 0.0;
+    int tested = 0;
+    for (Eigen::Index p = 0; p < r.times.size(); ++p) {
+      const double lambda2 = l2.a + l2.b * r.times(p);
+      if (std::abs(lambda2) <= 0.01 * lambda2_scale || std::abs(r.times(p) - root) <= h) continue;
+      const double expected = lambda2 > 0.0 ? o.bounds.lower : o.bounds.upper;
+      worst_u = std::max(worst_u, std::abs(r.controls(p, 0) - expected));
+      ++tested;
+    }
+    checks.push_back(make_check("pontryagin.minimum_condition", worst_u <= 1e-6, worst_u, 1e-6,
+                                "|u − (−sgn lambda2 bound)| at nodes where lambda2 is clearly non-zero (bounds "
+                                "are met to Ipopt's 1e-8 relaxation)",
+                                std::to_string(tested) + " nodes checked"));
+    // H = 1 + λ1x2 + λ2u at the nodes, λ from the fitted lines; at the nodes next to the switch
+    // the trapezoidal u is between the bounds, which costs |λ2|·|Δu| ≤ 2|λ1|h there.
+    double worst_h = 0.0, worst_h_all = 0.0;
+    for (Eigen::Index p = 0; p < r.times.size(); ++p) {
+      const double t = r.times(p);
+      const double value = std::abs(1.0 + (l1.a + l1.b * t) * r.states(p, 1) + (l2.a + l2.b * t) * r.controls(p, 0));
+      worst_h_all = std::max(worst_h_all, value);
+      if (std::abs(t - root) > h) worst_h = std::max(worst_h, value);
+    }
+    // λ carries the trapezoidal relative error ≈ 1/N² of tf, and H = 1 + λ·f = −(that error).
+    const double n_finest = o.trapezoidal_meshes.back();
+    const double tol_h = 4.0 / (n_finest * n_finest);
+    checks.push_back(make_check("pontryagin.hamiltonian_zero", worst_h <= tol_h, worst_h, tol_h,
+                                "4/N²: lambda inherits the trapezoidal relative error ~1/N² of tf; checked at nodes "
+                                "more than one interval from the switch (free tf: H vanishes, not merely constant)",
+                                text("%.2e including the switch's neighbours", worst_h_all)));
+  }
+
+  // Hermite–Simpson at one mesh: tf and the switch of u.
+  const int n = o.hermite_simpson_intervals;
+  const SolveResult hs = solve_with_ipopt(Transcription(problem, MeshOptions{CollocationMethod::HermiteSimpson, n, {}}));
+  if (!hs.converged()) {
+    checks.push_back(unverified("time.collocation_hermite_simpson", 1e-5, "", hs.solver_status));
+    checks.push_back(unverified("switch.collocation", nan, "", hs.solver_status));
+  } else {
+    checks.push_back(make_check("time.collocation_hermite_simpson", std::abs(hs.final_time - closed_time) <= 1e-5,
+                                hs.final_time - closed_time, 1e-5,
+                                "the issue's 1e-5: with the switch on a node the method is exact up to NLP tolerances",
+                                text("tf = %.10f at N = %.0f", hs.final_time, n)));
+    const auto switches = control_switch_times(hs, 0, 1e-6);
+    const double interval = hs.final_time / n;
+    const bool one = switches.size() == 1;
+    checks.push_back(make_check("switch.collocation", one && std::abs(switches[0] - closed_switch) <= interval,
+                                one ? switches[0] - closed_switch : nan, interval, "one Hermite–Simpson interval",
+                                std::to_string(switches.size()) + " switch(es) of u"));
+  }
+}
+
+void add_hjb_checks(const VerificationOptions& o, const JointLaw& law, std::vector<Check>& checks) {
+  using AD = Eigen::AutoDiffScalar<Eigen::Vector2d>;
+  double worst_closed = 0.0, worst_law = 0.0;
+  int points = 0;
+  const int g = o.hjb_grid;
+  for (int i = 0; i < g; ++i)
+    for (int j = 0; j < g; ++j) {
+      const Eigen::Vector2d x(-4.0 + 8.0 * i / (g - 1), -3.0 + 6.0 * j / (g - 1));
+      if (std::abs(switching_function(x, o.bounds)) <= 1e-3) continue;  // ∇T is singular on the curve
+      const Eigen::Matrix<AD, 2, 1> xa(AD(x(0), 2, 0), AD(x(1), 2, 1));
+      const Eigen::Vector2d grad = time_to_go<AD>(xa, o.bounds).derivatives();
+      const auto hamiltonian = [&](double u) { return 1.0 + grad(0) * x(1) + grad(1) * u; };
+      worst_closed = std::max(worst_closed, std::abs(std::min(hamiltonian(o.bounds.lower), hamiltonian(o.bounds.upper))));
+      worst_law = std::max(worst_law, std::abs(hamiltonian(std::clamp(law(x), o.bounds.lower, o.bounds.upper))));
+      ++points;
+    }
+  const std::string source = "rounding of grad T, which grows like |sigma|^(-1/2) near the curve (|sigma| > 1e-3)";
+  const double t0 = time_to_go(Eigen::Vector2d(0.0, 0.0), o.bounds);
+  checks.push_back(make_check("hjb.closed_form", worst_closed <= 1e-9 && t0 == 0.0, worst_closed, 1e-9, source,
+                              std::to_string(points) + " grid states off the switching curve; T(0) = " +
+                                  format_value(t0)));
+  checks.push_back(make_check("hjb.law_attains_minimum", worst_law <= 1e-9, worst_law, 1e-9,
+                              "1 + grad T · f(x, law(x)) must vanish wherever T is differentiable",
+                              std::to_string(points) + " grid states"));
+}
+
+nlohmann::json check_json(const Check& c) {
+  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"name", c.name},         {"status", to_string(c.status)},
+          {"value", number(c.value)}, {"tolerance", number(c.tolerance)},
+          {"tolerance_source", c.tolerance_source}, {"detail", c.detail}};
+}
+
+}  // namespace
+
+std::string to_string(CheckStatus status) {
+  switch (status) {
+    case CheckStatus::Pass: return "pass";
+    case CheckStatus::Fail: return "fail";
+    case CheckStatus::Unverified: return "unverified";
+  }
+  return "unverified";
+}
+
+VerificationReport verify(const VerificationOptions& o) {
+  validate(o.bounds, "bounds.");
+  validate(o.arm_case.arm);
+  require_positive("closed_loop_step", o.closed_loop_step);
+  require_positive("arm_sample_period", o.arm_sample_period);
+  if (o.trapezoidal_meshes.empty()) throw InvalidInput("trapezoidal_meshes", "[]", "needs at least one mesh");
+  if (o.hjb_grid < 2) throw InvalidInput("hjb_grid", std::to_string(o.hjb_grid), "must be at least 2");
+  const std::optional<JointLaw> found = make_verification_law(o.law, o.bounds);
+  if (!found) throw InvalidInput("law", "'" + o.law + "'", "is not a known law");
+  const JointLaw& law = *found;
+
+  VerificationReport report{o, {}, {}, CheckStatus::Pass};
+  // The full arm under the law, both joints at once, at a fine sample period.
+  ArmSimulationOptions sim;
+  sim.plant = sim.controller_model = o.arm_case.arm;
+  sim.plant_coriolis = sim.controller_coriolis = o.arm_case.coriolis;
+  sim.start = o.arm_case.start;
+  sim.target = o.arm_case.target;
+  sim.bounds = o.bounds;
+  sim.sample_period = o.arm_sample_period;
+  sim.substeps = 1;
+  const ArmSimulationResult arm = simulate_arm(sim, law);
+
+  for (int i = 0; i < 2; ++i) {
+    JointVerification jv;
+    jv.joint = i + 1;
+    jv.initial_state = Eigen::Vector2d(o.arm_case.start(i) - o.arm_case.target(i), 0.0);
+    const BangBangPlan<double> plan = bang_bang_plan(jv.initial_state, o.bounds);
+    jv.closed_form_time = plan.total();
+    jv.closed_form_switch_time = plan.first_duration;
+    const double T = jv.closed_form_time, ts = jv.closed_form_switch_time;
+    auto& checks = jv.checks;
+
+    // 1. Minimum time, and 2. switch times, in closed loop.
+    const double h = o.closed_loop_step;
+    const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
+    const SampledRun run = sampled_double_integrator(law, jv.initial_state, o.bounds, h, 3.0 * T + 1.0);
+    const double tol_di = (2.0 + ratio) * h;
+    const std::string di_source = "sampling every h switches up to h late and rests within (1 + max/min)h of the curve's end";
+    checks.push_back(make_check("time.closed_loop_double_integrator",
+                                run.arrival && std::abs(*run.arrival - T) <= tol_di,
+                                run.arrival ? *run.arrival - T : nan, tol_di, di_source,
+                                run.arrival ? text("arrives at %.6f s", *run.arrival) : "never arrives within 3T + 1 s"));
+    const bool one_switch = run.switches.size() == 1;
+    checks.push_back(make_check("switch.closed_loop_double_integrator",
+                                one_switch && std::abs(run.switches[0] - ts) <= 2.0 * h,
+                                one_switch ? run.switches[0] - ts : nan, 2.0 * h, "two sample steps",
+                                std::to_string(run.switches.size()) + " switch(es) before arrival"));
+    const JointOutcome& joint = arm.joints[static_cast<std::size_t>(i)];
+    const double tol_arm = 1e-3 + 5.0 * o.arm_sample_period;
+    checks.push_back(make_check(
+        "time.closed_loop_arm", joint.arrival_time && std::abs(*joint.arrival_time - T) <= tol_arm,
+        joint.arrival_time ? *joint.arrival_time - T : nan, tol_arm,
+        "the arrival band is entered velocity_tolerance/U = 1 ms early, plus a few samples",
+        joint.arrival_time ? text("arrives at %.6f s", *joint.arrival_time) : "never arrives within the horizon"));
+    const bool arm_one = joint.switch_times.size() == 1;
+    checks.push_back(make_check("switch.closed_loop_arm",
+                                arm_one && std::abs(joint.switch_times[0] - ts) <= 2.0 * o.arm_sample_period,
+                                arm_one ? joint.switch_times[0] - ts : nan, 2.0 * o.arm_sample_period,
+                                "two sample periods", std::to_string(joint.switch_times.size()) + " switch(es)"));
+
+    // Collocation optimum, costates (3), HJB (4).
+    add_collocation_checks(jv.initial_state, o, T, ts, checks);
+
+    // 6. The full arm by collocation, this joint's problem.
+    const Problem arm_problem = arm_acceleration_problem(o.arm_case, o.bounds, i == 0 ? ArmJoints::Joint1 : ArmJoints::Joint2);
+    const SolveResult ar = solve_with_ipopt(
+        Transcription(arm_problem, MeshOptions{CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, {}}));
+    if (ar.converged()) {
+      checks.push_back(make_check("arm.collocation", std::abs(ar.final_time - T) <= 1e-5, ar.final_time - T, 1e-5,
+                                  "Hermite–Simpson with the switch on a node, as for the double integrator",
+                                  text("tf = %.10f", ar.final_time)));
+    } else {
+      checks.push_back(unverified("arm.collocation", 1e-5, "", ar.solver_status));
+    }
+    report.joints.push_back(std::move(jv));
+  }
+
+  // 4. HJB over a grid of the phase plane (the same double integrator for both joints).
+  add_hjb_checks(o, law, report.shared_checks);
+
+  // 7. Torque budget: the law's peak torques as bounds of the true minimum-time problem.
+  if (o.torque_budget) {
+    const auto& j1 = arm.joints[0];
+    const auto& j2 = arm.joints[1];
+    if (!j1.arrival_time || !j2.arrival_time) {
+      report.shared_checks.push_back(unverified("torque_budget", 1.0, "", "the law does not bring both joints to rest"));
+    } else {
+      Eigen::Vector2d peak = Eigen::Vector2d::Zero();
+      for (const ArmSample& s : arm.samples) peak = peak.cwiseMax(s.tau.cwiseAbs());
+      const double law_time = std::max(*j1.arrival_time, *j2.arrival_time);
+      ArmCase c = o.arm_case;
+      c.final_time_guess = law_time;
+      const Transcription t(arm_torque_problem(c, peak), MeshOptions{CollocationMethod::Trapezoidal, 200, {}});
+      const MultiStartResult m = solve_multistart(t, {0.25 * law_time, 0.5 * law_time, law_time});
+      if (m.best < 0) {
+        report.shared_checks.push_back(unverified("torque_budget", 1.0, "", m.result().solver_status));
+      } else {
+        const double ratio_t = m.result().final_time / law_time;
+        report.shared_checks.push_back(make_check(
+            "torque_budget", ratio_t <= 1.0 + 1e-3, ratio_t, 1.0 + 1e-3,
+            "the law's own motion meets these torque bounds, so their minimum time cannot be longer (1e-3 for the "
+            "trapezoidal overestimate at N = 200)",
+            text("peak |tau| = (%.3f, %.3f) N*m; minimum time with them %.6f s", peak(0), peak(1), m.result().final_time) +
+                text(" against the law's %.6f s", law_time)));
+      }
+    }
+  }
+
+  bool any_fail = false, any_unverified = false;
+  const auto visit = [&](const std::vector<Check>& checks) {
+    for (const Check& c : checks) {
+      any_fail |= c.status == CheckStatus::Fail;
+      any_unverified |= c.status == CheckStatus::Unverified;
+    }
+  };
+  for (const auto& j : report.joints) visit(j.checks);
+  visit(report.shared_checks);
+  report.verdict = any_fail ? CheckStatus::Fail : any_unverified ? CheckStatus::Unverified : CheckStatus::Pass;
+  return report;
+}
+
+nlohmann::json to_json(const VerificationReport& r) {
+  nlohmann::json checks = nlohmann::json::array();
+  for (const auto& j : r.joints)
+    for (const Check& c : j.checks) {
+      nlohmann::json item = check_json(c);
+      item["joint"] = j.joint;
+      checks.push_back(item);
+    }
+  for (const Check& c : r.shared_checks) checks.push_back(check_json(c));
+  nlohmann::json joints = nlohmann::json::array();
+  for (const auto& j : r.joints)
+    joints.push_back({{"joint", j.joint},
+                      {"initial_state", {j.initial_state(0), j.initial_state(1)}},
+                      {"closed_form_time", j.closed_form_time},
+                      {"closed_form_switch_time", j.closed_form_switch_time}});
+  const VerificationOptions& o = r.options;
+  return {{"command", "verify"},
+          {"verdict", to_string(r.verdict)},
+          {"law", o.law},
+          {"seed", nullptr},  // no random draws in these checks
+          {"parameters",
+           {{"m1", o.arm_case.arm.m1}, {"m2", o.arm_case.arm.m2}, {"l1", o.arm_case.arm.l1}, {"l2", o.arm_case.arm.l2},
+            {"g", o.arm_case.arm.g}, {"start", {o.arm_case.start(0), o.arm_case.start(1)}},
+            {"target", {o.arm_case.target(0), o.arm_case.target(1)}},
+            {"bounds", {{"lower", o.bounds.lower}, {"upper", o.bounds.upper}}},
+            {"closed_loop_step", o.closed_loop_step}, {"arm_sample_period", o.arm_sample_period},
+            {"trapezoidal_meshes", o.trapezoidal_meshes}, {"hermite_simpson_intervals", o.hermite_simpson_intervals},
+            {"hjb_grid", o.hjb_grid}}},
+          {"software", {{"mintime", mintime_version()}, {"eigen", eigen_version()}, {"compiler", compiler_version()}}},
+          {"joints", joints},
+          {"checks", checks}};
+}
+
+std::string format_table(const VerificationReport& r) {
+  std::ostringstream out;
+  char line[512];
+  std::snprintf(line, sizeof line, "mintime verify: law %s, |v| in [%g, %g]\n", r.options.law.c_str(),
+                r.options.bounds.lower, r.options.bounds.upper);
+  out << line;
+  const auto row = [&](const std::string& joint, const Check& c) {
+    std::snprintf(line, sizeof line, "  %-6s %-38s %-10s %11s  tol %-11s %s\n", joint.c_str(), c.name.c_str(),
+                  to_string(c.status).c_str(), std::isfinite(c.value) ? text("%+.3e", c.value).c_str() : "-",
+                  std::isfinite(c.tolerance) ? text("%.4g", c.tolerance).c_str() : "-", c.detail.c_str());
+    out << line;
+  };
+  for (const auto& j : r.joints) {
+    std::snprintf(line, sizeof line, "joint %d: e0 = %.6f rad, closed form T = %.6f s, switch at %.6f s\n", j.joint,
+                  j.initial_state(0), j.closed_form_time, j.closed_form_switch_time);
+    out << line;
+    for (const Check& c : j.checks) row("theta" + std::to_string(j.joint), c);
+  }
+  for (const Check& c : r.shared_checks) row("both", c);
+  out << "verdict: " << to_string(r.verdict) << "\n";
+  return out.str();
+}
+
+}  // namespace mintime
