@@ -46,7 +46,7 @@ TEST(Verification, PaperLawPassesEveryCheck) {
         "time.collocation_hermite_simpson", "switch.closed_loop_double_integrator", "switch.closed_loop_arm",
         "switch.collocation", "switch.costate_root", "pontryagin.lambda1_constant", "pontryagin.lambda2_affine",
         "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero", "hjb.closed_form", "hjb.law_attains_minimum",
-        "arm.collocation", "torque_budget"})
+        "arm.collocation", "independent.nlopt_time", "independent.nlopt_switch", "torque_budget"})
     EXPECT_TRUE(passed.count(name)) << name;
 }
 

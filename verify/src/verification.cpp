@@ -13,6 +13,7 @@
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
+#include "mintime/switching_time_solver.hpp"
 #include "mintime/joint_laws.hpp"
 #include "mintime/version.hpp"
 
@@ -301,6 +302,26 @@ VerificationReport verify(const VerificationOptions& o) {
 
     // Collocation optimum, costates (3), HJB (4).
     add_collocation_checks(jv.initial_state, o, T, ts, checks);
+
+    // 5. The independent method: NLopt on switching times, shooting on the dynamics.
+    {
+      DoubleIntegratorProblemOptions po;
+      po.start = jv.initial_state;
+      po.bounds = o.bounds;
+      const SwitchingTimeResult st = solve_switching_times(double_integrator_problem(po));
+      const std::string source =
+          "SLSQP to 1e-12 on the arc durations; RK4 shooting is exact on the quadratic arcs; 1e-8 leaves room for "
+          "the 1e-10 final-state tolerance";
+      if (!st.converged) {
+        checks.push_back(unverified("independent.nlopt_time", 1e-8, source, st.status));
+        checks.push_back(unverified("independent.nlopt_switch", 1e-8, source, st.status));
+      } else {
+        checks.push_back(make_check("independent.nlopt_time", std::abs(st.final_time - T) <= 1e-8, st.final_time - T,
+                                    1e-8, source, text("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
+        checks.push_back(make_check("independent.nlopt_switch", std::abs(st.switch_times[0] - ts) <= 1e-8,
+                                    st.switch_times[0] - ts, 1e-8, source, text("switch at %.12f", st.switch_times[0])));
+      }
+    }
 
     // 6. The full arm by collocation, this joint's problem.
     const Problem arm_problem = arm_acceleration_problem(o.arm_case, o.bounds, i == 0 ? ArmJoints::Joint1 : ArmJoints::Joint2);
