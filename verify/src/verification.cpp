@@ -239,6 +239,55 @@ std::string to_string(CheckStatus status) {
   return "unverified";
 }
 
+std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOptions& o) {
+  validate(o.bounds, "bounds.");
+  require_finite("x0[0]", x0(0));
+  require_finite("x0[1]", x0(1));
+  const std::optional<JointLaw> found = make_verification_law(o.law, o.bounds);
+  if (!found) throw InvalidInput("law", "'" + o.law + "'", "is not a known law");
+  const JointLaw& law = *found;
+  const BangBangPlan<double> plan = bang_bang_plan(x0, o.bounds);
+  const double T = plan.total(), ts = plan.first_duration;
+  std::vector<Check> checks;
+
+  // 1. Minimum time, and 2. the switch, in closed loop on the double integrator.
+  const double h = o.closed_loop_step;
+  const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
+  const SampledRun run = sampled_double_integrator(law, x0, o.bounds, h, 3.0 * T + 1.0);
+  const double tol_di = (2.0 + ratio) * h;
+  checks.push_back(make_check("time.closed_loop_double_integrator", run.arrival && std::abs(*run.arrival - T) <= tol_di,
+                              run.arrival ? *run.arrival - T : nan, tol_di,
+                              "sampling every h switches up to h late and rests within (1 + max/min)h of the curve's end",
+                              run.arrival ? text("arrives at %.6f s", *run.arrival) : "never arrives within 3T + 1 s"));
+  const bool one_switch = run.switches.size() == 1;
+  checks.push_back(make_check("switch.closed_loop_double_integrator",
+                              one_switch && std::abs(run.switches[0] - ts) <= 2.0 * h,
+                              one_switch ? run.switches[0] - ts : nan, 2.0 * h, "two sample steps",
+                              std::to_string(run.switches.size()) + " switch(es) before arrival"));
+
+  // 1–3 by collocation: time, switch, costates and the Hamiltonian.
+  add_collocation_checks(x0, o, T, ts, checks);
+
+  // 5. The independent method: NLopt on switching times, shooting on the dynamics.
+  DoubleIntegratorProblemOptions po;
+  po.start = x0;
+  po.bounds = o.bounds;
+  const SwitchingTimeResult st = solve_switching_times(double_integrator_problem(po));
+  const std::string source =
+      "SLSQP to 1e-12 on the arc durations; RK4 shooting is exact on the quadratic arcs; 1e-8 leaves room for the "
+      "1e-10 final-state tolerance";
+  if (!st.converged) {
+    checks.push_back(unverified("independent.nlopt_time", 1e-8, source, st.status));
+    checks.push_back(unverified("independent.nlopt_switch", 1e-8, source, st.status));
+  } else {
+    checks.push_back(make_check("independent.nlopt_time", std::abs(st.final_time - T) <= 1e-8, st.final_time - T, 1e-8,
+                                source, text("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
+    checks.push_back(make_check("independent.nlopt_switch", std::abs(st.switch_times[0] - ts) <= 1e-8,
+                                st.switch_times[0] - ts, 1e-8, source, text("switch at %.12f", st.switch_times[0])));
+  }
+  return checks;
+}
+
 VerificationReport verify(const VerificationOptions& o) {
   validate(o.bounds, "bounds.");
   validate(o.arm_case.arm);
@@ -272,21 +321,6 @@ VerificationReport verify(const VerificationOptions& o) {
     const double T = jv.closed_form_time, ts = jv.closed_form_switch_time;
     auto& checks = jv.checks;
 
-    // 1. Minimum time, and 2. switch times, in closed loop.
-    const double h = o.closed_loop_step;
-    const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
-    const SampledRun run = sampled_double_integrator(law, jv.initial_state, o.bounds, h, 3.0 * T + 1.0);
-    const double tol_di = (2.0 + ratio) * h;
-    const std::string di_source = "sampling every h switches up to h late and rests within (1 + max/min)h of the curve's end";
-    checks.push_back(make_check("time.closed_loop_double_integrator",
-                                run.arrival && std::abs(*run.arrival - T) <= tol_di,
-                                run.arrival ? *run.arrival - T : nan, tol_di, di_source,
-                                run.arrival ? text("arrives at %.6f s", *run.arrival) : "never arrives within 3T + 1 s"));
-    const bool one_switch = run.switches.size() == 1;
-    checks.push_back(make_check("switch.closed_loop_double_integrator",
-                                one_switch && std::abs(run.switches[0] - ts) <= 2.0 * h,
-                                one_switch ? run.switches[0] - ts : nan, 2.0 * h, "two sample steps",
-                                std::to_string(run.switches.size()) + " switch(es) before arrival"));
     const JointOutcome& joint = arm.joints[static_cast<std::size_t>(i)];
     const double tol_arm = 1e-3 + 5.0 * o.arm_sample_period;
     checks.push_back(make_check(
@@ -300,28 +334,9 @@ VerificationReport verify(const VerificationOptions& o) {
                                 arm_one ? joint.switch_times[0] - ts : nan, 2.0 * o.arm_sample_period,
                                 "two sample periods", std::to_string(joint.switch_times.size()) + " switch(es)"));
 
-    // Collocation optimum, costates (3), HJB (4).
-    add_collocation_checks(jv.initial_state, o, T, ts, checks);
-
-    // 5. The independent method: NLopt on switching times, shooting on the dynamics.
-    {
-      DoubleIntegratorProblemOptions po;
-      po.start = jv.initial_state;
-      po.bounds = o.bounds;
-      const SwitchingTimeResult st = solve_switching_times(double_integrator_problem(po));
-      const std::string source =
-          "SLSQP to 1e-12 on the arc durations; RK4 shooting is exact on the quadratic arcs; 1e-8 leaves room for "
-          "the 1e-10 final-state tolerance";
-      if (!st.converged) {
-        checks.push_back(unverified("independent.nlopt_time", 1e-8, source, st.status));
-        checks.push_back(unverified("independent.nlopt_switch", 1e-8, source, st.status));
-      } else {
-        checks.push_back(make_check("independent.nlopt_time", std::abs(st.final_time - T) <= 1e-8, st.final_time - T,
-                                    1e-8, source, text("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
-        checks.push_back(make_check("independent.nlopt_switch", std::abs(st.switch_times[0] - ts) <= 1e-8,
-                                    st.switch_times[0] - ts, 1e-8, source, text("switch at %.12f", st.switch_times[0])));
-      }
-    }
+    // Closed loop on the double integrator, collocation, costates, the independent method.
+    const std::vector<Check> state_checks = verify_state(jv.initial_state, o);
+    checks.insert(checks.end(), state_checks.begin(), state_checks.end());
 
     // 6. The full arm by collocation, this joint's problem.
     const Problem arm_problem = arm_acceleration_problem(o.arm_case, o.bounds, i == 0 ? ArmJoints::Joint1 : ArmJoints::Joint2);

@@ -59,6 +59,10 @@ struct VerificationReport {
   CheckStatus verdict;
 };
 
+/// The double-integrator checks of one initial state x0 (closed loop, collocation, costates, the
+/// independent method): what a sweep repeats over the phase plane.
+std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOptions& options);
+
 /// Runs every check; throws InvalidInput for bad options or an unknown law.
 VerificationReport verify(const VerificationOptions& options);
 
