@@ -58,6 +58,16 @@ TEST(VerifyCli, WrongLawsExitOneNamingTheFailedCheck) {
   }
 }
 
+TEST(VerifyCli, MarkdownReport) {
+  const auto path = std::filesystem::temp_directory_path() / ("mintime-verify-report-" + std::to_string(::getpid()) + ".md");
+  const Outcome r = mintime("verify --report '" + path.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string text = read_file(path);
+  EXPECT_EQ(text.rfind("# mintime verify: pass", 0), 0u);
+  EXPECT_NE(text.find("`pontryagin.hamiltonian_zero` | pass"), std::string::npos);
+  std::filesystem::remove(path);
+}
+
 TEST(VerifyCli, BadInputExitsTwo) {
   for (const char* arguments : {"--law nope", "--meshes 50,75", "--m1 -2", "--closed-loop-step 0", "--v-max nan"}) {
     const Outcome r = mintime(std::string("verify ") + arguments);

@@ -21,6 +21,7 @@ struct VerifyArguments {
   std::string meshes = "50,100,200,400";
   bool no_torque_budget = false;
   bool json = false;
+  std::string report;
 };
 
 std::vector<int> parse_meshes(const std::string& text) {
@@ -56,6 +57,7 @@ int run_verify(VerifyArguments a) {
   o.trapezoidal_meshes = parse_meshes(a.meshes);
   o.torque_budget = !a.no_torque_budget;
   const VerificationReport report = verify(o);
+  if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report));
   if (a.json) {
     std::cout << to_json(report).dump(2) << "\n";
   } else {
@@ -109,6 +111,7 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_flag("--no-torque-budget", a.no_torque_budget, "skip the torque-budget solve");
   cmd->add_flag("--json", a.json, "print verdict and checks as JSON");
+  cmd->add_option("--report", a.report, "also write a Markdown report here");
   cmd->callback([&run, arguments] { run = [arguments] { return run_verify(*arguments); }; });
 }
 

@@ -452,4 +452,37 @@ std::string format_table(const VerificationReport& r) {
   return out.str();
 }
 
+std::string markdown_report(const VerificationReport& r) {
+  const VerificationOptions& o = r.options;
+  std::ostringstream out;
+  const auto cell = [](std::string text) {
+    std::string escaped;
+    for (const char c : text) {
+      if (c == '|') escaped += "\\|";
+      else escaped += c;
+    }
+    return escaped;
+  };
+  const auto number = [](double v, const char* format) { return std::isfinite(v) ? text(format, v) : std::string("-"); };
+  out << "# mintime verify: " << to_string(r.verdict) << "\n\n";
+  out << "Law under test: `" << o.law << "`. Arm m1 = " << o.arm_case.arm.m1 << " kg, m2 = " << o.arm_case.arm.m2
+      << " kg, l1 = " << o.arm_case.arm.l1 << " m, l2 = " << o.arm_case.arm.l2 << " m, g = " << o.arm_case.arm.g
+      << " m/s², " << to_string(o.arm_case.coriolis) << " Coriolis; v in [" << o.bounds.lower << ", " << o.bounds.upper
+      << "] rad/s². mintime " << mintime_version() << ", Eigen " << eigen_version() << ", " << compiler_version()
+      << ". No random draws (no seed).\n\n";
+  const auto table = [&](const std::string& heading, const std::vector<Check>& checks) {
+    out << "## " << heading << "\n\n| check | status | value | tolerance | tolerance from | detail |\n|---|---|---|---|---|---|\n";
+    for (const Check& c : checks)
+      out << "| `" << c.name << "` | " << to_string(c.status) << " | " << number(c.value, "%.6g") << " | "
+          << number(c.tolerance, "%.6g") << " | " << cell(c.tolerance_source) << " | " << cell(c.detail) << " |\n";
+    out << "\n";
+  };
+  for (const auto& j : r.joints)
+    table(text("Joint %.0f: e0 = %.6f rad, closed form T = %.6f s", j.joint, j.initial_state(0), j.closed_form_time) +
+              text(", switch at %.6f s", j.closed_form_switch_time),
+          j.checks);
+  table("Shared", r.shared_checks);
+  return out.str();
+}
+
 }  // namespace mintime

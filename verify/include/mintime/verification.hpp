@@ -71,5 +71,8 @@ VerificationReport verify(const VerificationOptions& options);
 nlohmann::json to_json(const VerificationReport& report);
 /// A readable table, one row per check.
 std::string format_table(const VerificationReport& report);
+/// A Markdown report: case, verdict, and per check its status, figure, tolerance, the tolerance's
+/// source and the detail; the software versions.
+std::string markdown_report(const VerificationReport& report);
 
 }  // namespace mintime
