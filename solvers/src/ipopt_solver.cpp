@@ -48,12 +48,31 @@ class TranscriptionNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_f(Index, const Number* x, bool, Number& value) override {
+  // The feasibility phase (weight 0) minimizes ½ρ‖z − z_start‖² instead of nothing: with no
+  // objective at all the KKT matrix is nearly singular and MUMPS's pivoting blew a 400-interval
+  // phase 1 up to seconds per iteration; ρ small keeps it a feasibility problem.
+  static constexpr double proximal = 1e-4;
+
+  bool eval_f(Index n, const Number* x, bool, Number& value) override {
+    if (weight_ == 0.0) {  // tf, held fixed in this phase, is left out (the Hessian has no tf-tf entry)
+      value = 0.0;
+      for (Index i = 0; i < n; ++i) {
+        if (i == t_.final_time_index()) continue;
+        const double d = x[i] - start_[static_cast<std::size_t>(i)];
+        value += 0.5 * proximal * d * d;
+      }
+      return true;
+    }
     value = weight_ * t_.objective(x);
     return true;
   }
 
-  bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
+    if (weight_ == 0.0) {
+      for (Index i = 0; i < n; ++i)
+        grad[i] = i == t_.final_time_index() ? 0.0 : proximal * (x[i] - start_[static_cast<std::size_t>(i)]);
+      return true;
+    }
     t_.objective_gradient(x, grad);
     for (Index i = 0; i < t_.variable_count(); ++i) grad[i] *= weight_;
     return true;
@@ -78,8 +97,13 @@ class TranscriptionNlp final : public Ipopt::TNLP {
               Index, Index* rows, Index* cols, Number* values) override {
     if (values == nullptr) {
       t_.hessian_structure(rows, cols);
+      diagonal_.clear();
+      for (Index k = 0; k < t_.hessian_nonzeros(); ++k)
+        if (rows[k] == cols[k]) diagonal_.push_back(k);
     } else {
       t_.hessian_values(x, weight_ * obj_factor, lambda, values);
+      if (weight_ == 0.0)
+        for (const Index k : diagonal_) values[k] += obj_factor * proximal;
     }
     return true;
   }
@@ -102,6 +126,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   std::vector<double> start_;
   double weight_;
   bool fix_final_time_;
+  std::vector<Index> diagonal_;  // positions of the Hessian's diagonal entries
   std::vector<double> solution_;
   std::vector<double> multipliers_;
   double objective_ = 0.0;
@@ -229,6 +254,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o)
   opts.SetIntegerValue("mumps_pivot_order", static_cast<int>(o.mumps_ordering));
   opts.SetStringValue("hessian_approximation", "exact");
   opts.SetStringValue("mu_strategy", o.mu_strategy == MuStrategy::Adaptive ? "adaptive" : "monotone");
+  if (o.max_restoration_iterations >= 0) opts.SetIntegerValue("max_resto_iter", o.max_restoration_iterations);
   if (o.check_derivatives) {
     opts.SetStringValue("derivative_test", "second-order");
     opts.SetNumericValue("derivative_test_tol", o.derivative_test_tolerance);
@@ -251,6 +277,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
   if (o.start == StartStrategy::DirectThenFeasibleFirst) {
     IpoptOptions direct = o, feasible = o;
     direct.start = StartStrategy::Direct;
+    direct.max_restoration_iterations = 0;
     feasible.start = StartStrategy::FeasibleFirst;
     SolveResult first = solve_with_ipopt(t, direct, guess);
     if (first.converged()) return first;

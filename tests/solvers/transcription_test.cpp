@@ -162,6 +162,7 @@ TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoError) {
   IpoptOptions o;
   o.check_derivatives = true;
   o.max_iterations = 0;  // check at the starting point, do not solve
+  o.start = StartStrategy::Direct;  // the transcription's own NLP, not the feasibility phase
   o.output_file = log.string();
   o.file_print_level = 4;
   std::vector<double> z = random_point(t, engine);
@@ -174,6 +175,31 @@ TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoError) {
   text << in.rdbuf();
   std::filesystem::remove(log);
   EXPECT_NE(text.str().find("Starting derivative checker for second derivatives"), std::string::npos);
+  EXPECT_NE(text.str().find("No errors detected by derivative checker."), std::string::npos) << text.str();
+}
+
+TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoErrorInTheFeasibilityPhase) {
+  // The fixed-tf phase adds ½ρ‖z − z_start‖² as its objective; its derivatives are checked too.
+  const Transcription t = make();
+  RandomEngine engine(34);
+  const auto log = std::filesystem::temp_directory_path() /
+                   ("mintime-derivative-check-phase1-" + std::to_string(::getpid()) + ".log");
+  IpoptOptions o;
+  o.check_derivatives = true;
+  o.max_iterations = 0;
+  o.start = StartStrategy::FeasibleFirst;
+  o.final_time_growth_steps = 0;
+  o.output_file = log.string();
+  o.file_print_level = 4;
+  std::vector<double> z = random_point(t, engine);
+  std::vector<double> lo(z.size()), hi(z.size());
+  t.variable_bounds(lo.data(), hi.data());
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lo[i], hi[i]);
+  (void)solve_with_ipopt(t, o, z);
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::filesystem::remove(log);
   EXPECT_NE(text.str().find("No errors detected by derivative checker."), std::string::npos) << text.str();
 }
 

@@ -23,7 +23,8 @@ enum class MuStrategy { Monotone, Adaptive };
 /// minimizes from the feasible trajectory. On the double integrator from random states Direct
 /// fell into local infeasibility (tf → 0) from 11% of starts even with five tf guesses;
 /// FeasibleFirst converged from all, at about three times the iterations (docs/solvers.md).
-/// DirectThenFeasibleFirst, the default, tries Direct and falls back on FeasibleFirst.
+/// DirectThenFeasibleFirst, the default, tries Direct without Ipopt's restoration phase (which
+/// took 19 s at N = 400 to end in local infeasibility) and falls back on FeasibleFirst.
 enum class StartStrategy { Direct, FeasibleFirst, DirectThenFeasibleFirst };
 
 /// Typed Ipopt options; each maps to the Ipopt option of the same name.
@@ -40,6 +41,7 @@ struct IpoptOptions {
   bool check_derivatives = false;     ///< derivative_test second-order (then check the output)
   double derivative_test_tolerance = 1e-4;  ///< derivative_test_tol
   StartStrategy start = StartStrategy::DirectThenFeasibleFirst;
+  int max_restoration_iterations = -1;  ///< max_resto_iter; −1 keeps Ipopt's default
   double final_time_growth = 2.0;     ///< FeasibleFirst: tf factor after an infeasible phase 1
   int final_time_growth_steps = 12;   ///< FeasibleFirst: at most this many growths (capped at tf_max)
   std::string output_file;            ///< output_file (Ipopt's log), empty for none
