@@ -154,18 +154,19 @@ TEST_P(TranscriptionChecks, EachDefectDependsOnlyOnItsIntervalAndTheFinalTime) {
   }
 }
 
-TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoError) {
-  const Transcription t = make();
-  RandomEngine engine(33);
+// Ipopt's second-order derivative checker at a random point of the bounds, without solving;
+// returns its log.
+std::string derivative_checker_log(const Transcription& t, IpoptOptions o, std::uint64_t seed) {
+  RandomEngine engine(seed);
   const auto log = std::filesystem::temp_directory_path() /
-                   ("mintime-derivative-check-" + std::to_string(::getpid()) + ".log");
-  IpoptOptions o;
+                   ("mintime-derivative-check-" + std::to_string(::getpid()) + "-" + std::to_string(seed) + ".log");
   o.check_derivatives = true;
   o.max_iterations = 0;  // check at the starting point, do not solve
-  o.start = StartStrategy::Direct;  // the transcription's own NLP, not the feasibility phase
   o.output_file = log.string();
   o.file_print_level = 4;
-  std::vector<double> z = random_point(t, engine);
+  std::vector<double> z(static_cast<std::size_t>(t.variable_count()));
+  for (double& v : z) v = uniform(engine, -1.0, 1.0);
+  z.back() = uniform(engine, 0.5, 2.0);
   std::vector<double> lo(z.size()), hi(z.size());
   t.variable_bounds(lo.data(), hi.data());
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lo[i], hi[i]);
@@ -174,33 +175,24 @@ TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoError) {
   std::stringstream text;
   text << in.rdbuf();
   std::filesystem::remove(log);
-  EXPECT_NE(text.str().find("Starting derivative checker for second derivatives"), std::string::npos);
-  EXPECT_NE(text.str().find("No errors detected by derivative checker."), std::string::npos) << text.str();
+  return text.str();
+}
+
+TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoError) {
+  IpoptOptions o;
+  o.start = StartStrategy::Direct;  // the transcription's own NLP, not the feasibility phase
+  const std::string log = derivative_checker_log(make(), o, 33);
+  EXPECT_NE(log.find("Starting derivative checker for second derivatives"), std::string::npos);
+  EXPECT_NE(log.find("No errors detected by derivative checker."), std::string::npos) << log;
 }
 
 TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoErrorInTheFeasibilityPhase) {
   // The fixed-tf phase adds ½ρ‖z − z_start‖² as its objective; its derivatives are checked too.
-  const Transcription t = make();
-  RandomEngine engine(34);
-  const auto log = std::filesystem::temp_directory_path() /
-                   ("mintime-derivative-check-phase1-" + std::to_string(::getpid()) + ".log");
   IpoptOptions o;
-  o.check_derivatives = true;
-  o.max_iterations = 0;
   o.start = StartStrategy::FeasibleFirst;
   o.final_time_growth_steps = 0;
-  o.output_file = log.string();
-  o.file_print_level = 4;
-  std::vector<double> z = random_point(t, engine);
-  std::vector<double> lo(z.size()), hi(z.size());
-  t.variable_bounds(lo.data(), hi.data());
-  for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lo[i], hi[i]);
-  (void)solve_with_ipopt(t, o, z);
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::filesystem::remove(log);
-  EXPECT_NE(text.str().find("No errors detected by derivative checker."), std::string::npos) << text.str();
+  const std::string log = derivative_checker_log(make(), o, 34);
+  EXPECT_NE(log.find("No errors detected by derivative checker."), std::string::npos) << log;
 }
 
 INSTANTIATE_TEST_SUITE_P(Factory, TranscriptionChecks, ::testing::ValuesIn(all_cases()), case_name);

@@ -1,48 +1,22 @@
 // `mintime solve` end to end: JSON fields, the figures, solver failure and bad input.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 
+#include "cli_runner.hpp"
+
 namespace {
 
-struct Outcome {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
-
-std::filesystem::path scratch_dir() {
-  static const auto dir = [] {
-    const auto d = std::filesystem::temp_directory_path() / ("mintime-solve-test-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-Outcome mintime(const std::string& arguments) {
-  const auto out = scratch_dir() / "stdout", err = scratch_dir() / "stderr";
-  const std::string command = std::string("'") + MINTIME_CLI + "' " + arguments + " >'" + out.string() +
-                              "' 2>'" + err.string() + "' </dev/null";
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
-}
+using mintime::testing::mintime;
+using mintime::testing::Outcome;
+using mintime::testing::read_file;
+using mintime::testing::scratch_dir;
 
 const double t2_closed = 2.0 * std::sqrt(std::numbers::pi);
 

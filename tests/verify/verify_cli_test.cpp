@@ -1,39 +1,20 @@
 // `mintime verify` end to end: exit statuses, JSON, wrong laws named in the failure.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_runner.hpp"
+
 namespace {
 
-struct Outcome {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
-
-Outcome mintime(const std::string& arguments) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mintime-verify-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto out = dir / "stdout", err = dir / "stderr";
-  const std::string command = std::string("'") + MINTIME_CLI + "' " + arguments + " >'" + out.string() + "' 2>'" +
-                              err.string() + "' </dev/null";
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
-}
+using mintime::testing::mintime;
+using mintime::testing::Outcome;
+using mintime::testing::read_file;
+using mintime::testing::scratch_dir;
 
 TEST(VerifyCli, PaperCasePassesAndJsonListsEveryCheck) {
   const Outcome r = mintime("verify --json");

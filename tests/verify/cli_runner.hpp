@@ -1,0 +1,49 @@
+#pragma once
+// Runs the built `mintime` binary (MINTIME_CLI, set by CMake) for the command-line tests.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace mintime::testing {
+
+/// Exit status and both output streams of one run.
+struct Outcome {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+/// The whole content of a file ("" when it cannot be read).
+inline std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
+/// A folder of this test process's own under the temporary directory.
+inline std::filesystem::path scratch_dir() {
+  static const auto dir = [] {
+    const auto d = std::filesystem::temp_directory_path() / ("mintime-cli-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+/// Runs `mintime ARGUMENTS` (shell words) with no standard input.
+inline Outcome mintime(const std::string& arguments) {
+  const auto out = scratch_dir() / "stdout", err = scratch_dir() / "stderr";
+  const std::string command = std::string("'") + MINTIME_CLI + "' " + arguments + " >'" + out.string() + "' 2>'" +
+                              err.string() + "' </dev/null";
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
+}
+
+}  // namespace mintime::testing
