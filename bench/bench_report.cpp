@@ -10,8 +10,8 @@
 #include <string>
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::cerr << "usage: bench_report RESULTS.json COMMAND\n";
+  if (argc != 3 && argc != 4) {
+    std::cerr << "usage: bench_report SOLVE.json COMMAND [CONTROLLER.json]\n";
     return 2;
   }
   std::ifstream in(argv[1]);
@@ -61,6 +61,39 @@ int main(int argc, char** argv) {
     std::printf("| %s | %d | %.1f | %.0f | %.6f | %s | %s | %s |\n", key.c_str(), n, ms,
                 b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(),
                 target_text.c_str(), meets.c_str());
+  }
+  if (argc == 4) {
+    std::ifstream cin_(argv[3]);
+    if (!cin_) {
+      std::cerr << "bench_report: cannot read " << argv[3] << "\n";
+      return 2;
+    }
+    const nlohmann::json controller = nlohmann::json::parse(cin_);
+    // Issue 6's targets, ns per call (per state for the batched ones).
+    const std::map<std::string, std::pair<double, std::string>> targets = {
+        {"BM_Law", {1.5, "hand-written -sgn(x1 + 0.5 x2|x2|): 1.2-1.8 ns; CasADi SX call 79 ns, generated C 3.7 ns"}},
+        {"BM_TimeToGo", {3.0, "hand-written: 2.5 ns"}},
+        {"BM_FeedbackLinearization<true>/coriolis:0", {20.0, "hand-written, four trig calls: 32.5 ns; CasADi generated C 35.5 ns, SX call 187 ns"}},
+        {"BM_ControllerStep", {30.0, "Ruckig's update for two joints: 85-91 ns (no observer in ours yet)"}},
+        {"BM_BatchedLaw", {0.5, "-"}}};
+    std::printf("\n## Control laws, per call (median of 5 repetitions)\n\n");
+    std::printf("| benchmark | ns per item | target, ns | meets | anchor measured here (issue 6) |\n|---|---|---|---|---|\n");
+    for (const auto& b : controller["benchmarks"]) {
+      if (b.value("aggregate_name", "") != "median") continue;
+      const std::string name = b["run_name"];
+      const double per_item = 1e9 / b.value("items_per_second", 1.0);
+      const auto t = targets.find(name);
+      std::string target = "—", meets = "—", anchor = "—";
+      if (t != targets.end()) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%.1f", t->second.first);
+        target = text;
+        std::snprintf(text, sizeof text, "no: %.2f× the target", per_item / t->second.first);
+        meets = per_item <= t->second.first ? "yes" : text;
+        anchor = t->second.second;
+      }
+      std::printf("| %s | %.2f | %s | %s | %s |\n", name.c_str(), per_item, target.c_str(), meets.c_str(), anchor.c_str());
+    }
   }
   return 0;
 }

@@ -1,0 +1,193 @@
+// What a control law costs per step, against the alternatives a user would otherwise write,
+// measured side by side in one binary so that every figure can be read as a ratio.
+// Inputs cycle through 4096 random states so that branches are not predicted for free.
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "mintime/batched_laws.hpp"
+#include "mintime/double_integrator.hpp"
+#include "mintime/feedback_linearization.hpp"
+#include "mintime/random.hpp"
+
+namespace {
+
+using namespace mintime;
+
+constexpr std::size_t count = 4096;  // a power of two: index with a mask
+
+struct Inputs {
+  std::vector<Eigen::Vector2d> error_states;  // (e, ė)
+  std::vector<Eigen::Vector2d> theta, theta_dot, v;
+  std::vector<double> x1, x2;
+  Inputs() {
+    RandomEngine engine(71);
+    for (std::size_t i = 0; i < count; ++i) {
+      error_states.push_back({uniform(engine, -3.0, 3.0), uniform(engine, -2.0, 2.0)});
+      theta.push_back({uniform(engine, -std::numbers::pi, std::numbers::pi), uniform(engine, -std::numbers::pi, std::numbers::pi)});
+      theta_dot.push_back({uniform(engine, -2.0, 2.0), uniform(engine, -2.0, 2.0)});
+      v.push_back({uniform(engine, -1.0, 1.0), uniform(engine, -1.0, 1.0)});
+      x1.push_back(error_states.back()(0));
+      x2.push_back(error_states.back()(1));
+    }
+  }
+};
+
+const Inputs& inputs() {
+  static const Inputs in;
+  return in;
+}
+
+// The straightforward versions: dynamic-size Eigen, std::pow, separate sin and cos calls.
+double reference_law(const Eigen::VectorXd& x) {
+  const double sigma = x(0) + 0.5 * x(1) * std::abs(x(1));
+  return sigma > 0 ? -1.0 : (sigma < 0 ? 1.0 : (x(1) > 0 ? -1.0 : (x(1) < 0 ? 1.0 : 0.0)));
+}
+
+double reference_time_to_go(const Eigen::VectorXd& x) {
+  const double sigma = x(0) + 0.5 * x(1) * std::abs(x(1));
+  if (sigma > 0 || (sigma == 0 && x(1) < 0)) {
+    const double peak = std::sqrt(std::pow(x(1), 2) / 2.0 + x(0));
+    return x(1) + 2.0 * peak;
+  }
+  const double peak = std::sqrt(std::pow(x(1), 2) / 2.0 - x(0));
+  return -x(1) + 2.0 * peak;
+}
+
+Eigen::VectorXd reference_torque(const ArmParameters& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                 const Eigen::VectorXd& v) {
+  Eigen::MatrixXd m(2, 2);
+  m(0, 0) = (p.m1 + p.m2) * std::pow(p.l1, 2) + p.m2 * std::pow(p.l2, 2) + 2 * p.m2 * p.l1 * p.l2 * std::cos(q(1));
+  m(0, 1) = m(1, 0) = p.m2 * std::pow(p.l2, 2) + p.m2 * p.l1 * p.l2 * std::cos(q(1));
+  m(1, 1) = p.m2 * std::pow(p.l2, 2);
+  Eigen::VectorXd c(2), g(2);
+  const double h = p.m2 * p.l1 * p.l2 * std::sin(q(1));
+  c(0) = -h * (2 * qd(0) * qd(1) + std::pow(qd(1), 2));
+  c(1) = h * std::pow(qd(0), 2);
+  g(0) = -(p.m1 + p.m2) * p.g * p.l1 * std::sin(q(0)) - p.m2 * p.g * p.l2 * std::sin(q(0) + q(1));
+  g(1) = -p.m2 * p.g * p.l2 * std::sin(q(0) + q(1));
+  return m * v + c + g;
+}
+
+void BM_Law(benchmark::State& state) {
+  const Inputs& in = inputs();
+  const ControlBounds b;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(switching_curve_law(in.error_states[i++ & (count - 1)], b));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_LawReference(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::vector<Eigen::VectorXd> xs(in.error_states.begin(), in.error_states.end());
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(reference_law(xs[i++ & (count - 1)]));
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_TimeToGo(benchmark::State& state) {
+  const Inputs& in = inputs();
+  const ControlBounds b;
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(time_to_go(in.error_states[i++ & (count - 1)], b));
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_TimeToGoReference(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::vector<Eigen::VectorXd> xs(in.error_states.begin(), in.error_states.end());
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(reference_time_to_go(xs[i++ & (count - 1)]));
+  state.SetItemsProcessed(state.iterations());
+}
+
+template <bool fast>
+void BM_FeedbackLinearization(benchmark::State& state) {
+  const Inputs& in = inputs();
+  const ArmParameters p;
+  const auto model = static_cast<CoriolisModel>(state.range(0));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (count - 1);
+    if constexpr (fast) {
+      benchmark::DoNotOptimize(feedback_linearization_torque_fast(p, in.theta[k], in.theta_dot[k], in.v[k], model));
+    } else {
+      benchmark::DoNotOptimize(feedback_linearization_torque<double>(p, in.theta[k], in.theta_dot[k], in.v[k], model));
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_FeedbackLinearizationReference(benchmark::State& state) {
+  const Inputs& in = inputs();
+  const ArmParameters p;
+  std::vector<Eigen::VectorXd> q(in.theta.begin(), in.theta.end()), qd(in.theta_dot.begin(), in.theta_dot.end()),
+      v(in.v.begin(), in.v.end());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (count - 1);
+    benchmark::DoNotOptimize(reference_torque(p, q[k], qd[k], v[k]));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// One controller step for both joints, without an observer (not yet written): the law on each
+// joint's error, then the torque (4).
+void BM_ControllerStep(benchmark::State& state) {
+  const Inputs& in = inputs();
+  const ArmParameters p;
+  const ControlBounds b;
+  const Eigen::Vector2d target(std::numbers::pi / 2, -std::numbers::pi / 2);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (count - 1);
+    const Eigen::Vector2d& q = in.theta[k];
+    const Eigen::Vector2d& qd = in.theta_dot[k];
+    const Eigen::Vector2d v(switching_curve_law(Eigen::Vector2d(q(0) - target(0), qd(0)), b),
+                            switching_curve_law(Eigen::Vector2d(q(1) - target(1), qd(1)), b));
+    benchmark::DoNotOptimize(feedback_linearization_torque_fast(p, q, qd, v, CoriolisModel::EulerLagrange));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_BatchedLaw(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::vector<double> v(count);
+  for (auto _ : state) {
+    switching_curve_law_batch(in.x1.data(), in.x2.data(), v.data(), count, ControlBounds{});
+    benchmark::DoNotOptimize(v.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(count));
+}
+
+void BM_BatchedTimeToGo(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::vector<double> t(count);
+  for (auto _ : state) {
+    time_to_go_batch(in.x1.data(), in.x2.data(), t.data(), count, ControlBounds{});
+    benchmark::DoNotOptimize(t.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(count));
+}
+
+}  // namespace
+
+BENCHMARK(BM_Law);
+BENCHMARK(BM_LawReference);
+BENCHMARK(BM_TimeToGo);
+BENCHMARK(BM_TimeToGoReference);
+BENCHMARK(BM_FeedbackLinearization<true>)->Arg(0)->Arg(1)->ArgName("coriolis");
+BENCHMARK(BM_FeedbackLinearization<false>)->Arg(0)->Arg(1)->ArgName("coriolis");
+BENCHMARK(BM_FeedbackLinearizationReference);
+BENCHMARK(BM_ControllerStep);
+BENCHMARK(BM_BatchedLaw);
+BENCHMARK(BM_BatchedTimeToGo);
+BENCHMARK_MAIN();
