@@ -42,6 +42,14 @@ struct ArmAccelerationModel : ArmModel {
   Eigen::Matrix<S, 2, 1> path(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 2, 1>& tau) const {
     return forward_dynamics<S>(arm, x.template head<2>(), x.template tail<2>(), tau, coriolis);
   }
+  /// f and c together: θ̈ is computed once for both.
+  template <class S>
+  void dynamics_and_path(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 2, 1>& tau,
+                         Eigen::Matrix<S, 4, 1>& f, Eigen::Matrix<S, 2, 1>& c) const {
+    c = forward_dynamics<S>(arm, x.template head<2>(), x.template tail<2>(), tau, coriolis);
+    f.template head<2>() = x.template tail<2>();
+    f.template tail<2>() = c;
+  }
 };
 
 /// Which joints must reach their targets: both, or one (the other's final state is then free).

@@ -9,6 +9,7 @@
 // and optionally
 //   static constexpr int path_count;
 //   template <class S> Eigen::Matrix<S, path_count, 1> path(x, u) const;
+//   template <class S> void dynamics_and_path(x, u, f&, c&) const;  // both at once, when they share work
 //   template <class S> S running_cost(x, u) const;
 // with x an Eigen::Matrix<S, state_count, 1> and u an Eigen::Matrix<S, control_count, 1>.
 
@@ -43,6 +44,14 @@ template <class M, class S>
 constexpr bool has_path = requires(const M& m, const Eigen::Matrix<S, M::state_count, 1>& x,
                                    const Eigen::Matrix<S, M::control_count, 1>& u) {
   m.template path<S>(x, u);
+};
+
+template <class M, class S>
+constexpr bool has_combined = requires(const M& m, const Eigen::Matrix<S, M::state_count, 1>& x,
+                                       const Eigen::Matrix<S, M::control_count, 1>& u,
+                                       Eigen::Matrix<S, M::state_count, 1>& f,
+                                       Eigen::Matrix<S, path_count_of<M>(), 1>& c) {
+  m.template dynamics_and_path<S>(x, u, f, c);
 };
 
 template <class M, class S>
@@ -125,8 +134,12 @@ class AutoDiffPointFunctions final : public PointFunctions {
   template <class S>
   Outputs<S> evaluate(const Eigen::Matrix<S, n, 1>& x, const Eigen::Matrix<S, m, 1>& u) const {
     Outputs<S> out;
-    out.f = model_.template dynamics<S>(x, u);
-    if constexpr (nc > 0) out.c = model_.template path<S>(x, u);
+    if constexpr (nc > 0 && detail::has_combined<M, S>) {
+      model_.template dynamics_and_path<S>(x, u, out.f, out.c);  // one pass where they share work
+    } else {
+      out.f = model_.template dynamics<S>(x, u);
+      if constexpr (nc > 0) out.c = model_.template path<S>(x, u);
+    }
     if constexpr (detail::has_cost<M, S>) {
       out.cost = model_.template running_cost<S>(x, u);
     } else {
