@@ -6,7 +6,8 @@ add_library(mintime_core
   src/double_integrator.cpp
   src/energy_check.cpp
   src/arm_simulation.cpp
-  src/joint_laws.cpp)
+  src/joint_laws.cpp
+  src/joint_observer.cpp)
 add_library(mintime::core ALIAS mintime_core)
 set_target_properties(mintime_core PROPERTIES EXPORT_NAME core)
 target_include_directories(mintime_core PUBLIC

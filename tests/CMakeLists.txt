@@ -6,7 +6,8 @@ add_executable(mintime_lib_tests
   lib/arm_dynamics_test.cpp
   lib/energy_check_test.cpp
   lib/arm_simulation_test.cpp
-  lib/controller_kernels_test.cpp)
+  lib/controller_kernels_test.cpp
+  lib/joint_observer_test.cpp)
 target_link_libraries(mintime_lib_tests PRIVATE mintime::core GTest::gtest_main mintime_warnings)
 gtest_discover_tests(mintime_lib_tests DISCOVERY_TIMEOUT 60)
 
