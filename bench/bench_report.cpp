@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
         {"BM_Law", {1.5, "hand-written -sgn(x1 + 0.5 x2|x2|): 1.2-1.8 ns; CasADi SX call 79 ns, generated C 3.7 ns"}},
         {"BM_TimeToGo", {3.0, "hand-written: 2.5 ns"}},
         {"BM_FeedbackLinearization<true>/coriolis:0", {20.0, "hand-written, four trig calls: 32.5 ns; CasADi generated C 35.5 ns, SX call 187 ns"}},
-        {"BM_ControllerStep", {30.0, "Ruckig's update for two joints: 85-91 ns (no observer in ours yet)"}},
+        {"BM_ControllerStepWithObserver", {30.0, "Ruckig's online update for the same two joints: 85-91 ns"}},
         {"BM_BatchedLaw", {0.5, "-"}}};
     std::printf("\n## Control laws, per call (median of 5 repetitions)\n\n");
     std::printf("| benchmark | ns per item | target, ns | meets | anchor measured here (issue 6) |\n|---|---|---|---|---|\n");

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "mintime/batched_laws.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/feedback_linearization.hpp"
+#include "mintime/joint_observer.hpp"
 #include "mintime/random.hpp"
 
 namespace {
@@ -137,7 +139,43 @@ void BM_FeedbackLinearizationReference(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// One controller step for both joints, without an observer (not yet written): the law on each
+void BM_ObserverStep(benchmark::State& state) {
+  const Inputs& in = inputs();
+  const double ts = 1e-3;
+  JointObserver observer(kalman_design(ts, 0.03 * 0.03 / 3.0, 1.0).gain, ts);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (count - 1);
+    benchmark::DoNotOptimize(observer.update(in.x1[k], in.v[k](0)));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// One whole controller step for both joints: each joint's observer update from its measured
+// angle and last control, the law on the estimates, then the torque (4) from the estimates.
+void BM_ControllerStepWithObserver(benchmark::State& state) {
+  const Inputs& in = inputs();
+  const ArmParameters p;
+  const ControlBounds b;
+  const double ts = 1e-3;
+  const ObserverGain gain = kalman_design(ts, 0.03 * 0.03 / 3.0, 1.0).gain;
+  std::array<JointObserver, 2> observers{JointObserver(gain, ts), JointObserver(gain, ts)};
+  const Eigen::Vector2d target(std::numbers::pi / 2, -std::numbers::pi / 2);
+  Eigen::Vector2d v = Eigen::Vector2d::Zero();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (count - 1);
+    const Eigen::Vector2d& measured = in.theta[k];
+    const Eigen::Vector2d& e1 = observers[0].update(measured(0) - target(0), v(0));
+    const Eigen::Vector2d& e2 = observers[1].update(measured(1) - target(1), v(1));
+    v = Eigen::Vector2d(switching_curve_law(e1, b), switching_curve_law(e2, b));
+    const Eigen::Vector2d theta(e1(0) + target(0), e2(0) + target(1)), theta_dot(e1(1), e2(1));
+    benchmark::DoNotOptimize(feedback_linearization_torque_fast(p, theta, theta_dot, v, CoriolisModel::EulerLagrange));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// One controller step for both joints without an observer (noise-free state): the law on each
 // joint's error, then the torque (4).
 void BM_ControllerStep(benchmark::State& state) {
   const Inputs& in = inputs();
@@ -188,6 +226,8 @@ BENCHMARK(BM_FeedbackLinearization<true>)->Arg(0)->Arg(1)->ArgName("coriolis");
 BENCHMARK(BM_FeedbackLinearization<false>)->Arg(0)->Arg(1)->ArgName("coriolis");
 BENCHMARK(BM_FeedbackLinearizationReference);
 BENCHMARK(BM_ControllerStep);
+BENCHMARK(BM_ObserverStep);
+BENCHMARK(BM_ControllerStepWithObserver);
 BENCHMARK(BM_BatchedLaw);
 BENCHMARK(BM_BatchedTimeToGo);
 BENCHMARK_MAIN();
