@@ -9,8 +9,7 @@ namespace mintime {
 
 void validate(const ControlBounds& b, const char* prefix) {
   const std::string pre = prefix;
-  if (!std::isfinite(b.lower) || b.lower >= 0.0)
-    throw InvalidInput(pre + "lower", format_value(b.lower), "must be finite and negative");
+  require_negative(pre + "lower", b.lower);
   require_positive(pre + "upper", b.upper);
 }
 

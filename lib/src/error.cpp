@@ -26,6 +26,11 @@ void require_positive(const std::string& field, double value) {
     throw InvalidInput(field, format_value(value), "must be finite and positive");
 }
 
+void require_negative(const std::string& field, double value) {
+  if (!std::isfinite(value) || value >= 0.0)
+    throw InvalidInput(field, format_value(value), "must be finite and negative");
+}
+
 void require_non_negative(const std::string& field, double value) {
   if (!std::isfinite(value) || value < 0.0)
     throw InvalidInput(field, format_value(value), "must be finite and non-negative");

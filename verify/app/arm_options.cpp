@@ -31,4 +31,10 @@ ArmCaseValues to_values(const ArmArguments& a) {
   return {a.arm, Eigen::Vector2d(theta1_start, theta2_start), Eigen::Vector2d(theta1_target, theta2_target)};
 }
 
+ControlBounds checked_bounds(double v_min, double v_max) {
+  require_negative("--v-min", v_min);
+  require_positive("--v-max", v_max);
+  return {v_min, v_max};
+}
+
 }  // namespace mintime::cli

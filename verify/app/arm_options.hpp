@@ -1,11 +1,12 @@
 #pragma once
-// Command-line options shared by the subcommands that take the arm's case.
+// Command-line options shared by the subcommands: the arm's case, and the bounds on v.
 
 #include <CLI/CLI.hpp>
 #include <array>
 #include <string>
 
 #include "mintime/arm_parameters.hpp"
+#include "mintime/double_integrator.hpp"
 #include "mintime/paper_case.hpp"
 
 namespace mintime::cli {
@@ -28,5 +29,8 @@ void add_arm_options(CLI::App& command, ArmArguments& arguments);
 
 /// Checks each value under its flag's name (InvalidInput) and parses the angles.
 ArmCaseValues to_values(const ArmArguments& arguments);
+
+/// The bounds given by --v-min and --v-max, checked under those names.
+ControlBounds checked_bounds(double v_min, double v_max);
 
 }  // namespace mintime::cli

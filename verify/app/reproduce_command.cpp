@@ -46,9 +46,7 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
     require_positive(a.controller_arm_options[k]->get_name(), a.controller_arm[k]);
     *model[k] = a.controller_arm[k];
   }
-  if (!std::isfinite(o.bounds.lower) || o.bounds.lower >= 0.0)
-    throw InvalidInput("--v-min", format_value(o.bounds.lower), "must be finite and negative");
-  require_positive("--v-max", o.bounds.upper);
+  o.bounds = checked_bounds(o.bounds.lower, o.bounds.upper);
   require_positive("--sample-period", o.sample_period);
   require_non_negative("--duration", o.duration);
   require_positive("--position-tolerance", o.tolerance.position);

@@ -42,13 +42,6 @@ struct SolveArguments {
   std::string csv;
 };
 
-ControlBounds checked_bounds(const SolveArguments& a) {
-  if (!std::isfinite(a.v_min) || a.v_min >= 0.0)
-    throw InvalidInput("--v-min", format_value(a.v_min), "must be finite and negative");
-  require_positive("--v-max", a.v_max);
-  return {a.v_min, a.v_max};
-}
-
 SolveReport build(const SolveArguments& a, Problem& problem) {
   if (a.intervals < 1 || a.intervals > 100000)
     throw InvalidInput("--intervals", std::to_string(a.intervals), "must be between 1 and 100000");
@@ -63,7 +56,7 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
   SolveReport report;
   report.problem = a.problem;
   report.mesh = {*parse_collocation_method(a.method), a.intervals, {}};
-  const ControlBounds bounds = checked_bounds(a);
+  const ControlBounds bounds = checked_bounds(a.v_min, a.v_max);
   if (a.problem == "double-integrator") {
     DoubleIntegratorProblemOptions o;
     o.start = {parse_angle("--x1", a.x1), a.x2};

@@ -47,9 +47,7 @@ int run_verify(VerifyArguments a) {
   o.arm_case.start = values.start;
   o.arm_case.target = values.target;
   o.arm_case.coriolis = *parse_coriolis_model(a.coriolis);
-  if (!std::isfinite(o.bounds.lower) || o.bounds.lower >= 0.0)
-    throw InvalidInput("--v-min", format_value(o.bounds.lower), "must be finite and negative");
-  require_positive("--v-max", o.bounds.upper);
+  o.bounds = checked_bounds(o.bounds.lower, o.bounds.upper);
   require_positive("--closed-loop-step", o.closed_loop_step);
   require_positive("--arm-sample-period", o.arm_sample_period);
   if (o.hermite_simpson_intervals < 2 || o.hermite_simpson_intervals > 100000)

@@ -25,6 +25,8 @@ std::string format_value(double value);
 void require_finite(const std::string& field, double value);
 /// Throws InvalidInput unless value is finite and strictly positive.
 void require_positive(const std::string& field, double value);
+/// Throws InvalidInput unless value is finite and strictly negative.
+void require_negative(const std::string& field, double value);
 /// Throws InvalidInput unless value is finite and not negative.
 void require_non_negative(const std::string& field, double value);
 
