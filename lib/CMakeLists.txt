@@ -7,7 +7,8 @@ add_library(mintime_core
   src/energy_check.cpp
   src/arm_simulation.cpp
   src/joint_laws.cpp
-  src/joint_observer.cpp)
+  src/joint_observer.cpp
+  src/measurement_noise.cpp)
 add_library(mintime::core ALIAS mintime_core)
 set_target_properties(mintime_core PROPERTIES EXPORT_NAME core)
 target_include_directories(mintime_core PUBLIC

@@ -7,7 +7,9 @@ add_executable(mintime_lib_tests
   lib/energy_check_test.cpp
   lib/arm_simulation_test.cpp
   lib/controller_kernels_test.cpp
-  lib/joint_observer_test.cpp)
+  lib/joint_observer_test.cpp
+  lib/measurement_noise_test.cpp
+  lib/noisy_closed_loop_test.cpp)
 target_link_libraries(mintime_lib_tests PRIVATE mintime::core GTest::gtest_main mintime_warnings)
 gtest_discover_tests(mintime_lib_tests DISCOVERY_TIMEOUT 60)
 
@@ -21,8 +23,10 @@ gtest_discover_tests(mintime_solvers_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(mintime_verify_tests
   verify/angle_parse_test.cpp
+  verify/monte_carlo_test.cpp
   verify/atomic_file_test.cpp
   verify/reproduce_cli_test.cpp
+  verify/reproduce_noise_cli_test.cpp
   verify/solve_cli_test.cpp
   verify/verification_test.cpp
   verify/verify_cli_test.cpp)

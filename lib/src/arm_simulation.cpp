@@ -71,6 +71,17 @@ Eigen::Vector2d held_torque(const ArmSimulationOptions& o, const Eigen::Vector2d
 
 void validate(const ArmSimulationOptions& o) {
   validate(o.plant, "plant.");
+  if (o.estimation.enabled) {
+    validate(o.estimation.noise, "estimation.noise.");
+    require_positive("estimation.observer.acceleration_intensity",
+                     o.estimation.observer.acceleration_intensity);
+    require_positive("estimation.observer.bandwidth", o.estimation.observer.bandwidth);
+    if (o.estimation.observer.kind == ObserverKind::Kalman &&
+        o.estimation.noise.distribution == NoiseDistribution::None)
+      throw InvalidInput("estimation.noise.distribution", "none",
+                         "gives the Kalman observer no measurement variance; use the Luenberger "
+                         "observer");
+  }
   validate(o.controller_model, "controller_model.");
   for (int i = 0; i < 2; ++i) {
     const std::string joint = "theta" + std::to_string(i + 1);
@@ -117,11 +128,36 @@ ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const JointLaw& 
   const double w = o.hold.bandwidth;
   const double h = o.sample_period / o.substeps;
 
+  // The controller's view: the true state, or the observers' estimates from noisy angles.
+  const bool estimating = o.estimation.enabled;
+  std::optional<NoiseSource> noise;
+  std::vector<JointObserver> observers;
+  if (estimating) {
+    noise.emplace(o.estimation.noise);
+    const ObserverGain gain = observer_gain(o.estimation.observer, o.sample_period,
+                                            noise_variance(o.estimation.noise));
+    for (int i = 0; i < 2; ++i)
+      observers.emplace_back(gain, o.sample_period,
+                             Eigen::Vector2d(o.start(i) - o.target(i), o.start_velocity(i)));
+  }
+  Eigen::Vector2d v = Eigen::Vector2d::Zero();  // the control held over the previous sample
+
   for (std::size_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * o.sample_period;
-    const Eigen::Vector2d theta = x.head<2>();
-    const Eigen::Vector2d theta_dot = x.tail<2>();
-    Eigen::Vector2d v;
+    Eigen::Vector2d theta = x.head<2>();
+    Eigen::Vector2d theta_dot = x.tail<2>();
+    Eigen::Vector2d measured = theta;
+    if (estimating) {
+      measured += noise->next();
+      // At k = 0 the estimate is the known start; afterwards predict with the v just held.
+      for (int i = 0; i < 2; ++i) {
+        auto& observer = observers[static_cast<std::size_t>(i)];
+        const Eigen::Vector2d& e = k == 0 ? observer.estimate()
+                                          : observer.update(measured(i) - o.target(i), v(i));
+        theta(i) = o.target(i) + e(0);
+        theta_dot(i) = e(1);
+      }
+    }
     for (int i = 0; i < 2; ++i) {
       const Eigen::Vector2d e(theta(i) - o.target(i), theta_dot(i));
       JointOutcome& joint = result.joints[static_cast<std::size_t>(i)];
@@ -139,6 +175,7 @@ ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const JointLaw& 
       int& last = last_sign[static_cast<std::size_t>(i)];
       if (s != 0) {
         if (last != 0 && s != last) {
+          ++joint.sign_changes;
           if (held) {
             ++joint.sign_changes_after_hold;
           } else {
@@ -149,14 +186,29 @@ ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const JointLaw& 
       }
     }
     const Eigen::Vector2d tau = held_torque(o, theta, theta_dot, v);
-    result.samples.push_back({t, theta, theta_dot, v, tau});
+    result.samples.push_back({t, x.head<2>(), x.tail<2>(), v, tau, measured, theta, theta_dot});
     if (k == periods) break;
     for (int s = 0; s < o.substeps; ++s) x = rk4_step(o.plant, o.plant_coriolis, x, tau, h);
   }
 
   for (int i = 0; i < 2; ++i) {
+    JointOutcome& joint = result.joints[static_cast<std::size_t>(i)];
+    for (const ArmSample& s : result.samples)
+      joint.peak_abs_torque = std::max(joint.peak_abs_torque, std::abs(s.tau(i)));
     const auto first = first_index_staying_inside(result.samples, o.target, i, o.tolerance);
-    if (first) result.joints[static_cast<std::size_t>(i)].arrival_time = result.samples[*first].t;
+    if (!first) continue;
+    joint.arrival_time = result.samples[*first].t;
+    double sum_squares = 0.0;
+    int last = 0;
+    for (std::size_t k = *first; k < result.samples.size(); ++k) {
+      const double e = result.samples[k].theta(i) - o.target(i);
+      sum_squares += e * e;
+      const int s = sign_of(result.samples[k].v(i));
+      if (s != 0 && last != 0 && s != last) ++joint.sign_changes_after_arrival;
+      if (s != 0) last = s;
+    }
+    joint.rms_error_after_arrival =
+        std::sqrt(sum_squares / static_cast<double>(result.samples.size() - *first));
   }
   return result;
 }

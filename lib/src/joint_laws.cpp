@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mintime/error.hpp"
 #include "mintime/sampled_switching_curve_law.hpp"
 
 namespace mintime {
@@ -45,6 +46,31 @@ JointLaw make_saturated_pd_law(const ControlBounds& bounds, double kp, double kd
   };
 }
 
+void validate(const PtosParameters& p, std::string_view prefix) {
+  const std::string f(prefix);
+  require_positive(f + "bandwidth", p.bandwidth);
+  if (!(p.acceleration_fraction > 0.0 && p.acceleration_fraction <= 1.0))
+    throw InvalidInput(f + "acceleration_fraction", format_value(p.acceleration_fraction),
+                       "must be in (0, 1]");
+}
+
+JointLaw make_ptos_law(const ControlBounds& bounds, const PtosParameters& p) {
+  validate(p);
+  const double k1 = p.bandwidth * p.bandwidth;
+  const double k2 = std::sqrt(2.0 * k1 / p.acceleration_fraction);
+  const double alpha = p.acceleration_fraction;
+  return [bounds, k1, k2, alpha](const Eigen::Vector2d& x) {
+    const double e = x(0);
+    // Braking toward e = 0 from e > 0 uses the upper bound, from e < 0 the lower one.
+    const double u = e >= 0.0 ? bounds.upper : -bounds.lower;
+    const double linear_zone = u / k1;  // where the two pieces of f meet with equal slope
+    const double f = std::abs(e) <= linear_zone
+                         ? (k1 / k2) * e
+                         : std::copysign(std::sqrt(2.0 * alpha * u * std::abs(e)) - u / k2, e);
+    return std::clamp(k2 * (-f - x(1)), bounds.lower, bounds.upper);
+  };
+}
+
 std::vector<std::string> verification_law_names() {
   return {"switching-curve", "scaled-curve", "sign-error", "saturated-pd"};
 }
@@ -57,10 +83,11 @@ std::optional<JointLaw> make_verification_law(std::string_view name, const Contr
   return std::nullopt;
 }
 
-std::vector<std::string> law_names() { return {"switching-curve", "sign-at-sample"}; }
+std::vector<std::string> law_names() { return {"switching-curve", "sign-at-sample", "ptos"}; }
 
 std::optional<JointLaw> make_law(std::string_view name, const ControlBounds& bounds,
-                                 double sample_period) {
+                                 double sample_period, const PtosParameters& ptos) {
+  if (name == "ptos") return make_ptos_law(bounds, ptos);
   if (name == "switching-curve") return make_sampled_switching_curve_law(bounds, sample_period);
   if (name == "sign-at-sample") return make_sign_at_sample_law(bounds);
   return std::nullopt;

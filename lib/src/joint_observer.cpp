@@ -75,6 +75,19 @@ KalmanDesign kalman_design(double ts, double r, double q) {
   return {p, posterior, l, k, residual};
 }
 
+std::string_view to_string(ObserverKind kind) {
+  return kind == ObserverKind::Kalman ? "kalman" : "luenberger";
+}
+
+ObserverGain observer_gain(const ObserverDesign& d, double ts, double r) {
+  if (d.kind == ObserverKind::Luenberger) return luenberger_gain_for_bandwidth(ts, d.bandwidth);
+  if (!(r > 0.0))
+    throw InvalidInput("measurement_variance", format_value(r),
+                       "must be positive for the Kalman observer (measurements without noise "
+                       "need the Luenberger observer)");
+  return kalman_design(ts, r, d.acceleration_intensity).gain;
+}
+
 JointObserver::JointObserver(ObserverGain gain, double ts, Eigen::Vector2d initial)
     : gain_(std::move(gain)), ts_(ts), estimate_(std::move(initial)) {
   require_positive("sample_period", ts);

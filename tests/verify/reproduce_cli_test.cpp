@@ -97,7 +97,10 @@ TEST(ReproduceCli, CsvHasEverySample) {
   std::ifstream in(csv);
   std::string header, line, last;
   std::getline(in, header);
-  EXPECT_EQ(header, "t,theta1,theta2,theta1_dot,theta2_dot,v1,v2,tau1,tau2,x,y");
+  EXPECT_EQ(header,
+            "t,theta1,theta2,theta1_dot,theta2_dot,v1,v2,tau1,tau2,x,y,measured_theta1,"
+            "measured_theta2,estimated_theta1,estimated_theta2,estimated_theta1_dot,"
+            "estimated_theta2_dot,estimated_x,estimated_y,measured_x,measured_y");
   std::size_t rows = 0;
   while (std::getline(in, line)) {
     ++rows;
@@ -111,7 +114,11 @@ TEST(ReproduceCli, CsvHasEverySample) {
   std::stringstream fields(last);
   std::vector<double> values;
   for (std::string cell; std::getline(fields, cell, ',');) values.push_back(std::stod(cell));
-  ASSERT_EQ(values.size(), 11u);
+  ASSERT_EQ(values.size(), 21u);
+  // Without --noise the controller sees the true state: measured and estimated equal it.
+  EXPECT_EQ(values[11], values[1]);
+  EXPECT_EQ(values[13], values[1]);
+  EXPECT_EQ(values[16], values[4]);
   EXPECT_NEAR(values[1], std::numbers::pi / 2, 1e-4);
   EXPECT_NEAR(values[2], -std::numbers::pi / 2, 1e-4);
   EXPECT_NEAR(values[9], 1.0, 2e-4);

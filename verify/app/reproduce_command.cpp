@@ -10,7 +10,10 @@
 #include "commands.hpp"
 #include "mintime/atomic_file.hpp"
 #include "mintime/error.hpp"
+#include "mintime/monte_carlo.hpp"
+#include "mintime/paper_figures.hpp"
 #include "mintime/reproduction.hpp"
+#include "progress_bar.hpp"
 
 namespace mintime::cli {
 namespace {
@@ -27,11 +30,27 @@ struct ReproduceArguments {
   bool no_hold = false;
   bool json = false;
   std::string csv;
+  // Measurement noise and observers.
+  bool noise = false;
+  std::string noise_distribution = "uniform";
+  std::string observer = "kalman";
+  std::uint64_t seed = 1;
+  PtosParameters ptos;
+  CLI::Option* position_tolerance = nullptr;
+  CLI::Option* velocity_tolerance = nullptr;
+  std::string plot;
+  std::size_t runs = 0;
+  unsigned threads = 0;
 };
+
+// Under noise the true state fluctuates by a few mrad and tens of mrad/s after arrival
+// (docs/math.md), so the noise-free band would never be "stayed in"; these are the defaults then.
+constexpr double noisy_position_tolerance = 0.01;  // rad
+constexpr double noisy_velocity_tolerance = 0.05;  // rad/s
 
 // Checks every value under its flag's name, before anything runs or is written.
 ReproductionRequest to_request(const ReproduceArguments& a) {
-  ReproductionRequest request{a.sim, a.law};
+  ReproductionRequest request{a.sim, a.law, a.ptos};
   ArmSimulationOptions& o = request.simulation;
   const ArmCaseValues arm = to_values(a.arm);
   o.plant = arm.arm;
@@ -57,18 +76,59 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
   o.torque_evaluation = a.torque_at == "sample" ? TorqueEvaluation::SampleStart
                                                 : TorqueEvaluation::PredictedMidpoint;
   o.hold.enabled = !a.no_hold;
+  require_positive("--ptos-bandwidth", a.ptos.bandwidth);
+  if (!(a.ptos.acceleration_fraction > 0.0 && a.ptos.acceleration_fraction <= 1.0))
+    throw InvalidInput("--ptos-alpha", format_value(a.ptos.acceleration_fraction),
+                       "must be in (0, 1]");
+  EstimationOptions& e = o.estimation;
+  e.enabled = a.noise;
+  if (a.noise) {
+    e.noise.distribution = a.noise_distribution == "none"       ? NoiseDistribution::None
+                           : a.noise_distribution == "gaussian" ? NoiseDistribution::Gaussian
+                                                                : NoiseDistribution::Uniform;
+    e.noise.seed = a.seed;
+    require_positive("--noise-bound", e.noise.half_width);
+    require_positive("--noise-sigma", e.noise.standard_deviation);
+    e.observer.kind = a.observer == "luenberger" ? ObserverKind::Luenberger : ObserverKind::Kalman;
+    require_positive("--acceleration-intensity", e.observer.acceleration_intensity);
+    require_positive("--observer-bandwidth", e.observer.bandwidth);
+    if (e.observer.kind == ObserverKind::Kalman && e.noise.distribution == NoiseDistribution::None)
+      throw InvalidInput("--noise-distribution", "none",
+                         "leaves the Kalman observer no measurement variance; use --observer "
+                         "luenberger");
+    if (a.position_tolerance->count() == 0) o.tolerance.position = noisy_position_tolerance;
+    if (a.velocity_tolerance->count() == 0) o.tolerance.velocity = noisy_velocity_tolerance;
+  }
   return request;
+}
+
+int run_monte_carlo_runs(const ReproduceArguments& arguments, const ReproductionRequest& request) {
+  MonteCarloRequest mc{request, arguments.runs, {request.law}, arguments.threads};
+  if (request.law != "ptos") mc.laws.push_back("ptos");  // the remedy beside the law asked for
+  const MonteCarloReport report = run_monte_carlo(mc, terminal_progress("runs"));
+  if (arguments.json) {
+    std::cout << to_json(report).dump(2) << "\n";
+  } else {
+    std::cout << format_table(report);
+  }
+  return exit_ok;
 }
 
 int run_reproduce(const ReproduceArguments& arguments) {
   const ReproductionRequest request = to_request(arguments);
+  if (arguments.runs > 0) return run_monte_carlo_runs(arguments, request);
   const ReproductionReport report = run_reproduction(request);
   if (!arguments.csv.empty()) write_file_atomically(arguments.csv, trajectory_csv(report));
+  std::vector<std::filesystem::path> figures;
+  if (!arguments.plot.empty()) figures = write_paper_figures(report, arguments.plot);
   if (arguments.json) {
     std::cout << to_json(report).dump(2) << "\n";
   } else {
     std::cout << format_table(report);
     if (!arguments.csv.empty()) std::cout << "trajectory written to " << arguments.csv << "\n";
+    if (!figures.empty())
+      std::cout << figures.size() << " files written to " << arguments.plot
+                << " (trajectory.csv, Figs. 2-6 as PNG and SVG)\n";
   }
   return exit_ok;
 }
@@ -118,17 +178,65 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--duration", a.sim.duration,
                   "simulated horizon, s (0: the slower joint's closed-form time + 1 s)")
       ->capture_default_str();
-  cmd->add_option("--position-tolerance", a.sim.tolerance.position, "arrival band on |e|, rad")
-      ->capture_default_str();
-  cmd->add_option("--velocity-tolerance", a.sim.tolerance.velocity,
-                  "arrival band on |de/dt|, rad/s")
-      ->capture_default_str();
+  a.position_tolerance =
+      cmd->add_option("--position-tolerance", a.sim.tolerance.position,
+                      "arrival band on |e|, rad (with --noise the default is 0.01)")
+          ->capture_default_str();
+  a.velocity_tolerance =
+      cmd->add_option("--velocity-tolerance", a.sim.tolerance.velocity,
+                      "arrival band on |de/dt|, rad/s (with --noise the default is 0.05)")
+          ->capture_default_str();
   cmd->add_option("--hold-bandwidth", a.sim.hold.bandwidth,
                   "bandwidth of the linear hold once a joint has arrived, rad/s")
       ->capture_default_str();
   cmd->add_flag("--no-hold", a.no_hold, "keep running the law after arrival instead of holding");
   cmd->add_flag("--json", a.json, "print the results as JSON instead of a table");
-  cmd->add_option("--csv", a.csv, "write the trajectory (t, theta, theta_dot, v, tau, x, y) here");
+  cmd->add_option("--csv", a.csv,
+                  "write the trajectory (true, measured and estimated state, v, tau) here");
+  cmd->add_option("--ptos-bandwidth", a.ptos.bandwidth,
+                  "--law ptos: sqrt(k1) of the linear zone, rad/s")
+      ->capture_default_str();
+  cmd->add_option("--ptos-alpha", a.ptos.acceleration_fraction,
+                  "--law ptos: fraction of the bound used for braking, in (0, 1]")
+      ->capture_default_str();
+  const std::string noise_group = "Noisy measurements and observers";
+  CLI::Option* noise =
+      cmd->add_flag("--noise", a.noise,
+                    "measure the angles with noise and run an observer per joint; the law and "
+                    "the torque (4) use the estimates")
+          ->group(noise_group);
+  auto noisy = [&](CLI::Option* option) { option->needs(noise)->group(noise_group); };
+  noisy(cmd->add_option("--noise-distribution", a.noise_distribution, "noise on each angle")
+            ->check(CLI::IsMember({"uniform", "gaussian", "none"}))
+            ->capture_default_str());
+  noisy(cmd->add_option("--noise-bound", a.sim.estimation.noise.half_width,
+                        "half-width of the uniform noise, rad")
+            ->capture_default_str());
+  noisy(cmd->add_option("--noise-sigma", a.sim.estimation.noise.standard_deviation,
+                        "standard deviation of the Gaussian noise, rad")
+            ->capture_default_str());
+  noisy(cmd->add_option("--seed", a.seed, "seed of the noise (with --runs: of the first run)")
+            ->capture_default_str());
+  noisy(cmd->add_option("--observer", a.observer, "the observer on each joint")
+            ->check(CLI::IsMember({"kalman", "luenberger"}))
+            ->capture_default_str());
+  noisy(cmd->add_option("--acceleration-intensity",
+                        a.sim.estimation.observer.acceleration_intensity,
+                        "q of the Kalman design (white acceleration noise), rad^2/s^3")
+            ->capture_default_str());
+  noisy(cmd->add_option("--observer-bandwidth", a.sim.estimation.observer.bandwidth,
+                        "bandwidth of the Luenberger observer (double pole), rad/s")
+            ->capture_default_str());
+  noisy(cmd->add_option("--runs", a.runs,
+                        "Monte Carlo: run this many seeds (seed, seed+1, ...) for the law and "
+                        "for ptos, in parallel, and print statistics")
+            ->check(CLI::Range(std::size_t{1}, std::size_t{1000000})));
+  noisy(cmd->add_option("--threads", a.threads, "threads for --runs (0: every core)")
+            ->capture_default_str());
+  cmd->add_option("--plot", a.plot,
+                  "write the paper's Figs. 2-6 (PNG and SVG, via gnuplot) and their CSV into "
+                  "this directory")
+      ->excludes(cmd->get_option("--runs"));
   cmd->callback([&run, arguments] { run = [arguments] { return run_reproduce(*arguments); }; });
 }
 

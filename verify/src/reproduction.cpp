@@ -22,6 +22,24 @@ nlohmann::json optional_json(const std::optional<double>& value) {
   return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
 }
 
+nlohmann::json estimation_json(const EstimationOptions& e, double sample_period) {
+  if (!e.enabled) return {{"enabled", false}};
+  const double variance = noise_variance(e.noise);
+  const ObserverGain gain = observer_gain(e.observer, sample_period, variance);
+  return {{"enabled", true},
+          {"noise",
+           {{"distribution", std::string(to_string(e.noise.distribution))},
+            {"half_width", e.noise.half_width},
+            {"standard_deviation", e.noise.standard_deviation},
+            {"variance", variance},
+            {"seed", e.noise.seed}}},
+          {"observer",
+           {{"kind", std::string(to_string(e.observer.kind))},
+            {"acceleration_intensity", e.observer.acceleration_intensity},
+            {"bandwidth", e.observer.bandwidth},
+            {"gain", {gain(0), gain(1)}}}}};
+}
+
 bool same_arm(const ArmParameters& a, const ArmParameters& b) {
   return a.m1 == b.m1 && a.m2 == b.m2 && a.l1 == b.l1 && a.l2 == b.l2 && a.g == b.g;
 }
@@ -61,7 +79,8 @@ bool is_paper_case(const ArmSimulationOptions& o) {
 ReproductionReport run_reproduction(const ReproductionRequest& request) {
   const ArmSimulationOptions& o = request.simulation;
   validate(o);
-  const std::optional<JointLaw> law = make_law(request.law, o.bounds, o.sample_period);
+  if (request.law == "ptos") validate(request.ptos, "ptos.");
+  const std::optional<JointLaw> law = make_law(request.law, o.bounds, o.sample_period, request.ptos);
   if (!law) throw InvalidInput("law", "'" + request.law + "'", "is not a known law");
 
   ReproductionReport report{request, simulate_arm(o, *law), {}};
@@ -71,8 +90,6 @@ ReproductionReport run_reproduction(const ReproductionRequest& request) {
     const Eigen::Vector2d e0(o.start(i) - o.target(i), o.start_velocity(i));
     const BangBangPlan<double> plan = bang_bang_plan(e0, o.bounds);
     const JointOutcome& outcome = report.simulation.joints[u];
-    double peak = 0.0;
-    for (const ArmSample& s : report.simulation.samples) peak = std::max(peak, std::abs(s.tau(i)));
     report.joints[u] = JointReproduction{
         o.start(i),
         o.target(i),
@@ -83,9 +100,35 @@ ReproductionReport run_reproduction(const ReproductionRequest& request) {
         paper_case ? std::optional<double>(paper::printed_arrival_times[u]) : std::nullopt,
         outcome.hold_time,
         outcome.sign_changes_after_hold,
-        peak};
+        outcome.sign_changes,
+        outcome.sign_changes_after_arrival,
+        outcome.rms_error_after_arrival,
+        outcome.peak_abs_torque};
   }
   return report;
+}
+
+nlohmann::json parameters_json(const ReproductionRequest& request, double duration) {
+  const ArmSimulationOptions& o = request.simulation;
+  return {{"plant", arm_json(o.plant, o.plant_coriolis)},
+        {"controller_model", arm_json(o.controller_model, o.controller_coriolis)},
+        {"start", {o.start(0), o.start(1)}},
+        {"start_velocity", {o.start_velocity(0), o.start_velocity(1)}},
+        {"target", {o.target(0), o.target(1)}},
+        {"bounds", {{"lower", o.bounds.lower}, {"upper", o.bounds.upper}}},
+        {"law", request.law},
+        {"sample_period", o.sample_period},
+        {"substeps", o.substeps},
+        {"torque_evaluation",
+         o.torque_evaluation == TorqueEvaluation::PredictedMidpoint ? "midpoint" : "sample"},
+        {"duration", duration},
+        {"arrival_tolerance",
+         {{"position", o.tolerance.position}, {"velocity", o.tolerance.velocity}}},
+        {"hold", {{"enabled", o.hold.enabled}, {"bandwidth", o.hold.bandwidth}}},
+        {"ptos",
+         {{"bandwidth", request.ptos.bandwidth},
+          {"acceleration_fraction", request.ptos.acceleration_fraction}}},
+        {"estimation", estimation_json(o.estimation, o.sample_period)}};
 }
 
 nlohmann::json to_json(const ReproductionReport& report) {
@@ -107,6 +150,9 @@ nlohmann::json to_json(const ReproductionReport& report) {
         {"arrival_minus_paper", optional_json(difference(j.arrival_time, j.paper_arrival_time))},
         {"hold_time", optional_json(j.hold_time)},
         {"sign_changes_after_hold", j.sign_changes_after_hold},
+        {"sign_changes", j.sign_changes},
+        {"sign_changes_after_arrival", j.sign_changes_after_arrival},
+        {"rms_error_after_arrival", optional_json(j.rms_error_after_arrival)},
         {"peak_abs_torque", j.peak_abs_torque},
     });
   }
@@ -115,22 +161,7 @@ nlohmann::json to_json(const ReproductionReport& report) {
       {"paper_case", is_paper_case(o)},
       {"software",
        {{"mintime", mintime_version()}, {"eigen", eigen_version()}, {"compiler", compiler_version()}}},
-      {"parameters",
-       {{"plant", arm_json(o.plant, o.plant_coriolis)},
-        {"controller_model", arm_json(o.controller_model, o.controller_coriolis)},
-        {"start", {o.start(0), o.start(1)}},
-        {"start_velocity", {o.start_velocity(0), o.start_velocity(1)}},
-        {"target", {o.target(0), o.target(1)}},
-        {"bounds", {{"lower", o.bounds.lower}, {"upper", o.bounds.upper}}},
-        {"law", report.request.law},
-        {"sample_period", o.sample_period},
-        {"substeps", o.substeps},
-        {"torque_evaluation",
-         o.torque_evaluation == TorqueEvaluation::PredictedMidpoint ? "midpoint" : "sample"},
-        {"duration", report.simulation.duration},
-        {"arrival_tolerance",
-         {{"position", o.tolerance.position}, {"velocity", o.tolerance.velocity}}},
-        {"hold", {{"enabled", o.hold.enabled}, {"bandwidth", o.hold.bandwidth}}}}},
+      {"parameters", parameters_json(report.request, report.simulation.duration)},
       {"joints", joints},
   };
 }
@@ -145,6 +176,15 @@ std::string format_table(const ReproductionReport& report) {
                 o.sample_period, std::string(to_string(o.plant_coriolis)).c_str(),
                 std::string(to_string(o.controller_coriolis)).c_str());
   out << line;
+  const EstimationOptions& e = o.estimation;
+  if (e.enabled) {
+    std::snprintf(line, sizeof line,
+                  "measured angles: %s noise (variance %.3g rad^2), seed %llu; %s observer\n",
+                  std::string(to_string(e.noise.distribution)).c_str(), noise_variance(e.noise),
+                  static_cast<unsigned long long>(e.noise.seed),
+                  std::string(to_string(e.observer.kind)).c_str());
+    out << line;
+  }
   std::snprintf(line, sizeof line,
                 "arrival: first sample from which |e| <= %g rad and |de| <= %g rad/s hold to the "
                 "end (%g s)\n\n",
@@ -172,9 +212,10 @@ std::string format_table(const ReproductionReport& report) {
   for (std::size_t i = 0; i < 2; ++i) {
     const JointReproduction& j = report.joints[i];
     std::snprintf(line, sizeof line,
-                  "theta%zu: peak |tau| %.3f N*m, hold from %s s, %d sign changes after the hold\n",
-                  i + 1, j.peak_abs_torque, fixed(j.hold_time, 3).c_str(),
-                  j.sign_changes_after_hold);
+                  "theta%zu: peak |tau| %.3f N*m, hold from %s s, %d sign changes of v (%d after "
+                  "arrival), RMS error after arrival %s rad\n",
+                  i + 1, j.peak_abs_torque, fixed(j.hold_time, 3).c_str(), j.sign_changes,
+                  j.sign_changes_after_arrival, fixed(j.rms_error_after_arrival, 6).c_str());
     out << line;
   }
   return out.str();
@@ -182,12 +223,36 @@ std::string format_table(const ReproductionReport& report) {
 
 std::string trajectory_csv(const ReproductionReport& report) {
   const ArmParameters& p = report.request.simulation.plant;
-  std::string csv = "t,theta1,theta2,theta1_dot,theta2_dot,v1,v2,tau1,tau2,x,y\n";
-  csv.reserve(csv.size() + report.simulation.samples.size() * 200);
+  std::string csv =
+      "t,theta1,theta2,theta1_dot,theta2_dot,v1,v2,tau1,tau2,x,y,measured_theta1,measured_theta2,"
+      "estimated_theta1,estimated_theta2,estimated_theta1_dot,estimated_theta2_dot,estimated_x,"
+      "estimated_y,measured_x,measured_y\n";
+  csv.reserve(csv.size() + report.simulation.samples.size() * 360);
   for (const ArmSample& s : report.simulation.samples) {
     const Eigen::Vector2d xy = end_effector_position<double>(p, s.theta);
-    const double row[] = {s.t,      s.theta(0), s.theta(1), s.theta_dot(0), s.theta_dot(1), s.v(0),
-                          s.v(1),   s.tau(0),   s.tau(1),   xy(0),          xy(1)};
+    const Eigen::Vector2d est = end_effector_position<double>(p, s.estimated_theta);
+    const Eigen::Vector2d measured = end_effector_position<double>(p, s.measured_theta);
+    const double row[] = {s.t,
+                          s.theta(0),
+                          s.theta(1),
+                          s.theta_dot(0),
+                          s.theta_dot(1),
+                          s.v(0),
+                          s.v(1),
+                          s.tau(0),
+                          s.tau(1),
+                          xy(0),
+                          xy(1),
+                          s.measured_theta(0),
+                          s.measured_theta(1),
+                          s.estimated_theta(0),
+                          s.estimated_theta(1),
+                          s.estimated_theta_dot(0),
+                          s.estimated_theta_dot(1),
+                          est(0),
+                          est(1),
+                          measured(0),
+                          measured(1)};
     for (std::size_t c = 0; c < std::size(row); ++c) {
       if (c > 0) csv += ',';
       csv += format_value(row[c]);

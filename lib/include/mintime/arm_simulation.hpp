@@ -11,6 +11,8 @@
 #include "mintime/coriolis_model.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/joint_laws.hpp"
+#include "mintime/joint_observer.hpp"
+#include "mintime/measurement_noise.hpp"
 #include "mintime/paper_case.hpp"
 
 namespace mintime {
@@ -39,6 +41,15 @@ struct HoldOptions {
 /// order (the mean of θ̈ − v over the sample becomes O(Ts²)).
 enum class TorqueEvaluation { SampleStart, PredictedMidpoint };
 
+/// What the controller measures. Disabled, it reads the true (θ, θ̇); enabled, it reads θ + n once
+/// per sample and runs an observer per joint, whose (ê, ê̇) feed the law, the hold and the torque
+/// (4), while the plant keeps the true state. The observer starts at the known start state.
+struct EstimationOptions {
+  bool enabled = false;
+  MeasurementNoise noise;
+  ObserverDesign observer;
+};
+
 /// Everything a simulation run needs. Plant and controller models are separate so that a
 /// mismatch (e.g. the paper's printed C in the controller) can be studied.
 struct ArmSimulationOptions {
@@ -56,6 +67,7 @@ struct ArmSimulationOptions {
   double duration = 0.0;      ///< s; 0 picks max_i T_i + 1 s (closed-form T)
   ArrivalTolerance tolerance;
   HoldOptions hold;
+  EstimationOptions estimation;
 };
 
 /// Throws InvalidInput naming the first field that is out of range.
@@ -68,6 +80,9 @@ struct ArmSample {
   Eigen::Vector2d theta_dot;
   Eigen::Vector2d v;    ///< synthetic control, saturated to the bounds
   Eigen::Vector2d tau;  ///< torque (4) from the controller's model
+  Eigen::Vector2d measured_theta;       ///< θ + n; θ without estimation
+  Eigen::Vector2d estimated_theta;      ///< θd + ê; θ without estimation
+  Eigen::Vector2d estimated_theta_dot;  ///< ê̇; θ̇ without estimation
 };
 
 /// What happened to one joint.
@@ -76,6 +91,10 @@ struct JointOutcome {
   std::optional<double> arrival_time; ///< first sample from which the true state stays in band
   std::optional<double> hold_time;    ///< sample at which the controller started holding
   int sign_changes_after_hold = 0;    ///< chatter that the hold did not remove
+  int sign_changes = 0;               ///< of v over the whole run (a zero v keeps the last sign)
+  int sign_changes_after_arrival = 0; ///< of v from the arrival sample on
+  std::optional<double> rms_error_after_arrival;  ///< √mean e² of the true error from arrival on, rad
+  double peak_abs_torque = 0.0;       ///< max |τᵢ| over the run, N·m
 };
 
 /// A whole run: every sample, and per joint its outcome.

@@ -20,6 +20,19 @@ JointLaw make_sign_at_sample_law(const ControlBounds& bounds);
 /// The sample mean of law (22)'s control (sampled_switching_curve_law.hpp): the default.
 JointLaw make_sampled_switching_curve_law(const ControlBounds& bounds, double sample_period);
 
+/// Tuning of the proximate time-optimal servomechanism below.
+struct PtosParameters {
+  double bandwidth = 10.0;             ///< √k1 of the linear zone, rad/s
+  double acceleration_fraction = 0.95;  ///< α ∈ (0, 1]: the braking curve uses αU
+};
+
+/// Workman's proximate time-optimal servomechanism (PTOS; M. L. Workman, "Adaptive Proximate
+/// Time-Optimal Servomechanisms", PhD thesis, Stanford, 1987): v = sat(k2(−f(e) − ė)) with
+/// f(e) = (k1/k2)e for |e| ≤ U/k1 and sgn(e)(√(2αU|e|) − U/k2) beyond, k2 = √(2k1/α), U the
+/// braking side's bound. Near the switching curve and the target the law is linear, so estimate
+/// noise perturbs v instead of flipping it; the price is the slower braking, T·√((1+α)/(2α)).
+JointLaw make_ptos_law(const ControlBounds& bounds, const PtosParameters& parameters);
+
 /// Law (22) as pure state feedback, lower/upper by the sign of σ: the law a verifier tests.
 JointLaw make_switching_curve_law(const ControlBounds& bounds);
 
@@ -41,6 +54,9 @@ std::optional<JointLaw> make_verification_law(std::string_view name, const Contr
 std::vector<std::string> law_names();
 /// The law of that name for these bounds and sample period; nullopt for an unknown name.
 std::optional<JointLaw> make_law(std::string_view name, const ControlBounds& bounds,
-                                 double sample_period);
+                                 double sample_period, const PtosParameters& ptos = {});
+
+/// Throws InvalidInput naming the PTOS field that is out of range.
+void validate(const PtosParameters& parameters, std::string_view prefix = "");
 
 }  // namespace mintime

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <string_view>
 
 namespace mintime {
 
@@ -42,6 +43,27 @@ KalmanDesign kalman_design(double sample_period, double measurement_variance, do
 /// The DARE's left side minus its right side at P, for testing a solution against its definition.
 Eigen::Matrix2d riccati_residual(const Eigen::Matrix2d& p, double sample_period, double measurement_variance,
                                  double acceleration_intensity);
+
+/// Which observer the closed loop runs on each joint, and its tuning.
+enum class ObserverKind { Kalman, Luenberger };
+
+/// "kalman" or "luenberger".
+std::string_view to_string(ObserverKind kind);
+
+/// The observer design the simulation uses for both joints.
+struct ObserverDesign {
+  ObserverKind kind = ObserverKind::Kalman;
+  /// q of the Kalman design, rad²/s³. The plant follows v up to the linearization's O(Ts²)
+  /// residual, so q only sets how fast the filter forgets: 1e-3 gives a filter bandwidth of about
+  /// (q/(R·Ts))^¼ ≈ 8 rad/s at the paper's noise (docs/math.md).
+  double acceleration_intensity = 1e-3;
+  double bandwidth = 10.0;  ///< ω of the Luenberger design (both poles at exp(−ωTs)), rad/s
+};
+
+/// The gain of `design` at sample period Ts for measurements of variance R (rad²); the Kalman
+/// design needs R > 0. Throws InvalidInput naming the field.
+ObserverGain observer_gain(const ObserverDesign& design, double sample_period,
+                           double measurement_variance);
 
 /// One joint's observer state.
 class JointObserver {

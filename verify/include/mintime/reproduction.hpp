@@ -16,6 +16,7 @@ namespace mintime {
 struct ReproductionRequest {
   ArmSimulationOptions simulation;
   std::string law = "switching-curve";
+  PtosParameters ptos;  ///< used when law is "ptos"
 };
 
 /// One joint's figures: closed form, simulated, printed in the paper.
@@ -29,6 +30,9 @@ struct JointReproduction {
   std::optional<double> paper_arrival_time;  ///< only for the paper's own case
   std::optional<double> hold_time;
   int sign_changes_after_hold;
+  int sign_changes;                ///< of v over the run
+  int sign_changes_after_arrival;  ///< of v from the arrival on
+  std::optional<double> rms_error_after_arrival;  ///< of the true angle error, rad
   double peak_abs_torque;  ///< max |τᵢ| over the run, N·m
 };
 
@@ -49,10 +53,15 @@ ReproductionReport run_reproduction(const ReproductionRequest& request);
 /// `arrival_time`, `closed_form_switch_time`, `closed_form_arrival_time` and the differences.
 nlohmann::json to_json(const ReproductionReport& report);
 
+/// The request's parameters as JSON (arm models, case, bounds, law, controller, estimation),
+/// with the simulated horizon `duration`.
+nlohmann::json parameters_json(const ReproductionRequest& request, double duration);
+
 /// A readable table, one row per joint.
 std::string format_table(const ReproductionReport& report);
 
-/// The trajectory as CSV: t, θ, θ̇, v, τ and the end effector's x and y, one row per sample.
+/// The trajectory as CSV, one row per sample: t, θ, θ̇, v, τ, the end effector's x and y, then
+/// what the controller saw: measured θ, estimated θ and θ̇, and the estimated end effector.
 std::string trajectory_csv(const ReproductionReport& report);
 
 }  // namespace mintime
