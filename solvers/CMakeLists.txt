@@ -9,7 +9,8 @@ add_library(mintime_solvers
   src/double_integrator_problem.cpp
   src/arm_problems.cpp
   src/ipopt_solver.cpp
-  src/switching_time_solver.cpp)
+  src/switching_time_solver.cpp
+  src/switch_aligned_mesh.cpp)
 add_library(mintime::solvers ALIAS mintime_solvers)
 set_target_properties(mintime_solvers PROPERTIES EXPORT_NAME solvers)
 target_include_directories(mintime_solvers PUBLIC

@@ -17,17 +17,21 @@ add_executable(mintime_solvers_tests
   solvers/transcription_test.cpp
   solvers/double_integrator_solve_test.cpp
   solvers/arm_problems_test.cpp
-  solvers/switching_time_solver_test.cpp)
+  solvers/switching_time_solver_test.cpp
+  solvers/switch_aligned_mesh_test.cpp)
 target_link_libraries(mintime_solvers_tests PRIVATE mintime::solvers GTest::gtest_main mintime_warnings)
 gtest_discover_tests(mintime_solvers_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(mintime_verify_tests
   verify/angle_parse_test.cpp
   verify/monte_carlo_test.cpp
+  verify/process_pool_test.cpp
   verify/atomic_file_test.cpp
   verify/reproduce_cli_test.cpp
   verify/reproduce_noise_cli_test.cpp
   verify/solve_cli_test.cpp
+  verify/sweep_test.cpp
+  verify/sweep_cli_test.cpp
   verify/verification_test.cpp
   verify/verify_cli_test.cpp)
 target_link_libraries(mintime_verify_tests PRIVATE mintime::verify GTest::gtest_main mintime_warnings)

@@ -6,6 +6,8 @@ add_library(mintime_verify
   src/monte_carlo.cpp
   src/paper_figures.cpp
   src/parallel_for.cpp
+  src/process_pool.cpp
+  src/sweep.cpp
   src/version.cpp
   src/reproduction.cpp
   src/solve_report.cpp
@@ -20,5 +22,5 @@ target_link_libraries(mintime_verify
   PRIVATE Threads::Threads $<BUILD_INTERFACE:mintime_warnings>)
 target_compile_definitions(mintime_verify PRIVATE MINTIME_VERSION="${PROJECT_VERSION}")
 
-add_executable(mintime app/main.cpp app/arm_options.cpp app/progress_bar.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp)
+add_executable(mintime app/main.cpp app/arm_options.cpp app/progress_bar.cpp app/sweep_output.cpp app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp)
 target_link_libraries(mintime PRIVATE mintime::verify CLI11::CLI11 mintime_warnings)

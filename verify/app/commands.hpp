@@ -20,6 +20,8 @@ enum ExitStatus : int {
 void add_reproduce_command(CLI::App& app, std::function<int()>& run);
 /// Adds `mintime verify`.
 void add_verify_command(CLI::App& app, std::function<int()>& run);
+/// Adds `mintime merge`.
+void add_merge_command(CLI::App& app, std::function<int()>& run);
 /// Adds `mintime solve`.
 void add_solve_command(CLI::App& app, std::function<int()>& run);
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   add_verify_command(app, run);
   add_reproduce_command(app, run);
   add_solve_command(app, run);
+  add_merge_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -9,7 +9,10 @@
 #include "mintime/atomic_file.hpp"
 #include "mintime/error.hpp"
 #include "mintime/joint_laws.hpp"
+#include "mintime/sweep.hpp"
 #include "mintime/verification.hpp"
+#include "progress_bar.hpp"
+#include "sweep_output.hpp"
 
 namespace mintime::cli {
 namespace {
@@ -22,6 +25,13 @@ struct VerifyArguments {
   bool no_torque_budget = false;
   bool json = false;
   std::string report;
+  // --sweep
+  bool sweep = false;
+  SweepGrid grid;
+  std::string shard = "1/1";
+  std::string output = "sweep";
+  unsigned workers = 0;
+  bool no_plot = false;
 };
 
 std::vector<int> parse_meshes(const std::string& text) {
@@ -40,6 +50,22 @@ std::vector<int> parse_meshes(const std::string& text) {
   return meshes;
 }
 
+int run_sweep_command(const VerifyArguments& a) {
+  SweepOptions s{a.options, a.grid, parse_shard(a.shard), a.workers};
+  const SweepGrid& g = s.grid;
+  for (const auto& [name, value] : {std::pair{"--x1-min", g.x1_min}, std::pair{"--x1-max", g.x1_max},
+                                    std::pair{"--x2-min", g.x2_min}, std::pair{"--x2-max", g.x2_max}})
+    require_finite(name, value);
+  if (!(g.x1_min < g.x1_max)) throw InvalidInput("--x1-min", format_value(g.x1_min), "must be below --x1-max");
+  if (!(g.x2_min < g.x2_max)) throw InvalidInput("--x2-min", format_value(g.x2_min), "must be below --x2-max");
+  const SweepReport report = run_sweep(s, terminal_progress("sweep"));
+  const bool whole = s.shard.count == 1;
+  const int status = finish_sweep(sweep_csv(report), a.output, whole && !a.no_plot, a.json, "verify --sweep");
+  if (!whole && !a.json)
+    std::cout << "shard " << a.shard << ": join the shards' sweep.csv files with mintime merge\n";
+  return status;
+}
+
 int run_verify(VerifyArguments a) {
   const ArmCaseValues values = to_values(a.arm);
   VerificationOptions& o = a.options;
@@ -54,6 +80,7 @@ int run_verify(VerifyArguments a) {
     throw InvalidInput("--hs-intervals", std::to_string(o.hermite_simpson_intervals), "must be between 2 and 100000");
   o.trapezoidal_meshes = parse_meshes(a.meshes);
   o.torque_budget = !a.no_torque_budget;
+  if (a.sweep) return run_sweep_command(a);
   const VerificationReport report = verify(o);
   if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report));
   if (a.json) {
@@ -110,6 +137,24 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag("--no-torque-budget", a.no_torque_budget, "skip the torque-budget solve");
   cmd->add_flag("--json", a.json, "print verdict and checks as JSON");
   cmd->add_option("--report", a.report, "also write a Markdown report here");
+  const std::string sweep_group = "Sweeps over the phase plane";
+  CLI::Option* sweep =
+      cmd->add_flag("--sweep", a.sweep,
+                    "repeat the double-integrator checks (time, switches, Pontryagin, NLopt) over a "
+                    "grid of initial states (e, de/dt); writes DIR/sweep.csv and heat maps")
+          ->group(sweep_group)
+          ->excludes(cmd->get_option("--report"));
+  auto swept = [&](CLI::Option* option) { option->needs(sweep)->group(sweep_group)->capture_default_str(); };
+  swept(cmd->add_option("--x1-min", a.grid.x1_min, "box: lowest e, rad"));
+  swept(cmd->add_option("--x1-max", a.grid.x1_max, "box: highest e, rad"));
+  swept(cmd->add_option("--x1-points", a.grid.x1_points, "grid points along e")->check(CLI::Range(2, 1001)));
+  swept(cmd->add_option("--x2-min", a.grid.x2_min, "box: lowest de/dt, rad/s"));
+  swept(cmd->add_option("--x2-max", a.grid.x2_max, "box: highest de/dt, rad/s"));
+  swept(cmd->add_option("--x2-points", a.grid.x2_points, "grid points along de/dt")->check(CLI::Range(2, 1001)));
+  swept(cmd->add_option("--shard", a.shard, "run slice K of N (states i with i mod N = K-1); join with mintime merge"));
+  swept(cmd->add_option("--output", a.output, "directory for sweep.csv and the heat maps"));
+  swept(cmd->add_option("--workers", a.workers, "worker processes (0: one per core)"));
+  cmd->add_flag("--no-plot", a.no_plot, "with --sweep: do not draw the heat maps")->needs(sweep)->group(sweep_group);
   cmd->callback([&run, arguments] { run = [arguments] { return run_verify(*arguments); }; });
 }
 

@@ -13,6 +13,7 @@
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
+#include "mintime/switch_aligned_mesh.hpp"
 #include "mintime/switching_time_solver.hpp"
 #include "mintime/joint_laws.hpp"
 #include "mintime/version.hpp"
@@ -84,29 +85,133 @@ Line fit_line(const Eigen::VectorXd& t, const Eigen::VectorXd& y) {
   return {coef(0), coef(1), (design * coef - y).cwiseAbs().maxCoeff()};
 }
 
+// N intervals of width tf/N with a node on the switch at `switch_fraction` of tf (uniform when
+// there is none): the error then comes from the switch node alone and scales as h².
+MeshOptions aligned_mesh(CollocationMethod method, int n, std::optional<double> switch_fraction) {
+  if (!switch_fraction) return MeshOptions{method, n, {}};
+  const std::vector<double> fractions = switch_aligned_fractions(*switch_fraction, n);
+  return MeshOptions{method, static_cast<int>(fractions.size()), fractions};
+}
+
+// The widest mesh interval (between nodes; Hermite–Simpson midpoints are not nodes).
+double widest_interval(const SolveResult& r) {
+  double widest = 0.0, last = r.times(0);
+  for (Eigen::Index k = 1; k < r.times.size(); ++k) {
+    if (!r.is_node[static_cast<std::size_t>(k)]) continue;
+    widest = std::max(widest, r.times(k) - last);
+    last = r.times(k);
+  }
+  return widest;
+}
+
+// The costate checks of Pontryagin's principle on one collocation solution whose mesh has a node
+// on the switch: Hermite–Simpson is then exact on the quadratic arcs, so λ, the switch and H are
+// those of the continuous problem up to the NLP tolerance (1e-10), and 1e-6 leaves four orders.
+void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, std::optional<double> closed_switch,
+                           std::vector<Check>& checks) {
+  const double h = widest_interval(r);
+  const Line l1 = fit_line(r.costate_times, r.costates.col(0));
+  const Line l2 = fit_line(r.costate_times, r.costates.col(1));
+  const double lambda1_spread = (r.costates.col(0).maxCoeff() - r.costates.col(0).minCoeff()) /
+                                std::max(1e-300, std::abs(r.costates.col(0).mean()));
+  const std::string exact = "Hermite–Simpson is exact on the arcs with a node on the switch; 1e-6 is four "
+                            "orders above the NLP tolerance";
+  checks.push_back(make_check("pontryagin.lambda1_constant", lambda1_spread <= 1e-6, lambda1_spread, 1e-6,
+                              "relative spread; " + exact, text("lambda1 = %.9f", r.costates.col(0).mean())));
+  const double lambda2_scale = std::max(1e-300, r.costates.col(1).cwiseAbs().maxCoeff());
+  checks.push_back(make_check("pontryagin.lambda2_affine", l2.max_residual / lambda2_scale <= 1e-6,
+                              l2.max_residual / lambda2_scale, 1e-6,
+                              "residual of a straight-line fit over max |lambda2|; " + exact,
+                              text("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
+  const double root = -l2.a / l2.b;
+  const double tol_root = 1e-6 * r.final_time;
+  if (closed_switch) {
+    checks.push_back(make_check("switch.costate_root", std::abs(root - *closed_switch) <= tol_root,
+                                root - *closed_switch, tol_root, "1e-6 tf; " + exact,
+                                text("lambda2 vanishes at t = %.9f", root)));
+  } else {  // one arc: λ2 keeps its sign on (0, tf)
+    const double inside = std::max(0.0, std::min(root, r.final_time - root));
+    checks.push_back(make_check("switch.costate_root", inside <= tol_root, inside, tol_root,
+                                "no switch: how far inside (0, tf) lambda2 vanishes; 1e-6 tf; " + exact,
+                                text("lambda2 vanishes at t = %.9f", root)));
+  }
+  double worst_u = 0.0;
+  int tested = 0;
+  for (Eigen::Index p = 0; p < r.times.size(); ++p) {
+    const double lambda2 = l2.a + l2.b * r.times(p);
+    if (std::abs(lambda2) <= 0.01 * lambda2_scale || std::abs(r.times(p) - root) <= h) continue;
+    const double expected = lambda2 > 0.0 ? o.bounds.lower : o.bounds.upper;
+    worst_u = std::max(worst_u, std::abs(r.controls(p, 0) - expected));
+    ++tested;
+  }
+  checks.push_back(make_check("pontryagin.minimum_condition", worst_u <= 1e-6, worst_u, 1e-6,
+                              "|u − (−sgn lambda2 bound)| at nodes where lambda2 is clearly non-zero (bounds "
+                              "are met to Ipopt's 1e-8 relaxation)",
+                              std::to_string(tested) + " nodes checked"));
+  // H = 1 + λ1x2 + λ2u at every point, λ from the fitted lines. At the switch node u is between
+  // the bounds (the control jumps there), and the midpoints on either side interpolate it, so the
+  // points within 3h/4 of the switch are left out.
+  double worst_h = 0.0, worst_h_all = 0.0;
+  for (Eigen::Index p = 0; p < r.times.size(); ++p) {
+    const double t = r.times(p);
+    const double value = std::abs(1.0 + (l1.a + l1.b * t) * r.states(p, 1) + (l2.a + l2.b * t) * r.controls(p, 0));
+    worst_h_all = std::max(worst_h_all, value);
+    if (std::abs(t - root) > 0.75 * h) worst_h = std::max(worst_h, value);
+  }
+  checks.push_back(make_check("pontryagin.hamiltonian_zero", worst_h <= 1e-6, worst_h, 1e-6,
+                              "free tf: H vanishes, not merely constant; at every point farther than 3h/4 from the "
+                              "switch; " + exact,
+                              text("%.2e including the switch's points", worst_h_all)));
+}
+
 void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, double closed_time,
-                            double closed_switch, std::vector<Check>& checks) {
-  DoubleIntegratorProblemOptions po;
-  po.start = x0;
-  po.bounds = o.bounds;
-  po.final_time_guess = std::max(1.0, closed_time);  // any positive guess; this one saves iterations
-  const Problem problem = double_integrator_problem(po);
+                            std::optional<double> closed_switch, const SwitchingTimeResult& independent,
+                            std::vector<Check>& checks) {
+  // The mesh puts a node on the switch the independent method found (not the closed form's), and
+  // starts from its tf. Without it the mesh cannot be aligned and the tolerances below, derived for
+  // a node on the switch, do not apply.
+  const char* names[] = {"time.collocation_trapezoidal", "time.collocation_hermite_simpson", "switch.collocation",
+                         "switch.costate_root",          "pontryagin.lambda1_constant",      "pontryagin.lambda2_affine",
+                         "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero"};
+  auto all_unverified = [&](const std::string& why) {
+    for (const char* name : names) checks.push_back(unverified(name, nan, "", why));
+  };
+  if (!independent.converged) {
+    all_unverified("no switch from the independent method to put a mesh node on (" + independent.status + ")");
+    return;
+  }
+  std::optional<double> switch_fraction;
+  if (independent.switch_times.size() == 1) {
+    const double f = independent.switch_times[0] / independent.final_time;
+    if (f > 1e-9 && f < 1.0 - 1e-9) switch_fraction = f;
+  }
+  // A start from above the optimal tf is feasible-side and converges best (measured: from (0, 0.4)
+  // at N = 400, tf guess 1.0·T ends at Ipopt's "acceptable level", 1.5·T solves in 31 iterations);
+  // the next guesses are tried only if a solve did not converge.
+  auto solve = [&](const MeshOptions& mesh) {
+    SolveResult r;
+    for (const double factor : {1.5, 3.0, 1.0}) {
+      DoubleIntegratorProblemOptions po;
+      po.start = x0;
+      po.bounds = o.bounds;
+      po.final_time_guess = factor * std::max(1e-3, independent.final_time);
+      r = solve_with_ipopt(Transcription(double_integrator_problem(po), mesh));
+      if (r.converged()) break;
+    }
+    return r;
+  };
 
   // Minimum time by trapezoidal collocation over a mesh sequence, Richardson-extrapolated.
   std::vector<double> tf;
-  SolveResult finest;
   for (const int n : o.trapezoidal_meshes) {
-    SolveResult r = solve_with_ipopt(Transcription(problem, MeshOptions{CollocationMethod::Trapezoidal, n, {}}));
+    const SolveResult r = solve(aligned_mesh(CollocationMethod::Trapezoidal, n, switch_fraction));
     if (!r.converged()) {
-      const std::string why = "trapezoidal N = " + std::to_string(n) + ": " + r.solver_status;
-      for (const char* name : {"time.collocation_trapezoidal", "switch.costate_root", "pontryagin.lambda1_constant",
-                               "pontryagin.lambda2_affine", "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero"})
-        checks.push_back(unverified(name, nan, "", why));
+      checks.push_back(unverified("time.collocation_trapezoidal", nan, "",
+                                  "trapezoidal N = " + std::to_string(n) + ": " + r.solver_status));
       tf.clear();
       break;
     }
     tf.push_back(r.final_time);
-    finest = std::move(r);
   }
   if (!tf.empty()) {
     const std::size_t k = tf.size() - 1;
@@ -125,74 +230,32 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
         tolerance, "a tenth of the finest mesh's own error, floored at 1e-7 (NLP tolerances)",
         text("Richardson tf = %.10f from N up to %.0f, observed order %.3f", extrapolated, o.trapezoidal_meshes.back(),
              order)));
-
-    const SolveResult& r = finest;
-    const double h = r.final_time / o.trapezoidal_meshes.back();
-    const Line l1 = fit_line(r.costate_times, r.costates.col(0));
-    const Line l2 = fit_line(r.costate_times, r.costates.col(1));
-    const double lambda1_spread = (r.costates.col(0).maxCoeff() - r.costates.col(0).minCoeff()) /
-                                  std::max(1e-300, std::abs(r.costates.col(0).mean()));
-    checks.push_back(make_check("pontryagin.lambda1_constant", lambda1_spread <= 1e-6, lambda1_spread, 1e-6,
-                                "relative spread; 1e-6 is four orders above the NLP tolerance",
-                                text("lambda1 = %.9f", r.costates.col(0).mean())));
-    const double lambda2_scale = std::max(1e-300, r.costates.col(1).cwiseAbs().maxCoeff());
-    checks.push_back(make_check("pontryagin.lambda2_affine", l2.max_residual / lambda2_scale <= 1e-6,
-                                l2.max_residual / lambda2_scale, 1e-6,
-                                "residual of a straight-line fit over max |lambda2|",
-                                text("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
-    const double root = -l2.a / l2.b;
-    checks.push_back(make_check("switch.costate_root", std::abs(root - closed_switch) <= h, root - closed_switch, h,
-                                "one mesh interval of the finest trapezoidal mesh",
-                                text("lambda2 vanishes at t = %.6f", root)));
-    double worst_u = 0.0;
-    int tested = 0;
-    for (Eigen::Index p = 0; p < r.times.size(); ++p) {
-      const double lambda2 = l2.a + l2.b * r.times(p);
-      if (std::abs(lambda2) <= 0.01 * lambda2_scale || std::abs(r.times(p) - root) <= h) continue;
-      const double expected = lambda2 > 0.0 ? o.bounds.lower : o.bounds.upper;
-      worst_u = std::max(worst_u, std::abs(r.controls(p, 0) - expected));
-      ++tested;
-    }
-    checks.push_back(make_check("pontryagin.minimum_condition", worst_u <= 1e-6, worst_u, 1e-6,
-                                "|u − (−sgn lambda2 bound)| at nodes where lambda2 is clearly non-zero (bounds "
-                                "are met to Ipopt's 1e-8 relaxation)",
-                                std::to_string(tested) + " nodes checked"));
-    // H = 1 + λ1x2 + λ2u at the nodes, λ from the fitted lines; at the nodes next to the switch
-    // the trapezoidal u is between the bounds, which costs |λ2|·|Δu| ≤ 2|λ1|h there.
-    double worst_h = 0.0, worst_h_all = 0.0;
-    for (Eigen::Index p = 0; p < r.times.size(); ++p) {
-      const double t = r.times(p);
-      const double value = std::abs(1.0 + (l1.a + l1.b * t) * r.states(p, 1) + (l2.a + l2.b * t) * r.controls(p, 0));
-      worst_h_all = std::max(worst_h_all, value);
-      if (std::abs(t - root) > h) worst_h = std::max(worst_h, value);
-    }
-    // λ carries the trapezoidal relative error ≈ 1/N² of tf, and H = 1 + λ·f = −(that error).
-    const double n_finest = o.trapezoidal_meshes.back();
-    const double tol_h = 4.0 / (n_finest * n_finest);
-    checks.push_back(make_check("pontryagin.hamiltonian_zero", worst_h <= tol_h, worst_h, tol_h,
-                                "4/N²: lambda inherits the trapezoidal relative error ~1/N² of tf; checked at nodes "
-                                "more than one interval from the switch (free tf: H vanishes, not merely constant)",
-                                text("%.2e including the switch's neighbours", worst_h_all)));
   }
 
-  // Hermite–Simpson at one mesh: tf and the switch of u.
+  // Hermite–Simpson at one mesh: tf, the switch of u, and Pontryagin's conditions.
   const int n = o.hermite_simpson_intervals;
-  const SolveResult hs = solve_with_ipopt(Transcription(problem, MeshOptions{CollocationMethod::HermiteSimpson, n, {}}));
+  const SolveResult hs = solve(aligned_mesh(CollocationMethod::HermiteSimpson, n, switch_fraction));
   if (!hs.converged()) {
-    checks.push_back(unverified("time.collocation_hermite_simpson", 1e-5, "", hs.solver_status));
-    checks.push_back(unverified("switch.collocation", nan, "", hs.solver_status));
-  } else {
-    checks.push_back(make_check("time.collocation_hermite_simpson", std::abs(hs.final_time - closed_time) <= 1e-5,
-                                hs.final_time - closed_time, 1e-5,
-                                "the issue's 1e-5: with the switch on a node the method is exact up to NLP tolerances",
-                                text("tf = %.10f at N = %.0f", hs.final_time, n)));
-    const auto switches = control_switch_times(hs, 0, 1e-6);
-    const double interval = hs.final_time / n;
-    const bool one = switches.size() == 1;
-    checks.push_back(make_check("switch.collocation", one && std::abs(switches[0] - closed_switch) <= interval,
-                                one ? switches[0] - closed_switch : nan, interval, "one Hermite–Simpson interval",
-                                std::to_string(switches.size()) + " switch(es) of u"));
+    for (std::size_t c = 1; c < std::size(names); ++c) checks.push_back(unverified(names[c], nan, "", hs.solver_status));
+    return;
   }
+  checks.push_back(make_check("time.collocation_hermite_simpson", std::abs(hs.final_time - closed_time) <= 1e-5,
+                              hs.final_time - closed_time, 1e-5,
+                              "the issue's 1e-5: with a node on the switch the method is exact up to NLP tolerances",
+                              text("tf = %.10f at N = %.0f", hs.final_time, n)));
+  const auto switches = control_switch_times(hs, 0, 1e-6);
+  const double interval = widest_interval(hs);
+  if (closed_switch) {
+    const bool one = switches.size() == 1;
+    checks.push_back(make_check("switch.collocation", one && std::abs(switches[0] - *closed_switch) <= interval,
+                                one ? switches[0] - *closed_switch : nan, interval, "one Hermite–Simpson interval",
+                                std::to_string(switches.size()) + " switch(es) of u"));
+  } else {
+    checks.push_back(make_check("switch.collocation", switches.empty(), static_cast<double>(switches.size()), 0.0,
+                                "the closed form has one arc: no switch", std::to_string(switches.size()) +
+                                " switch(es) of u"));
+  }
+  add_pontryagin_checks(hs, o, closed_switch, checks);
 }
 
 void add_hjb_checks(const VerificationOptions& o, const JointLaw& law, std::vector<Check>& checks) {
@@ -246,8 +309,12 @@ std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOpt
   const std::optional<JointLaw> found = make_verification_law(o.law, o.bounds);
   if (!found) throw InvalidInput("law", "'" + o.law + "'", "is not a known law");
   const JointLaw& law = *found;
+  if (x0.isZero(0.0)) throw InvalidInput("x0", "(0, 0)", "is the target: T = 0, nothing to verify");
   const BangBangPlan<double> plan = bang_bang_plan(x0, o.bounds);
   const double T = plan.total(), ts = plan.first_duration;
+  // On the switching curve the optimal control is one arc: no switch to check for.
+  std::optional<double> closed_switch;
+  if (plan.first_duration > 0.0 && plan.second_duration > 0.0) closed_switch = ts;
   std::vector<Check> checks;
 
   // 1. Minimum time, and 2. the switch, in closed loop on the double integrator.
@@ -259,14 +326,15 @@ std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOpt
                               run.arrival ? *run.arrival - T : nan, tol_di,
                               "sampling every h switches up to h late and rests within (1 + max/min)h of the curve's end",
                               run.arrival ? text("arrives at %.6f s", *run.arrival) : "never arrives within 3T + 1 s"));
-  const bool one_switch = run.switches.size() == 1;
-  checks.push_back(make_check("switch.closed_loop_double_integrator",
-                              one_switch && std::abs(run.switches[0] - ts) <= 2.0 * h,
-                              one_switch ? run.switches[0] - ts : nan, 2.0 * h, "two sample steps",
-                              std::to_string(run.switches.size()) + " switch(es) before arrival"));
-
-  // 1–3 by collocation: time, switch, costates and the Hamiltonian.
-  add_collocation_checks(x0, o, T, ts, checks);
+  // (From a state on the curve the sampled law crosses it back and forth while riding it, so its
+  // switch count says nothing there; the arrival check above still applies.)
+  if (closed_switch) {
+    const bool one_switch = run.switches.size() == 1;
+    checks.push_back(make_check("switch.closed_loop_double_integrator",
+                                one_switch && std::abs(run.switches[0] - ts) <= 2.0 * h,
+                                one_switch ? run.switches[0] - ts : nan, 2.0 * h, "two sample steps",
+                                std::to_string(run.switches.size()) + " switch(es) before arrival"));
+  }
 
   // 5. The independent method: NLopt on switching times, shooting on the dynamics.
   DoubleIntegratorProblemOptions po;
@@ -282,9 +350,15 @@ std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOpt
   } else {
     checks.push_back(make_check("independent.nlopt_time", std::abs(st.final_time - T) <= 1e-8, st.final_time - T, 1e-8,
                                 source, text("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
-    checks.push_back(make_check("independent.nlopt_switch", std::abs(st.switch_times[0] - ts) <= 1e-8,
-                                st.switch_times[0] - ts, 1e-8, source, text("switch at %.12f", st.switch_times[0])));
+    // With one arc the parameterization's switch sits at either end of [0, tf].
+    const double s = st.switch_times[0];
+    const double off = closed_switch ? s - ts : std::min(std::abs(s), std::abs(s - st.final_time));
+    checks.push_back(make_check("independent.nlopt_switch", std::abs(off) <= 1e-8, off, 1e-8, source,
+                                text("switch at %.12f", s) + (closed_switch ? "" : " (one arc: 0 or tf)")));
   }
+
+  // 1–3 by collocation: time, switch, costates and the Hamiltonian.
+  add_collocation_checks(x0, o, T, closed_switch, st, checks);
   return checks;
 }
 

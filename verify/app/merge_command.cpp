@@ -1,0 +1,52 @@
+// `mintime merge`: joins the shard CSVs of one sweep into the sweep's CSV and heat maps.
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "mintime/error.hpp"
+#include "mintime/sweep.hpp"
+#include "sweep_output.hpp"
+
+namespace mintime::cli {
+namespace {
+
+struct MergeArguments {
+  std::vector<std::string> inputs;
+  std::string output = "sweep";
+  bool no_plot = false;
+  bool json = false;
+};
+
+int run_merge(const MergeArguments& a) {
+  std::vector<std::string> contents;
+  for (const std::string& input : a.inputs) {
+    std::ifstream in(input);
+    if (!in) throw InvalidInput("inputs", "'" + input + "'", "cannot be read");
+    std::stringstream text;
+    text << in.rdbuf();
+    contents.push_back(text.str());
+  }
+  return finish_sweep(merge_sweep_csv(contents), a.output, !a.no_plot, a.json, "merge");
+}
+
+}  // namespace
+
+void add_merge_command(CLI::App& app, std::function<int()>& run) {
+  auto arguments = std::make_shared<MergeArguments>();
+  MergeArguments& a = *arguments;
+  CLI::App* cmd = app.add_subcommand(
+      "merge",
+      "Join the sweep.csv files of `mintime verify --sweep --shard K/N` runs into the whole "
+      "sweep: DIR/sweep.csv, its heat maps and its verdict (exit status as verify's).");
+  cmd->add_option("inputs", a.inputs, "the shards' sweep.csv files, in any order")->required();
+  cmd->add_option("--output", a.output, "directory for the merged sweep.csv and heat maps")
+      ->capture_default_str();
+  cmd->add_flag("--no-plot", a.no_plot, "do not draw the heat maps");
+  cmd->add_flag("--json", a.json, "print the summary as JSON");
+  cmd->callback([&run, arguments] { run = [arguments] { return run_merge(*arguments); }; });
+}
+
+}  // namespace mintime::cli

@@ -1,0 +1,68 @@
+#include "sweep_output.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "mintime/atomic_file.hpp"
+#include "mintime/sweep.hpp"
+
+namespace mintime::cli {
+
+int finish_sweep(const std::string& csv, const std::string& directory, bool plot, bool json,
+                 const std::string& what) {
+  std::filesystem::create_directories(directory);
+  const std::string path = (std::filesystem::path(directory) / "sweep.csv").string();
+  write_file_atomically(path, csv);
+  if (plot) write_sweep_heat_maps(path, directory);
+  const SweepSummary s = summarize_sweep_csv(csv);
+  if (json) {
+    std::cout << nlohmann::json{{"command", what},
+                                {"verdict", to_string(s.verdict)},
+                                {"csv", path},
+                                {"states", s.states},
+                                {"passed", s.passed},
+                                {"failed", s.failed},
+                                {"unverified", s.unverified},
+                                {"skipped", s.skipped},
+                                {"failed_checks", s.failed_checks},
+                                {"worst_collocation_relative_gap", s.worst_collocation_gap},
+                                {"worst_closed_loop_relative_gap", s.worst_closed_loop_gap},
+                                {"parameters", csv.substr(2, csv.find('\n') - 2)}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << csv.substr(0, csv.find('\n')) << "\n";
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "%zu states: %zu pass, %zu fail, %zu unverified, %zu skipped (the target)\n"
+                  "worst relative gap: collocation vs closed form %.3g, closed loop vs closed form "
+                  "%.3g\n",
+                  s.states, s.passed, s.failed, s.unverified, s.skipped, s.worst_collocation_gap,
+                  s.worst_closed_loop_gap);
+    std::cout << line;
+    if (!s.failed_checks.empty()) {
+      std::cout << "failed somewhere:";
+      for (const std::string& name : s.failed_checks) std::cout << " " << name;
+      std::cout << "\n";
+    }
+    std::cout << "written: " << path
+              << (plot ? " and the heat maps collocation_gap, closed_loop_gap (.png, .svg)" : "")
+              << "\nverdict: " << to_string(s.verdict) << "\n";
+  }
+  if (s.verdict == CheckStatus::Fail) {
+    std::cerr << "mintime: verification failed at " << s.failed << " of " << s.states
+              << " states\n";
+    return exit_check_failed;
+  }
+  if (s.verdict == CheckStatus::Unverified) {
+    std::cerr << "mintime: unverified at " << s.unverified
+              << " states: a solver did not converge\n";
+    return exit_solver_failed;
+  }
+  return exit_ok;
+}
+
+}  // namespace mintime::cli

@@ -1,0 +1,23 @@
+#pragma once
+// Independent jobs spread over forked worker processes, for work that calls libraries which are
+// not thread-safe: MUMPS, Ipopt's linear solver here, keeps global state ("MUMPS isn't
+// threadsafe", coin-or/Ipopt#733), so collocation solves cannot share a process's threads.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mintime/parallel_for.hpp"
+
+namespace mintime {
+
+/// Runs job(i) for i in [0, count) in thread_count(workers, count) processes, worker w taking
+/// i ≡ w (mod workers), and returns the strings by index, so the result does not depend on the
+/// number of workers. With one worker the jobs run in this process. An exception in a job is
+/// rethrown here as std::runtime_error with its message; a worker that dies is reported too.
+std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
+                                          const std::function<std::string(std::size_t)>& job,
+                                          const ProgressCallback& progress = {});
+
+}  // namespace mintime

@@ -1,0 +1,374 @@
+#include "mintime/sweep.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <fstream>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "mintime/error.hpp"
+#include "mintime/atomic_file.hpp"
+#include "mintime/gnuplot.hpp"
+#include "mintime/joint_laws.hpp"
+#include "mintime/process_pool.hpp"
+#include "mintime/version.hpp"
+
+namespace mintime {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+CheckStatus verdict_of(const std::vector<Check>& checks) {
+  CheckStatus v = CheckStatus::Pass;
+  for (const Check& c : checks) {
+    if (c.status == CheckStatus::Fail) return CheckStatus::Fail;
+    if (c.status == CheckStatus::Unverified) v = CheckStatus::Unverified;
+  }
+  return v;
+}
+
+nlohmann::json number_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(format_value(v)); }
+
+double json_number(const nlohmann::json& j) {
+  if (j.is_number()) return j.get<double>();
+  const std::string s = j.get<std::string>();
+  if (s == "inf") return std::numeric_limits<double>::infinity();
+  if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  return nan;
+}
+
+CheckStatus parse_status(const std::string& s) {
+  if (s == "pass") return CheckStatus::Pass;
+  if (s == "fail") return CheckStatus::Fail;
+  return CheckStatus::Unverified;
+}
+
+// A worker's result: the checks of one state, as JSON text.
+std::string checks_to_text(const std::vector<Check>& checks) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Check& c : checks)
+    out.push_back({{"name", c.name},
+                   {"status", to_string(c.status)},
+                   {"value", number_json(c.value)},
+                   {"tolerance", number_json(c.tolerance)},
+                   {"source", c.tolerance_source},
+                   {"detail", c.detail}});
+  return out.dump();
+}
+
+std::vector<Check> checks_from_text(const std::string& text) {
+  std::vector<Check> checks;
+  for (const auto& c : nlohmann::json::parse(text))
+    checks.push_back({c["name"], parse_status(c["status"]), json_number(c["value"]),
+                      json_number(c["tolerance"]), c["source"], c["detail"]});
+  return checks;
+}
+
+std::string csv_number(double v) { return std::isnan(v) ? "" : format_value(v); }
+
+const Check* find_check(const std::vector<Check>& checks, const std::string& name) {
+  for (const Check& c : checks)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+std::vector<std::string> split(const std::string& line, char separator) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, separator)) fields.push_back(field);
+  if (!line.empty() && line.back() == separator) fields.emplace_back();
+  return fields;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+std::string parameter_line(const SweepOptions& o) {
+  const VerificationOptions& v = o.verification;
+  const SweepGrid& g = o.grid;
+  std::string meshes;
+  for (const int n : v.trapezoidal_meshes) {
+    if (!meshes.empty()) meshes += ' ';
+    meshes += std::to_string(n);
+  }
+  std::ostringstream line;
+  line << "# mintime sweep: law " << v.law << "; bounds [" << format_value(v.bounds.lower) << ", "
+       << format_value(v.bounds.upper) << "]; x1 [" << format_value(g.x1_min) << ", "
+       << format_value(g.x1_max) << "] x " << g.x1_points << "; x2 [" << format_value(g.x2_min)
+       << ", " << format_value(g.x2_max) << "] x " << g.x2_points << "; trapezoidal meshes "
+       << meshes << "; hermite-simpson " << v.hermite_simpson_intervals << "; closed-loop step "
+       << format_value(v.closed_loop_step) << "; mintime " << mintime_version()
+       << "; deterministic grid, no random draws";
+  return line.str();
+}
+
+double field_number(const std::string& s) {
+  if (s.empty()) return nan;
+  double v = nan;
+  std::from_chars(s.data(), s.data() + s.size(), v);
+  return v;
+}
+
+}  // namespace
+
+Shard parse_shard(std::string_view text, const std::string& field) {
+  const std::string value(text);
+  const std::size_t slash = value.find('/');
+  int k = 0, n = 0;
+  bool ok = slash != std::string::npos;
+  if (ok) {
+    const auto a = std::from_chars(value.data(), value.data() + slash, k);
+    const auto b = std::from_chars(value.data() + slash + 1, value.data() + value.size(), n);
+    ok = a.ec == std::errc() && a.ptr == value.data() + slash && b.ec == std::errc() &&
+         b.ptr == value.data() + value.size() && n >= 1 && k >= 1 && k <= n;
+  }
+  if (!ok) throw InvalidInput(field, "'" + value + "'", "must be K/N with 1 <= K <= N");
+  return {k, n};
+}
+
+void validate(const SweepOptions& o) {
+  validate(o.verification.bounds, "bounds.");
+  const SweepGrid& g = o.grid;
+  require_finite("x1_min", g.x1_min);
+  require_finite("x1_max", g.x1_max);
+  require_finite("x2_min", g.x2_min);
+  require_finite("x2_max", g.x2_max);
+  if (!(g.x1_min < g.x1_max)) throw InvalidInput("x1_min", format_value(g.x1_min), "must be below x1_max");
+  if (!(g.x2_min < g.x2_max)) throw InvalidInput("x2_min", format_value(g.x2_min), "must be below x2_max");
+  if (g.x1_points < 2 || g.x1_points > 1001)
+    throw InvalidInput("x1_points", std::to_string(g.x1_points), "must be between 2 and 1001");
+  if (g.x2_points < 2 || g.x2_points > 1001)
+    throw InvalidInput("x2_points", std::to_string(g.x2_points), "must be between 2 and 1001");
+  if (o.shard.count < 1 || o.shard.index < 1 || o.shard.index > o.shard.count)
+    throw InvalidInput("shard", std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count),
+                       "must be K/N with 1 <= K <= N");
+  if (o.verification.trapezoidal_meshes.empty())
+    throw InvalidInput("trapezoidal_meshes", "[]", "needs at least one mesh");
+  if (!make_verification_law(o.verification.law, o.verification.bounds))
+    throw InvalidInput("law", "'" + o.verification.law + "'", "is not a known law");
+}
+
+std::vector<Eigen::Vector2d> sweep_states(const SweepGrid& g) {
+  std::vector<Eigen::Vector2d> states;
+  for (int j = 0; j < g.x2_points; ++j)
+    for (int i = 0; i < g.x1_points; ++i)
+      states.emplace_back(g.x1_min + (g.x1_max - g.x1_min) * i / (g.x1_points - 1),
+                          g.x2_min + (g.x2_max - g.x2_min) * j / (g.x2_points - 1));
+  return states;
+}
+
+const std::vector<std::string>& sweep_check_names() {
+  static const std::vector<std::string> names = {
+      "time.closed_loop_double_integrator", "switch.closed_loop_double_integrator",
+      "independent.nlopt_time",             "independent.nlopt_switch",
+      "time.collocation_trapezoidal",       "time.collocation_hermite_simpson",
+      "switch.collocation",                 "pontryagin.lambda1_constant",
+      "pontryagin.lambda2_affine",          "switch.costate_root",
+      "pontryagin.minimum_condition",       "pontryagin.hamiltonian_zero"};
+  return names;
+}
+
+SweepReport run_sweep(const SweepOptions& o, const ProgressCallback& progress) {
+  validate(o);
+  const std::vector<Eigen::Vector2d> states = sweep_states(o.grid);
+  std::vector<std::size_t> mine;
+  for (std::size_t k = 0; k < states.size(); ++k)
+    if (static_cast<int>(k % static_cast<std::size_t>(o.shard.count)) == o.shard.index - 1) mine.push_back(k);
+
+  const std::vector<std::string> results = run_in_processes(
+      mine.size(), o.workers,
+      [&](std::size_t m) -> std::string {
+        const Eigen::Vector2d& x0 = states[mine[m]];
+        if (x0.isZero(0.0)) return "skipped";
+        return checks_to_text(verify_state(x0, o.verification));
+      },
+      progress);
+
+  SweepReport report{o, {}, CheckStatus::Pass};
+  std::vector<Check> all;
+  for (std::size_t m = 0; m < mine.size(); ++m) {
+    const std::size_t k = mine[m];
+    const auto n1 = static_cast<std::size_t>(o.grid.x1_points);
+    SweepRow row{k,     static_cast<int>(k % n1), static_cast<int>(k / n1), states[k],
+                 time_to_go(states[k], o.verification.bounds), results[m] == "skipped", {},
+                 CheckStatus::Pass};
+    if (!row.skipped) row.checks = checks_from_text(results[m]);
+    row.verdict = verdict_of(row.checks);
+    all.insert(all.end(), row.checks.begin(), row.checks.end());
+    report.rows.push_back(std::move(row));
+  }
+  report.verdict = verdict_of(all);
+  return report;
+}
+
+std::string sweep_csv(const SweepReport& report) {
+  std::string csv = parameter_line(report.options) + "\n";
+  csv += "index,i,j,x1,x2,closed_form_time,hermite_simpson_time,relative_gap,closed_loop_time,"
+         "closed_loop_relative_gap,verdict,failed_checks";
+  for (const std::string& name : sweep_check_names()) csv += "," + name + ".status," + name + ".value";
+  csv += "\n";
+  for (const SweepRow& r : report.rows) {
+    const double t = r.closed_form_time;
+    const Check* hs = find_check(r.checks, "time.collocation_hermite_simpson");
+    const Check* loop = find_check(r.checks, "time.closed_loop_double_integrator");
+    const double hs_gap = hs && hs->status != CheckStatus::Unverified ? hs->value : nan;
+    const double loop_gap = loop ? loop->value : nan;
+    std::string failed;
+    for (const Check& c : r.checks)
+      if (c.status == CheckStatus::Fail) {
+        if (!failed.empty()) failed += ';';
+        failed += c.name;
+      }
+    csv += std::to_string(r.index) + "," + std::to_string(r.i) + "," + std::to_string(r.j) + "," +
+           format_value(r.x0(0)) + "," + format_value(r.x0(1)) + "," + format_value(t) + "," +
+           csv_number(t + hs_gap) + "," + csv_number(r.skipped ? nan : hs_gap / t) + "," +
+           csv_number(t + loop_gap) + "," + csv_number(r.skipped ? nan : loop_gap / t) + "," +
+           (r.skipped ? "skipped" : to_string(r.verdict)) + "," + failed;
+    for (const std::string& name : sweep_check_names()) {
+      const Check* c = find_check(r.checks, name);
+      if (c == nullptr) {
+        csv += ",-,";
+        continue;
+      }
+      csv += ',';
+      csv += to_string(c->status);
+      csv += ',';
+      csv += csv_number(c->value);
+    }
+    csv += "\n";
+  }
+  return csv;
+}
+
+std::string merge_sweep_csv(const std::vector<std::string>& shards) {
+  if (shards.empty()) throw InvalidInput("inputs", "none", "needs at least one sweep CSV");
+  std::string first_line, header;
+  std::map<std::size_t, std::string> rows;
+  std::size_t expected = 0;
+  for (std::size_t s = 0; s < shards.size(); ++s) {
+    const std::vector<std::string> lines = lines_of(shards[s]);
+    const std::string which = "input " + std::to_string(s + 1);
+    if (lines.size() < 2 || lines[0].rfind("# mintime sweep: ", 0) != 0)
+      throw InvalidInput("inputs", which, "is not a mintime sweep CSV");
+    if (s == 0) {
+      first_line = lines[0];
+      header = lines[1];
+      // "x1 [a, b] x N; x2 [c, d] x M": the number of states the whole sweep has.
+      const std::size_t p1 = first_line.find("] x "), p2 = first_line.find("] x ", p1 + 1);
+      if (p1 == std::string::npos || p2 == std::string::npos)
+        throw InvalidInput("inputs", which, "has no grid in its first line");
+      expected = std::stoul(first_line.substr(p1 + 4)) * std::stoul(first_line.substr(p2 + 4));
+    } else if (lines[0] != first_line || lines[1] != header) {
+      throw InvalidInput("inputs", which, "is of another sweep (its parameters differ from input 1's)");
+    }
+    for (std::size_t k = 2; k < lines.size(); ++k) {
+      const std::size_t index = std::stoul(lines[k].substr(0, lines[k].find(',')));
+      if (!rows.emplace(index, lines[k]).second)
+        throw InvalidInput("inputs", which, "repeats state " + std::to_string(index));
+    }
+  }
+  for (std::size_t k = 0; k < expected; ++k)
+    if (rows.count(k) == 0)
+      throw InvalidInput("inputs", "state " + std::to_string(k),
+                         "is missing: " + std::to_string(rows.size()) + " of " + std::to_string(expected) +
+                             " states given (a shard left out?)");
+  if (rows.size() != expected)
+    throw InvalidInput("inputs", std::to_string(rows.size()) + " states", "more than the grid's " +
+                                                                      std::to_string(expected));
+  std::string csv = first_line + "\n" + header + "\n";
+  for (const auto& [index, line] : rows) csv += line + "\n";
+  return csv;
+}
+
+SweepSummary summarize_sweep_csv(const std::string& csv) {
+  const std::vector<std::string> lines = lines_of(csv);
+  SweepSummary s;
+  if (lines.size() < 2) return s;
+  const std::vector<std::string> header = split(lines[1], ',');
+  auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t verdict = column("verdict"), failed = column("failed_checks");
+  const std::size_t gap = column("relative_gap"), loop = column("closed_loop_relative_gap");
+  std::set<std::string> names;
+  for (std::size_t k = 2; k < lines.size(); ++k) {
+    const std::vector<std::string> f = split(lines[k], ',');
+    if (f.size() < header.size()) continue;
+    ++s.states;
+    const std::string& v = f[verdict];
+    if (v == "pass") ++s.passed;
+    if (v == "fail") ++s.failed;
+    if (v == "unverified") ++s.unverified;
+    if (v == "skipped") ++s.skipped;
+    for (const std::string& name : split(f[failed], ';'))
+      if (!name.empty()) names.insert(name);
+    const double g = field_number(f[gap]), l = field_number(f[loop]);
+    if (std::isfinite(g)) s.worst_collocation_gap = std::max(s.worst_collocation_gap, std::abs(g));
+    if (std::isfinite(l)) s.worst_closed_loop_gap = std::max(s.worst_closed_loop_gap, std::abs(l));
+  }
+  s.failed_checks.assign(names.begin(), names.end());
+  s.verdict = s.failed > 0 ? CheckStatus::Fail : s.unverified > 0 ? CheckStatus::Unverified : CheckStatus::Pass;
+  return s;
+}
+
+void write_sweep_heat_maps(const std::string& csv_path, const std::string& directory) {
+  // Cell half-widths from the distinct grid coordinates in the file.
+  std::ifstream in(csv_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::vector<std::string> lines = lines_of(text.str());
+  std::set<double> x1s, x2s;
+  for (std::size_t k = 2; k < lines.size(); ++k) {
+    const std::vector<std::string> f = split(lines[k], ',');
+    if (f.size() < 5) continue;
+    x1s.insert(field_number(f[3]));
+    x2s.insert(field_number(f[4]));
+  }
+  auto half_cell = [](const std::set<double>& v) {
+    return v.size() > 1 ? (*v.rbegin() - *v.begin()) / (2.0 * static_cast<double>(v.size() - 1)) : 0.5;
+  };
+  const std::string data = gnuplot_quote(csv_path);
+  const double dx = half_cell(x1s), dy = half_cell(x2s);
+  std::string law;
+  if (!lines.empty()) {
+    const std::size_t at = lines[0].find("law ");
+    if (at != std::string::npos) law = ", law " + lines[0].substr(at + 4, lines[0].find(';', at) - at - 4);
+  }
+  std::string ranges;
+  if (!x1s.empty() && !x2s.empty())
+    ranges = "set xrange [" + format_value(*x1s.begin() - dx) + ":" + format_value(*x1s.rbegin() + dx) +
+             "]\nset yrange [" + format_value(*x2s.begin() - dy) + ":" + format_value(*x2s.rbegin() + dy) + "]\n";
+  const std::string common = ranges +
+      "set datafile separator ','\nset datafile commentschars '#'\nset key above\n"
+      "set xlabel 'x1 = e (rad)'\nset ylabel 'x2 = de/dt (rad/s)'\nset palette rgbformulae 33,13,10\n"
+      "dx = " + format_value(dx) + "\ndy = " + format_value(dy) + "\n"
+      "failed(col) = strcol('verdict') eq 'fail' ? column(col) : NaN\n";
+  auto map = [&](const std::string& name, const std::string& column, const std::string& title,
+                 const std::string& label) {
+    // log10 of a zero gap is −inf; 1e-17 floors it below double precision.
+    const std::string commands =
+        common + "set title " + gnuplot_quote(title + law) + " noenhanced\nset cblabel " + gnuplot_quote(label) +
+        " noenhanced\nplot " + data + " using 'x1':'x2':(dx):(dy):(log10(abs(column('" + column +
+        "')) + 1e-17)) with boxxyerror fs solid 1.0 noborder lc palette title '', " + data +
+        " using 'x1':(failed('x2')) with points pt 2 ps 1.5 lc rgb 'black' title 'a check failed'\n";
+    render_figure(commands, directory + "/" + name);
+  };
+  map("collocation_gap", "relative_gap",
+      "Relative gap |tf - T| / T: Hermite-Simpson collocation vs the closed form",
+      "log10 |tf_HS - T| / T");
+  map("closed_loop_gap", "closed_loop_relative_gap",
+      "Relative gap |arrival - T| / T: the law in closed loop vs the closed form",
+      "log10 |arrival - T| / T");
+}
+
+}  // namespace mintime
