@@ -3,7 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(mintime_solve_benchmark solve_benchmark.cpp)
 target_link_libraries(mintime_solve_benchmark PRIVATE mintime::solvers benchmark::benchmark mintime_warnings)
 add_executable(mintime_controller_benchmark controller_benchmark.cpp)
-target_link_libraries(mintime_controller_benchmark PRIVATE mintime::core benchmark::benchmark mintime_warnings)
+target_link_libraries(mintime_controller_benchmark PRIVATE mintime::solvers benchmark::benchmark mintime_warnings)
 add_executable(bench_report bench_report.cpp)
 target_link_libraries(bench_report PRIVATE nlohmann_json::nlohmann_json mintime_warnings)
 target_compile_definitions(bench_report PRIVATE

@@ -75,8 +75,14 @@ int main(int argc, char** argv) {
         {"BM_TimeToGo", {3.0, "hand-written: 2.5 ns"}},
         {"BM_FeedbackLinearization<true>/coriolis:0", {20.0, "hand-written, four trig calls: 32.5 ns; CasADi generated C 35.5 ns, SX call 187 ns"}},
         {"BM_ControllerStepWithObserver", {30.0, "Ruckig's online update for the same two joints: 85-91 ns"}},
+        {"BM_ControllerStepWithObserverLatency", {30.0, "the same step as a latency"}},
         {"BM_BatchedLaw", {0.5, "-"}}};
     std::printf("\n## Control laws, per call (median of 5 repetitions)\n\n");
+    std::printf("Throughput: independent calls back to back. `BM_ControllerStepWithObserverLatency` chains\n"
+                "each step's measurement to the last step's torque, so steps cannot overlap: the time\n"
+                "from a measurement to its torque. `BM_MpcStep` is the MPC alternative: a warm-started\n"
+                "trapezoidal re-solve (N intervals, Ipopt) of one joint's remaining minimum-time problem\n"
+                "at every control step.\n\n");
     std::printf("| benchmark | ns per item | target, ns | meets | anchor measured here (issue 6) |\n|---|---|---|---|---|\n");
     for (const auto& b : controller["benchmarks"]) {
       if (b.value("aggregate_name", "") != "median") continue;
@@ -91,6 +97,11 @@ int main(int argc, char** argv) {
         std::snprintf(text, sizeof text, "no: %.2f× the target", per_item / t->second.first);
         meets = per_item <= t->second.first ? "yes" : text;
         anchor = t->second.second;
+      }
+      if (name.rfind("BM_MpcStep", 0) == 0) {
+        std::printf("| %s | %.0f (%.2f ms, %.1f Ipopt iterations) | — | — | the law's own step is the row BM_ControllerStep |\n",
+                    name.c_str(), per_item, per_item * 1e-6, b.value("ipopt_iterations", 0.0));
+        continue;
       }
       std::printf("| %s | %.2f | %s | %s | %s |\n", name.c_str(), per_item, target.c_str(), meets.c_str(), anchor.c_str());
     }

@@ -8,13 +8,18 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "mintime/batched_laws.hpp"
 #include "mintime/double_integrator.hpp"
+#include "mintime/double_integrator_problem.hpp"
 #include "mintime/feedback_linearization.hpp"
+#include "mintime/ipopt_solver.hpp"
 #include "mintime/joint_observer.hpp"
 #include "mintime/random.hpp"
+#include "mintime/switching_curve_law.hpp"
+#include "mintime/transcription.hpp"
 
 namespace {
 
@@ -75,7 +80,17 @@ Eigen::VectorXd reference_torque(const ArmParameters& p, const Eigen::VectorXd& 
   return m * v + c + g;
 }
 
+// The law object a controller holds (reciprocals precomputed, branch-free selection).
 void BM_Law(benchmark::State& state) {
+  const Inputs& in = inputs();
+  const SwitchingCurveLaw law{ControlBounds{}};
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(law(in.error_states[i++ & (count - 1)]));
+  state.SetItemsProcessed(state.iterations());
+}
+
+// The generic template switching_curve_law(x, bounds), which also serves automatic differentiation.
+void BM_LawFunction(benchmark::State& state) {
   const Inputs& in = inputs();
   const ControlBounds b;
   std::size_t i = 0;
@@ -156,7 +171,7 @@ void BM_ObserverStep(benchmark::State& state) {
 void BM_ControllerStepWithObserver(benchmark::State& state) {
   const Inputs& in = inputs();
   const ArmParameters p;
-  const ControlBounds b;
+  const SwitchingCurveLaw law{ControlBounds{}};
   const double ts = 1e-3;
   const ObserverGain gain = kalman_design(ts, 0.03 * 0.03 / 3.0, 1.0).gain;
   std::array<JointObserver, 2> observers{JointObserver(gain, ts), JointObserver(gain, ts)};
@@ -168,11 +183,94 @@ void BM_ControllerStepWithObserver(benchmark::State& state) {
     const Eigen::Vector2d& measured = in.theta[k];
     const Eigen::Vector2d& e1 = observers[0].update(measured(0) - target(0), v(0));
     const Eigen::Vector2d& e2 = observers[1].update(measured(1) - target(1), v(1));
-    v = Eigen::Vector2d(switching_curve_law(e1, b), switching_curve_law(e2, b));
+    v = Eigen::Vector2d(law(e1), law(e2));
     const Eigen::Vector2d theta(e1(0) + target(0), e2(0) + target(1)), theta_dot(e1(1), e2(1));
     benchmark::DoNotOptimize(feedback_linearization_torque_fast(p, theta, theta_dot, v, CoriolisModel::EulerLagrange));
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+// The same step as a latency: the next measured angle depends on the last torque (through
+// + 0·τ, which the compiler may not fold), so steps cannot overlap in the pipeline and the time
+// per step is the time from a measurement to its torque.
+void BM_ControllerStepWithObserverLatency(benchmark::State& state) {
+  const Inputs& in = inputs();
+  const ArmParameters p;
+  const SwitchingCurveLaw law{ControlBounds{}};
+  const double ts = 1e-3;
+  const ObserverGain gain = kalman_design(ts, 0.03 * 0.03 / 3.0, 1.0).gain;
+  std::array<JointObserver, 2> observers{JointObserver(gain, ts), JointObserver(gain, ts)};
+  const Eigen::Vector2d target(std::numbers::pi / 2, -std::numbers::pi / 2);
+  Eigen::Vector2d v = Eigen::Vector2d::Zero(), tau = Eigen::Vector2d::Zero();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (count - 1);
+    const Eigen::Vector2d measured = in.theta[k] + 0.0 * tau;
+    const Eigen::Vector2d& e1 = observers[0].update(measured(0) - target(0), v(0));
+    const Eigen::Vector2d& e2 = observers[1].update(measured(1) - target(1), v(1));
+    v = Eigen::Vector2d(law(e1), law(e2));
+    const Eigen::Vector2d theta(e1(0) + target(0), e2(0) + target(1)), theta_dot(e1(1), e2(1));
+    tau = feedback_linearization_torque_fast(p, theta, theta_dot, v, CoriolisModel::EulerLagrange);
+    benchmark::DoNotOptimize(tau);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// The previous solution as a guess for the problem one sample later: times shifted by Ts, the
+// part already flown dropped, the current state at t = 0.
+TrajectoryGuess shifted_guess(const SolveResult& last, const Eigen::Vector2d& x, double ts) {
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index k = 0; k < last.times.size(); ++k)
+    if (last.times(k) > ts) kept.push_back(k);
+  const auto rows = static_cast<Eigen::Index>(kept.size()) + 1;
+  TrajectoryGuess g{last.final_time - ts, Eigen::VectorXd(rows), Eigen::MatrixXd(rows, 2),
+                    Eigen::MatrixXd(rows, 1)};
+  g.times(0) = 0.0;
+  g.states.row(0) = x.transpose();
+  g.controls(0, 0) = last.controls(kept.empty() ? 0 : kept.front(), 0);
+  for (Eigen::Index r = 1; r < rows; ++r) {
+    const Eigen::Index k = kept[static_cast<std::size_t>(r - 1)];
+    g.times(r) = last.times(k) - ts;
+    g.states.row(r) = last.states.row(k);
+    g.controls(r, 0) = last.controls(k, 0);
+  }
+  return g;
+}
+
+// The MPC alternative: at every control step, re-solve the remaining minimum-time problem of one
+// joint from the current state (trapezoidal collocation, N intervals, Ipopt), warm-started from the
+// previous solution shifted by Ts, and apply its first control for one sample. The loop flies the
+// double integrator from (π, 0) and starts over when less than 0.5 s is left.
+void BM_MpcStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const ControlBounds b;
+  const double ts = 1e-3;
+  const Eigen::Vector2d start(std::numbers::pi, 0.0);
+  Eigen::Vector2d x = start;
+  std::optional<SolveResult> last;
+  double iterations = 0.0;
+  for (auto _ : state) {
+    DoubleIntegratorProblemOptions po;
+    po.start = x;
+    po.bounds = b;
+    po.final_time_guess = last ? last->final_time - ts : time_to_go(x, b) * 1.5;
+    const Transcription t(double_integrator_problem(po), MeshOptions{CollocationMethod::Trapezoidal, n, {}});
+    SolveResult r = solve_with_ipopt(t, {}, last ? t.guess_from(shifted_guess(*last, x, ts)) : std::vector<double>{});
+    if (!r.converged()) {
+      state.SkipWithError(("Ipopt: " + r.solver_status).c_str());
+      break;
+    }
+    iterations += r.iterations;
+    x = propagate_constant_control(x, r.controls(0, 0), ts);
+    last = std::move(r);
+    if (time_to_go(x, b) < 0.5) {
+      x = start;
+      last.reset();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["ipopt_iterations"] =
+      benchmark::Counter(iterations / static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations())));
 }
 
 // One controller step for both joints without an observer (noise-free state): the law on each
@@ -180,15 +278,15 @@ void BM_ControllerStepWithObserver(benchmark::State& state) {
 void BM_ControllerStep(benchmark::State& state) {
   const Inputs& in = inputs();
   const ArmParameters p;
-  const ControlBounds b;
+  const SwitchingCurveLaw law{ControlBounds{}};
   const Eigen::Vector2d target(std::numbers::pi / 2, -std::numbers::pi / 2);
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ & (count - 1);
     const Eigen::Vector2d& q = in.theta[k];
     const Eigen::Vector2d& qd = in.theta_dot[k];
-    const Eigen::Vector2d v(switching_curve_law(Eigen::Vector2d(q(0) - target(0), qd(0)), b),
-                            switching_curve_law(Eigen::Vector2d(q(1) - target(1), qd(1)), b));
+    const Eigen::Vector2d v(law(Eigen::Vector2d(q(0) - target(0), qd(0))),
+                            law(Eigen::Vector2d(q(1) - target(1), qd(1))));
     benchmark::DoNotOptimize(feedback_linearization_torque_fast(p, q, qd, v, CoriolisModel::EulerLagrange));
   }
   state.SetItemsProcessed(state.iterations());
@@ -219,6 +317,7 @@ void BM_BatchedTimeToGo(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Law);
+BENCHMARK(BM_LawFunction);
 BENCHMARK(BM_LawReference);
 BENCHMARK(BM_TimeToGo);
 BENCHMARK(BM_TimeToGoReference);
@@ -228,6 +327,8 @@ BENCHMARK(BM_FeedbackLinearizationReference);
 BENCHMARK(BM_ControllerStep);
 BENCHMARK(BM_ObserverStep);
 BENCHMARK(BM_ControllerStepWithObserver);
+BENCHMARK(BM_ControllerStepWithObserverLatency);
+BENCHMARK(BM_MpcStep)->Arg(20)->Arg(50)->ArgName("N")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatchedLaw);
 BENCHMARK(BM_BatchedTimeToGo);
 BENCHMARK_MAIN();

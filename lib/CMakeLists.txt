@@ -8,7 +8,9 @@ add_library(mintime_core
   src/arm_simulation.cpp
   src/joint_laws.cpp
   src/joint_observer.cpp
-  src/measurement_noise.cpp)
+  src/measurement_noise.cpp
+  src/fast_sincos.cpp
+  src/batched_laws.cpp)
 add_library(mintime::core ALIAS mintime_core)
 set_target_properties(mintime_core PROPERTIES EXPORT_NAME core)
 target_include_directories(mintime_core PUBLIC

@@ -89,14 +89,16 @@ ObserverGain observer_gain(const ObserverDesign& d, double ts, double r) {
 }
 
 JointObserver::JointObserver(ObserverGain gain, double ts, Eigen::Vector2d initial)
-    : gain_(std::move(gain)), ts_(ts), estimate_(std::move(initial)) {
+    : gain_(std::move(gain)), estimate_(std::move(initial)) {
   require_positive("sample_period", ts);
-}
-
-const Eigen::Vector2d& JointObserver::update(double y, double v) {
-  const Eigen::Vector2d predicted(estimate_(0) + ts_ * estimate_(1) + 0.5 * ts_ * ts_ * v, estimate_(1) + ts_ * v);
-  estimate_ = predicted + gain_ * (y - predicted(0));
-  return estimate_;
+  // F = (I − LC)A and G = (I − LC)B for A = [1 Ts; 0 1], B = (Ts²/2, Ts), C = (1, 0).
+  const double l1 = gain_(0), l2 = gain_(1);
+  f00_ = 1.0 - l1;
+  f01_ = ts * (1.0 - l1);
+  f10_ = -l2;
+  f11_ = 1.0 - l2 * ts;
+  g0_ = (1.0 - l1) * 0.5 * ts * ts;
+  g1_ = ts - l2 * 0.5 * ts * ts;
 }
 
 }  // namespace mintime

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mintime/arm_dynamics.hpp"
+#include "mintime/fast_sincos.hpp"
 
 namespace mintime {
 
@@ -15,14 +16,15 @@ Vector2<S> feedback_linearization_torque(const ArmParameters& model, const Vecto
   return inverse_dynamics(model, theta, theta_dot, v, coriolis);
 }
 
-/// The same torque (4) in double with the trigonometry shared: one sin/cos pair per joint angle and
-/// sin(θ1 + θ2) = s1c2 + c1s2, instead of four separate calls. Matches the generic version to
+/// The same torque (4) in double with the trigonometry shared: one inline sin/cos pair per joint
+/// angle (fast_sincos.hpp) and
+/// sin(θ1 + θ2) = s1c2 + c1s2, instead of four library calls. Matches the generic version to
 /// rounding (tests/lib/feedback_linearization_test.cpp); the controller's hot path.
 inline Eigen::Vector2d feedback_linearization_torque_fast(const ArmParameters& p, const Eigen::Vector2d& theta,
                                                           const Eigen::Vector2d& theta_dot,
                                                           const Eigen::Vector2d& v, CoriolisModel coriolis) {
-  const double s1 = std::sin(theta(0)), c1 = std::cos(theta(0));
-  const double s2 = std::sin(theta(1)), c2 = std::cos(theta(1));
+  const SinCos a = fast_sincos(theta(0)), b = fast_sincos(theta(1));
+  const double s1 = a.sin, c1 = a.cos, s2 = b.sin, c2 = b.cos;
   const double s12 = s1 * c2 + c1 * s2;
   const double l1l2 = p.m2 * p.l1 * p.l2;
   const double d4 = p.m2 * p.l2 * p.l2;

@@ -71,14 +71,21 @@ class JointObserver {
   /// Starts at `initial` with gain L for sample period Ts.
   JointObserver(ObserverGain gain, double sample_period, Eigen::Vector2d initial = Eigen::Vector2d::Zero());
   /// Predicts with the control applied over the last sample, then corrects with measurement y;
-  /// returns the new estimate (ê, ê̇).
-  const Eigen::Vector2d& update(double measured_error, double applied_control);
+  /// returns the new estimate (ê, ê̇). Computed as x̂ ← F x̂ + (G v + L y) with F = (I − LC)A and
+  /// G = (I − LC)B precomputed: the same map, with only F x̂ on the step-to-step dependency chain.
+  const Eigen::Vector2d& update(double measured_error, double applied_control) {
+    const double x0 = estimate_(0), x1 = estimate_(1);
+    const double u0 = g0_ * applied_control + gain_(0) * measured_error;
+    const double u1 = g1_ * applied_control + gain_(1) * measured_error;
+    estimate_ = Eigen::Vector2d(f00_ * x0 + f01_ * x1 + u0, f10_ * x0 + f11_ * x1 + u1);
+    return estimate_;
+  }
   /// The current estimate.
   [[nodiscard]] const Eigen::Vector2d& estimate() const { return estimate_; }
 
  private:
   ObserverGain gain_;
-  double ts_;
+  double f00_, f01_, f10_, f11_, g0_, g1_;
   Eigen::Vector2d estimate_;
 };
 
