@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   std::printf("## Collocation solves (Ipopt 3.11 with MUMPS, reference BLAS)\n\n");
   std::printf("Anchor: the same transcription in CasADi's Opti (SX, expanded) on the same Ipopt and MUMPS,\n"
               "measured on this machine at N = 200 (issue 3); target: half of it.\n\n");
+  std::printf("Why the misses, and what was measured and tried: [solvers.md](solvers.md), \"Performance\".\n\n");
   std::printf("| problem / method | N | solve, ms | Ipopt iterations | tf, s | anchor, ms | target, ms | meets |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const auto& b : results["benchmarks"]) {
@@ -105,6 +106,8 @@ int main(int argc, char** argv) {
       }
       std::printf("| %s | %.2f | %s | %s | %s |\n", name.c_str(), per_item, target.c_str(), meets.c_str(), anchor.c_str());
     }
+    std::printf("\nWhy the misses, and what each change to the kernels measured: [design.md](design.md),\n"
+                "\"Benchmarks\". At this scale the machine's figures move by 10-30%% between runs.\n");
   }
   return 0;
 }
