@@ -281,6 +281,20 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
     feasible.start = StartStrategy::FeasibleFirst;
     SolveResult first = solve_with_ipopt(t, direct, guess);
     if (first.converged()) return first;
+    // A direct attempt with the monotone barrier update before the feasibility phase: where the
+    // adaptive one stalls (Hermite–Simpson double integrator at N = 100 and 200: 61 and 65
+    // iterations through the feasibility phase), monotone converges directly in 20.
+    if (o.mu_strategy == MuStrategy::Adaptive) {
+      IpoptOptions monotone = direct;
+      monotone.mu_strategy = MuStrategy::Monotone;
+      SolveResult retry = solve_with_ipopt(t, monotone, guess);
+      retry.iterations += first.iterations;
+      retry.solve_seconds += first.solve_seconds;
+      retry.direct_attempt_status = first.solver_status;
+      if (retry.converged()) return retry;
+      first.iterations = retry.iterations;
+      first.solve_seconds = retry.solve_seconds;
+    }
     SolveResult second = solve_with_ipopt(t, feasible, std::move(guess));
     second.iterations += first.iterations;
     second.solve_seconds += first.solve_seconds;

@@ -24,7 +24,8 @@ enum class MuStrategy { Monotone, Adaptive };
 /// fell into local infeasibility (tf → 0) from 11% of starts even with five tf guesses;
 /// FeasibleFirst converged from all, at about three times the iterations (docs/solvers.md).
 /// DirectThenFeasibleFirst, the default, tries Direct without Ipopt's restoration phase (which
-/// took 19 s at N = 400 to end in local infeasibility) and falls back on FeasibleFirst.
+/// took 19 s at N = 400 to end in local infeasibility), then, if mu_strategy is Adaptive, Direct
+/// again with the monotone update, and falls back on FeasibleFirst.
 enum class StartStrategy { Direct, FeasibleFirst, DirectThenFeasibleFirst };
 
 /// Typed Ipopt options; each maps to the Ipopt option of the same name.
