@@ -166,27 +166,35 @@ void BM_ObserverStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// One whole controller step for both joints: each joint's observer update from its measured
-// angle and last control, the law on the estimates, then the torque (4) from the estimates.
+// The whole controller for both joints: each joint's observer update from its measured angle and
+// last control, the law on the estimates, then the torque (4) from the estimates.
+class ArmController {
+ public:
+  ArmController() : observers_{JointObserver(gain(), ts), JointObserver(gain(), ts)} {}
+  Eigen::Vector2d step(const Eigen::Vector2d& measured) {
+    const Eigen::Vector2d& e1 = observers_[0].update(measured(0) - target_(0), v_(0));
+    const Eigen::Vector2d& e2 = observers_[1].update(measured(1) - target_(1), v_(1));
+    v_ = Eigen::Vector2d(law_(e1), law_(e2));
+    const Eigen::Vector2d theta(e1(0) + target_(0), e2(0) + target_(1)), theta_dot(e1(1), e2(1));
+    return feedback_linearization_torque_fast(arm_, theta, theta_dot, v_, CoriolisModel::EulerLagrange);
+  }
+
+ private:
+  static constexpr double ts = 1e-3;
+  static ObserverGain gain() { return kalman_design(ts, 0.03 * 0.03 / 3.0, 1.0).gain; }
+  ArmParameters arm_;
+  SwitchingCurveLaw law_{ControlBounds{}};
+  std::array<JointObserver, 2> observers_;
+  Eigen::Vector2d target_{std::numbers::pi / 2, -std::numbers::pi / 2};
+  Eigen::Vector2d v_ = Eigen::Vector2d::Zero();
+};
+
+// Throughput: the steps' inputs are independent, so consecutive steps may overlap.
 void BM_ControllerStepWithObserver(benchmark::State& state) {
   const Inputs& in = inputs();
-  const ArmParameters p;
-  const SwitchingCurveLaw law{ControlBounds{}};
-  const double ts = 1e-3;
-  const ObserverGain gain = kalman_design(ts, 0.03 * 0.03 / 3.0, 1.0).gain;
-  std::array<JointObserver, 2> observers{JointObserver(gain, ts), JointObserver(gain, ts)};
-  const Eigen::Vector2d target(std::numbers::pi / 2, -std::numbers::pi / 2);
-  Eigen::Vector2d v = Eigen::Vector2d::Zero();
+  ArmController controller;
   std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ & (count - 1);
-    const Eigen::Vector2d& measured = in.theta[k];
-    const Eigen::Vector2d& e1 = observers[0].update(measured(0) - target(0), v(0));
-    const Eigen::Vector2d& e2 = observers[1].update(measured(1) - target(1), v(1));
-    v = Eigen::Vector2d(law(e1), law(e2));
-    const Eigen::Vector2d theta(e1(0) + target(0), e2(0) + target(1)), theta_dot(e1(1), e2(1));
-    benchmark::DoNotOptimize(feedback_linearization_torque_fast(p, theta, theta_dot, v, CoriolisModel::EulerLagrange));
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(controller.step(in.theta[i++ & (count - 1)]));
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -195,22 +203,11 @@ void BM_ControllerStepWithObserver(benchmark::State& state) {
 // per step is the time from a measurement to its torque.
 void BM_ControllerStepWithObserverLatency(benchmark::State& state) {
   const Inputs& in = inputs();
-  const ArmParameters p;
-  const SwitchingCurveLaw law{ControlBounds{}};
-  const double ts = 1e-3;
-  const ObserverGain gain = kalman_design(ts, 0.03 * 0.03 / 3.0, 1.0).gain;
-  std::array<JointObserver, 2> observers{JointObserver(gain, ts), JointObserver(gain, ts)};
-  const Eigen::Vector2d target(std::numbers::pi / 2, -std::numbers::pi / 2);
-  Eigen::Vector2d v = Eigen::Vector2d::Zero(), tau = Eigen::Vector2d::Zero();
+  ArmController controller;
+  Eigen::Vector2d tau = Eigen::Vector2d::Zero();
   std::size_t i = 0;
   for (auto _ : state) {
-    const std::size_t k = i++ & (count - 1);
-    const Eigen::Vector2d measured = in.theta[k] + 0.0 * tau;
-    const Eigen::Vector2d& e1 = observers[0].update(measured(0) - target(0), v(0));
-    const Eigen::Vector2d& e2 = observers[1].update(measured(1) - target(1), v(1));
-    v = Eigen::Vector2d(law(e1), law(e2));
-    const Eigen::Vector2d theta(e1(0) + target(0), e2(0) + target(1)), theta_dot(e1(1), e2(1));
-    tau = feedback_linearization_torque_fast(p, theta, theta_dot, v, CoriolisModel::EulerLagrange);
+    tau = controller.step(in.theta[i++ & (count - 1)] + 0.0 * tau);
     benchmark::DoNotOptimize(tau);
   }
   state.SetItemsProcessed(state.iterations());

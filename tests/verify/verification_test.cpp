@@ -50,6 +50,20 @@ TEST(Verification, PaperLawPassesEveryCheck) {
     EXPECT_TRUE(passed.count(name)) << name;
 }
 
+TEST(Verification, AsymmetricBoundsAndAnOddMeshPassEveryCheck) {
+  // With v in [−2, 0.5] the rest-to-rest switch is no longer at T/2 and joint 2 brakes at 0.5, so
+  // it enters the arrival band 2 ms early; with N = 51 no uniform node lies on a switch. The meshes
+  // follow the switch the independent method finds, and the arm's tolerance the braking bound.
+  VerificationOptions o;
+  o.bounds = {-2.0, 0.5};
+  o.hermite_simpson_intervals = 51;
+  o.torque_budget = false;
+  const VerificationReport r = verify(o);
+  EXPECT_EQ(r.verdict, CheckStatus::Pass);
+  for (const std::string& name : named(r, CheckStatus::Fail)) ADD_FAILURE() << name;
+  for (const std::string& name : named(r, CheckStatus::Unverified)) ADD_FAILURE() << "unverified: " << name;
+}
+
 TEST(Verification, ScaledCurveFailsOnTimeSwitchesAndHjb) {
   // Switching on x1 + 1.3·½x2|x2| = 0 reaches the true curve late and slides along it.
   const VerificationReport r = run("scaled-curve");

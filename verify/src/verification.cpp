@@ -396,11 +396,14 @@ VerificationReport verify(const VerificationOptions& o) {
     auto& checks = jv.checks;
 
     const JointOutcome& joint = arm.joints[static_cast<std::size_t>(i)];
-    const double tol_arm = 1e-3 + 5.0 * o.arm_sample_period;
+    // The band |ė| ≤ velocity tolerance is entered that tolerance / |u| early on the last arc,
+    // u the bound it brakes with (1 ms at |v| = 1; 2 ms braking at 0.5), plus a few samples.
+    const double tol_arm = sim.tolerance.velocity / std::abs(plan.second_control) + 5.0 * o.arm_sample_period;
     checks.push_back(make_check(
         "time.closed_loop_arm", joint.arrival_time && std::abs(*joint.arrival_time - T) <= tol_arm,
         joint.arrival_time ? *joint.arrival_time - T : nan, tol_arm,
-        "the arrival band is entered velocity_tolerance/U = 1 ms early, plus a few samples",
+        "the arrival band is entered velocity_tolerance/|u| early on the last arc (1 ms at |v| = 1), plus a "
+        "few samples",
         joint.arrival_time ? text("arrives at %.6f s", *joint.arrival_time) : "never arrives within the horizon"));
     const bool arm_one = joint.switch_times.size() == 1;
     checks.push_back(make_check("switch.closed_loop_arm",
@@ -413,9 +416,21 @@ VerificationReport verify(const VerificationOptions& o) {
     checks.insert(checks.end(), state_checks.begin(), state_checks.end());
 
     // 6. The full arm by collocation, this joint's problem.
+    // Its mesh has a node on the joint's switch as the independent method finds it on the double
+    // integrator (the arm's θ̈ᵢ is that double integrator's control), so odd N and asymmetric
+    // bounds keep the node-on-switch accuracy too.
     const Problem arm_problem = arm_acceleration_problem(o.arm_case, o.bounds, i == 0 ? ArmJoints::Joint1 : ArmJoints::Joint2);
-    const SolveResult ar = solve_with_ipopt(
-        Transcription(arm_problem, MeshOptions{CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, {}}));
+    DoubleIntegratorProblemOptions joint_problem;
+    joint_problem.start = jv.initial_state;
+    joint_problem.bounds = o.bounds;
+    const SwitchingTimeResult joint_switch = solve_switching_times(double_integrator_problem(joint_problem));
+    std::optional<double> arm_switch_fraction;
+    if (joint_switch.converged && joint_switch.switch_times.size() == 1) {
+      const double f = joint_switch.switch_times[0] / joint_switch.final_time;
+      if (f > 1e-9 && f < 1.0 - 1e-9) arm_switch_fraction = f;
+    }
+    const SolveResult ar = solve_with_ipopt(Transcription(
+        arm_problem, aligned_mesh(CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, arm_switch_fraction)));
     if (ar.converged()) {
       checks.push_back(make_check("arm.collocation", std::abs(ar.final_time - T) <= 1e-5, ar.final_time - T, 1e-5,
                                   "Hermite–Simpson with the switch on a node, as for the double integrator",
