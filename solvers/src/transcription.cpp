@@ -311,19 +311,15 @@ void Transcription::hessian_values(const double* z, double objective_factor,
   const bool cost = problem_.bounds.running_cost_weight != 0.0 && problem_.functions->has_running_cost();
   const double w = problem_.bounds.running_cost_weight;
   const std::size_t defects = blocks_.size() * n;
-  std::vector<double> f(n), jf(n * nz), c(std::max<std::size_t>(1, nc)), jc(std::max<std::size_t>(1, nc * nz)),
-      g(nz), h(nz * (nz + 1) / 2);
+  std::vector<double> jf(n * nz), g(nz), h(nz * (nz + 1) / 2);
   std::size_t k = 0;
   for (std::size_t p = 0; p < points; ++p) {
     const double wcost = cost ? objective_factor * w * tf * quadrature_[p] : 0.0;
     problem_.functions->weighted_hessian(z + p * nz, wf.data() + p * n,
                                          nc > 0 ? multipliers + defects + p * nc : nullptr, wcost,
-                                         h.data());
+                                         h.data(), jf.data(), g.data());
     std::copy(h.begin(), h.end(), values + k);
     k += h.size();
-    double ignored = 0.0;
-    problem_.functions->first_derivatives(z + p * nz, f.data(), jf.data(), c.data(), jc.data(),
-                                          &ignored, g.data());
     for (std::size_t j = 0; j < nz; ++j) {
       double cross = 0.0;
       for (std::size_t i = 0; i < n; ++i) cross += jf[i * nz + j] * mu_f[p * n + i];

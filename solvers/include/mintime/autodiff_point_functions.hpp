@@ -105,7 +105,7 @@ class AutoDiffPointFunctions final : public PointFunctions {
   }
 
   void weighted_hessian(const double* z, const double* wf, const double* wc, double wcost,
-                        double* hessian) const override {
+                        double* hessian, double* jf, double* gcost) const override {
     using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, nz, 1>>;
     using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, nz, 1>>;
     Eigen::Matrix<Outer, nz, 1> zz;
@@ -121,6 +121,10 @@ class AutoDiffPointFunctions final : public PointFunctions {
     int k = 0;
     for (int r = 0; r < nz; ++r)
       for (int col = 0; col <= r; ++col) hessian[k++] = second_derivative(sum, r, col);
+    // The inner derivatives of the outputs are the first derivatives.
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < nz; ++j) jf[i * nz + j] = derivative(out.f(i).value(), j);
+    for (int j = 0; j < nz; ++j) gcost[j] = derivative(out.cost.value(), j);
   }
 
  private:

@@ -66,9 +66,11 @@ class PointFunctions {
   /// Values and first derivatives: jf (n × nz), jc (nc × nz), gcost (nz).
   virtual void first_derivatives(const double* z, double* f, double* jf, double* c, double* jc,
                                  double* cost, double* gcost) const = 0;
-  /// Lower triangle of Σ wf_i ∇²f_i + Σ wc_j ∇²c_j + wcost ∇²L at z.
+  /// Lower triangle of Σ wf_i ∇²f_i + Σ wc_j ∇²c_j + wcost ∇²L at z; also jf (n × nz) and gcost
+  /// (nz), which second-order automatic differentiation computes on the way (the transcription's
+  /// Hessian needs them for its tf cross terms).
   virtual void weighted_hessian(const double* z, const double* wf, const double* wc, double wcost,
-                                double* hessian) const = 0;
+                                double* hessian, double* jf, double* gcost) const = 0;
 };
 
 /// A trajectory to start from: states and controls at increasing times from 0 to final_time,
