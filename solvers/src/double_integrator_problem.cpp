@@ -18,6 +18,7 @@ Problem double_integrator_problem(const DoubleIntegratorProblemOptions& o) {
   b.final_time_guess = o.final_time_guess;
   b.final_time_max = o.final_time_max;
   Problem p = make_problem("double-integrator", DoubleIntegratorModel{}, std::move(b));
+  p.linear_dynamics = true;  // ẋ = (x2, u)
   validate(p);
   return p;
 }

@@ -1,6 +1,8 @@
 #include "mintime/ipopt_solver.hpp"
 
 #include <IpIpoptApplication.hpp>
+
+#include <algorithm>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
@@ -255,6 +257,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o)
   opts.SetStringValue("hessian_approximation", "exact");
   opts.SetStringValue("mu_strategy", o.mu_strategy == MuStrategy::Adaptive ? "adaptive" : "monotone");
   if (o.max_restoration_iterations >= 0) opts.SetIntegerValue("max_resto_iter", o.max_restoration_iterations);
+  if (o.mehrotra) opts.SetStringValue("mehrotra_algorithm", "yes");
   if (o.check_derivatives) {
     opts.SetStringValue("derivative_test", "second-order");
     opts.SetNumericValue("derivative_test_tol", o.derivative_test_tolerance);
@@ -275,11 +278,24 @@ int iteration_count(Ipopt::IpoptApplication& app) {
 
 SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess) {
   if (o.start == StartStrategy::DirectThenFeasibleFirst) {
+    int extra_iterations = 0;  // of a failed Mehrotra attempt
+    double extra_seconds = 0.0;
     IpoptOptions direct = o, feasible = o;
     direct.start = StartStrategy::Direct;
     direct.max_restoration_iterations = 0;
     feasible.start = StartStrategy::FeasibleFirst;
+    if (t.problem().linear_dynamics && o.mehrotra_iterations > 0 && !o.mehrotra) {
+      IpoptOptions m = direct;
+      m.mehrotra = true;
+      m.max_iterations = std::min(o.max_iterations, o.mehrotra_iterations);
+      SolveResult r = solve_with_ipopt(t, m, guess);
+      if (r.converged()) return r;
+      extra_iterations += r.iterations;
+      extra_seconds += r.solve_seconds;
+    }
     SolveResult first = solve_with_ipopt(t, direct, guess);
+    first.iterations += extra_iterations;
+    first.solve_seconds += extra_seconds;
     if (first.converged()) return first;
     // A direct attempt with the monotone barrier update before the feasibility phase: where the
     // adaptive one stalls (Hermite–Simpson double integrator at N = 100 and 200: 61 and 65

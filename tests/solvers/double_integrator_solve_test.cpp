@@ -121,3 +121,31 @@ TEST(DoubleIntegratorSolve, NonUniformMeshAndSuppliedGuess) {
 
 }  // namespace
 }  // namespace mintime
+
+namespace mintime {
+namespace {
+
+TEST(DoubleIntegratorSolve, LinearDynamicsCanTakeACappedMehrotraAttemptFirst) {
+  // The double integrator is flagged linear, so with mehrotra_iterations > 0 the default start
+  // tries Mehrotra's predictor–corrector first: 7 iterations from (π, 0) at N = 100 and 200 (both
+  // methods), against 13 to 27 without it; the optimum is the same to the NLP tolerance.
+  DoubleIntegratorProblemOptions o;
+  o.start = {std::numbers::pi, 0.0};
+  const Problem p = double_integrator_problem(o);
+  EXPECT_TRUE(p.linear_dynamics);
+  for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson})
+    for (const int n : {100, 200}) {
+      const Transcription t(p, MeshOptions{method, n, {}});
+      IpoptOptions mehrotra;
+      mehrotra.mehrotra_iterations = 15;
+      const SolveResult with = solve_with_ipopt(t, mehrotra);
+      const SolveResult without = solve_with_ipopt(t);
+      ASSERT_TRUE(with.converged() && without.converged()) << with.solver_status << " " << without.solver_status;
+      EXPECT_LE(with.iterations, 10) << to_string(method) << " N = " << n;
+      EXPECT_GT(without.iterations, with.iterations) << to_string(method) << " N = " << n;
+      EXPECT_NEAR(with.final_time, without.final_time, 1e-8);
+    }
+}
+
+}  // namespace
+}  // namespace mintime

@@ -172,7 +172,7 @@ class AutoDiffPointFunctions final : public PointFunctions {
 template <DynamicsModel M>
 Problem make_problem(std::string name, M model, ProblemBounds bounds) {
   return Problem{std::move(name), std::make_shared<AutoDiffPointFunctions<M>>(std::move(model)),
-                 std::move(bounds), {}};
+                 std::move(bounds), {}, false};
 }
 
 }  // namespace mintime

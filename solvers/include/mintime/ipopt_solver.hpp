@@ -25,7 +25,8 @@ enum class MuStrategy { Monotone, Adaptive };
 /// FeasibleFirst converged from all, at about three times the iterations (docs/solvers.md).
 /// DirectThenFeasibleFirst, the default, tries Direct without Ipopt's restoration phase (which
 /// took 19 s at N = 400 to end in local infeasibility), then, if mu_strategy is Adaptive, Direct
-/// again with the monotone update, and falls back on FeasibleFirst.
+/// again with the monotone update, and falls back on FeasibleFirst; with mehrotra_iterations > 0,
+/// problems with linear dynamics get a capped Mehrotra attempt before all of these.
 enum class StartStrategy { Direct, FeasibleFirst, DirectThenFeasibleFirst };
 
 /// Typed Ipopt options; each maps to the Ipopt option of the same name.
@@ -43,6 +44,13 @@ struct IpoptOptions {
   double derivative_test_tolerance = 1e-4;  ///< derivative_test_tol
   StartStrategy start = StartStrategy::DirectThenFeasibleFirst;
   int max_restoration_iterations = -1;  ///< max_resto_iter; −1 keeps Ipopt's default
+  bool mehrotra = false;              ///< mehrotra_algorithm
+  /// DirectThenFeasibleFirst on a problem with linear_dynamics: a first attempt with Mehrotra's
+  /// predictor–corrector of at most this many iterations (0: none, the default). It takes the
+  /// rest-to-rest double integrator in 7 iterations against adaptive mu's 17 (40 → 16 ms at
+  /// N = 200), but converged within 15 from only 68 of 120 sweep states, so a default sweep took
+  /// 66 s instead of 55 s with it (docs/solvers.md); a choice for rest-to-rest work, not a default.
+  int mehrotra_iterations = 0;
   double final_time_growth = 2.0;     ///< FeasibleFirst: tf factor after an infeasible phase 1
   int final_time_growth_steps = 12;   ///< FeasibleFirst: at most this many growths (capped at tf_max)
   std::string output_file;            ///< output_file (Ipopt's log), empty for none

@@ -90,6 +90,10 @@ struct Problem {
   /// Optional: the problem's own starting trajectory for a given tf, used by the default guess
   /// instead of plain linear interpolation (e.g. the arm's torques from inverse dynamics).
   std::function<TrajectoryGuess(double final_time)> guess;
+  /// True when f(x, u) is linear in (x, u) and there are no path constraints, so that the NLP's
+  /// only nonlinearity is tf·f: the solver may then try Mehrotra's predictor–corrector first
+  /// (IpoptOptions::mehrotra_iterations).
+  bool linear_dynamics = false;
   /// n, m, nc.
   [[nodiscard]] int state_count() const { return functions->state_count(); }
   [[nodiscard]] int control_count() const { return functions->control_count(); }
