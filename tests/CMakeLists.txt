@@ -38,3 +38,8 @@ target_link_libraries(mintime_verify_tests PRIVATE mintime::verify GTest::gtest_
 target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>")
 add_dependencies(mintime_verify_tests mintime)
 gtest_discover_tests(mintime_verify_tests DISCOVERY_TIMEOUT 60)
+
+# The installed package works from another project (find_package(mintime), link, run).
+add_test(NAME Install.ConsumerFindsLinksAndRuns
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
