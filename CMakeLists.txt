@@ -28,6 +28,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Before the subdirectories: their INSTALL_INTERFACE include directories use
+# CMAKE_INSTALL_INCLUDEDIR, which is empty on a first configure until this runs.
+include(GNUInstallDirs)
+
 add_subdirectory(lib)
 add_subdirectory(solvers)
 add_subdirectory(verify)
@@ -42,7 +46,6 @@ if(MINTIME_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS mintime_core mintime_solvers mintime_verify mintime EXPORT mintimeTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
