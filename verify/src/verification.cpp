@@ -94,6 +94,15 @@ MeshOptions aligned_mesh(CollocationMethod method, int n, std::optional<double> 
 }
 
 // The widest mesh interval (between nodes; Hermite–Simpson midpoints are not nodes).
+// Where the independent method puts the one switch, as a fraction of its tf: the node the
+// collocation meshes align with. None when it did not converge or found no switch inside (0, tf).
+std::optional<double> mesh_switch_fraction(const SwitchingTimeResult& independent) {
+  if (!independent.converged || independent.switch_times.size() != 1) return std::nullopt;
+  const double f = independent.switch_times[0] / independent.final_time;
+  if (!(f > 1e-9 && f < 1.0 - 1e-9)) return std::nullopt;
+  return f;
+}
+
 double widest_interval(const SolveResult& r) {
   double widest = 0.0, last = r.times(0);
   for (Eigen::Index k = 1; k < r.times.size(); ++k) {
@@ -180,11 +189,7 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
     all_unverified("no switch from the independent method to put a mesh node on (" + independent.status + ")");
     return;
   }
-  std::optional<double> switch_fraction;
-  if (independent.switch_times.size() == 1) {
-    const double f = independent.switch_times[0] / independent.final_time;
-    if (f > 1e-9 && f < 1.0 - 1e-9) switch_fraction = f;
-  }
+  const std::optional<double> switch_fraction = mesh_switch_fraction(independent);
   // A start from above the optimal tf is feasible-side and converges best (measured: from (0, 0.4)
   // at N = 400, tf guess 1.0·T ends at Ipopt's "acceptable level", 1.5·T solves in 31 iterations);
   // the next guesses are tried only if a solve did not converge.
@@ -302,7 +307,15 @@ std::string to_string(CheckStatus status) {
   return "unverified";
 }
 
-std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOptions& o) {
+namespace {
+
+// The checks of one state, and the switch fraction its collocation meshes were aligned with.
+struct StateVerification {
+  std::vector<Check> checks;
+  std::optional<double> switch_fraction;
+};
+
+StateVerification verify_state_details(const Eigen::Vector2d& x0, const VerificationOptions& o) {
   validate(o.bounds, "bounds.");
   require_finite("x0[0]", x0(0));
   require_finite("x0[1]", x0(1));
@@ -359,7 +372,13 @@ std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOpt
 
   // 1–3 by collocation: time, switch, costates and the Hamiltonian.
   add_collocation_checks(x0, o, T, closed_switch, st, checks);
-  return checks;
+  return {std::move(checks), mesh_switch_fraction(st)};
+}
+
+}  // namespace
+
+std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOptions& o) {
+  return verify_state_details(x0, o).checks;
 }
 
 VerificationReport verify(const VerificationOptions& o) {
@@ -412,25 +431,16 @@ VerificationReport verify(const VerificationOptions& o) {
                                 "two sample periods", std::to_string(joint.switch_times.size()) + " switch(es)"));
 
     // Closed loop on the double integrator, collocation, costates, the independent method.
-    const std::vector<Check> state_checks = verify_state(jv.initial_state, o);
-    checks.insert(checks.end(), state_checks.begin(), state_checks.end());
+    const StateVerification state = verify_state_details(jv.initial_state, o);
+    checks.insert(checks.end(), state.checks.begin(), state.checks.end());
 
     // 6. The full arm by collocation, this joint's problem.
     // Its mesh has a node on the joint's switch as the independent method finds it on the double
     // integrator (the arm's θ̈ᵢ is that double integrator's control), so odd N and asymmetric
     // bounds keep the node-on-switch accuracy too.
     const Problem arm_problem = arm_acceleration_problem(o.arm_case, o.bounds, i == 0 ? ArmJoints::Joint1 : ArmJoints::Joint2);
-    DoubleIntegratorProblemOptions joint_problem;
-    joint_problem.start = jv.initial_state;
-    joint_problem.bounds = o.bounds;
-    const SwitchingTimeResult joint_switch = solve_switching_times(double_integrator_problem(joint_problem));
-    std::optional<double> arm_switch_fraction;
-    if (joint_switch.converged && joint_switch.switch_times.size() == 1) {
-      const double f = joint_switch.switch_times[0] / joint_switch.final_time;
-      if (f > 1e-9 && f < 1.0 - 1e-9) arm_switch_fraction = f;
-    }
     const SolveResult ar = solve_with_ipopt(Transcription(
-        arm_problem, aligned_mesh(CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, arm_switch_fraction)));
+        arm_problem, aligned_mesh(CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, state.switch_fraction)));
     if (ar.converged()) {
       checks.push_back(make_check("arm.collocation", std::abs(ar.final_time - T) <= 1e-5, ar.final_time - T, 1e-5,
                                   "Hermite–Simpson with the switch on a node, as for the double integrator",
