@@ -278,44 +278,44 @@ int iteration_count(Ipopt::IpoptApplication& app) {
 
 SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess) {
   if (o.start == StartStrategy::DirectThenFeasibleFirst) {
-    int extra_iterations = 0;  // of a failed Mehrotra attempt
-    double extra_seconds = 0.0;
-    IpoptOptions direct = o, feasible = o;
+    // The attempts in order, each only when none before it converged; iterations and seconds add
+    // up, and a failed plain direct attempt's status is kept in direct_attempt_status.
+    IpoptOptions direct = o;
     direct.start = StartStrategy::Direct;
     direct.max_restoration_iterations = 0;
-    feasible.start = StartStrategy::FeasibleFirst;
+    std::vector<IpoptOptions> attempts;
     if (t.problem().linear_dynamics && o.mehrotra_iterations > 0 && !o.mehrotra) {
-      IpoptOptions m = direct;
-      m.mehrotra = true;
-      m.max_iterations = std::min(o.max_iterations, o.mehrotra_iterations);
-      SolveResult r = solve_with_ipopt(t, m, guess);
-      if (r.converged()) return r;
-      extra_iterations += r.iterations;
-      extra_seconds += r.solve_seconds;
+      IpoptOptions mehrotra = direct;
+      mehrotra.mehrotra = true;
+      mehrotra.max_iterations = std::min(o.max_iterations, o.mehrotra_iterations);
+      attempts.push_back(mehrotra);
     }
-    SolveResult first = solve_with_ipopt(t, direct, guess);
-    first.iterations += extra_iterations;
-    first.solve_seconds += extra_seconds;
-    if (first.converged()) return first;
-    // A direct attempt with the monotone barrier update before the feasibility phase: where the
-    // adaptive one stalls (Hermite–Simpson double integrator at N = 100 and 200: 61 and 65
-    // iterations through the feasibility phase), monotone converges directly in 20.
+    const std::size_t plain_direct = attempts.size();
+    attempts.push_back(direct);
+    // Direct with the monotone barrier update before the feasibility phase: where the adaptive
+    // one stalls (Hermite–Simpson double integrator at N = 100 and 200: 61 and 65 iterations
+    // through the feasibility phase), monotone converges directly in 20.
     if (o.mu_strategy == MuStrategy::Adaptive) {
       IpoptOptions monotone = direct;
       monotone.mu_strategy = MuStrategy::Monotone;
-      SolveResult retry = solve_with_ipopt(t, monotone, guess);
-      retry.iterations += first.iterations;
-      retry.solve_seconds += first.solve_seconds;
-      retry.direct_attempt_status = first.solver_status;
-      if (retry.converged()) return retry;
-      first.iterations = retry.iterations;
-      first.solve_seconds = retry.solve_seconds;
+      attempts.push_back(monotone);
     }
-    SolveResult second = solve_with_ipopt(t, feasible, std::move(guess));
-    second.iterations += first.iterations;
-    second.solve_seconds += first.solve_seconds;
-    second.direct_attempt_status = first.solver_status;
-    return second;
+    IpoptOptions feasible = o;
+    feasible.start = StartStrategy::FeasibleFirst;
+    attempts.push_back(feasible);
+    int spent_iterations = 0;
+    double spent_seconds = 0.0;
+    std::string direct_status;
+    for (std::size_t k = 0;; ++k) {
+      SolveResult r = solve_with_ipopt(t, attempts[k], guess);
+      r.iterations += spent_iterations;
+      r.solve_seconds += spent_seconds;
+      r.direct_attempt_status = direct_status;
+      if (r.converged() || k + 1 == attempts.size()) return r;
+      spent_iterations = r.iterations;
+      spent_seconds = r.solve_seconds;
+      if (k == plain_direct) direct_status = r.solver_status;
+    }
   }
   if (guess.empty()) guess = t.default_guess();
   if (guess.size() != static_cast<std::size_t>(t.variable_count()))
