@@ -16,7 +16,7 @@ int finish_sweep(const std::string& csv, const std::string& directory, bool plot
   std::filesystem::create_directories(directory);
   const std::string path = (std::filesystem::path(directory) / "sweep.csv").string();
   write_file_atomically(path, csv);
-  if (plot) write_sweep_heat_maps(path, directory);
+  if (plot) write_sweep_heat_maps(csv, path, directory);
   const SweepSummary s = summarize_sweep_csv(csv);
   if (json) {
     std::cout << nlohmann::json{{"command", what},

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -321,12 +320,10 @@ SweepSummary summarize_sweep_csv(const std::string& csv) {
   return s;
 }
 
-void write_sweep_heat_maps(const std::string& csv_path, const std::string& directory) {
-  // Cell half-widths from the distinct grid coordinates in the file.
-  std::ifstream in(csv_path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::vector<std::string> lines = lines_of(text.str());
+void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path,
+                           const std::string& directory) {
+  // Cell half-widths from the distinct grid coordinates of the sweep.
+  const std::vector<std::string> lines = lines_of(csv);
   std::set<double> x1s, x2s;
   for (std::size_t k = 2; k < lines.size(); ++k) {
     const std::vector<std::string> f = split(lines[k], ',');
