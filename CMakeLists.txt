@@ -31,6 +31,7 @@ find_package(Threads REQUIRED)
 # Before the subdirectories: their INSTALL_INTERFACE include directories use
 # CMAKE_INSTALL_INCLUDEDIR, which is empty on a first configure until this runs.
 include(GNUInstallDirs)
+include(cmake/mintime_add_library.cmake)
 
 add_subdirectory(lib)
 add_subdirectory(solvers)
