@@ -21,15 +21,6 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-CheckStatus verdict_of(const std::vector<Check>& checks) {
-  CheckStatus v = CheckStatus::Pass;
-  for (const Check& c : checks) {
-    if (c.status == CheckStatus::Fail) return CheckStatus::Fail;
-    if (c.status == CheckStatus::Unverified) v = CheckStatus::Unverified;
-  }
-  return v;
-}
-
 nlohmann::json number_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(format_value(v)); }
 
 double json_number(const nlohmann::json& j) {

@@ -482,17 +482,19 @@ VerificationReport verify(const VerificationOptions& o) {
     }
   }
 
-  bool any_fail = false, any_unverified = false;
-  const auto visit = [&](const std::vector<Check>& checks) {
-    for (const Check& c : checks) {
-      any_fail |= c.status == CheckStatus::Fail;
-      any_unverified |= c.status == CheckStatus::Unverified;
-    }
-  };
-  for (const auto& j : report.joints) visit(j.checks);
-  visit(report.shared_checks);
-  report.verdict = any_fail ? CheckStatus::Fail : any_unverified ? CheckStatus::Unverified : CheckStatus::Pass;
+  std::vector<Check> all = report.shared_checks;
+  for (const auto& j : report.joints) all.insert(all.end(), j.checks.begin(), j.checks.end());
+  report.verdict = verdict_of(all);
   return report;
+}
+
+CheckStatus verdict_of(const std::vector<Check>& checks) {
+  CheckStatus v = CheckStatus::Pass;
+  for (const Check& c : checks) {
+    if (c.status == CheckStatus::Fail) return CheckStatus::Fail;
+    if (c.status == CheckStatus::Unverified) v = CheckStatus::Unverified;
+  }
+  return v;
 }
 
 nlohmann::json to_json(const VerificationReport& r) {

@@ -59,6 +59,9 @@ struct VerificationReport {
   CheckStatus verdict;
 };
 
+/// fail if any check failed, else unverified if any was, else pass.
+CheckStatus verdict_of(const std::vector<Check>& checks);
+
 /// The double-integrator checks of one initial state x0 (closed loop, collocation, costates, the
 /// independent method): what a sweep repeats over the phase plane.
 std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOptions& options);
