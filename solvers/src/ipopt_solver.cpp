@@ -7,6 +7,7 @@
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 namespace mintime {
@@ -243,7 +244,17 @@ std::vector<double> control_switch_times(const SolveResult& r, int component, do
 
 namespace {
 
-Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o) {
+const char* mu_oracle_name(MuOracle oracle, bool linear_dynamics) {
+  switch (oracle) {
+    case MuOracle::Automatic: return linear_dynamics ? "probing" : "quality-function";
+    case MuOracle::QualityFunction: return "quality-function";
+    case MuOracle::Probing: return "probing";
+    case MuOracle::Loqo: return "loqo";
+  }
+  return "quality-function";
+}
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o, bool linear_dynamics) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(false);
   Ipopt::OptionsList& opts = *app->Options();
@@ -256,6 +267,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o)
   opts.SetIntegerValue("mumps_pivot_order", static_cast<int>(o.mumps_ordering));
   opts.SetStringValue("hessian_approximation", "exact");
   opts.SetStringValue("mu_strategy", o.mu_strategy == MuStrategy::Adaptive ? "adaptive" : "monotone");
+  opts.SetStringValue("mu_oracle", mu_oracle_name(o.mu_oracle, linear_dynamics));
   if (o.max_restoration_iterations >= 0) opts.SetIntegerValue("max_resto_iter", o.max_restoration_iterations);
   if (o.mehrotra) opts.SetStringValue("mehrotra_algorithm", "yes");
   if (o.check_derivatives) {
@@ -317,14 +329,17 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       if (k == plain_direct) direct_status = r.solver_status;
     }
   }
+  if (!o.options_file.empty() && !std::ifstream(o.options_file))
+    throw std::invalid_argument("options_file: cannot read '" + o.options_file + "'");
   if (guess.empty()) guess = t.default_guess();
   if (guess.size() != static_cast<std::size_t>(t.variable_count()))
     throw std::invalid_argument("guess has " + std::to_string(guess.size()) + " values, the NLP " +
                                 std::to_string(t.variable_count()));
   SolveResult result;
   result.method = t.method();
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o);
-  const Ipopt::ApplicationReturnStatus init = app->Initialize();
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o, t.problem().linear_dynamics);
+  // An empty name reads no file: Ipopt's default would read ./ipopt.opt.
+  const Ipopt::ApplicationReturnStatus init = app->Initialize(o.options_file);
   if (init != Ipopt::Solve_Succeeded) {
     result.solver_status = status_name(init);
     return result;

@@ -2,8 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <stdlib.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "mintime/double_integrator.hpp"
 #include "mintime/double_integrator_problem.hpp"
@@ -128,7 +134,8 @@ namespace {
 TEST(DoubleIntegratorSolve, LinearDynamicsCanTakeACappedMehrotraAttemptFirst) {
   // The double integrator is flagged linear, so with mehrotra_iterations > 0 the default start
   // tries Mehrotra's predictor–corrector first: 7 iterations from (π, 0) at N = 100 and 200 (both
-  // methods), against 13 to 27 without it; the optimum is the same to the NLP tolerance.
+  // methods), against 10 or 11 without it (adaptive mu, probing oracle); the optimum is the same
+  // to the NLP tolerance.
   DoubleIntegratorProblemOptions o;
   o.start = {std::numbers::pi, 0.0};
   const Problem p = double_integrator_problem(o);
@@ -145,6 +152,75 @@ TEST(DoubleIntegratorSolve, LinearDynamicsCanTakeACappedMehrotraAttemptFirst) {
       EXPECT_GT(without.iterations, with.iterations) << to_string(method) << " N = " << n;
       EXPECT_NEAR(with.final_time, without.final_time, 1e-8);
     }
+}
+
+TEST(DoubleIntegratorSolve, AutomaticMuOracleIsProbingForLinearDynamics) {
+  // Automatic picks the probing oracle for problems flagged linear_dynamics: the same iterates as
+  // asking for Probing, and fewer iterations than Ipopt's default quality function (from (π, 0):
+  // 11 against 17 trapezoidal, 11 against 27 Hermite–Simpson at N = 200), to the same optimum.
+  DoubleIntegratorProblemOptions o;
+  o.start = {std::numbers::pi, 0.0};
+  for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
+    const Transcription t(double_integrator_problem(o), MeshOptions{method, 200, {}});
+    IpoptOptions probing, quality;
+    probing.mu_oracle = MuOracle::Probing;
+    quality.mu_oracle = MuOracle::QualityFunction;
+    const SolveResult automatic = solve_with_ipopt(t);
+    const SolveResult p = solve_with_ipopt(t, probing);
+    const SolveResult q = solve_with_ipopt(t, quality);
+    ASSERT_TRUE(automatic.converged() && p.converged() && q.converged()) << to_string(method);
+    EXPECT_EQ(automatic.iterations, p.iterations) << to_string(method);
+    EXPECT_EQ(automatic.final_time, p.final_time) << to_string(method);
+    EXPECT_LT(p.iterations, q.iterations) << to_string(method);
+    EXPECT_NEAR(p.final_time, q.final_time, 1e-8) << to_string(method);
+  }
+}
+
+// A file in a fresh temporary folder, removed with it.
+struct TemporaryFolder {
+  std::filesystem::path path;
+  TemporaryFolder() {
+    std::string name = (std::filesystem::temp_directory_path() / "mintime-ipopt-XXXXXX").string();
+    if (mkdtemp(name.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path = name;
+  }
+  ~TemporaryFolder() { std::filesystem::remove_all(path); }
+};
+
+TEST(DoubleIntegratorSolve, AnOptionsFileIsReadAndItsValuesWin) {
+  // max_iter 0 in the file overrides IpoptOptions::max_iterations: the solve stops at the guess.
+  const TemporaryFolder folder;
+  const std::filesystem::path file = folder.path / "options.txt";
+  std::ofstream(file) << "max_iter 0\n";
+  IpoptOptions o;
+  o.start = StartStrategy::Direct;
+  o.options_file = file.string();
+  const Transcription t(double_integrator_problem(from(pi, 0.0)), MeshOptions{CollocationMethod::Trapezoidal, 20, {}});
+  const SolveResult r = solve_with_ipopt(t, o);
+  EXPECT_FALSE(r.converged());
+  EXPECT_EQ(r.iterations, 0);
+  o.options_file = (folder.path / "missing.txt").string();
+  EXPECT_THROW(
+      {
+        try {
+          solve_with_ipopt(t, o);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("options_file"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::invalid_argument);
+}
+
+TEST(DoubleIntegratorSolve, AnIpoptOptInTheWorkingFolderIsIgnored) {
+  // Ipopt's own default reads ./ipopt.opt; a solve must not depend on the folder it runs in.
+  const TemporaryFolder folder;
+  std::ofstream(folder.path / "ipopt.opt") << "max_iter 0\n";
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(folder.path);
+  const SolveResult r = solve(from(pi, 0.0), CollocationMethod::Trapezoidal, 20);
+  std::filesystem::current_path(before);
+  EXPECT_TRUE(r.converged()) << r.solver_status;
 }
 
 }  // namespace

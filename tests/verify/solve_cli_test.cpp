@@ -76,11 +76,21 @@ TEST(SolveCli, BadInputExitsTwoNamingTheOption) {
                        Case{"--tf-guess 1,abc", "--tf-guess"}, Case{"--problem bogus", "--problem"},
                        Case{"--x1 nan", "--x1"}, Case{"--v-max 0", "--v-max"},
                        Case{"--problem arm-torque --tau1-max -5", "--tau1-max"},
-                       Case{"--problem arm-torque --m2 0", "--m2"}, Case{"--tf-guess 200", "--tf-guess"}}) {
+                       Case{"--problem arm-torque --m2 0", "--m2"}, Case{"--tf-guess 200", "--tf-guess"},
+                       Case{"--mu-oracle fastest", "--mu-oracle"},
+                       Case{"--ipopt-options /nonexistent/ipopt.opt", "--ipopt-options"}}) {
     const Outcome r = mintime(std::string("solve ") + c.arguments);
     EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
     EXPECT_NE(r.err.find(c.field), std::string::npos) << c.arguments << "\n" << r.err;
   }
+}
+
+TEST(SolveCli, IpoptOptionsFileReachesIpopt) {
+  // max_iter 0 from the file: the solve stops at its guess and exits 3 (not converged).
+  const auto file = scratch_dir() / "ipopt-options.txt";
+  std::ofstream(file) << "max_iter 0\n";
+  EXPECT_EQ(mintime("solve --intervals 20 --start direct --ipopt-options '" + file.string() + "'").status, 3);
+  EXPECT_EQ(mintime("solve --intervals 20 --mu-oracle quality-function").status, 0);
 }
 
 }  // namespace

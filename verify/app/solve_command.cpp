@@ -37,6 +37,7 @@ struct SolveArguments {
   IpoptOptions ipopt;
   std::string mumps_ordering = "amd";
   std::string mu_strategy = "adaptive";
+  std::string mu_oracle = "automatic";
   std::string start = "direct-then-feasible";
   bool json = false;
   std::string csv;
@@ -106,6 +107,10 @@ int run_solve(SolveArguments a) {
                            : a.mumps_ordering == "scotch" ? MumpsOrdering::Scotch
                                                           : MumpsOrdering::Automatic;
   a.ipopt.mu_strategy = a.mu_strategy == "monotone" ? MuStrategy::Monotone : MuStrategy::Adaptive;
+  a.ipopt.mu_oracle = a.mu_oracle == "quality-function" ? MuOracle::QualityFunction
+                      : a.mu_oracle == "probing"        ? MuOracle::Probing
+                      : a.mu_oracle == "loqo"           ? MuOracle::Loqo
+                                                        : MuOracle::Automatic;
   a.ipopt.start = a.start == "direct" ? StartStrategy::Direct
                   : a.start == "feasible-first" ? StartStrategy::FeasibleFirst
                                                 : StartStrategy::DirectThenFeasibleFirst;
@@ -186,6 +191,15 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--mu-strategy", a.mu_strategy, "Ipopt mu_strategy")
       ->check(CLI::IsMember({"adaptive", "monotone"}))
       ->capture_default_str();
+  cmd->add_option("--mu-oracle", a.mu_oracle,
+                  "Ipopt mu_oracle for adaptive mu; automatic: probing for linear dynamics (the double "
+                  "integrator), quality-function otherwise")
+      ->check(CLI::IsMember({"automatic", "quality-function", "probing", "loqo"}))
+      ->capture_default_str();
+  cmd->add_option("--ipopt-options", a.ipopt.options_file,
+                  "an Ipopt options file (name value per line) read after mintime's options, so its "
+                  "values win; none by default, not even ./ipopt.opt")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--start", a.start,
                   "direct, feasible-first (fixed-tf feasibility, tf grown until feasible), or "
                   "direct then feasible-first on failure")

@@ -17,6 +17,14 @@ enum class MumpsOrdering { Amd = 0, Amf = 2, Scotch = 3, Pord = 4, Metis = 5, Qa
 /// Ipopt's barrier parameter update (mu_strategy).
 enum class MuStrategy { Monotone, Adaptive };
 
+/// How adaptive mu picks the next barrier parameter (mu_oracle). Automatic: Probing for problems
+/// flagged linear_dynamics, QualityFunction (Ipopt's default) otherwise. Probing (Mehrotra's
+/// affine-scaling probe) needs fewer KKT solves per iteration and took the double integrator at
+/// N = 200 from 17 to 11 iterations (trapezoidal) and 27 to 11 (Hermite–Simpson), but doubled the
+/// torque-limited arm's iterations and took the acceleration-bounded arm at N = 800
+/// (Hermite–Simpson) from 24 to 66 (docs/solvers.md).
+enum class MuOracle { Automatic, QualityFunction, Probing, Loqo };
+
 /// How the solve starts. Direct hands the guess to Ipopt as it is. FeasibleFirst first solves
 /// for any trajectory meeting every constraint at the guessed tf held fixed (for linear dynamics
 /// a convex problem), multiplying tf by final_time_growth while that is infeasible, then
@@ -40,6 +48,7 @@ struct IpoptOptions {
   /// mu_strategy. Adaptive converged from more starting points in fewer iterations on the
   /// double integrator (docs/solvers.md), so it is the default.
   MuStrategy mu_strategy = MuStrategy::Adaptive;
+  MuOracle mu_oracle = MuOracle::Automatic;  ///< mu_oracle (used with Adaptive)
   bool check_derivatives = false;     ///< derivative_test second-order (then check the output)
   double derivative_test_tolerance = 1e-4;  ///< derivative_test_tol
   StartStrategy start = StartStrategy::DirectThenFeasibleFirst;
@@ -54,6 +63,10 @@ struct IpoptOptions {
   double final_time_growth = 2.0;     ///< FeasibleFirst: tf factor after an infeasible phase 1
   int final_time_growth_steps = 12;   ///< FeasibleFirst: at most this many growths (capped at tf_max)
   std::string output_file;            ///< output_file (Ipopt's log), empty for none
+  /// An Ipopt options file ("name value" lines) read after the options above, so its values win;
+  /// for Ipopt options this struct does not type. Empty, the default: no file, not even an
+  /// ipopt.opt in the working directory, so a result does not depend on where a solve runs.
+  std::string options_file;
   int file_print_level = 5;           ///< file_print_level
 };
 
