@@ -268,6 +268,8 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o,
   opts.SetStringValue("hessian_approximation", "exact");
   opts.SetStringValue("mu_strategy", o.mu_strategy == MuStrategy::Adaptive ? "adaptive" : "monotone");
   opts.SetStringValue("mu_oracle", mu_oracle_name(o.mu_oracle, linear_dynamics));
+  opts.SetIntegerValue("min_refinement_steps", o.min_refinement_steps);
+  opts.SetNumericValue("residual_ratio_max", o.residual_ratio_max);
   if (o.max_restoration_iterations >= 0) opts.SetIntegerValue("max_resto_iter", o.max_restoration_iterations);
   if (o.mehrotra) opts.SetStringValue("mehrotra_algorithm", "yes");
   if (o.check_derivatives) {
@@ -329,6 +331,10 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       if (k == plain_direct) direct_status = r.solver_status;
     }
   }
+  if (o.min_refinement_steps < 0)
+    throw std::invalid_argument("min_refinement_steps: " + std::to_string(o.min_refinement_steps) + " is negative");
+  if (!(o.residual_ratio_max > 0.0 && o.residual_ratio_max < 1.0))
+    throw std::invalid_argument("residual_ratio_max: " + std::to_string(o.residual_ratio_max) + " is not in (0, 1)");
   if (!o.options_file.empty() && !std::ifstream(o.options_file))
     throw std::invalid_argument("options_file: cannot read '" + o.options_file + "'");
   if (guess.empty()) guess = t.default_guess();

@@ -223,5 +223,29 @@ TEST(DoubleIntegratorSolve, AnIpoptOptInTheWorkingFolderIsIgnored) {
   EXPECT_TRUE(r.converged()) << r.solver_status;
 }
 
+TEST(DoubleIntegratorSolve, LighterIterativeRefinementKeepsTheIteratesAndTheOptimum) {
+  // IpoptOptions refines a KKT solve only while its residual ratio exceeds 1e-6 (Ipopt: at least
+  // once, and down to 1e-10). MUMPS solves these systems to far better than 1e-6, so the iterates
+  // and the optimum must be those of Ipopt's defaults, to the NLP tolerance.
+  IpoptOptions ipopt_defaults;
+  ipopt_defaults.min_refinement_steps = 1;
+  ipopt_defaults.residual_ratio_max = 1e-10;
+  for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
+    const Transcription t(double_integrator_problem(from(pi, 0.0)), MeshOptions{method, 100, {}});
+    const SolveResult ours = solve_with_ipopt(t);
+    const SolveResult theirs = solve_with_ipopt(t, ipopt_defaults);
+    ASSERT_TRUE(ours.converged() && theirs.converged()) << to_string(method);
+    EXPECT_EQ(ours.iterations, theirs.iterations) << to_string(method);
+    EXPECT_NEAR(ours.final_time, theirs.final_time, 1e-10) << to_string(method);
+  }
+  IpoptOptions bad;
+  bad.residual_ratio_max = 1.5;
+  const Transcription t(double_integrator_problem(from(pi, 0.0)), MeshOptions{CollocationMethod::Trapezoidal, 10, {}});
+  EXPECT_THROW(solve_with_ipopt(t, bad), std::invalid_argument);
+  bad = {};
+  bad.min_refinement_steps = -1;
+  EXPECT_THROW(solve_with_ipopt(t, bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace mintime

@@ -49,6 +49,12 @@ struct IpoptOptions {
   /// double integrator (docs/solvers.md), so it is the default.
   MuStrategy mu_strategy = MuStrategy::Adaptive;
   MuOracle mu_oracle = MuOracle::Automatic;  ///< mu_oracle (used with Adaptive)
+  /// Iterative refinement of each KKT solve: min_refinement_steps and residual_ratio_max. Ipopt's
+  /// defaults (1 and 1e-10) refine every solve at least once; MUMPS's first solve already meets
+  /// 1e-6, and with (0, 1e-6) every benchmark problem and N took the same iterations to the same
+  /// tf (to 1e-13) with 25–40% fewer back-solves and 5–30% less time (docs/solvers.md).
+  int min_refinement_steps = 0;
+  double residual_ratio_max = 1e-6;  ///< see min_refinement_steps
   bool check_derivatives = false;     ///< derivative_test second-order (then check the output)
   double derivative_test_tolerance = 1e-4;  ///< derivative_test_tol
   StartStrategy start = StartStrategy::DirectThenFeasibleFirst;
