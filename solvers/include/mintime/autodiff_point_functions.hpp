@@ -1,7 +1,7 @@
 #pragma once
-// PointFunctions for a user's model, with derivatives from Eigen's forward-mode AutoDiff: first
-// derivatives from one pass with nz directions, the weighted Hessian from AutoDiff nested in
-// AutoDiff (forward over forward). No finite differences anywhere.
+// PointFunctions for a user's model, with derivatives by forward-mode automatic differentiation:
+// first derivatives from one pass of Eigen's AutoDiff with nz directions, the weighted Hessian
+// from one pass of SecondOrderDual (value, gradient and Hessian together). No finite differences.
 //
 // A model is a struct with
 //   static constexpr int state_count, control_count;
@@ -11,7 +11,9 @@
 //   template <class S> Eigen::Matrix<S, path_count, 1> path(x, u) const;
 //   template <class S> void dynamics_and_path(x, u, f&, c&) const;  // both at once, when they share work
 //   template <class S> S running_cost(x, u) const;
-// with x an Eigen::Matrix<S, state_count, 1> and u an Eigen::Matrix<S, control_count, 1>.
+// with x an Eigen::Matrix<S, state_count, 1> and u an Eigen::Matrix<S, control_count, 1>. S is
+// double, Eigen::AutoDiffScalar or mintime::SecondOrderDual; the functions both provide are
+// listed in second_order_dual.hpp.
 
 #include <Eigen/Core>
 #include <concepts>
@@ -19,6 +21,7 @@
 #include <utility>
 
 #include "mintime/problem.hpp"
+#include "mintime/second_order_dual.hpp"
 
 namespace mintime {
 
@@ -106,25 +109,18 @@ class AutoDiffPointFunctions final : public PointFunctions {
 
   void weighted_hessian(const double* z, const double* wf, const double* wc, double wcost,
                         double* hessian, double* jf, double* gcost) const override {
-    using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, nz, 1>>;
-    using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, nz, 1>>;
-    Eigen::Matrix<Outer, nz, 1> zz;
-    for (int i = 0; i < nz; ++i) {
-      zz(i) = Outer{Inner(z[i], nz, i)};  // derivatives zero
-      zz(i).derivatives()(i) = Inner{1.0};
-    }
-    const auto out = evaluate<Outer>(zz.template head<n>(), zz.template tail<m>());
-    Outer sum{Inner{0.0}};
-    for (int i = 0; i < n; ++i) sum += wf[i] * out.f(i);
-    for (int i = 0; i < nc; ++i) sum += wc[i] * out.c(i);
-    if (wcost != 0.0) sum += wcost * out.cost;
-    int k = 0;
-    for (int r = 0; r < nz; ++r)
-      for (int col = 0; col <= r; ++col) hessian[k++] = second_derivative(sum, r, col);
-    // The inner derivatives of the outputs are the first derivatives.
+    using Dual = SecondOrderDual<nz>;
+    Eigen::Matrix<Dual, nz, 1> zz;
+    for (int i = 0; i < nz; ++i) zz(i) = Dual::variable(z[i], i);
+    const auto out = evaluate<Dual>(zz.template head<n>(), zz.template tail<m>());
+    Dual sum = out.cost * wcost;
+    for (int i = 0; i < n; ++i) sum += out.f(i) * wf[i];
+    for (int i = 0; i < nc; ++i) sum += out.c(i) * wc[i];
+    const auto& packed = sum.packed_hessian();  // the lower triangle row by row, as PointFunctions wants
+    for (int k = 0; k < Dual::packed_size; ++k) hessian[k] = packed(k);
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < nz; ++j) jf[i * nz + j] = derivative(out.f(i).value(), j);
-    for (int j = 0; j < nz; ++j) gcost[j] = derivative(out.cost.value(), j);
+      for (int j = 0; j < nz; ++j) jf[i * nz + j] = out.f(i).gradient()(j);
+    for (int j = 0; j < nz; ++j) gcost[j] = out.cost.gradient()(j);
   }
 
  private:
@@ -156,13 +152,6 @@ class AutoDiffPointFunctions final : public PointFunctions {
   template <class AD>
   static double derivative(const AD& y, int j) {
     return y.derivatives().size() == 0 ? 0.0 : y.derivatives()(j);
-  }
-
-  template <class Outer>
-  static double second_derivative(const Outer& y, int r, int c) {
-    if (y.derivatives().size() == 0) return 0.0;
-    const auto& inner = y.derivatives()(r);
-    return inner.derivatives().size() == 0 ? 0.0 : inner.derivatives()(c);
   }
 
   M model_;

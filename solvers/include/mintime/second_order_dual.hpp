@@ -1,0 +1,254 @@
+#pragma once
+// A scalar carrying a value with its gradient and Hessian in N variables: forward-mode
+// automatic differentiation to second order in one pass (Griewank and Walther, "Evaluating
+// Derivatives", 2008, §13: univariate Taylor arithmetic, here with the full gradient and a packed
+// Hessian). It serves the weighted Hessian of the collocation points, where Eigen's AutoDiff
+// nested in itself spent 4.8 µs per arm point against 1.5 µs for this type (docs/solvers.md).
+//
+// A model's templated dynamics that compile with Eigen's AutoDiffScalar compile with this: it
+// provides the same operators and functions (abs, abs2, sqrt, exp, log, pow with a double
+// exponent, sin, cos, tan, asin, acos, atan, atan2, sinh, cosh, tanh, min, max), found by
+// argument-dependent lookup after `using std::sin;` and the like.
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace mintime {
+
+/// Value, gradient and Hessian (lower triangle, row by row) of a function of N variables.
+template <int N>
+class SecondOrderDual {
+ public:
+  static constexpr int packed_size = N * (N + 1) / 2;
+  using Gradient = Eigen::Matrix<double, N, 1>;
+  using PackedHessian = Eigen::Matrix<double, packed_size, 1>;
+
+  /// A constant: zero gradient and Hessian.
+  SecondOrderDual(double value = 0.0) : value_(value), gradient_(Gradient::Zero()), hessian_(PackedHessian::Zero()) {}
+
+  /// The variable z_index with the given value.
+  static SecondOrderDual variable(double value, int index) {
+    SecondOrderDual x(value);
+    x.gradient_(index) = 1.0;
+    return x;
+  }
+
+  /// The value.
+  [[nodiscard]] double value() const { return value_; }
+  /// ∂/∂z.
+  [[nodiscard]] const Gradient& gradient() const { return gradient_; }
+  /// ∂²/∂z_r∂z_c for c ≤ r, at index r(r + 1)/2 + c.
+  [[nodiscard]] const PackedHessian& packed_hessian() const { return hessian_; }
+  /// One entry of the Hessian, either triangle.
+  [[nodiscard]] double hessian(int r, int c) const { return r >= c ? hessian_(r * (r + 1) / 2 + c) : hessian_(c * (c + 1) / 2 + r); }
+
+  SecondOrderDual& operator+=(const SecondOrderDual& b) {
+    value_ += b.value_;
+    gradient_ += b.gradient_;
+    hessian_ += b.hessian_;
+    return *this;
+  }
+  SecondOrderDual& operator-=(const SecondOrderDual& b) {
+    value_ -= b.value_;
+    gradient_ -= b.gradient_;
+    hessian_ -= b.hessian_;
+    return *this;
+  }
+  SecondOrderDual& operator*=(const SecondOrderDual& b) { return *this = *this * b; }
+  SecondOrderDual& operator/=(const SecondOrderDual& b) { return *this = *this / b; }
+  SecondOrderDual& operator+=(double b) {
+    value_ += b;
+    return *this;
+  }
+  SecondOrderDual& operator-=(double b) {
+    value_ -= b;
+    return *this;
+  }
+  SecondOrderDual& operator*=(double b) { return *this = *this * b; }
+  SecondOrderDual& operator/=(double b) { return *this = *this * (1.0 / b); }
+
+  friend SecondOrderDual operator+(SecondOrderDual a, const SecondOrderDual& b) { return a += b; }
+  friend SecondOrderDual operator+(SecondOrderDual a, double b) { return a += b; }
+  friend SecondOrderDual operator+(double a, SecondOrderDual b) { return b += a; }
+  friend SecondOrderDual operator-(SecondOrderDual a, const SecondOrderDual& b) { return a -= b; }
+  friend SecondOrderDual operator-(SecondOrderDual a, double b) { return a -= b; }
+  friend SecondOrderDual operator-(double a, const SecondOrderDual& b) { return -b + a; }
+  friend SecondOrderDual operator+(const SecondOrderDual& a) { return a; }
+  friend SecondOrderDual operator-(const SecondOrderDual& a) {
+    SecondOrderDual r{Uninitialized{}};
+    r.value_ = -a.value_;
+    r.gradient_ = -a.gradient_;
+    r.hessian_ = -a.hessian_;
+    return r;
+  }
+  /// (ab)'' = a''b + ab'' + a'b'ᵀ + b'a'ᵀ.
+  friend SecondOrderDual operator*(const SecondOrderDual& a, const SecondOrderDual& b) {
+    SecondOrderDual r{Uninitialized{}};
+    r.value_ = a.value_ * b.value_;
+    r.gradient_ = a.gradient_ * b.value_ + b.gradient_ * a.value_;
+    r.hessian_ = a.hessian_ * b.value_ + b.hessian_ * a.value_;
+    add_symmetric_product(r.hessian_, a.gradient_, b.gradient_);
+    return r;
+  }
+  friend SecondOrderDual operator*(const SecondOrderDual& a, double b) {
+    SecondOrderDual r{Uninitialized{}};
+    r.value_ = a.value_ * b;
+    r.gradient_ = a.gradient_ * b;
+    r.hessian_ = a.hessian_ * b;
+    return r;
+  }
+  friend SecondOrderDual operator*(double a, const SecondOrderDual& b) { return b * a; }
+  friend SecondOrderDual operator/(const SecondOrderDual& a, const SecondOrderDual& b) { return a * reciprocal(b); }
+  friend SecondOrderDual operator/(const SecondOrderDual& a, double b) { return a * (1.0 / b); }
+  friend SecondOrderDual operator/(double a, const SecondOrderDual& b) { return a * reciprocal(b); }
+
+  friend bool operator==(const SecondOrderDual& a, const SecondOrderDual& b) { return a.value_ == b.value_; }
+  friend bool operator!=(const SecondOrderDual& a, const SecondOrderDual& b) { return a.value_ != b.value_; }
+  friend bool operator<(const SecondOrderDual& a, const SecondOrderDual& b) { return a.value_ < b.value_; }
+  friend bool operator<=(const SecondOrderDual& a, const SecondOrderDual& b) { return a.value_ <= b.value_; }
+  friend bool operator>(const SecondOrderDual& a, const SecondOrderDual& b) { return a.value_ > b.value_; }
+  friend bool operator>=(const SecondOrderDual& a, const SecondOrderDual& b) { return a.value_ >= b.value_; }
+
+  friend SecondOrderDual abs(const SecondOrderDual& x) { return x.value_ < 0 ? -x : x; }
+  friend SecondOrderDual abs2(const SecondOrderDual& x) { return x * x; }
+  friend SecondOrderDual sqrt(const SecondOrderDual& x) {
+    const double s = std::sqrt(x.value_);
+    return chain(x, s, 0.5 / s, -0.25 / (s * x.value_));
+  }
+  friend SecondOrderDual exp(const SecondOrderDual& x) {
+    const double e = std::exp(x.value_);
+    return chain(x, e, e, e);
+  }
+  friend SecondOrderDual log(const SecondOrderDual& x) {
+    const double i = 1.0 / x.value_;
+    return chain(x, std::log(x.value_), i, -i * i);
+  }
+  friend SecondOrderDual pow(const SecondOrderDual& x, double p) {
+    const double q = std::pow(x.value_, p - 2.0);
+    return chain(x, q * x.value_ * x.value_, p * q * x.value_, p * (p - 1.0) * q);
+  }
+  friend SecondOrderDual sin(const SecondOrderDual& x) {
+    const double s = std::sin(x.value_), c = std::cos(x.value_);
+    return chain(x, s, c, -s);
+  }
+  friend SecondOrderDual cos(const SecondOrderDual& x) {
+    const double s = std::sin(x.value_), c = std::cos(x.value_);
+    return chain(x, c, -s, -c);
+  }
+  friend SecondOrderDual tan(const SecondOrderDual& x) {
+    const double t = std::tan(x.value_), d = 1.0 + t * t;
+    return chain(x, t, d, 2.0 * t * d);
+  }
+  friend SecondOrderDual asin(const SecondOrderDual& x) {
+    const double r = 1.0 / std::sqrt(1.0 - x.value_ * x.value_);
+    return chain(x, std::asin(x.value_), r, x.value_ * r * r * r);
+  }
+  friend SecondOrderDual acos(const SecondOrderDual& x) {
+    const double r = 1.0 / std::sqrt(1.0 - x.value_ * x.value_);
+    return chain(x, std::acos(x.value_), -r, -x.value_ * r * r * r);
+  }
+  friend SecondOrderDual atan(const SecondOrderDual& x) {
+    const double d = 1.0 / (1.0 + x.value_ * x.value_);
+    return chain(x, std::atan(x.value_), d, -2.0 * x.value_ * d * d);
+  }
+  friend SecondOrderDual sinh(const SecondOrderDual& x) {
+    const double s = std::sinh(x.value_), c = std::cosh(x.value_);
+    return chain(x, s, c, s);
+  }
+  friend SecondOrderDual cosh(const SecondOrderDual& x) {
+    const double s = std::sinh(x.value_), c = std::cosh(x.value_);
+    return chain(x, c, s, c);
+  }
+  friend SecondOrderDual tanh(const SecondOrderDual& x) {
+    const double t = std::tanh(x.value_), d = 1.0 - t * t;
+    return chain(x, t, d, -2.0 * t * d);
+  }
+  /// The angle of (x, y): θ_y = x/r², θ_x = −y/r², θ_yy = −θ_xx = −2xy/r⁴, θ_xy = (y² − x²)/r⁴.
+  friend SecondOrderDual atan2(const SecondOrderDual& y, const SecondOrderDual& x) {
+    const double r2 = x.value_ * x.value_ + y.value_ * y.value_, r4 = r2 * r2;
+    const double xy = x.value_ * y.value_;
+    return chain2(y, x, std::atan2(y.value_, x.value_), x.value_ / r2, -y.value_ / r2, -2.0 * xy / r4, 2.0 * xy / r4,
+                  (y.value_ * y.value_ - x.value_ * x.value_) / r4);
+  }
+  friend SecondOrderDual min(const SecondOrderDual& a, const SecondOrderDual& b) { return b < a ? b : a; }
+  friend SecondOrderDual max(const SecondOrderDual& a, const SecondOrderDual& b) { return a < b ? b : a; }
+
+ private:
+  struct Uninitialized {};
+  explicit SecondOrderDual(Uninitialized) {}
+
+  // h += a bᵀ + b aᵀ on the lower triangle.
+  static void add_symmetric_product(PackedHessian& h, const Gradient& a, const Gradient& b) {
+    int k = 0;
+    for (int r = 0; r < N; ++r)
+      for (int c = 0; c <= r; ++c) h(k++) += a(r) * b(c) + b(r) * a(c);
+  }
+
+  // φ(x) from φ(x₀), φ'(x₀), φ''(x₀): ∇ = φ'∇x, ∇² = φ'∇²x + φ''∇x∇xᵀ.
+  static SecondOrderDual chain(const SecondOrderDual& x, double f0, double f1, double f2) {
+    SecondOrderDual r{Uninitialized{}};
+    r.value_ = f0;
+    r.gradient_ = f1 * x.gradient_;
+    r.hessian_ = f1 * x.hessian_;
+    const Gradient half = (0.5 * f2) * x.gradient_;
+    add_symmetric_product(r.hessian_, half, x.gradient_);
+    return r;
+  }
+
+  static SecondOrderDual reciprocal(const SecondOrderDual& x) {
+    const double i = 1.0 / x.value_;
+    return chain(x, i, -i * i, 2.0 * i * i * i);
+  }
+
+  // φ(a, b) from φ and its first and second partial derivatives at (a₀, b₀).
+  static SecondOrderDual chain2(const SecondOrderDual& a, const SecondOrderDual& b, double f0, double fa, double fb,
+                                double faa, double fbb, double fab) {
+    SecondOrderDual r{Uninitialized{}};
+    r.value_ = f0;
+    r.gradient_ = fa * a.gradient_ + fb * b.gradient_;
+    r.hessian_ = fa * a.hessian_ + fb * b.hessian_;
+    const Gradient mixed = (0.5 * faa) * a.gradient_ + fab * b.gradient_;
+    add_symmetric_product(r.hessian_, mixed, a.gradient_);  // faa a'a'ᵀ + fab (b'a'ᵀ + a'b'ᵀ)
+    const Gradient half_b = (0.5 * fbb) * b.gradient_;
+    add_symmetric_product(r.hessian_, half_b, b.gradient_);
+    return r;
+  }
+
+  double value_;
+  Gradient gradient_;
+  PackedHessian hessian_;
+};
+
+}  // namespace mintime
+
+namespace Eigen {
+
+/// Lets SecondOrderDual be the scalar of Eigen matrices, as AutoDiffScalar is.
+template <int N>
+struct NumTraits<mintime::SecondOrderDual<N>> : NumTraits<double> {
+  using Real = mintime::SecondOrderDual<N>;
+  using NonInteger = mintime::SecondOrderDual<N>;
+  using Nested = mintime::SecondOrderDual<N>;
+  using Literal = double;
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 1 + N + N * (N + 1) / 2,
+    AddCost = 1 + N + N * (N + 1) / 2,
+    MulCost = 3 * (1 + N + N * (N + 1) / 2)
+  };
+};
+
+/// double ⊙ SecondOrderDual and SecondOrderDual ⊙ double in Eigen expressions.
+template <int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<mintime::SecondOrderDual<N>, double, BinaryOp> {
+  using ReturnType = mintime::SecondOrderDual<N>;
+};
+template <int N, typename BinaryOp>
+struct ScalarBinaryOpTraits<double, mintime::SecondOrderDual<N>, BinaryOp> {
+  using ReturnType = mintime::SecondOrderDual<N>;
+};
+
+}  // namespace Eigen

@@ -1,0 +1,127 @@
+// SecondOrderDual against Eigen's AutoDiff nested in itself (forward over forward), an
+// independent implementation of the same derivatives: every operator and function, at random
+// points, value, gradient and Hessian equal to rounding.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <unsupported/Eigen/AutoDiff>
+#include <vector>
+
+#include "mintime/random.hpp"
+#include "mintime/second_order_dual.hpp"
+
+namespace mintime {
+namespace {
+
+constexpr int N = 3;
+using Dual = SecondOrderDual<N>;
+using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+using Nested = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, N, 1>>;
+
+// One test function per operator or function, written once for both scalar types. The
+// arguments are shifted into each function's domain (a in (0.2, 0.8) for asin and acos, b and c
+// positive for sqrt, log and pow).
+// Nested AutoDiff has no pow of its own scalar; the reference uses exp(p log x) instead.
+Dual power(const Dual& x, double p) { return pow(x, p); }
+Nested power(const Nested& x, double p) {
+  using std::exp, std::log;
+  return Nested(exp(Nested(log(x) * p)));
+}
+
+template <class S>
+std::vector<std::pair<std::string, S>> functions(const S& a, const S& b, const S& c) {
+  using std::acos, std::asin, std::atan2, std::cos, std::cosh, std::exp, std::log, std::sin, std::sinh, std::sqrt,
+      std::tan, std::tanh;
+  S compound = c;  // the compound assignments
+  compound *= 2.0;
+  compound -= a;
+  compound /= 3.0;
+  compound += b;
+  // S(…) turns AutoDiff's expression types into the scalar.
+  return {
+      {"sum and difference", S(a + b - c + 2.0 - a * 0.5)},
+      {"product", S(a * b * c)},
+      {"quotient", S(a / (b + 0.5) + 3.0 / c - b / 4.0)},
+      {"negation", S(-(a * b) + c)},
+      {"compound assignment", compound},
+      {"sqrt", S(sqrt(b * c + 1.0))},
+      {"exp", S(exp(a * b))},
+      {"log", S(log(b + c))},
+      {"pow", power(S(b * c + 0.5), 2.7)},
+      {"sin", S(sin(a * b + c))},
+      {"cos", S(cos(a - b * c))},
+      {"tan", S(tan(a * b * 0.3))},
+      {"asin", S(asin(a * 0.9))},
+      {"acos", S(acos(a * 0.9))},
+      {"sinh", S(sinh(a + b))},
+      {"cosh", S(cosh(a - c))},
+      {"tanh", S(tanh(a * c))},
+      {"atan2", S(atan2(S(a * b - 0.3), S(c - 0.6)))},
+      {"abs2", S(abs2(S(a - b)))},
+  };
+}
+
+TEST(SecondOrderDual, MatchesNestedAutoDiffForEveryOperation) {
+  RandomEngine rng(20261214);  // seeded: the same 200 points every run
+  for (int trial = 0; trial < 200; ++trial) {
+    const double z[N] = {uniform(rng, 0.2, 0.8), uniform(rng, 0.5, 2.0), uniform(rng, 0.5, 2.0)};
+    Dual d[N];
+    Nested e[N];
+    for (int i = 0; i < N; ++i) {
+      d[i] = Dual::variable(z[i], i);
+      e[i] = Nested{Inner(z[i], N, i)};
+      e[i].derivatives() = Eigen::Matrix<Inner, N, 1>::Constant(Inner(0.0, Eigen::Matrix<double, N, 1>::Zero()));
+      e[i].derivatives()(i) = Inner(1.0, Eigen::Matrix<double, N, 1>::Zero());
+    }
+    const auto ours = functions<Dual>(d[0], d[1], d[2]);
+    const auto theirs = functions<Nested>(e[0], e[1], e[2]);
+    ASSERT_EQ(ours.size(), theirs.size());
+    for (std::size_t f = 0; f < ours.size(); ++f) {
+      const Dual& x = ours[f].second;
+      const Nested& y = theirs[f].second;
+      const double scale = 1.0 + std::abs(y.value().value());
+      EXPECT_NEAR(x.value(), y.value().value(), 1e-13 * scale) << ours[f].first;
+      for (int r = 0; r < N; ++r) {
+        EXPECT_NEAR(x.gradient()(r), y.value().derivatives()(r), 1e-12 * scale) << ours[f].first << " d/dz" << r;
+        for (int c = 0; c < N; ++c)
+          EXPECT_NEAR(x.hessian(r, c), y.derivatives()(r).derivatives()(c), 1e-11 * scale)
+              << ours[f].first << " d2/dz" << r << "dz" << c;
+      }
+    }
+  }
+}
+
+TEST(SecondOrderDual, KnownDerivativesAndEigenMatrices) {
+  // f = x0² x1 at (3, 2): ∇f = (2 x0 x1, x0²) = (12, 9), ∇²f = [[2 x1, 2 x0], [2 x0, 0]] = [[4, 6], [6, 0]];
+  // through an Eigen 2-vector dot product, which needs NumTraits and the mixed double products.
+  using D2 = SecondOrderDual<2>;
+  Eigen::Matrix<D2, 2, 1> v;
+  v << D2::variable(3.0, 0), D2::variable(2.0, 1);
+  const Eigen::Matrix<double, 2, 1> w(1.0, 0.0);
+  const D2 f = v(0) * v(0) * v(1) * w.cast<D2>().dot(Eigen::Matrix<D2, 2, 1>(D2(1.0), D2(0.0)));
+  EXPECT_DOUBLE_EQ(f.value(), 18.0);
+  EXPECT_DOUBLE_EQ(f.gradient()(0), 12.0);
+  EXPECT_DOUBLE_EQ(f.gradient()(1), 9.0);
+  EXPECT_DOUBLE_EQ(f.hessian(0, 0), 4.0);
+  EXPECT_DOUBLE_EQ(f.hessian(1, 0), 6.0);
+  EXPECT_DOUBLE_EQ(f.hessian(0, 1), 6.0);
+  EXPECT_DOUBLE_EQ(f.hessian(1, 1), 0.0);
+  const Eigen::Matrix<D2, 2, 1> scaled = 2.0 * v;  // double ⊙ dual inside an Eigen expression
+  EXPECT_DOUBLE_EQ(scaled(1).gradient()(1), 2.0);
+  EXPECT_DOUBLE_EQ(min(v(0), v(1)).value(), 2.0);
+  EXPECT_DOUBLE_EQ(max(v(0), v(1)).gradient()(0), 1.0);
+  EXPECT_DOUBLE_EQ(abs(-v(0)).gradient()(0), 1.0);
+  // atan, which Eigen's AutoDiff lacks: at 2, atan' = 1/(1 + x²) = 1/5, atan'' = −2x/(1 + x²)² = −4/25.
+  const D2 t = atan(v(1));
+  EXPECT_DOUBLE_EQ(t.value(), std::atan(2.0));
+  EXPECT_DOUBLE_EQ(t.gradient()(1), 0.2);
+  EXPECT_DOUBLE_EQ(t.hessian(1, 1), -0.16);
+  EXPECT_DOUBLE_EQ(t.hessian(0, 0), 0.0);
+}
+
+}  // namespace
+}  // namespace mintime
