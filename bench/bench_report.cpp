@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   for (const auto& b : results["benchmarks"]) {
     if (b.value("aggregate_name", "") != "median") continue;
     const std::string name = b["run_name"];  // Solve/problem/method/N:200/real_time
+    if (name.rfind("Solve/", 0) != 0) continue;
     const std::string rest = name.substr(name.find('/') + 1);
     const std::string key = rest.substr(0, rest.find("/N:"));
     const int n = std::stoi(rest.substr(rest.find("/N:") + 3));
@@ -62,6 +63,18 @@ int main(int argc, char** argv) {
     std::printf("| %s | %d | %.1f | %.0f | %.6f | %s | %s | %s |\n", key.c_str(), n, ms,
                 b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(),
                 target_text.c_str(), meets.c_str());
+  }
+  std::printf("\n### One collocation point's derivatives (median of the repetitions)\n\n");
+  std::printf("What the transcription evaluates at every point and iteration: the model's Jacobian (Eigen's\n"
+              "AutoDiff, n + m directions) and the weighted Hessian of its outputs (SecondOrderDual).\n\n");
+  std::printf("| problem | derivatives | ns per point |\n|---|---|---|\n");
+  for (const auto& b : results["benchmarks"]) {
+    if (b.value("aggregate_name", "") != "median") continue;
+    const std::string name = b["run_name"];  // Point/problem/what
+    if (name.rfind("Point/", 0) != 0) continue;
+    const std::string rest = name.substr(6);
+    std::printf("| %s | %s | %.0f |\n", rest.substr(0, rest.find('/')).c_str(), rest.substr(rest.find('/') + 1).c_str(),
+                1e9 / b.value("items_per_second", 1.0));
   }
   if (argc == 4) {
     std::ifstream cin_(argv[3]);

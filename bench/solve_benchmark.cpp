@@ -1,10 +1,13 @@
 // Solve time and Ipopt iterations of the collocation problems, N ∈ {50, 100, 200, 400, 800},
 // both transcriptions. Each iteration of the benchmark loop is one full solve from the default
 // guess; a solve that does not converge stops the benchmark with an error instead of a time.
+// Also the cost of one collocation point's derivatives (Point/…), which every solve evaluates
+// at each point and iteration.
 
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <vector>
 
 #include "mintime/arm_problems.hpp"
 #include "mintime/double_integrator_problem.hpp"
@@ -42,7 +45,39 @@ void solve(benchmark::State& state, const std::string& problem, CollocationMetho
   state.counters["final_time"] = r.final_time;
 }
 
+// One collocation point's derivatives, as the transcription asks for them at every point: the
+// model's Jacobian (Eigen AutoDiff) and the weighted Hessian (SecondOrderDual).
+void point_derivatives(benchmark::State& state, const std::string& problem, bool hessian) {
+  const Problem p = make(problem);
+  const PointFunctions& f = *p.functions;
+  const int nz = f.state_count() + f.control_count();
+  std::vector<double> z(static_cast<std::size_t>(nz), 0.3), wf(static_cast<std::size_t>(f.state_count()), 0.5),
+      wc(static_cast<std::size_t>(f.path_count()) + 1, 0.25), fv(z.size()), jf(z.size() * z.size()),
+      c(wc.size()), jc(wc.size() * z.size()), gcost(z.size()), h(z.size() * (z.size() + 1) / 2);
+  double cost = 0.0;
+  for (int i = 0; i < nz; ++i) z[static_cast<std::size_t>(i)] += 0.1 * i;
+  for (auto _ : state) {
+    z[0] += 1e-12;  // a new point each call
+    if (hessian)
+      f.weighted_hessian(z.data(), wf.data(), wc.data(), 0.0, h.data(), jf.data(), gcost.data());
+    else
+      f.first_derivatives(z.data(), fv.data(), jf.data(), c.data(), jc.data(), &cost, gcost.data());
+    benchmark::DoNotOptimize(h.data());
+    benchmark::DoNotOptimize(jf.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void register_all() {
+  for (const char* problem : {"double-integrator", "arm-acceleration", "arm-torque"})
+    for (const bool hessian : {false, true}) {
+      const std::string name =
+          std::string("Point/") + problem + (hessian ? "/weighted-hessian" : "/first-derivatives");
+      benchmark::RegisterBenchmark(name.c_str(), [problem, hessian](benchmark::State& s) {
+        point_derivatives(s, problem, hessian);
+      });
+    }
   for (const char* problem : {"double-integrator", "arm-acceleration", "arm-torque"})
     for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
       const std::string name = std::string("Solve/") + problem + "/" + std::string(to_string(method));
