@@ -121,6 +121,14 @@ TEST(SecondOrderDual, KnownDerivativesAndEigenMatrices) {
   EXPECT_DOUBLE_EQ(t.gradient()(1), 0.2);
   EXPECT_DOUBLE_EQ(t.hessian(1, 1), -0.16);
   EXPECT_DOUBLE_EQ(t.hessian(0, 0), 0.0);
+  // pow at 0, where x^(p−2) is infinite for p < 2: x^1.5 is 0 with slope 0 there (not 0·∞ = NaN),
+  // and its second derivative 0.75 x^−0.5 is infinite, as it is.
+  const D2 root = pow(D2::variable(0.0, 0), 1.5);
+  EXPECT_DOUBLE_EQ(root.value(), 0.0);
+  EXPECT_DOUBLE_EQ(root.gradient()(0), 0.0);
+  EXPECT_TRUE(std::isinf(root.hessian(0, 0)));
+  const D2 square = pow(D2::variable(0.0, 0), 2.0);
+  EXPECT_DOUBLE_EQ(square.hessian(0, 0), 2.0);
 }
 
 }  // namespace

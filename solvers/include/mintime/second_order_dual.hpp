@@ -1,8 +1,8 @@
 #pragma once
-// A scalar carrying a value with its gradient and Hessian in N variables: forward-mode
-// automatic differentiation to second order in one pass (Griewank and Walther, "Evaluating
-// Derivatives", 2008, §13: univariate Taylor arithmetic, here with the full gradient and a packed
-// Hessian). It serves the weighted Hessian of the collocation points, where Eigen's AutoDiff
+// A scalar carrying a value with its gradient and Hessian in N variables: forward-mode automatic
+// differentiation to second order in one pass, gradients and Hessians propagated by the chain
+// rule through every operation (Griewank and Walther, "Evaluating Derivatives", 2nd ed., 2008,
+// on higher-order forward mode). It serves the weighted Hessian of the collocation points, where Eigen's AutoDiff
 // nested in itself spent 4.8 µs per arm point against 1.5 µs for this type (docs/solvers.md).
 //
 // A model's templated dynamics that compile with Eigen's AutoDiffScalar compile with this: it
@@ -124,8 +124,8 @@ class SecondOrderDual {
     return chain(x, std::log(x.value_), i, -i * i);
   }
   friend SecondOrderDual pow(const SecondOrderDual& x, double p) {
-    const double q = std::pow(x.value_, p - 2.0);
-    return chain(x, q * x.value_ * x.value_, p * q * x.value_, p * (p - 1.0) * q);
+    // Three calls, not x^(p−2) times powers of x: at x = 0 that product is 0·∞.
+    return chain(x, std::pow(x.value_, p), p * std::pow(x.value_, p - 1.0), p * (p - 1.0) * std::pow(x.value_, p - 2.0));
   }
   friend SecondOrderDual sin(const SecondOrderDual& x) {
     const double s = std::sin(x.value_), c = std::cos(x.value_);
