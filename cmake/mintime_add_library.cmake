@@ -1,6 +1,7 @@
 # mintime_add_library(<target> <export name> <source>...): one of the project's libraries, with
-# the alias mintime::<export name>, its include/ folder for the build and the install, and the
-# project's warnings. Dependencies are added by the caller.
+# the alias mintime::<export name>, its include/ folder for the build and the install, the
+# project's warnings, and with MINTIME_SANITIZE the sanitizer flags for whoever builds against
+# the installed library. Dependencies are added by the caller.
 function(mintime_add_library target export_name)
   add_library(${target} ${ARGN})
   add_library(mintime::${export_name} ALIAS ${target})
@@ -9,4 +10,11 @@ function(mintime_add_library target export_name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:mintime_warnings>)
+  if(MINTIME_SANITIZE)
+    # Code that links instrumented static libraries must be built and linked with the same
+    # sanitizers, also outside this build (the installed package): unmatched, a consumer linked
+    # but failed at run time with ASan's bad-free.
+    target_compile_options(${target} INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+    target_link_options(${target} INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+  endif()
 endfunction()
