@@ -64,6 +64,20 @@ int main(int argc, char** argv) {
                 b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(),
                 target_text.c_str(), meets.c_str());
   }
+  std::printf("\n### A formulation experiment (not shipped)\n\n");
+  std::printf("The acceleration-bounded arm with θ̈ as controls (bounded) and the inverse dynamics\n"
+              "M(θ)θ̈ + C + G − τ = 0 as path equalities, instead of issue 3's θ̈ = M⁻¹(τ − C − G) as a\n"
+              "bounded path constraint; same optimum, same default guess (docs/solvers.md).\n\n");
+  std::printf("| method | N | solve, ms | Ipopt iterations | tf, s |\n|---|---|---|---|---|\n");
+  for (const auto& b : results["benchmarks"]) {
+    if (b.value("aggregate_name", "") != "median") continue;
+    const std::string name = b["run_name"];  // Variant/problem/method/N:200/real_time
+    if (name.rfind("Variant/", 0) != 0) continue;
+    const std::string rest = name.substr(name.find('/', 8) + 1);
+    std::printf("| %s | %d | %.1f | %.0f | %.6f |\n", rest.substr(0, rest.find("/N:")).c_str(),
+                std::stoi(rest.substr(rest.find("/N:") + 3)), b["real_time"].get<double>(),
+                b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0));
+  }
   std::printf("\n### One collocation point's derivatives (median of the repetitions)\n\n");
   std::printf("What the transcription evaluates at every point and iteration: the model's Jacobian (Eigen's\n"
               "AutoDiff, n + m directions) and the weighted Hessian of its outputs (SecondOrderDual).\n\n");

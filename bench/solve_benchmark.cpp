@@ -2,20 +2,63 @@
 // both transcriptions. Each iteration of the benchmark loop is one full solve from the default
 // guess; a solve that does not converge stops the benchmark with an error instead of a time.
 // Also the cost of one collocation point's derivatives (Point/…), which every solve evaluates
-// at each point and iteration.
+// at each point and iteration, and a formulation experiment (Variant/…, below).
 
 #include <benchmark/benchmark.h>
 
 #include <string>
 #include <vector>
 
+#include "mintime/arm_dynamics.hpp"
 #include "mintime/arm_problems.hpp"
+#include "mintime/autodiff_point_functions.hpp"
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/ipopt_solver.hpp"
 
 namespace {
 
 using namespace mintime;
+
+// A formulation experiment, not a shipped problem: the acceleration-bounded arm with θ̈ as two
+// more controls (|θ̈ᵢ| ≤ 1 as bounds) and the inverse dynamics M(θ)θ̈ + C + G − τ = 0 as path
+// equalities, instead of θ̈ = M⁻¹(τ − C − G) bounded as a path constraint (issue 3's form).
+struct ArmInverseDynamicsModel {
+  static constexpr int state_count = 4;
+  static constexpr int control_count = 4;  // τ1, τ2, θ̈1, θ̈2
+  static constexpr int path_count = 2;
+  ArmParameters arm;
+  CoriolisModel coriolis = CoriolisModel::EulerLagrange;
+  /// (θ̇, θ̈).
+  template <class S>
+  Eigen::Matrix<S, 4, 1> dynamics(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 4, 1>& u) const {
+    Eigen::Matrix<S, 4, 1> dx;
+    dx << x(2), x(3), u(2), u(3);
+    return dx;
+  }
+  /// M(θ)θ̈ + C(θ, θ̇) + G(θ) − τ.
+  template <class S>
+  Eigen::Matrix<S, 2, 1> path(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 4, 1>& u) const {
+    return inverse_dynamics<S>(arm, x.template head<2>(), x.template tail<2>(), u.template tail<2>(), coriolis) -
+           u.template head<2>();
+  }
+};
+
+Problem arm_inverse_dynamics_problem() {
+  const ArmCase c;
+  const Problem shipped = arm_acceleration_problem(c);
+  ProblemBounds b = shipped.bounds;
+  b.controls = {Bound{}, Bound{}, Bound{-1.0, 1.0}, Bound{-1.0, 1.0}};
+  b.path = {Bound{0.0, 0.0}, Bound{0.0, 0.0}};
+  Problem p = make_problem("arm-acceleration-inverse-dynamics", ArmInverseDynamicsModel{c.arm, c.coriolis}, b);
+  p.guess = [guess = shipped.guess](double tf) {  // the shipped guess, with θ̈ = 0
+    TrajectoryGuess g = guess(tf);
+    Eigen::MatrixXd u = Eigen::MatrixXd::Zero(g.controls.rows(), 4);
+    u.leftCols(2) = g.controls;
+    g.controls = u;
+    return g;
+  };
+  return p;
+}
 
 Problem make(const std::string& name) {
   if (name == "double-integrator") {
@@ -24,6 +67,7 @@ Problem make(const std::string& name) {
     return double_integrator_problem(o);
   }
   if (name == "arm-acceleration") return arm_acceleration_problem(ArmCase{});
+  if (name == "arm-acceleration-inverse-dynamics") return arm_inverse_dynamics_problem();
   return arm_torque_problem(ArmCase{}, Eigen::Vector2d(30.0, 30.0));
 }
 
@@ -70,6 +114,17 @@ void point_derivatives(benchmark::State& state, const std::string& problem, bool
 }
 
 void register_all() {
+  for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
+    const std::string name = "Variant/arm-acceleration-inverse-dynamics/" + std::string(to_string(method));
+    benchmark::RegisterBenchmark(name.c_str(), [method](benchmark::State& s) {
+      solve(s, "arm-acceleration-inverse-dynamics", method);
+    })
+        ->ArgName("N")
+        ->Arg(200)
+        ->Arg(800)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
   for (const char* problem : {"double-integrator", "arm-acceleration", "arm-torque"})
     for (const bool hessian : {false, true}) {
       const std::string name =
