@@ -1,12 +1,14 @@
 #pragma once
 // Runs the built `mintime` binary (MINTIME_CLI, set by CMake) for the command-line tests.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 
@@ -44,6 +46,26 @@ inline Outcome mintime(const std::string& arguments) {
                               err.string() + "' </dev/null";
   const int raw = std::system(command.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
+}
+
+/// A command line that must be refused: its arguments and the name its error must contain.
+struct BadInput {
+  const char* arguments;
+  const char* field;
+};
+
+/// Runs `mintime COMMAND ARGUMENTS` for each case and expects exit status 2 with the field named
+/// on stderr, and with `nothing_on_stdout` no output on stdout.
+inline void expect_bad_input(const std::string& command, std::initializer_list<BadInput> cases,
+                             bool nothing_on_stdout = false) {
+  for (const BadInput& c : cases) {
+    const Outcome r = mintime(command + " " + c.arguments);
+    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.arguments << "\n" << r.err;
+    if (nothing_on_stdout) {
+      EXPECT_TRUE(r.out.empty()) << c.arguments;
+    }
+  }
 }
 
 }  // namespace mintime::testing

@@ -14,6 +14,7 @@
 
 namespace {
 
+using mintime::testing::expect_bad_input;
 using mintime::testing::mintime;
 using mintime::testing::Outcome;
 using mintime::testing::read_file;
@@ -52,25 +53,18 @@ TEST(ReproduceCli, TableIsTheDefault) {
 }
 
 TEST(ReproduceCli, BadParametersExitTwoNamingTheField) {
-  struct Case {
-    const char* arguments;
-    const char* field;
-  };
-  for (const Case c : {Case{"--m1 -1", "--m1"}, Case{"--m1=-1", "--m1"}, Case{"--l2 0", "--l2"},
-                       Case{"--theta1-start nan", "--theta1-start"},
-                       Case{"--theta2-target inf", "--theta2-target"},
-                       Case{"--theta1-start abc", "--theta1-start"},
-                       Case{"--sample-period 0", "--sample-period"}, Case{"--g nan", "--g"},
-                       Case{"--controller-m2 -3", "--controller-m2"},
-                       Case{"--v-min 1", "--v-min"}, Case{"--law bogus", "--law"},
-                       Case{"--plant-coriolis wrong", "--plant-coriolis"},
-                       Case{"--bogus-option 1", "--bogus-option"},
-                       Case{"--duration 1e9", "duration"}}) {
-    const Outcome r = mintime(std::string("reproduce ") + c.arguments);
-    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.arguments << "\n" << r.err;
-    EXPECT_TRUE(r.out.empty()) << c.arguments;
-  }
+  expect_bad_input("reproduce",
+                   {{"--m1 -1", "--m1"}, {"--m1=-1", "--m1"}, {"--l2 0", "--l2"},
+                    {"--theta1-start nan", "--theta1-start"},
+                    {"--theta2-target inf", "--theta2-target"},
+                    {"--theta1-start abc", "--theta1-start"},
+                    {"--sample-period 0", "--sample-period"}, {"--g nan", "--g"},
+                    {"--controller-m2 -3", "--controller-m2"},
+                    {"--v-min 1", "--v-min"}, {"--law bogus", "--law"},
+                    {"--plant-coriolis wrong", "--plant-coriolis"},
+                    {"--bogus-option 1", "--bogus-option"},
+                    {"--duration 1e9", "duration"}},
+                   /*nothing_on_stdout=*/true);
 }
 
 TEST(ReproduceCli, BadInputLeavesNoCsv) {

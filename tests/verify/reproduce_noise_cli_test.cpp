@@ -10,6 +10,7 @@
 
 namespace {
 
+using mintime::testing::expect_bad_input;
 using mintime::testing::mintime;
 using mintime::testing::Outcome;
 using mintime::testing::read_file;
@@ -76,25 +77,17 @@ TEST(ReproduceNoiseCli, RunsPrintStatisticsForTheLawAndTheRemedy) {
 }
 
 TEST(ReproduceNoiseCli, BadNoiseOptionsExitTwoNamingTheField) {
-  struct Case {
-    const char* arguments;
-    const char* field;
-  };
-  for (const Case c :
-       {Case{"--seed 3", "--noise"}, Case{"--runs 5", "--noise"},
-        Case{"--noise --noise-bound -0.03", "--noise-bound"},
-        Case{"--noise --noise-sigma nan", "--noise-sigma"},
-        Case{"--noise --noise-distribution none", "--noise-distribution"},
-        Case{"--noise --noise-distribution cauchy", "--noise-distribution"},
-        Case{"--noise --observer magic", "--observer"},
-        Case{"--noise --acceleration-intensity 0", "--acceleration-intensity"},
-        Case{"--noise --runs 0", "--runs"}, Case{"--law ptos --ptos-alpha 1.5", "--ptos-alpha"},
-        Case{"--noise --runs 2 --plot /tmp/x", "--plot"}}) {
-    const Outcome r = mintime(std::string("reproduce ") + c.arguments);
-    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.arguments << "\n" << r.err;
-    EXPECT_TRUE(r.out.empty()) << c.arguments;
-  }
+  expect_bad_input("reproduce",
+                   {{"--seed 3", "--noise"}, {"--runs 5", "--noise"},
+                    {"--noise --noise-bound -0.03", "--noise-bound"},
+                    {"--noise --noise-sigma nan", "--noise-sigma"},
+                    {"--noise --noise-distribution none", "--noise-distribution"},
+                    {"--noise --noise-distribution cauchy", "--noise-distribution"},
+                    {"--noise --observer magic", "--observer"},
+                    {"--noise --acceleration-intensity 0", "--acceleration-intensity"},
+                    {"--noise --runs 0", "--runs"}, {"--law ptos --ptos-alpha 1.5", "--ptos-alpha"},
+                    {"--noise --runs 2 --plot /tmp/x", "--plot"}},
+                   /*nothing_on_stdout=*/true);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 namespace {
 
+using mintime::testing::expect_bad_input;
 using mintime::testing::mintime;
 using mintime::testing::Outcome;
 using mintime::testing::read_file;
@@ -68,21 +69,14 @@ TEST(SolveCli, CsvOnlyWhenConverged) {
 }
 
 TEST(SolveCli, BadInputExitsTwoNamingTheOption) {
-  struct Case {
-    const char* arguments;
-    const char* field;
-  };
-  for (const Case c : {Case{"--intervals 0", "--intervals"}, Case{"--tf-guess -1", "--tf-guess"},
-                       Case{"--tf-guess 1,abc", "--tf-guess"}, Case{"--problem bogus", "--problem"},
-                       Case{"--x1 nan", "--x1"}, Case{"--v-max 0", "--v-max"},
-                       Case{"--problem arm-torque --tau1-max -5", "--tau1-max"},
-                       Case{"--problem arm-torque --m2 0", "--m2"}, Case{"--tf-guess 200", "--tf-guess"},
-                       Case{"--mu-oracle fastest", "--mu-oracle"},
-                       Case{"--ipopt-options /nonexistent/ipopt.opt", "--ipopt-options"}}) {
-    const Outcome r = mintime(std::string("solve ") + c.arguments);
-    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.arguments << "\n" << r.err;
-  }
+  expect_bad_input("solve",
+                   {{"--intervals 0", "--intervals"}, {"--tf-guess -1", "--tf-guess"},
+                    {"--tf-guess 1,abc", "--tf-guess"}, {"--problem bogus", "--problem"},
+                    {"--x1 nan", "--x1"}, {"--v-max 0", "--v-max"},
+                    {"--problem arm-torque --tau1-max -5", "--tau1-max"},
+                    {"--problem arm-torque --m2 0", "--m2"}, {"--tf-guess 200", "--tf-guess"},
+                    {"--mu-oracle fastest", "--mu-oracle"},
+                    {"--ipopt-options /nonexistent/ipopt.opt", "--ipopt-options"}});
 }
 
 TEST(SolveCli, IpoptOptionsFileReachesIpopt) {

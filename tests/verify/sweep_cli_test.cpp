@@ -11,6 +11,7 @@
 
 namespace {
 
+using mintime::testing::expect_bad_input;
 using mintime::testing::mintime;
 using mintime::testing::Outcome;
 using mintime::testing::read_file;
@@ -62,19 +63,11 @@ TEST(SweepCli, AWrongLawFailsTheSweepNamingTheCheck) {
 }
 
 TEST(SweepCli, BadSweepOptionsExitTwoNamingTheField) {
-  struct Case {
-    const char* arguments;
-    const char* field;
-  };
-  for (const Case c :
-       {Case{"--sweep --shard 3/2", "--shard"}, Case{"--sweep --shard x", "--shard"},
-        Case{"--x1-points 5", "--sweep"}, Case{"--sweep --x1-points 1", "--x1-points"},
-        Case{"--sweep --x2-min 2 --x2-max 1", "--x2-min"},
-        Case{"--sweep --x1-max nan", "--x1-max"}}) {
-    const Outcome r = mintime(std::string("verify ") + c.arguments);
-    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.field), std::string::npos) << c.arguments << "\n" << r.err;
-  }
+  expect_bad_input("verify",
+                   {{"--sweep --shard 3/2", "--shard"}, {"--sweep --shard x", "--shard"},
+                    {"--x1-points 5", "--sweep"}, {"--sweep --x1-points 1", "--x1-points"},
+                    {"--sweep --x2-min 2 --x2-max 1", "--x2-min"},
+                    {"--sweep --x1-max nan", "--x1-max"}});
 }
 
 }  // namespace
