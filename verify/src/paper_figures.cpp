@@ -1,19 +1,12 @@
 #include "mintime/paper_figures.hpp"
 
-#include <cstdio>
-
 #include "mintime/arm_kinematics.hpp"
 #include "mintime/atomic_file.hpp"
+#include "mintime/error.hpp"
 #include "mintime/gnuplot.hpp"
 
 namespace mintime {
 namespace {
-
-std::string number(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
-}
 
 // Common settings: CSV with a header row, a title naming the case, the law and the seed.
 std::string preamble(const std::string& title) {
@@ -66,8 +59,8 @@ std::vector<std::filesystem::path> write_paper_figures(const ReproductionReport&
   path +=
       "'-' using 1:2 with points pt 7 ps 1.5 title 'start', '-' using 1:2 with points pt 9 ps 2 "
       "title 'target'\n" +
-      number(start_xy(0)) + "," + number(start_xy(1)) + "\ne\n" + number(target_xy(0)) + "," +
-      number(target_xy(1)) + "\ne\n";
+      format_value(start_xy(0)) + "," + format_value(start_xy(1)) + "\ne\n" +
+      format_value(target_xy(0)) + "," + format_value(target_xy(1)) + "\ne\n";
   draw("fig2_end_effector", path);
 
   for (int i = 1; i <= 2; ++i) {
@@ -84,7 +77,7 @@ std::vector<std::filesystem::path> write_paper_figures(const ReproductionReport&
               "' with lines lw 2 dt 3 lc rgb '#1b9e77' title 'estimated theta" + j + "', ";
     plot += data + " using 't':'theta" + j +
             "' with lines lw 2 dt 2 lc rgb '#000000' title 'true theta" + j + "', " +
-            number(o.target(i - 1)) + " with lines lw 1 lc rgb '#7570b3' title 'desired theta" + j +
+            format_value(o.target(i - 1)) + " with lines lw 1 lc rgb '#7570b3' title 'desired theta" + j +
             "', " + data + " using 't':'theta" + j +
             "_dot' with lines lw 1.5 dt 4 lc rgb '#d95f02' title 'dtheta" + j + "/dt', " + data +
             " using 't':'v" + j + "' with lines lw 1.5 dt 5 lc rgb '#e7298a' title 'v" + j + "'\n";
@@ -94,7 +87,7 @@ std::vector<std::filesystem::path> write_paper_figures(const ReproductionReport&
   std::string errors = preamble("Fig. 5: angle errors - " + what) +
                        "set xlabel 'time t (s)'\nset ylabel 'theta_i - theta_{id} (rad)'\nplot ";
   for (int i = 1; i <= 2; ++i) {
-    const std::string j = std::to_string(i), d = number(o.target(i - 1));
+    const std::string j = std::to_string(i), d = format_value(o.target(i - 1));
     errors += data + " using 't':(column('theta" + j + "') - " + d + ") with lines lw 2 title 'e" +
               j + " true', ";
     if (estimating)
