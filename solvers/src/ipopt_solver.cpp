@@ -1,10 +1,10 @@
 #include "mintime/ipopt_solver.hpp"
 
 #include <IpIpoptApplication.hpp>
-
-#include <algorithm>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <fstream>

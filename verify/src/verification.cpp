@@ -93,7 +93,6 @@ MeshOptions aligned_mesh(CollocationMethod method, int n, std::optional<double> 
   return MeshOptions{method, static_cast<int>(fractions.size()), fractions};
 }
 
-// The widest mesh interval (between nodes; Hermite–Simpson midpoints are not nodes).
 // Where the independent method puts the one switch, as a fraction of its tf: the node the
 // collocation meshes align with. None when it did not converge or found no switch inside (0, tf).
 std::optional<double> mesh_switch_fraction(const SwitchingTimeResult& independent) {
@@ -103,6 +102,7 @@ std::optional<double> mesh_switch_fraction(const SwitchingTimeResult& independen
   return f;
 }
 
+// The widest mesh interval (between nodes; Hermite–Simpson midpoints are not nodes).
 double widest_interval(const SolveResult& r) {
   double widest = 0.0, last = r.times(0);
   for (Eigen::Index k = 1; k < r.times.size(); ++k) {
