@@ -41,11 +41,15 @@ int main(int argc, char** argv) {
   std::printf("Why the misses, and what was measured and tried: [solvers.md](solvers.md), \"Performance\".\n\n");
   std::printf("| problem / method | N | solve, ms | Ipopt iterations | tf, s | anchor, ms | target, ms | meets |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
-  for (const auto& b : results["benchmarks"]) {
-    if (b.value("aggregate_name", "") != "median") continue;
-    const std::string name = b["run_name"];  // Solve/problem/method/N:200/real_time
-    if (name.rfind("Solve/", 0) != 0) continue;
-    const std::string rest = name.substr(name.find('/') + 1);
+  // The medians of the benchmarks named `prefix`…, each with the rest of its name.
+  const auto for_each_median = [&](const std::string& prefix, const auto& row) {
+    for (const auto& b : results["benchmarks"]) {
+      if (b.value("aggregate_name", "") != "median") continue;
+      const std::string name = b["run_name"];
+      if (name.rfind(prefix, 0) == 0) row(b, name.substr(prefix.size()));
+    }
+  };
+  for_each_median("Solve/", [&](const nlohmann::json& b, const std::string& rest) {  // problem/method/N:200/…
     const std::string key = rest.substr(0, rest.find("/N:"));
     const int n = std::stoi(rest.substr(rest.find("/N:") + 3));
     const double ms = b["real_time"].get<double>();
@@ -63,33 +67,26 @@ int main(int argc, char** argv) {
     std::printf("| %s | %d | %.1f | %.0f | %.6f | %s | %s | %s |\n", key.c_str(), n, ms,
                 b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(),
                 target_text.c_str(), meets.c_str());
-  }
+  });
   std::printf("\n### A formulation experiment (not shipped)\n\n");
   std::printf("The acceleration-bounded arm with θ̈ as controls (bounded) and the inverse dynamics\n"
               "M(θ)θ̈ + C + G − τ = 0 as path equalities, instead of issue 3's θ̈ = M⁻¹(τ − C − G) as a\n"
               "bounded path constraint; same optimum, same default guess (docs/solvers.md).\n\n");
   std::printf("| method | N | solve, ms | Ipopt iterations | tf, s |\n|---|---|---|---|---|\n");
-  for (const auto& b : results["benchmarks"]) {
-    if (b.value("aggregate_name", "") != "median") continue;
-    const std::string name = b["run_name"];  // Variant/problem/method/N:200/real_time
-    if (name.rfind("Variant/", 0) != 0) continue;
-    const std::string rest = name.substr(name.find('/', 8) + 1);
+  for_each_median("Variant/", [](const nlohmann::json& b, const std::string& name) {  // problem/method/N:200/…
+    const std::string rest = name.substr(name.find('/') + 1);
     std::printf("| %s | %d | %.1f | %.0f | %.6f |\n", rest.substr(0, rest.find("/N:")).c_str(),
                 std::stoi(rest.substr(rest.find("/N:") + 3)), b["real_time"].get<double>(),
                 b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0));
-  }
+  });
   std::printf("\n### One collocation point's derivatives (median of the repetitions)\n\n");
   std::printf("What the transcription evaluates at every point and iteration: the model's Jacobian (Eigen's\n"
               "AutoDiff, n + m directions) and the weighted Hessian of its outputs (SecondOrderDual).\n\n");
   std::printf("| problem | derivatives | ns per point |\n|---|---|---|\n");
-  for (const auto& b : results["benchmarks"]) {
-    if (b.value("aggregate_name", "") != "median") continue;
-    const std::string name = b["run_name"];  // Point/problem/what
-    if (name.rfind("Point/", 0) != 0) continue;
-    const std::string rest = name.substr(6);
+  for_each_median("Point/", [](const nlohmann::json& b, const std::string& rest) {  // problem/what
     std::printf("| %s | %s | %.0f |\n", rest.substr(0, rest.find('/')).c_str(), rest.substr(rest.find('/') + 1).c_str(),
                 1e9 / b.value("items_per_second", 1.0));
-  }
+  });
   if (argc == 4) {
     std::ifstream cin_(argv[3]);
     if (!cin_) {
