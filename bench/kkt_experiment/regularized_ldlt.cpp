@@ -7,12 +7,11 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <vector>
+
+#include "dumped_kkt.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -21,24 +20,10 @@ int main(int argc, char** argv) {
   }
   const double delta = std::atof(argv[1]);
   for (int a = 2; a < argc; ++a) {
-    std::ifstream in(argv[a]);
-    int n = 0, mumps_negative = 0, info = 0;
-    long nz = 0;
-    in >> n >> nz >> mumps_negative >> info;
-    std::vector<Eigen::Triplet<double>> entries;
-    // Constraint rows: the longest trailing block with no off-diagonal entry inside it, i.e. the
-    // rows after the highest column index of any off-diagonal entry of the lower triangle.
-    int split = 0;
-    for (long k = 0; k < nz; ++k) {
-      int i = 0, j = 0;
-      double v = 0;
-      in >> i >> j >> v;
-      if (i < j) std::swap(i, j);
-      entries.emplace_back(i - 1, j - 1, v);
-      if (i != j) split = std::max(split, j);  // j - 1 is the column, so the block starts at j
-    }
+    const DumpedKkt kkt = read_dumped_kkt(argv[a]);
+    const int n = kkt.rows, split = kkt.constraint_start;
     Eigen::SparseMatrix<double> k_matrix(n, n);
-    k_matrix.setFromTriplets(entries.begin(), entries.end());
+    k_matrix.setFromTriplets(kkt.lower.begin(), kkt.lower.end());
     Eigen::SparseMatrix<double> regularized = k_matrix;
     for (int i = 0; i < n; ++i) regularized.coeffRef(i, i) += i < split ? delta : -delta;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
@@ -59,7 +44,7 @@ int main(int argc, char** argv) {
       residual = (full * x - b).norm() / b.norm();
     }
     std::printf("%s rows=%d constraints=%d ok=%d negative=%d mumps=%d first=%.1e after %d steps %.1e factor %.0f us\n",
-                argv[a], n, n - split, ldlt.info() == Eigen::Success, negative, mumps_negative, first, steps, residual,
+                argv[a], n, n - split, ldlt.info() == Eigen::Success, negative, kkt.mumps_negative, first, steps, residual,
                 1e6 * std::chrono::duration<double>(t1 - t0).count());
   }
   return 0;

@@ -12,8 +12,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <vector>
+
+#include "dumped_kkt.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -22,23 +23,12 @@ int main(int argc, char** argv) {
   }
   const double tau = std::atof(argv[1]);
   for (int a = 2; a < argc; ++a) {
-    std::ifstream in(argv[a]);
-    int n = 0, mumps_negative = 0, info = 0;
-    long nz = 0;
-    in >> n >> nz >> mumps_negative >> info;
+    const DumpedKkt kkt = read_dumped_kkt(argv[a]);
+    const int n = kkt.rows, split = kkt.constraint_start;
     Eigen::MatrixXd k0 = Eigen::MatrixXd::Zero(n, n);
-    int split = 0;  // constraint rows: split..n-1, the trailing diagonal block
-    for (long e = 0; e < nz; ++e) {
-      int i = 0, j = 0;
-      double v = 0;
-      in >> i >> j >> v;
-      --i, --j;
-      if (i < j) std::swap(i, j);
-      k0(i, j) += v;
-      if (i != j) {
-        k0(j, i) += v;
-        split = std::max(split, j + 1);
-      }
+    for (const auto& t : kkt.lower) {
+      k0(t.row(), t.col()) += t.value();
+      if (t.row() != t.col()) k0(t.col(), t.row()) += t.value();
     }
     Eigen::VectorXd s = Eigen::VectorXd::Ones(n);
     for (int sweep = 0; sweep < 20; ++sweep) {
@@ -122,7 +112,7 @@ int main(int argc, char** argv) {
       residual = (k0 * x - rhs).norm() / rhs.norm();
     }
     std::printf("%s rows=%d negative=%d mumps=%d perturbed=%d max|L|=%.1e first=%.1e after %d steps %.1e\n", argv[a], n,
-                negative, mumps_negative, perturbed, l.cwiseAbs().maxCoeff(), first, steps, residual);
+                negative, kkt.mumps_negative, perturbed, l.cwiseAbs().maxCoeff(), first, steps, residual);
   }
   return 0;
 }
