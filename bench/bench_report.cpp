@@ -1,5 +1,6 @@
 // Renders Google Benchmark JSON from the solve suite as the Markdown table in docs/benchmarks.md,
-// with the CasADi anchors and the targets (half of the anchors) where the issue gives them.
+// with the CasADi anchors and the targets (half of the anchors) where the issue gives them, and
+// the same solves through MUMPS beside them.
 // Usage: bench_report RESULTS.json COMMAND > docs/benchmarks.md
 
 #include <cstdio>
@@ -35,12 +36,14 @@ int main(int argc, char** argv) {
               context.value("library_build_type", "?").c_str());
   std::printf("- each figure: the median of the repetitions; one repetition is as many full solves from\n"
               "  the default guess as fit in the minimum time\n\n");
-  std::printf("## Collocation solves (Ipopt 3.11 with MUMPS, reference BLAS)\n\n");
-  std::printf("Anchor: the same transcription in CasADi's Opti (SX, expanded) on the same Ipopt and MUMPS,\n"
-              "measured on this machine at N = 200 (issue 3); target: half of it.\n\n");
-  std::printf("Why the misses, and what was measured and tried: [solvers.md](solvers.md), \"Performance\".\n\n");
-  std::printf("| problem / method | N | solve, ms | Ipopt iterations | tf, s | anchor, ms | target, ms | meets |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("## Collocation solves (Ipopt 3.11 with mintime's multifrontal LDLᵀ, reference BLAS)\n\n");
+  std::printf("Anchor: the same transcription in CasADi's Opti (SX, expanded) on the same Ipopt with MUMPS,\n"
+              "measured on this machine at N = 200 (issue 3); target: half of it. The last column is the\n"
+              "same solve through MUMPS (`IpoptOptions::linear_solver`), measured in the same run.\n\n");
+  std::printf("What was measured and tried: [solvers.md](solvers.md), \"Performance\".\n\n");
+  std::printf("| problem / method | N | solve, ms | Ipopt iterations | tf, s | anchor, ms | target, ms | meets "
+              "| through MUMPS: ms, iterations |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   // The medians of the benchmarks named `prefix`…, each with the rest of its name.
   const auto for_each_median = [&](const std::string& prefix, const auto& row) {
     for (const auto& b : results["benchmarks"]) {
@@ -49,10 +52,17 @@ int main(int argc, char** argv) {
       if (name.rfind(prefix, 0) == 0) row(b, name.substr(prefix.size()));
     }
   };
+  std::map<std::string, std::string> through_mumps;  // problem/method/N:200 → "ms, iterations"
+  for_each_median("Mumps/", [&](const nlohmann::json& b, const std::string& rest) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.1f, %.0f", b["real_time"].get<double>(), b.value("ipopt_iterations", 0.0));
+    through_mumps[rest.substr(0, rest.find('/', rest.find("/N:") + 1))] = text;
+  });
   for_each_median("Solve/", [&](const nlohmann::json& b, const std::string& rest) {  // problem/method/N:200/…
     const std::string key = rest.substr(0, rest.find("/N:"));
     const int n = std::stoi(rest.substr(rest.find("/N:") + 3));
     const double ms = b["real_time"].get<double>();
+    const auto mumps = through_mumps.find(key + "/N:" + std::to_string(n));
     const auto anchor = anchors.find(key);
     std::string anchor_text = "—", target_text = "—", meets = "—";
     if (anchor != anchors.end() && n == 200) {
@@ -64,9 +74,9 @@ int main(int argc, char** argv) {
       std::snprintf(text, sizeof text, "no: %.2f× the target", ms / (anchor->second / 2));
       meets = ms <= anchor->second / 2 ? "yes" : text;
     }
-    std::printf("| %s | %d | %.1f | %.0f | %.6f | %s | %s | %s |\n", key.c_str(), n, ms,
+    std::printf("| %s | %d | %.1f | %.0f | %.6f | %s | %s | %s | %s |\n", key.c_str(), n, ms,
                 b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(),
-                target_text.c_str(), meets.c_str());
+                target_text.c_str(), meets.c_str(), mumps == through_mumps.end() ? "—" : mumps->second.c_str());
   });
   std::printf("\n### A formulation experiment (not shipped)\n\n");
   std::printf("The acceleration-bounded arm with θ̈ as controls (bounded) and the inverse dynamics\n"

@@ -1,8 +1,9 @@
 // Solve time and Ipopt iterations of the collocation problems, N ∈ {50, 100, 200, 400, 800},
 // both transcriptions. Each iteration of the benchmark loop is one full solve from the default
 // guess; a solve that does not converge stops the benchmark with an error instead of a time.
-// Also the cost of one collocation point's derivatives (Point/…), which every solve evaluates
-// at each point and iteration, and a formulation experiment (Variant/…, below).
+// Also the same solves through MUMPS at N = 200 and 800 (Mumps/…), the cost of one collocation
+// point's derivatives (Point/…), which every solve evaluates at each point and iteration, and a
+// formulation experiment (Variant/…, below).
 
 #include <benchmark/benchmark.h>
 
@@ -71,11 +72,14 @@ Problem make(const std::string& name) {
   return arm_torque_problem(ArmCase{}, Eigen::Vector2d(30.0, 30.0));
 }
 
-void solve(benchmark::State& state, const std::string& problem, CollocationMethod method) {
+void solve(benchmark::State& state, const std::string& problem, CollocationMethod method,
+           LinearSolver linear_solver = LinearSolver::Multifrontal) {
   const Transcription t(make(problem), MeshOptions{method, static_cast<int>(state.range(0)), {}});
+  IpoptOptions options;
+  options.linear_solver = linear_solver;
   SolveResult r;
   for (auto _ : state) {
-    r = solve_with_ipopt(t);
+    r = solve_with_ipopt(t, options);
     if (!r.converged()) {
       state.SkipWithError(("not converged: " + r.solver_status).c_str());
       break;
@@ -139,6 +143,15 @@ void register_all() {
       benchmark::RegisterBenchmark(name.c_str(), [problem, method](benchmark::State& s) { solve(s, problem, method); })
           ->ArgName("N")
           ->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+      // The same solves through MUMPS, in the same run, for the ratio.
+      const std::string mumps = std::string("Mumps/") + problem + "/" + std::string(to_string(method));
+      benchmark::RegisterBenchmark(mumps.c_str(), [problem, method](benchmark::State& s) {
+        solve(s, problem, method, LinearSolver::Mumps);
+      })
+          ->ArgName("N")
+          ->Arg(200)->Arg(800)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }

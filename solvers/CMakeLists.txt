@@ -10,7 +10,9 @@ mintime_add_library(mintime_solvers solvers
   src/arm_problems.cpp
   src/ipopt_solver.cpp
   src/switching_time_solver.cpp
-  src/switch_aligned_mesh.cpp)
+  src/switch_aligned_mesh.cpp
+  src/multifrontal_ldlt.cpp
+  src/ma27_bridge.cpp)
 target_link_libraries(mintime_solvers
   PUBLIC mintime::core
   PRIVATE PkgConfig::IPOPT NLopt::nlopt)

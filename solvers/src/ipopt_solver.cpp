@@ -1,5 +1,7 @@
 #include "mintime/ipopt_solver.hpp"
 
+#include "ma27_bridge.hpp"
+
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
@@ -264,7 +266,15 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o,
   opts.SetNumericValue("max_cpu_time", o.max_cpu_seconds);
   opts.SetIntegerValue("print_level", o.print_level);
   opts.SetStringValue("sb", "yes");  // no banner
-  opts.SetIntegerValue("mumps_pivot_order", static_cast<int>(o.mumps_ordering));
+  if (o.linear_solver == LinearSolver::Mumps) {
+    opts.SetStringValue("linear_solver", "mumps");
+    opts.SetIntegerValue("mumps_pivot_order", static_cast<int>(o.mumps_ordering));
+  } else {
+    opts.SetStringValue("linear_solver", "ma27");  // served by Ma27Bridge
+    opts.SetStringValue("linear_system_scaling", "none");  // MC19 would need HSL
+    opts.SetNumericValue("ma27_pivtol", o.pivot_tolerance);
+    opts.SetNumericValue("ma27_pivtolmax", o.pivot_tolerance_max);
+  }
   opts.SetStringValue("hessian_approximation", "exact");
   opts.SetStringValue("mu_strategy", o.mu_strategy == MuStrategy::Adaptive ? "adaptive" : "monotone");
   opts.SetStringValue("mu_oracle", mu_oracle_name(o.mu_oracle, linear_dynamics));
@@ -335,6 +345,13 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
     throw std::invalid_argument("min_refinement_steps: " + std::to_string(o.min_refinement_steps) + " is negative");
   if (!(o.residual_ratio_max > 0.0 && o.residual_ratio_max < 1.0))
     throw std::invalid_argument("residual_ratio_max: " + std::to_string(o.residual_ratio_max) + " is not in (0, 1)");
+  if (!(o.pivot_tolerance > 0.0 && o.pivot_tolerance < 1.0))
+    throw std::invalid_argument("pivot_tolerance: " + std::to_string(o.pivot_tolerance) + " is not in (0, 1)");
+  if (!(o.pivot_tolerance_max >= o.pivot_tolerance && o.pivot_tolerance_max < 1.0))
+    throw std::invalid_argument("pivot_tolerance_max: " + std::to_string(o.pivot_tolerance_max) +
+                                " is not in [pivot_tolerance, 1)");
+  if (o.amalgamation < 1)
+    throw std::invalid_argument("amalgamation: " + std::to_string(o.amalgamation) + " is below 1");
   if (!o.options_file.empty() && !std::ifstream(o.options_file))
     throw std::invalid_argument("options_file: cannot read '" + o.options_file + "'");
   if (guess.empty()) guess = t.default_guess();
@@ -343,6 +360,9 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
                                 std::to_string(t.variable_count()));
   SolveResult result;
   result.method = t.method();
+  // Declared before the application, so that it outlives Ipopt's linear solver.
+  std::optional<detail::Ma27Bridge> bridge;
+  if (o.linear_solver == LinearSolver::Multifrontal) bridge.emplace(MultifrontalAnalysisOptions{o.amalgamation});
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o, t.problem().linear_dynamics);
   // An empty name reads no file: Ipopt's default would read ./ipopt.opt.
   const Ipopt::ApplicationReturnStatus init = app->Initialize(o.options_file);

@@ -225,8 +225,8 @@ TEST(DoubleIntegratorSolve, AnIpoptOptInTheWorkingFolderIsIgnored) {
 
 TEST(DoubleIntegratorSolve, LighterIterativeRefinementKeepsTheIteratesAndTheOptimum) {
   // IpoptOptions refines a KKT solve only while its residual ratio exceeds 1e-6 (Ipopt: at least
-  // once, and down to 1e-10). MUMPS solves these systems to far better than 1e-6, so the iterates
-  // and the optimum must be those of Ipopt's defaults, to the NLP tolerance.
+  // once, and down to 1e-10). The linear solver's first solve of these systems is far better than
+  // 1e-6, so the iterates and the optimum must be those of Ipopt's defaults, to the NLP tolerance.
   IpoptOptions ipopt_defaults;
   ipopt_defaults.min_refinement_steps = 1;
   ipopt_defaults.residual_ratio_max = 1e-10;

@@ -195,6 +195,22 @@ TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoErrorInTheFeasibilityPh
   EXPECT_NE(log.find("No errors detected by derivative checker."), std::string::npos) << log;
 }
 
+TEST_P(TranscriptionChecks, BothLinearSolversReachTheSameOptimum) {
+  // MultifrontalLdlt (the default) and MUMPS factorize the same KKT matrices with different
+  // orderings and pivots, so the iterates differ by rounding; from the same guess both must reach
+  // the same optimum, to a few times the NLP tolerance (1e-10) in tf.
+  const Transcription t(testing::factory_problem(GetParam().problem), MeshOptions{GetParam().method, 30, {}});
+  IpoptOptions mumps;
+  mumps.linear_solver = LinearSolver::Mumps;
+  const SolveResult ours = solve_with_ipopt(t);
+  const SolveResult theirs = solve_with_ipopt(t, mumps);
+  ASSERT_TRUE(ours.converged()) << ours.solver_status;
+  ASSERT_TRUE(theirs.converged()) << theirs.solver_status;
+  EXPECT_NEAR(ours.final_time, theirs.final_time, 1e-8 * theirs.final_time)
+      << ours.iterations << " against " << theirs.iterations << " iterations";
+  EXPECT_NEAR(ours.objective, theirs.objective, 1e-8 * std::abs(theirs.objective));
+}
+
 INSTANTIATE_TEST_SUITE_P(Factory, TranscriptionChecks, ::testing::ValuesIn(all_cases()), case_name);
 
 TEST(Transcription, PointsAndSizes) {

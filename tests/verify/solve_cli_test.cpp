@@ -75,7 +75,7 @@ TEST(SolveCli, BadInputExitsTwoNamingTheOption) {
                     {"--x1 nan", "--x1"}, {"--v-max 0", "--v-max"},
                     {"--problem arm-torque --tau1-max -5", "--tau1-max"},
                     {"--problem arm-torque --m2 0", "--m2"}, {"--tf-guess 200", "--tf-guess"},
-                    {"--mu-oracle fastest", "--mu-oracle"},
+                    {"--mu-oracle fastest", "--mu-oracle"}, {"--linear-solver ma57", "--linear-solver"},
                     {"--ipopt-options /nonexistent/ipopt.opt", "--ipopt-options"}});
 }
 
@@ -85,6 +85,21 @@ TEST(SolveCli, IpoptOptionsFileReachesIpopt) {
   std::ofstream(file) << "max_iter 0\n";
   EXPECT_EQ(mintime("solve --intervals 20 --start direct --ipopt-options '" + file.string() + "'").status, 3);
   EXPECT_EQ(mintime("solve --intervals 20 --mu-oracle quality-function").status, 0);
+}
+
+TEST(SolveCli, EitherLinearSolverGivesTheSameFinalTime) {
+  // The double integrator from (π, 0) at N = 20: the same optimum through MUMPS as through the
+  // default multifrontal solver, to the 7 digits the table prints.
+  const Outcome ours = mintime("solve --intervals 20");
+  const Outcome theirs = mintime("solve --intervals 20 --linear-solver mumps");
+  ASSERT_EQ(ours.status, 0) << ours.err;
+  ASSERT_EQ(theirs.status, 0) << theirs.err;
+  const auto final_time_line = [](const std::string& out) {
+    const std::size_t at = out.find("final time");
+    return at == std::string::npos ? std::string() : out.substr(at, out.find('\n', at) - at);
+  };
+  EXPECT_FALSE(final_time_line(ours.out).empty()) << ours.out;
+  EXPECT_EQ(final_time_line(ours.out), final_time_line(theirs.out));
 }
 
 }  // namespace

@@ -35,6 +35,7 @@ struct SolveArguments {
   double tf_max = 100.0;
   // Ipopt
   IpoptOptions ipopt;
+  std::string linear_solver = "multifrontal";
   std::string mumps_ordering = "amd";
   std::string mu_strategy = "adaptive";
   std::string mu_oracle = "automatic";
@@ -101,6 +102,7 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
 int run_solve(SolveArguments a) {
   Problem problem;
   SolveReport report = build(a, problem);
+  a.ipopt.linear_solver = a.linear_solver == "mumps" ? LinearSolver::Mumps : LinearSolver::Multifrontal;
   a.ipopt.mumps_ordering = a.mumps_ordering == "amd" ? MumpsOrdering::Amd
                            : a.mumps_ordering == "metis" ? MumpsOrdering::Metis
                            : a.mumps_ordering == "pord" ? MumpsOrdering::Pord
@@ -185,7 +187,12 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--ipopt-print-level", a.ipopt.print_level, "Ipopt print_level")
       ->check(CLI::Range(0, 12))
       ->capture_default_str();
-  cmd->add_option("--mumps-ordering", a.mumps_ordering, "MUMPS ordering (amd is reproducible)")
+  cmd->add_option("--linear-solver", a.linear_solver,
+                  "sparse LDL^T of the KKT systems: mintime's multifrontal solver (through Ipopt's MA27 "
+                  "interface) or Debian's MUMPS")
+      ->check(CLI::IsMember({"multifrontal", "mumps"}))
+      ->capture_default_str();
+  cmd->add_option("--mumps-ordering", a.mumps_ordering, "MUMPS ordering (amd is reproducible), with --linear-solver mumps")
       ->check(CLI::IsMember({"amd", "metis", "pord", "scotch", "automatic"}))
       ->capture_default_str();
   cmd->add_option("--mu-strategy", a.mu_strategy, "Ipopt mu_strategy")

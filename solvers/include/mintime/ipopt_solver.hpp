@@ -14,6 +14,11 @@ namespace mintime {
 /// default (Automatic) may choose a randomized ordering and vary the iteration count.
 enum class MumpsOrdering { Amd = 0, Amf = 2, Scotch = 3, Pord = 4, Metis = 5, Qamd = 6, Automatic = 7 };
 
+/// The sparse symmetric indefinite solver of Ipopt's KKT systems. Mumps: Debian's MUMPS 5.5
+/// (linear_solver mumps). Multifrontal: mintime's MultifrontalLdlt, which Ipopt calls through its
+/// MA27 interface (linear_solver ma27, no linear-system scaling).
+enum class LinearSolver { Mumps, Multifrontal };
+
 /// Ipopt's barrier parameter update (mu_strategy).
 enum class MuStrategy { Monotone, Adaptive };
 
@@ -44,7 +49,15 @@ struct IpoptOptions {
   int max_iterations = 3000;          ///< max_iter
   double max_cpu_seconds = 600.0;     ///< max_cpu_time
   int print_level = 0;                ///< print_level (0 silent … 12)
-  MumpsOrdering mumps_ordering = MumpsOrdering::Amd;
+  LinearSolver linear_solver = LinearSolver::Multifrontal;
+  MumpsOrdering mumps_ordering = MumpsOrdering::Amd;  ///< with LinearSolver::Mumps
+  /// With LinearSolver::Multifrontal: the threshold u of the pivot test (ma27_pivtol), and the
+  /// largest u Ipopt raises it to when a solve is inaccurate (ma27_pivtolmax).
+  double pivot_tolerance = 1e-8;
+  double pivot_tolerance_max = 1e-4;  ///< see pivot_tolerance
+  /// With LinearSolver::Multifrontal: fronts eliminating fewer variables than this merge with
+  /// their parent (MultifrontalAnalysisOptions::amalgamation).
+  int amalgamation = 4;
   /// mu_strategy. Adaptive converged from more starting points in fewer iterations on the
   /// double integrator (docs/solvers.md), so it is the default.
   MuStrategy mu_strategy = MuStrategy::Adaptive;

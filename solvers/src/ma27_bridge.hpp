@@ -1,0 +1,30 @@
+#pragma once
+// Ipopt's MA27 interface served by MultifrontalLdlt (private to solvers/).
+
+#include <memory>
+#include <vector>
+
+#include "mintime/multifrontal_ldlt.hpp"
+
+namespace mintime::detail {
+
+/// While a bridge is alive, Ipopt's linear_solver "ma27" on this thread factorizes with
+/// MultifrontalLdlt. Debian's Ipopt 3.11 reaches MA27 through its HSL loader, whose LSL_setMA27
+/// takes the four entry points; the bridge installs its own once per process and owns the
+/// factorizations Ipopt starts on this thread until it is destroyed. Outside a bridge the entry
+/// points report an error, which Ipopt returns as a failed solve.
+class Ma27Bridge {
+ public:
+  explicit Ma27Bridge(const MultifrontalAnalysisOptions& analysis);
+  ~Ma27Bridge();
+  Ma27Bridge(const Ma27Bridge&) = delete;
+  Ma27Bridge& operator=(const Ma27Bridge&) = delete;
+
+  MultifrontalAnalysisOptions analysis;                    ///< used by every analysis
+  std::vector<std::unique_ptr<MultifrontalLdlt>> solvers;  ///< one per MA27 analysis
+
+ private:
+  Ma27Bridge* outer_;
+};
+
+}  // namespace mintime::detail
