@@ -91,6 +91,7 @@ void solve(benchmark::State& state, const std::string& problem, CollocationMetho
   }
   state.counters["ipopt_iterations"] = r.iterations;
   state.counters["final_time"] = r.final_time;
+  state.counters["linear_solver_fallback"] = r.linear_solver_fallback ? 1.0 : 0.0;
 }
 
 // One collocation point's derivatives, as the transcription asks for them at every point: the

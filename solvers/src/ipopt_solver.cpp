@@ -298,49 +298,9 @@ int iteration_count(Ipopt::IpoptApplication& app) {
   return Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
 }
 
-}  // namespace
-
-SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess) {
-  if (o.start == StartStrategy::DirectThenFeasibleFirst) {
-    // The attempts in order, each only when none before it converged; iterations and seconds add
-    // up, and a failed plain direct attempt's status is kept in direct_attempt_status.
-    IpoptOptions direct = o;
-    direct.start = StartStrategy::Direct;
-    direct.max_restoration_iterations = 0;
-    std::vector<IpoptOptions> attempts;
-    if (t.problem().linear_dynamics && o.mehrotra_iterations > 0 && !o.mehrotra) {
-      IpoptOptions mehrotra = direct;
-      mehrotra.mehrotra = true;
-      mehrotra.max_iterations = std::min(o.max_iterations, o.mehrotra_iterations);
-      attempts.push_back(mehrotra);
-    }
-    const std::size_t plain_direct = attempts.size();
-    attempts.push_back(direct);
-    // Direct with the monotone barrier update before the feasibility phase: where the adaptive
-    // one stalls (Hermite–Simpson double integrator at N = 100 and 200: 61 and 65 iterations
-    // through the feasibility phase), monotone converges directly in 20.
-    if (o.mu_strategy == MuStrategy::Adaptive) {
-      IpoptOptions monotone = direct;
-      monotone.mu_strategy = MuStrategy::Monotone;
-      attempts.push_back(monotone);
-    }
-    IpoptOptions feasible = o;
-    feasible.start = StartStrategy::FeasibleFirst;
-    attempts.push_back(feasible);
-    int spent_iterations = 0;
-    double spent_seconds = 0.0;
-    std::string direct_status;
-    for (std::size_t k = 0;; ++k) {
-      SolveResult r = solve_with_ipopt(t, attempts[k], guess);
-      r.iterations += spent_iterations;
-      r.solve_seconds += spent_seconds;
-      r.direct_attempt_status = direct_status;
-      if (r.converged() || k + 1 == attempts.size()) return r;
-      spent_iterations = r.iterations;
-      spent_seconds = r.solve_seconds;
-      if (k == plain_direct) direct_status = r.solver_status;
-    }
-  }
+// One attempt as `o.start` says (Direct or FeasibleFirst); fronts_grew reports that the
+// multifrontal solver gave up on a factorization.
+SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess, bool& fronts_grew) {
   if (o.min_refinement_steps < 0)
     throw std::invalid_argument("min_refinement_steps: " + std::to_string(o.min_refinement_steps) + " is negative");
   if (!(o.residual_ratio_max > 0.0 && o.residual_ratio_max < 1.0))
@@ -350,6 +310,8 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
   if (!(o.pivot_tolerance_max >= o.pivot_tolerance && o.pivot_tolerance_max < 1.0))
     throw std::invalid_argument("pivot_tolerance_max: " + std::to_string(o.pivot_tolerance_max) +
                                 " is not in [pivot_tolerance, 1)");
+  if (!(o.max_factor_growth >= 0.0))
+    throw std::invalid_argument("max_factor_growth: " + std::to_string(o.max_factor_growth) + " is negative or NaN");
   if (o.amalgamation < 1)
     throw std::invalid_argument("amalgamation: " + std::to_string(o.amalgamation) + " is below 1");
   if (!o.options_file.empty() && !std::ifstream(o.options_file))
@@ -362,7 +324,8 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
   result.method = t.method();
   // Declared before the application, so that it outlives Ipopt's linear solver.
   std::optional<detail::Ma27Bridge> bridge;
-  if (o.linear_solver == LinearSolver::Multifrontal) bridge.emplace(MultifrontalAnalysisOptions{o.amalgamation});
+  if (o.linear_solver == LinearSolver::Multifrontal)
+    bridge.emplace(MultifrontalAnalysisOptions{o.amalgamation}, o.max_factor_growth);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o, t.problem().linear_dynamics);
   // An empty name reads no file: Ipopt's default would read ./ipopt.opt.
   const Ipopt::ApplicationReturnStatus init = app->Initialize(o.options_file);
@@ -395,6 +358,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
         if (result.status == SolveStatus::Converged) result.status = SolveStatus::Failed;
         result.iterations = result.feasibility_iterations;
         result.solve_seconds = seconds();
+        fronts_grew = bridge && bridge->fronts_grew;
         return result;
       }
       guess[tf] = std::min(tf_max, guess[tf] * o.final_time_growth);
@@ -411,7 +375,69 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
     result.objective = nlp->objective();
     result.max_violation = t.max_violation(nlp->solution().data());
   }
+  fronts_grew = bridge && bridge->fronts_grew;
   return result;
+}
+
+}  // namespace
+
+SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess) {
+  if (o.start == StartStrategy::DirectThenFeasibleFirst) {
+    // The attempts in order, each only when none before it converged; iterations and seconds add
+    // up, and a failed plain direct attempt's status is kept in direct_attempt_status.
+    IpoptOptions direct = o;
+    direct.start = StartStrategy::Direct;
+    direct.max_restoration_iterations = 0;
+    std::vector<IpoptOptions> attempts;
+    if (t.problem().linear_dynamics && o.mehrotra_iterations > 0 && !o.mehrotra) {
+      IpoptOptions mehrotra = direct;
+      mehrotra.mehrotra = true;
+      mehrotra.max_iterations = std::min(o.max_iterations, o.mehrotra_iterations);
+      attempts.push_back(mehrotra);
+    }
+    const std::size_t plain_direct = attempts.size();
+    attempts.push_back(direct);
+    // Direct with the monotone barrier update before the feasibility phase: where the adaptive
+    // one stalls (Hermite–Simpson double integrator at N = 100 and 200: 61 and 65 iterations
+    // through the feasibility phase), monotone converges directly in 20.
+    if (o.mu_strategy == MuStrategy::Adaptive) {
+      IpoptOptions monotone = direct;
+      monotone.mu_strategy = MuStrategy::Monotone;
+      attempts.push_back(monotone);
+    }
+    IpoptOptions feasible = o;
+    feasible.start = StartStrategy::FeasibleFirst;
+    attempts.push_back(feasible);
+    int spent_iterations = 0;
+    double spent_seconds = 0.0;
+    bool fell_back = false;
+    std::string direct_status;
+    for (std::size_t k = 0;; ++k) {
+      SolveResult r = solve_with_ipopt(t, attempts[k], guess);
+      r.iterations += spent_iterations;
+      r.solve_seconds += spent_seconds;
+      r.direct_attempt_status = direct_status;
+      r.linear_solver_fallback = r.linear_solver_fallback || fell_back;
+      if (r.converged() || k + 1 == attempts.size()) return r;
+      if (r.linear_solver_fallback && !fell_back) {  // the later attempts go straight to MUMPS
+        fell_back = true;
+        for (IpoptOptions& a : attempts) a.linear_solver = LinearSolver::Mumps;
+      }
+      spent_iterations = r.iterations;
+      spent_seconds = r.solve_seconds;
+      if (k == plain_direct) direct_status = r.solver_status;
+    }
+  }
+  bool fronts_grew = false;
+  SolveResult result = solve_attempt(t, o, guess, fronts_grew);
+  if (!fronts_grew) return result;
+  IpoptOptions mumps = o;
+  mumps.linear_solver = LinearSolver::Mumps;
+  SolveResult again = solve_attempt(t, mumps, std::move(guess), fronts_grew);
+  again.iterations += result.iterations;
+  again.solve_seconds += result.solve_seconds;
+  again.linear_solver_fallback = true;
+  return again;
 }
 
 MultiStartResult solve_multistart(const Transcription& t, const std::vector<double>& guesses,

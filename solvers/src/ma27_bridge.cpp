@@ -77,6 +77,7 @@ void ma27bd(ipfint* /*n*/, ipfint* nz, const ipfint* /*irn*/, const ipfint* /*ic
     MultifrontalLdltOptions options;
     options.pivot_threshold = std::clamp(cntl[0], 0.0, 0.5);  // MA27 caps u at 0.5
     options.zero_pivot = std::max(cntl[2], 0.0);
+    options.max_growth = current->max_growth;
     const FactorizationStatus status =
         solver->factorize(std::span<const double>(a, static_cast<std::size_t>(*nz)), options);
     iw[0] = ikeep[0];
@@ -89,7 +90,10 @@ void ma27bd(ipfint* /*n*/, ipfint* nz, const ipfint* /*irn*/, const ipfint* /*ic
       info[0] = kRankDeficient;
       info[1] = solver->rank();
     } else {
-      info[0] = kError;  // NaN or infinity in the matrix: no perturbation will help
+      // NaN or infinity in the matrix, which no perturbation helps, or fronts grown too large: the
+      // caller redoes the solve with MUMPS.
+      if (status == FactorizationStatus::TooLarge) current->fronts_grew = true;
+      info[0] = kError;
     }
   } catch (const std::exception&) {
     info[0] = kError;
@@ -107,7 +111,8 @@ void ma27cd(ipfint* n, double* /*a*/, ipfint* /*la*/, ipfint* iw, ipfint* /*liw*
 
 }  // namespace
 
-Ma27Bridge::Ma27Bridge(const MultifrontalAnalysisOptions& options) : analysis(options), outer_(current) {
+Ma27Bridge::Ma27Bridge(const MultifrontalAnalysisOptions& options, double growth)
+    : analysis(options), max_growth(growth), outer_(current) {
   static std::once_flag installed;
   std::call_once(installed, [] { LSL_setMA27(ma27ad, ma27bd, ma27cd, ma27id); });
   current = this;

@@ -68,6 +68,7 @@ void MultifrontalLdlt::analyze(int n, std::span<const int> rows, std::span<const
   node_factors_.clear();
   local_.assign(n, -1);
   rank_ = negative_eigenvalues_ = max_front_ = delayed_ = 0;
+  analysed_entries_ = 0;
   if (n == 0) return;
 
   // Approximate minimum degree on the pattern of A + Aᵀ; order[k] is the k-th variable. Eigen's
@@ -198,6 +199,7 @@ void MultifrontalLdlt::analyze(int n, std::span<const int> rows, std::span<const
       for (int i : structure[supernode_columns[s].back()]) node.structure.push_back(order[i]);
       node.children = static_cast<int>(tree_children[s].size());
       node.root = supernode_parent[s] < 0;
+      analysed_entries_ += (node.pivots.size() + node.structure.size()) * node.pivots.size();
       nodes_.push_back(std::move(node));
       dfs.pop_back();
     }
@@ -366,6 +368,9 @@ FactorizationStatus MultifrontalLdlt::factorize(std::span<const double> values,
   if (!(o.pivot_threshold >= 0.0 && o.pivot_threshold <= 1.0))
     throw std::invalid_argument("MultifrontalLdlt::factorize: pivot_threshold = " +
                                 std::to_string(o.pivot_threshold) + " outside [0, 1]");
+  if (!(o.max_growth >= 0.0))
+    throw std::invalid_argument("MultifrontalLdlt::factorize: max_growth = " + std::to_string(o.max_growth) +
+                                " is negative or NaN");
   node_factors_.clear();
   factor_rows_.clear();
   factor_values_.clear();
@@ -401,6 +406,11 @@ FactorizationStatus MultifrontalLdlt::factorize(std::span<const double> values,
     }
     const int front_size = static_cast<int>(front_index_.size());
     max_front_ = std::max(max_front_, front_size);
+    if (o.max_growth > 0.0 && static_cast<double>(factor_values_.size()) + double(front_size) * candidates >
+                                  o.max_growth * static_cast<double>(analysed_entries_)) {
+      for (int g : front_index_) local_[g] = -1;
+      return FactorizationStatus::TooLarge;
+    }
     front_.assign(static_cast<std::size_t>(front_size) * front_size, 0.0);
     const Front f{front_.data(), front_size};
     for (int k : node.entries) {

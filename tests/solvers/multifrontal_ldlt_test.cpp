@@ -70,6 +70,12 @@ Triplets kkt(RandomEngine& rng, int n, int m, double delta) {
   return t;
 }
 
+MultifrontalLdlt analysed(const Triplets& t, const MultifrontalAnalysisOptions& options = {}) {
+  MultifrontalLdlt ldlt;
+  ldlt.analyze(t.n, t.rows, t.cols, options);
+  return ldlt;
+}
+
 double relative_residual(const Eigen::MatrixXd& a, const Eigen::VectorXd& x, const Eigen::VectorXd& b) {
   return (a * x - b).norm() / (a.norm() * x.norm() + b.norm());
 }
@@ -85,8 +91,7 @@ double smallest_eigenvalue_magnitude(const Eigen::MatrixXd& a) {
 
 void expect_solves(const Triplets& t, RandomEngine& rng, const MultifrontalLdltOptions& o,
                    const MultifrontalAnalysisOptions& analysis = {}) {
-  MultifrontalLdlt ldlt;
-  ldlt.analyze(t.n, t.rows, t.cols, analysis);
+  MultifrontalLdlt ldlt = analysed(t, analysis);
   ASSERT_EQ(ldlt.factorize(t.values, o), FactorizationStatus::Success);
   const Eigen::MatrixXd a = t.dense();
   Eigen::VectorXd b(t.n);
@@ -124,8 +129,7 @@ TEST(MultifrontalLdlt, KktMatricesHaveOneNegativeEigenvaluePerConstraint) {
     for (double delta : {0.0, 1e-8}) {
       const int m = n - 1;
       const Triplets t = kkt(rng, n, m, delta);
-      MultifrontalLdlt ldlt;
-      ldlt.analyze(t.n, t.rows, t.cols);
+      MultifrontalLdlt ldlt = analysed(t);
       ASSERT_EQ(ldlt.factorize(t.values), FactorizationStatus::Success);
       EXPECT_EQ(ldlt.negative_eigenvalues(), m) << "n = " << n;
       expect_solves(t, rng, {});
@@ -138,8 +142,7 @@ TEST(MultifrontalLdlt, ConstraintRowsWithZeroDiagonalNeedTwoByTwoOrDelayedPivots
   Triplets t;
   t.n = 2;
   t.add(1, 0, 1.0);
-  MultifrontalLdlt ldlt;
-  ldlt.analyze(t.n, t.rows, t.cols);
+  MultifrontalLdlt ldlt = analysed(t);
   ASSERT_EQ(ldlt.factorize(t.values), FactorizationStatus::Success);
   EXPECT_EQ(ldlt.negative_eigenvalues(), 1);
   std::vector<double> x{3.0, 5.0};  // the solution swaps the entries
@@ -157,8 +160,7 @@ TEST(MultifrontalLdlt, SumsDuplicatesFromEitherTriangle) {
   t.add(1, 1, 2.0);
   t.add(0, 1, 0.25);
   t.add(1, 0, 0.25);
-  MultifrontalLdlt ldlt;
-  ldlt.analyze(t.n, t.rows, t.cols);
+  MultifrontalLdlt ldlt = analysed(t);
   ASSERT_EQ(ldlt.factorize(t.values), FactorizationStatus::Success);
   std::vector<double> x{2.5, 2.5};  // [2 0.5; 0.5 2] (1, 1) = (2.5, 2.5)
   ldlt.solve(x);
@@ -174,8 +176,7 @@ TEST(MultifrontalLdlt, ReportsSingularMatrices) {
   t.add(1, 1, 1.0);
   t.add(2, 0, 1.0);
   t.add(3, 0, 1.0);
-  MultifrontalLdlt ldlt;
-  ldlt.analyze(t.n, t.rows, t.cols);
+  MultifrontalLdlt ldlt = analysed(t);
   EXPECT_EQ(ldlt.factorize(t.values), FactorizationStatus::Singular);
   EXPECT_LT(ldlt.rank(), 4);
   std::vector<double> b(4, 1.0);
@@ -194,12 +195,55 @@ TEST(MultifrontalLdlt, OrdersADenseVariableLast) {
     t.add(i, i, 4.0);
     t.add(i, 0, 1.0);
   }
-  MultifrontalLdlt ldlt;
-  ldlt.analyze(t.n, t.rows, t.cols, {.amalgamation = 1});
+  MultifrontalLdlt ldlt = analysed(t, {.amalgamation = 1});
   ASSERT_EQ(ldlt.factorize(t.values), FactorizationStatus::Success);
   EXPECT_LE(ldlt.max_front_size(), 2);
   RandomEngine rng(3);
   expect_solves(t, rng, {});
+}
+
+// The KKT matrix of a collocation-like problem: per node two states with a tiny Hessian diagonal
+// (1e-6) and a control with 1, per interval two defect rows, and a final-time column coupling to
+// every defect. A large threshold u rejects the states' 1×1 pivots, which then wait for their
+// defect rows in a parent front.
+Triplets collocation_kkt(int intervals) {
+  Triplets t;
+  const int variables = 3 * (intervals + 1) + 1, rows = variables + 2 * intervals;
+  t.n = rows;
+  for (int i = 0; i < variables; ++i) t.add(i, i, i % 3 == 2 ? 1.0 : 1e-6);
+  for (int k = 0; k < intervals; ++k) {
+    for (int d = 0; d < 2; ++d) {
+      const int row = variables + 2 * k + d;
+      t.add(row, 3 * k + d, -1.0);
+      t.add(row, 3 * (k + 1) + d, 1.0);
+      t.add(row, 3 * k + 2, -0.01);
+      t.add(row, 3 * (k + 1) + 2, -0.01);
+      t.add(row, variables - 1, 0.3);
+    }
+  }
+  return t;
+}
+
+TEST(MultifrontalLdlt, DelayedPivotsGrowTheFactorAndMaxGrowthStopsIt) {
+  const Triplets t = collocation_kkt(100);
+  MultifrontalLdlt ldlt = analysed(t);
+  // u = 1e-8: every pivot where the analysis put it, the factor exactly its analysed size.
+  ASSERT_EQ(ldlt.factorize(t.values), FactorizationStatus::Success);
+  EXPECT_EQ(ldlt.delayed_pivots(), 0);
+  EXPECT_EQ(ldlt.factor_entries(), ldlt.analysed_entries());
+  // u = 0.1: delays, a larger factor, the same inertia (one negative eigenvalue per defect row).
+  RandomEngine rng(11);
+  expect_solves(t, rng, {.pivot_threshold = 0.1});
+  ASSERT_EQ(ldlt.factorize(t.values, {.pivot_threshold = 0.1}), FactorizationStatus::Success);
+  EXPECT_GT(ldlt.delayed_pivots(), 0);
+  EXPECT_GT(ldlt.factor_entries(), ldlt.analysed_entries());
+  EXPECT_EQ(ldlt.negative_eigenvalues(), 200);
+  // A limit below what the delays need stops the factorization; a limit above it does not.
+  const double growth = static_cast<double>(ldlt.factor_entries()) / static_cast<double>(ldlt.analysed_entries());
+  EXPECT_EQ(ldlt.factorize(t.values, {.pivot_threshold = 0.1, .max_growth = 0.99 * growth}),
+            FactorizationStatus::TooLarge);
+  EXPECT_EQ(ldlt.factorize(t.values, {.pivot_threshold = 0.1, .max_growth = 1.01 * growth}),
+            FactorizationStatus::Success);
 }
 
 TEST(MultifrontalLdlt, RejectsBadInput) {

@@ -206,9 +206,18 @@ TEST_P(TranscriptionChecks, BothLinearSolversReachTheSameOptimum) {
   const SolveResult theirs = solve_with_ipopt(t, mumps);
   ASSERT_TRUE(ours.converged()) << ours.solver_status;
   ASSERT_TRUE(theirs.converged()) << theirs.solver_status;
+  EXPECT_FALSE(ours.linear_solver_fallback);  // the comparison is with the multifrontal solver
   EXPECT_NEAR(ours.final_time, theirs.final_time, 1e-8 * theirs.final_time)
       << ours.iterations << " against " << theirs.iterations << " iterations";
   EXPECT_NEAR(ours.objective, theirs.objective, 1e-8 * std::abs(theirs.objective));
+  // A growth limit below the analysed size stops the first factorization: the solve is redone
+  // with MUMPS, to MUMPS's optimum, and says so.
+  IpoptOptions no_growth;
+  no_growth.max_factor_growth = 0.5;
+  const SolveResult redone = solve_with_ipopt(t, no_growth);
+  ASSERT_TRUE(redone.converged()) << redone.solver_status;
+  EXPECT_TRUE(redone.linear_solver_fallback);
+  EXPECT_DOUBLE_EQ(redone.final_time, theirs.final_time);
 }
 
 INSTANTIATE_TEST_SUITE_P(Factory, TranscriptionChecks, ::testing::ValuesIn(all_cases()), case_name);

@@ -18,6 +18,7 @@ nlohmann::json attempt_json(double guess, const SolveResult& r) {
           {"iterations", r.iterations},
           {"feasibility_iterations", r.feasibility_iterations},
           {"solve_seconds", r.solve_seconds},
+          {"linear_solver_fallback", r.linear_solver_fallback},
           {"max_violation", r.max_violation}};
 }
 

@@ -14,9 +14,10 @@ namespace mintime {
 /// default (Automatic) may choose a randomized ordering and vary the iteration count.
 enum class MumpsOrdering { Amd = 0, Amf = 2, Scotch = 3, Pord = 4, Metis = 5, Qamd = 6, Automatic = 7 };
 
-/// The sparse symmetric indefinite solver of Ipopt's KKT systems. Mumps: Debian's MUMPS 5.5
-/// (linear_solver mumps). Multifrontal: mintime's MultifrontalLdlt, which Ipopt calls through its
-/// MA27 interface (linear_solver ma27, no linear-system scaling).
+/// The sparse symmetric indefinite solver of Ipopt's KKT systems. Multifrontal, the default:
+/// mintime's MultifrontalLdlt, which Ipopt calls through its MA27 interface (linear_solver ma27,
+/// no linear-system scaling); 1.9–5.9× faster than Mumps over the benchmark grid, to the same
+/// optima (docs/solvers.md, "Session 4"). Mumps: Debian's MUMPS 5.5 (linear_solver mumps).
 enum class LinearSolver { Mumps, Multifrontal };
 
 /// Ipopt's barrier parameter update (mu_strategy).
@@ -58,6 +59,12 @@ struct IpoptOptions {
   /// With LinearSolver::Multifrontal: fronts eliminating fewer variables than this merge with
   /// their parent (MultifrontalAnalysisOptions::amalgamation).
   int amalgamation = 4;
+  /// With LinearSolver::Multifrontal: when delayed pivots would grow a factorization past this
+  /// multiple of its analysed size, the solve is redone with Mumps (SolveResult::
+  /// linear_solver_fallback; 0: never). Without it, a few of 120 random arm problems grew
+  /// factorizations 8–44× (fronts of up to 1400 rows) and took 2–20× MUMPS's time; with it none
+  /// took more than 1.08×, and no benchmark solve grows beyond 1.4× (docs/solvers.md, "Session 4").
+  double max_factor_growth = 4.0;
   /// mu_strategy. Adaptive converged from more starting points in fewer iterations on the
   /// double integrator (docs/solvers.md), so it is the default.
   MuStrategy mu_strategy = MuStrategy::Adaptive;

@@ -12,7 +12,8 @@ namespace mintime {
 enum class FactorizationStatus {
   Success,
   Singular,  ///< a zero pivot (|d| ≤ zero_pivot) left the matrix unfactorized; rank() says how far
-  NotFinite  ///< a value or a pivot was NaN or infinite
+  NotFinite,  ///< a value or a pivot was NaN or infinite
+  TooLarge    ///< delayed pivots grew the factor past max_growth times its analysed size
 };
 
 /// Options of the numerical factorization.
@@ -24,6 +25,9 @@ struct MultifrontalLdltOptions {
   double pivot_threshold = 1e-8;
   /// Pivots with |d| ≤ zero_pivot count as zero (the matrix is then reported Singular).
   double zero_pivot = 0.0;
+  /// Stop with TooLarge before the factor exceeds this multiple of analysed_entries() (0: no
+  /// limit). Delayed pivots that travel up a chain-like tree can make the root front dense.
+  double max_growth = 0.0;
 };
 
 /// Options of the symbolic analysis.
@@ -64,6 +68,8 @@ class MultifrontalLdlt {
   int max_front_size() const { return max_front_; }  ///< largest dense front, delays included
   int delayed_pivots() const { return delayed_; }  ///< pivots passed to a parent front, summed
   std::size_t factor_entries() const { return factor_values_.size(); }  ///< stored L entries
+  /// The L entries the analysis predicts when no pivot is delayed.
+  std::size_t analysed_entries() const { return analysed_entries_; }
 
  private:
   struct Node {
@@ -92,6 +98,7 @@ class MultifrontalLdlt {
 
   int n_ = 0;
   std::vector<int> rows_, cols_;  // the analysed triplets
+  std::size_t analysed_entries_ = 0;
   std::vector<Node> nodes_;       // postorder
   // Factor.
   std::vector<NodeFactor> node_factors_;

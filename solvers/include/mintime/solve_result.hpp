@@ -30,6 +30,9 @@ struct SolveResult {
   double feasible_final_time = 0.0;  ///< tf at which the feasibility phase succeeded (0: none run)
   std::string direct_attempt_status;  ///< Ipopt's status for a failed direct attempt before it
   double solve_seconds = 0.0;  ///< wall time of the Ipopt call
+  /// The multifrontal solver's fronts grew past IpoptOptions::max_factor_growth, and the solve was
+  /// redone with MUMPS; iterations and seconds include the abandoned attempt.
+  bool linear_solver_fallback = false;
   double final_time = 0.0;
   double objective = 0.0;
   double max_violation = 0.0;  ///< of constraints and bounds, recomputed at the solution
