@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
       meets = ms <= anchor->second / 2 ? "yes" : text;
     }
     // A solve the multifrontal solver handed to MUMPS (IpoptOptions::max_factor_growth) is marked.
-    const char* fallback = b.value("linear_solver_fallback", 0.0) > 0 ? " (redone with MUMPS)" : "";
+    const char* fallback = b.value("linear_solver", 1.0) == 3.0 ? " (redone with MUMPS)" : "";
     std::printf("| %s | %d | %.1f%s | %.0f | %.6f | %s | %s | %s | %s |\n", key.c_str(), n, ms, fallback,
                 b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(),
                 target_text.c_str(), meets.c_str(), mumps == through_mumps.end() ? "—" : mumps->second.c_str());

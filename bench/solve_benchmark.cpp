@@ -91,7 +91,9 @@ void solve(benchmark::State& state, const std::string& problem, CollocationMetho
   }
   state.counters["ipopt_iterations"] = r.iterations;
   state.counters["final_time"] = r.final_time;
-  state.counters["linear_solver_fallback"] = r.linear_solver_fallback ? 1.0 : 0.0;
+  // 1 multifrontal, 2 MUMPS, 3 multifrontal redone with MUMPS (never 0: Google Benchmark writes
+  // the coefficient of variation of an all-zero counter as NaN, which is not JSON).
+  state.counters["linear_solver"] = linear_solver == LinearSolver::Mumps ? 2.0 : r.linear_solver_fallback ? 3.0 : 1.0;
 }
 
 // One collocation point's derivatives, as the transcription asks for them at every point: the
