@@ -71,17 +71,19 @@ void MultifrontalLdlt::analyze(int n, std::span<const int> rows, std::span<const
   analysed_entries_ = 0;
   if (n == 0) return;
 
-  // Approximate minimum degree on the pattern of A + Aᵀ; order[k] is the k-th variable. Eigen's
-  // AMD needs every diagonal entry in the pattern (without them it returned the identity).
+  // Approximate minimum degree on the symmetric pattern, given as its lower triangle (the
+  // self-adjoint view saves forming A + Aᵀ); order[k] is the k-th variable. Eigen's AMD needs
+  // every diagonal entry in the pattern (without them it returned the identity).
   std::vector<Eigen::Triplet<double, int>> pattern_entries;
   pattern_entries.reserve(rows.size() + static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) pattern_entries.emplace_back(i, i, 1.0);
   for (std::size_t k = 0; k < rows.size(); ++k)
-    if (rows[k] != cols[k]) pattern_entries.emplace_back(rows[k], cols[k], 1.0);
+    if (rows[k] != cols[k])
+      pattern_entries.emplace_back(std::max(rows[k], cols[k]), std::min(rows[k], cols[k]), 1.0);
   Eigen::SparseMatrix<double, Eigen::ColMajor, int> pattern(n, n);
   pattern.setFromTriplets(pattern_entries.begin(), pattern_entries.end());
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation;
-  Eigen::AMDOrdering<int>()(pattern, permutation);
+  Eigen::AMDOrdering<int>()(pattern.selfadjointView<Eigen::Lower>(), permutation);
   std::vector<int> order(permutation.indices().data(), permutation.indices().data() + n);
   std::vector<int> position(n);
   for (int k = 0; k < n; ++k) position[order[k]] = k;
@@ -112,31 +114,45 @@ void MultifrontalLdlt::analyze(int n, std::span<const int> rows, std::span<const
   }
   const std::vector<int> parent = elimination_tree(n, upper_start, upper);
 
-  // Column structures of L: struct(j) = pattern below j ∪ the children's structures, less j.
-  std::vector<std::vector<int>> children(n);
+  // Column structures of L: struct(j) = pattern below j ∪ the children's structures, less j,
+  // one after another in one array (children precede their parent).
+  std::vector<int> child_start(n + 1, 0), child_list(n);
   for (int j = 0; j < n; ++j)
-    if (parent[j] >= 0) children[parent[j]].push_back(j);
-  std::vector<std::vector<int>> structure(n);
+    if (parent[j] >= 0) ++child_start[parent[j] + 1];
+  for (int j = 0; j < n; ++j) child_start[j + 1] += child_start[j];
+  {
+    std::vector<int> next(child_start.begin(), child_start.end() - 1);
+    for (int j = 0; j < n; ++j)
+      if (parent[j] >= 0) child_list[next[parent[j]]++] = j;
+  }
+  std::vector<std::size_t> structure_start(n + 1, 0);
+  std::vector<int> structure_entries;
+  structure_entries.reserve(lower.size() * 2);
   std::vector<int> marker(n, -1);
   for (int j = 0; j < n; ++j) {
     marker[j] = j;
     auto add = [&](int i) {
       if (marker[i] != j) {
         marker[i] = j;
-        structure[j].push_back(i);
+        structure_entries.push_back(i);
       }
     };
     for (int e = lower_start[j]; e < lower_start[j + 1]; ++e) add(lower[e]);
-    for (int c : children[j])
-      for (int i : structure[c]) add(i);
+    for (int e = child_start[j]; e < child_start[j + 1]; ++e) {
+      const int c = child_list[e];
+      for (std::size_t k = structure_start[c]; k < structure_start[c + 1]; ++k)
+        add(structure_entries[k]);  // by value: add may reallocate the array
+    }
+    structure_start[j + 1] = structure_entries.size();
   }
+  const auto structure_size = [&](int j) { return structure_start[j + 1] - structure_start[j]; };
 
   // Supernodes: a column joins its predecessor's when it is that one's parent and their
   // structures nest exactly.
   std::vector<int> supernode_of(n);
   std::vector<std::vector<int>> supernode_columns;
   for (int j = 0; j < n; ++j) {
-    if (j > 0 && parent[j - 1] == j && structure[j - 1].size() == structure[j].size() + 1) {
+    if (j > 0 && parent[j - 1] == j && structure_size(j - 1) == structure_size(j) + 1) {
       supernode_of[j] = supernode_of[j - 1];
     } else {
       supernode_of[j] = static_cast<int>(supernode_columns.size());
@@ -196,7 +212,9 @@ void MultifrontalLdlt::analyze(int n, std::span<const int> rows, std::span<const
       node_of_supernode[s] = static_cast<int>(nodes_.size());
       Node node;
       for (int j : supernode_columns[s]) node.pivots.push_back(order[j]);
-      for (int i : structure[supernode_columns[s].back()]) node.structure.push_back(order[i]);
+      const int last = supernode_columns[s].back();
+      for (std::size_t k = structure_start[last]; k < structure_start[last + 1]; ++k)
+        node.structure.push_back(order[structure_entries[k]]);
       node.children = static_cast<int>(tree_children[s].size());
       node.root = supernode_parent[s] < 0;
       analysed_entries_ += (node.pivots.size() + node.structure.size()) * node.pivots.size();
