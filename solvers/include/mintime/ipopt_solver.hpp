@@ -63,7 +63,7 @@ struct IpoptOptions {
   /// multiple of its analysed size, the solve is redone with Mumps (SolveResult::
   /// linear_solver_fallback; 0: never). Without it, a few of 120 random arm problems grew
   /// factorizations 8–44× (fronts of up to 1400 rows) and took 2–20× MUMPS's time; with it none
-  /// took more than 1.08×, and no benchmark solve grows beyond 1.4× (docs/solvers.md, "Session 4").
+  /// took more than 1.08×, and no benchmark solve grows beyond 1.34× (docs/solvers.md, "Session 4").
   double max_factor_growth = 4.0;
   /// mu_strategy. Adaptive converged from more starting points in fewer iterations on the
   /// double integrator (docs/solvers.md), so it is the default.
