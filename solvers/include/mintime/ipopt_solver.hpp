@@ -16,7 +16,7 @@ enum class MumpsOrdering { Amd = 0, Amf = 2, Scotch = 3, Pord = 4, Metis = 5, Qa
 
 /// The sparse symmetric indefinite solver of Ipopt's KKT systems. Multifrontal, the default:
 /// mintime's MultifrontalLdlt, which Ipopt calls through its MA27 interface (linear_solver ma27,
-/// no linear-system scaling); 1.9–5.8× faster than Mumps over the benchmark grid, to the same
+/// no linear-system scaling); 1.9–5.9× faster than Mumps over the benchmark grid, to the same
 /// optima (docs/solvers.md, "Session 4"). Mumps: Debian's MUMPS 5.5 (linear_solver mumps).
 enum class LinearSolver { Mumps, Multifrontal };
 
