@@ -298,9 +298,9 @@ int iteration_count(Ipopt::IpoptApplication& app) {
   return Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
 }
 
-// One attempt as `o.start` says (Direct or FeasibleFirst); fronts_grew reports that the
-// multifrontal solver gave up on a factorization.
-SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess, bool& fronts_grew) {
+// One attempt as `o.start` says (Direct or FeasibleFirst). With LinearSolver::Multifrontal the
+// caller holds the Ma27Bridge that serves Ipopt's linear solver.
+SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess) {
   if (o.min_refinement_steps < 0)
     throw std::invalid_argument("min_refinement_steps: " + std::to_string(o.min_refinement_steps) + " is negative");
   if (!(o.residual_ratio_max > 0.0 && o.residual_ratio_max < 1.0))
@@ -322,10 +322,6 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
                                 std::to_string(t.variable_count()));
   SolveResult result;
   result.method = t.method();
-  // Declared before the application, so that it outlives Ipopt's linear solver.
-  std::optional<detail::Ma27Bridge> bridge;
-  if (o.linear_solver == LinearSolver::Multifrontal)
-    bridge.emplace(MultifrontalAnalysisOptions{o.amalgamation}, o.max_factor_growth);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o, t.problem().linear_dynamics);
   // An empty name reads no file: Ipopt's default would read ./ipopt.opt.
   const Ipopt::ApplicationReturnStatus init = app->Initialize(o.options_file);
@@ -358,7 +354,6 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
         if (result.status == SolveStatus::Converged) result.status = SolveStatus::Failed;
         result.iterations = result.feasibility_iterations;
         result.solve_seconds = seconds();
-        fronts_grew = bridge && bridge->fronts_grew;
         return result;
       }
       guess[tf] = std::min(tf_max, guess[tf] * o.final_time_growth);
@@ -375,7 +370,6 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
     result.objective = nlp->objective();
     result.max_violation = t.max_violation(nlp->solution().data());
   }
-  fronts_grew = bridge && bridge->fronts_grew;
   return result;
 }
 
@@ -428,12 +422,15 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       if (k == plain_direct) direct_status = r.solver_status;
     }
   }
-  bool fronts_grew = false;
-  SolveResult result = solve_attempt(t, o, guess, fronts_grew);
-  if (!fronts_grew) return result;
+  // Created before the attempt's Ipopt application, so that it outlives Ipopt's linear solver.
+  std::optional<detail::Ma27Bridge> bridge;
+  if (o.linear_solver == LinearSolver::Multifrontal)
+    bridge.emplace(MultifrontalAnalysisOptions{o.amalgamation}, o.max_factor_growth);
+  SolveResult result = solve_attempt(t, o, guess);
+  if (!bridge || !bridge->fronts_grew) return result;
   IpoptOptions mumps = o;
   mumps.linear_solver = LinearSolver::Mumps;
-  SolveResult again = solve_attempt(t, mumps, std::move(guess), fronts_grew);
+  SolveResult again = solve_attempt(t, mumps, std::move(guess));
   again.iterations += result.iterations;
   again.solve_seconds += result.solve_seconds;
   again.linear_solver_fallback = true;
