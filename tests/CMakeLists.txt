@@ -20,7 +20,11 @@ add_executable(mintime_solvers_tests
   solvers/switching_time_solver_test.cpp
   solvers/switch_aligned_mesh_test.cpp
   solvers/second_order_dual_test.cpp
-  solvers/multifrontal_ldlt_test.cpp)
+  solvers/multifrontal_ldlt_test.cpp
+  solvers/arc_integrator_test.cpp
+  solvers/arc_structure_test.cpp
+  solvers/pontryagin_certificate_test.cpp
+  solvers/switching_time_refinement_test.cpp)
 target_link_libraries(mintime_solvers_tests PRIVATE mintime::solvers GTest::gtest_main mintime_warnings)
 gtest_discover_tests(mintime_solvers_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,5 +1,6 @@
 #include "mintime/ipopt_solver.hpp"
 
+#include "ipopt_status.hpp"
 #include "ma27_bridge.hpp"
 
 #include <IpIpoptApplication.hpp>
@@ -137,31 +138,6 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   double objective_ = 0.0;
 };
 
-std::string status_name(Ipopt::ApplicationReturnStatus s) {
-  switch (s) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-    case Ipopt::Internal_Error: return "Internal_Error";
-  }
-  return "Unknown_Status_" + std::to_string(static_cast<int>(s));
-}
-
 SolveStatus classify(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
     case Ipopt::Solve_Succeeded: return SolveStatus::Converged;
@@ -278,6 +254,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o,
   opts.SetStringValue("hessian_approximation", "exact");
   opts.SetStringValue("mu_strategy", o.mu_strategy == MuStrategy::Adaptive ? "adaptive" : "monotone");
   opts.SetStringValue("mu_oracle", mu_oracle_name(o.mu_oracle, linear_dynamics));
+  opts.SetNumericValue("bound_relax_factor", o.bound_relax_factor);
   opts.SetIntegerValue("min_refinement_steps", o.min_refinement_steps);
   opts.SetNumericValue("residual_ratio_max", o.residual_ratio_max);
   if (o.max_restoration_iterations >= 0) opts.SetIntegerValue("max_resto_iter", o.max_restoration_iterations);
@@ -312,6 +289,8 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
                                 " is not in [pivot_tolerance, 1)");
   if (!(o.max_factor_growth >= 0.0))
     throw std::invalid_argument("max_factor_growth: " + std::to_string(o.max_factor_growth) + " is negative or NaN");
+  if (!(o.bound_relax_factor >= 0.0 && o.bound_relax_factor < 1.0))
+    throw std::invalid_argument("bound_relax_factor: " + std::to_string(o.bound_relax_factor) + " is not in [0, 1)");
   if (o.amalgamation < 1)
     throw std::invalid_argument("amalgamation: " + std::to_string(o.amalgamation) + " is below 1");
   if (!o.options_file.empty() && !std::ifstream(o.options_file))
@@ -326,7 +305,7 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
   // An empty name reads no file: Ipopt's default would read ./ipopt.opt.
   const Ipopt::ApplicationReturnStatus init = app->Initialize(o.options_file);
   if (init != Ipopt::Solve_Succeeded) {
-    result.solver_status = status_name(init);
+    result.solver_status = detail::ipopt_status_name(init);
     return result;
   }
   const auto begin = std::chrono::steady_clock::now();
@@ -349,7 +328,7 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
       const bool grow = s1 == Ipopt::Infeasible_Problem_Detected && step < o.final_time_growth_steps &&
                         guess[tf] < tf_max;
       if (!grow) {
-        result.solver_status = status_name(s1);
+        result.solver_status = detail::ipopt_status_name(s1);
         result.status = classify(s1);
         if (result.status == SolveStatus::Converged) result.status = SolveStatus::Failed;
         result.iterations = result.feasibility_iterations;
@@ -362,7 +341,7 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
   Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(t, std::move(guess));
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   result.solve_seconds = seconds();
-  result.solver_status = status_name(status);
+  result.solver_status = detail::ipopt_status_name(status);
   result.status = classify(status);
   result.iterations = result.feasibility_iterations + iteration_count(*app);
   if (!nlp->solution().empty()) {

@@ -75,6 +75,12 @@ struct IpoptOptions {
   /// tf (to 1e-13) with 25–40% fewer back-solves and 5–30% less time (docs/solvers.md).
   int min_refinement_steps = 0;
   double residual_ratio_max = 1e-6;  ///< see min_refinement_steps
+  /// bound_relax_factor: Ipopt relaxes every bound by this factor (relative) before it starts, so
+  /// a bang-bang control can end that far beyond its bound. Ipopt's default 1e-8 put Hermite–
+  /// Simpson's tf on the double integrator 1.7e-8 below 2√π at N = 50 and the sweep's worst
+  /// collocation gap at 6.4e-8; with 0 they are 1e-9 and 2.1e-9, with the same convergence on
+  /// 152 random problems and iterations within 1 % (docs/solvers.md, "Bound relaxation").
+  double bound_relax_factor = 0.0;
   bool check_derivatives = false;     ///< derivative_test second-order (then check the output)
   double derivative_test_tolerance = 1e-4;  ///< derivative_test_tol
   StartStrategy start = StartStrategy::DirectThenFeasibleFirst;

@@ -1,0 +1,252 @@
+#include "mintime/arc_structure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "mintime/error.hpp"
+
+namespace mintime {
+namespace {
+
+enum class PointLabel { Lower, Upper, Off };
+
+// The point indices of the mesh nodes, in time order.
+std::vector<Eigen::Index> node_points(const SolveResult& s) {
+  std::vector<Eigen::Index> nodes;
+  for (Eigen::Index p = 0; p < s.times.size(); ++p)
+    if (s.is_node[static_cast<std::size_t>(p)]) nodes.push_back(p);
+  return nodes;
+}
+
+// A run of consecutive intervals [first, last] of one control that is interior.
+struct IntervalRun {
+  std::size_t first, last;
+};
+
+std::vector<IntervalRun> interior_runs(const std::vector<bool>& interior, int minimum) {
+  std::vector<IntervalRun> runs;
+  for (std::size_t k = 0; k < interior.size();) {
+    if (!interior[k]) {
+      ++k;
+      continue;
+    }
+    std::size_t last = k;
+    while (last + 1 < interior.size() && interior[last + 1]) ++last;
+    if (static_cast<int>(last - k + 1) >= minimum) runs.push_back({k, last});
+    k = last + 1;
+  }
+  return runs;
+}
+
+// The root of σ between interval midpoints inside [earliest, latest], if there is one.
+std::optional<double> sigma_root(const Eigen::VectorXd& times, const Eigen::VectorXd& sigma, double earliest,
+                                 double latest) {
+  for (Eigen::Index k = 0; k + 1 < sigma.size(); ++k) {
+    const double a = sigma(k), b = sigma(k + 1);
+    if (a == 0.0 && times(k) >= earliest && times(k) <= latest) return times(k);
+    if (!((a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0))) continue;
+    const double t = times(k) + (times(k + 1) - times(k)) * a / (a - b);
+    if (t >= earliest && t <= latest) return t;
+  }
+  return std::nullopt;
+}
+
+// Where the control crosses the middle of its bounds between points first and last.
+double control_crossing(const Eigen::VectorXd& times, const Eigen::VectorXd& u, double middle, Eigen::Index first,
+                        Eigen::Index last) {
+  for (Eigen::Index p = first; p < last; ++p) {
+    const double a = u(p) - middle, b = u(p + 1) - middle;
+    if (a == 0.0) return times(p);
+    if ((a < 0.0) != (b < 0.0)) return times(p) + (times(p + 1) - times(p)) * a / (a - b);
+  }
+  return 0.5 * (times(first) + times(last));
+}
+
+// The bang arcs and switches of one control between points first and last (no interior arc in
+// between), appended to `out`. Points between the bounds next to a switch are its passage; a
+// stretch of them at either end of the trajectory, or between two runs on the same bound, may be
+// an arc shorter than an interval, which the mesh shows only as an average: it becomes an arc on
+// the other bound, which the refinement removes again if the optimum does not need it.
+void add_bang_arcs(const SolveResult& s, const std::vector<PointLabel>& labels, const Eigen::VectorXd& u,
+                   double middle, const Eigen::VectorXd& sigma, Eigen::Index first, Eigen::Index last,
+                   double start, double end, ControlStructure& out) {
+  struct Run {
+    PointLabel label;  // Off: points between the bounds
+    Eigen::Index first, last;
+  };
+  std::vector<Run> groups;
+  for (Eigen::Index p = first; p <= last; ++p) {
+    const PointLabel l = labels[static_cast<std::size_t>(p)];
+    if (!groups.empty() && groups.back().label == l) {
+      groups.back().last = p;
+    } else {
+      groups.push_back({l, p, p});
+    }
+  }
+  const auto other = [](PointLabel l) { return l == PointLabel::Lower ? PointLabel::Upper : PointLabel::Lower; };
+  std::vector<Run> runs;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    if (groups[g].label != PointLabel::Off) {
+      runs.push_back(groups[g]);
+      continue;
+    }
+    const bool has_before = g > 0, has_after = g + 1 < groups.size();
+    if (!has_before && !has_after) continue;
+    const bool at_trajectory_end = (!has_before && groups[g].first == 0) ||
+                                   (!has_after && groups[g].last == u.size() - 1);
+    if (at_trajectory_end) {
+      runs.push_back({other(has_before ? groups[g - 1].label : groups[g + 1].label), groups[g].first, groups[g].last});
+    } else if (has_before && has_after && groups[g - 1].label == groups[g + 1].label) {
+      runs.push_back({other(groups[g - 1].label), groups[g].first, groups[g].last});
+    }
+  }
+  if (runs.empty()) {  // every point between the bounds: too short a stretch to be interior
+    out.arcs.push_back({ArcKind::Interior, start, end});
+    return;
+  }
+  double arc_start = start;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const ArcKind kind = runs[r].label == PointLabel::Lower ? ArcKind::Lower : ArcKind::Upper;
+    if (r + 1 == runs.size()) {
+      out.arcs.push_back({kind, arc_start, end});
+      break;
+    }
+    const Eigen::Index a = runs[r].last, b = runs[r + 1].first;
+    SwitchBracket bracket{s.times(a), s.times(b), 0.0};
+    const std::optional<double> root = sigma_root(s.costate_times, sigma, bracket.earliest, bracket.latest);
+    bracket.estimate = root ? *root : control_crossing(s.times, u, middle, a, b);
+    out.switches.push_back(bracket);
+    out.arcs.push_back({kind, arc_start, bracket.estimate});
+    arc_start = bracket.estimate;
+  }
+}
+
+}  // namespace
+
+std::string to_string(ArcKind kind) {
+  switch (kind) {
+    case ArcKind::Lower: return "lower";
+    case ArcKind::Upper: return "upper";
+    case ArcKind::Interior: return "interior";
+  }
+  return "interior";
+}
+
+bool ArcStructure::bang_bang() const {
+  for (const ControlStructure& c : controls)
+    for (const ControlArc& a : c.arcs)
+      if (a.kind == ArcKind::Interior) return false;
+  return true;
+}
+
+std::string ArcStructure::first_interior_arc() const {
+  for (std::size_t j = 0; j < controls.size(); ++j)
+    for (const ControlArc& a : controls[j].arcs)
+      if (a.kind == ArcKind::Interior) {
+        char text[160];
+        std::snprintf(text, sizeof text, "control %zu on [%.6g, %.6g] s", j, a.start, a.end);
+        return text;
+      }
+  return "";
+}
+
+Eigen::MatrixXd collocation_switching_functions(const Problem& problem, const SolveResult& s) {
+  const int n = problem.state_count(), m = problem.control_count(), nz = n + m;
+  const std::vector<Eigen::Index> nodes = node_points(s);
+  const auto intervals = static_cast<Eigen::Index>(nodes.size()) - 1;
+  Eigen::MatrixXd sigma(intervals, m);
+  std::vector<double> z(static_cast<std::size_t>(nz)), f(static_cast<std::size_t>(n)),
+      jf(static_cast<std::size_t>(n * nz)), c(static_cast<std::size_t>(std::max(1, problem.path_count()))),
+      jc(static_cast<std::size_t>(std::max(1, problem.path_count() * nz))), g(static_cast<std::size_t>(nz));
+  for (Eigen::Index k = 0; k < intervals; ++k) {
+    const Eigen::Index a = nodes[static_cast<std::size_t>(k)], b = nodes[static_cast<std::size_t>(k + 1)];
+    // Hermite–Simpson's midpoint sits at the costate's time; trapezoidal takes the nodes' mean.
+    Eigen::VectorXd x, u;
+    if (b - a == 2) {
+      x = s.states.row(a + 1).transpose();
+      u = s.controls.row(a + 1).transpose();
+    } else {
+      x = 0.5 * (s.states.row(a) + s.states.row(b)).transpose();
+      u = 0.5 * (s.controls.row(a) + s.controls.row(b)).transpose();
+    }
+    for (int i = 0; i < n; ++i) z[static_cast<std::size_t>(i)] = x(i);
+    for (int j = 0; j < m; ++j) z[static_cast<std::size_t>(n + j)] = u(j);
+    double cost = 0.0;
+    problem.functions->first_derivatives(z.data(), f.data(), jf.data(), c.data(), jc.data(), &cost, g.data());
+    for (int j = 0; j < m; ++j) {
+      double value = 0.0;
+      for (int i = 0; i < n; ++i) value += s.costates(k, i) * jf[static_cast<std::size_t>(i * nz + n + j)];
+      sigma(k, j) = value;
+    }
+  }
+  return sigma;
+}
+
+ArcStructure detect_arc_structure(const Problem& problem, const SolveResult& s, const ArcDetectionOptions& o) {
+  if (!s.converged())
+    throw InvalidInput("solution.status", to_string(s.status), "must be converged to read its arcs");
+  const int n = problem.state_count(), m = problem.control_count();
+  if (s.states.cols() != n || s.controls.cols() != m || s.costates.cols() != n || s.times.size() < 2 ||
+      s.states.rows() != s.times.size() || s.controls.rows() != s.times.size() ||
+      s.is_node.size() != static_cast<std::size_t>(s.times.size()))
+    throw InvalidInput("solution", "sizes", "do not fit the problem's " + std::to_string(n) + " states and " +
+                                                std::to_string(m) + " controls");
+  const std::vector<Eigen::Index> nodes = node_points(s);
+  if (static_cast<Eigen::Index>(nodes.size()) - 1 != s.costates.rows())
+    throw InvalidInput("solution.costates.rows()", std::to_string(s.costates.rows()),
+                       "must equal the mesh's " + std::to_string(nodes.size() - 1) + " intervals");
+  if (!(o.bound_tolerance > 0.0 && o.bound_tolerance < 0.5))
+    throw InvalidInput("bound_tolerance", format_value(o.bound_tolerance), "must lie in (0, 0.5)");
+  if (!(o.switching_function_tolerance >= 0.0 && o.switching_function_tolerance < 1.0))
+    throw InvalidInput("switching_function_tolerance", format_value(o.switching_function_tolerance),
+                       "must lie in [0, 1)");
+  if (o.interior_intervals < 1)
+    throw InvalidInput("interior_intervals", std::to_string(o.interior_intervals), "must be positive");
+
+  const Eigen::MatrixXd sigma = collocation_switching_functions(problem, s);
+  const double tf = s.times(s.times.size() - 1);
+  ArcStructure structure;
+  for (int j = 0; j < m; ++j) {
+    ControlStructure out;
+    const Bound& bound = problem.bounds.controls[static_cast<std::size_t>(j)];
+    out.switching_function_scale = sigma.col(j).cwiseAbs().maxCoeff();
+    if (!std::isfinite(bound.lower) || !std::isfinite(bound.upper)) {
+      out.arcs.push_back({ArcKind::Interior, 0.0, tf});
+      structure.controls.push_back(out);
+      continue;
+    }
+    const Eigen::VectorXd u = s.controls.col(j);
+    const double width = bound.upper - bound.lower, near = o.bound_tolerance * width;
+    std::vector<PointLabel> labels(static_cast<std::size_t>(u.size()));
+    for (Eigen::Index p = 0; p < u.size(); ++p)
+      labels[static_cast<std::size_t>(p)] = u(p) <= bound.lower + near   ? PointLabel::Lower
+                                             : u(p) >= bound.upper - near ? PointLabel::Upper
+                                                                          : PointLabel::Off;
+    // An interval is interior-like when σⱼ vanishes on it or none of its points is on a bound.
+    const double zero = o.switching_function_tolerance * out.switching_function_scale;
+    std::vector<bool> interior(nodes.size() - 1);
+    for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+      bool off = true;
+      for (Eigen::Index p = nodes[k]; p <= nodes[k + 1]; ++p) off = off && labels[static_cast<std::size_t>(p)] == PointLabel::Off;
+      interior[k] = off || std::abs(sigma(static_cast<Eigen::Index>(k), j)) <= zero;
+    }
+    // Bang stretches between the interior runs; the runs themselves as interior arcs.
+    Eigen::Index first = 0;
+    double start = 0.0;
+    for (const IntervalRun& run : interior_runs(interior, o.interior_intervals)) {
+      const Eigen::Index a = nodes[run.first], b = nodes[run.last + 1];
+      if (a > first) add_bang_arcs(s, labels, u, bound.lower + 0.5 * width, sigma.col(j), first, a, start, s.times(a), out);
+      out.arcs.push_back({ArcKind::Interior, s.times(a), s.times(b)});
+      first = b;
+      start = s.times(b);
+    }
+    if (first < u.size() - 1)
+      add_bang_arcs(s, labels, u, bound.lower + 0.5 * width, sigma.col(j), first, u.size() - 1, start, tf, out);
+    structure.controls.push_back(out);
+  }
+  return structure;
+}
+
+}  // namespace mintime

@@ -1,0 +1,263 @@
+#include "mintime/pontryagin_certificate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "mintime/arc_integrator.hpp"
+#include "mintime/error.hpp"
+
+namespace mintime {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+std::string text(const char* format, double a, double b = 0.0) {
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer, format, a, b);
+  return buffer;
+}
+
+// f, ∂f/∂x and ∂f/∂u at one point, and second derivatives of λᵀf on request.
+class PointEvaluator {
+ public:
+  explicit PointEvaluator(const PointFunctions& functions)
+      : functions_(functions),
+        n_(functions.state_count()),
+        nz_(n_ + functions.control_count()),
+        z_(static_cast<std::size_t>(nz_)),
+        f_(static_cast<std::size_t>(n_)),
+        jf_(static_cast<std::size_t>(n_ * nz_)),
+        c_(static_cast<std::size_t>(std::max(1, functions.path_count())), 0.0),
+        jc_(static_cast<std::size_t>(std::max(1, functions.path_count() * nz_))),
+        g_(static_cast<std::size_t>(nz_)),
+        hessian_(static_cast<std::size_t>(nz_ * (nz_ + 1) / 2)) {}
+
+  void at(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+    for (int i = 0; i < n_; ++i) z_[static_cast<std::size_t>(i)] = x(i);
+    for (int j = 0; j + n_ < nz_; ++j) z_[static_cast<std::size_t>(n_ + j)] = u(j);
+    double cost = 0.0;
+    functions_.first_derivatives(z_.data(), f_.data(), jf_.data(), c_.data(), jc_.data(), &cost, g_.data());
+  }
+  [[nodiscard]] double f(int i) const { return f_[static_cast<std::size_t>(i)]; }
+  /// ∂f_i/∂z_c, c < n for states, n + j for control j.
+  [[nodiscard]] double jacobian(int i, int c) const { return jf_[static_cast<std::size_t>(i * nz_ + c)]; }
+  /// σⱼ = λᵀ ∂f/∂uⱼ.
+  [[nodiscard]] double sigma(const Eigen::VectorXd& lambda, int j) const {
+    double s = 0.0;
+    for (int i = 0; i < n_; ++i) s += lambda(i) * jacobian(i, n_ + j);
+    return s;
+  }
+  /// dσⱼ/dt along the trajectory: −λᵀ A bⱼ + (∂(λᵀbⱼ)/∂x)·f, with ∂(λᵀbⱼ)/∂x from the Hessian of λᵀf.
+  [[nodiscard]] double sigma_rate(const Eigen::VectorXd& lambda, int j) {
+    double first = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      double ab = 0.0;
+      for (int l = 0; l < n_; ++l) ab += jacobian(i, l) * jacobian(l, n_ + j);
+      first -= lambda(i) * ab;
+    }
+    std::vector<double> jf(jf_.size()), g(g_.size());
+    const std::vector<double> weights(lambda.data(), lambda.data() + n_);
+    const std::vector<double> path_weights(c_.size(), 0.0);
+    functions_.weighted_hessian(z_.data(), weights.data(), functions_.path_count() > 0 ? path_weights.data() : nullptr,
+                                0.0, hessian_.data(), jf.data(), g.data());
+    const int r = n_ + j;  // lower triangle packed row by row: (r, c ≤ r) at r(r+1)/2 + c
+    double second = 0.0;
+    for (int c = 0; c < n_; ++c) second += hessian_[static_cast<std::size_t>(r * (r + 1) / 2 + c)] * f(c);
+    return first + second;
+  }
+
+ private:
+  const PointFunctions& functions_;
+  int n_, nz_;
+  std::vector<double> z_, f_, jf_, c_, jc_, g_, hessian_;
+};
+
+void require_sizes(const Problem& problem, const BangBangTrajectory& t, const Eigen::VectorXd& nu) {
+  const int n = problem.state_count(), m = problem.control_count();
+  if (t.initial_state.size() != n)
+    throw InvalidInput("trajectory.initial_state.size()", std::to_string(t.initial_state.size()),
+                       "must equal the model's " + std::to_string(n));
+  if (nu.size() != n)
+    throw InvalidInput("terminal_multipliers.size()", std::to_string(nu.size()), "must equal the model's " + std::to_string(n));
+  if (t.arcs.empty()) throw InvalidInput("trajectory.arcs", "[]", "needs at least one arc");
+  for (std::size_t k = 0; k < t.arcs.size(); ++k) {
+    const BangBangArc& a = t.arcs[k];
+    const std::string field = "trajectory.arcs[" + std::to_string(k) + "]";
+    if (a.control.size() != m)
+      throw InvalidInput(field + ".control.size()", std::to_string(a.control.size()),
+                         "must equal the model's " + std::to_string(m));
+    require_non_negative(field + ".duration", a.duration);
+    if (a.steps < 1) throw InvalidInput(field + ".steps", std::to_string(a.steps), "must be positive");
+  }
+}
+
+}  // namespace
+
+bool PontryaginCertificate::passed() const {
+  return !conditions.empty() &&
+         std::all_of(conditions.begin(), conditions.end(), [](const CertificateCondition& c) { return c.passed; });
+}
+
+PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTrajectory& trajectory,
+                                        const Eigen::VectorXd& nu, const CertificateOptions& o) {
+  require_sizes(problem, trajectory, nu);
+  if (o.samples_per_arc < 2)
+    throw InvalidInput("samples_per_arc", std::to_string(o.samples_per_arc), "must be at least 2");
+  const int n = problem.state_count(), m = problem.control_count();
+  const ArcIntegrator integrator(*problem.functions);
+  const std::size_t arcs = trajectory.arcs.size();
+
+  // Forward along the arcs, then λ backward through each step's Jacobian: λᵢ = Mᵢᵀ λᵢ₊₁.
+  std::vector<ArcPath> paths;
+  Eigen::VectorXd x = trajectory.initial_state;
+  for (const BangBangArc& a : trajectory.arcs) {
+    paths.push_back(integrator.path(x, a.control, a.duration, std::max(a.steps, o.samples_per_arc)));
+    x = paths.back().states.bottomRows(1).transpose();
+  }
+  std::vector<Eigen::MatrixXd> lambdas(arcs);
+  Eigen::VectorXd lambda = nu;
+  for (std::size_t k = arcs; k-- > 0;) {
+    const ArcPath& p = paths[k];
+    Eigen::MatrixXd& l = lambdas[k];
+    l.resize(p.states.rows(), n);
+    l.row(l.rows() - 1) = lambda.transpose();
+    for (Eigen::Index i = l.rows() - 1; i-- > 0;)
+      l.row(i) = (p.step_jacobians[static_cast<std::size_t>(i)].transpose() * l.row(i + 1).transpose()).transpose();
+    lambda = l.row(0).transpose();
+  }
+
+  PontryaginCertificate cert;
+  Eigen::Index rows = 0;
+  for (const ArcPath& p : paths) rows += p.states.rows();
+  cert.times.resize(rows);
+  cert.states.resize(rows, n);
+  cert.costates.resize(rows, n);
+  cert.switching_functions.resize(rows, m);
+  cert.hamiltonian.resize(rows);
+  PointEvaluator point(*problem.functions);
+  std::vector<Eigen::Index> arc_first(arcs);
+  Eigen::Index r = 0;
+  for (std::size_t k = 0; k < arcs; ++k) {
+    arc_first[k] = r;
+    const double t0 = trajectory.arc_start(k);
+    for (Eigen::Index i = 0; i < paths[k].states.rows(); ++i, ++r) {
+      const Eigen::VectorXd xi = paths[k].states.row(i).transpose();
+      const Eigen::VectorXd li = lambdas[k].row(i).transpose();
+      point.at(xi, trajectory.arcs[k].control);
+      double h = 1.0;
+      for (int c = 0; c < n; ++c) h += li(c) * point.f(c);
+      cert.times(r) = t0 + paths[k].times(i);
+      cert.states.row(r) = xi.transpose();
+      cert.costates.row(r) = li.transpose();
+      for (int j = 0; j < m; ++j) cert.switching_functions(r, j) = point.sigma(li, j);
+      cert.hamiltonian(r) = h;
+    }
+  }
+  const double tf = trajectory.final_time();
+
+  // H ≡ 0.
+  const double worst_h = cert.hamiltonian.cwiseAbs().maxCoeff();
+  cert.conditions.push_back({"hamiltonian_zero", worst_h, o.hamiltonian_tolerance, worst_h <= o.hamiltonian_tolerance,
+                             "free tf: H = 1 + λᵀf vanishes; the arc NLP's stationarity and the integrator's error "
+                             "keep it near 1e-12, with four orders left for the propagation of λ",
+                             std::to_string(rows) + " samples"});
+
+  // The minimum condition, arc by arc, and the sign changes inside arcs.
+  std::vector<double> scale(static_cast<std::size_t>(m));
+  for (int j = 0; j < m; ++j) scale[static_cast<std::size_t>(j)] = cert.switching_functions.col(j).cwiseAbs().maxCoeff();
+  double worst_sign = 0.0;
+  std::string sign_detail = "every control on a bound, σ of the sign it selects";
+  for (int j = 0; j < m && std::isfinite(worst_sign); ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    const Bound& b = problem.bounds.controls[uj];
+    if (!(scale[uj] > 0.0)) {
+      worst_sign = nan;
+      sign_detail = "σ of control " + std::to_string(j) + " vanishes identically: singular, not bang-bang";
+      break;
+    }
+    for (std::size_t k = 0; k < arcs; ++k) {
+      const double u = trajectory.arcs[k].control(j);
+      const double direction = u == b.lower ? 1.0 : u == b.upper ? -1.0 : 0.0;  // the sign σ must have
+      if (direction == 0.0) {
+        worst_sign = std::numeric_limits<double>::infinity();
+        sign_detail = "control " + std::to_string(j) + " is not on a bound on arc " + std::to_string(k);
+        break;
+      }
+      // Where σⱼ passes between the sign the bound wants and the other one inside the arc, the
+      // minimum condition wants a switch.
+      const Eigen::Index first = arc_first[k], last = first + paths[k].states.rows() - 1;
+      bool was_wrong = false;
+      for (Eigen::Index i = first; i <= last; ++i) {
+        const double wrong = std::max(0.0, -direction * cert.switching_functions(i, j)) / scale[uj];
+        worst_sign = std::max(worst_sign, wrong);
+        const bool is_wrong = wrong > o.switching_function_tolerance;
+        if (i > first && is_wrong != was_wrong) {
+          const double a = cert.switching_functions(i - 1, j), c = cert.switching_functions(i, j);
+          const double t = a == c ? cert.times(i) : cert.times(i - 1) + (cert.times(i) - cert.times(i - 1)) * a / (a - c);
+          cert.missing_switches.push_back({j, std::clamp(t, cert.times(i - 1), cert.times(i))});
+        }
+        was_wrong = is_wrong;
+      }
+    }
+  }
+  cert.conditions.push_back(
+      {"minimum_condition", worst_sign, o.switching_function_tolerance,
+       worst_sign <= o.switching_function_tolerance,
+       "the worst wrong-signed σⱼ relative to max|σⱼ|: a switch off by δ leaves about δ/tf (1e-12 at the "
+       "refinement's accuracy)",
+       !std::isfinite(worst_sign) || worst_sign <= o.switching_function_tolerance
+           ? sign_detail
+           : cert.missing_switches.empty()
+                 ? "σ has the wrong sign on a whole arc"
+                 : std::to_string(cert.missing_switches.size()) + " sign change(s) of σ inside an arc: a switch is "
+                   "missing at t = " + format_value(cert.missing_switches[0].time)});
+
+  // Each switch: σⱼ = 0 and a crossing in the switch's direction.
+  double worst_zero = 0.0, least_slope = std::numeric_limits<double>::infinity();
+  int switches = 0;
+  for (std::size_t k = 0; k + 1 < arcs; ++k)
+    for (int j = 0; j < m; ++j) {
+      const auto uj = static_cast<std::size_t>(j);
+      const double before = trajectory.arcs[k].control(j), after = trajectory.arcs[k + 1].control(j);
+      if (before == after || !(scale[uj] > 0.0)) continue;
+      ++switches;
+      const Eigen::Index end = arc_first[k + 1] - 1;  // the last sample of arc k, at the switch
+      const Eigen::VectorXd xs = cert.states.row(end).transpose(), ls = cert.costates.row(end).transpose();
+      const double direction = after == problem.bounds.controls[uj].lower ? 1.0 : -1.0;
+      for (const std::size_t side : {k, k + 1}) {
+        point.at(xs, trajectory.arcs[side].control);
+        worst_zero = std::max(worst_zero, std::abs(point.sigma(ls, j)) / scale[uj]);
+        least_slope = std::min(least_slope, direction * point.sigma_rate(ls, j) * tf / scale[uj]);
+      }
+    }
+  if (switches > 0) {
+    cert.conditions.push_back({"switch_zero", worst_zero, o.switching_function_tolerance,
+                               worst_zero <= o.switching_function_tolerance,
+                               "|σⱼ| at each switch relative to max|σⱼ|, on both sides; as for the minimum condition",
+                               std::to_string(switches) + " switch(es)"});
+    cert.conditions.push_back({"switch_regular", least_slope, o.minimum_slope, least_slope >= o.minimum_slope,
+                               "the least slope σ̇ⱼ·tf/max|σⱼ| in the switch's direction, on both sides: a regular "
+                               "switch crosses zero, a tangency or a singular junction has 0",
+                               text("least slope %.3g over %.0f switch(es)", least_slope, switches)});
+  }
+
+  // Finite state bounds hold along the trajectory (the refinement assumes none is active).
+  double worst_state = 0.0;
+  bool bounded = false;
+  for (int i = 0; i < n; ++i) {
+    const Bound& b = problem.bounds.states[static_cast<std::size_t>(i)];
+    if (!std::isfinite(b.lower) && !std::isfinite(b.upper)) continue;
+    bounded = true;
+    for (Eigen::Index s = 0; s < rows; ++s)
+      worst_state = std::max({worst_state, b.lower - cert.states(s, i), cert.states(s, i) - b.upper});
+  }
+  if (bounded)
+    cert.conditions.push_back({"state_bounds", worst_state, 0.0, worst_state <= 0.0,
+                               "the refinement treats the state bounds as inactive, so they must hold strictly",
+                               std::to_string(rows) + " samples"});
+  return cert;
+}
+
+}  // namespace mintime

@@ -1,0 +1,253 @@
+#include "mintime/switching_time_refinement.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "arc_nlp.hpp"
+#include "mintime/arc_integrator.hpp"
+#include "mintime/error.hpp"
+
+namespace mintime {
+namespace {
+
+using detail::FinalCondition;
+
+void validate(const RefinementOptions& o) {
+  if (!(o.integration_tolerance > 0.0)) throw InvalidInput("integration_tolerance", format_value(o.integration_tolerance), "must be positive");
+  if (o.min_steps < 1) throw InvalidInput("min_steps", std::to_string(o.min_steps), "must be positive");
+  if (o.max_steps < o.min_steps)
+    throw InvalidInput("max_steps", std::to_string(o.max_steps), "must be at least min_steps = " + std::to_string(o.min_steps));
+  require_positive("tolerance", o.tolerance);
+  require_positive("constraint_tolerance", o.constraint_tolerance);
+  if (o.max_iterations < 1) throw InvalidInput("max_iterations", std::to_string(o.max_iterations), "must be positive");
+  if (!(o.shrink_fraction >= 0.0 && o.shrink_fraction < 1.0))
+    throw InvalidInput("shrink_fraction", format_value(o.shrink_fraction), "must lie in [0, 1)");
+  if (o.max_removals < 0) throw InvalidInput("max_removals", std::to_string(o.max_removals), "must not be negative");
+}
+
+// Why the problem is not one the arc problem describes; empty when it is.
+std::string inapplicable(const Problem& p, const SolveResult& collocation) {
+  const ProblemBounds& b = p.bounds;
+  if (b.running_cost_weight != 0.0 && p.functions->has_running_cost())
+    return "the objective has a running cost (weight " + format_value(b.running_cost_weight) +
+           "); the refinement minimizes tf alone";
+  if (p.path_count() > 0)
+    return std::to_string(p.path_count()) + " path constraint(s): arcs on which they are active are not described "
+                                            "by switching times";
+  for (std::size_t i = 0; i < b.initial.size(); ++i)
+    if (!b.initial[i].is_fixed()) return "initial[" + std::to_string(i) + "] is free; the refinement shoots from a fixed state";
+  bool any_final = false;
+  for (const BoundaryCondition& c : b.final) any_final = any_final || std::isfinite(c.lower) || std::isfinite(c.upper);
+  if (!any_final) return "no final condition constrains x(tf)";
+  for (std::size_t j = 0; j < b.controls.size(); ++j)
+    if (!std::isfinite(b.controls[j].lower) || !std::isfinite(b.controls[j].upper))
+      return "controls[" + std::to_string(j) + "] has an infinite bound: not bang-bang";
+  // A state bound the collocation solution touches makes a state-constrained arc.
+  for (std::size_t i = 0; i < b.states.size(); ++i)
+    for (Eigen::Index p = 0; p < collocation.states.rows(); ++p) {
+      const double x = collocation.states(p, static_cast<Eigen::Index>(i));
+      const double lo = b.states[i].lower, hi = b.states[i].upper;
+      const bool at_lower = std::isfinite(lo) && x - lo <= 1e-6 * (1.0 + std::abs(lo));
+      const bool at_upper = std::isfinite(hi) && hi - x <= 1e-6 * (1.0 + std::abs(hi));
+      if (at_lower || at_upper)
+        return "states[" + std::to_string(i) + "] is on its bound at t = " + format_value(collocation.times(p)) +
+               ": a state-constrained arc";
+    }
+  return "";
+}
+
+std::vector<FinalCondition> final_conditions(const Problem& p) {
+  std::vector<FinalCondition> conditions;
+  for (std::size_t i = 0; i < p.bounds.final.size(); ++i) {
+    const BoundaryCondition& c = p.bounds.final[i];
+    if (std::isfinite(c.lower) || std::isfinite(c.upper)) conditions.push_back({static_cast<int>(i), c.lower, c.upper});
+  }
+  return conditions;
+}
+
+double bound_of(const Bound& b, ArcKind kind) { return kind == ArcKind::Lower ? b.lower : b.upper; }
+
+// The arcs the detected switches make, all controls' switches merged in time order.
+BangBangTrajectory trajectory_from(const Problem& p, const ArcStructure& s, double tf) {
+  struct Event {
+    double time;
+    int control;
+  };
+  std::vector<Event> events;
+  const int m = p.control_count();
+  Eigen::VectorXd u(m);
+  for (int j = 0; j < m; ++j) {
+    const ControlStructure& c = s.controls[static_cast<std::size_t>(j)];
+    u(j) = bound_of(p.bounds.controls[static_cast<std::size_t>(j)], c.arcs.front().kind);
+    for (const SwitchBracket& w : c.switches) events.push_back({w.estimate, j});
+  }
+  std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.time < b.time; });
+  BangBangTrajectory t;
+  t.initial_state.resize(p.state_count());
+  for (int i = 0; i < p.state_count(); ++i) t.initial_state(i) = p.bounds.initial[static_cast<std::size_t>(i)].lower;
+  double previous = 0.0;
+  for (const Event& e : events) {
+    t.arcs.push_back({u, std::max(0.0, e.time - previous), 1});
+    const Bound& b = p.bounds.controls[static_cast<std::size_t>(e.control)];
+    u(e.control) = u(e.control) == b.lower ? b.upper : b.lower;
+    previous = e.time;
+  }
+  t.arcs.push_back({u, std::max(0.0, tf - previous), 1});
+  return t;
+}
+
+// Steps per arc, doubled until step doubling moves each arc's end by at most `tolerance`
+// (relative to 1 + ‖x‖∞ at the arc's start); false when an arc would need more than max_steps.
+bool choose_steps(const ArcIntegrator& integrator, BangBangTrajectory& t, double tolerance, const RefinementOptions& o) {
+  Eigen::VectorXd x = t.initial_state;
+  for (BangBangArc& a : t.arcs) {
+    a.steps = std::max(a.steps, o.min_steps);
+    while (integrator.doubling_error(x, a.control, a.duration, a.steps) >
+           tolerance * (1.0 + x.lpNorm<Eigen::Infinity>())) {
+      if (2 * a.steps > o.max_steps) return false;
+      a.steps *= 2;
+    }
+    x = integrator.integrate(x, a.control, a.duration, a.steps, false).state;
+  }
+  return true;
+}
+
+// Removes arcs shorter than the threshold and merges neighbours that then hold the same
+// controls; returns how many arcs were removed.
+int remove_short_arcs(BangBangTrajectory& t, double threshold) {
+  std::vector<BangBangArc> kept;
+  int removed = 0;
+  for (const BangBangArc& a : t.arcs) {
+    if (a.duration < threshold && t.arcs.size() - static_cast<std::size_t>(removed) > 1) {
+      ++removed;
+      continue;
+    }
+    if (!kept.empty() && kept.back().control == a.control) {
+      kept.back().duration += a.duration;
+      kept.back().steps = std::max(kept.back().steps, a.steps);
+    } else {
+      kept.push_back(a);
+    }
+  }
+  t.arcs = std::move(kept);
+  return removed;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point begin) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+}
+
+}  // namespace
+
+std::string to_string(RefinementStatus status) {
+  switch (status) {
+    case RefinementStatus::Refined: return "refined";
+    case RefinementStatus::NotApplicable: return "not-applicable";
+    case RefinementStatus::Failed: return "failed";
+  }
+  return "failed";
+}
+
+RefinementResult refine_arcs(const Problem& problem, const BangBangTrajectory& start, const RefinementOptions& o) {
+  validate(o);
+  validate(problem);
+  const auto begin = std::chrono::steady_clock::now();
+  RefinementResult r;
+  const auto fail = [&](std::string why) {
+    r.status = RefinementStatus::Failed;
+    r.reason = std::move(why);
+    r.seconds = seconds_since(begin);
+    return r;
+  };
+  const std::vector<FinalCondition> conditions = final_conditions(problem);
+  const auto fixed = std::count_if(conditions.begin(), conditions.end(),
+                                   [](const FinalCondition& c) { return c.lower == c.upper; });
+  if (static_cast<std::ptrdiff_t>(start.arcs.size()) < fixed)
+    return fail(std::to_string(start.arcs.size()) + " arc(s) cannot meet " + std::to_string(fixed) +
+                " fixed final conditions: the structure lacks a switch");
+  const ArcIntegrator integrator(*problem.functions);
+  BangBangTrajectory t = start;
+  // Before the solve, to an eighth of the tolerance: the durations still move by about the
+  // collocation's error, and an arc that then needs more steps costs a second solve.
+  if (!choose_steps(integrator, t, o.integration_tolerance / 8.0, o)) return fail("an arc needs more than max_steps integrator steps");
+  detail::ArcNlpSolution solution;
+  for (int rounds = 0;; ++rounds) {
+    solution = detail::solve_arc_nlp(problem, t, conditions, o.tolerance, o.constraint_tolerance, o.max_iterations);
+    r.iterations += solution.iterations;
+    ++r.solves;
+    r.solver_status = solution.status;
+    if (!solution.converged || solution.durations.size() != static_cast<Eigen::Index>(t.arcs.size()))
+      return fail("the arc NLP did not converge (" + solution.status + ")");
+    for (std::size_t k = 0; k < t.arcs.size(); ++k) t.arcs[k].duration = solution.durations(static_cast<Eigen::Index>(k));
+    if (rounds > o.max_removals + 8) return fail("the arcs did not settle after " + std::to_string(rounds) + " solves");
+    const int removed = remove_short_arcs(t, o.shrink_fraction * t.final_time());
+    if (removed > 0) {
+      r.removed_arcs += removed;
+      if (r.removed_arcs > o.max_removals) return fail("more than max_removals arcs shrank to zero");
+      if (!choose_steps(integrator, t, o.integration_tolerance / 8.0, o)) return fail("an arc needs more than max_steps integrator steps");
+      continue;
+    }
+    // The steps chosen at the start must still meet the tolerance at the solution.
+    const std::vector<int> before = [&] {
+      std::vector<int> s;
+      for (const BangBangArc& a : t.arcs) s.push_back(a.steps);
+      return s;
+    }();
+    if (!choose_steps(integrator, t, o.integration_tolerance, o)) return fail("an arc needs more than max_steps integrator steps");
+    bool changed = false;
+    for (std::size_t k = 0; k < t.arcs.size(); ++k) changed = changed || t.arcs[k].steps != before[k];
+    if (!changed) break;
+  }
+
+  r.trajectory = t;
+  r.final_time = t.final_time();
+  for (int j = 0; j < problem.control_count(); ++j) r.switch_times.push_back(t.switch_times(j));
+  Eigen::VectorXd durations(static_cast<Eigen::Index>(t.arcs.size()));
+  for (std::size_t k = 0; k < t.arcs.size(); ++k) durations(static_cast<Eigen::Index>(k)) = t.arcs[k].duration;
+  r.final_state = detail::shoot(integrator, t, durations, false).final_state;
+  BangBangTrajectory doubled = t;
+  for (BangBangArc& a : doubled.arcs) a.steps *= 2;
+  const Eigen::VectorXd fine = detail::shoot(integrator, doubled, durations, false).final_state;
+  r.integrator_error = (fine - r.final_state).lpNorm<Eigen::Infinity>();
+  r.terminal_multipliers = Eigen::VectorXd::Zero(problem.state_count());
+  for (std::size_t i = 0; i < conditions.size(); ++i) {
+    const int c = conditions[i].component;
+    const double x = r.final_state(c);
+    r.terminal_defect = std::max({r.terminal_defect, conditions[i].lower - x, x - conditions[i].upper});
+    r.terminal_multipliers(c) = solution.multipliers(static_cast<Eigen::Index>(i));
+    r.final_time_error += std::abs(r.terminal_multipliers(c)) * std::abs(fine(c) - x);
+  }
+  r.certificate = certify_bang_bang(problem, t, r.terminal_multipliers, o.certificate);
+  r.status = RefinementStatus::Refined;
+  r.seconds = seconds_since(begin);
+  return r;
+}
+
+RefinementResult refine_switching_times(const Problem& problem, const SolveResult& collocation,
+                                        const RefinementOptions& o) {
+  validate(o);
+  validate(problem);
+  const auto begin = std::chrono::steady_clock::now();
+  RefinementResult r;
+  r.collocation_final_time = collocation.final_time;
+  const auto decline = [&](std::string why) {
+    r.status = RefinementStatus::NotApplicable;
+    r.reason = std::move(why);
+    r.seconds = seconds_since(begin);
+    return r;
+  };
+  if (!collocation.converged())
+    return decline("the collocation solve did not converge (" + collocation.solver_status + ")");
+  if (const std::string why = inapplicable(problem, collocation); !why.empty()) return decline(why);
+  r.structure = detect_arc_structure(problem, collocation, o.detection);
+  if (!r.structure.bang_bang())
+    return decline("an interior (singular or smooth) arc: " + r.structure.first_interior_arc());
+  RefinementResult refined = refine_arcs(problem, trajectory_from(problem, r.structure, collocation.final_time), o);
+  refined.structure = std::move(r.structure);
+  refined.collocation_final_time = collocation.final_time;
+  refined.seconds = seconds_since(begin);
+  return refined;
+}
+
+}  // namespace mintime
