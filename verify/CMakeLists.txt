@@ -11,6 +11,7 @@ mintime_add_library(mintime_verify verify
   src/version.cpp
   src/reproduction.cpp
   src/solve_report.cpp
+  src/refinement_report.cpp
   src/verification.cpp)
 target_link_libraries(mintime_verify
   PUBLIC mintime::core mintime::solvers nlohmann_json::nlohmann_json

@@ -6,7 +6,8 @@
 // left arc on the unit circle about (0, 1), then the tangent line to the point: the tangent
 // touches at (sin φ, 1 − cos φ) with cos φ = 3/5, and is √(|(2, 2) − (0, 1)|² − 1) = 2 long, so
 // tf = φ + 2 = 2 + atan(4/3) = 2.927295. On the straight segment ω = 0 is a singular arc, where
-// collocation is free to let ω oscillate; tf is still accurate.
+// collocation is free to let ω oscillate; tf is still accurate. The switching-time refinement,
+// which sharpens bang-bang optima, sees the singular arc and declines.
 //
 // Build: part of the project (build/bin/example_01_dubins_car). Run it without arguments.
 
@@ -15,6 +16,7 @@
 
 #include "mintime/autodiff_point_functions.hpp"
 #include "mintime/ipopt_solver.hpp"
+#include "mintime/switching_time_refinement.hpp"
 
 /// The model: written once, for any scalar type S (double, or AD inside the solver).
 struct DubinsCar {
@@ -48,5 +50,7 @@ int main() {
   std::printf("tf = %.6f (known: 2 + atan(4/3) = %.6f)\n", result.final_time, 2.0 + std::atan(4.0 / 3.0));
   std::printf("final heading %.6f (known: atan(4/3) = %.6f)\n", result.states(result.states.rows() - 1, 2),
               std::atan(4.0 / 3.0));
+  const RefinementResult refined = refine_switching_times(problem, result);
+  std::printf("refinement %s: %s\n", to_string(refined.status).c_str(), refined.reason.c_str());
   return 0;
 }

@@ -4,9 +4,11 @@ foreach(example 01_dubins_car 02_triple_integrator)
   target_link_libraries(example_${example} PRIVATE mintime::solvers mintime_warnings)
 endforeach()
 if(MINTIME_BUILD_TESTS)
-  # 2 + atan(4/3) = 2.927295; Hermite–Simpson at N = 40 is within 1e-5 of it.
+  # 2 + atan(4/3) = 2.927295; Hermite–Simpson at N = 40 is within 1e-5 of it; the straight
+  # segment is singular, so the refinement declines.
   add_test(NAME example_01_dubins_car COMMAND example_01_dubins_car)
-  set_tests_properties(example_01_dubins_car PROPERTIES PASS_REGULAR_EXPRESSION "tf = 2\\.92729[0-9]")
+  set_tests_properties(example_01_dubins_car PROPERTIES PASS_REGULAR_EXPRESSION
+                       "tf = 2\\.92729[0-9].*refinement not-applicable: an interior")
   # Exact up to the NLP tolerance: 4.000000 printed.
   add_test(NAME example_02_triple_integrator COMMAND example_02_triple_integrator)
   set_tests_properties(example_02_triple_integrator PROPERTIES PASS_REGULAR_EXPRESSION "tf = 4\\.000000")

@@ -68,6 +68,58 @@ TEST(SolveCli, CsvOnlyWhenConverged) {
   EXPECT_FALSE(std::filesystem::exists(bad));
 }
 
+TEST(SolveCli, RefineGivesTheDoubleIntegratorToRounding) {
+  // Refined from Hermite–Simpson at N = 20: tf = 2√π and the switch at √π to 1e-12 (the arc NLP's
+  // tolerance is 1e-13 and the arcs are integrated exactly), the certificate passes, exit 0.
+  const Outcome r = mintime("solve --x1 pi --method hermite-simpson --intervals 20 --refine --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& f = j["refinement"];
+  EXPECT_EQ(f["status"], "refined");
+  EXPECT_NEAR(f["final_time"].get<double>(), t2_closed, 1e-12);
+  ASSERT_EQ(f["switch_times"]["u"].size(), 1u);
+  EXPECT_NEAR(f["switch_times"]["u"][0].get<double>(), t2_closed / 2, 1e-12);
+  EXPECT_EQ(f["certificate"]["passed"], true);
+  for (const char* field : {"terminal_defect", "integrator_error", "final_time_error", "iterations", "seconds",
+                            "arcs", "terminal_multipliers", "structure", "collocation_final_time"})
+    EXPECT_TRUE(f.contains(field) && !f[field].is_null()) << field;
+  EXPECT_DOUBLE_EQ(f["collocation_final_time"].get<double>(), j["final_time"].get<double>());
+  // Without --refine there is none.
+  EXPECT_TRUE(nlohmann::json::parse(mintime("solve --x1 pi --intervals 20 --json").out)["refinement"].is_null());
+}
+
+TEST(SolveCli, RefineAgreesOnTheTorqueLimitedArmFromTwoMeshes) {
+  // tf and switches of the torque-limited arm refined from trapezoidal N = 50 and Hermite–Simpson
+  // N = 100 (each the best of three tf guesses) agree to 1e-10.
+  std::vector<nlohmann::json> refined;
+  for (const char* mesh : {"--method trapezoidal --intervals 50", "--method hermite-simpson --intervals 100"}) {
+    const Outcome r = mintime(std::string("solve --problem arm-torque --tf-guess 0.5,1,2 --refine --json ") + mesh);
+    ASSERT_EQ(r.status, 0) << r.err;
+    refined.push_back(nlohmann::json::parse(r.out)["refinement"]);
+    EXPECT_EQ(refined.back()["certificate"]["passed"], true) << mesh;
+  }
+  EXPECT_NEAR(refined[0]["final_time"].get<double>(), refined[1]["final_time"].get<double>(), 1e-10);
+  for (const char* control : {"tau1", "tau2"})
+    for (std::size_t s = 0; s < refined[0]["switch_times"][control].size(); ++s)
+      EXPECT_NEAR(refined[0]["switch_times"][control][s].get<double>(),
+                  refined[1]["switch_times"][control][s].get<double>(), 1e-10)
+          << control;
+}
+
+TEST(SolveCli, RefineDeclinesTheDubinsCarsSingularArc) {
+  // Exit 3 with the reason; the JSON keeps collocation's tf (2 + atan(4/3) within 1e-5) and says
+  // the refinement did not apply.
+  const Outcome r = mintime("solve --problem dubins-car --method hermite-simpson --intervals 40 --refine --json");
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("does not apply: an interior (singular or smooth) arc"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "converged");
+  EXPECT_NEAR(j["final_time"].get<double>(), 2.0 + std::atan(4.0 / 3.0), 1e-5);
+  EXPECT_EQ(j["refinement"]["status"], "not-applicable");
+  EXPECT_TRUE(j["refinement"]["final_time"].is_null());
+  EXPECT_EQ(j["refinement"]["structure"]["omega"]["arcs"][1]["kind"], "interior");
+}
+
 TEST(SolveCli, BadInputExitsTwoNamingTheOption) {
   expect_bad_input("solve",
                    {{"--intervals 0", "--intervals"}, {"--tf-guess -1", "--tf-guess"},
@@ -76,7 +128,10 @@ TEST(SolveCli, BadInputExitsTwoNamingTheOption) {
                     {"--problem arm-torque --tau1-max -5", "--tau1-max"},
                     {"--problem arm-torque --m2 0", "--m2"}, {"--tf-guess 200", "--tf-guess"},
                     {"--mu-oracle fastest", "--mu-oracle"}, {"--linear-solver ma57", "--linear-solver"},
-                    {"--ipopt-options /nonexistent/ipopt.opt", "--ipopt-options"}});
+                    {"--ipopt-options /nonexistent/ipopt.opt", "--ipopt-options"},
+                    {"--bound-relax-factor -1", "--bound-relax-factor"},
+                    {"--problem dubins-car --turning-rate-max 0", "--turning-rate-max"},
+                    {"--problem dubins-car --target-x nan", "--target-x"}});
 }
 
 TEST(SolveCli, IpoptOptionsFileReachesIpopt) {

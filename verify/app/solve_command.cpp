@@ -11,6 +11,7 @@
 #include "mintime/arm_problems.hpp"
 #include "mintime/atomic_file.hpp"
 #include "mintime/double_integrator_problem.hpp"
+#include "mintime/dubins_car_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/solve_report.hpp"
 
@@ -29,6 +30,8 @@ struct SolveArguments {
   std::string coriolis = "euler-lagrange";
   std::string joints = "both";
   double tau1_max = 30.0, tau2_max = 30.0;
+  // Dubins car
+  double target_x = 2.0, target_y = 2.0, turning_rate_max = 1.0;
   // both
   double v_min = -1.0, v_max = 1.0;
   std::vector<double> tf_guesses = {1.0};
@@ -41,6 +44,7 @@ struct SolveArguments {
   std::string mu_oracle = "automatic";
   std::string start = "direct-then-feasible";
   bool json = false;
+  bool refine = false;
   std::string csv;
 };
 
@@ -71,6 +75,20 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
     report.state_names = {"x1", "x2"};
     report.control_names = {"u"};
     report.signals = {{"u", false, 0}};
+  } else if (a.problem == "dubins-car") {
+    DubinsCarProblemOptions o;
+    require_finite("--target-x", a.target_x);
+    require_finite("--target-y", a.target_y);
+    require_positive("--turning-rate-max", a.turning_rate_max);
+    o.target = {a.target_x, a.target_y};
+    o.turning_rate_max = a.turning_rate_max;
+    o.final_time_guess = a.tf_guesses.front();
+    o.final_time_max = a.tf_max;
+    problem = dubins_car_problem(o);
+    report.parameters = {{"target", {a.target_x, a.target_y}}, {"turning_rate_max", a.turning_rate_max}};
+    report.state_names = {"x", "y", "psi"};
+    report.control_names = {"omega"};
+    report.signals = {{"omega", false, 0}};
   } else {
     const ArmCaseValues values = to_values(a.arm);
     ArmCase c{values.arm, *parse_coriolis_model(a.coriolis), values.start, values.target,
@@ -116,9 +134,12 @@ int run_solve(SolveArguments a) {
   a.ipopt.start = a.start == "direct" ? StartStrategy::Direct
                   : a.start == "feasible-first" ? StartStrategy::FeasibleFirst
                                                 : StartStrategy::DirectThenFeasibleFirst;
+  if (!(a.ipopt.bound_relax_factor >= 0.0 && a.ipopt.bound_relax_factor < 1.0))
+    throw InvalidInput("--bound-relax-factor", format_value(a.ipopt.bound_relax_factor), "must lie in [0, 1)");
   const Transcription transcription(problem, report.mesh);
   report.run = solve_multistart(transcription, a.tf_guesses, a.ipopt);
   const bool converged = report.run.best >= 0;
+  if (a.refine) report.refinement = refine_switching_times(problem, report.run.result());
   if (!a.csv.empty() && converged) write_file_atomically(a.csv, solution_csv(report));
   if (a.json) {
     std::cout << to_json(report).dump(2) << "\n";
@@ -129,6 +150,18 @@ int run_solve(SolveArguments a) {
     std::cerr << "mintime: error: the solver did not converge (" << report.run.result().solver_status
               << "); the result is unverified" << (a.csv.empty() ? "" : " and no CSV was written") << "\n";
     return exit_solver_failed;
+  }
+  if (report.refinement && report.refinement->status != RefinementStatus::Refined) {
+    std::cerr << "mintime: error: the refinement " << (report.refinement->status == RefinementStatus::Failed ? "failed" : "does not apply")
+              << ": " << report.refinement->reason << "; the collocation result stands unrefined\n";
+    return exit_solver_failed;
+  }
+  if (report.refinement && !report.refinement->certificate.passed()) {
+    std::string failed;
+    for (const CertificateCondition& c : report.refinement->certificate.conditions)
+      if (!c.passed) failed += (failed.empty() ? "" : ", ") + c.name;
+    std::cerr << "mintime: the refined trajectory fails Pontryagin's conditions: " << failed << "\n";
+    return exit_check_failed;
   }
   return exit_ok;
 }
@@ -157,7 +190,7 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
       "Solve a minimum-time problem by direct collocation (free final time, exact derivatives) "
       "with Ipopt. Exit status 3 when the solver does not converge.");
   cmd->add_option("--problem", a.problem, "the problem")
-      ->check(CLI::IsMember({"double-integrator", "arm-acceleration", "arm-torque"}))
+      ->check(CLI::IsMember({"double-integrator", "arm-acceleration", "arm-torque", "dubins-car"}))
       ->capture_default_str();
   cmd->add_option("--method", a.method, "the transcription")
       ->check(CLI::IsMember({"trapezoidal", "hermite-simpson"}))
@@ -178,6 +211,9 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_option("--tau1-max", a.tau1_max, "arm-torque: |tau1| bound, N*m")->capture_default_str();
   cmd->add_option("--tau2-max", a.tau2_max, "arm-torque: |tau2| bound, N*m")->capture_default_str();
+  cmd->add_option("--target-x", a.target_x, "dubins-car: the point to reach, x")->capture_default_str();
+  cmd->add_option("--target-y", a.target_y, "dubins-car: the point to reach, y")->capture_default_str();
+  cmd->add_option("--turning-rate-max", a.turning_rate_max, "dubins-car: |omega| bound, rad/s")->capture_default_str();
   cmd->add_option("--tf-guess", *guesses,
                   "final-time guesses, comma-separated: one solve each, the best converged kept")
       ->capture_default_str();
@@ -212,6 +248,13 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
                   "direct then feasible-first on failure")
       ->check(CLI::IsMember({"direct", "feasible-first", "direct-then-feasible"}))
       ->capture_default_str();
+  cmd->add_option("--bound-relax-factor", a.ipopt.bound_relax_factor,
+                  "Ipopt bound_relax_factor: bounds relaxed by this factor before the solve (Ipopt's own "
+                  "default 1e-8 shortens a bang-bang tf by about as much)")
+      ->capture_default_str();
+  cmd->add_flag("--refine", a.refine,
+                "refine the switching times of a bang-bang optimum to near rounding and check Pontryagin's "
+                "conditions on it; exit 1 when they fail, 3 when the refinement does not apply or fails");
   cmd->add_flag("--json", a.json, "print the results as JSON instead of a table");
   cmd->add_option("--csv", a.csv, "write the solution and costates here (only when converged)");
   cmd->callback([&run, arguments, guesses] {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "mintime/error.hpp"
+#include "mintime/refinement_report.hpp"
 #include "mintime/version.hpp"
 
 namespace mintime {
@@ -61,6 +62,8 @@ nlohmann::json to_json(const SolveReport& report) {
       {"max_violation", r.max_violation},
       {"switch_times", switch_times_json(report)},
       {"attempts", attempts},
+      {"refinement", report.refinement ? to_json(*report.refinement, {report.state_names, report.control_names})
+                                       : nlohmann::json(nullptr)},
   };
 }
 
@@ -94,6 +97,7 @@ std::string format_table(const SolveReport& report) {
     }
     out << "\n";
   }
+  if (report.refinement) out << format_refinement(*report.refinement, {report.state_names, report.control_names});
   return out.str();
 }
 

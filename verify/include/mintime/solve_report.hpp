@@ -2,10 +2,12 @@
 // `mintime solve`: a collocation solve's results as JSON, a table and CSV.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mintime/ipopt_solver.hpp"
+#include "mintime/switching_time_refinement.hpp"
 
 namespace mintime {
 
@@ -26,12 +28,14 @@ struct SolveReport {
   std::vector<std::string> path_names;
   std::vector<SwitchingSignal> signals;
   MultiStartResult run;
+  std::optional<RefinementResult> refinement;  ///< with --refine
 };
 
 /// Switch times of each signal in the kept solution.
 nlohmann::json switch_times_json(const SolveReport& report);
 /// `status`, `solver_status`, `final_time`, `iterations`, `solve_seconds`, `max_violation`,
-/// `switch_times`, every attempt, the parameters and the software versions.
+/// `switch_times`, every attempt, the parameters, the software versions, and `refinement`
+/// (refinement_report.hpp; null without one).
 nlohmann::json to_json(const SolveReport& report);
 /// A readable summary.
 std::string format_table(const SolveReport& report);
