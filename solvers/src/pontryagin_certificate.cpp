@@ -100,9 +100,13 @@ bool PontryaginCertificate::passed() const {
          std::all_of(conditions.begin(), conditions.end(), [](const CertificateCondition& c) { return c.passed; });
 }
 
-PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTrajectory& trajectory,
+PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTrajectory& given,
                                         const Eigen::VectorXd& nu, const CertificateOptions& o) {
-  require_sizes(problem, trajectory, nu);
+  require_sizes(problem, given, nu);
+  // Arcs of zero duration (kept where the optimum lies on a switching surface) are no part of
+  // the trajectory; their controls are never applied.
+  const BangBangTrajectory trajectory = given.without_empty_arcs();
+  if (trajectory.arcs.empty()) throw InvalidInput("trajectory.arcs", "all of zero duration", "leave nothing to check");
   if (o.samples_per_arc < 2)
     throw InvalidInput("samples_per_arc", std::to_string(o.samples_per_arc), "must be at least 2");
   const int n = problem.state_count(), m = problem.control_count();
@@ -160,21 +164,21 @@ PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTr
   // H ≡ 0.
   const double worst_h = cert.hamiltonian.cwiseAbs().maxCoeff();
   cert.conditions.push_back({"hamiltonian_zero", worst_h, o.hamiltonian_tolerance, worst_h <= o.hamiltonian_tolerance,
-                             "free tf: H = 1 + λᵀf vanishes; the arc NLP's stationarity and the integrator's error "
-                             "keep it near 1e-12, with four orders left for the propagation of λ",
+                             "free tf: H = 1 + lambda^T f vanishes; the arc NLP's stationarity and the integrator's error "
+                             "keep it near 1e-12, with four orders left for the propagation of lambda",
                              std::to_string(rows) + " samples"});
 
   // The minimum condition, arc by arc, and the sign changes inside arcs.
   std::vector<double> scale(static_cast<std::size_t>(m));
   for (int j = 0; j < m; ++j) scale[static_cast<std::size_t>(j)] = cert.switching_functions.col(j).cwiseAbs().maxCoeff();
   double worst_sign = 0.0;
-  std::string sign_detail = "every control on a bound, σ of the sign it selects";
+  std::string sign_detail = "every control on a bound, sigma of the sign it selects";
   for (int j = 0; j < m && std::isfinite(worst_sign); ++j) {
     const auto uj = static_cast<std::size_t>(j);
     const Bound& b = problem.bounds.controls[uj];
     if (!(scale[uj] > 0.0)) {
       worst_sign = nan;
-      sign_detail = "σ of control " + std::to_string(j) + " vanishes identically: singular, not bang-bang";
+      sign_detail = "sigma of control " + std::to_string(j) + " vanishes identically: singular, not bang-bang";
       break;
     }
     for (std::size_t k = 0; k < arcs; ++k) {
@@ -205,13 +209,13 @@ PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTr
   cert.conditions.push_back(
       {"minimum_condition", worst_sign, o.switching_function_tolerance,
        worst_sign <= o.switching_function_tolerance,
-       "the worst wrong-signed σⱼ relative to max|σⱼ|: a switch off by δ leaves about δ/tf (1e-12 at the "
+       "the worst wrong-signed sigma_j relative to max|sigma_j|: a switch off by d leaves about d/tf (1e-12 at the "
        "refinement's accuracy)",
        !std::isfinite(worst_sign) || worst_sign <= o.switching_function_tolerance
            ? sign_detail
            : cert.missing_switches.empty()
-                 ? "σ has the wrong sign on a whole arc"
-                 : std::to_string(cert.missing_switches.size()) + " sign change(s) of σ inside an arc: a switch is "
+                 ? "sigma has the wrong sign on a whole arc"
+                 : std::to_string(cert.missing_switches.size()) + " sign change(s) of sigma inside an arc: a switch is "
                    "missing at t = " + format_value(cert.missing_switches[0].time)});
 
   // Each switch: σⱼ = 0 and a crossing in the switch's direction.
@@ -235,10 +239,10 @@ PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTr
   if (switches > 0) {
     cert.conditions.push_back({"switch_zero", worst_zero, o.switching_function_tolerance,
                                worst_zero <= o.switching_function_tolerance,
-                               "|σⱼ| at each switch relative to max|σⱼ|, on both sides; as for the minimum condition",
+                               "|sigma_j| at each switch relative to max|sigma_j|, on both sides; as for the minimum condition",
                                std::to_string(switches) + " switch(es)"});
     cert.conditions.push_back({"switch_regular", least_slope, o.minimum_slope, least_slope >= o.minimum_slope,
-                               "the least slope σ̇ⱼ·tf/max|σⱼ| in the switch's direction, on both sides: a regular "
+                               "the least slope dsigma_j/dt*tf/max|sigma_j| in the switch's direction, on both sides: a regular "
                                "switch crosses zero, a tangency or a singular junction has 0",
                                text("least slope %.3g over %.0f switch(es)", least_slope, switches)});
   }

@@ -114,24 +114,40 @@ bool choose_steps(const ArcIntegrator& integrator, BangBangTrajectory& t, double
 }
 
 // Removes arcs shorter than the threshold and merges neighbours that then hold the same
-// controls; returns how many arcs were removed.
-int remove_short_arcs(BangBangTrajectory& t, double threshold) {
-  std::vector<BangBangArc> kept;
+// controls; returns how many arcs were removed. When fewer than min_arcs would remain, the short
+// arcs stay instead, with zero duration: the optimum lies on a switching surface, where fewer arcs
+// meet the fixed final conditions only by coincidence, which the arc NLP cannot be posed with.
+int remove_short_arcs(BangBangTrajectory& t, double threshold, std::size_t min_arcs) {
+  BangBangTrajectory shorter = t;
   int removed = 0;
-  for (const BangBangArc& a : t.arcs) {
-    if (a.duration < threshold && t.arcs.size() - static_cast<std::size_t>(removed) > 1) {
+  for (BangBangArc& a : shorter.arcs)
+    if (a.duration < threshold) {
+      a.duration = 0.0;
       ++removed;
-      continue;
     }
-    if (!kept.empty() && kept.back().control == a.control) {
-      kept.back().duration += a.duration;
-      kept.back().steps = std::max(kept.back().steps, a.steps);
-    } else {
-      kept.push_back(a);
-    }
+  if (removed == 0) return 0;
+  const BangBangTrajectory kept = shorter.without_empty_arcs();
+  if (!kept.arcs.empty() && kept.arcs.size() >= min_arcs) {
+    t = kept;
+    return removed;
   }
-  t.arcs = std::move(kept);
-  return removed;
+  t = shorter;
+  return 0;
+}
+
+// Arcs on the other bound of one control at a time before the first, until there are as many
+// arcs as fixed final conditions (a state on a switching surface shows fewer); the arc NLP
+// shrinks those it does not need.
+void pad_arcs(const Problem& p, BangBangTrajectory& t, std::size_t count) {
+  const double duration = 1e-3 * std::max(t.final_time(), 1e-3);
+  for (int flip = 0; t.arcs.size() < count; ++flip) {
+    BangBangArc pad = t.arcs.front();
+    const int j = flip % p.control_count();
+    const Bound& b = p.bounds.controls[static_cast<std::size_t>(j)];
+    pad.control(j) = pad.control(j) == b.lower ? b.upper : b.lower;
+    pad.duration = duration;
+    t.arcs.insert(t.arcs.begin(), pad);
+  }
 }
 
 double seconds_since(std::chrono::steady_clock::time_point begin) {
@@ -161,13 +177,12 @@ RefinementResult refine_arcs(const Problem& problem, const BangBangTrajectory& s
     return r;
   };
   const std::vector<FinalCondition> conditions = final_conditions(problem);
-  const auto fixed = std::count_if(conditions.begin(), conditions.end(),
-                                   [](const FinalCondition& c) { return c.lower == c.upper; });
-  if (static_cast<std::ptrdiff_t>(start.arcs.size()) < fixed)
-    return fail(std::to_string(start.arcs.size()) + " arc(s) cannot meet " + std::to_string(fixed) +
-                " fixed final conditions: the structure lacks a switch");
+  const auto fixed = static_cast<std::size_t>(std::count_if(
+      conditions.begin(), conditions.end(), [](const FinalCondition& c) { return c.lower == c.upper; }));
+  if (start.arcs.empty()) return fail("the trajectory has no arc");
   const ArcIntegrator integrator(*problem.functions);
   BangBangTrajectory t = start;
+  pad_arcs(problem, t, fixed);
   // Before the solve, to an eighth of the tolerance: the durations still move by about the
   // collocation's error, and an arc that then needs more steps costs a second solve.
   if (!choose_steps(integrator, t, o.integration_tolerance / 8.0, o)) return fail("an arc needs more than max_steps integrator steps");
@@ -181,7 +196,7 @@ RefinementResult refine_arcs(const Problem& problem, const BangBangTrajectory& s
       return fail("the arc NLP did not converge (" + solution.status + ")");
     for (std::size_t k = 0; k < t.arcs.size(); ++k) t.arcs[k].duration = solution.durations(static_cast<Eigen::Index>(k));
     if (rounds > o.max_removals + 8) return fail("the arcs did not settle after " + std::to_string(rounds) + " solves");
-    const int removed = remove_short_arcs(t, o.shrink_fraction * t.final_time());
+    const int removed = remove_short_arcs(t, o.shrink_fraction * t.final_time(), fixed);
     if (removed > 0) {
       r.removed_arcs += removed;
       if (r.removed_arcs > o.max_removals) return fail("more than max_removals arcs shrank to zero");

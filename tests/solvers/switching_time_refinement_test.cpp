@@ -176,6 +176,24 @@ TEST(SwitchingTimeRefinement, AnArcThatShrinksToZeroIsRemoved) {
   EXPECT_TRUE(r.certified());
 }
 
+TEST(SwitchingTimeRefinement, AStateOnTheSwitchingCurveIsOneArc) {
+  // From (−2, 2), on the curve x1 = −x2|x2|/2: u = −1 for 2 s reaches the origin, no switch. One
+  // arc meets two final conditions only by coincidence, so the arc NLP is posed with a second arc,
+  // which it shrinks to zero and which stays as an empty arc.
+  DoubleIntegratorProblemOptions o;
+  o.start = {-2.0, 2.0};
+  const Problem p = double_integrator_problem(o);
+  for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
+    const SolveResult s = collocate(p, method, 50);
+    ASSERT_TRUE(s.converged());
+    const RefinementResult r = refine_switching_times(p, s);
+    ASSERT_EQ(r.status, RefinementStatus::Refined) << r.reason;
+    EXPECT_NEAR(r.final_time, 2.0, 1e-12) << name(method);
+    EXPECT_TRUE(r.switch_times[0].empty()) << name(method);
+    EXPECT_TRUE(r.certified()) << name(method);
+  }
+}
+
 TEST(SwitchingTimeRefinement, AStructureThatCannotReachTheTargetFails) {
   // +1 then −1 from (π, 0) only moves away from the origin: no durations meet x(tf) = 0.
   DoubleIntegratorProblemOptions o;

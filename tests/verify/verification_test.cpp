@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -46,8 +47,26 @@ TEST(Verification, PaperLawPassesEveryCheck) {
         "time.collocation_hermite_simpson", "switch.closed_loop_double_integrator", "switch.closed_loop_arm",
         "switch.collocation", "switch.costate_root", "pontryagin.lambda1_constant", "pontryagin.lambda2_affine",
         "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero", "hjb.closed_form", "hjb.law_attains_minimum",
-        "arm.collocation", "independent.nlopt_time", "independent.nlopt_switch", "torque_budget"})
+        "arm.collocation", "independent.nlopt_time", "independent.nlopt_switch", "torque_budget", "refined.time",
+        "refined.switch", "refined.hamiltonian_zero", "refined.minimum_condition", "refined.switch_zero",
+        "refined.switch_regular"})
     EXPECT_TRUE(passed.count(name)) << name;
+}
+
+TEST(Verification, RefinedOptimumIsTheClosedFormToRounding) {
+  // The second method refines Hermite–Simpson's optimum: exact arcs and an arc NLP to 1e-13 put
+  // tf and the switch within 1e-12 of 2√(5π/6), 2√π and their halves, where collocation is 1e-9 off.
+  const VerificationReport r = run("switching-curve");
+  for (const auto& j : r.joints)
+    for (const Check& c : j.checks) {
+      if (c.name == "refined.time" || c.name == "refined.switch") {
+        EXPECT_LE(std::abs(c.value), 1e-12) << c.name;
+      }
+      // On the double integrator switch_regular is λ1·tf/max|λ2| = 2 exactly (λ2 is affine, ±1 at the ends).
+      if (c.name == "refined.switch_regular") {
+        EXPECT_NEAR(c.value, 2.0, 1e-10);
+      }
+    }
 }
 
 TEST(Verification, AsymmetricBoundsAndAnOddMeshPassEveryCheck) {

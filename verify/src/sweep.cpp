@@ -164,7 +164,10 @@ const std::vector<std::string>& sweep_check_names() {
       "time.collocation_trapezoidal",       "time.collocation_hermite_simpson",
       "switch.collocation",                 "pontryagin.lambda1_constant",
       "pontryagin.lambda2_affine",          "switch.costate_root",
-      "pontryagin.minimum_condition",       "pontryagin.hamiltonian_zero"};
+      "pontryagin.minimum_condition",       "pontryagin.hamiltonian_zero",
+      "refined.time",                       "refined.switch",
+      "refined.hamiltonian_zero",           "refined.minimum_condition",
+      "refined.switch_zero",                "refined.switch_regular"};
   return names;
 }
 

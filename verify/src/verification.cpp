@@ -14,6 +14,7 @@
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/switch_aligned_mesh.hpp"
+#include "mintime/switching_time_refinement.hpp"
 #include "mintime/switching_time_solver.hpp"
 #include "mintime/joint_laws.hpp"
 #include "mintime/version.hpp"
@@ -173,6 +174,43 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
                               text("%.2e including the switch's points", worst_h_all)));
 }
 
+// The second method: the Hermite–Simpson optimum's switching times refined (solvers/
+// switching_time_refinement.hpp), tf and the switch against the closed form, and Pontryagin's
+// conditions on the refined trajectory as its certificate gives them.
+void add_refinement_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, const SolveResult& hs,
+                           double closed_time, std::optional<double> closed_switch, std::vector<Check>& checks) {
+  DoubleIntegratorProblemOptions po;
+  po.start = x0;
+  po.bounds = o.bounds;
+  po.final_time_guess = std::max(1e-3, hs.final_time);
+  const RefinementResult r = refine_switching_times(double_integrator_problem(po), hs);
+  const std::string source =
+      "the arcs are integrated exactly (quadratic) and the arc NLP meets x(tf) to 1e-13, which moves tf by "
+      "|nu|*1e-13; 1e-10 leaves room for |nu| up to 1000";
+  if (r.status != RefinementStatus::Refined) {
+    for (const char* name : {"refined.time", "refined.switch", "refined.hamiltonian_zero", "refined.minimum_condition"})
+      checks.push_back(unverified(name, 1e-10, source, to_string(r.status) + ": " + r.reason));
+    return;
+  }
+  checks.push_back(make_check("refined.time", std::abs(r.final_time - closed_time) <= 1e-10, r.final_time - closed_time,
+                              1e-10, source,
+                              text("tf = %.15f from Hermite-Simpson's %.10f", r.final_time, r.collocation_final_time)));
+  const std::vector<double>& switches = r.switch_times[0];
+  if (closed_switch) {
+    const bool one = switches.size() == 1;
+    checks.push_back(make_check("refined.switch", one && std::abs(switches[0] - *closed_switch) <= 1e-10,
+                                one ? switches[0] - *closed_switch : nan, 1e-10, source,
+                                std::to_string(switches.size()) + " refined switch(es)"));
+  } else {
+    checks.push_back(make_check("refined.switch", switches.empty(), static_cast<double>(switches.size()), 0.0,
+                                "the closed form has one arc: no switch", std::to_string(switches.size()) +
+                                " refined switch(es)"));
+  }
+  for (const CertificateCondition& c : r.certificate.conditions)
+    checks.push_back({"refined." + c.name, c.passed ? CheckStatus::Pass : CheckStatus::Fail, c.value, c.tolerance,
+                      c.tolerance_source, c.detail});
+}
+
 void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, double closed_time,
                             std::optional<double> closed_switch, const SwitchingTimeResult& independent,
                             std::vector<Check>& checks) {
@@ -181,7 +219,8 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   // a node on the switch, do not apply.
   const char* names[] = {"time.collocation_trapezoidal", "time.collocation_hermite_simpson", "switch.collocation",
                          "switch.costate_root",          "pontryagin.lambda1_constant",      "pontryagin.lambda2_affine",
-                         "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero"};
+                         "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero",  "refined.time",
+                         "refined.switch",               "refined.hamiltonian_zero",         "refined.minimum_condition"};
   auto all_unverified = [&](const std::string& why) {
     for (const char* name : names) checks.push_back(unverified(name, nan, "", why));
   };
@@ -261,6 +300,7 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
                                 " switch(es) of u"));
   }
   add_pontryagin_checks(hs, o, closed_switch, checks);
+  add_refinement_checks(x0, o, hs, closed_time, closed_switch, checks);
 }
 
 void add_hjb_checks(const VerificationOptions& o, const JointLaw& law, std::vector<Check>& checks) {

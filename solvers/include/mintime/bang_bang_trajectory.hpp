@@ -23,8 +23,10 @@ struct BangBangTrajectory {
   [[nodiscard]] double final_time() const;
   /// Start time of arc k (k = arcs.size() gives the final time).
   [[nodiscard]] double arc_start(std::size_t k) const;
-  /// The times where control j changes value between consecutive arcs.
+  /// The times where control j changes value between consecutive arcs of positive duration.
   [[nodiscard]] std::vector<double> switch_times(int control) const;
+  /// The same trajectory without arcs of zero duration, neighbours holding the same controls merged.
+  [[nodiscard]] BangBangTrajectory without_empty_arcs() const;
 };
 
 }  // namespace mintime
