@@ -80,6 +80,27 @@ int main(int argc, char** argv) {
                 b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(),
                 target_text.c_str(), meets.c_str(), mumps == through_mumps.end() ? "—" : mumps->second.c_str());
   });
+  std::printf("\n### Switching-time refinement of the solves above (`solve --refine`)\n\n");
+  std::printf("`refine_switching_times` on the converged solve of the row above with the same problem,\n"
+              "method and N: structure, arc NLP, integrator check and certificate (docs/solvers.md,\n"
+              "\"Switching-time refinement\"). Issue 12's budget: at most 20 ms added to the torque-limited\n"
+              "arm's solve.\n\n");
+  std::printf("| problem / method | N | collocation solve, ms | refinement, ms | Ipopt iterations | refined tf, s "
+              "| tf change | tf error estimate |\n|---|---|---|---|---|---|---|---|\n");
+  std::map<std::string, double> solve_ms;  // problem/method/N:200 → ms
+  for_each_median("Solve/", [&](const nlohmann::json& b, const std::string& rest) {
+    solve_ms[rest.substr(0, rest.find('/', rest.find("/N:") + 1))] = b["real_time"].get<double>();
+  });
+  for_each_median("Refine/", [&](const nlohmann::json& b, const std::string& rest) {
+    const std::string key = rest.substr(0, rest.find('/', rest.find("/N:") + 1));
+    const auto solve = solve_ms.find(key);
+    char solve_text[32] = "—";
+    if (solve != solve_ms.end()) std::snprintf(solve_text, sizeof solve_text, "%.1f", solve->second);
+    std::printf("| %s | %d | %s | %.1f | %.0f | %.12f | %.1e | %.0e |\n", rest.substr(0, rest.find("/N:")).c_str(),
+                std::stoi(rest.substr(rest.find("/N:") + 3)), solve_text, b["real_time"].get<double>(),
+                b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), b.value("final_time_change", 0.0),
+                b.value("final_time_error", 0.0));
+  });
   std::printf("\n### A formulation experiment (not shipped)\n\n");
   std::printf("The acceleration-bounded arm with θ̈ as controls (bounded) and the inverse dynamics\n"
               "M(θ)θ̈ + C + G − τ = 0 as path equalities, instead of issue 3's θ̈ = M⁻¹(τ − C − G) as a\n"

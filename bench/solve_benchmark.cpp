@@ -3,10 +3,12 @@
 // guess; a solve that does not converge stops the benchmark with an error instead of a time.
 // Also the same solves through MUMPS at N = 200 and 800 (Mumps/…), the cost of one collocation
 // point's derivatives (Point/…), which every solve evaluates at each point and iteration, and a
-// formulation experiment (Variant/…, below).
+// formulation experiment (Variant/…, below). Refine/… times the switching-time refinement of a
+// converged collocation solve (solved once, outside the loop), beside the solve it refines.
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "mintime/autodiff_point_functions.hpp"
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/ipopt_solver.hpp"
+#include "mintime/switching_time_refinement.hpp"
 
 namespace {
 
@@ -96,6 +99,32 @@ void solve(benchmark::State& state, const std::string& problem, CollocationMetho
   state.counters["linear_solver"] = linear_solver == LinearSolver::Mumps ? 2.0 : r.linear_solver_fallback ? 3.0 : 1.0;
 }
 
+// The refinement of the default-guess solve of `problem` on N intervals; the solve itself is the
+// Solve/… row of the same N.
+void refine(benchmark::State& state, const std::string& problem, CollocationMethod method) {
+  const Problem p = make(problem);
+  const SolveResult collocation = solve_with_ipopt(Transcription(p, MeshOptions{method, static_cast<int>(state.range(0)), {}}));
+  if (!collocation.converged()) {
+    state.SkipWithError(("collocation not converged: " + collocation.solver_status).c_str());
+    return;
+  }
+  RefinementResult r;
+  for (auto _ : state) {
+    r = refine_switching_times(p, collocation);
+    if (!r.certified()) {
+      state.SkipWithError(("not refined and certified: " + r.reason).c_str());
+      break;
+    }
+    const double final_time = r.final_time;
+    benchmark::DoNotOptimize(final_time);
+  }
+  state.counters["ipopt_iterations"] = r.iterations;
+  state.counters["final_time"] = r.final_time;
+  // |tf change| + 1e-300 keeps the counter non-zero (an all-zero counter's CV is written as NaN).
+  state.counters["final_time_change"] = std::abs(r.final_time - collocation.final_time) + 1e-300;
+  state.counters["final_time_error"] = r.final_time_error + 1e-300;
+}
+
 // One collocation point's derivatives, as the transcription asks for them at every point: the
 // model's Jacobian (Eigen AutoDiff) and the weighted Hessian (SecondOrderDual).
 void point_derivatives(benchmark::State& state, const std::string& problem, bool hessian) {
@@ -121,6 +150,15 @@ void point_derivatives(benchmark::State& state, const std::string& problem, bool
 }
 
 void register_all() {
+  for (const char* problem : {"double-integrator", "arm-torque"})
+    for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
+      const std::string name = std::string("Refine/") + problem + "/" + std::string(to_string(method));
+      benchmark::RegisterBenchmark(name.c_str(), [problem, method](benchmark::State& s) { refine(s, problem, method); })
+          ->ArgName("N")
+          ->Arg(50)->Arg(200)->Arg(800)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
   for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
     const std::string name = "Variant/arm-acceleration-inverse-dynamics/" + std::string(to_string(method));
     benchmark::RegisterBenchmark(name.c_str(), [method](benchmark::State& s) {

@@ -155,8 +155,8 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
     ++tested;
   }
   checks.push_back(make_check("pontryagin.minimum_condition", worst_u <= 1e-6, worst_u, 1e-6,
-                              "|u − (−sgn lambda2 bound)| at nodes where lambda2 is clearly non-zero (bounds "
-                              "are met to Ipopt's 1e-8 relaxation)",
+                              "|u − (−sgn lambda2 bound)| at nodes where lambda2 is clearly non-zero (Ipopt's "
+                              "interior-point solution stays about 1e-8 inside an active bound)",
                               std::to_string(tested) + " nodes checked"));
   // H = 1 + λ1x2 + λ2u at every point, λ from the fitted lines. At the switch node u is between
   // the bounds (the control jumps there), and the midpoints on either side interpolate it, so the
