@@ -23,6 +23,10 @@ void validate(const RefinementOptions& o) {
   if (o.max_iterations < 1) throw InvalidInput("max_iterations", std::to_string(o.max_iterations), "must be positive");
   if (!(o.shrink_fraction >= 0.0 && o.shrink_fraction < 1.0))
     throw InvalidInput("shrink_fraction", format_value(o.shrink_fraction), "must lie in [0, 1)");
+  if (!(o.short_arc_fraction >= o.shrink_fraction && o.short_arc_fraction < 1.0))
+    throw InvalidInput("short_arc_fraction", format_value(o.short_arc_fraction), "must lie in [shrink_fraction, 1)");
+  if (!(o.removal_tolerance >= 0.0) || !std::isfinite(o.removal_tolerance))
+    throw InvalidInput("removal_tolerance", format_value(o.removal_tolerance), "must be finite and not negative");
   if (o.max_removals < 0) throw InvalidInput("max_removals", std::to_string(o.max_removals), "must not be negative");
 }
 
@@ -187,32 +191,62 @@ RefinementResult refine_arcs(const Problem& problem, const BangBangTrajectory& s
   // collocation's error, and an arc that then needs more steps costs a second solve.
   if (!choose_steps(integrator, t, o.integration_tolerance / 8.0, o)) return fail("an arc needs more than max_steps integrator steps");
   detail::ArcNlpSolution solution;
-  for (int rounds = 0;; ++rounds) {
-    solution = detail::solve_arc_nlp(problem, t, conditions, o.tolerance, o.constraint_tolerance, o.max_iterations);
-    r.iterations += solution.iterations;
+  // One solve of the arc NLP from `arcs`' durations, which it overwrites; false when it fails.
+  const auto solve = [&](BangBangTrajectory& arcs, detail::ArcNlpSolution& out) {
+    out = detail::solve_arc_nlp(problem, arcs, conditions, o.tolerance, o.constraint_tolerance, o.max_iterations);
+    r.iterations += out.iterations;
     ++r.solves;
-    r.solver_status = solution.status;
-    if (!solution.converged || solution.durations.size() != static_cast<Eigen::Index>(t.arcs.size()))
-      return fail("the arc NLP did not converge (" + solution.status + ")");
-    for (std::size_t k = 0; k < t.arcs.size(); ++k) t.arcs[k].duration = solution.durations(static_cast<Eigen::Index>(k));
-    if (rounds > o.max_removals + 8) return fail("the arcs did not settle after " + std::to_string(rounds) + " solves");
-    const int removed = remove_short_arcs(t, o.shrink_fraction * t.final_time(), fixed);
-    if (removed > 0) {
+    r.solver_status = out.status;
+    if (!out.converged || out.durations.size() != static_cast<Eigen::Index>(arcs.arcs.size())) return false;
+    for (std::size_t k = 0; k < arcs.arcs.size(); ++k) arcs.arcs[k].duration = out.durations(static_cast<Eigen::Index>(k));
+    return true;
+  };
+  const auto steps_exceeded = [&] { return fail("an arc needs more than max_steps integrator steps"); };
+  const auto not_converged = [&] { return fail("the arc NLP did not converge (" + r.solver_status + ")"); };
+  if (!solve(t, solution)) return not_converged();
+  // Each round removes arcs or raises steps, both bounded, or ends the loop.
+  const int max_rounds = 2 * o.max_removals + 2 + static_cast<int>(std::log2(static_cast<double>(o.max_steps)));
+  for (int round = 0;; ++round) {
+    if (round > max_rounds) return fail("the arcs did not settle after " + std::to_string(round) + " rounds");
+    // Arcs that shrank to nothing go (or stay, empty, where fewer would not meet the final conditions).
+    if (const int removed = remove_short_arcs(t, o.shrink_fraction * t.final_time(), fixed); removed > 0) {
       r.removed_arcs += removed;
       if (r.removed_arcs > o.max_removals) return fail("more than max_removals arcs shrank to zero");
-      if (!choose_steps(integrator, t, o.integration_tolerance / 8.0, o)) return fail("an arc needs more than max_steps integrator steps");
+      if (!choose_steps(integrator, t, o.integration_tolerance / 8.0, o)) return steps_exceeded();
+      if (!solve(t, solution)) return not_converged();
       continue;
     }
-    // The steps chosen at the start must still meet the tolerance at the solution.
-    const std::vector<int> before = [&] {
-      std::vector<int> s;
-      for (const BangBangArc& a : t.arcs) s.push_back(a.steps);
-      return s;
-    }();
-    if (!choose_steps(integrator, t, o.integration_tolerance, o)) return fail("an arc needs more than max_steps integrator steps");
+    // Arcs that are merely short: an interior-point method leaves an arc whose removal costs tf
+    // only to second order at about the square root of its barrier parameter (3e-7 s was seen).
+    // They are tried without, and stay out when the arc problem without them is as fast to
+    // removal_tolerance.
+    BangBangTrajectory without = t;
+    int short_arcs = 0;
+    for (BangBangArc& a : without.arcs)
+      if (a.duration < o.short_arc_fraction * t.final_time()) {
+        a.duration = 0.0;
+        ++short_arcs;
+      }
+    without = without.without_empty_arcs();
+    if (short_arcs > 0 && !without.arcs.empty() && without.arcs.size() >= fixed &&
+        r.removed_arcs + short_arcs <= o.max_removals && choose_steps(integrator, without, o.integration_tolerance / 8.0, o)) {
+      detail::ArcNlpSolution trial;
+      if (solve(without, trial) &&
+          without.final_time() <= t.final_time() + o.removal_tolerance * std::max(1.0, t.final_time())) {
+        t = without;
+        solution = trial;
+        r.removed_arcs += short_arcs;
+        continue;
+      }
+    }
+    // The steps chosen before the solve must still meet the tolerance at its solution.
+    std::vector<int> before;
+    for (const BangBangArc& a : t.arcs) before.push_back(a.steps);
+    if (!choose_steps(integrator, t, o.integration_tolerance, o)) return steps_exceeded();
     bool changed = false;
     for (std::size_t k = 0; k < t.arcs.size(); ++k) changed = changed || t.arcs[k].steps != before[k];
     if (!changed) break;
+    if (!solve(t, solution)) return not_converged();
   }
 
   r.trajectory = t;

@@ -176,6 +176,27 @@ TEST(SwitchingTimeRefinement, AnArcThatShrinksToZeroIsRemoved) {
   EXPECT_TRUE(r.certified());
 }
 
+TEST(SwitchingTimeRefinement, AnActiveFinalInequalityIsMetExactly) {
+  // From (π, 0) to x1 ≤ 0 with x2 free: full braking, x1 = π − t²/2 reaches 0 at √(2π); the
+  // bound is active, its multiplier positive (Ipopt's sign for an upper bound), and the arc NLP
+  // does not relax it.
+  DoubleIntegratorProblemOptions o;
+  o.start = {pi, 0.0};
+  Problem p = double_integrator_problem(o);
+  p.bounds.final = {BoundaryCondition::free(-infinity, 0.0), BoundaryCondition::free()};
+  p.bounds.final_time_guess = 2.0;
+  const SolveResult s = collocate(p, CollocationMethod::HermiteSimpson, 30);
+  ASSERT_TRUE(s.converged());
+  const RefinementResult r = refine_switching_times(p, s);
+  ASSERT_EQ(r.status, RefinementStatus::Refined) << r.reason;
+  EXPECT_NEAR(r.final_time, std::sqrt(2.0 * pi), 1e-12);
+  EXPECT_TRUE(r.switch_times[0].empty());
+  EXPECT_LE(r.final_state(0), 1e-13);
+  EXPECT_GT(r.terminal_multipliers(0), 0.0);
+  EXPECT_EQ(r.terminal_multipliers(1), 0.0);
+  EXPECT_TRUE(r.certified());
+}
+
 TEST(SwitchingTimeRefinement, AStateOnTheSwitchingCurveIsOneArc) {
   // From (−2, 2), on the curve x1 = −x2|x2|/2: u = −1 for 2 s reaches the origin, no switch. One
   // arc meets two final conditions only by coincidence, so the arc NLP is posed with a second arc,

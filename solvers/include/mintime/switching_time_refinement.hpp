@@ -41,6 +41,11 @@ struct RefinementOptions {
   int max_iterations = 200;
   /// Arcs shorter than this fraction of tf are removed and the arc problem solved again.
   double shrink_fraction = 1e-9;
+  /// Arcs shorter than this fraction of tf are tried without: they stay out when the arc problem
+  /// without them is as fast to removal_tolerance·max(1, tf). Removing an arc of length d moves
+  /// the optimum's tf by O(d²), 1e-12·tf² here, below the accuracy the refinement promises.
+  double short_arc_fraction = 1e-6;
+  double removal_tolerance = 1e-12;
   int max_removals = 10;
   CertificateOptions certificate;
 };
@@ -82,7 +87,7 @@ struct RefinementResult {
 };
 
 /// Refines `collocation` (a converged solve of `problem`); throws InvalidInput only for bad
-/// options, and reports every other outcome in the result.
+/// options or an invalid problem, and reports every other outcome in the result.
 RefinementResult refine_switching_times(const Problem& problem, const SolveResult& collocation,
                                         const RefinementOptions& options = {});
 
