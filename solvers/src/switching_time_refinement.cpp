@@ -249,6 +249,7 @@ RefinementResult refine_arcs(const Problem& problem, const BangBangTrajectory& s
     if (!solve(t, solution)) return not_converged();
   }
 
+  r.solver_status = solution.status;  // not a rejected trial's
   r.trajectory = t;
   r.final_time = t.final_time();
   for (int j = 0; j < problem.control_count(); ++j) r.switch_times.push_back(t.switch_times(j));

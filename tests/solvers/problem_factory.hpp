@@ -47,6 +47,28 @@ inline Problem nonlinear_test_problem() {
   return make_problem("nonlinear-test", NonlinearTestModel{}, b);
 }
 
+/// x''' = u, |u| ≤ 1.
+struct TripleIntegratorModel {
+  static constexpr int state_count = 3;
+  static constexpr int control_count = 1;
+  template <class S>
+  Eigen::Matrix<S, 3, 1> dynamics(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
+    return {x(1), x(2), u(0)};
+  }
+};
+
+/// Rest to rest from position 2 to 0 with |u| ≤ 1: arcs of 1, 2 and 1 s, switches at 1 and 3,
+/// tf = 4 (Athans & Falb 1966, §7.3: 2τ³ = 2 for arcs τ, 2τ, τ).
+inline Problem triple_integrator_problem(double final_time_guess = 1.0) {
+  ProblemBounds b;
+  b.states = {Bound{}, Bound{}, Bound{}};
+  b.controls = {Bound{-1.0, 1.0}};
+  b.initial = {BoundaryCondition::fixed(2.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
+  b.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
+  b.final_time_guess = final_time_guess;
+  return make_problem("triple-integrator", TripleIntegratorModel{}, b);
+}
+
 /// The names below, each a problem that every transcription check runs on.
 inline std::vector<std::string> factory_problem_names() {
   return {"double-integrator", "double-integrator-asymmetric", "nonlinear-test", "arm-acceleration",

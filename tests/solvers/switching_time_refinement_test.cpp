@@ -25,15 +25,6 @@ SolveResult collocate(const Problem& p, CollocationMethod method, int intervals)
   return solve_with_ipopt(Transcription(p, MeshOptions{method, intervals, {}}));
 }
 
-/// x''' = u.
-struct TripleIntegrator {
-  static constexpr int state_count = 3;
-  static constexpr int control_count = 1;
-  template <class S>
-  Eigen::Matrix<S, 3, 1> dynamics(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
-    return {x(1), x(2), u(0)};
-  }
-};
 
 const char* name(CollocationMethod m) { return m == CollocationMethod::Trapezoidal ? "trapezoidal" : "hermite-simpson"; }
 
@@ -92,13 +83,7 @@ TEST(SwitchingTimeRefinement, RandomDoubleIntegratorStatesMatchTheClosedForm) {
 TEST(SwitchingTimeRefinement, TripleIntegratorSwitchesAtOneAndThree) {
   // Rest to rest over distance 2 with |jerk| ≤ 1: arcs of 1, 2 and 1 s (Athans & Falb 1966,
   // §7.3); Fehlberg 7(8) is exact on the cubic arcs.
-  ProblemBounds b;
-  b.states = {Bound{}, Bound{}, Bound{}};
-  b.controls = {Bound{-1.0, 1.0}};
-  b.initial = {BoundaryCondition::fixed(2.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  b.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  b.final_time_guess = 3.0;
-  const Problem p = make_problem("triple-integrator", TripleIntegrator{}, b);
+  const Problem p = testing::triple_integrator_problem(3.0);
   const SolveResult s = collocate(p, CollocationMethod::HermiteSimpson, 30);
   ASSERT_TRUE(s.converged());
   const RefinementResult r = refine_switching_times(p, s);

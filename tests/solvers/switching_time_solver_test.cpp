@@ -10,18 +10,11 @@
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/random.hpp"
+#include "problem_factory.hpp"
 
 namespace mintime {
 namespace {
 
-struct TripleIntegrator {
-  static constexpr int state_count = 3;
-  static constexpr int control_count = 1;
-  template <class S>
-  Eigen::Matrix<S, 3, 1> dynamics(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
-    return {x(1), x(2), u(0)};
-  }
-};
 
 TEST(SwitchingTimeSolver, DoubleIntegratorFromRandomStatesMatchesTheClosedForm) {
   // One switch; RK4 is exact on the quadratic arcs, so tf and the switch agree with T(x0) and
@@ -43,14 +36,9 @@ TEST(SwitchingTimeSolver, DoubleIntegratorFromRandomStatesMatchesTheClosedForm) 
 TEST(SwitchingTimeSolver, TripleIntegratorWithTwoSwitches) {
   // Rest to rest over distance 2 with |jerk| ≤ 1: arcs τ, 2τ, τ with 2τ³ = 2, so tf = 4 and the
   // switches are at 1 and 3 (Athans & Falb 1966, §7.3). RK4 is exact on the cubic arcs.
-  ProblemBounds b;
-  b.states = {Bound{}, Bound{}, Bound{}};
-  b.controls = {Bound{-1.0, 1.0}};
-  b.initial = {BoundaryCondition::fixed(2.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  b.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
   SwitchingTimeOptions o;
   o.switches = 2;
-  const SwitchingTimeResult r = solve_switching_times(make_problem("triple", TripleIntegrator{}, b), o);
+  const SwitchingTimeResult r = solve_switching_times(testing::triple_integrator_problem(), o);
   ASSERT_TRUE(r.converged) << r.status;
   EXPECT_NEAR(r.final_time, 4.0, 1e-8);
   ASSERT_EQ(r.switch_times.size(), 2u);
