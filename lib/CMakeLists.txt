@@ -7,6 +7,7 @@ mintime_add_library(mintime_core core
   src/energy_check.cpp
   src/arm_simulation.cpp
   src/joint_laws.cpp
+  src/control_law.cpp
   src/joint_observer.cpp
   src/measurement_noise.cpp
   src/fast_sincos.cpp

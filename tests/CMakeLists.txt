@@ -39,10 +39,24 @@ add_executable(mintime_verify_tests
   verify/sweep_test.cpp
   verify/sweep_cli_test.cpp
   verify/verification_test.cpp
-  verify/verify_cli_test.cpp)
+  verify/verify_cli_test.cpp
+  verify/law_library_cli_test.cpp)
 target_link_libraries(mintime_verify_tests PRIVATE mintime::verify GTest::gtest_main mintime_warnings)
-target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>")
+target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>"
+                           MINTIME_TEST_LAWS="${PROJECT_BINARY_DIR}/test-laws")
 add_dependencies(mintime_verify_tests mintime)
+
+# Laws compiled elsewhere, as a user would: C against mintime/law_abi.h alone, each a shared
+# library that `mintime verify --law-library` loads (tests/verify/law_library_cli_test.cpp).
+enable_language(C)
+foreach(law switching_curve_law sign_error_law remembering_law no_law_symbol nan_law)
+  add_library(test_law_${law} MODULE verify/laws/${law}.c)
+  target_include_directories(test_law_${law} PRIVATE ${PROJECT_SOURCE_DIR}/verify/include)
+  target_compile_options(test_law_${law} PRIVATE -Wall -Wextra -Wpedantic)
+  set_target_properties(test_law_${law} PROPERTIES PREFIX "" OUTPUT_NAME ${law}
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-laws)
+  add_dependencies(mintime_verify_tests test_law_${law})
+endforeach()
 gtest_discover_tests(mintime_verify_tests DISCOVERY_TIMEOUT 60)
 
 # The installed package works from another project (find_package(mintime), link, run).

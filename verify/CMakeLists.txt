@@ -11,12 +11,13 @@ mintime_add_library(mintime_verify verify
   src/version.cpp
   src/reproduction.cpp
   src/solve_report.cpp
+  src/law_library.cpp
   src/refinement_report.cpp
   src/verification.cpp)
 target_link_libraries(mintime_verify
   PUBLIC mintime::core mintime::solvers nlohmann_json::nlohmann_json
-  PRIVATE Threads::Threads)
+  PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(mintime_verify PRIVATE MINTIME_VERSION="${PROJECT_VERSION}")
 
-add_executable(mintime app/main.cpp app/arm_options.cpp app/progress_bar.cpp app/sweep_output.cpp app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp)
+add_executable(mintime app/main.cpp app/arm_options.cpp app/progress_bar.cpp app/sweep_output.cpp app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp app/verification_laws.cpp)
 target_link_libraries(mintime PRIVATE mintime::verify CLI11::CLI11 mintime_warnings)

@@ -114,6 +114,11 @@ double default_duration(const ArmSimulationOptions& o) {
 }
 
 ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const JointLaw& law) {
+  const TimedJointLaw timed = [&law](double, const Eigen::Vector2d& e) { return law(e); };
+  return simulate_arm(o, {timed, timed});
+}
+
+ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const std::array<TimedJointLaw, 2>& laws) {
   validate(o);
   ArmSimulationResult result;
   result.duration = o.duration > 0.0 ? o.duration : default_duration(o);
@@ -166,7 +171,7 @@ ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const JointLaw& 
         held = true;
         joint.hold_time = t;
       }
-      const double raw = held ? -(w * w * e(0) + 2.0 * w * e(1)) : law(e);
+      const double raw = held ? -(w * w * e(0) + 2.0 * w * e(1)) : laws[static_cast<std::size_t>(i)](t, e);
       if (!std::isfinite(raw))
         throw std::runtime_error("the law returned " + format_value(raw) + " for joint " +
                                  std::to_string(i + 1) + " at t = " + format_value(t));

@@ -71,18 +71,6 @@ JointLaw make_ptos_law(const ControlBounds& bounds, const PtosParameters& p) {
   };
 }
 
-std::vector<std::string> verification_law_names() {
-  return {"switching-curve", "scaled-curve", "sign-error", "saturated-pd"};
-}
-
-std::optional<JointLaw> make_verification_law(std::string_view name, const ControlBounds& bounds) {
-  if (name == "switching-curve") return make_switching_curve_law(bounds);
-  if (name == "scaled-curve") return make_scaled_curve_law(bounds, 1.3);
-  if (name == "sign-error") return make_sign_error_law(bounds);
-  if (name == "saturated-pd") return make_saturated_pd_law(bounds, 1.0, 2.0);
-  return std::nullopt;
-}
-
 std::vector<std::string> law_names() { return {"switching-curve", "sign-at-sample", "ptos"}; }
 
 std::optional<JointLaw> make_law(std::string_view name, const ControlBounds& bounds,

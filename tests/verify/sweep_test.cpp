@@ -61,7 +61,10 @@ TEST(Sweep, ShardsParseAndCoverTheGridOnce) {
   EXPECT_EQ(states.back(), Eigen::Vector2d(1.0, 2.0));
 }
 
-SweepOptions small_sweep(const std::string& law, Shard shard, unsigned workers) {
+LawUnderTest paper_law() { return joint_law_under_test("switching-curve", make_switching_curve_law({})); }
+LawUnderTest sign_error_law() { return joint_law_under_test("sign-error", make_sign_error_law({})); }
+
+SweepOptions small_sweep(const LawUnderTest& law, Shard shard, unsigned workers) {
   SweepOptions s;
   s.verification.law = law;
   s.grid = {-3.0, 3.0, 3, -1.5, 1.5, 2};  // six states, none the origin
@@ -71,9 +74,9 @@ SweepOptions small_sweep(const std::string& law, Shard shard, unsigned workers) 
 }
 
 TEST(Sweep, ShardsMergeIntoTheWholeSweepWhateverTheWorkers) {
-  const std::string whole = sweep_csv(run_sweep(small_sweep("switching-curve", {1, 1}, 2)));
-  const std::string first = sweep_csv(run_sweep(small_sweep("switching-curve", {1, 2}, 1)));
-  const std::string second = sweep_csv(run_sweep(small_sweep("switching-curve", {2, 2}, 2)));
+  const std::string whole = sweep_csv(run_sweep(small_sweep(paper_law(), {1, 1}, 2)));
+  const std::string first = sweep_csv(run_sweep(small_sweep(paper_law(), {1, 2}, 1)));
+  const std::string second = sweep_csv(run_sweep(small_sweep(paper_law(), {2, 2}, 2)));
   EXPECT_NE(first, whole);
   EXPECT_EQ(merge_sweep_csv({second, first}), whole);
   const SweepSummary s = summarize_sweep_csv(whole);
@@ -85,20 +88,36 @@ TEST(Sweep, ShardsMergeIntoTheWholeSweepWhateverTheWorkers) {
   // A shard left out, a shard given twice, or a shard of another sweep is an error.
   EXPECT_THROW(merge_sweep_csv({first}), InvalidInput);
   EXPECT_THROW(merge_sweep_csv({first, first, second}), InvalidInput);
-  const std::string other = sweep_csv(run_sweep(small_sweep("sign-error", {2, 2}, 2)));
+  const std::string other = sweep_csv(run_sweep(small_sweep(sign_error_law(), {2, 2}, 2)));
   EXPECT_THROW(merge_sweep_csv({first, other}), InvalidInput);
   EXPECT_EQ(summarize_sweep_csv(other).verdict, CheckStatus::Fail);
 }
 
 TEST(Sweep, BadOptionsNameTheField) {
-  SweepOptions s = small_sweep("switching-curve", {1, 1}, 1);
+  SweepOptions s = small_sweep(paper_law(), {1, 1}, 1);
   s.grid.x1_min = std::nan("");
   EXPECT_THROW(run_sweep(s), InvalidInput);
-  s = small_sweep("switching-curve", {3, 2}, 1);
+  s = small_sweep(paper_law(), {3, 2}, 1);
   EXPECT_THROW(run_sweep(s), InvalidInput);
-  s = small_sweep("no-such-law", {1, 1}, 1);
+  s = small_sweep(LawUnderTest{"no-factory", {}}, {1, 1}, 1);
   EXPECT_THROW(run_sweep(s), InvalidInput);
-  s = small_sweep("switching-curve", {1, 1}, 1);
+  // A law for another problem: 3 states.
+  s = small_sweep(LawUnderTest{"three-states", [] {
+                    struct Three final : ControlLaw {
+                      int state_count() const override { return 3; }
+                      int control_count() const override { return 1; }
+                      void evaluate(double, const Eigen::VectorXd&, Eigen::VectorXd& u) override { u(0) = 0.0; }
+                    };
+                    return std::unique_ptr<ControlLaw>(std::make_unique<Three>());
+                  }},
+                  {1, 1}, 1);
+  try {
+    run_sweep(s);
+    FAIL() << "accepted a law with 3 states";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "law");
+  }
+  s = small_sweep(paper_law(), {1, 1}, 1);
   s.grid.x2_points = 1;
   try {
     run_sweep(s);

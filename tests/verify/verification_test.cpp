@@ -25,9 +25,17 @@ std::set<std::string> named(const VerificationReport& r, CheckStatus status) {
   return names;
 }
 
+// The command line's built-in laws, built here as objects with the same parameters.
+LawUnderTest law_named(const std::string& name, const ControlBounds& b = {}) {
+  if (name == "scaled-curve") return joint_law_under_test(name, make_scaled_curve_law(b, 1.3));
+  if (name == "sign-error") return joint_law_under_test(name, make_sign_error_law(b));
+  if (name == "saturated-pd") return joint_law_under_test(name, make_saturated_pd_law(b, 1.0, 2.0));
+  return joint_law_under_test(name, make_switching_curve_law(b));
+}
+
 VerificationReport run(const std::string& law) {
   VerificationOptions o;
-  o.law = law;
+  o.law = law_named(law);
   return verify(o);
 }
 
@@ -75,6 +83,7 @@ TEST(Verification, AsymmetricBoundsAndAnOddMeshPassEveryCheck) {
   // follow the switch the independent method finds, and the arm's tolerance the braking bound.
   VerificationOptions o;
   o.bounds = {-2.0, 0.5};
+  o.law = law_named("switching-curve", o.bounds);  // the law is an object: for these bounds
   o.hermite_simpson_intervals = 51;
   o.torque_budget = false;
   const VerificationReport r = verify(o);
@@ -114,10 +123,63 @@ TEST(Verification, SaturatedPdIsNotTimeOptimal) {
   EXPECT_TRUE(failed.count("hjb.law_attains_minimum"));
 }
 
-TEST(Verification, UnknownLawIsBadInput) {
+TEST(Verification, ALawThatDoesNotFitIsBadInput) {
   VerificationOptions o;
-  o.law = "bang-bang-ish";
+  o.law = LawUnderTest{"no-factory", {}};
   EXPECT_THROW(verify(o), InvalidInput);
+  o.law = LawUnderTest{"null", [] { return std::unique_ptr<ControlLaw>(); }};
+  EXPECT_THROW(verify(o), InvalidInput);
+}
+
+// Law (22) with a memory: the time it was last asked. Time runs strictly forward within one run of
+// one joint, so a state shared between runs or joints (evaluated twice at the same t, or at an
+// earlier t without a reset) is caught as a LawFailure.
+class RememberingLaw final : public ControlLaw {
+ public:
+  int state_count() const override { return 2; }
+  int control_count() const override { return 1; }
+  void reset() override { last_ = -1.0; }
+  void evaluate(double t, const Eigen::VectorXd& x, Eigen::VectorXd& u) override {
+    if (t <= last_) throw LawFailure("time did not run forward: a state shared between runs");
+    last_ = t;
+    u(0) = switching_curve_law(Eigen::Vector2d(x(0), x(1)), ControlBounds{});
+  }
+
+ private:
+  double last_ = 1e300;  // evaluated before any reset: fails
+};
+
+TEST(Verification, ALawWithMemoryHasAFreshResetInstancePerRunAndJoint) {
+  VerificationOptions o;
+  o.law = LawUnderTest{"remembering", [] { return std::unique_ptr<ControlLaw>(std::make_unique<RememberingLaw>()); }};
+  const VerificationReport r = verify(o);
+  EXPECT_EQ(r.verdict, CheckStatus::Pass);
+  for (const std::string& name : named(r, CheckStatus::Fail)) ADD_FAILURE() << name;
+}
+
+TEST(Verification, ALawFailingDuringARunFailsItsChecks) {
+  // A law that gives up after 1 s: the closed-loop checks fail, naming what it said; no exception.
+  class GivingUp final : public ControlLaw {
+   public:
+    int state_count() const override { return 2; }
+    int control_count() const override { return 1; }
+    void evaluate(double t, const Eigen::VectorXd& x, Eigen::VectorXd& u) override {
+      if (t > 1.0) throw LawFailure("gave up");
+      u(0) = switching_curve_law(Eigen::Vector2d(x(0), x(1)), ControlBounds{});
+    }
+  };
+  VerificationOptions o;
+  o.torque_budget = false;
+  o.law = LawUnderTest{"giving-up", [] { return std::unique_ptr<ControlLaw>(std::make_unique<GivingUp>()); }};
+  const VerificationReport r = verify(o);
+  EXPECT_EQ(r.verdict, CheckStatus::Fail);
+  for (const auto& j : r.joints)
+    for (const Check& c : j.checks)
+      if (c.name == "time.closed_loop_double_integrator" || c.name == "time.closed_loop_arm") {
+        EXPECT_EQ(c.status, CheckStatus::Fail) << c.name;
+        EXPECT_NE(c.detail.find("gave up"), std::string::npos) << c.name << ": " << c.detail;
+      }
+  EXPECT_FALSE(named(r, CheckStatus::Pass).count("hjb.law_attains_minimum") == 0);  // HJB asks at t = 0 only
 }
 
 }  // namespace

@@ -8,16 +8,19 @@
 #include "commands.hpp"
 #include "mintime/atomic_file.hpp"
 #include "mintime/error.hpp"
-#include "mintime/joint_laws.hpp"
+#include "mintime/law_library.hpp"
 #include "mintime/sweep.hpp"
 #include "mintime/verification.hpp"
 #include "progress_bar.hpp"
 #include "sweep_output.hpp"
+#include "verification_laws.hpp"
 
 namespace mintime::cli {
 namespace {
 
 struct VerifyArguments {
+  std::string law = "switching-curve";
+  std::string law_library;
   ArmArguments arm;
   std::string coriolis = "euler-lagrange";
   VerificationOptions options;
@@ -80,6 +83,9 @@ int run_verify(VerifyArguments a) {
     throw InvalidInput("--hs-intervals", std::to_string(o.hermite_simpson_intervals), "must be between 2 and 100000");
   o.trapezoidal_meshes = parse_meshes(a.meshes);
   o.torque_budget = !a.no_torque_budget;
+  // The joint law: n = 2 (e, de/dt), m = 1 (v), each joint and run with a state of its own.
+  o.law = a.law_library.empty() ? verification_law(a.law, o.bounds)
+                                : LawLibrary::open(a.law_library, "--law-library")->law(2, 1);
   if (a.sweep) return run_sweep_command(a);
   const VerificationReport report = verify(o);
   if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report));
@@ -115,9 +121,13 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
       "Cross-check a joint law against the closed form, collocation optima, Pontryagin's and the HJB "
       "conditions, the closed-loop arm and its torque budget; a verdict per check. Exit status 0 all "
       "pass, 1 a check failed, 3 unverified.");
-  cmd->add_option("--law", a.options.law, "the law under test (the wrong ones must fail)")
-      ->check(CLI::IsMember(verification_law_names()))
-      ->capture_default_str();
+  CLI::Option* law = cmd->add_option("--law", a.law, "the law under test (the wrong ones must fail)")
+                         ->check(CLI::IsMember(verification_law_names()))
+                         ->capture_default_str();
+  cmd->add_option("--law-library", a.law_library,
+                  "verify the law of this shared library instead (the C ABI of mintime/law_abi.h, "
+                  "n = 2: (e, de/dt), m = 1: v)")
+      ->excludes(law);
   add_arm_options(*cmd, a.arm);
   cmd->add_option("--coriolis", a.coriolis, "the arm's Coriolis vector")
       ->check(CLI::IsMember({"euler-lagrange", "paper"}))

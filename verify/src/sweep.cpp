@@ -92,7 +92,7 @@ std::string parameter_line(const SweepOptions& o) {
     meshes += std::to_string(n);
   }
   std::ostringstream line;
-  line << "# mintime sweep: law " << v.law << "; bounds [" << format_value(v.bounds.lower) << ", "
+  line << "# mintime sweep: law " << v.law.name << "; bounds [" << format_value(v.bounds.lower) << ", "
        << format_value(v.bounds.upper) << "]; x1 [" << format_value(g.x1_min) << ", "
        << format_value(g.x1_max) << "] x " << g.x1_points << "; x2 [" << format_value(g.x2_min)
        << ", " << format_value(g.x2_max) << "] x " << g.x2_points << "; trapezoidal meshes "
@@ -144,8 +144,7 @@ void validate(const SweepOptions& o) {
                        "must be K/N with 1 <= K <= N");
   if (o.verification.trapezoidal_meshes.empty())
     throw InvalidInput("trapezoidal_meshes", "[]", "needs at least one mesh");
-  if (!make_verification_law(o.verification.law, o.verification.bounds))
-    throw InvalidInput("law", "'" + o.verification.law + "'", "is not a known law");
+  (void)instantiate(o.verification.law, 2, 1);  // InvalidInput for a law that does not fit
 }
 
 std::vector<Eigen::Vector2d> sweep_states(const SweepGrid& g) {

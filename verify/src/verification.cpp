@@ -45,9 +45,10 @@ std::string text(const char* format, double a, double b = 0.0, double c = 0.0) {
 struct SampledRun {
   std::optional<double> arrival;
   std::vector<double> switches;
+  std::string failure;  ///< the law's LawFailure, when it ended the run
 };
 
-SampledRun sampled_double_integrator(const JointLaw& law, const Eigen::Vector2d& x0, const ControlBounds& b,
+SampledRun sampled_double_integrator(ControlLaw& law, const Eigen::Vector2d& x0, const ControlBounds& b,
                                      double h, double horizon) {
   const double big = std::max(-b.lower, b.upper), small = std::min(-b.lower, b.upper);
   SampledRun run;
@@ -62,7 +63,14 @@ SampledRun sampled_double_integrator(const JointLaw& law, const Eigen::Vector2d&
       run.arrival = t;
       break;
     }
-    const double u = std::clamp(law(x), b.lower, b.upper);
+    double raw = 0.0;
+    try {
+      raw = evaluate_scalar(law, t, x);
+    } catch (const LawFailure& e) {
+      run.failure = e.what();
+      break;
+    }
+    const double u = std::clamp(raw, b.lower, b.upper);
     const int s = (u > 0.0) - (u < 0.0);
     if (s != 0) {
       if (last != 0 && s != last) run.switches.push_back(t);
@@ -303,7 +311,9 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   add_refinement_checks(x0, o, hs, closed_time, closed_switch, checks);
 }
 
-void add_hjb_checks(const VerificationOptions& o, const JointLaw& law, std::vector<Check>& checks) {
+void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
+  const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
+  std::string failure;
   using AD = Eigen::AutoDiffScalar<Eigen::Vector2d>;
   double worst_closed = 0.0, worst_law = 0.0;
   int points = 0;
@@ -316,7 +326,15 @@ void add_hjb_checks(const VerificationOptions& o, const JointLaw& law, std::vect
       const Eigen::Vector2d grad = time_to_go<AD>(xa, o.bounds).derivatives();
       const auto hamiltonian = [&](double u) { return 1.0 + grad(0) * x(1) + grad(1) * u; };
       worst_closed = std::max(worst_closed, std::abs(std::min(hamiltonian(o.bounds.lower), hamiltonian(o.bounds.upper))));
-      worst_law = std::max(worst_law, std::abs(hamiltonian(std::clamp(law(x), o.bounds.lower, o.bounds.upper))));
+      // Each state is a run of its own: the law starts afresh at t = 0.
+      law->reset();
+      try {
+        const double u = std::clamp(evaluate_scalar(*law, 0.0, x), o.bounds.lower, o.bounds.upper);
+        worst_law = std::max(worst_law, std::abs(hamiltonian(u)));
+      } catch (const LawFailure& e) {
+        if (failure.empty()) failure = e.what() + std::string(" at x = (") + format_value(x(0)) + ", " + format_value(x(1)) + ")";
+        worst_law = std::numeric_limits<double>::infinity();
+      }
       ++points;
     }
   const std::string source = "rounding of grad T, which grows like |sigma|^(-1/2) near the curve (|sigma| > 1e-3)";
@@ -326,7 +344,7 @@ void add_hjb_checks(const VerificationOptions& o, const JointLaw& law, std::vect
                                   format_value(t0)));
   checks.push_back(make_check("hjb.law_attains_minimum", worst_law <= 1e-9, worst_law, 1e-9,
                               "1 + grad T · f(x, law(x)) must vanish wherever T is differentiable",
-                              std::to_string(points) + " grid states"));
+                              failure.empty() ? std::to_string(points) + " grid states" : failure));
 }
 
 nlohmann::json check_json(const Check& c) {
@@ -359,9 +377,7 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   validate(o.bounds, "bounds.");
   require_finite("x0[0]", x0(0));
   require_finite("x0[1]", x0(1));
-  const std::optional<JointLaw> found = make_verification_law(o.law, o.bounds);
-  if (!found) throw InvalidInput("law", "'" + o.law + "'", "is not a known law");
-  const JointLaw& law = *found;
+  const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
   if (x0.isZero(0.0)) throw InvalidInput("x0", "(0, 0)", "is the target: T = 0, nothing to verify");
   const BangBangPlan<double> plan = bang_bang_plan(x0, o.bounds);
   const double T = plan.total(), ts = plan.first_duration;
@@ -373,12 +389,14 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   // 1. Minimum time, and 2. the switch, in closed loop on the double integrator.
   const double h = o.closed_loop_step;
   const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
-  const SampledRun run = sampled_double_integrator(law, x0, o.bounds, h, 3.0 * T + 1.0);
+  const SampledRun run = sampled_double_integrator(*law, x0, o.bounds, h, 3.0 * T + 1.0);
   const double tol_di = (2.0 + ratio) * h;
   checks.push_back(make_check("time.closed_loop_double_integrator", run.arrival && std::abs(*run.arrival - T) <= tol_di,
                               run.arrival ? *run.arrival - T : nan, tol_di,
                               "sampling every h switches up to h late and rests within (1 + max/min)h of the curve's end",
-                              run.arrival ? text("arrives at %.6f s", *run.arrival) : "never arrives within 3T + 1 s"));
+                              run.arrival           ? text("arrives at %.6f s", *run.arrival)
+                              : run.failure.empty() ? "never arrives within 3T + 1 s"
+                                                    : run.failure));
   // (From a state on the curve the sampled law crosses it back and forth while riding it, so its
   // switch count says nothing there; the arrival check above still applies.)
   if (closed_switch) {
@@ -428,9 +446,7 @@ VerificationReport verify(const VerificationOptions& o) {
   require_positive("arm_sample_period", o.arm_sample_period);
   if (o.trapezoidal_meshes.empty()) throw InvalidInput("trapezoidal_meshes", "[]", "needs at least one mesh");
   if (o.hjb_grid < 2) throw InvalidInput("hjb_grid", std::to_string(o.hjb_grid), "must be at least 2");
-  const std::optional<JointLaw> found = make_verification_law(o.law, o.bounds);
-  if (!found) throw InvalidInput("law", "'" + o.law + "'", "is not a known law");
-  const JointLaw& law = *found;
+  (void)instantiate(o.law, 2, 1);  // a law that does not fit is bad input before any run
 
   VerificationReport report{o, {}, {}, CheckStatus::Pass};
   // The full arm under the law, both joints at once, at a fine sample period.
@@ -442,7 +458,18 @@ VerificationReport verify(const VerificationOptions& o) {
   sim.bounds = o.bounds;
   sim.sample_period = o.arm_sample_period;
   sim.substeps = 1;
-  const ArmSimulationResult arm = simulate_arm(sim, law);
+  // One instance per joint, each reset for this run.
+  const std::array<std::unique_ptr<ControlLaw>, 2> joint_laws{instantiate(o.law, 2, 1), instantiate(o.law, 2, 1)};
+  const std::array<TimedJointLaw, 2> timed{
+      [&](double t, const Eigen::Vector2d& e) { return evaluate_scalar(*joint_laws[0], t, e); },
+      [&](double t, const Eigen::Vector2d& e) { return evaluate_scalar(*joint_laws[1], t, e); }};
+  std::string arm_failure;
+  ArmSimulationResult arm;
+  try {
+    arm = simulate_arm(sim, timed);
+  } catch (const LawFailure& e) {
+    arm_failure = std::string("the law failed in the closed-loop arm: ") + e.what();
+  }
 
   for (int i = 0; i < 2; ++i) {
     JointVerification jv;
@@ -463,7 +490,9 @@ VerificationReport verify(const VerificationOptions& o) {
         joint.arrival_time ? *joint.arrival_time - T : nan, tol_arm,
         "the arrival band is entered velocity_tolerance/|u| early on the last arc (1 ms at |v| = 1), plus a "
         "few samples",
-        joint.arrival_time ? text("arrives at %.6f s", *joint.arrival_time) : "never arrives within the horizon"));
+        joint.arrival_time      ? text("arrives at %.6f s", *joint.arrival_time)
+        : arm_failure.empty() ? "never arrives within the horizon"
+                              : arm_failure));
     const bool arm_one = joint.switch_times.size() == 1;
     checks.push_back(make_check("switch.closed_loop_arm",
                                 arm_one && std::abs(joint.switch_times[0] - ts) <= 2.0 * o.arm_sample_period,
@@ -492,7 +521,7 @@ VerificationReport verify(const VerificationOptions& o) {
   }
 
   // 4. HJB over a grid of the phase plane (the same double integrator for both joints).
-  add_hjb_checks(o, law, report.shared_checks);
+  add_hjb_checks(o, report.shared_checks);
 
   // 7. Torque budget: the law's peak torques as bounds of the true minimum-time problem.
   if (o.torque_budget) {
@@ -555,7 +584,7 @@ nlohmann::json to_json(const VerificationReport& r) {
   const VerificationOptions& o = r.options;
   return {{"command", "verify"},
           {"verdict", to_string(r.verdict)},
-          {"law", o.law},
+          {"law", o.law.name},
           {"seed", nullptr},  // no random draws in these checks
           {"parameters",
            {{"m1", o.arm_case.arm.m1}, {"m2", o.arm_case.arm.m2}, {"l1", o.arm_case.arm.l1}, {"l2", o.arm_case.arm.l2},
@@ -573,7 +602,7 @@ nlohmann::json to_json(const VerificationReport& r) {
 std::string format_table(const VerificationReport& r) {
   std::ostringstream out;
   char line[512];
-  std::snprintf(line, sizeof line, "mintime verify: law %s, |v| in [%g, %g]\n", r.options.law.c_str(),
+  std::snprintf(line, sizeof line, "mintime verify: law %s, |v| in [%g, %g]\n", r.options.law.name.c_str(),
                 r.options.bounds.lower, r.options.bounds.upper);
   out << line;
   const auto row = [&](const std::string& joint, const Check& c) {
@@ -606,7 +635,7 @@ std::string markdown_report(const VerificationReport& r) {
   };
   const auto number = [](double v, const char* format) { return std::isfinite(v) ? text(format, v) : std::string("-"); };
   out << "# mintime verify: " << to_string(r.verdict) << "\n\n";
-  out << "Law under test: `" << o.law << "`. Arm m1 = " << o.arm_case.arm.m1 << " kg, m2 = " << o.arm_case.arm.m2
+  out << "Law under test: `" << o.law.name << "`. Arm m1 = " << o.arm_case.arm.m1 << " kg, m2 = " << o.arm_case.arm.m2
       << " kg, l1 = " << o.arm_case.arm.l1 << " m, l2 = " << o.arm_case.arm.l2 << " m, g = " << o.arm_case.arm.g
       << " m/s², " << to_string(o.arm_case.coriolis) << " Coriolis; v in [" << o.bounds.lower << ", " << o.bounds.upper
       << "] rad/s². mintime " << mintime_version() << ", Eigen " << eigen_version() << ", " << compiler_version()

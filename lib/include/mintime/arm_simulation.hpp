@@ -110,4 +110,11 @@ double default_duration(const ArmSimulationOptions& options);
 /// Simulates the arm with `law` on each joint; validates the options first.
 ArmSimulationResult simulate_arm(const ArmSimulationOptions& options, const JointLaw& law);
 
+/// A joint law that also sees the time since the run's start, v = law(t, (e, ė)).
+using TimedJointLaw = std::function<double(double t, const Eigen::Vector2d& error_state)>;
+
+/// Simulates the arm with laws[i] on joint i, so that each joint's law may keep a memory of its
+/// own; validates the options first.
+ArmSimulationResult simulate_arm(const ArmSimulationOptions& options, const std::array<TimedJointLaw, 2>& laws);
+
 }  // namespace mintime

@@ -44,12 +44,6 @@ JointLaw make_sign_error_law(const ControlBounds& bounds);
 /// A linear PD law saturated at the bounds, v = sat(−kp x1 − kd x2): stable, but not time-optimal.
 JointLaw make_saturated_pd_law(const ControlBounds& bounds, double kp, double kd);
 
-/// The law names `mintime verify --law` accepts, the paper's first.
-std::vector<std::string> verification_law_names();
-/// The verification law of that name (wrong ones with fixed parameters: scale 1.3, kp = 1,
-/// kd = 2); nullopt for an unknown name.
-std::optional<JointLaw> make_verification_law(std::string_view name, const ControlBounds& bounds);
-
 /// The law names the command line accepts, default first.
 std::vector<std::string> law_names();
 /// The law of that name for these bounds and sample period; nullopt for an unknown name.

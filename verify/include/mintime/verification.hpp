@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mintime/arm_problems.hpp"
+#include "mintime/control_law.hpp"
 #include "mintime/double_integrator.hpp"
 
 namespace mintime {
@@ -32,7 +33,9 @@ struct Check {
 struct VerificationOptions {
   ArmCase arm_case;
   ControlBounds bounds;
-  std::string law = "switching-curve";        ///< a name from verification_law_names()
+  /// The joint law under test (n = 2: (e, ė); m = 1: v), one fresh instance per closed-loop run
+  /// and joint; by default law (22) for the paper's bounds.
+  LawUnderTest law = joint_law_under_test("switching-curve", make_switching_curve_law(ControlBounds{}));
   double closed_loop_step = 1e-5;             ///< h of the sampled double-integrator run, s
   double arm_sample_period = 1e-5;            ///< Ts of the closed-loop arm run, s
   std::vector<int> trapezoidal_meshes = {50, 100, 200, 400};  ///< N, each twice the last
@@ -66,7 +69,7 @@ CheckStatus verdict_of(const std::vector<Check>& checks);
 /// independent method): what a sweep repeats over the phase plane.
 std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOptions& options);
 
-/// Runs every check; throws InvalidInput for bad options or an unknown law.
+/// Runs every check; throws InvalidInput for bad options or a law that does not fit (n = 2, m = 1).
 VerificationReport verify(const VerificationOptions& options);
 
 /// `verdict` and `checks` (each with `name`, `status`, `value`, `tolerance`), the parameters,

@@ -1,0 +1,59 @@
+#pragma once
+// The feedback law under test, u = law(t, x), as an object: n states, m controls, and memory
+// that reset() clears at the start of every closed-loop run. A verifier takes a factory of
+// them, so that each run (and each joint of the arm) has an instance of its own and no state
+// crosses between runs.
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "mintime/joint_laws.hpp"
+
+namespace mintime {
+
+/// A law that could not give a control (its own error, or a non-finite value): a failed check
+/// where it happens during a run.
+class LawFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// u = law(t, x) for a problem with n states and m controls.
+class ControlLaw {
+ public:
+  virtual ~ControlLaw() = default;
+  /// n and m.
+  [[nodiscard]] virtual int state_count() const = 0;
+  [[nodiscard]] virtual int control_count() const = 0;
+  /// Forgets everything: called before the first evaluation of every closed-loop run.
+  virtual void reset() {}
+  /// u (m, already sized) at time t since the run's start and state x (n); throws LawFailure.
+  virtual void evaluate(double t, const Eigen::VectorXd& x, Eigen::VectorXd& u) = 0;
+};
+
+/// Fresh, independent instances of one law.
+using ControlLawFactory = std::function<std::unique_ptr<ControlLaw>()>;
+
+/// The law under test: a name for reports and the factory of its instances.
+struct LawUnderTest {
+  std::string name;
+  ControlLawFactory make;
+};
+
+/// A joint law v = law(e, ė) (stateless) as a ControlLaw with n = 2, m = 1.
+std::unique_ptr<ControlLaw> make_joint_control_law(JointLaw law);
+
+/// `name` and a factory of make_joint_control_law(law).
+LawUnderTest joint_law_under_test(std::string name, JointLaw law);
+
+/// A fresh, reset instance from `law` checked to have n states and m controls; InvalidInput
+/// naming "law" otherwise (a null factory, a null instance, other sizes).
+std::unique_ptr<ControlLaw> instantiate(const LawUnderTest& law, int n, int m);
+
+/// law.evaluate for one control, checked finite; throws LawFailure naming t otherwise.
+double evaluate_scalar(ControlLaw& law, double t, const Eigen::Vector2d& x);
+
+}  // namespace mintime

@@ -1,0 +1,73 @@
+// `mintime verify --law-library FILE.so`: laws compiled from C against mintime/law_abi.h
+// (tests/verify/laws/), loaded and verified as the built-in laws are.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+using mintime::testing::mintime;
+using mintime::testing::Outcome;
+
+std::string law(const std::string& name) { return std::string("--law-library '") + MINTIME_TEST_LAWS + "/" + name + ".so'"; }
+
+TEST(LawLibraryCli, ThePapersLawInCPassesAsTheBuiltInOneDoes) {
+  const Outcome r = mintime("verify --json " + law("switching_curve_law"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["verdict"], "pass");
+  EXPECT_EQ(j["law"].get<std::string>().rfind("library:", 0), 0u) << j["law"];
+  // The same checks with the same values as the built-in law (22).
+  const auto builtin = nlohmann::json::parse(mintime("verify --json").out);
+  ASSERT_EQ(j["checks"].size(), builtin["checks"].size());
+  for (std::size_t k = 0; k < j["checks"].size(); ++k) {
+    EXPECT_EQ(j["checks"][k]["name"], builtin["checks"][k]["name"]);
+    EXPECT_EQ(j["checks"][k]["value"], builtin["checks"][k]["value"]) << j["checks"][k]["name"];
+  }
+}
+
+TEST(LawLibraryCli, AWrongLawInCFailsByNamedChecks) {
+  const Outcome r = mintime("verify " + law("sign_error_law"));
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("time.closed_loop_double_integrator"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("hjb.law_attains_minimum"), std::string::npos) << r.err;
+}
+
+TEST(LawLibraryCli, ALawWithStateGetsAFreshOnePerRunAndJoint) {
+  // remembering_law returns an error if one state ever served two runs or both joints.
+  const Outcome r = mintime("verify " + law("remembering_law"));
+  EXPECT_EQ(r.status, 0) << r.err << r.out;
+}
+
+TEST(LawLibraryCli, ANanDuringARunFailsItsChecksNamingIt) {
+  const Outcome r = mintime("verify --json --no-torque-budget " + law("nan_law"));
+  EXPECT_EQ(r.status, 1) << r.err;
+  bool named = false;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const auto& c : j["checks"])
+    if (c["name"] == "time.closed_loop_double_integrator") {
+      EXPECT_EQ(c["status"], "fail");
+      named = named || c["detail"].get<std::string>().find("nan") != std::string::npos;
+    }
+  EXPECT_TRUE(named);
+}
+
+TEST(LawLibraryCli, ALibraryWithoutTheLawOrNoLibraryAtAllIsBadInput) {
+  Outcome r = mintime("verify " + law("no_law_symbol"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--law-library"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("mintime_law"), std::string::npos) << r.err;
+  r = mintime("verify --law-library /nonexistent/law.so");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--law-library"), std::string::npos) << r.err;
+  r = mintime("verify --law sign-error " + law("switching_curve_law"));  // one law at a time
+  EXPECT_EQ(r.status, 2) << r.err;
+  // With the arm's joints as two double integrators the law has n = 2, m = 1: a law refusing
+  // those sizes at creation is bad input naming mintime_law_create (not exercised by these laws).
+}
+
+}  // namespace

@@ -1,0 +1,20 @@
+#include "verification_laws.hpp"
+
+#include "mintime/error.hpp"
+#include "mintime/joint_laws.hpp"
+
+namespace mintime::cli {
+
+std::vector<std::string> verification_law_names() {
+  return {"switching-curve", "scaled-curve", "sign-error", "saturated-pd"};
+}
+
+LawUnderTest verification_law(const std::string& name, const ControlBounds& bounds) {
+  if (name == "switching-curve") return joint_law_under_test(name, make_switching_curve_law(bounds));
+  if (name == "scaled-curve") return joint_law_under_test(name, make_scaled_curve_law(bounds, 1.3));
+  if (name == "sign-error") return joint_law_under_test(name, make_sign_error_law(bounds));
+  if (name == "saturated-pd") return joint_law_under_test(name, make_saturated_pd_law(bounds, 1.0, 2.0));
+  throw InvalidInput("--law", "'" + name + "'", "is not a known law");
+}
+
+}  // namespace mintime::cli

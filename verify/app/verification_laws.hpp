@@ -1,0 +1,20 @@
+#pragma once
+// The laws `mintime verify --law NAME` knows by name: the names live here, in the command line;
+// the library takes law objects.
+
+#include <string>
+#include <vector>
+
+#include "mintime/control_law.hpp"
+#include "mintime/double_integrator.hpp"
+
+namespace mintime::cli {
+
+/// The names --law accepts, the paper's law first.
+std::vector<std::string> verification_law_names();
+
+/// The built-in law of that name for these bounds (the wrong ones with fixed parameters: scale
+/// 1.3, kp = 1, kd = 2); InvalidInput naming --law for any other name.
+LawUnderTest verification_law(const std::string& name, const ControlBounds& bounds);
+
+}  // namespace mintime::cli
