@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <set>
 #include <string>
 
@@ -123,6 +124,86 @@ TEST(Verification, SaturatedPdIsNotTimeOptimal) {
   EXPECT_TRUE(failed.count("hjb.law_attains_minimum"));
 }
 
+// Mutants, each wrong in a way a user's law could be, and the check that must catch it at default
+// options (docs/verification.md, "Wrong laws must fail", lists which catches which).
+struct Mutant {
+  std::string name;
+  JointLaw law;
+  std::vector<std::string> caught_by;
+};
+
+// Law (22) with its sign flipped inside `region`, which the paper's two trajectories never enter.
+JointLaw flipped_in(std::function<bool(const Eigen::Vector2d&)> region) {
+  const JointLaw paper = make_switching_curve_law({});
+  return [paper, region = std::move(region)](const Eigen::Vector2d& x) { return region(x) ? -paper(x) : paper(x); };
+}
+
+std::vector<Mutant> mutants() {
+  // A switching curve built for the bound U' instead of U = 1 is x1 + x2|x2|/(2U') = 0, the
+  // scaled curve with scale U/U'.
+  return {
+      {"scaled-curve", make_scaled_curve_law({}, 1.3), {"time.closed_loop_double_integrator", "hjb.law_attains_minimum"}},
+      {"sign-error", make_sign_error_law({}), {"time.closed_loop_double_integrator", "coverage.closed_loop"}},
+      {"saturated-pd", make_saturated_pd_law({}, 1.0, 2.0), {"time.closed_loop_double_integrator", "coverage.closed_loop"}},
+      {"curve for a bound 3% high", make_scaled_curve_law({}, 1.0 / 1.03), {"hjb.law_attains_minimum"}},
+      {"curve for a bound 3% low", make_scaled_curve_law({}, 1.0 / 0.97), {"hjb.law_attains_minimum"}},
+      {"curve for a bound 0.5% high", make_scaled_curve_law({}, 1.0 / 1.005), {"hjb.law_attains_minimum"}},
+      {"curve for a bound 0.5% low", make_scaled_curve_law({}, 1.0 / 0.995), {"hjb.law_attains_minimum"}},
+      {"flipped above |x2| = 2", flipped_in([](const Eigen::Vector2d& x) { return std::abs(x(1)) > 2.0; }),
+       {"coverage.closed_loop", "hjb.law_attains_minimum"}},
+      {"flipped beyond |x1| = 3.3", flipped_in([](const Eigen::Vector2d& x) { return std::abs(x(0)) > 3.3 && std::abs(x(1)) < 1.0; }),
+       {"coverage.closed_loop", "hjb.law_attains_minimum"}},
+      {"flipped where x1, x2 > 0.5", flipped_in([](const Eigen::Vector2d& x) { return x(0) > 0.5 && x(1) > 0.5; }),
+       {"coverage.closed_loop", "hjb.law_attains_minimum"}},
+      {"flipped where x1, x2 < -0.5", flipped_in([](const Eigen::Vector2d& x) { return x(0) < -0.5 && x(1) < -0.5; }),
+       {"coverage.closed_loop", "hjb.law_attains_minimum"}},
+  };
+}
+
+TEST(Verification, TheGridAloneMissesACurveHalfAPerCentOff) {
+  // On none of the 21 × 21 grid's states off the curve does a curve built for a bound 0.5 % high
+  // choose another control than law (22); beside the curve (|σ| = 2e-3, as the HJB checks add
+  // 80 states) it does, and hjb.law_attains_minimum fails.
+  const ControlBounds b;
+  const JointLaw paper = make_switching_curve_law(b), off = make_scaled_curve_law(b, 1.0 / 1.005);
+  int grid_disagreements = 0, beside_disagreements = 0;
+  for (int i = 0; i < 21; ++i)
+    for (int j = 0; j < 21; ++j) {
+      const Eigen::Vector2d x(-4.0 + 0.4 * i, -3.0 + 0.3 * j);
+      if (std::abs(switching_function(x, b)) > 1e-3 && paper(x) != off(x)) ++grid_disagreements;
+    }
+  for (int k = 0; k <= 40; ++k) {
+    const double x2 = -3.0 + 0.15 * k;
+    for (const double side : {-2e-3, 2e-3}) {
+      const Eigen::Vector2d x(side - switching_function(Eigen::Vector2d(0.0, x2), b), x2);
+      if (x2 != 0.0 && paper(x) != off(x)) ++beside_disagreements;
+    }
+  }
+  EXPECT_EQ(grid_disagreements, 0);
+  EXPECT_GT(beside_disagreements, 0);
+  VerificationOptions o;
+  o.law = joint_law_under_test("curve for a bound 0.5% high", off);
+  o.torque_budget = false;
+  EXPECT_TRUE(named(verify(o), CheckStatus::Fail).count("hjb.law_attains_minimum"));
+}
+
+TEST(Verification, EveryMutantFailsByItsNamedChecks) {
+  for (const Mutant& m : mutants()) {
+    VerificationOptions o;
+    o.law = joint_law_under_test(m.name, m.law);
+    o.torque_budget = false;
+    const VerificationReport r = verify(o);
+    EXPECT_EQ(r.verdict, CheckStatus::Fail) << m.name;
+    const std::set<std::string> failed = named(r, CheckStatus::Fail);
+    for (const std::string& check : m.caught_by) EXPECT_TRUE(failed.count(check)) << m.name << " not caught by " << check;
+    // A law flipped where the paper's trajectories never go passes every check from the two
+    // starts: only the coverage sample and the HJB states beyond the grid catch it.
+    if (m.name.rfind("flipped", 0) == 0) {
+      EXPECT_EQ(failed.size(), 2u) << m.name;
+    }
+  }
+}
+
 TEST(Verification, ALawThatDoesNotFitIsBadInput) {
   VerificationOptions o;
   o.law = LawUnderTest{"no-factory", {}};
@@ -179,7 +260,7 @@ TEST(Verification, ALawFailingDuringARunFailsItsChecks) {
         EXPECT_EQ(c.status, CheckStatus::Fail) << c.name;
         EXPECT_NE(c.detail.find("gave up"), std::string::npos) << c.name << ": " << c.detail;
       }
-  EXPECT_FALSE(named(r, CheckStatus::Pass).count("hjb.law_attains_minimum") == 0);  // HJB asks at t = 0 only
+  EXPECT_TRUE(named(r, CheckStatus::Pass).count("hjb.law_attains_minimum"));  // HJB asks at t = 0 only
 }
 
 }  // namespace

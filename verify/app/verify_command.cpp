@@ -144,6 +144,11 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--hjb-grid", a.options.hjb_grid, "HJB grid points per side")
       ->check(CLI::Range(2, 1000))
       ->capture_default_str();
+  cmd->add_option("--coverage-samples", a.options.coverage_samples,
+                  "seeded initial states run closed loop (and as many for HJB) beyond the paper's two; 0: none")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--seed", a.options.seed, "seed of the coverage sample (printed and reported)")->capture_default_str();
   cmd->add_flag("--no-torque-budget", a.no_torque_budget, "skip the torque-budget solve");
   cmd->add_flag("--json", a.json, "print verdict and checks as JSON");
   cmd->add_option("--report", a.report, "also write a Markdown report here");

@@ -14,6 +14,7 @@
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/switch_aligned_mesh.hpp"
+#include "mintime/random.hpp"
 #include "mintime/switching_time_refinement.hpp"
 #include "mintime/switching_time_solver.hpp"
 #include "mintime/joint_laws.hpp"
@@ -311,40 +312,95 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   add_refinement_checks(x0, o, hs, closed_time, closed_switch, checks);
 }
 
-void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
-  const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
-  std::string failure;
-  using AD = Eigen::AutoDiffScalar<Eigen::Vector2d>;
-  double worst_closed = 0.0, worst_law = 0.0;
-  int points = 0;
+// The states the HJB checks evaluate: the grid, the coverage sample, and pairs on either side
+// of the switching curve at |σ| = 2e-3 (just outside where ∇T is treated as singular), 41 values
+// of x2, so that a law switching on a curve a few per cent off the true one is caught there.
+std::vector<Eigen::Vector2d> hjb_states(const VerificationOptions& o) {
+  std::vector<Eigen::Vector2d> states;
   const int g = o.hjb_grid;
   for (int i = 0; i < g; ++i)
-    for (int j = 0; j < g; ++j) {
-      const Eigen::Vector2d x(-4.0 + 8.0 * i / (g - 1), -3.0 + 6.0 * j / (g - 1));
-      if (std::abs(switching_function(x, o.bounds)) <= 1e-3) continue;  // ∇T is singular on the curve
-      const Eigen::Matrix<AD, 2, 1> xa(AD(x(0), 2, 0), AD(x(1), 2, 1));
-      const Eigen::Vector2d grad = time_to_go<AD>(xa, o.bounds).derivatives();
-      const auto hamiltonian = [&](double u) { return 1.0 + grad(0) * x(1) + grad(1) * u; };
-      worst_closed = std::max(worst_closed, std::abs(std::min(hamiltonian(o.bounds.lower), hamiltonian(o.bounds.upper))));
-      // Each state is a run of its own: the law starts afresh at t = 0.
-      law->reset();
-      try {
-        const double u = std::clamp(evaluate_scalar(*law, 0.0, x), o.bounds.lower, o.bounds.upper);
-        worst_law = std::max(worst_law, std::abs(hamiltonian(u)));
-      } catch (const LawFailure& e) {
-        if (failure.empty()) failure = e.what() + std::string(" at x = (") + format_value(x(0)) + ", " + format_value(x(1)) + ")";
-        worst_law = std::numeric_limits<double>::infinity();
-      }
-      ++points;
+    for (int j = 0; j < g; ++j) states.emplace_back(-4.0 + 8.0 * i / (g - 1), -3.0 + 6.0 * j / (g - 1));
+  RandomEngine engine(o.seed ^ 0x484a42ULL);  // "HJB": its own stream, apart from the closed-loop sample
+  for (int k = 0; k < o.coverage_samples; ++k) states.push_back({uniform(engine, -4.0, 4.0), uniform(engine, -3.0, 3.0)});
+  for (int k = 0; k <= 40; ++k) {
+    const double x2 = -3.0 + 6.0 * k / 40;
+    if (x2 == 0.0) continue;
+    const double on_curve = switching_function(Eigen::Vector2d(0.0, x2), o.bounds);  // σ(0, x2); σ is x1 + that
+    for (const double side : {-2e-3, 2e-3}) states.emplace_back(side - on_curve, x2);
+  }
+  return states;
+}
+
+void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
+  using AD = Eigen::AutoDiffScalar<Eigen::Vector2d>;
+  const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
+  std::string failure;
+  double worst_closed = 0.0, worst_law = 0.0;
+  Eigen::Vector2d worst_state = Eigen::Vector2d::Zero();
+  int points = 0;
+  for (const Eigen::Vector2d& x : hjb_states(o)) {
+    if (std::abs(switching_function(x, o.bounds)) <= 1e-3) continue;  // ∇T is singular on the curve
+    const Eigen::Matrix<AD, 2, 1> xa(AD(x(0), 2, 0), AD(x(1), 2, 1));
+    const Eigen::Vector2d grad = time_to_go<AD>(xa, o.bounds).derivatives();
+    const auto hamiltonian = [&](double u) { return 1.0 + grad(0) * x(1) + grad(1) * u; };
+    worst_closed = std::max(worst_closed, std::abs(std::min(hamiltonian(o.bounds.lower), hamiltonian(o.bounds.upper))));
+    // Each state is a run of its own: the law starts afresh at t = 0.
+    law->reset();
+    double residual = 0.0;
+    try {
+      const double u = std::clamp(evaluate_scalar(*law, 0.0, x), o.bounds.lower, o.bounds.upper);
+      residual = std::abs(hamiltonian(u));
+    } catch (const LawFailure& e) {
+      if (failure.empty()) failure = e.what() + std::string(" at x = (") + format_value(x(0)) + ", " + format_value(x(1)) + ")";
+      residual = std::numeric_limits<double>::infinity();
     }
+    if (residual > worst_law) {
+      worst_law = residual;
+      worst_state = x;
+    }
+    ++points;
+  }
   const std::string source = "rounding of grad T, which grows like |sigma|^(-1/2) near the curve (|sigma| > 1e-3)";
   const double t0 = time_to_go(Eigen::Vector2d(0.0, 0.0), o.bounds);
+  const std::string where = text("%.0f states: the %.0f x %.0f grid", points, o.hjb_grid, o.hjb_grid) +
+                            text(", %.0f seeded states and 80 beside the switching curve", o.coverage_samples);
   checks.push_back(make_check("hjb.closed_form", worst_closed <= 1e-9 && t0 == 0.0, worst_closed, 1e-9, source,
-                              std::to_string(points) + " grid states off the switching curve; T(0) = " +
-                                  format_value(t0)));
+                              where + " (off the curve); T(0) = " + format_value(t0)));
   checks.push_back(make_check("hjb.law_attains_minimum", worst_law <= 1e-9, worst_law, 1e-9,
                               "1 + grad T · f(x, law(x)) must vanish wherever T is differentiable",
-                              failure.empty() ? std::to_string(points) + " grid states" : failure));
+                              !failure.empty() ? failure
+                              : worst_law > 1e-9
+                                  ? where + text("; worst at (%.6g, %.6g)", worst_state(0), worst_state(1))
+                                  : where));
+}
+
+// Seeded initial states over the HJB box, each run closed loop on the double integrator: a law
+// wrong only in a region the nominal trajectories never enter fails here.
+void add_coverage_checks(const VerificationOptions& o, std::vector<Check>& checks) {
+  if (o.coverage_samples == 0) return;
+  const double h = o.closed_loop_step;
+  const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
+  const double tolerance = (2.0 + ratio) * h;
+  RandomEngine engine(o.seed);
+  double worst = 0.0;
+  std::string detail;
+  for (int k = 0; k < o.coverage_samples; ++k) {
+    const Eigen::Vector2d x0{uniform(engine, -4.0, 4.0), uniform(engine, -3.0, 3.0)};
+    const double T = time_to_go(x0, o.bounds);
+    const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
+    const SampledRun run = sampled_double_integrator(*law, x0, o.bounds, h, 3.0 * T + 1.0);
+    const double gap = run.arrival ? std::abs(*run.arrival - T) : std::numeric_limits<double>::infinity();
+    if (gap > worst || (k == 0 && detail.empty())) {
+      worst = std::max(worst, gap);
+      detail = text("worst from (%.6g, %.6g): ", x0(0), x0(1)) +
+               (run.arrival ? text("arrives at %.6f s, T = %.6f s", *run.arrival, T)
+                            : run.failure.empty() ? "never arrives within 3T + 1 s" : run.failure);
+    }
+  }
+  checks.push_back(make_check("coverage.closed_loop", worst <= tolerance, worst, tolerance,
+                              "as time.closed_loop_double_integrator, from each state",
+                              std::to_string(o.coverage_samples) + " states from seed " + std::to_string(o.seed) +
+                                  " uniform over [-4, 4] x [-3, 3]; " + detail));
 }
 
 nlohmann::json check_json(const Check& c) {
@@ -446,6 +502,8 @@ VerificationReport verify(const VerificationOptions& o) {
   require_positive("arm_sample_period", o.arm_sample_period);
   if (o.trapezoidal_meshes.empty()) throw InvalidInput("trapezoidal_meshes", "[]", "needs at least one mesh");
   if (o.hjb_grid < 2) throw InvalidInput("hjb_grid", std::to_string(o.hjb_grid), "must be at least 2");
+  if (o.coverage_samples < 0 || o.coverage_samples > 1000000)
+    throw InvalidInput("coverage_samples", std::to_string(o.coverage_samples), "must be between 0 and 1000000");
   (void)instantiate(o.law, 2, 1);  // a law that does not fit is bad input before any run
 
   VerificationReport report{o, {}, {}, CheckStatus::Pass};
@@ -520,8 +578,10 @@ VerificationReport verify(const VerificationOptions& o) {
     report.joints.push_back(std::move(jv));
   }
 
-  // 4. HJB over a grid of the phase plane (the same double integrator for both joints).
+  // 4. HJB over a grid of the phase plane (the same double integrator for both joints), and the
+  // law in closed loop from a seeded sample of states beyond the paper's two.
   add_hjb_checks(o, report.shared_checks);
+  add_coverage_checks(o, report.shared_checks);
 
   // 7. Torque budget: the law's peak torques as bounds of the true minimum-time problem.
   if (o.torque_budget) {
@@ -585,7 +645,7 @@ nlohmann::json to_json(const VerificationReport& r) {
   return {{"command", "verify"},
           {"verdict", to_string(r.verdict)},
           {"law", o.law.name},
-          {"seed", nullptr},  // no random draws in these checks
+          {"seed", o.seed},
           {"parameters",
            {{"m1", o.arm_case.arm.m1}, {"m2", o.arm_case.arm.m2}, {"l1", o.arm_case.arm.l1}, {"l2", o.arm_case.arm.l2},
             {"g", o.arm_case.arm.g}, {"start", {o.arm_case.start(0), o.arm_case.start(1)}},
@@ -602,8 +662,8 @@ nlohmann::json to_json(const VerificationReport& r) {
 std::string format_table(const VerificationReport& r) {
   std::ostringstream out;
   char line[512];
-  std::snprintf(line, sizeof line, "mintime verify: law %s, |v| in [%g, %g]\n", r.options.law.name.c_str(),
-                r.options.bounds.lower, r.options.bounds.upper);
+  std::snprintf(line, sizeof line, "mintime verify: law %s, |v| in [%g, %g], seed %llu\n", r.options.law.name.c_str(),
+                r.options.bounds.lower, r.options.bounds.upper, static_cast<unsigned long long>(r.options.seed));
   out << line;
   const auto row = [&](const std::string& joint, const Check& c) {
     std::snprintf(line, sizeof line, "  %-6s %-38s %-10s %11s  tol %-11s %s\n", joint.c_str(), c.name.c_str(),
@@ -639,7 +699,7 @@ std::string markdown_report(const VerificationReport& r) {
       << " kg, l1 = " << o.arm_case.arm.l1 << " m, l2 = " << o.arm_case.arm.l2 << " m, g = " << o.arm_case.arm.g
       << " m/s², " << to_string(o.arm_case.coriolis) << " Coriolis; v in [" << o.bounds.lower << ", " << o.bounds.upper
       << "] rad/s². mintime " << mintime_version() << ", Eigen " << eigen_version() << ", " << compiler_version()
-      << ". No random draws (no seed).\n\n";
+      << ". Random draws from seed " << o.seed << ".\n\n";
   const auto table = [&](const std::string& heading, const std::vector<Check>& checks) {
     out << "## " << heading << "\n\n| check | status | value | tolerance | tolerance from | detail |\n|---|---|---|---|---|---|\n";
     for (const Check& c : checks)
