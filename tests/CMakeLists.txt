@@ -53,6 +53,7 @@ foreach(law switching_curve_law sign_error_law remembering_law no_law_symbol nan
   add_library(test_law_${law} MODULE verify/laws/${law}.c)
   target_include_directories(test_law_${law} PRIVATE ${PROJECT_SOURCE_DIR}/verify/include)
   target_compile_options(test_law_${law} PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(test_law_${law} PRIVATE m)
   set_target_properties(test_law_${law} PROPERTIES PREFIX "" OUTPUT_NAME ${law}
                         LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-laws)
   add_dependencies(mintime_verify_tests test_law_${law})

@@ -27,7 +27,7 @@ std::unique_ptr<ControlLaw> make_joint_control_law(JointLaw law) {
 }
 
 LawUnderTest joint_law_under_test(std::string name, JointLaw law) {
-  return {std::move(name), [law = std::move(law)] { return make_joint_control_law(law); }};
+  return {std::move(name), [law = std::move(law)] { return make_joint_control_law(law); }, {}};
 }
 
 std::unique_ptr<ControlLaw> instantiate(const LawUnderTest& law, int n, int m) {

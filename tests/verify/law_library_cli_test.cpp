@@ -21,13 +21,22 @@ TEST(LawLibraryCli, ThePapersLawInCPassesAsTheBuiltInOneDoes) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["verdict"], "pass");
   EXPECT_EQ(j["law"].get<std::string>().rfind("library:", 0), 0u) << j["law"];
-  // The same checks with the same values as the built-in law (22).
+  // The built-in law (22)'s checks with the same values, and the four of the time-to-go it claims.
   const auto builtin = nlohmann::json::parse(mintime("verify --json").out);
-  ASSERT_EQ(j["checks"].size(), builtin["checks"].size());
-  for (std::size_t k = 0; k < j["checks"].size(); ++k) {
-    EXPECT_EQ(j["checks"][k]["name"], builtin["checks"][k]["name"]);
-    EXPECT_EQ(j["checks"][k]["value"], builtin["checks"][k]["value"]) << j["checks"][k]["name"];
+  std::size_t k = 0, claimed = 0;
+  for (const auto& c : j["checks"]) {
+    if (c["name"].get<std::string>().rfind("hjb.claimed_value", 0) == 0 || c["name"] == "hjb.law_attains_claimed_minimum") {
+      EXPECT_EQ(c["status"], "pass") << c["name"];
+      ++claimed;
+      continue;
+    }
+    ASSERT_LT(k, builtin["checks"].size());
+    EXPECT_EQ(c["name"], builtin["checks"][k]["name"]);
+    EXPECT_EQ(c["value"], builtin["checks"][k]["value"]) << c["name"];
+    ++k;
   }
+  EXPECT_EQ(k, builtin["checks"].size());
+  EXPECT_EQ(claimed, 4u);
 }
 
 TEST(LawLibraryCli, AWrongLawInCFailsByNamedChecks) {

@@ -99,7 +99,7 @@ TEST(Sweep, BadOptionsNameTheField) {
   EXPECT_THROW(run_sweep(s), InvalidInput);
   s = small_sweep(paper_law(), {3, 2}, 1);
   EXPECT_THROW(run_sweep(s), InvalidInput);
-  s = small_sweep(LawUnderTest{"no-factory", {}}, {1, 1}, 1);
+  s = small_sweep(LawUnderTest{"no-factory", {}, {}}, {1, 1}, 1);
   EXPECT_THROW(run_sweep(s), InvalidInput);
   // A law for another problem: 3 states.
   s = small_sweep(LawUnderTest{"three-states", [] {
@@ -109,7 +109,7 @@ TEST(Sweep, BadOptionsNameTheField) {
                       void evaluate(double, const Eigen::VectorXd&, Eigen::VectorXd& u) override { u(0) = 0.0; }
                     };
                     return std::unique_ptr<ControlLaw>(std::make_unique<Three>());
-                  }},
+                  }, {}},
                   {1, 1}, 1);
   try {
     run_sweep(s);

@@ -204,11 +204,31 @@ TEST(Verification, EveryMutantFailsByItsNamedChecks) {
   }
 }
 
+TEST(Verification, AClaimedTimeToGoIsCheckedByHjb) {
+  // The closed form's T, written once as a template and differentiated by AD, passes the four
+  // claimed-value checks; 1.1·T vanishes at the target but fails HJB and is not the time-to-go.
+  const std::vector<std::string> claimed = {"hjb.claimed_value_at_target", "hjb.claimed_value",
+                                            "hjb.law_attains_claimed_minimum", "hjb.claimed_value_is_time_to_go"};
+  for (const double factor : {1.0, 1.1}) {
+    VerificationOptions o;
+    o.torque_budget = false;
+    o.law.time_to_go = claimed_time_to_go<2>([factor](const auto& x) {
+      using S = typename std::decay_t<decltype(x)>::Scalar;
+      return S(factor * time_to_go(x, ControlBounds{}));
+    });
+    const VerificationReport r = verify(o);
+    const std::set<std::string> passed = named(r, CheckStatus::Pass), failed = named(r, CheckStatus::Fail);
+    EXPECT_TRUE(passed.count("hjb.claimed_value_at_target")) << factor;
+    for (std::size_t k = 1; k < claimed.size(); ++k)
+      EXPECT_TRUE(factor == 1.0 ? passed.count(claimed[k]) : failed.count(claimed[k])) << factor << " " << claimed[k];
+  }
+}
+
 TEST(Verification, ALawThatDoesNotFitIsBadInput) {
   VerificationOptions o;
-  o.law = LawUnderTest{"no-factory", {}};
+  o.law = LawUnderTest{"no-factory", {}, {}};
   EXPECT_THROW(verify(o), InvalidInput);
-  o.law = LawUnderTest{"null", [] { return std::unique_ptr<ControlLaw>(); }};
+  o.law = LawUnderTest{"null", [] { return std::unique_ptr<ControlLaw>(); }, {}};
   EXPECT_THROW(verify(o), InvalidInput);
 }
 
@@ -232,7 +252,7 @@ class RememberingLaw final : public ControlLaw {
 
 TEST(Verification, ALawWithMemoryHasAFreshResetInstancePerRunAndJoint) {
   VerificationOptions o;
-  o.law = LawUnderTest{"remembering", [] { return std::unique_ptr<ControlLaw>(std::make_unique<RememberingLaw>()); }};
+  o.law = LawUnderTest{"remembering", [] { return std::unique_ptr<ControlLaw>(std::make_unique<RememberingLaw>()); }, {}};
   const VerificationReport r = verify(o);
   EXPECT_EQ(r.verdict, CheckStatus::Pass);
   for (const std::string& name : named(r, CheckStatus::Fail)) ADD_FAILURE() << name;
@@ -251,7 +271,7 @@ TEST(Verification, ALawFailingDuringARunFailsItsChecks) {
   };
   VerificationOptions o;
   o.torque_budget = false;
-  o.law = LawUnderTest{"giving-up", [] { return std::unique_ptr<ControlLaw>(std::make_unique<GivingUp>()); }};
+  o.law = LawUnderTest{"giving-up", [] { return std::unique_ptr<ControlLaw>(std::make_unique<GivingUp>()); }, {}};
   const VerificationReport r = verify(o);
   EXPECT_EQ(r.verdict, CheckStatus::Fail);
   for (const auto& j : r.joints)

@@ -76,7 +76,15 @@ std::shared_ptr<LawLibrary> LawLibrary::open(const std::string& path, const std:
 
 LawUnderTest LawLibrary::law(int n, int m) {
   std::shared_ptr<LawLibrary> self = shared_from_this();
-  return {"library:" + path_, [self, n, m]() -> std::unique_ptr<ControlLaw> { return std::make_unique<LoadedLaw>(self, n, m); }};
+  LawUnderTest law{"library:" + path_, [self, n, m]() -> std::unique_ptr<ControlLaw> { return std::make_unique<LoadedLaw>(self, n, m); }, {}};
+  if (time_to_go_ != nullptr)
+    law.time_to_go = [self, n](const Eigen::VectorXd& x, Eigen::VectorXd& gradient) -> std::optional<double> {
+      double value = 0.0;
+      if (x.size() != n || gradient.size() != n || self->time_to_go_(x.data(), n, &value, gradient.data()) != 0)
+        return std::nullopt;
+      return value;
+    };
+  return law;
 }
 
 }  // namespace mintime

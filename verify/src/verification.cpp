@@ -374,6 +374,54 @@ void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
                                   : where));
 }
 
+// The time-to-go the law claims, when it claims one, on the HJB checks' states: it vanishes at
+// the target, satisfies HJB (1 + min over u of ∇V·f = 0), the law attains that minimum, and it is
+// the true time-to-go T of the closed form.
+void add_claimed_value_checks(const VerificationOptions& o, std::vector<Check>& checks) {
+  if (!o.law.time_to_go) return;
+  const char* names[] = {"hjb.claimed_value_at_target", "hjb.claimed_value", "hjb.law_attains_claimed_minimum",
+                         "hjb.claimed_value_is_time_to_go"};
+  const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
+  Eigen::VectorXd gradient(2);
+  const std::optional<double> at_target = o.law.time_to_go(Eigen::Vector2d::Zero(), gradient);
+  checks.push_back(make_check(names[0], at_target && std::abs(*at_target) <= 1e-9, at_target ? *at_target : nan, 1e-9,
+                              "V(target) = 0; rounding", at_target ? "" : "the claimed V is not defined at the target"));
+  double worst_hjb = 0.0, worst_law = 0.0, worst_value = 0.0;
+  int points = 0, undefined = 0;
+  std::string failure;
+  for (const Eigen::Vector2d& x : hjb_states(o)) {
+    if (std::abs(switching_function(x, o.bounds)) <= 1e-3) continue;  // ∇T is singular on the curve
+    const std::optional<double> v = o.law.time_to_go(x, gradient);
+    if (!v || !std::isfinite(*v) || !gradient.allFinite()) {
+      ++undefined;
+      continue;
+    }
+    ++points;
+    const auto hamiltonian = [&](double u) { return 1.0 + gradient(0) * x(1) + gradient(1) * u; };
+    worst_hjb = std::max(worst_hjb, std::abs(std::min(hamiltonian(o.bounds.lower), hamiltonian(o.bounds.upper))));
+    worst_value = std::max(worst_value, std::abs(*v - time_to_go(x, o.bounds)) / std::max(1.0, time_to_go(x, o.bounds)));
+    law->reset();
+    try {
+      worst_law = std::max(worst_law, std::abs(hamiltonian(std::clamp(evaluate_scalar(*law, 0.0, x), o.bounds.lower, o.bounds.upper))));
+    } catch (const LawFailure& e) {
+      if (failure.empty()) failure = e.what();
+      worst_law = std::numeric_limits<double>::infinity();
+    }
+  }
+  const std::string where = std::to_string(points) + " states where the claimed V is defined (" +
+                            std::to_string(undefined) + " where it is not)";
+  if (points == 0) {
+    for (std::size_t k = 1; k < std::size(names); ++k)
+      checks.push_back(unverified(names[k], 1e-9, "", "the claimed V is defined at none of the HJB states"));
+    return;
+  }
+  const std::string source = "as hjb.closed_form: rounding of a gradient that grows like |sigma|^(-1/2) near the curve";
+  checks.push_back(make_check(names[1], worst_hjb <= 1e-9, worst_hjb, 1e-9, source, where));
+  checks.push_back(make_check(names[2], worst_law <= 1e-9, worst_law, 1e-9, source, failure.empty() ? where : failure));
+  checks.push_back(make_check(names[3], worst_value <= 1e-9, worst_value, 1e-9,
+                              "|V − T| / max(1, T) against the closed form; rounding", where));
+}
+
 // Seeded initial states over the HJB box, each run closed loop on the double integrator: a law
 // wrong only in a region the nominal trajectories never enter fails here.
 void add_coverage_checks(const VerificationOptions& o, std::vector<Check>& checks) {
@@ -581,6 +629,7 @@ VerificationReport verify(const VerificationOptions& o) {
   // 4. HJB over a grid of the phase plane (the same double integrator for both joints), and the
   // law in closed loop from a seeded sample of states beyond the paper's two.
   add_hjb_checks(o, report.shared_checks);
+  add_claimed_value_checks(o, report.shared_checks);
   add_coverage_checks(o, report.shared_checks);
 
   // 7. Torque budget: the law's peak torques as bounds of the true minimum-time problem.

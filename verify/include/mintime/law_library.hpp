@@ -24,7 +24,8 @@ class LawLibrary : public std::enable_shared_from_this<LawLibrary> {
   /// state at reset() (InvalidInput naming mintime_law_create if it returns NULL); a non-zero
   /// return of mintime_law is a LawFailure naming the symbol, the status and t.
   [[nodiscard]] LawUnderTest law(int n, int m);
-  /// Whether the library defines mintime_time_to_go (not used by the checks yet).
+  /// Whether the library defines mintime_time_to_go (then law() carries it as the claimed V,
+  /// undefined where it returns non-zero).
   [[nodiscard]] bool has_time_to_go() const { return time_to_go_ != nullptr; }
 
   using Create = void* (*)(int, int);
