@@ -100,24 +100,21 @@ bool PontryaginCertificate::passed() const {
          std::all_of(conditions.begin(), conditions.end(), [](const CertificateCondition& c) { return c.passed; });
 }
 
-PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTrajectory& given,
-                                        const Eigen::VectorXd& nu, const CertificateOptions& o) {
-  require_sizes(problem, given, nu);
-  // Arcs of zero duration (kept where the optimum lies on a switching surface) are no part of
-  // the trajectory; their controls are never applied.
-  const BangBangTrajectory trajectory = given.without_empty_arcs();
-  if (trajectory.arcs.empty()) throw InvalidInput("trajectory.arcs", "all of zero duration", "leave nothing to check");
-  if (o.samples_per_arc < 2)
-    throw InvalidInput("samples_per_arc", std::to_string(o.samples_per_arc), "must be at least 2");
+namespace {
+
+// Phase 1: the trajectory at every step point of at least samples_per_arc per arc, and λ
+// integrated backward from ν through each step's Jacobian (λᵢ = Mᵢᵀ λᵢ₊₁), with H and σ there.
+// Returns, per arc, the index of its first sample.
+std::vector<Eigen::Index> sample_trajectory(const Problem& problem, const BangBangTrajectory& trajectory,
+                                            const Eigen::VectorXd& nu, int samples_per_arc,
+                                            PontryaginCertificate& cert) {
   const int n = problem.state_count(), m = problem.control_count();
   const ArcIntegrator integrator(*problem.functions);
   const std::size_t arcs = trajectory.arcs.size();
-
-  // Forward along the arcs, then λ backward through each step's Jacobian: λᵢ = Mᵢᵀ λᵢ₊₁.
   std::vector<ArcPath> paths;
   Eigen::VectorXd x = trajectory.initial_state;
   for (const BangBangArc& a : trajectory.arcs) {
-    paths.push_back(integrator.path(x, a.control, a.duration, std::max(a.steps, o.samples_per_arc)));
+    paths.push_back(integrator.path(x, a.control, a.duration, std::max(a.steps, samples_per_arc)));
     x = paths.back().states.bottomRows(1).transpose();
   }
   std::vector<Eigen::MatrixXd> lambdas(arcs);
@@ -131,8 +128,6 @@ PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTr
       l.row(i) = (p.step_jacobians[static_cast<std::size_t>(i)].transpose() * l.row(i + 1).transpose()).transpose();
     lambda = l.row(0).transpose();
   }
-
-  PontryaginCertificate cert;
   Eigen::Index rows = 0;
   for (const ArcPath& p : paths) rows += p.states.rows();
   cert.times.resize(rows);
@@ -159,43 +154,51 @@ PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTr
       cert.hamiltonian(r) = h;
     }
   }
-  const double tf = trajectory.final_time();
+  return arc_first;
+}
 
-  // H ≡ 0.
-  const double worst_h = cert.hamiltonian.cwiseAbs().maxCoeff();
-  cert.conditions.push_back({"hamiltonian_zero", worst_h, o.hamiltonian_tolerance, worst_h <= o.hamiltonian_tolerance,
-                             "free tf: H = 1 + lambda^T f vanishes; the arc NLP's stationarity and the integrator's error "
-                             "keep it near 1e-12, with four orders left for the propagation of lambda",
-                             std::to_string(rows) + " samples"});
+// Phase 2: H ≡ 0.
+CertificateCondition hamiltonian_condition(const PontryaginCertificate& cert, const CertificateOptions& o) {
+  const double worst = cert.hamiltonian.cwiseAbs().maxCoeff();
+  return {"hamiltonian_zero", worst, o.hamiltonian_tolerance, worst <= o.hamiltonian_tolerance,
+          "free tf: H = 1 + lambda^T f vanishes; the arc NLP's stationarity and the integrator's error keep it near "
+          "1e-12, with four orders left for the propagation of lambda",
+          std::to_string(cert.times.size()) + " samples"};
+}
 
-  // The minimum condition, arc by arc, and the sign changes inside arcs.
-  std::vector<double> scale(static_cast<std::size_t>(m));
-  for (int j = 0; j < m; ++j) scale[static_cast<std::size_t>(j)] = cert.switching_functions.col(j).cwiseAbs().maxCoeff();
-  double worst_sign = 0.0;
-  std::string sign_detail = "every control on a bound, sigma of the sign it selects";
-  for (int j = 0; j < m && std::isfinite(worst_sign); ++j) {
+// Phase 3: the minimum condition, arc by arc; every sign change of σⱼ inside an arc is recorded
+// in cert.missing_switches.
+CertificateCondition minimum_condition(const Problem& problem, const BangBangTrajectory& trajectory,
+                                       const std::vector<Eigen::Index>& arc_first, const std::vector<double>& scale,
+                                       const CertificateOptions& o, PontryaginCertificate& cert) {
+  const int m = problem.control_count();
+  const std::size_t arcs = trajectory.arcs.size();
+  double worst = 0.0;
+  std::string detail = "every control on a bound, sigma of the sign it selects";
+  for (int j = 0; j < m && std::isfinite(worst); ++j) {
     const auto uj = static_cast<std::size_t>(j);
     const Bound& b = problem.bounds.controls[uj];
     if (!(scale[uj] > 0.0)) {
-      worst_sign = nan;
-      sign_detail = "sigma of control " + std::to_string(j) + " vanishes identically: singular, not bang-bang";
+      worst = nan;
+      detail = "sigma of control " + std::to_string(j) + " vanishes identically: singular, not bang-bang";
       break;
     }
     for (std::size_t k = 0; k < arcs; ++k) {
       const double u = trajectory.arcs[k].control(j);
       const double direction = u == b.lower ? 1.0 : u == b.upper ? -1.0 : 0.0;  // the sign σ must have
       if (direction == 0.0) {
-        worst_sign = std::numeric_limits<double>::infinity();
-        sign_detail = "control " + std::to_string(j) + " is not on a bound on arc " + std::to_string(k);
+        worst = std::numeric_limits<double>::infinity();
+        detail = "control " + std::to_string(j) + " is not on a bound on arc " + std::to_string(k);
         break;
       }
       // Where σⱼ passes between the sign the bound wants and the other one inside the arc, the
       // minimum condition wants a switch.
-      const Eigen::Index first = arc_first[k], last = first + paths[k].states.rows() - 1;
+      const Eigen::Index first = arc_first[k];
+      const Eigen::Index last = k + 1 < arcs ? arc_first[k + 1] - 1 : cert.times.size() - 1;
       bool was_wrong = false;
       for (Eigen::Index i = first; i <= last; ++i) {
         const double wrong = std::max(0.0, -direction * cert.switching_functions(i, j)) / scale[uj];
-        worst_sign = std::max(worst_sign, wrong);
+        worst = std::max(worst, wrong);
         const bool is_wrong = wrong > o.switching_function_tolerance;
         if (i > first && is_wrong != was_wrong) {
           const double a = cert.switching_functions(i - 1, j), c = cert.switching_functions(i, j);
@@ -206,23 +209,30 @@ PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTr
       }
     }
   }
-  cert.conditions.push_back(
-      {"minimum_condition", worst_sign, o.switching_function_tolerance,
-       worst_sign <= o.switching_function_tolerance,
-       "the worst wrong-signed sigma_j relative to max|sigma_j|: a switch off by d leaves about d/tf (1e-12 at the "
-       "refinement's accuracy)",
-       !std::isfinite(worst_sign) || worst_sign <= o.switching_function_tolerance
-           ? sign_detail
-           : cert.missing_switches.empty()
+  if (std::isfinite(worst) && worst > o.switching_function_tolerance)
+    detail = cert.missing_switches.empty()
                  ? "sigma has the wrong sign on a whole arc"
-                 : std::to_string(cert.missing_switches.size()) + " sign change(s) of sigma inside an arc: a switch is "
-                   "missing at t = " + format_value(cert.missing_switches[0].time)});
+                 : std::to_string(cert.missing_switches.size()) +
+                       " sign change(s) of sigma inside an arc: a switch is missing at t = " +
+                       format_value(cert.missing_switches[0].time);
+  return {"minimum_condition", worst, o.switching_function_tolerance, worst <= o.switching_function_tolerance,
+          "the worst wrong-signed sigma_j relative to max|sigma_j|: a switch off by d leaves about d/tf (1e-12 at the "
+          "refinement's accuracy)",
+          detail};
+}
 
-  // Each switch: σⱼ = 0 and a crossing in the switch's direction.
+// Phase 4: at each switch σⱼ = 0 and a crossing in the switch's direction, on both sides;
+// nothing when there is no switch.
+std::vector<CertificateCondition> switch_conditions(const Problem& problem, const BangBangTrajectory& trajectory,
+                                                    const std::vector<Eigen::Index>& arc_first,
+                                                    const std::vector<double>& scale, const CertificateOptions& o,
+                                                    const PontryaginCertificate& cert) {
+  PointEvaluator point(*problem.functions);
+  const double tf = trajectory.final_time();
   double worst_zero = 0.0, least_slope = std::numeric_limits<double>::infinity();
   int switches = 0;
-  for (std::size_t k = 0; k + 1 < arcs; ++k)
-    for (int j = 0; j < m; ++j) {
+  for (std::size_t k = 0; k + 1 < trajectory.arcs.size(); ++k)
+    for (int j = 0; j < problem.control_count(); ++j) {
       const auto uj = static_cast<std::size_t>(j);
       const double before = trajectory.arcs[k].control(j), after = trajectory.arcs[k + 1].control(j);
       if (before == after || !(scale[uj] > 0.0)) continue;
@@ -236,31 +246,54 @@ PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTr
         least_slope = std::min(least_slope, direction * point.sigma_rate(ls, j) * tf / scale[uj]);
       }
     }
-  if (switches > 0) {
-    cert.conditions.push_back({"switch_zero", worst_zero, o.switching_function_tolerance,
-                               worst_zero <= o.switching_function_tolerance,
-                               "|sigma_j| at each switch relative to max|sigma_j|, on both sides; as for the minimum condition",
-                               std::to_string(switches) + " switch(es)"});
-    cert.conditions.push_back({"switch_regular", least_slope, o.minimum_slope, least_slope >= o.minimum_slope,
-                               "the least slope dsigma_j/dt*tf/max|sigma_j| in the switch's direction, on both sides: a regular "
-                               "switch crosses zero, a tangency or a singular junction has 0",
-                               text("least slope %.3g over %.0f switch(es)", least_slope, switches)});
-  }
+  if (switches == 0) return {};
+  return {{"switch_zero", worst_zero, o.switching_function_tolerance, worst_zero <= o.switching_function_tolerance,
+           "|sigma_j| at each switch relative to max|sigma_j|, on both sides; as for the minimum condition",
+           std::to_string(switches) + " switch(es)"},
+          {"switch_regular", least_slope, o.minimum_slope, least_slope >= o.minimum_slope,
+           "the least slope dsigma_j/dt*tf/max|sigma_j| in the switch's direction, on both sides: a regular switch "
+           "crosses zero, a tangency or a singular junction has 0",
+           text("least slope %.3g over %.0f switch(es)", least_slope, switches)}};
+}
 
-  // Finite state bounds hold along the trajectory (the refinement assumes none is active).
-  double worst_state = 0.0;
+// Phase 5: finite state bounds hold along the trajectory (the refinement assumes none is active);
+// nothing when every state is unbounded.
+std::vector<CertificateCondition> state_bound_condition(const Problem& problem, const PontryaginCertificate& cert) {
+  double worst = 0.0;
   bool bounded = false;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < problem.state_count(); ++i) {
     const Bound& b = problem.bounds.states[static_cast<std::size_t>(i)];
     if (!std::isfinite(b.lower) && !std::isfinite(b.upper)) continue;
     bounded = true;
-    for (Eigen::Index s = 0; s < rows; ++s)
-      worst_state = std::max({worst_state, b.lower - cert.states(s, i), cert.states(s, i) - b.upper});
+    for (Eigen::Index s = 0; s < cert.states.rows(); ++s)
+      worst = std::max({worst, b.lower - cert.states(s, i), cert.states(s, i) - b.upper});
   }
-  if (bounded)
-    cert.conditions.push_back({"state_bounds", worst_state, 0.0, worst_state <= 0.0,
-                               "the refinement treats the state bounds as inactive, so they must hold strictly",
-                               std::to_string(rows) + " samples"});
+  if (!bounded) return {};
+  return {{"state_bounds", worst, 0.0, worst <= 0.0, "the refinement treats the state bounds as inactive, so they must hold strictly",
+           std::to_string(cert.states.rows()) + " samples"}};
+}
+
+}  // namespace
+
+PontryaginCertificate certify_bang_bang(const Problem& problem, const BangBangTrajectory& given,
+                                        const Eigen::VectorXd& nu, const CertificateOptions& o) {
+  require_sizes(problem, given, nu);
+  // Arcs of zero duration (kept where the optimum lies on a switching surface) are no part of
+  // the trajectory; their controls are never applied.
+  const BangBangTrajectory trajectory = given.without_empty_arcs();
+  if (trajectory.arcs.empty()) throw InvalidInput("trajectory.arcs", "all of zero duration", "leave nothing to check");
+  if (o.samples_per_arc < 2)
+    throw InvalidInput("samples_per_arc", std::to_string(o.samples_per_arc), "must be at least 2");
+  PontryaginCertificate cert;
+  const std::vector<Eigen::Index> arc_first = sample_trajectory(problem, trajectory, nu, o.samples_per_arc, cert);
+  std::vector<double> scale(static_cast<std::size_t>(problem.control_count()));
+  for (int j = 0; j < problem.control_count(); ++j)
+    scale[static_cast<std::size_t>(j)] = cert.switching_functions.col(j).cwiseAbs().maxCoeff();
+  cert.conditions.push_back(hamiltonian_condition(cert, o));
+  cert.conditions.push_back(minimum_condition(problem, trajectory, arc_first, scale, o, cert));
+  for (CertificateCondition& c : switch_conditions(problem, trajectory, arc_first, scale, o, cert))
+    cert.conditions.push_back(std::move(c));
+  for (CertificateCondition& c : state_bound_condition(problem, cert)) cert.conditions.push_back(std::move(c));
   return cert;
 }
 
