@@ -154,6 +154,31 @@ void pad_arcs(const Problem& p, BangBangTrajectory& t, std::size_t count) {
   }
 }
 
+// The refined trajectory's figures: tf and switches, x(tf) and its defect, the integrator's
+// error by step doubling and the tf it stands for, the terminal multipliers.
+void describe_solution(const ArcIntegrator& integrator, const BangBangTrajectory& t,
+                       const std::vector<FinalCondition>& conditions, const Eigen::VectorXd& multipliers,
+                       RefinementResult& r) {
+  r.trajectory = t;
+  r.final_time = t.final_time();
+  for (Eigen::Index j = 0; j < t.arcs.front().control.size(); ++j) r.switch_times.push_back(t.switch_times(static_cast<int>(j)));
+  Eigen::VectorXd durations(static_cast<Eigen::Index>(t.arcs.size()));
+  for (std::size_t k = 0; k < t.arcs.size(); ++k) durations(static_cast<Eigen::Index>(k)) = t.arcs[k].duration;
+  r.final_state = detail::shoot(integrator, t, durations, false).final_state;
+  BangBangTrajectory doubled = t;
+  for (BangBangArc& a : doubled.arcs) a.steps *= 2;
+  const Eigen::VectorXd fine = detail::shoot(integrator, doubled, durations, false).final_state;
+  r.integrator_error = (fine - r.final_state).lpNorm<Eigen::Infinity>();
+  r.terminal_multipliers = Eigen::VectorXd::Zero(t.initial_state.size());
+  for (std::size_t i = 0; i < conditions.size(); ++i) {
+    const int c = conditions[i].component;
+    const double x = r.final_state(c);
+    r.terminal_defect = std::max({r.terminal_defect, conditions[i].lower - x, x - conditions[i].upper});
+    r.terminal_multipliers(c) = multipliers(static_cast<Eigen::Index>(i));
+    r.final_time_error += std::abs(r.terminal_multipliers(c)) * std::abs(fine(c) - x);
+  }
+}
+
 double seconds_since(std::chrono::steady_clock::time_point begin) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 }
@@ -250,24 +275,7 @@ RefinementResult refine_arcs(const Problem& problem, const BangBangTrajectory& s
   }
 
   r.solver_status = solution.status;  // not a rejected trial's
-  r.trajectory = t;
-  r.final_time = t.final_time();
-  for (int j = 0; j < problem.control_count(); ++j) r.switch_times.push_back(t.switch_times(j));
-  Eigen::VectorXd durations(static_cast<Eigen::Index>(t.arcs.size()));
-  for (std::size_t k = 0; k < t.arcs.size(); ++k) durations(static_cast<Eigen::Index>(k)) = t.arcs[k].duration;
-  r.final_state = detail::shoot(integrator, t, durations, false).final_state;
-  BangBangTrajectory doubled = t;
-  for (BangBangArc& a : doubled.arcs) a.steps *= 2;
-  const Eigen::VectorXd fine = detail::shoot(integrator, doubled, durations, false).final_state;
-  r.integrator_error = (fine - r.final_state).lpNorm<Eigen::Infinity>();
-  r.terminal_multipliers = Eigen::VectorXd::Zero(problem.state_count());
-  for (std::size_t i = 0; i < conditions.size(); ++i) {
-    const int c = conditions[i].component;
-    const double x = r.final_state(c);
-    r.terminal_defect = std::max({r.terminal_defect, conditions[i].lower - x, x - conditions[i].upper});
-    r.terminal_multipliers(c) = solution.multipliers(static_cast<Eigen::Index>(i));
-    r.final_time_error += std::abs(r.terminal_multipliers(c)) * std::abs(fine(c) - x);
-  }
+  describe_solution(integrator, t, conditions, solution.multipliers, r);
   r.certificate = certify_bang_bang(problem, t, r.terminal_multipliers, o.certificate);
   r.status = RefinementStatus::Refined;
   r.seconds = seconds_since(begin);
