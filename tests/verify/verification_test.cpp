@@ -258,6 +258,45 @@ TEST(Verification, ALawWithMemoryHasAFreshResetInstancePerRunAndJoint) {
   for (const std::string& name : named(r, CheckStatus::Fail)) ADD_FAILURE() << name;
 }
 
+// Law (22) applied to the previous sample's state: a one-sample delay line, reset to no history.
+class DelayedLaw final : public ControlLaw {
+ public:
+  int state_count() const override { return 2; }
+  int control_count() const override { return 1; }
+  void reset() override { has_previous_ = false; }
+  void evaluate(double, const Eigen::VectorXd& x, Eigen::VectorXd& u) override {
+    const Eigen::Vector2d now(x(0), x(1));
+    u(0) = switching_curve_law(has_previous_ ? previous_ : now, ControlBounds{});
+    previous_ = now;
+    has_previous_ = true;
+  }
+
+ private:
+  bool has_previous_ = false;
+  Eigen::Vector2d previous_ = Eigen::Vector2d::Zero();
+};
+
+TEST(Verification, AOneSampleDelayIsARealLossAtTheDoubleIntegratorsBand) {
+  // Delayed by h = 1e-5 s, law (22) reaches its curve late and chatters along it: it enters the
+  // double integrator's arrival band (|x2| ≤ h) some 15 ms late, 1500 samples, with two switches,
+  // far beyond the (2 + max/min)h allowed; at the arm's band (|ė| ≤ 1e-3) the loss is within
+  // its tolerance. HJB evaluates each state as a fresh run (no history), where the law is (22).
+  VerificationOptions o;
+  o.torque_budget = false;
+  o.law = LawUnderTest{"delayed", [] { return std::unique_ptr<ControlLaw>(std::make_unique<DelayedLaw>()); }, {}};
+  const VerificationReport r = verify(o);
+  const std::set<std::string> failed = named(r, CheckStatus::Fail), passed = named(r, CheckStatus::Pass);
+  EXPECT_EQ(failed, (std::set<std::string>{"time.closed_loop_double_integrator", "switch.closed_loop_double_integrator",
+                                           "coverage.closed_loop"}));
+  EXPECT_TRUE(passed.count("time.closed_loop_arm"));
+  EXPECT_TRUE(passed.count("hjb.law_attains_minimum"));
+  for (const auto& j : r.joints)
+    for (const Check& c : j.checks)
+      if (c.name == "time.closed_loop_double_integrator") {
+        EXPECT_GT(c.value, 100.0 * o.closed_loop_step);  // a loss of many samples, not one
+      }
+}
+
 TEST(Verification, ALawFailingDuringARunFailsItsChecks) {
   // A law that gives up after 1 s: the closed-loop checks fail, naming what it said; no exception.
   class GivingUp final : public ControlLaw {
