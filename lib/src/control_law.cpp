@@ -12,7 +12,7 @@ class JointControlLaw final : public ControlLaw {
   explicit JointControlLaw(JointLaw law) : law_(std::move(law)) {}
   int state_count() const override { return 2; }
   int control_count() const override { return 1; }
-  void evaluate(double, const Eigen::VectorXd& x, Eigen::VectorXd& u) override {
+  void evaluate(double, Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> u) override {
     u(0) = law_(Eigen::Vector2d(x(0), x(1)));
   }
 
@@ -44,7 +44,7 @@ std::unique_ptr<ControlLaw> instantiate(const LawUnderTest& law, int n, int m) {
 }
 
 double evaluate_scalar(ControlLaw& law, double t, const Eigen::Vector2d& x) {
-  Eigen::VectorXd u(1);
+  Eigen::Matrix<double, 1, 1> u;
   law.evaluate(t, x, u);
   if (!std::isfinite(u(0)))
     throw LawFailure("the law returned " + format_value(u(0)) + " at t = " + format_value(t));

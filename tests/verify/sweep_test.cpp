@@ -106,7 +106,7 @@ TEST(Sweep, BadOptionsNameTheField) {
                     struct Three final : ControlLaw {
                       int state_count() const override { return 3; }
                       int control_count() const override { return 1; }
-                      void evaluate(double, const Eigen::VectorXd&, Eigen::VectorXd& u) override { u(0) = 0.0; }
+                      void evaluate(double, Eigen::Ref<const Eigen::VectorXd>, Eigen::Ref<Eigen::VectorXd> u) override { u(0) = 0.0; }
                     };
                     return std::unique_ptr<ControlLaw>(std::make_unique<Three>());
                   }, {}},

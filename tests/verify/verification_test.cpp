@@ -240,7 +240,7 @@ class RememberingLaw final : public ControlLaw {
   int state_count() const override { return 2; }
   int control_count() const override { return 1; }
   void reset() override { last_ = -1.0; }
-  void evaluate(double t, const Eigen::VectorXd& x, Eigen::VectorXd& u) override {
+  void evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> u) override {
     if (t <= last_) throw LawFailure("time did not run forward: a state shared between runs");
     last_ = t;
     u(0) = switching_curve_law(Eigen::Vector2d(x(0), x(1)), ControlBounds{});
@@ -264,7 +264,7 @@ class DelayedLaw final : public ControlLaw {
   int state_count() const override { return 2; }
   int control_count() const override { return 1; }
   void reset() override { has_previous_ = false; }
-  void evaluate(double, const Eigen::VectorXd& x, Eigen::VectorXd& u) override {
+  void evaluate(double, Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> u) override {
     const Eigen::Vector2d now(x(0), x(1));
     u(0) = switching_curve_law(has_previous_ ? previous_ : now, ControlBounds{});
     previous_ = now;
@@ -303,7 +303,7 @@ TEST(Verification, ALawFailingDuringARunFailsItsChecks) {
    public:
     int state_count() const override { return 2; }
     int control_count() const override { return 1; }
-    void evaluate(double t, const Eigen::VectorXd& x, Eigen::VectorXd& u) override {
+    void evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> u) override {
       if (t > 1.0) throw LawFailure("gave up");
       u(0) = switching_curve_law(Eigen::Vector2d(x(0), x(1)), ControlBounds{});
     }

@@ -29,7 +29,7 @@ class LoadedLaw final : public ControlLaw {
                              ") returned NULL: the law refuses the problem's sizes");
   }
 
-  void evaluate(double t, const Eigen::VectorXd& x, Eigen::VectorXd& u) override {
+  void evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> u) override {
     const int status = library_->evaluate_(state_, t, x.data(), n_, u.data(), m_);
     if (status != 0)
       throw LawFailure("mintime_law returned " + std::to_string(status) + " at t = " + format_value(t));

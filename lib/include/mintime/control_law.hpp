@@ -33,8 +33,9 @@ class ControlLaw {
   [[nodiscard]] virtual int control_count() const = 0;
   /// Forgets everything: called before the first evaluation of every closed-loop run.
   virtual void reset() {}
-  /// u (m, already sized) at time t since the run's start and state x (n); throws LawFailure.
-  virtual void evaluate(double t, const Eigen::VectorXd& x, Eigen::VectorXd& u) = 0;
+  /// u (m) at time t since the run's start and state x (n); throws LawFailure. Eigen::Ref, so
+  /// that fixed-size vectors pass without a copy or an allocation on the closed loop's hot path.
+  virtual void evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> u) = 0;
 };
 
 /// Fresh, independent instances of one law.
