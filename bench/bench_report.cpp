@@ -83,8 +83,8 @@ int main(int argc, char** argv) {
   std::printf("\n### Switching-time refinement of the solves above (`solve --refine`)\n\n");
   std::printf("`refine_switching_times` on the converged solve of the row above with the same problem,\n"
               "method and N: structure, arc NLP, integrator check and certificate (docs/solvers.md,\n"
-              "\"Switching-time refinement\"). Issue 12's budget: at most 20 ms added to the torque-limited\n"
-              "arm's solve.\n\n");
+              "\"Switching-time refinement\"). Its budget: at most 20 ms added to the torque-limited arm's\n"
+              "solve.\n\n");
   std::printf("| problem / method | N | collocation solve, ms | refinement, ms | Ipopt iterations | refined tf, s "
               "| tf change | tf error estimate |\n|---|---|---|---|---|---|---|---|\n");
   std::map<std::string, double> solve_ms;  // problem/method/N:200 → ms

@@ -29,11 +29,6 @@ class ArcSystem {
     for (int j = 0; j < functions.control_count(); ++j) z_[static_cast<std::size_t>(n_ + j)] = control(j);
   }
 
-  [[nodiscard]] std::size_t size() const {
-    const auto n = static_cast<std::size_t>(n_);
-    return sensitivities_ ? n + n * n + n : n;
-  }
-
   void operator()(const State& y, State& dy, double /*s*/) {
     const auto n = static_cast<std::size_t>(n_), nz = static_cast<std::size_t>(nz_);
     std::copy(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n), z_.begin());

@@ -40,28 +40,12 @@ std::vector<IntervalRun> interior_runs(const std::vector<bool>& interior, int mi
   return runs;
 }
 
-// The root of σ between interval midpoints inside [earliest, latest], if there is one.
-std::optional<double> sigma_root(const Eigen::VectorXd& times, const Eigen::VectorXd& sigma, double earliest,
-                                 double latest) {
-  for (Eigen::Index k = 0; k + 1 < sigma.size(); ++k) {
-    const double a = sigma(k), b = sigma(k + 1);
-    if (a == 0.0 && times(k) >= earliest && times(k) <= latest) return times(k);
-    if (!((a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0))) continue;
-    const double t = times(k) + (times(k + 1) - times(k)) * a / (a - b);
+// The first sign change of `values` (sign_change_times, interpolated) inside [earliest, latest].
+std::optional<double> crossing_within(const Eigen::VectorXd& times, const Eigen::VectorXd& values, double earliest,
+                                      double latest) {
+  for (const double t : sign_change_times(times, values))
     if (t >= earliest && t <= latest) return t;
-  }
   return std::nullopt;
-}
-
-// Where the control crosses the middle of its bounds between points first and last.
-double control_crossing(const Eigen::VectorXd& times, const Eigen::VectorXd& u, double middle, Eigen::Index first,
-                        Eigen::Index last) {
-  for (Eigen::Index p = first; p < last; ++p) {
-    const double a = u(p) - middle, b = u(p + 1) - middle;
-    if (a == 0.0) return times(p);
-    if ((a < 0.0) != (b < 0.0)) return times(p) + (times(p + 1) - times(p)) * a / (a - b);
-  }
-  return 0.5 * (times(first) + times(last));
 }
 
 // The bang arcs and switches of one control between points first and last (no interior arc in
@@ -115,8 +99,12 @@ void add_bang_arcs(const SolveResult& s, const std::vector<PointLabel>& labels, 
     }
     const Eigen::Index a = runs[r].last, b = runs[r + 1].first;
     SwitchBracket bracket{s.times(a), s.times(b), 0.0};
-    const std::optional<double> root = sigma_root(s.costate_times, sigma, bracket.earliest, bracket.latest);
-    bracket.estimate = root ? *root : control_crossing(s.times, u, middle, a, b);
+    // σ's root inside the bracket, else where the control crosses the middle of its bounds.
+    std::optional<double> estimate = crossing_within(s.costate_times, sigma, bracket.earliest, bracket.latest);
+    if (!estimate)
+      estimate = crossing_within(s.times.segment(a, b - a + 1), u.segment(a, b - a + 1).array() - middle,
+                                 bracket.earliest, bracket.latest);
+    bracket.estimate = estimate ? *estimate : 0.5 * (bracket.earliest + bracket.latest);
     out.switches.push_back(bracket);
     out.arcs.push_back({kind, arc_start, bracket.estimate});
     arc_start = bracket.estimate;

@@ -30,6 +30,15 @@ void validate(const RefinementOptions& o) {
   if (o.max_removals < 0) throw InvalidInput("max_removals", std::to_string(o.max_removals), "must not be negative");
 }
 
+std::vector<FinalCondition> final_conditions(const Problem& p) {
+  std::vector<FinalCondition> conditions;
+  for (std::size_t i = 0; i < p.bounds.final.size(); ++i) {
+    const BoundaryCondition& c = p.bounds.final[i];
+    if (std::isfinite(c.lower) || std::isfinite(c.upper)) conditions.push_back({static_cast<int>(i), c.lower, c.upper});
+  }
+  return conditions;
+}
+
 // Why the problem is not one the arc problem describes; empty when it is.
 std::string inapplicable(const Problem& p, const SolveResult& collocation) {
   const ProblemBounds& b = p.bounds;
@@ -41,9 +50,7 @@ std::string inapplicable(const Problem& p, const SolveResult& collocation) {
                                             "by switching times";
   for (std::size_t i = 0; i < b.initial.size(); ++i)
     if (!b.initial[i].is_fixed()) return "initial[" + std::to_string(i) + "] is free; the refinement shoots from a fixed state";
-  bool any_final = false;
-  for (const BoundaryCondition& c : b.final) any_final = any_final || std::isfinite(c.lower) || std::isfinite(c.upper);
-  if (!any_final) return "no final condition constrains x(tf)";
+  if (final_conditions(p).empty()) return "no final condition constrains x(tf)";
   for (std::size_t j = 0; j < b.controls.size(); ++j)
     if (!std::isfinite(b.controls[j].lower) || !std::isfinite(b.controls[j].upper))
       return "controls[" + std::to_string(j) + "] has an infinite bound: not bang-bang";
@@ -61,16 +68,21 @@ std::string inapplicable(const Problem& p, const SolveResult& collocation) {
   return "";
 }
 
-std::vector<FinalCondition> final_conditions(const Problem& p) {
-  std::vector<FinalCondition> conditions;
-  for (std::size_t i = 0; i < p.bounds.final.size(); ++i) {
-    const BoundaryCondition& c = p.bounds.final[i];
-    if (std::isfinite(c.lower) || std::isfinite(c.upper)) conditions.push_back({static_cast<int>(i), c.lower, c.upper});
-  }
-  return conditions;
-}
-
 double bound_of(const Bound& b, ArcKind kind) { return kind == ArcKind::Lower ? b.lower : b.upper; }
+
+// The bound of `b` that `value` is not on.
+double other_bound(const Bound& b, double value) { return value == b.lower ? b.upper : b.lower; }
+
+// Sets every arc shorter than `threshold` to zero duration; returns how many.
+int empty_arcs_shorter_than(BangBangTrajectory& t, double threshold) {
+  int emptied = 0;
+  for (BangBangArc& a : t.arcs)
+    if (a.duration < threshold) {
+      a.duration = 0.0;
+      ++emptied;
+    }
+  return emptied;
+}
 
 // The arcs the detected switches make, all controls' switches merged in time order.
 BangBangTrajectory trajectory_from(const Problem& p, const ArcStructure& s, double tf) {
@@ -93,8 +105,7 @@ BangBangTrajectory trajectory_from(const Problem& p, const ArcStructure& s, doub
   double previous = 0.0;
   for (const Event& e : events) {
     t.arcs.push_back({u, std::max(0.0, e.time - previous), 1});
-    const Bound& b = p.bounds.controls[static_cast<std::size_t>(e.control)];
-    u(e.control) = u(e.control) == b.lower ? b.upper : b.lower;
+    u(e.control) = other_bound(p.bounds.controls[static_cast<std::size_t>(e.control)], u(e.control));
     previous = e.time;
   }
   t.arcs.push_back({u, std::max(0.0, tf - previous), 1});
@@ -123,12 +134,7 @@ bool choose_steps(const ArcIntegrator& integrator, BangBangTrajectory& t, double
 // meet the fixed final conditions only by coincidence, which the arc NLP cannot be posed with.
 int remove_short_arcs(BangBangTrajectory& t, double threshold, std::size_t min_arcs) {
   BangBangTrajectory shorter = t;
-  int removed = 0;
-  for (BangBangArc& a : shorter.arcs)
-    if (a.duration < threshold) {
-      a.duration = 0.0;
-      ++removed;
-    }
+  const int removed = empty_arcs_shorter_than(shorter, threshold);
   if (removed == 0) return 0;
   const BangBangTrajectory kept = shorter.without_empty_arcs();
   if (!kept.arcs.empty() && kept.arcs.size() >= min_arcs) {
@@ -147,8 +153,7 @@ void pad_arcs(const Problem& p, BangBangTrajectory& t, std::size_t count) {
   for (int flip = 0; t.arcs.size() < count; ++flip) {
     BangBangArc pad = t.arcs.front();
     const int j = flip % p.control_count();
-    const Bound& b = p.bounds.controls[static_cast<std::size_t>(j)];
-    pad.control(j) = pad.control(j) == b.lower ? b.upper : b.lower;
+    pad.control(j) = other_bound(p.bounds.controls[static_cast<std::size_t>(j)], pad.control(j));
     pad.duration = duration;
     t.arcs.insert(t.arcs.begin(), pad);
   }
@@ -246,12 +251,7 @@ RefinementResult refine_arcs(const Problem& problem, const BangBangTrajectory& s
     // They are tried without, and stay out when the arc problem without them is as fast to
     // removal_tolerance.
     BangBangTrajectory without = t;
-    int short_arcs = 0;
-    for (BangBangArc& a : without.arcs)
-      if (a.duration < o.short_arc_fraction * t.final_time()) {
-        a.duration = 0.0;
-        ++short_arcs;
-      }
+    const int short_arcs = empty_arcs_shorter_than(without, o.short_arc_fraction * t.final_time());
     without = without.without_empty_arcs();
     if (short_arcs > 0 && !without.arcs.empty() && without.arcs.size() >= fixed &&
         r.removed_arcs + short_arcs <= o.max_removals && choose_steps(integrator, without, o.integration_tolerance / 8.0, o)) {

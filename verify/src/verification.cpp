@@ -183,16 +183,34 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
                               text("%.2e including the switch's points", worst_h_all)));
 }
 
+// The double integrator's minimum-time problem from x0 to the origin under the verified bounds.
+Problem state_problem(const Eigen::Vector2d& x0, const VerificationOptions& o, double final_time_guess = 1.0) {
+  DoubleIntegratorProblemOptions po;
+  po.start = x0;
+  po.bounds = o.bounds;
+  po.final_time_guess = final_time_guess;
+  return double_integrator_problem(po);
+}
+
+// The law's control at x as a run of its own (reset, t = 0), clamped into the bounds; nullopt,
+// and the first failure with its state kept in `failure`, where it fails.
+std::optional<double> fresh_control(ControlLaw& law, const Eigen::Vector2d& x, const ControlBounds& b,
+                                    std::string& failure) {
+  law.reset();
+  try {
+    return std::clamp(evaluate_scalar(law, 0.0, x), b.lower, b.upper);
+  } catch (const LawFailure& e) {
+    if (failure.empty()) failure = e.what() + std::string(" at x = (") + format_value(x(0)) + ", " + format_value(x(1)) + ")";
+    return std::nullopt;
+  }
+}
+
 // The second method: the Hermite–Simpson optimum's switching times refined (solvers/
 // switching_time_refinement.hpp), tf and the switch against the closed form, and Pontryagin's
 // conditions on the refined trajectory as its certificate gives them.
 void add_refinement_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, const SolveResult& hs,
                            double closed_time, std::optional<double> closed_switch, std::vector<Check>& checks) {
-  DoubleIntegratorProblemOptions po;
-  po.start = x0;
-  po.bounds = o.bounds;
-  po.final_time_guess = std::max(1e-3, hs.final_time);
-  const RefinementResult r = refine_switching_times(double_integrator_problem(po), hs);
+  const RefinementResult r = refine_switching_times(state_problem(x0, o, std::max(1e-3, hs.final_time)), hs);
   const std::string source =
       "the arcs are integrated exactly (quadratic) and the arc NLP meets x(tf) to 1e-13, which moves tf by "
       "|nu|*1e-13; 1e-10 leaves room for |nu| up to 1000";
@@ -244,11 +262,7 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   auto solve = [&](const MeshOptions& mesh) {
     SolveResult r;
     for (const double factor : {1.5, 3.0, 1.0}) {
-      DoubleIntegratorProblemOptions po;
-      po.start = x0;
-      po.bounds = o.bounds;
-      po.final_time_guess = factor * std::max(1e-3, independent.final_time);
-      r = solve_with_ipopt(Transcription(double_integrator_problem(po), mesh));
+      r = solve_with_ipopt(Transcription(state_problem(x0, o, factor * std::max(1e-3, independent.final_time)), mesh));
       if (r.converged()) break;
     }
     return r;
@@ -344,16 +358,8 @@ void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
     const Eigen::Vector2d grad = time_to_go<AD>(xa, o.bounds).derivatives();
     const auto hamiltonian = [&](double u) { return 1.0 + grad(0) * x(1) + grad(1) * u; };
     worst_closed = std::max(worst_closed, std::abs(std::min(hamiltonian(o.bounds.lower), hamiltonian(o.bounds.upper))));
-    // Each state is a run of its own: the law starts afresh at t = 0.
-    law->reset();
-    double residual = 0.0;
-    try {
-      const double u = std::clamp(evaluate_scalar(*law, 0.0, x), o.bounds.lower, o.bounds.upper);
-      residual = std::abs(hamiltonian(u));
-    } catch (const LawFailure& e) {
-      if (failure.empty()) failure = e.what() + std::string(" at x = (") + format_value(x(0)) + ", " + format_value(x(1)) + ")";
-      residual = std::numeric_limits<double>::infinity();
-    }
+    const std::optional<double> u = fresh_control(*law, x, o.bounds, failure);
+    const double residual = u ? std::abs(hamiltonian(*u)) : std::numeric_limits<double>::infinity();
     if (residual > worst_law) {
       worst_law = residual;
       worst_state = x;
@@ -400,13 +406,8 @@ void add_claimed_value_checks(const VerificationOptions& o, std::vector<Check>& 
     const auto hamiltonian = [&](double u) { return 1.0 + gradient(0) * x(1) + gradient(1) * u; };
     worst_hjb = std::max(worst_hjb, std::abs(std::min(hamiltonian(o.bounds.lower), hamiltonian(o.bounds.upper))));
     worst_value = std::max(worst_value, std::abs(*v - time_to_go(x, o.bounds)) / std::max(1.0, time_to_go(x, o.bounds)));
-    law->reset();
-    try {
-      worst_law = std::max(worst_law, std::abs(hamiltonian(std::clamp(evaluate_scalar(*law, 0.0, x), o.bounds.lower, o.bounds.upper))));
-    } catch (const LawFailure& e) {
-      if (failure.empty()) failure = e.what();
-      worst_law = std::numeric_limits<double>::infinity();
-    }
+    const std::optional<double> u = fresh_control(*law, x, o.bounds, failure);
+    worst_law = std::max(worst_law, u ? std::abs(hamiltonian(*u)) : std::numeric_limits<double>::infinity());
   }
   const std::string where = std::to_string(points) + " states where the claimed V is defined (" +
                             std::to_string(undefined) + " where it is not)";
@@ -512,10 +513,7 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   }
 
   // 5. The independent method: NLopt on switching times, shooting on the dynamics.
-  DoubleIntegratorProblemOptions po;
-  po.start = x0;
-  po.bounds = o.bounds;
-  const SwitchingTimeResult st = solve_switching_times(double_integrator_problem(po));
+  const SwitchingTimeResult st = solve_switching_times(state_problem(x0, o));
   const std::string source =
       "SLSQP to 1e-12 on the arc durations; RK4 shooting is exact on the quadratic arcs; 1e-8 leaves room for the "
       "1e-10 final-state tolerance";
