@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "mintime/error.hpp"
+#include "point_evaluator.hpp"
 
 namespace mintime {
 namespace {
@@ -141,33 +142,21 @@ std::string ArcStructure::first_interior_arc() const {
 }
 
 Eigen::MatrixXd collocation_switching_functions(const Problem& problem, const SolveResult& s) {
-  const int n = problem.state_count(), m = problem.control_count(), nz = n + m;
+  const int m = problem.control_count();
   const std::vector<Eigen::Index> nodes = node_points(s);
   const auto intervals = static_cast<Eigen::Index>(nodes.size()) - 1;
   Eigen::MatrixXd sigma(intervals, m);
-  std::vector<double> z(static_cast<std::size_t>(nz)), f(static_cast<std::size_t>(n)),
-      jf(static_cast<std::size_t>(n * nz)), c(static_cast<std::size_t>(std::max(1, problem.path_count()))),
-      jc(static_cast<std::size_t>(std::max(1, problem.path_count() * nz))), g(static_cast<std::size_t>(nz));
+  detail::PointEvaluator point(*problem.functions);
   for (Eigen::Index k = 0; k < intervals; ++k) {
     const Eigen::Index a = nodes[static_cast<std::size_t>(k)], b = nodes[static_cast<std::size_t>(k + 1)];
     // Hermite–Simpson's midpoint sits at the costate's time; trapezoidal takes the nodes' mean.
-    Eigen::VectorXd x, u;
     if (b - a == 2) {
-      x = s.states.row(a + 1).transpose();
-      u = s.controls.row(a + 1).transpose();
+      point.at(s.states.row(a + 1).transpose(), s.controls.row(a + 1).transpose());
     } else {
-      x = 0.5 * (s.states.row(a) + s.states.row(b)).transpose();
-      u = 0.5 * (s.controls.row(a) + s.controls.row(b)).transpose();
+      point.at(0.5 * (s.states.row(a) + s.states.row(b)).transpose(), 0.5 * (s.controls.row(a) + s.controls.row(b)).transpose());
     }
-    for (int i = 0; i < n; ++i) z[static_cast<std::size_t>(i)] = x(i);
-    for (int j = 0; j < m; ++j) z[static_cast<std::size_t>(n + j)] = u(j);
-    double cost = 0.0;
-    problem.functions->first_derivatives(z.data(), f.data(), jf.data(), c.data(), jc.data(), &cost, g.data());
-    for (int j = 0; j < m; ++j) {
-      double value = 0.0;
-      for (int i = 0; i < n; ++i) value += s.costates(k, i) * jf[static_cast<std::size_t>(i * nz + n + j)];
-      sigma(k, j) = value;
-    }
+    const Eigen::VectorXd lambda = s.costates.row(k).transpose();
+    for (int j = 0; j < m; ++j) sigma(k, j) = point.sigma(lambda, j);
   }
   return sigma;
 }
