@@ -13,6 +13,7 @@ mintime_add_library(mintime_verify verify
   src/solve_report.cpp
   src/law_library.cpp
   src/refinement_report.cpp
+  src/check.cpp
   src/verification.cpp)
 target_link_libraries(mintime_verify
   PUBLIC mintime::core mintime::solvers nlohmann_json::nlohmann_json

@@ -21,40 +21,16 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-nlohmann::json number_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(format_value(v)); }
-
-double json_number(const nlohmann::json& j) {
-  if (j.is_number()) return j.get<double>();
-  const std::string s = j.get<std::string>();
-  if (s == "inf") return std::numeric_limits<double>::infinity();
-  if (s == "-inf") return -std::numeric_limits<double>::infinity();
-  return nan;
-}
-
-CheckStatus parse_status(const std::string& s) {
-  if (s == "pass") return CheckStatus::Pass;
-  if (s == "fail") return CheckStatus::Fail;
-  return CheckStatus::Unverified;
-}
-
 // A worker's result: the checks of one state, as JSON text.
 std::string checks_to_text(const std::vector<Check>& checks) {
   nlohmann::json out = nlohmann::json::array();
-  for (const Check& c : checks)
-    out.push_back({{"name", c.name},
-                   {"status", to_string(c.status)},
-                   {"value", number_json(c.value)},
-                   {"tolerance", number_json(c.tolerance)},
-                   {"source", c.tolerance_source},
-                   {"detail", c.detail}});
+  for (const Check& c : checks) out.push_back(to_json(c));
   return out.dump();
 }
 
 std::vector<Check> checks_from_text(const std::string& text) {
   std::vector<Check> checks;
-  for (const auto& c : nlohmann::json::parse(text))
-    checks.push_back({c["name"], parse_status(c["status"]), json_number(c["value"]),
-                      json_number(c["tolerance"]), c["source"], c["detail"]});
+  for (const auto& c : nlohmann::json::parse(text)) checks.push_back(check_from_json(c));
   return checks;
 }
 

@@ -25,16 +25,6 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-Check make_check(std::string name, bool ok, double value, double tolerance, std::string source,
-                 std::string detail = "") {
-  return {std::move(name), ok ? CheckStatus::Pass : CheckStatus::Fail, value, tolerance, std::move(source),
-          std::move(detail)};
-}
-
-Check unverified(std::string name, double tolerance, std::string source, std::string detail) {
-  return {std::move(name), CheckStatus::Unverified, nan, tolerance, std::move(source), std::move(detail)};
-}
-
 std::string text(const char* format, double a, double b = 0.0, double c = 0.0) {
   char buffer[256];
   std::snprintf(buffer, sizeof buffer, format, a, b, c);
@@ -135,22 +125,22 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
                                 std::max(1e-300, std::abs(r.costates.col(0).mean()));
   const std::string exact = "Hermite–Simpson is exact on the arcs with a node on the switch; 1e-6 is four "
                             "orders above the NLP tolerance";
-  checks.push_back(make_check("pontryagin.lambda1_constant", lambda1_spread <= 1e-6, lambda1_spread, 1e-6,
+  checks.push_back(judged_check("pontryagin.lambda1_constant", lambda1_spread <= 1e-6, lambda1_spread, 1e-6,
                               "relative spread; " + exact, text("lambda1 = %.9f", r.costates.col(0).mean())));
   const double lambda2_scale = std::max(1e-300, r.costates.col(1).cwiseAbs().maxCoeff());
-  checks.push_back(make_check("pontryagin.lambda2_affine", l2.max_residual / lambda2_scale <= 1e-6,
+  checks.push_back(judged_check("pontryagin.lambda2_affine", l2.max_residual / lambda2_scale <= 1e-6,
                               l2.max_residual / lambda2_scale, 1e-6,
                               "residual of a straight-line fit over max |lambda2|; " + exact,
                               text("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
   const double root = -l2.a / l2.b;
   const double tol_root = 1e-6 * r.final_time;
   if (closed_switch) {
-    checks.push_back(make_check("switch.costate_root", std::abs(root - *closed_switch) <= tol_root,
+    checks.push_back(judged_check("switch.costate_root", std::abs(root - *closed_switch) <= tol_root,
                                 root - *closed_switch, tol_root, "1e-6 tf; " + exact,
                                 text("lambda2 vanishes at t = %.9f", root)));
   } else {  // one arc: λ2 keeps its sign on (0, tf)
     const double inside = std::max(0.0, std::min(root, r.final_time - root));
-    checks.push_back(make_check("switch.costate_root", inside <= tol_root, inside, tol_root,
+    checks.push_back(judged_check("switch.costate_root", inside <= tol_root, inside, tol_root,
                                 "no switch: how far inside (0, tf) lambda2 vanishes; 1e-6 tf; " + exact,
                                 text("lambda2 vanishes at t = %.9f", root)));
   }
@@ -163,7 +153,7 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
     worst_u = std::max(worst_u, std::abs(r.controls(p, 0) - expected));
     ++tested;
   }
-  checks.push_back(make_check("pontryagin.minimum_condition", worst_u <= 1e-6, worst_u, 1e-6,
+  checks.push_back(judged_check("pontryagin.minimum_condition", worst_u <= 1e-6, worst_u, 1e-6,
                               "|u − (−sgn lambda2 bound)| at nodes where lambda2 is clearly non-zero (Ipopt's "
                               "interior-point solution stays about 1e-8 inside an active bound)",
                               std::to_string(tested) + " nodes checked"));
@@ -177,7 +167,7 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
     worst_h_all = std::max(worst_h_all, value);
     if (std::abs(t - root) > 0.75 * h) worst_h = std::max(worst_h, value);
   }
-  checks.push_back(make_check("pontryagin.hamiltonian_zero", worst_h <= 1e-6, worst_h, 1e-6,
+  checks.push_back(judged_check("pontryagin.hamiltonian_zero", worst_h <= 1e-6, worst_h, 1e-6,
                               "free tf: H vanishes, not merely constant; at every point farther than 3h/4 from the "
                               "switch; " + exact,
                               text("%.2e including the switch's points", worst_h_all)));
@@ -216,20 +206,20 @@ void add_refinement_checks(const Eigen::Vector2d& x0, const VerificationOptions&
       "|nu|*1e-13; 1e-10 leaves room for |nu| up to 1000";
   if (r.status != RefinementStatus::Refined) {
     for (const char* name : {"refined.time", "refined.switch", "refined.hamiltonian_zero", "refined.minimum_condition"})
-      checks.push_back(unverified(name, 1e-10, source, to_string(r.status) + ": " + r.reason));
+      checks.push_back(unverified_check(name, 1e-10, source, to_string(r.status) + ": " + r.reason));
     return;
   }
-  checks.push_back(make_check("refined.time", std::abs(r.final_time - closed_time) <= 1e-10, r.final_time - closed_time,
+  checks.push_back(judged_check("refined.time", std::abs(r.final_time - closed_time) <= 1e-10, r.final_time - closed_time,
                               1e-10, source,
                               text("tf = %.15f from Hermite-Simpson's %.10f", r.final_time, r.collocation_final_time)));
   const std::vector<double>& switches = r.switch_times[0];
   if (closed_switch) {
     const bool one = switches.size() == 1;
-    checks.push_back(make_check("refined.switch", one && std::abs(switches[0] - *closed_switch) <= 1e-10,
+    checks.push_back(judged_check("refined.switch", one && std::abs(switches[0] - *closed_switch) <= 1e-10,
                                 one ? switches[0] - *closed_switch : nan, 1e-10, source,
                                 std::to_string(switches.size()) + " refined switch(es)"));
   } else {
-    checks.push_back(make_check("refined.switch", switches.empty(), static_cast<double>(switches.size()), 0.0,
+    checks.push_back(judged_check("refined.switch", switches.empty(), static_cast<double>(switches.size()), 0.0,
                                 "the closed form has one arc: no switch", std::to_string(switches.size()) +
                                 " refined switch(es)"));
   }
@@ -249,7 +239,7 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
                          "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero",  "refined.time",
                          "refined.switch",               "refined.hamiltonian_zero",         "refined.minimum_condition"};
   auto all_unverified = [&](const std::string& why) {
-    for (const char* name : names) checks.push_back(unverified(name, nan, "", why));
+    for (const char* name : names) checks.push_back(unverified_check(name, nan, "", why));
   };
   if (!independent.converged) {
     all_unverified("no switch from the independent method to put a mesh node on (" + independent.status + ")");
@@ -273,7 +263,7 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   for (const int n : o.trapezoidal_meshes) {
     const SolveResult r = solve(aligned_mesh(CollocationMethod::Trapezoidal, n, switch_fraction));
     if (!r.converged()) {
-      checks.push_back(unverified("time.collocation_trapezoidal", nan, "",
+      checks.push_back(unverified_check("time.collocation_trapezoidal", nan, "",
                                   "trapezoidal N = " + std::to_string(n) + ": " + r.solver_status));
       tf.clear();
       break;
@@ -292,7 +282,7 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
     }
     const double finest_error = std::abs(tf[k] - closed_time);
     const double tolerance = std::max(1e-7, 0.1 * finest_error);
-    checks.push_back(make_check(
+    checks.push_back(judged_check(
         "time.collocation_trapezoidal", std::abs(extrapolated - closed_time) <= tolerance, extrapolated - closed_time,
         tolerance, "a tenth of the finest mesh's own error, floored at 1e-7 (NLP tolerances)",
         text("Richardson tf = %.10f from N up to %.0f, observed order %.3f", extrapolated, o.trapezoidal_meshes.back(),
@@ -303,10 +293,10 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   const int n = o.hermite_simpson_intervals;
   const SolveResult hs = solve(aligned_mesh(CollocationMethod::HermiteSimpson, n, switch_fraction));
   if (!hs.converged()) {
-    for (std::size_t c = 1; c < std::size(names); ++c) checks.push_back(unverified(names[c], nan, "", hs.solver_status));
+    for (std::size_t c = 1; c < std::size(names); ++c) checks.push_back(unverified_check(names[c], nan, "", hs.solver_status));
     return;
   }
-  checks.push_back(make_check("time.collocation_hermite_simpson", std::abs(hs.final_time - closed_time) <= 1e-5,
+  checks.push_back(judged_check("time.collocation_hermite_simpson", std::abs(hs.final_time - closed_time) <= 1e-5,
                               hs.final_time - closed_time, 1e-5,
                               "the issue's 1e-5: with a node on the switch the method is exact up to NLP tolerances",
                               text("tf = %.10f at N = %.0f", hs.final_time, n)));
@@ -314,11 +304,11 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   const double interval = widest_interval(hs);
   if (closed_switch) {
     const bool one = switches.size() == 1;
-    checks.push_back(make_check("switch.collocation", one && std::abs(switches[0] - *closed_switch) <= interval,
+    checks.push_back(judged_check("switch.collocation", one && std::abs(switches[0] - *closed_switch) <= interval,
                                 one ? switches[0] - *closed_switch : nan, interval, "one Hermite–Simpson interval",
                                 std::to_string(switches.size()) + " switch(es) of u"));
   } else {
-    checks.push_back(make_check("switch.collocation", switches.empty(), static_cast<double>(switches.size()), 0.0,
+    checks.push_back(judged_check("switch.collocation", switches.empty(), static_cast<double>(switches.size()), 0.0,
                                 "the closed form has one arc: no switch", std::to_string(switches.size()) +
                                 " switch(es) of u"));
   }
@@ -370,9 +360,9 @@ void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
   const double t0 = time_to_go(Eigen::Vector2d(0.0, 0.0), o.bounds);
   const std::string where = text("%.0f states: the %.0f x %.0f grid", points, o.hjb_grid, o.hjb_grid) +
                             text(", %.0f seeded states and 80 beside the switching curve", o.coverage_samples);
-  checks.push_back(make_check("hjb.closed_form", worst_closed <= 1e-9 && t0 == 0.0, worst_closed, 1e-9, source,
+  checks.push_back(judged_check("hjb.closed_form", worst_closed <= 1e-9 && t0 == 0.0, worst_closed, 1e-9, source,
                               where + " (off the curve); T(0) = " + format_value(t0)));
-  checks.push_back(make_check("hjb.law_attains_minimum", worst_law <= 1e-9, worst_law, 1e-9,
+  checks.push_back(judged_check("hjb.law_attains_minimum", worst_law <= 1e-9, worst_law, 1e-9,
                               "1 + grad T · f(x, law(x)) must vanish wherever T is differentiable",
                               !failure.empty() ? failure
                               : worst_law > 1e-9
@@ -390,7 +380,7 @@ void add_claimed_value_checks(const VerificationOptions& o, std::vector<Check>& 
   const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
   Eigen::VectorXd gradient(2);
   const std::optional<double> at_target = o.law.time_to_go(Eigen::Vector2d::Zero(), gradient);
-  checks.push_back(make_check(names[0], at_target && std::abs(*at_target) <= 1e-9, at_target ? *at_target : nan, 1e-9,
+  checks.push_back(judged_check(names[0], at_target && std::abs(*at_target) <= 1e-9, at_target ? *at_target : nan, 1e-9,
                               "V(target) = 0; rounding", at_target ? "" : "the claimed V is not defined at the target"));
   double worst_hjb = 0.0, worst_law = 0.0, worst_value = 0.0;
   int points = 0, undefined = 0;
@@ -413,13 +403,13 @@ void add_claimed_value_checks(const VerificationOptions& o, std::vector<Check>& 
                             std::to_string(undefined) + " where it is not)";
   if (points == 0) {
     for (std::size_t k = 1; k < std::size(names); ++k)
-      checks.push_back(unverified(names[k], 1e-9, "", "the claimed V is defined at none of the HJB states"));
+      checks.push_back(unverified_check(names[k], 1e-9, "", "the claimed V is defined at none of the HJB states"));
     return;
   }
   const std::string source = "as hjb.closed_form: rounding of a gradient that grows like |sigma|^(-1/2) near the curve";
-  checks.push_back(make_check(names[1], worst_hjb <= 1e-9, worst_hjb, 1e-9, source, where));
-  checks.push_back(make_check(names[2], worst_law <= 1e-9, worst_law, 1e-9, source, failure.empty() ? where : failure));
-  checks.push_back(make_check(names[3], worst_value <= 1e-9, worst_value, 1e-9,
+  checks.push_back(judged_check(names[1], worst_hjb <= 1e-9, worst_hjb, 1e-9, source, where));
+  checks.push_back(judged_check(names[2], worst_law <= 1e-9, worst_law, 1e-9, source, failure.empty() ? where : failure));
+  checks.push_back(judged_check(names[3], worst_value <= 1e-9, worst_value, 1e-9,
                               "|V − T| / max(1, T) against the closed form; rounding", where));
 }
 
@@ -446,29 +436,13 @@ void add_coverage_checks(const VerificationOptions& o, std::vector<Check>& check
                             : run.failure.empty() ? "never arrives within 3T + 1 s" : run.failure);
     }
   }
-  checks.push_back(make_check("coverage.closed_loop", worst <= tolerance, worst, tolerance,
+  checks.push_back(judged_check("coverage.closed_loop", worst <= tolerance, worst, tolerance,
                               "as time.closed_loop_double_integrator, from each state",
                               std::to_string(o.coverage_samples) + " states from seed " + std::to_string(o.seed) +
                                   " uniform over [-4, 4] x [-3, 3]; " + detail));
 }
 
-nlohmann::json check_json(const Check& c) {
-  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return {{"name", c.name},         {"status", to_string(c.status)},
-          {"value", number(c.value)}, {"tolerance", number(c.tolerance)},
-          {"tolerance_source", c.tolerance_source}, {"detail", c.detail}};
-}
-
 }  // namespace
-
-std::string to_string(CheckStatus status) {
-  switch (status) {
-    case CheckStatus::Pass: return "pass";
-    case CheckStatus::Fail: return "fail";
-    case CheckStatus::Unverified: return "unverified";
-  }
-  return "unverified";
-}
 
 namespace {
 
@@ -496,7 +470,7 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
   const SampledRun run = sampled_double_integrator(*law, x0, o.bounds, h, 3.0 * T + 1.0);
   const double tol_di = (2.0 + ratio) * h;
-  checks.push_back(make_check("time.closed_loop_double_integrator", run.arrival && std::abs(*run.arrival - T) <= tol_di,
+  checks.push_back(judged_check("time.closed_loop_double_integrator", run.arrival && std::abs(*run.arrival - T) <= tol_di,
                               run.arrival ? *run.arrival - T : nan, tol_di,
                               "sampling every h switches up to h late and rests within (1 + max/min)h of the curve's end",
                               run.arrival           ? text("arrives at %.6f s", *run.arrival)
@@ -506,7 +480,7 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   // switch count says nothing there; the arrival check above still applies.)
   if (closed_switch) {
     const bool one_switch = run.switches.size() == 1;
-    checks.push_back(make_check("switch.closed_loop_double_integrator",
+    checks.push_back(judged_check("switch.closed_loop_double_integrator",
                                 one_switch && std::abs(run.switches[0] - ts) <= 2.0 * h,
                                 one_switch ? run.switches[0] - ts : nan, 2.0 * h, "two sample steps",
                                 std::to_string(run.switches.size()) + " switch(es) before arrival"));
@@ -518,15 +492,15 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
       "SLSQP to 1e-12 on the arc durations; RK4 shooting is exact on the quadratic arcs; 1e-8 leaves room for the "
       "1e-10 final-state tolerance";
   if (!st.converged) {
-    checks.push_back(unverified("independent.nlopt_time", 1e-8, source, st.status));
-    checks.push_back(unverified("independent.nlopt_switch", 1e-8, source, st.status));
+    checks.push_back(unverified_check("independent.nlopt_time", 1e-8, source, st.status));
+    checks.push_back(unverified_check("independent.nlopt_switch", 1e-8, source, st.status));
   } else {
-    checks.push_back(make_check("independent.nlopt_time", std::abs(st.final_time - T) <= 1e-8, st.final_time - T, 1e-8,
+    checks.push_back(judged_check("independent.nlopt_time", std::abs(st.final_time - T) <= 1e-8, st.final_time - T, 1e-8,
                                 source, text("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
     // With one arc the parameterization's switch sits at either end of [0, tf].
     const double s = st.switch_times[0];
     const double off = closed_switch ? s - ts : std::min(std::abs(s), std::abs(s - st.final_time));
-    checks.push_back(make_check("independent.nlopt_switch", std::abs(off) <= 1e-8, off, 1e-8, source,
+    checks.push_back(judged_check("independent.nlopt_switch", std::abs(off) <= 1e-8, off, 1e-8, source,
                                 text("switch at %.12f", s) + (closed_switch ? "" : " (one arc: 0 or tf)")));
   }
 
@@ -589,7 +563,7 @@ VerificationReport verify(const VerificationOptions& o) {
     // The band |ė| ≤ velocity tolerance is entered that tolerance / |u| early on the last arc,
     // u the bound it brakes with (1 ms at |v| = 1; 2 ms braking at 0.5), plus a few samples.
     const double tol_arm = sim.tolerance.velocity / std::abs(plan.second_control) + 5.0 * o.arm_sample_period;
-    checks.push_back(make_check(
+    checks.push_back(judged_check(
         "time.closed_loop_arm", joint.arrival_time && std::abs(*joint.arrival_time - T) <= tol_arm,
         joint.arrival_time ? *joint.arrival_time - T : nan, tol_arm,
         "the arrival band is entered velocity_tolerance/|u| early on the last arc (1 ms at |v| = 1), plus a "
@@ -598,7 +572,7 @@ VerificationReport verify(const VerificationOptions& o) {
         : arm_failure.empty() ? "never arrives within the horizon"
                               : arm_failure));
     const bool arm_one = joint.switch_times.size() == 1;
-    checks.push_back(make_check("switch.closed_loop_arm",
+    checks.push_back(judged_check("switch.closed_loop_arm",
                                 arm_one && std::abs(joint.switch_times[0] - ts) <= 2.0 * o.arm_sample_period,
                                 arm_one ? joint.switch_times[0] - ts : nan, 2.0 * o.arm_sample_period,
                                 "two sample periods", std::to_string(joint.switch_times.size()) + " switch(es)"));
@@ -615,11 +589,11 @@ VerificationReport verify(const VerificationOptions& o) {
     const SolveResult ar = solve_with_ipopt(Transcription(
         arm_problem, aligned_mesh(CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, state.switch_fraction)));
     if (ar.converged()) {
-      checks.push_back(make_check("arm.collocation", std::abs(ar.final_time - T) <= 1e-5, ar.final_time - T, 1e-5,
+      checks.push_back(judged_check("arm.collocation", std::abs(ar.final_time - T) <= 1e-5, ar.final_time - T, 1e-5,
                                   "Hermite–Simpson with the switch on a node, as for the double integrator",
                                   text("tf = %.10f", ar.final_time)));
     } else {
-      checks.push_back(unverified("arm.collocation", 1e-5, "", ar.solver_status));
+      checks.push_back(unverified_check("arm.collocation", 1e-5, "", ar.solver_status));
     }
     report.joints.push_back(std::move(jv));
   }
@@ -635,7 +609,7 @@ VerificationReport verify(const VerificationOptions& o) {
     const auto& j1 = arm.joints[0];
     const auto& j2 = arm.joints[1];
     if (!j1.arrival_time || !j2.arrival_time) {
-      report.shared_checks.push_back(unverified("torque_budget", 1.0, "", "the law does not bring both joints to rest"));
+      report.shared_checks.push_back(unverified_check("torque_budget", 1.0, "", "the law does not bring both joints to rest"));
     } else {
       Eigen::Vector2d peak = Eigen::Vector2d::Zero();
       for (const ArmSample& s : arm.samples) peak = peak.cwiseMax(s.tau.cwiseAbs());
@@ -645,10 +619,10 @@ VerificationReport verify(const VerificationOptions& o) {
       const Transcription t(arm_torque_problem(c, peak), MeshOptions{CollocationMethod::Trapezoidal, 200, {}});
       const MultiStartResult m = solve_multistart(t, {0.25 * law_time, 0.5 * law_time, law_time});
       if (m.best < 0) {
-        report.shared_checks.push_back(unverified("torque_budget", 1.0, "", m.result().solver_status));
+        report.shared_checks.push_back(unverified_check("torque_budget", 1.0, "", m.result().solver_status));
       } else {
         const double ratio_t = m.result().final_time / law_time;
-        report.shared_checks.push_back(make_check(
+        report.shared_checks.push_back(judged_check(
             "torque_budget", ratio_t <= 1.0 + 1e-3, ratio_t, 1.0 + 1e-3,
             "the law's own motion meets these torque bounds, so their minimum time cannot be longer (1e-3 for the "
             "trapezoidal overestimate at N = 200)",
@@ -664,24 +638,15 @@ VerificationReport verify(const VerificationOptions& o) {
   return report;
 }
 
-CheckStatus verdict_of(const std::vector<Check>& checks) {
-  CheckStatus v = CheckStatus::Pass;
-  for (const Check& c : checks) {
-    if (c.status == CheckStatus::Fail) return CheckStatus::Fail;
-    if (c.status == CheckStatus::Unverified) v = CheckStatus::Unverified;
-  }
-  return v;
-}
-
 nlohmann::json to_json(const VerificationReport& r) {
   nlohmann::json checks = nlohmann::json::array();
   for (const auto& j : r.joints)
     for (const Check& c : j.checks) {
-      nlohmann::json item = check_json(c);
+      nlohmann::json item = to_json(c);
       item["joint"] = j.joint;
       checks.push_back(item);
     }
-  for (const Check& c : r.shared_checks) checks.push_back(check_json(c));
+  for (const Check& c : r.shared_checks) checks.push_back(to_json(c));
   nlohmann::json joints = nlohmann::json::array();
   for (const auto& j : r.joints)
     joints.push_back({{"joint", j.joint},

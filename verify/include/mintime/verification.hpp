@@ -9,26 +9,11 @@
 #include <vector>
 
 #include "mintime/arm_problems.hpp"
+#include "mintime/check.hpp"
 #include "mintime/control_law.hpp"
 #include "mintime/double_integrator.hpp"
 
 namespace mintime {
-
-/// pass, fail, or unverified (a solver did not converge, so the check could not be made).
-enum class CheckStatus { Pass, Fail, Unverified };
-
-/// "pass", "fail", "unverified".
-std::string to_string(CheckStatus status);
-
-/// One optimality condition checked: the measured figure, its tolerance and where that comes from.
-struct Check {
-  std::string name;
-  CheckStatus status;
-  double value;          ///< NaN when it could not be measured
-  double tolerance;
-  std::string tolerance_source;
-  std::string detail;
-};
 
 /// What to verify. Defaults: the paper's case, law (22), |v| ≤ 1.
 struct VerificationOptions {
@@ -67,9 +52,6 @@ struct VerificationReport {
   std::vector<Check> shared_checks;  ///< not tied to one joint: HJB over the phase plane, torque budget
   CheckStatus verdict;
 };
-
-/// fail if any check failed, else unverified if any was, else pass.
-CheckStatus verdict_of(const std::vector<Check>& checks);
 
 /// The double-integrator checks of one initial state x0 (closed loop, collocation, costates, the
 /// independent method): what a sweep repeats over the phase plane.

@@ -1,0 +1,48 @@
+#pragma once
+// One optimality condition checked: its record, its verdict and its one JSON form, shared by
+// `mintime verify`, the general verifier, the sweep's worker results and `mintime merge`.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace mintime {
+
+/// pass, fail, or unverified (a solver did not converge, so the check could not be made).
+enum class CheckStatus { Pass, Fail, Unverified };
+
+/// "pass", "fail", "unverified".
+std::string to_string(CheckStatus status);
+
+/// The inverse of to_string; anything else is Unverified (a record that cannot be trusted).
+CheckStatus parse_check_status(const std::string& text);
+
+/// The measured figure, its tolerance and where that comes from.
+struct Check {
+  std::string name;
+  CheckStatus status;
+  double value;          ///< NaN when it could not be measured
+  double tolerance;
+  std::string tolerance_source;
+  std::string detail;
+};
+
+/// Pass when `ok`, else Fail.
+Check judged_check(std::string name, bool ok, double value, double tolerance, std::string source,
+                   std::string detail = "");
+
+/// Unverified, with no value: why it could not be made goes in `detail`.
+Check unverified_check(std::string name, double tolerance, std::string source, std::string detail);
+
+/// fail if any check failed, else unverified if any was, else pass (also for no checks: callers
+/// that can have none decide what nothing verified means).
+CheckStatus verdict_of(const std::vector<Check>& checks);
+
+/// {name, status, value, tolerance, tolerance_source, detail}; a NaN is null and ±∞ is the
+/// string "inf" / "-inf", so that check_from_json gives the record back exactly.
+nlohmann::json to_json(const Check& check);
+
+/// The record to_json wrote; throws InvalidInput (field `check`) for anything else.
+Check check_from_json(const nlohmann::json& json);
+
+}  // namespace mintime

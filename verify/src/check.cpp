@@ -1,0 +1,79 @@
+#include "mintime/check.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "mintime/error.hpp"
+
+namespace mintime {
+
+std::string to_string(CheckStatus status) {
+  switch (status) {
+    case CheckStatus::Pass: return "pass";
+    case CheckStatus::Fail: return "fail";
+    case CheckStatus::Unverified: return "unverified";
+  }
+  return "unverified";
+}
+
+CheckStatus parse_check_status(const std::string& text) {
+  if (text == "pass") return CheckStatus::Pass;
+  if (text == "fail") return CheckStatus::Fail;
+  return CheckStatus::Unverified;
+}
+
+Check judged_check(std::string name, bool ok, double value, double tolerance, std::string source,
+                   std::string detail) {
+  return {std::move(name), ok ? CheckStatus::Pass : CheckStatus::Fail, value, tolerance, std::move(source),
+          std::move(detail)};
+}
+
+Check unverified_check(std::string name, double tolerance, std::string source, std::string detail) {
+  return {std::move(name), CheckStatus::Unverified, std::numeric_limits<double>::quiet_NaN(), tolerance,
+          std::move(source), std::move(detail)};
+}
+
+CheckStatus verdict_of(const std::vector<Check>& checks) {
+  CheckStatus v = CheckStatus::Pass;
+  for (const Check& c : checks) {
+    if (c.status == CheckStatus::Fail) return CheckStatus::Fail;
+    if (c.status == CheckStatus::Unverified) v = CheckStatus::Unverified;
+  }
+  return v;
+}
+
+namespace {
+
+nlohmann::json number_json(double v) {
+  if (std::isnan(v)) return nullptr;
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+
+double json_number(const nlohmann::json& j) {
+  if (j.is_null()) return std::numeric_limits<double>::quiet_NaN();
+  if (j.is_number()) return j.get<double>();
+  if (j == "inf") return std::numeric_limits<double>::infinity();
+  if (j == "-inf") return -std::numeric_limits<double>::infinity();
+  throw InvalidInput("check", j.dump(), "is not a number, null, \"inf\" or \"-inf\"");
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Check& c) {
+  return {{"name", c.name},
+          {"status", to_string(c.status)},
+          {"value", number_json(c.value)},
+          {"tolerance", number_json(c.tolerance)},
+          {"tolerance_source", c.tolerance_source},
+          {"detail", c.detail}};
+}
+
+Check check_from_json(const nlohmann::json& j) {
+  for (const char* key : {"name", "status", "value", "tolerance", "tolerance_source", "detail"})
+    if (!j.is_object() || !j.contains(key)) throw InvalidInput("check", j.dump(), std::string("has no ") + key);
+  return {j["name"].get<std::string>(), parse_check_status(j["status"].get<std::string>()), json_number(j["value"]),
+          json_number(j["tolerance"]), j["tolerance_source"].get<std::string>(), j["detail"].get<std::string>()};
+}
+
+}  // namespace mintime
