@@ -14,11 +14,19 @@ mintime_add_library(mintime_verify verify
   src/law_library.cpp
   src/refinement_report.cpp
   src/check.cpp
-  src/verification.cpp)
+  src/verification.cpp
+  src/closed_loop.cpp
+  src/optimum_search.cpp
+  src/problem_verification.cpp
+  src/closed_loop_checks.cpp
+  src/optimum_checks.cpp
+  src/claimed_value_checks.cpp
+  src/coverage_checks.cpp
+  src/torque_feasible_law.cpp)
 target_link_libraries(mintime_verify
   PUBLIC mintime::core mintime::solvers nlohmann_json::nlohmann_json
   PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(mintime_verify PRIVATE MINTIME_VERSION="${PROJECT_VERSION}")
 
-add_executable(mintime app/main.cpp app/arm_options.cpp app/progress_bar.cpp app/sweep_output.cpp app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp app/verification_laws.cpp)
+add_executable(mintime app/main.cpp app/arm_options.cpp app/progress_bar.cpp app/sweep_output.cpp app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp app/verification_laws.cpp app/verify_problem_command.cpp)
 target_link_libraries(mintime PRIVATE mintime::verify CLI11::CLI11 mintime_warnings)

@@ -14,28 +14,12 @@
 #include "progress_bar.hpp"
 #include "sweep_output.hpp"
 #include "verification_laws.hpp"
+#include "verify_arguments.hpp"
 
 namespace mintime::cli {
 namespace {
 
-struct VerifyArguments {
-  std::string law = "switching-curve";
-  std::string law_library;
-  ArmArguments arm;
-  std::string coriolis = "euler-lagrange";
-  VerificationOptions options;
-  std::string meshes = "50,100,200,400";
-  bool no_torque_budget = false;
-  bool json = false;
-  std::string report;
-  // --sweep
-  bool sweep = false;
-  SweepGrid grid;
-  std::string shard = "1/1";
-  std::string output = "sweep";
-  unsigned workers = 0;
-  bool no_plot = false;
-};
+}  // namespace
 
 std::vector<int> parse_meshes(const std::string& text) {
   std::vector<int> meshes;
@@ -53,6 +37,8 @@ std::vector<int> parse_meshes(const std::string& text) {
   return meshes;
 }
 
+namespace {
+
 int run_sweep_command(const VerifyArguments& a) {
   SweepOptions s{a.options, a.grid, parse_shard(a.shard), a.workers};
   const SweepGrid& g = s.grid;
@@ -69,7 +55,8 @@ int run_sweep_command(const VerifyArguments& a) {
   return status;
 }
 
-int run_verify(VerifyArguments a) {
+int run_verify(VerifyArguments a, const CLI::App& cmd) {
+  if (a.problem != "paper") return run_problem_verify(a, cmd);
   const ArmCaseValues values = to_values(a.arm);
   VerificationOptions& o = a.options;
   o.arm_case.arm = values.arm;
@@ -170,7 +157,8 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
   swept(cmd->add_option("--output", a.output, "directory for sweep.csv and the heat maps"));
   swept(cmd->add_option("--workers", a.workers, "worker processes (0: one per core)"));
   cmd->add_flag("--no-plot", a.no_plot, "with --sweep: do not draw the heat maps")->needs(sweep)->group(sweep_group);
-  cmd->callback([&run, arguments] { run = [arguments] { return run_verify(*arguments); }; });
+  add_problem_verify_options(*cmd, a);
+  cmd->callback([&run, arguments, cmd] { run = [arguments, cmd] { return run_verify(*arguments, *cmd); }; });
 }
 
 }  // namespace mintime::cli

@@ -1,7 +1,9 @@
 #include "mintime/check.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <sstream>
 
 #include "mintime/error.hpp"
 
@@ -74,6 +76,25 @@ Check check_from_json(const nlohmann::json& j) {
     if (!j.is_object() || !j.contains(key)) throw InvalidInput("check", j.dump(), std::string("has no ") + key);
   return {j["name"].get<std::string>(), parse_check_status(j["status"].get<std::string>()), json_number(j["value"]),
           json_number(j["tolerance"]), j["tolerance_source"].get<std::string>(), j["detail"].get<std::string>()};
+}
+
+std::string markdown_table(const std::vector<Check>& checks) {
+  const auto cell = [](const std::string& text) {
+    std::string escaped;
+    for (const char c : text) escaped += c == '|' ? std::string("\\|") : std::string(1, c);
+    return escaped;
+  };
+  const auto number = [](double v) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return std::isfinite(v) ? std::string(buffer) : std::string("-");
+  };
+  std::ostringstream out;
+  out << "| check | status | value | tolerance | tolerance from | detail |\n|---|---|---|---|---|---|\n";
+  for (const Check& c : checks)
+    out << "| `" << c.name << "` | " << to_string(c.status) << " | " << number(c.value) << " | " << number(c.tolerance)
+        << " | " << cell(c.tolerance_source) << " | " << cell(c.detail) << " |\n";
+  return out.str();
 }
 
 }  // namespace mintime

@@ -697,15 +697,6 @@ std::string format_table(const VerificationReport& r) {
 std::string markdown_report(const VerificationReport& r) {
   const VerificationOptions& o = r.options;
   std::ostringstream out;
-  const auto cell = [](std::string text) {
-    std::string escaped;
-    for (const char c : text) {
-      if (c == '|') escaped += "\\|";
-      else escaped += c;
-    }
-    return escaped;
-  };
-  const auto number = [](double v, const char* format) { return std::isfinite(v) ? text(format, v) : std::string("-"); };
   out << "# mintime verify: " << to_string(r.verdict) << "\n\n";
   out << "Law under test: `" << o.law.name << "`. Arm m1 = " << o.arm_case.arm.m1 << " kg, m2 = " << o.arm_case.arm.m2
       << " kg, l1 = " << o.arm_case.arm.l1 << " m, l2 = " << o.arm_case.arm.l2 << " m, g = " << o.arm_case.arm.g
@@ -713,11 +704,7 @@ std::string markdown_report(const VerificationReport& r) {
       << "] rad/s². mintime " << mintime_version() << ", Eigen " << eigen_version() << ", " << compiler_version()
       << ". Random draws from seed " << o.seed << ".\n\n";
   const auto table = [&](const std::string& heading, const std::vector<Check>& checks) {
-    out << "## " << heading << "\n\n| check | status | value | tolerance | tolerance from | detail |\n|---|---|---|---|---|---|\n";
-    for (const Check& c : checks)
-      out << "| `" << c.name << "` | " << to_string(c.status) << " | " << number(c.value, "%.6g") << " | "
-          << number(c.tolerance, "%.6g") << " | " << cell(c.tolerance_source) << " | " << cell(c.detail) << " |\n";
-    out << "\n";
+    out << "## " << heading << "\n\n" << markdown_table(checks) << "\n";
   };
   for (const auto& j : r.joints)
     table(text("Joint %.0f: e0 = %.6f rad, closed form T = %.6f s", j.joint, j.initial_state(0), j.closed_form_time) +

@@ -45,4 +45,7 @@ nlohmann::json to_json(const Check& check);
 /// The record to_json wrote; throws InvalidInput (field `check`) for anything else.
 Check check_from_json(const nlohmann::json& json);
 
+/// A Markdown table, one row per check: name, status, value, tolerance, its source, detail.
+std::string markdown_table(const std::vector<Check>& checks);
+
 }  // namespace mintime

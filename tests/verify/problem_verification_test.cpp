@@ -1,0 +1,186 @@
+// The general verifier on problems built by factories: the paper's law on each joint's double
+// integrator passes (and agrees with the paper-case verifier's values), wrong laws fail by named
+// checks, the torque-limited arm's feedback-linearized law fails its gap while the optimum's
+// Pontryagin conditions pass, and bad input is refused by name.
+
+#include "mintime/problem_verification.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/error.hpp"
+#include "mintime/joint_laws.hpp"
+#include "mintime/torque_feasible_law.hpp"
+#include "mintime/verification.hpp"
+
+namespace mintime {
+namespace {
+
+// The double integrator from x0 to the origin, |u| ≤ 1, its final-time guess the closed form.
+Problem double_integrator_from(const Eigen::Vector2d& x0, const ControlBounds& bounds = {}) {
+  DoubleIntegratorProblemOptions o;
+  o.start = x0;
+  o.bounds = bounds;
+  o.final_time_guess = std::max(1e-3, time_to_go(x0, bounds));
+  return double_integrator_problem(o);
+}
+
+ProblemVerificationOptions with_box() {
+  ProblemVerificationOptions o;
+  o.sample_lower = Eigen::Vector2d(-4.0, -3.0);
+  o.sample_upper = Eigen::Vector2d(4.0, 3.0);
+  return o;
+}
+
+std::map<std::string, Check> by_name(const ProblemVerification& r) {
+  std::map<std::string, Check> m;
+  for (const Check& c : r.checks) m.emplace(c.name, c);
+  return m;
+}
+
+const Eigen::Vector2d paper_joint1(-5.0 * M_PI / 6.0, 0.0), paper_joint2(M_PI, 0.0);
+
+TEST(ProblemVerification, PaperLawPassesOnEachJointsDoubleIntegrator) {
+  for (const Eigen::Vector2d& x0 : {paper_joint1, paper_joint2}) {
+    LawUnderTest law = joint_law_under_test("switching-curve", make_switching_curve_law({}));
+    law.time_to_go = claimed_time_to_go<2>([](const auto& x) { return time_to_go(x, ControlBounds{}); });
+    const ProblemVerification r = verify_problem(double_integrator_from(x0), law, with_box());
+    EXPECT_EQ(r.verdict, CheckStatus::Pass) << format_table(r);
+    const auto checks = by_name(r);
+    for (const char* name : {"closed_loop.arrives", "closed_loop.control_bounds", "optimum.refined",
+                             "optimum.hermite_simpson_agrees", "optimum.trapezoidal_agrees", "gap.arrival",
+                             "pontryagin.hamiltonian_zero", "pontryagin.minimum_condition", "pontryagin.switch_zero",
+                             "pontryagin.switch_regular", "hjb.claimed_value_at_target", "hjb.claimed_value",
+                             "hjb.law_attains_claimed_minimum", "hjb.claimed_value_is_time_to_go",
+                             "coverage.closed_loop"})
+      EXPECT_TRUE(checks.count(name) && checks.at(name).status == CheckStatus::Pass) << name;
+    // The closed form T = 2√|e0| (2√(5π/6) = 3.23604 s, 2√π = 3.54491 s), to the refinement's 1e-10.
+    EXPECT_NEAR(r.optimum_time, 2.0 * std::sqrt(std::abs(x0(0))), 1e-10);
+  }
+}
+
+// The same law and states through the paper-case verifier (verify_state): its closed-form,
+// refined and closed-loop figures and the general path's agree to their tolerances.
+TEST(ProblemVerification, AgreesWithThePaperCaseVerifier) {
+  VerificationOptions paper;
+  paper.closed_loop_step = 1e-4;
+  ProblemVerificationOptions o;
+  o.closed_loop.sample_period = 1e-4;
+  for (const Eigen::Vector2d& x0 : {paper_joint1, paper_joint2}) {
+    std::map<std::string, Check> old;
+    for (const Check& c : verify_state(x0, paper)) old.emplace(c.name, c);
+    const ProblemVerification r = verify_problem(double_integrator_from(x0), paper.law, o);
+    const auto now = by_name(r);
+    const double T = time_to_go(x0, ControlBounds{});
+    // refined.time is tf − T on the paper path; optimum.refined is tf itself here.
+    EXPECT_EQ(old.at("refined.time").status, CheckStatus::Pass);
+    EXPECT_NEAR(now.at("optimum.refined").value - T, old.at("refined.time").value, 2e-10);
+    for (const char* name : {"hamiltonian_zero", "minimum_condition", "switch_zero", "switch_regular"}) {
+      EXPECT_EQ(old.at(std::string("refined.") + name).status, now.at(std::string("pontryagin.") + name).status);
+      EXPECT_NEAR(old.at(std::string("refined.") + name).value, now.at(std::string("pontryagin.") + name).value, 1e-8);
+    }
+    // Both sample the law every 1e-4 s: arrivals within a sample of each other and of T (the
+    // general band is entered up to 2 samples early, the paper path's at T within (2 + 1)h).
+    EXPECT_EQ(old.at("time.closed_loop_double_integrator").status, CheckStatus::Pass);
+    ASSERT_TRUE(r.law_arrival.has_value());
+    EXPECT_NEAR(*r.law_arrival, T + old.at("time.closed_loop_double_integrator").value, 5e-4);
+    EXPECT_EQ(now.at("gap.arrival").status, CheckStatus::Pass);
+  }
+}
+
+// Wrong laws at default options, each by a named check: switching curves for bounds 3 % off
+// either way (the gap: about 20 ms late from the paper's joint 1, tolerance 3 ms), a sign error
+// (never arrives), a saturated PD (far too slow).
+TEST(ProblemVerification, WrongLawsFailByNamedChecks) {
+  const struct {
+    LawUnderTest law;
+    const char* check;
+  } cases[] = {
+      {joint_law_under_test("curve-3%-early", make_scaled_curve_law({}, 1.03)), "gap.arrival"},
+      {joint_law_under_test("curve-3%-late", make_scaled_curve_law({}, 0.97)), "gap.arrival"},
+      {joint_law_under_test("sign-error", make_sign_error_law({})), "closed_loop.arrives"},
+      {joint_law_under_test("saturated-pd", make_saturated_pd_law({}, 1.0, 2.0)), "gap.arrival"},
+  };
+  for (const auto& c : cases) {
+    const ProblemVerification r = verify_problem(double_integrator_from(paper_joint1), c.law, with_box());
+    EXPECT_EQ(r.verdict, CheckStatus::Fail) << c.law.name;
+    EXPECT_EQ(by_name(r).at(c.check).status, CheckStatus::Fail) << c.law.name << "\n" << format_table(r);
+    EXPECT_EQ(by_name(r).at("coverage.closed_loop").status, CheckStatus::Fail) << c.law.name;
+    // The optimum's own conditions hold whatever the law: they are about the problem.
+    EXPECT_EQ(by_name(r).at("pontryagin.minimum_condition").status, CheckStatus::Pass) << c.law.name;
+  }
+}
+
+// A law whose output leaves the control box fails closed_loop.control_bounds, although the
+// clamped control it is run with is the optimal one.
+TEST(ProblemVerification, ALawOutsideTheBoxFails) {
+  const JointLaw optimal = make_switching_curve_law({});
+  const LawUnderTest law =
+      joint_law_under_test("twice-the-bound", [optimal](const Eigen::Vector2d& e) { return 2.0 * optimal(e); });
+  const ProblemVerification r = verify_problem(double_integrator_from(paper_joint1), law);
+  EXPECT_EQ(by_name(r).at("closed_loop.control_bounds").status, CheckStatus::Fail);
+  EXPECT_NEAR(by_name(r).at("closed_loop.control_bounds").value, 1.0, 1e-12);
+  EXPECT_EQ(by_name(r).at("gap.arrival").status, CheckStatus::Pass);
+}
+
+// The torque-limited arm (no closed form): the paper's law with |v| scaled until its torques fit
+// is far from the true optimum, which the refinement certifies.
+TEST(ProblemVerification, TorqueLimitedArmLawFailsItsGapAgainstACertifiedOptimum) {
+  ArmCase arm;
+  const Eigen::Vector2d limit(30.0, 30.0);
+  const TorqueFeasibleLaw fitted = torque_feasible_law(
+      arm, limit, [](const ControlBounds& b) { return joint_law_under_test("switching-curve", make_switching_curve_law(b)); },
+      1e-3);
+  EXPECT_LE(fitted.peak_torque.maxCoeff(), 0.99 * 30.0);
+  arm.final_time_guess = 2.0;
+  const ProblemVerification r = verify_problem(arm_torque_problem(arm, limit), fitted.law);
+  const auto checks = by_name(r);
+  EXPECT_EQ(r.verdict, CheckStatus::Fail);
+  EXPECT_EQ(checks.at("gap.arrival").status, CheckStatus::Fail);
+  EXPECT_EQ(checks.at("closed_loop.control_bounds").status, CheckStatus::Pass);
+  for (const char* name : {"optimum.refined", "optimum.hermite_simpson_agrees", "optimum.trapezoidal_agrees",
+                           "pontryagin.hamiltonian_zero", "pontryagin.minimum_condition", "pontryagin.switch_zero",
+                           "pontryagin.switch_regular"})
+    EXPECT_EQ(checks.at(name).status, CheckStatus::Pass) << name << "\n" << format_table(r);
+  // The law's own closed form at |v| ≤ U is 2√(max|Δθ|/U) (joint 2's π); it enters the band, sized
+  // by the much faster optimum's rates, up to band(θ̇2)/U early, and a few samples late.
+  ASSERT_TRUE(r.law_arrival && r.optimum_arrival);
+  const double law_time = 2.0 * std::sqrt(M_PI / fitted.acceleration);
+  EXPECT_LE(*r.law_arrival, law_time + 3e-3);
+  EXPECT_GE(*r.law_arrival, law_time - r.arrival_band(3) / fitted.acceleration - 2e-3);
+  EXPECT_GT(*r.law_arrival, 2.0 * r.optimum_time);
+}
+
+TEST(ProblemVerification, RefusesBadInputByName) {
+  const LawUnderTest law = joint_law_under_test("switching-curve", make_switching_curve_law({}));
+  const auto field_of = [&](const Problem& p, const LawUnderTest& l, const ProblemVerificationOptions& o) {
+    try {
+      (void)verify_problem(p, l, o);
+    } catch (const InvalidInput& e) {
+      return e.field();
+    }
+    return std::string("none");
+  };
+  Problem free_start = double_integrator_from(paper_joint1);
+  free_start.bounds.initial[0] = BoundaryCondition::free();
+  EXPECT_EQ(field_of(free_start, law, {}), "problem.bounds.initial[0]");
+  ArmCase arm;
+  EXPECT_EQ(field_of(arm_torque_problem(arm, {30.0, 30.0}), law, {}), "law");  // n = 2 on a 4-state problem
+  EXPECT_EQ(field_of(double_integrator_from(Eigen::Vector2d::Zero()), law, {}), "x0");
+  ProblemVerificationOptions o;
+  o.closed_loop.sample_period = std::nan("");
+  EXPECT_EQ(field_of(double_integrator_from(paper_joint1), law, o), "closed_loop.sample_period");
+  o = with_box();
+  o.sample_upper(1) = -5.0;
+  EXPECT_EQ(field_of(double_integrator_from(paper_joint1), law, o), "sample_lower[1]");
+  o = {};
+  o.optimum.trapezoidal_meshes = {50, 120};
+  EXPECT_EQ(field_of(double_integrator_from(paper_joint1), law, o), "optimum.trapezoidal_meshes[1]");
+}
+
+}  // namespace
+}  // namespace mintime

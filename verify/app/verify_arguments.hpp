@@ -1,0 +1,52 @@
+#pragma once
+// The arguments of `mintime verify`, shared by the paper's case (verify_command.cpp) and the
+// general problems of --problem (verify_problem_command.cpp).
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "arm_options.hpp"
+#include "mintime/problem_verification.hpp"
+#include "mintime/sweep.hpp"
+#include "mintime/verification.hpp"
+
+namespace mintime::cli {
+
+/// Everything `mintime verify` accepts, as typed.
+struct VerifyArguments {
+  std::string law = "switching-curve";
+  std::string law_library;
+  ArmArguments arm;
+  std::string coriolis = "euler-lagrange";
+  VerificationOptions options;
+  std::string meshes = "50,100,200,400";
+  bool no_torque_budget = false;
+  bool json = false;
+  std::string report;
+  // --sweep
+  bool sweep = false;
+  SweepGrid grid;
+  std::string shard = "1/1";
+  std::string output = "sweep";
+  unsigned workers = 0;
+  bool no_plot = false;
+  // --problem other than the paper's case
+  std::string problem = "paper";
+  std::string x1 = "-5pi/6";
+  double x2 = 0.0;
+  double tau1_max = 30.0, tau2_max = 30.0;
+  ProblemVerificationOptions general;
+  std::string sample_lower, sample_upper;
+};
+
+/// The --meshes sequence: whole numbers, each twice the last; InvalidInput naming --meshes.
+std::vector<int> parse_meshes(const std::string& text);
+
+/// Adds --problem and the options only it uses to `verify`.
+void add_problem_verify_options(CLI::App& command, VerifyArguments& arguments);
+
+/// `mintime verify --problem NAME` for NAME other than "paper": the general verifier.
+int run_problem_verify(const VerifyArguments& arguments, const CLI::App& command);
+
+}  // namespace mintime::cli

@@ -1,0 +1,184 @@
+// `mintime verify --problem NAME`: the general verifier (problem_verification.hpp) on a built-in
+// problem other than the paper's case, with a built-in law or one loaded from a shared library.
+
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "mintime/angle_parse.hpp"
+#include "mintime/atomic_file.hpp"
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/error.hpp"
+#include "mintime/law_library.hpp"
+#include "mintime/torque_feasible_law.hpp"
+#include "mintime/version.hpp"
+#include "verification_laws.hpp"
+#include "verify_arguments.hpp"
+
+namespace mintime::cli {
+namespace {
+
+// "a,b,…" as numbers, each finite; InvalidInput naming `field`.
+Eigen::VectorXd parse_numbers(const std::string& field, const std::string& text) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) values.push_back(parse_angle(field, item));
+  if (values.empty() || (!text.empty() && text.back() == ','))
+    throw InvalidInput(field, "'" + text + "'", "must be numbers separated by commas");
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+// The problem, its law under test and the default box of the coverage sample.
+struct Case {
+  Problem problem;
+  LawUnderTest law;
+  Eigen::VectorXd sample_lower, sample_upper;
+  std::string law_note;  ///< how a built-in law was fitted to the problem
+};
+
+Case double_integrator_case(const VerifyArguments& a) {
+  DoubleIntegratorProblemOptions po;
+  po.start = {parse_angle("--x1", a.x1), a.x2};
+  require_finite("--x2", a.x2);
+  po.bounds = checked_bounds(a.options.bounds.lower, a.options.bounds.upper);
+  // tf of the closed form's scale: the multi-start's guesses are multiples of it.
+  po.final_time_guess = std::max(1e-3, time_to_go(po.start, po.bounds));
+  if (po.start.isZero(0.0)) throw InvalidInput("--x1", a.x1, "and --x2 = 0 are the target: nothing to verify");
+  Case c{double_integrator_problem(po), {}, Eigen::Vector2d(-4.0, -3.0), Eigen::Vector2d(4.0, 3.0), ""};
+  c.law = a.law_library.empty() ? verification_law(a.law, po.bounds)
+                                : LawLibrary::open(a.law_library, "--law-library")->law(2, 1);
+  return c;
+}
+
+Case arm_torque_case(const VerifyArguments& a) {
+  const ArmCaseValues values = to_values(a.arm);
+  ArmCase arm;
+  arm.arm = values.arm;
+  arm.start = values.start;
+  arm.target = values.target;
+  arm.coriolis = *parse_coriolis_model(a.coriolis);
+  require_positive("--tau1-max", a.tau1_max);
+  require_positive("--tau2-max", a.tau2_max);
+  const Eigen::Vector2d limit(a.tau1_max, a.tau2_max);
+  if ((arm.start - arm.target).isZero(0.0))
+    throw InvalidInput("--theta1-start", "the start", "is the target: nothing to verify");
+  // The multi-start's guesses are multiples of the double integrator's time at |v| <= 1.
+  arm.final_time_guess = 2.0 * std::sqrt((arm.start - arm.target).cwiseAbs().maxCoeff());
+  Case c{arm_torque_problem(arm, limit), {}, Eigen::VectorXd(4), Eigen::VectorXd(4), ""};
+  c.sample_lower << arm.target - Eigen::Vector2d::Constant(0.5), -0.5, -0.5;
+  c.sample_upper << arm.target + Eigen::Vector2d::Constant(0.5), 0.5, 0.5;
+  if (!a.law_library.empty()) {
+    c.law = LawLibrary::open(a.law_library, "--law-library")->law(4, 2);
+    return c;
+  }
+  // The joint law inside the feedback linearization, with the largest |v| bound U that keeps
+  // its own motion within the torque limits.
+  const TorqueFeasibleLaw fitted = torque_feasible_law(
+      arm, limit, [&](const ControlBounds& b) { return verification_law(a.law, b); },
+      a.general.closed_loop.sample_period);
+  c.law = fitted.law;
+  c.law.name = "feedback-linearized " + a.law;
+  char note[256];
+  std::snprintf(note, sizeof note, "|v| <= %.6f rad/s^2 keeps |tau| <= 0.99 tau_max (peak %.3f, %.3f N*m)",
+                fitted.acceleration, fitted.peak_torque(0), fitted.peak_torque(1));
+  c.law_note = note;
+  return c;
+}
+
+std::string markdown_report(const ProblemVerification& r, const std::string& law_note) {
+  std::ostringstream out;
+  out << "# mintime verify: " << to_string(r.verdict) << "\n\nProblem `" << r.problem_name << "`, law under test `"
+      << r.law_name << "`" << (law_note.empty() ? "" : " (" + law_note + ")") << ". Random draws from seed "
+      << r.options.seed << ". mintime " << mintime_version() << ", Eigen " << eigen_version() << ", "
+      << compiler_version() << ".\n\n```\n"
+      << format_table(r) << "```\n\n## Checks\n\n"
+      << markdown_table(r.checks);
+  return out.str();
+}
+
+}  // namespace
+
+void add_problem_verify_options(CLI::App& cmd, VerifyArguments& a) {
+  const std::string group = "Other problems (--problem)";
+  cmd.add_option("--problem", a.problem,
+                 "paper: the paper's case (joint double integrators, closed-loop arm, closed form); "
+                 "double-integrator or arm-torque: the general verifier against the numerical optimum")
+      ->check(CLI::IsMember({"paper", "double-integrator", "arm-torque"}))
+      ->capture_default_str()
+      ->group(group);
+  const auto add = [&](CLI::Option* o) { o->capture_default_str()->group(group); };
+  add(cmd.add_option("--x1", a.x1, "double-integrator: initial position e (pi forms accepted); target 0"));
+  add(cmd.add_option("--x2", a.x2, "double-integrator: initial velocity"));
+  add(cmd.add_option("--tau1-max", a.tau1_max, "arm-torque: |tau1| bound, N*m"));
+  add(cmd.add_option("--tau2-max", a.tau2_max, "arm-torque: |tau2| bound, N*m"));
+  add(cmd.add_option("--sample-period", a.general.closed_loop.sample_period,
+                     "the law's sample period Ts (zero-order hold), s"));
+  add(cmd.add_option("--substeps", a.general.closed_loop.substeps, "RK4 steps per sample period")
+          ->check(CLI::Range(1, 100000)));
+  add(cmd.add_option("--gap-tolerance", a.general.gap_tolerance,
+                     "largest passing T_law - T*, s; 0: derived, (switches + 1 + rho) Ts"));
+  add(cmd.add_option("--sample-lower", a.sample_lower,
+                     "lowest corner of the box of sampled initial states, comma-separated (default: per problem)"));
+  add(cmd.add_option("--sample-upper", a.sample_upper, "highest corner of that box"));
+  add(cmd.add_option("--hjb-samples", a.general.hjb_samples,
+                     "seeded states for the HJB checks of a claimed time-to-go")
+          ->check(CLI::Range(0, 1000000)));
+}
+
+int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd) {
+  for (const char* paper_only : {"--sweep", "--no-torque-budget", "--closed-loop-step", "--arm-sample-period",
+                                 "--hjb-grid", "--v-min", "--v-max"}) {
+    const bool allowed = a.problem == "double-integrator" && std::string(paper_only).rfind("--v-", 0) == 0;
+    if (cmd.count(paper_only) > 0 && !allowed)
+      throw InvalidInput(paper_only, "given", "does not apply to --problem " + a.problem);
+  }
+  const Case c = a.problem == "double-integrator" ? double_integrator_case(a) : arm_torque_case(a);
+  ProblemVerificationOptions o = a.general;
+  o.seed = a.options.seed;
+  if (cmd.count("--meshes") > 0) o.optimum.trapezoidal_meshes = parse_meshes(a.meshes);
+  if (cmd.count("--hs-intervals") > 0) {
+    if (a.options.hermite_simpson_intervals < 2 || a.options.hermite_simpson_intervals > 100000)
+      throw InvalidInput("--hs-intervals", std::to_string(a.options.hermite_simpson_intervals),
+                         "must be between 2 and 100000");
+    o.optimum.hermite_simpson_intervals = a.options.hermite_simpson_intervals;
+  }
+  if (cmd.count("--coverage-samples") > 0) o.coverage_samples = a.options.coverage_samples;
+  const int n = c.problem.state_count();
+  o.sample_lower = a.sample_lower.empty() ? c.sample_lower : parse_numbers("--sample-lower", a.sample_lower);
+  o.sample_upper = a.sample_upper.empty() ? c.sample_upper : parse_numbers("--sample-upper", a.sample_upper);
+  if (o.sample_lower.size() != n) throw InvalidInput("--sample-lower", a.sample_lower, "needs " + std::to_string(n) + " numbers");
+  if (o.sample_upper.size() != n) throw InvalidInput("--sample-upper", a.sample_upper, "needs " + std::to_string(n) + " numbers");
+  for (int i = 0; i < n; ++i)
+    if (!(o.sample_lower(i) < o.sample_upper(i)))
+      throw InvalidInput("--sample-lower", format_value(o.sample_lower(i)),
+                         "must be below --sample-upper in every component (component " + std::to_string(i + 1) + ")");
+  require_positive("--sample-period", o.closed_loop.sample_period);
+  require_finite("--gap-tolerance", o.gap_tolerance);
+  if (o.gap_tolerance < 0.0) throw InvalidInput("--gap-tolerance", format_value(o.gap_tolerance), "must not be negative");
+
+  const ProblemVerification report = verify_problem(c.problem, c.law, o);
+  if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report, c.law_note));
+  if (a.json) {
+    nlohmann::json j = to_json(report);
+    j["law_note"] = c.law_note;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    if (!c.law_note.empty()) std::cout << "law: " << c.law_note << "\n";
+    std::cout << format_table(report);
+  }
+  if (report.verdict == CheckStatus::Fail) {
+    std::cerr << "mintime: verification failed:";
+    for (const Check& k : report.checks)
+      if (k.status == CheckStatus::Fail) std::cerr << " " << k.name;
+    std::cerr << "\n";
+    return exit_check_failed;
+  }
+  if (report.verdict == CheckStatus::Unverified) {
+    std::cerr << "mintime: unverified: the optimum was not found and certified by both methods, or a check could "
+                 "not be made\n";
+    return exit_solver_failed;
+  }
+  return exit_ok;
+}
+
+}  // namespace mintime::cli

@@ -1,0 +1,67 @@
+#pragma once
+// A law in closed loop on any Problem's dynamics: u held over each sample period (zero-order
+// hold), classical RK4 substeps between samples, arrival when every fixed final condition is
+// met to within a band. What the general verifier measures a law's arrival time with.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mintime/bang_bang_trajectory.hpp"
+#include "mintime/control_law.hpp"
+#include "mintime/problem.hpp"
+#include "mintime/solve_result.hpp"
+
+namespace mintime {
+
+/// How the loop is closed and when it counts as arrived.
+struct ClosedLoopOptions {
+  double sample_period = 1e-3;  ///< Ts, s: the law is evaluated at k·Ts and held
+  int substeps = 4;             ///< RK4 steps per sample period
+  double horizon = 0.0;         ///< s; the run gives up after it (0: the caller picks one)
+  /// Per state component: arrived when |xᵢ − targetᵢ| ≤ bandᵢ for every fixed final condition (a
+  /// ranged one: within its range widened by bandᵢ). run_closed_loop needs n values; empty, the
+  /// general verifier derives it (derived_arrival_band).
+  Eigen::VectorXd arrival_band;
+};
+
+/// Throws InvalidInput naming the first bad field (prefix + name) for a problem with n states.
+void validate(const ClosedLoopOptions& options, int n, const std::string& prefix = "");
+
+/// What one run did.
+struct ClosedLoopRun {
+  std::optional<double> arrival;  ///< the first sample instant inside the band
+  /// Per control: the sample instants where it crossed the middle of its bounds' range (a
+  /// bang-bang control's switches).
+  std::vector<std::vector<double>> switch_times;
+  double bound_violation = 0.0;  ///< the largest distance of the law's output outside the box
+  Eigen::VectorXd peak_control;  ///< per control, max |uⱼ| before arrival
+  std::string failure;           ///< the LawFailure, or the non-finite state, that ended the run
+  long samples = 0;              ///< law evaluations
+};
+
+/// 2·Ts·max|ẋᵢ| over the points of `optimum` (floored at 1e-9): a sampled law switches up to a
+/// period late at up to the optimum's rates, which puts it that far off the optimal motion near
+/// the target, so a narrower band makes an optimal sampled law chatter about the target before it
+/// counts as arrived (docs/verification.md, "The arrival band").
+Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& optimum, double sample_period);
+
+/// Whether x meets `bounds`' final conditions to within `band`.
+bool in_arrival_band(const ProblemBounds& bounds, const Eigen::VectorXd& x, const Eigen::VectorXd& band);
+
+/// `law` (reset here) from x0 on problem's f; the law's output is clamped into the control box
+/// and how far it was outside is reported (a law that leaves the box fails a check, not the run).
+ClosedLoopRun run_closed_loop(const Problem& problem, ControlLaw& law, const Eigen::VectorXd& x0,
+                              const ClosedLoopOptions& options);
+
+/// The first sample instant k·Ts at which `trajectory` (integrated exactly, arc by arc) is inside
+/// the band: the optimum's arrival as the closed loop would see it.
+std::optional<double> band_entry_time(const Problem& problem, const BangBangTrajectory& trajectory,
+                                      const Eigen::VectorXd& band, double sample_period);
+
+/// The same for a collocation solution, its states interpolated linearly between points.
+std::optional<double> band_entry_time(const Problem& problem, const SolveResult& solution, const Eigen::VectorXd& band,
+                                      double sample_period);
+
+}  // namespace mintime

@@ -1,0 +1,177 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mintime/arc_integrator.hpp"
+#include "mintime/random.hpp"
+#include "problem_checks.hpp"
+
+namespace mintime::detail {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// f(x, u) through the problem's pointwise functions.
+class Rates {
+ public:
+  explicit Rates(const Problem& p)
+      : f_(*p.functions), n_(p.state_count()), z_(n_ + p.control_count()), c_(std::max(1, p.path_count())) {}
+  Eigen::VectorXd operator()(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+    z_ << x, u;
+    Eigen::VectorXd f(n_);
+    double cost = 0.0;
+    f_.values(z_.data(), f.data(), c_.data(), &cost);
+    return f;
+  }
+
+ private:
+  const PointFunctions& f_;
+  int n_;
+  Eigen::VectorXd z_, c_;
+};
+
+// The control box's points the minimum over u is taken on: every vertex and a 5-point grid per
+// control (exact for dynamics affine in u, where the minimum is at a vertex).
+std::vector<Eigen::VectorXd> box_points(const Problem& p) {
+  const int m = p.control_count();
+  std::vector<Eigen::VectorXd> points{Eigen::VectorXd(m)};
+  for (int j = 0; j < m; ++j) {
+    const Bound& b = p.bounds.controls[static_cast<std::size_t>(j)];
+    std::vector<Eigen::VectorXd> next;
+    for (const Eigen::VectorXd& q : points)
+      for (int k = 0; k <= 4; ++k) {
+        Eigen::VectorXd r = q;
+        r(j) = b.lower + (b.upper - b.lower) * k / 4.0;
+        next.push_back(r);
+      }
+    points = std::move(next);
+  }
+  return points;
+}
+
+// The states the HJB checks evaluate: the seeded sample of the box, the optimum's first arc,
+// and beside every switch of the optimum, on either side of its switching surface: x(ts − δ)
+// and the arc before the switch continued to ts + δ, for δ = 1e-3 and 1e-2 of tf.
+std::vector<Eigen::VectorXd> hjb_states(const Problem& p, const OptimumSearch& s, const ProblemVerificationOptions& o) {
+  std::vector<Eigen::VectorXd> states;
+  if (o.sample_lower.size() > 0) {
+    RandomEngine engine(o.seed ^ 0x484a42ULL);  // "HJB": a stream apart from the coverage sample
+    for (int k = 0; k < o.hjb_samples; ++k) {
+      Eigen::VectorXd x(o.sample_lower.size());
+      for (Eigen::Index i = 0; i < x.size(); ++i) x(i) = uniform(engine, o.sample_lower(i), o.sample_upper(i));
+      states.push_back(x);
+    }
+  }
+  if (s.refined.status != RefinementStatus::Refined) return states;
+  const BangBangTrajectory& t = s.refined.trajectory;
+  const ArcIntegrator integrator(*p.functions);
+  const double tf = t.final_time();
+  Eigen::VectorXd x = t.initial_state;
+  for (std::size_t k = 0; k < t.arcs.size(); ++k) {
+    const BangBangArc& arc = t.arcs[k];
+    const auto at = [&](double d) {
+      const int steps = std::max(1, static_cast<int>(std::ceil(arc.steps * d / std::max(arc.duration, 1e-300))));
+      return integrator.integrate(x, arc.control, d, steps, false).state;
+    };
+    if (k == 0)
+      for (int q = 1; q < 8; ++q) states.push_back(at(arc.duration * q / 8.0));
+    if (k + 1 < t.arcs.size())
+      for (const double delta : {1e-3 * tf, 1e-2 * tf}) {
+        if (delta < arc.duration) states.push_back(at(arc.duration - delta));
+        states.push_back(at(arc.duration + delta));
+      }
+    x = integrator.integrate(x, arc.control, arc.duration, arc.steps, false).state;
+  }
+  return states;
+}
+
+}  // namespace
+
+void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const OptimumSearch& s,
+                              const OptimumEstimate& optimum, const ProblemVerificationOptions& o,
+                              std::vector<Check>& checks) {
+  if (!law.time_to_go) return;
+  const int n = p.state_count(), m = p.control_count();
+  Eigen::VectorXd target(n), gradient(n);
+  for (int i = 0; i < n; ++i) {
+    const BoundaryCondition& c = p.bounds.final[static_cast<std::size_t>(i)];
+    target(i) = c.is_fixed() ? c.lower : s.refined.status == RefinementStatus::Refined ? s.refined.final_state(i) : 0.0;
+  }
+  const std::optional<double> at_target = law.time_to_go(target, gradient);
+  checks.push_back(judged_check("hjb.claimed_value_at_target", at_target && std::abs(*at_target) <= 1e-9,
+                                at_target ? *at_target : nan, 1e-9, "V(target) = 0; rounding",
+                                at_target ? "" : "the claimed V is not defined at the target"));
+  bool finite_box = true;
+  for (const Bound& b : p.bounds.controls) finite_box = finite_box && std::isfinite(b.lower) && std::isfinite(b.upper);
+  const char* names[] = {"hjb.claimed_value", "hjb.law_attains_claimed_minimum"};
+  if (!finite_box) {
+    for (const char* name : names) checks.push_back(unverified_check(name, nan, "", "the control box is not bounded"));
+    return;
+  }
+  Rates f(p);
+  const std::vector<Eigen::VectorXd> box = box_points(p);
+  const std::unique_ptr<ControlLaw> instance = instantiate(law, n, m);
+  Eigen::VectorXd u(m);
+  // Relative to 1 + |∇V|·max|f|: V's gradient grows without bound near a switching surface, and
+  // the rounding of ∇V·f with it.
+  double worst_hjb = 0.0, worst_law = 0.0;
+  int points = 0, undefined = 0;
+  std::string failure, worst_at;
+  for (const Eigen::VectorXd& x : hjb_states(p, s, o)) {
+    const std::optional<double> v = law.time_to_go(x, gradient);
+    if (!v || !std::isfinite(*v) || !gradient.allFinite()) {
+      ++undefined;
+      continue;
+    }
+    ++points;
+    double lowest = std::numeric_limits<double>::infinity(), scale = 1.0;
+    for (const Eigen::VectorXd& w : box) {
+      const Eigen::VectorXd fx = f(x, w);
+      lowest = std::min(lowest, gradient.dot(fx));
+      scale = std::max(scale, gradient.norm() * fx.norm());
+    }
+    worst_hjb = std::max(worst_hjb, std::abs(1.0 + lowest) / scale);
+    instance->reset();
+    try {
+      instance->evaluate(0.0, x, u);
+      const double r = std::abs(1.0 + gradient.dot(f(x, u))) / scale;
+      if (r > worst_law) {
+        worst_law = r;
+        worst_at = "worst at x = " + format_state(x);
+      }
+    } catch (const LawFailure& e) {
+      if (failure.empty()) failure = e.what();
+      worst_law = std::numeric_limits<double>::infinity();
+    }
+  }
+  const std::string where = std::to_string(points) + " states where V is defined (" + std::to_string(undefined) +
+                            " where it is not): seeded in the box, along the optimum's first arc and beside its switches";
+  const std::string source = "1e-9 of 1 + |grad V| max|f| (rounding of a gradient that grows near a switching surface)";
+  if (points == 0) {
+    for (const char* name : names) checks.push_back(unverified_check(name, 1e-9, source, "the claimed V is defined at none of the states"));
+  } else {
+    checks.push_back(judged_check(names[0], worst_hjb <= 1e-9, worst_hjb, 1e-9,
+                                  source + "; min over u on the box's vertices and a 5-point grid per control", where));
+    checks.push_back(judged_check(names[1], worst_law <= 1e-9, worst_law, 1e-9, source,
+                                  !failure.empty() ? failure : worst_at.empty() ? where : where + "; " + worst_at));
+  }
+  // V(x0) is the claimed minimum time from x0: against the optimum, within its own error.
+  const std::optional<double> v0 = law.time_to_go(fixed_initial_state(p), gradient);
+  if (!v0 || !std::isfinite(optimum.time)) {
+    checks.push_back(unverified_check("hjb.claimed_value_is_time_to_go", nan, "",
+                                      !v0 ? "the claimed V is not defined at x0" : "no optimum to compare with"));
+  } else {
+    // A V above the optimum found claims more time than a motion already found needs: wrong
+    // whatever the true optimum is. Below it, wrong only if that optimum is trusted.
+    const double d = *v0 - optimum.time, tol = optimum.error + 1e-9;
+    const CheckStatus status = d > tol                           ? CheckStatus::Fail
+                               : !optimum.trusted                ? CheckStatus::Unverified
+                               : d < -tol                        ? CheckStatus::Fail
+                                                                 : CheckStatus::Pass;
+    checks.push_back({"hjb.claimed_value_is_time_to_go", status, d, tol,
+                      "the optimum's own error, plus rounding",
+                      text("V(x0) = %.12f s, T*(x0) = %.12f s (", *v0, optimum.time) + optimum.source + ")"});
+  }
+}
+
+}  // namespace mintime::detail

@@ -1,0 +1,176 @@
+#include "mintime/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mintime/arc_integrator.hpp"
+#include "mintime/error.hpp"
+
+namespace mintime {
+
+void validate(const ClosedLoopOptions& o, int n, const std::string& prefix) {
+  require_positive(prefix + "sample_period", o.sample_period);
+  if (o.substeps < 1 || o.substeps > 100000)
+    throw InvalidInput(prefix + "substeps", std::to_string(o.substeps), "must be between 1 and 100000");
+  require_finite(prefix + "horizon", o.horizon);
+  if (o.horizon < 0.0) throw InvalidInput(prefix + "horizon", format_value(o.horizon), "must not be negative");
+  if (o.arrival_band.size() != 0 && o.arrival_band.size() != n)
+    throw InvalidInput(prefix + "arrival_band", std::to_string(o.arrival_band.size()) + " values",
+                       "needs one per state (" + std::to_string(n) + ")");
+  for (Eigen::Index i = 0; i < o.arrival_band.size(); ++i)
+    require_positive(prefix + "arrival_band[" + std::to_string(i) + "]", o.arrival_band(i));
+}
+
+bool in_arrival_band(const ProblemBounds& b, const Eigen::VectorXd& x, const Eigen::VectorXd& band) {
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const BoundaryCondition& c = b.final[static_cast<std::size_t>(i)];
+    if (x(i) < c.lower - band(i) || x(i) > c.upper + band(i)) return false;
+  }
+  return true;
+}
+
+namespace {
+
+// ẋ = f(x, u) by one classical RK4 step of h, through the problem's pointwise functions.
+class Rk4 {
+ public:
+  explicit Rk4(const Problem& p)
+      : f_(*p.functions), n_(p.state_count()), z_(n_ + p.control_count()), c_(std::max(1, p.path_count())) {}
+  void step(Eigen::VectorXd& x, const Eigen::VectorXd& u, double h) {
+    z_.tail(u.size()) = u;
+    const Eigen::VectorXd k1 = rate(x), k2 = rate(x + 0.5 * h * k1), k3 = rate(x + 0.5 * h * k2), k4 = rate(x + h * k3);
+    x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+
+ private:
+  Eigen::VectorXd rate(const Eigen::VectorXd& x) {
+    z_.head(n_) = x;
+    Eigen::VectorXd dx(n_);
+    double cost = 0.0;
+    f_.values(z_.data(), dx.data(), c_.data(), &cost);
+    return dx;
+  }
+  const PointFunctions& f_;
+  int n_;
+  Eigen::VectorXd z_, c_;
+};
+
+}  // namespace
+
+Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& optimum, double Ts) {
+  const int n = problem.state_count();
+  Eigen::VectorXd z(n + problem.control_count()), f(n), c(std::max(1, problem.path_count())),
+      rate = Eigen::VectorXd::Zero(n);
+  double cost = 0.0;
+  for (Eigen::Index p = 0; p < optimum.times.size(); ++p) {
+    z << optimum.states.row(p).transpose(), optimum.controls.row(p).transpose();
+    problem.functions->values(z.data(), f.data(), c.data(), &cost);
+    rate = rate.cwiseMax(f.cwiseAbs());
+  }
+  return (2.0 * Ts * rate).cwiseMax(1e-9);
+}
+
+ClosedLoopRun run_closed_loop(const Problem& problem, ControlLaw& law, const Eigen::VectorXd& x0,
+                              const ClosedLoopOptions& o) {
+  const int n = problem.state_count(), m = problem.control_count();
+  validate(o, n);
+  if (o.arrival_band.size() != n)
+    throw InvalidInput("arrival_band", std::to_string(o.arrival_band.size()) + " values",
+                       "needs one per state (" + std::to_string(n) + ")");
+  const Eigen::VectorXd& band = o.arrival_band;
+  const std::vector<Bound>& box = problem.bounds.controls;
+  ClosedLoopRun run;
+  run.switch_times.resize(static_cast<std::size_t>(m));
+  run.peak_control = Eigen::VectorXd::Zero(m);
+  Rk4 rk4(problem);
+  Eigen::VectorXd x = x0, u(m), held(m);
+  std::vector<int> side(static_cast<std::size_t>(m), 0);  // −1 below the middle of the range, +1 above
+  law.reset();
+  const double h = o.sample_period / o.substeps;
+  const auto steps = static_cast<long>(std::floor(o.horizon / o.sample_period));
+  for (long k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * o.sample_period;
+    if (!x.allFinite()) {
+      run.failure = "the state became non-finite at t = " + format_value(t) + " s";
+      break;
+    }
+    if (in_arrival_band(problem.bounds, x, band)) {
+      run.arrival = t;
+      break;
+    }
+    try {
+      law.evaluate(t, x, u);
+      ++run.samples;
+    } catch (const LawFailure& e) {
+      run.failure = e.what();
+      break;
+    }
+    if (!u.allFinite()) {
+      run.failure = "the law returned a non-finite control at t = " + format_value(t) + " s";
+      break;
+    }
+    for (int j = 0; j < m; ++j) {
+      const Bound& b = box[static_cast<std::size_t>(j)];
+      held(j) = std::clamp(u(j), b.lower, b.upper);
+      run.bound_violation = std::max(run.bound_violation, std::abs(u(j) - held(j)));
+      run.peak_control(j) = std::max(run.peak_control(j), std::abs(u(j)));
+      if (std::isfinite(b.lower) && std::isfinite(b.upper)) {
+        const double middle = 0.5 * (b.lower + b.upper);
+        const int s = held(j) > middle ? 1 : held(j) < middle ? -1 : 0;
+        if (s != 0) {
+          if (side[static_cast<std::size_t>(j)] != 0 && s != side[static_cast<std::size_t>(j)])
+            run.switch_times[static_cast<std::size_t>(j)].push_back(t);
+          side[static_cast<std::size_t>(j)] = s;
+        }
+      }
+    }
+    for (int s = 0; s < o.substeps; ++s) rk4.step(x, held, h);
+  }
+  return run;
+}
+
+std::optional<double> band_entry_time(const Problem& problem, const BangBangTrajectory& trajectory,
+                                      const Eigen::VectorXd& band, double Ts) {
+  // From sample to sample (and arc end), each piece with the arc's step density, so that the
+  // states are those of the refined arcs to the integrator's accuracy.
+  const ArcIntegrator integrator(*problem.functions);
+  Eigen::VectorXd x = trajectory.initial_state;
+  double t = 0.0;
+  long k = 0;
+  if (in_arrival_band(problem.bounds, x, band)) return 0.0;
+  double arc_start = 0.0;
+  for (const BangBangArc& arc : trajectory.arcs) {
+    const double arc_end = arc_start + arc.duration;
+    while (t < arc_end) {
+      const double next_sample = static_cast<double>(k + 1) * Ts;
+      const double next = std::min(next_sample, arc_end);
+      const double d = next - t;
+      const int steps = std::max(1, static_cast<int>(std::ceil(arc.steps * d / std::max(arc.duration, 1e-300))));
+      x = integrator.integrate(x, arc.control, d, steps, false).state;
+      t = next;
+      if (next == next_sample) {
+        ++k;
+        if (in_arrival_band(problem.bounds, x, band)) return t;
+      }
+    }
+    arc_start = arc_end;
+  }
+  // Entered only between the last sample and tf: the next sample sees the state at rest there.
+  if (in_arrival_band(problem.bounds, x, band)) return static_cast<double>(k + 1) * Ts;
+  return std::nullopt;
+}
+
+std::optional<double> band_entry_time(const Problem& problem, const SolveResult& r, const Eigen::VectorXd& band,
+                                      double Ts) {
+  Eigen::Index p = 0;
+  for (long k = 0; static_cast<double>(k) * Ts <= r.final_time; ++k) {
+    const double t = static_cast<double>(k) * Ts;
+    while (p + 2 < r.times.size() && r.times(p + 1) < t) ++p;
+    const double w = std::clamp((t - r.times(p)) / std::max(r.times(p + 1) - r.times(p), 1e-300), 0.0, 1.0);
+    const Eigen::VectorXd x = ((1.0 - w) * r.states.row(p) + w * r.states.row(p + 1)).transpose();
+    if (in_arrival_band(problem.bounds, x, band)) return t;
+  }
+  return std::nullopt;
+}
+
+}  // namespace mintime

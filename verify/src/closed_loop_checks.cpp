@@ -1,0 +1,47 @@
+#include <cmath>
+#include <limits>
+
+#include "problem_checks.hpp"
+
+namespace mintime::detail {
+
+std::string text(const char* format, double a, double b, double c) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, format, a, b, c);
+  return buffer;
+}
+
+std::string format_state(const Eigen::VectorXd& x) {
+  std::string out = "(";
+  for (Eigen::Index i = 0; i < x.size(); ++i) out += (i ? ", " : "") + format_value(x(i));
+  return out + ")";
+}
+
+void add_closed_loop_checks(const ClosedLoopRun& run, const Problem& problem, double horizon,
+                            std::vector<Check>& checks) {
+  checks.push_back(judged_check(
+      "closed_loop.arrives", run.arrival.has_value(),
+      run.arrival ? *run.arrival : std::numeric_limits<double>::infinity(), horizon,
+      "the horizon: 3 T* + 1 s unless given",
+      run.arrival ? text("arrives at %.6f s after %.0f samples", *run.arrival, static_cast<double>(run.samples))
+      : run.failure.empty() ? text("not in the arrival band within %.3f s", horizon)
+                            : run.failure));
+  // Rounding only: a law computing a bound as a sum may land an ulp outside it.
+  double scale = 1.0;
+  for (const Bound& b : problem.bounds.controls)
+    for (const double v : {b.lower, b.upper})
+      if (std::isfinite(v)) scale = std::max(scale, std::abs(v));
+  const double tolerance = 1e-12 * scale;
+  checks.push_back(judged_check("closed_loop.control_bounds", run.bound_violation <= tolerance, run.bound_violation,
+                                tolerance, "rounding, 1e-12 of the largest bound",
+                                "largest distance of the law's output outside the control box"));
+}
+
+double derived_gap_tolerance(const Problem& problem, int switches, double Ts) {
+  double rho = 1.0;
+  for (const Bound& b : problem.bounds.controls)
+    if (b.lower < 0.0 && b.upper > 0.0) rho = std::max(rho, std::max(-b.lower, b.upper) / std::min(-b.lower, b.upper));
+  return (switches + 1 + rho) * Ts;
+}
+
+}  // namespace mintime::detail

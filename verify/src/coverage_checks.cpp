@@ -1,0 +1,50 @@
+#include <cmath>
+#include <limits>
+
+#include "mintime/random.hpp"
+#include "problem_checks.hpp"
+
+namespace mintime::detail {
+
+void add_coverage_check(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& o,
+                        std::vector<Check>& checks) {
+  if (o.sample_lower.size() == 0 || o.coverage_samples == 0) return;
+  // Hermite–Simpson and the refinement only: the trapezoidal sequence of x0 is not repeated.
+  OptimumSearchOptions search = o.optimum;
+  search.trapezoidal_meshes.clear();
+  RandomEngine engine(o.seed);
+  int failed = 0, unverified = 0, run = 0;
+  double worst_excess = -std::numeric_limits<double>::infinity(), worst_gap = 0.0, worst_tolerance = 0.0;
+  std::string worst;
+  for (int k = 0; k < o.coverage_samples; ++k) {
+    Eigen::VectorXd x0(o.sample_lower.size());
+    for (Eigen::Index i = 0; i < x0.size(); ++i) x0(i) = uniform(engine, o.sample_lower(i), o.sample_upper(i));
+    const Problem at = starting_at(problem, x0);
+    if (in_arrival_band(at.bounds, x0, Eigen::VectorXd::Zero(x0.size()))) continue;  // the target itself
+    ++run;
+    const StateOutcome s = run_state(at, law, o, search, nullptr);
+    failed += s.gap.status == CheckStatus::Fail ? 1 : 0;
+    unverified += s.gap.status == CheckStatus::Unverified ? 1 : 0;
+    // The worst state: a failure first, then the largest gap beyond its tolerance.
+    const double excess = s.gap.status == CheckStatus::Fail ? std::numeric_limits<double>::infinity()
+                          : std::isnan(s.gap.gap)           ? -std::numeric_limits<double>::infinity()
+                                                            : s.gap.gap - s.gap_tolerance;
+    if (worst.empty() || excess > worst_excess) {
+      worst_excess = excess;
+      worst_gap = s.gap.gap;
+      worst_tolerance = s.gap_tolerance;
+      worst = "x0 = " + format_state(x0) + ": " + s.gap.detail;
+    }
+  }
+  const CheckStatus status = failed > 0 ? CheckStatus::Fail : unverified > 0 ? CheckStatus::Unverified : CheckStatus::Pass;
+  std::string detail = std::to_string(run) + " states from seed " + std::to_string(o.seed) + " uniform over the box (" +
+                       std::to_string(failed) + " late, " + std::to_string(unverified) + " unverified)";
+  if (run == 0) {
+    checks.push_back(unverified_check("coverage.closed_loop", 0.0, "", detail + ": every state was the target"));
+    return;
+  }
+  checks.push_back({"coverage.closed_loop", status, worst_gap, worst_tolerance, "as gap.arrival, from each state",
+                    detail + "; worst " + worst});
+}
+
+}  // namespace mintime::detail

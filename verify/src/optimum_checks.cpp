@@ -1,0 +1,122 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "problem_checks.hpp"
+
+namespace mintime::detail {
+namespace {
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+}
+
+double collocation_time_tolerance(double final_time, int switches, int intervals) {
+  return (switches + 1) * final_time / (static_cast<double>(intervals) * intervals);
+}
+
+OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& problem, const Eigen::VectorXd& band,
+                                   double Ts, std::vector<Check>& checks) {
+  OptimumEstimate e;
+  const SolveResult& hs = s.hermite_simpson;
+  const bool hs_converged = s.hermite_simpson_converged > 0;
+  const int n_hs = static_cast<int>(std::count(hs.is_node.begin(), hs.is_node.end(), true)) - 1;
+  const std::string hs_name = "Hermite-Simpson N = " + std::to_string(n_hs);
+  const RefinementResult& r = s.refined;
+  // The refinement's tf: the arc NLP meets x(tf) to 1e-13, which moves tf by |ν|·1e-13, plus
+  // the integrator's own error as its first-order effect on tf.
+  const double refined_tolerance = 1e-10 + r.final_time_error;
+  const std::string refined_source =
+      "1e-10 (the arc NLP's 1e-13 on x(tf) times |nu| up to 1000) plus the integrator's error as it moves tf";
+  if (r.status == RefinementStatus::Refined) {
+    e.time = r.final_time;
+    e.error = refined_tolerance;
+    e.source = "refined";
+    for (const auto& sw : r.switch_times) e.switches += static_cast<int>(sw.size());
+    e.arrival = band_entry_time(problem, r.trajectory, band, Ts);
+  } else if (hs_converged) {
+    for (int j = 0; j < problem.control_count(); ++j) e.switches += static_cast<int>(control_switch_times(hs, j, 1e-6).size());
+    e.time = hs.final_time;
+    e.error = collocation_time_tolerance(hs.final_time, e.switches, n_hs);
+    e.source = hs_name;
+    e.arrival = band_entry_time(problem, hs, band, Ts);
+  } else {
+    e.time = nan;
+  }
+  checks.push_back(
+      r.certified()
+          ? judged_check("optimum.refined", true, r.final_time, refined_tolerance, refined_source,
+                         text("tf = %.15f s from ", r.final_time) + hs_name +
+                             text("'s %.10f s", r.collocation_final_time))
+          : unverified_check("optimum.refined", refined_tolerance, refined_source,
+                             r.status == RefinementStatus::Refined
+                                 ? "refined, but its Pontryagin certificate does not hold (pontryagin.*)"
+                                 : to_string(r.status) + ": " + r.reason));
+  if (!hs_converged)
+    checks.push_back(unverified_check("optimum.hermite_simpson", nan, "", hs_name + " converged from none of " +
+                                                                            std::to_string(s.hermite_simpson_starts) +
+                                                                            " starts: " + hs.solver_status));
+  // Agreement of the independent methods: collocation against the refined arcs (solved by
+  // shooting), each within its own bang-bang overestimate. A larger difference is two different
+  // local optima or a solve gone wrong: the optimum is then not trusted, and nothing passes.
+  bool agree = r.certified();
+  if (r.certified() && hs_converged) {
+    const double tol = collocation_time_tolerance(r.final_time, e.switches, n_hs) + 1e-8;
+    const double d = hs.final_time - r.final_time;
+    const bool ok = std::abs(d) <= tol;
+    agree = agree && ok;
+    checks.push_back({"optimum.hermite_simpson_agrees", ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
+                      "(s + 1) T / N^2, the overestimate of a switch inside an interval; 1e-8 for the NLP",
+                      text("tf = %.10f s, best of %.0f converged starts of %.0f", hs.final_time,
+                           s.hermite_simpson_converged, s.hermite_simpson_starts)});
+  }
+  if (!s.trapezoidal_meshes.empty()) {
+    if (s.trapezoidal_times.size() != s.trapezoidal_meshes.size()) {
+      agree = false;
+      checks.push_back(unverified_check("optimum.trapezoidal_agrees", nan, "", s.trapezoidal_failure));
+    } else if (std::isfinite(e.time)) {
+      const int n = s.trapezoidal_meshes.back();
+      const double finest = s.trapezoidal_times.back();
+      const double tol = collocation_time_tolerance(e.time, e.switches, n) + e.error + 1e-8;
+      const double d = finest - e.time;
+      const bool ok = std::abs(d) <= tol;
+      agree = agree && ok;
+      checks.push_back({"optimum.trapezoidal_agrees", ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
+                        "(s + 1) T / N^2 at the finest mesh, plus the reference's own error and 1e-8 for the NLP",
+                        text("finest tf = %.10f s at N = %.0f; Richardson %.10f s", finest, n,
+                             s.trapezoidal.final_time) +
+                            text(" (observed order %.3f) against ", s.trapezoidal.order) + e.source});
+    }
+  }
+  e.trusted = agree;
+  return e;
+}
+
+void add_pontryagin_checks(const OptimumSearch& s, std::vector<Check>& checks) {
+  const RefinementResult& r = s.refined;
+  if (r.status != RefinementStatus::Refined) {
+    checks.push_back(unverified_check("pontryagin.certificate", nan, "",
+                                      "no refined optimum to check: " + to_string(r.status) + ": " + r.reason));
+    return;
+  }
+  for (const CertificateCondition& c : r.certificate.conditions)
+    checks.push_back({"pontryagin." + c.name, c.passed ? CheckStatus::Pass : CheckStatus::Unverified, c.value,
+                      c.tolerance, c.tolerance_source, c.passed ? c.detail : "the optimum found fails it: " + c.detail});
+}
+
+GapOutcome judge_gap(const std::optional<double>& law_arrival, const OptimumEstimate& o, double tolerance) {
+  if (!law_arrival) return {CheckStatus::Fail, std::numeric_limits<double>::infinity(), "the law never arrives"};
+  if (!o.arrival) return {CheckStatus::Unverified, nan, "no optimum whose arrival to compare with"};
+  const double gap = *law_arrival - *o.arrival;
+  const double margin = tolerance + o.error;
+  const std::string times = text("law %.6f s, optimum %.6f s (", *law_arrival, *o.arrival) + o.source +
+                            text(", tf = %.9f s)", o.time);
+  // Later than even an untrusted optimum: the optimum found is a feasible motion, so the law is
+  // not time-optimal whatever the true optimum is.
+  if (gap > margin) return {CheckStatus::Fail, gap, times + ": the law arrives measurably late"};
+  if (gap < -margin)
+    return {CheckStatus::Unverified, gap, times + ": the law is faster than the optimum found, which is therefore local "
+                                               "or not converged"};
+  if (!o.trusted) return {CheckStatus::Unverified, gap, times + ": the optimum is not certified by both methods"};
+  return {CheckStatus::Pass, gap, times};
+}
+
+}  // namespace mintime::detail

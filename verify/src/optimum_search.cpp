@@ -1,0 +1,88 @@
+#include "mintime/optimum_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mintime/error.hpp"
+#include "mintime/ipopt_solver.hpp"
+#include "mintime/transcription.hpp"
+
+namespace mintime {
+
+void validate(const OptimumSearchOptions& o, const std::string& prefix) {
+  for (std::size_t k = 0; k < o.trapezoidal_meshes.size(); ++k) {
+    const int n = o.trapezoidal_meshes[k];
+    const std::string field = prefix + "trapezoidal_meshes[" + std::to_string(k) + "]";
+    if (n < 2 || n > 100000) throw InvalidInput(field, std::to_string(n), "must be between 2 and 100000");
+    if (k > 0 && n != 2 * o.trapezoidal_meshes[k - 1])
+      throw InvalidInput(field, std::to_string(n), "must be twice the mesh before it");
+  }
+  if (o.hermite_simpson_intervals < 2 || o.hermite_simpson_intervals > 100000)
+    throw InvalidInput(prefix + "hermite_simpson_intervals", std::to_string(o.hermite_simpson_intervals),
+                       "must be between 2 and 100000");
+  if (o.final_time_factors.empty()) throw InvalidInput(prefix + "final_time_factors", "[]", "needs at least one");
+  for (std::size_t k = 0; k < o.final_time_factors.size(); ++k)
+    require_positive(prefix + "final_time_factors[" + std::to_string(k) + "]", o.final_time_factors[k]);
+}
+
+RichardsonEstimate richardson_extrapolation(const std::vector<double>& tf) {
+  if (tf.empty()) throw InvalidInput("final_times", "[]", "needs at least one value");
+  const std::size_t k = tf.size() - 1;
+  RichardsonEstimate e{tf[k], std::numeric_limits<double>::quiet_NaN(), 0.0};
+  if (k >= 1) e.finest_error = std::abs(tf[k] - tf[k - 1]);
+  if (k >= 2) {
+    const double d1 = tf[k - 2] - tf[k - 1], d2 = tf[k - 1] - tf[k];
+    // Only a sequence that converges monotonically at an order above 0 extrapolates.
+    if (std::abs(d2) > 1e-12 && d1 / d2 > 1.0) {
+      e.order = std::log2(d1 / d2);
+      e.final_time = tf[k] + (tf[k] - tf[k - 1]) / (std::pow(2.0, e.order) - 1.0);
+      e.finest_error = std::abs(tf[k] - e.final_time);
+    }
+  }
+  return e;
+}
+
+namespace {
+
+std::vector<double> guesses(const Problem& p, const std::vector<double>& factors) {
+  std::vector<double> g;
+  for (const double f : factors)
+    g.push_back(std::clamp(f * p.bounds.final_time_guess, p.bounds.final_time_min, p.bounds.final_time_max));
+  return g;
+}
+
+}  // namespace
+
+OptimumSearch search_optimum(const Problem& problem, const OptimumSearchOptions& o) {
+  validate(o);
+  validate(problem);
+  OptimumSearch s;
+  s.trapezoidal_meshes = o.trapezoidal_meshes;
+  for (const int n : o.trapezoidal_meshes) {
+    const Transcription t(problem, MeshOptions{CollocationMethod::Trapezoidal, n, {}});
+    // The coarsest mesh from every guess; a finer one from the coarser optimum's tf.
+    const std::vector<double> g =
+        s.trapezoidal_times.empty() ? guesses(problem, o.final_time_factors) : std::vector<double>{s.trapezoidal_times.back()};
+    const MultiStartResult m = solve_multistart(t, g);
+    if (m.best < 0) {
+      s.trapezoidal_failure = "trapezoidal N = " + std::to_string(n) + ": " + m.result().solver_status;
+      break;
+    }
+    s.trapezoidal_times.push_back(m.result().final_time);
+  }
+  if (!s.trapezoidal_times.empty()) s.trapezoidal = richardson_extrapolation(s.trapezoidal_times);
+
+  std::vector<double> g = guesses(problem, o.final_time_factors);
+  if (!s.trapezoidal_times.empty()) g.insert(g.begin(), s.trapezoidal.final_time);
+  const MultiStartResult hs =
+      solve_multistart(Transcription(problem, MeshOptions{CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, {}}), g);
+  s.hermite_simpson = hs.result();
+  s.hermite_simpson_starts = static_cast<int>(hs.attempts.size());
+  for (const SolveResult& r : hs.attempts) s.hermite_simpson_converged += r.converged() ? 1 : 0;
+  if (hs.best >= 0) s.refined = refine_switching_times(problem, s.hermite_simpson, o.refinement);
+  else s.refined.reason = "Hermite-Simpson converged from none of its starts: " + s.hermite_simpson.solver_status;
+  return s;
+}
+
+}  // namespace mintime

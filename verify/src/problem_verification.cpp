@@ -1,0 +1,189 @@
+#include "mintime/problem_verification.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "mintime/error.hpp"
+#include "mintime/version.hpp"
+#include "problem_checks.hpp"
+
+namespace mintime {
+
+void validate(const ProblemVerificationOptions& o, int n) {
+  validate(o.closed_loop, n, "closed_loop.");
+  validate(o.optimum, "optimum.");
+  require_finite("gap_tolerance", o.gap_tolerance);
+  if (o.gap_tolerance < 0.0) throw InvalidInput("gap_tolerance", format_value(o.gap_tolerance), "must not be negative");
+  if (o.sample_lower.size() != o.sample_upper.size())
+    throw InvalidInput("sample_upper", std::to_string(o.sample_upper.size()) + " values",
+                       "must have as many as sample_lower (" + std::to_string(o.sample_lower.size()) + ")");
+  if (o.sample_lower.size() != 0 && o.sample_lower.size() != n)
+    throw InvalidInput("sample_lower", std::to_string(o.sample_lower.size()) + " values",
+                       "needs one per state (" + std::to_string(n) + ") or none");
+  for (Eigen::Index i = 0; i < o.sample_lower.size(); ++i) {
+    const std::string lower = "sample_lower[" + std::to_string(i) + "]";
+    const std::string upper = "sample_upper[" + std::to_string(i) + "]";
+    require_finite(lower, o.sample_lower(i));
+    require_finite(upper, o.sample_upper(i));
+    if (!(o.sample_lower(i) < o.sample_upper(i)))
+      throw InvalidInput(lower, format_value(o.sample_lower(i)), "must be below " + upper);
+  }
+  if (o.coverage_samples < 0 || o.coverage_samples > 1000000)
+    throw InvalidInput("coverage_samples", std::to_string(o.coverage_samples), "must be between 0 and 1000000");
+  if (o.hjb_samples < 0 || o.hjb_samples > 1000000)
+    throw InvalidInput("hjb_samples", std::to_string(o.hjb_samples), "must be between 0 and 1000000");
+}
+
+Problem starting_at(const Problem& problem, const Eigen::VectorXd& x0) {
+  if (x0.size() != problem.state_count())
+    throw InvalidInput("x0", std::to_string(x0.size()) + " values", "needs one per state (" +
+                                                                       std::to_string(problem.state_count()) + ")");
+  Problem p = problem;
+  for (Eigen::Index i = 0; i < x0.size(); ++i) {
+    require_finite("x0[" + std::to_string(i) + "]", x0(i));
+    p.bounds.initial[static_cast<std::size_t>(i)] = BoundaryCondition::fixed(x0(i));
+  }
+  return p;
+}
+
+namespace detail {
+
+Eigen::VectorXd fixed_initial_state(const Problem& p) {
+  Eigen::VectorXd x0(p.state_count());
+  for (int i = 0; i < p.state_count(); ++i) {
+    const BoundaryCondition& c = p.bounds.initial[static_cast<std::size_t>(i)];
+    if (!c.is_fixed())
+      throw InvalidInput("problem.bounds.initial[" + std::to_string(i) + "]",
+                         "[" + format_value(c.lower) + ", " + format_value(c.upper) + "]",
+                         "is free: a law is verified from a fixed initial state");
+    x0(i) = c.lower;
+  }
+  return x0;
+}
+
+StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& o,
+                       const OptimumSearchOptions& search, std::vector<Check>* checks) {
+  StateOutcome s;
+  const Eigen::VectorXd x0 = fixed_initial_state(problem);
+  const double Ts = o.closed_loop.sample_period;
+  s.search = search_optimum(problem, search);
+  // Without a band given, from the optimum's rates; without an optimum, from the rates at x0
+  // under the box's upper bounds (the run still says whether the law arrives at all).
+  s.band = o.closed_loop.arrival_band;
+  if (s.band.size() == 0) {
+    SolveResult rates = s.search.hermite_simpson;
+    if (s.search.hermite_simpson_converged == 0) {
+      rates.times = Eigen::VectorXd::Zero(1);
+      rates.states = x0.transpose();
+      rates.controls.resize(1, problem.control_count());
+      for (int j = 0; j < problem.control_count(); ++j) {
+        const Bound& b = problem.bounds.controls[static_cast<std::size_t>(j)];
+        rates.controls(0, j) = std::isfinite(b.upper) ? b.upper : std::isfinite(b.lower) ? b.lower : 0.0;
+      }
+    }
+    s.band = derived_arrival_band(problem, rates, Ts);
+  }
+  std::vector<Check> scratch;
+  s.optimum = add_optimum_checks(s.search, problem, s.band, Ts, checks ? *checks : scratch);
+  // Long enough for a law three times slower than the optimum (or than the largest tf allowed).
+  const double reference = std::isfinite(s.optimum.time) ? s.optimum.time : problem.bounds.final_time_max;
+  s.horizon = o.closed_loop.horizon > 0.0 ? o.closed_loop.horizon : 3.0 * reference + 1.0;
+  ClosedLoopOptions loop = o.closed_loop;
+  loop.horizon = s.horizon;
+  loop.arrival_band = s.band;
+  const std::unique_ptr<ControlLaw> instance = instantiate(law, problem.state_count(), problem.control_count());
+  s.run = run_closed_loop(problem, *instance, x0, loop);
+  s.gap_tolerance = o.gap_tolerance > 0.0 ? o.gap_tolerance : derived_gap_tolerance(problem, s.optimum.switches, Ts);
+  s.gap = judge_gap(s.run.arrival, s.optimum, s.gap_tolerance);
+  return s;
+}
+
+}  // namespace detail
+
+ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& law,
+                                   const ProblemVerificationOptions& o) {
+  validate(problem);
+  const int n = problem.state_count(), m = problem.control_count();
+  validate(o, n);
+  (void)instantiate(law, n, m);  // a law that does not fit is bad input before any run
+  ProblemVerification r;
+  r.problem_name = problem.name;
+  r.law_name = law.name;
+  r.options = o;
+  r.initial_state = detail::fixed_initial_state(problem);
+  if (in_arrival_band(problem.bounds, r.initial_state, Eigen::VectorXd::Zero(n)))
+    throw InvalidInput("x0", detail::format_state(r.initial_state), "is the target: nothing to verify");
+
+  std::vector<Check> optimum_checks;
+  const detail::StateOutcome s = detail::run_state(problem, law, o, o.optimum, &optimum_checks);
+  r.law_arrival = s.run.arrival;
+  r.optimum_time = s.optimum.time;
+  r.optimum_arrival = s.optimum.arrival;
+  r.gap_tolerance = s.gap_tolerance;
+  r.arrival_band = s.band;
+  detail::add_closed_loop_checks(s.run, problem, s.horizon, r.checks);
+  r.checks.insert(r.checks.end(), optimum_checks.begin(), optimum_checks.end());
+  r.checks.push_back({"gap.arrival", s.gap.status, s.gap.gap, s.gap_tolerance,
+                      o.gap_tolerance > 0.0 ? "given"
+                                            : "(s + 1 + rho) Ts: each of the optimum's s switches up to a sample late, "
+                                              "the arrival seen at the next sample, rho Ts riding the last surface",
+                      s.gap.detail});
+  detail::add_pontryagin_checks(s.search, r.checks);
+  detail::add_claimed_value_checks(problem, law, s.search, s.optimum, o, r.checks);
+  detail::add_coverage_check(problem, law, o, r.checks);
+  r.verdict = verdict_of(r.checks);
+  return r;
+}
+
+nlohmann::json to_json(const ProblemVerification& r) {
+  const auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  nlohmann::json checks = nlohmann::json::array();
+  for (const Check& c : r.checks) checks.push_back(to_json(c));
+  const ProblemVerificationOptions& o = r.options;
+  const auto vector = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  return {{"command", "verify"},
+          {"problem", r.problem_name},
+          {"law", r.law_name},
+          {"verdict", to_string(r.verdict)},
+          {"seed", o.seed},
+          {"initial_state", vector(r.initial_state)},
+          {"law_arrival", optional(r.law_arrival)},
+          {"optimum_time", std::isfinite(r.optimum_time) ? nlohmann::json(r.optimum_time) : nlohmann::json(nullptr)},
+          {"optimum_arrival", optional(r.optimum_arrival)},
+          {"gap", r.law_arrival && r.optimum_arrival ? nlohmann::json(*r.law_arrival - *r.optimum_arrival)
+                                                     : nlohmann::json(nullptr)},
+          {"gap_tolerance", r.gap_tolerance},
+          {"parameters",
+           {{"sample_period", o.closed_loop.sample_period},
+            {"substeps", o.closed_loop.substeps},
+            {"arrival_band", vector(r.arrival_band)},
+            {"trapezoidal_meshes", o.optimum.trapezoidal_meshes},
+            {"hermite_simpson_intervals", o.optimum.hermite_simpson_intervals},
+            {"final_time_factors", o.optimum.final_time_factors},
+            {"sample_lower", vector(o.sample_lower)},
+            {"sample_upper", vector(o.sample_upper)},
+            {"coverage_samples", o.coverage_samples},
+            {"hjb_samples", o.hjb_samples}}},
+          {"software", {{"mintime", mintime_version()}, {"eigen", eigen_version()}, {"compiler", compiler_version()}}},
+          {"checks", checks}};
+}
+
+std::string format_table(const ProblemVerification& r) {
+  std::ostringstream out;
+  char line[512];
+  const auto time = [](const std::optional<double>& t) { return t ? detail::text("%.6f s", *t) : std::string("never"); };
+  out << "mintime verify: problem " << r.problem_name << ", law " << r.law_name << ", seed " << r.options.seed << "\n";
+  out << "x0 = " << detail::format_state(r.initial_state) << ": the law arrives " << time(r.law_arrival) << ", the optimum " << time(r.optimum_arrival)
+      << (std::isfinite(r.optimum_time) ? detail::text(" (tf = %.9f s)", r.optimum_time) : std::string()) << "\n";
+  for (const Check& c : r.checks) {
+    std::snprintf(line, sizeof line, "  %-36s %-10s %11s  tol %-11s %s\n", c.name.c_str(), to_string(c.status).c_str(),
+                  std::isfinite(c.value) ? detail::text("%+.3e", c.value).c_str() : "-",
+                  std::isfinite(c.tolerance) ? detail::text("%.4g", c.tolerance).c_str() : "-", c.detail.c_str());
+    out << line;
+  }
+  out << "verdict: " << to_string(r.verdict) << "\n";
+  return out.str();
+}
+
+}  // namespace mintime
