@@ -41,7 +41,8 @@ add_executable(mintime_verify_tests
   verify/verification_test.cpp
   verify/verify_cli_test.cpp
   verify/law_library_cli_test.cpp
-  verify/problem_verification_test.cpp)
+  verify/problem_verification_test.cpp
+  verify/verify_problem_cli_test.cpp)
 target_link_libraries(mintime_verify_tests PRIVATE mintime::verify GTest::gtest_main mintime_warnings)
 target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>"
                            MINTIME_TEST_LAWS="${PROJECT_BINARY_DIR}/test-laws")
@@ -50,7 +51,7 @@ add_dependencies(mintime_verify_tests mintime)
 # Laws compiled elsewhere, as a user would: C against mintime/law_abi.h alone, each a shared
 # library that `mintime verify --law-library` loads (tests/verify/law_library_cli_test.cpp).
 enable_language(C)
-foreach(law switching_curve_law sign_error_law remembering_law no_law_symbol nan_law)
+foreach(law switching_curve_law sign_error_law remembering_law no_law_symbol nan_law arm_pd_law)
   add_library(test_law_${law} MODULE verify/laws/${law}.c)
   target_include_directories(test_law_${law} PRIVATE ${PROJECT_SOURCE_DIR}/verify/include)
   target_compile_options(test_law_${law} PRIVATE -Wall -Wextra -Wpedantic)

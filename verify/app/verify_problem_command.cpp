@@ -156,6 +156,20 @@ int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd) {
   require_finite("--gap-tolerance", o.gap_tolerance);
   if (o.gap_tolerance < 0.0) throw InvalidInput("--gap-tolerance", format_value(o.gap_tolerance), "must not be negative");
 
+  if (!a.law_library.empty()) {
+    // The C ABI cannot declare its sizes: a law that refuses the very first state it is given
+    // does not fit the problem, which is bad input rather than a failed check.
+    const std::unique_ptr<ControlLaw> probe = instantiate(c.law, n, c.problem.control_count());
+    Eigen::VectorXd x0(n), u(c.problem.control_count());
+    for (int i = 0; i < n; ++i) x0(i) = c.problem.bounds.initial[static_cast<std::size_t>(i)].lower;
+    try {
+      probe->evaluate(0.0, x0, u);
+    } catch (const LawFailure& e) {
+      throw InvalidInput("--law-library", a.law_library,
+                         "fails at the initial state with n = " + std::to_string(n) + ", m = " +
+                             std::to_string(c.problem.control_count()) + " (sizes that do not fit?): " + e.what());
+    }
+  }
   const ProblemVerification report = verify_problem(c.problem, c.law, o);
   if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report, c.law_note));
   if (a.json) {

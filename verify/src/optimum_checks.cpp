@@ -73,17 +73,23 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
       agree = false;
       checks.push_back(unverified_check("optimum.trapezoidal_agrees", nan, "", s.trapezoidal_failure));
     } else if (std::isfinite(e.time)) {
+      // The finest mesh's tf against the reference, within the sequence's last change: for any
+      // convergence of order p ≥ 1 the finest error is |tf_N − tf_N/2|/(2^p − 1), at most that
+      // change. (Richardson's extrapolation is reported, not trusted: with switches inside
+      // intervals the error is not smooth in h, and on the oscillator of docs/examples/03 the
+      // extrapolated tf was further from the optimum than its own estimate.)
+      const std::size_t k = s.trapezoidal_times.size() - 1;
       const int n = s.trapezoidal_meshes.back();
-      const double finest = s.trapezoidal_times.back();
-      const double tol = collocation_time_tolerance(e.time, e.switches, n) + e.error + 1e-8;
+      const double finest = s.trapezoidal_times[k];
+      const double tol = std::abs(finest - s.trapezoidal_times[k - 1]) + e.error + 1e-8;
       const double d = finest - e.time;
       const bool ok = std::abs(d) <= tol;
       agree = agree && ok;
       checks.push_back({"optimum.trapezoidal_agrees", ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
-                        "(s + 1) T / N^2 at the finest mesh, plus the reference's own error and 1e-8 for the NLP",
-                        text("finest tf = %.10f s at N = %.0f; Richardson %.10f s", finest, n,
-                             s.trapezoidal.final_time) +
-                            text(" (observed order %.3f) against ", s.trapezoidal.order) + e.source});
+                        "the mesh sequence's last change |tf_N - tf_N/2| (the finest error for any order >= 1), "
+                        "plus the reference's own error and 1e-8 for the NLP",
+                        text("tf = %.10f s at N = %.0f (Richardson %.10f s", finest, n, s.trapezoidal.final_time) +
+                            text(", observed order %.3f); against ", s.trapezoidal.order) + e.source});
     }
   }
   e.trusted = agree;

@@ -11,6 +11,9 @@
 namespace mintime {
 
 void validate(const OptimumSearchOptions& o, const std::string& prefix) {
+  if (o.trapezoidal_meshes.size() == 1)
+    throw InvalidInput(prefix + "trapezoidal_meshes", std::to_string(o.trapezoidal_meshes[0]),
+                       "needs at least two meshes (the last change is the error estimate) or none");
   for (std::size_t k = 0; k < o.trapezoidal_meshes.size(); ++k) {
     const int n = o.trapezoidal_meshes[k];
     const std::string field = prefix + "trapezoidal_meshes[" + std::to_string(k) + "]";

@@ -16,7 +16,7 @@ namespace mintime {
 
 /// How hard to look.
 struct OptimumSearchOptions {
-  /// N of each trapezoidal solve, each twice the last; empty: no trapezoidal method.
+  /// N of each trapezoidal solve, each twice the last, at least two; empty: no trapezoidal method.
   std::vector<int> trapezoidal_meshes = {50, 100, 200};
   int hermite_simpson_intervals = 50;
   /// Multiples of the problem's final-time guess to start from (on the coarsest mesh and for

@@ -1,0 +1,67 @@
+// Example 3: your own law on your own problem, verified.
+//
+// The harmonic oscillator ẍ = −x + u, |u| ≤ 1, to rest at the origin in minimum time: Pontryagin's
+// own example (Pontryagin et al. 1962, §I.6; Athans & Falb 1966, §7.2). Arcs with u = ±1 are
+// circles about (±1, 0); the optimal feedback switches on a curve of unit semicircles, below the
+// x1 axis about (1, 0), (3, 0), … and above it about (−1, 0), (−3, 0), …: u = −1 above the curve,
+// +1 below. Here that law is written as a mintime::ControlLaw and handed to the general verifier,
+// which finds the optimum numerically (collocation and switching-time refinement), runs the law
+// sampled every millisecond from x0 and from 8 seeded states of the box, and judges the gap.
+//
+// From x0 = (−1, √5) the optimum is u = −1 on the circle of radius √5 about (−1, 0) until it meets
+// the last semicircle at (1, −1), an angle of π/2 + atan(1/2), then u = +1 for a quarter turn into
+// the origin: T* = π + atan(1/2) = 3.605240 s, the switch at π/2 + atan(1/2) = 2.034444 s.
+
+#include <cmath>
+#include <cstdio>
+
+#include "mintime/autodiff_point_functions.hpp"
+#include "mintime/problem_verification.hpp"
+
+struct HarmonicOscillator {
+  static constexpr int state_count = 2;
+  static constexpr int control_count = 1;
+  template <class S>
+  Eigen::Matrix<S, 2, 1> dynamics(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
+    return {x(1), -x(0) + u(0)};
+  }
+};
+
+// The switching curve x2 = γ(x1): the unit semicircle about the odd number nearest x1, below the
+// axis for x1 > 0 and above it for x1 < 0.
+double switching_curve(double x1) {
+  const double centre = 2.0 * std::floor(std::abs(x1) / 2.0) + 1.0;
+  const double height = std::sqrt(std::max(0.0, 1.0 - (std::abs(x1) - centre) * (std::abs(x1) - centre)));
+  return x1 > 0.0 ? -height : height;
+}
+
+class OscillatorLaw : public mintime::ControlLaw {
+ public:
+  int state_count() const override { return 2; }
+  int control_count() const override { return 1; }
+  void evaluate(double, Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> u) override {
+    const double above = x(1) - switching_curve(x(0));
+    // On the curve the law rides its arc: +1 on the lower semicircles (x1 > 0), −1 on the upper.
+    u(0) = above > 0.0 ? -1.0 : above < 0.0 ? 1.0 : (x(0) > 0.0 ? 1.0 : -1.0);
+  }
+};
+
+int main() {
+  using namespace mintime;
+  ProblemBounds bounds;
+  bounds.states = {Bound{}, Bound{}};
+  bounds.controls = {Bound{-1.0, 1.0}};
+  bounds.initial = {BoundaryCondition::fixed(-1.0), BoundaryCondition::fixed(std::sqrt(5.0))};
+  bounds.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
+  bounds.final_time_guess = 4.0;
+  const Problem problem = make_problem("harmonic-oscillator", HarmonicOscillator{}, bounds);
+
+  const LawUnderTest law{"semicircle-switching-curve", [] { return std::make_unique<OscillatorLaw>(); }, {}};
+  ProblemVerificationOptions options;  // Ts = 1 ms, 8 coverage states from seed 1
+  options.sample_lower = Eigen::Vector2d(-3.0, -3.0);
+  options.sample_upper = Eigen::Vector2d(3.0, 3.0);
+  const ProblemVerification report = verify_problem(problem, law, options);
+  std::printf("%s", format_table(report).c_str());
+  std::printf("T* = %.9f s (known: pi + atan(1/2) = %.9f s)\n", report.optimum_time, M_PI + std::atan(0.5));
+  return report.verdict == CheckStatus::Pass ? 0 : 1;
+}

@@ -1,0 +1,93 @@
+// `mintime verify --problem NAME`: the general verifier from the command line, on the double
+// integrator (the paper's law passes, a wrong one fails) and on the torque-limited arm (the
+// paper's feedback-linearized law, fitted to the torque limits, fails its gap against a certified
+// optimum); a law compiled from C on each; bad input by name.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+using mintime::testing::mintime;
+using mintime::testing::Outcome;
+
+std::string status_of(const nlohmann::json& report, const std::string& name) {
+  for (const auto& c : report["checks"])
+    if (c["name"] == name) return c["status"];
+  return "missing";
+}
+
+std::string law(const std::string& name) { return std::string("--law-library '") + MINTIME_TEST_LAWS + "/" + name + ".so'"; }
+
+TEST(VerifyProblemCli, DoubleIntegratorPaperLawPasses) {
+  const Outcome r = mintime("verify --problem double-integrator --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["verdict"], "pass");
+  EXPECT_EQ(j["problem"], "double-integrator");
+  // The paper's joint 1 by default, e0 = −5π/6: T* = 2√(5π/6), to the refinement's 1e-10.
+  EXPECT_NEAR(j["optimum_time"].get<double>(), 2.0 * std::sqrt(5.0 * M_PI / 6.0), 1e-10);
+  for (const char* name : {"gap.arrival", "optimum.refined", "optimum.trapezoidal_agrees", "coverage.closed_loop",
+                           "pontryagin.minimum_condition"})
+    EXPECT_EQ(status_of(j, name), "pass") << name;
+}
+
+TEST(VerifyProblemCli, DoubleIntegratorWrongLawExitsOne) {
+  const Outcome r = mintime("verify --problem double-integrator --law scaled-curve --x1 1 --x2 1");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("gap.arrival"), std::string::npos) << r.err;
+}
+
+TEST(VerifyProblemCli, TorqueLimitedArmStatesBothTimesAndFailsTheGap) {
+  const Outcome r = mintime("verify --problem arm-torque --coverage-samples 0 --json");
+  EXPECT_EQ(r.status, 1) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["verdict"], "fail");
+  EXPECT_EQ(status_of(j, "gap.arrival"), "fail");
+  for (const char* name : {"optimum.refined", "pontryagin.hamiltonian_zero", "pontryagin.minimum_condition",
+                           "pontryagin.switch_zero", "closed_loop.control_bounds"})
+    EXPECT_EQ(status_of(j, name), "pass") << name;
+  EXPECT_GT(j["law_arrival"].get<double>(), 2.0 * j["optimum_time"].get<double>());
+  EXPECT_NE(j["law_note"].get<std::string>().find("keeps |tau| <= 0.99 tau_max"), std::string::npos);
+}
+
+TEST(VerifyProblemCli, CompiledLawsOnTheGeneralPath) {
+  // The paper's law in C, with its claimed time-to-go: passes, the HJB checks included.
+  Outcome r = mintime("verify --problem double-integrator --json " + law("switching_curve_law"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(status_of(j, "hjb.law_attains_claimed_minimum"), "pass");
+  EXPECT_EQ(status_of(j, "hjb.claimed_value_is_time_to_go"), "pass");
+  // A PD torque law with gravity compensation on the arm (n = 4, m = 2): arrives, but late.
+  r = mintime("verify --problem arm-torque --coverage-samples 0 --json " + law("arm_pd_law"));
+  EXPECT_EQ(r.status, 1) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(status_of(j, "closed_loop.arrives"), "pass");
+  EXPECT_EQ(status_of(j, "gap.arrival"), "fail");
+  // The joint law (n = 2) does not fit the arm's four states.
+  r = mintime("verify --problem arm-torque " + law("switching_curve_law"));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("law"), std::string::npos) << r.err;
+}
+
+TEST(VerifyProblemCli, BadInputExitsTwoNamingTheOption) {
+  mintime::testing::expect_bad_input(
+      "verify", {{"--problem double-integrator --sweep", "--sweep"},
+                 {"--problem arm-torque --hjb-grid 5", "--hjb-grid"},
+                 {"--problem double-integrator --sample-lower 1", "--sample-lower"},
+                 {"--problem double-integrator --sample-lower 1,2 --sample-upper 0,3", "--sample-lower"},
+                 {"--problem double-integrator --sample-period 0", "--sample-period"},
+                 {"--problem double-integrator --gap-tolerance -1", "--gap-tolerance"},
+                 {"--problem double-integrator --x1 0 --x2 0", "--x1"},
+                 {"--problem double-integrator --meshes 100", "trapezoidal_meshes"},
+                 {"--problem arm-torque --tau1-max 0", "--tau1-max"},
+                 {"--problem arm-torque --tau1-max 5", "torque_limit"},
+                 {"--problem nonsense", "--problem"}});
+}
+
+}  // namespace
