@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <map>
+#include <vector>
 #include <string>
 
 #include "mintime/double_integrator_problem.hpp"
@@ -92,28 +94,56 @@ TEST(ProblemVerification, AgreesWithThePaperCaseVerifier) {
   }
 }
 
-// Wrong laws at default options, each by a named check: switching curves for bounds 3 % off
-// either way (the gap: about 20 ms late from the paper's joint 1, tolerance 3 ms), a sign error
-// (never arrives), a saturated PD (far too slow).
-TEST(ProblemVerification, WrongLawsFailByNamedChecks) {
-  const struct {
-    LawUnderTest law;
-    const char* check;
-  } cases[] = {
+// Law (22) with its sign flipped inside `region`, which the paper's joint-1 trajectory never enters.
+JointLaw flipped_in(std::function<bool(const Eigen::Vector2d&)> region) {
+  const JointLaw paper = make_switching_curve_law({});
+  return [paper, region = std::move(region)](const Eigen::Vector2d& x) { return region(x) ? -paper(x) : paper(x); };
+}
+
+// Wrong laws at default options (Ts = 1 ms, 8 coverage states), each by a named check: curves
+// for bounds 3 % off either way (about 20 ms late from the paper's joint 1, tolerance 3 ms), a
+// sign error (never arrives), a saturated PD (far too slow); and, caught by the coverage sample
+// alone, law (22) flipped in regions x0's trajectory never enters and curves 0.5 % off.
+struct Mutant {
+  LawUnderTest law;
+  const char* check;
+};
+
+const std::vector<Mutant>& mutants() {
+  static const std::vector<Mutant> list = {
       {joint_law_under_test("curve-3%-early", make_scaled_curve_law({}, 1.03)), "gap.arrival"},
       {joint_law_under_test("curve-3%-late", make_scaled_curve_law({}, 0.97)), "gap.arrival"},
       {joint_law_under_test("sign-error", make_sign_error_law({})), "closed_loop.arrives"},
       {joint_law_under_test("saturated-pd", make_saturated_pd_law({}, 1.0, 2.0)), "gap.arrival"},
+      {joint_law_under_test("curve-for-bound-0.5%-high", make_scaled_curve_law({}, 1.0 / 1.005)), "coverage.closed_loop"},
+      {joint_law_under_test("curve-for-bound-0.5%-low", make_scaled_curve_law({}, 1.0 / 0.995)), "coverage.closed_loop"},
+      {joint_law_under_test("flipped |x2| > 2", flipped_in([](const Eigen::Vector2d& x) { return std::abs(x(1)) > 2.0; })),
+       "coverage.closed_loop"},
+      {joint_law_under_test("flipped |x1| > 3.3, |x2| < 1",
+                            flipped_in([](const Eigen::Vector2d& x) { return std::abs(x(0)) > 3.3 && std::abs(x(1)) < 1.0; })),
+       "coverage.closed_loop"},
+      {joint_law_under_test("flipped x1, x2 > 0.5", flipped_in([](const Eigen::Vector2d& x) { return x(0) > 0.5 && x(1) > 0.5; })),
+       "coverage.closed_loop"},
+      {joint_law_under_test("flipped x1, x2 < -0.5",
+                            flipped_in([](const Eigen::Vector2d& x) { return x(0) < -0.5 && x(1) < -0.5; })),
+       "coverage.closed_loop"},
   };
-  for (const auto& c : cases) {
-    const ProblemVerification r = verify_problem(double_integrator_from(paper_joint1), c.law, with_box());
-    EXPECT_EQ(r.verdict, CheckStatus::Fail) << c.law.name;
-    EXPECT_EQ(by_name(r).at(c.check).status, CheckStatus::Fail) << c.law.name << "\n" << format_table(r);
-    EXPECT_EQ(by_name(r).at("coverage.closed_loop").status, CheckStatus::Fail) << c.law.name;
-    // The optimum's own conditions hold whatever the law: they are about the problem.
-    EXPECT_EQ(by_name(r).at("pontryagin.minimum_condition").status, CheckStatus::Pass) << c.law.name;
-  }
+  return list;
 }
+
+class WrongLaw : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(WrongLaw, FailsByItsNamedCheck) {
+  const Mutant& m = mutants()[GetParam()];
+  const ProblemVerification r = verify_problem(double_integrator_from(paper_joint1), m.law, with_box());
+  EXPECT_EQ(r.verdict, CheckStatus::Fail) << m.law.name;
+  EXPECT_EQ(by_name(r).at(m.check).status, CheckStatus::Fail) << m.law.name << "\n" << format_table(r);
+  EXPECT_EQ(by_name(r).at("coverage.closed_loop").status, CheckStatus::Fail) << m.law.name;
+  // The optimum's own conditions hold whatever the law: they are about the problem.
+  EXPECT_EQ(by_name(r).at("pontryagin.minimum_condition").status, CheckStatus::Pass) << m.law.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(ProblemVerification, WrongLaw, ::testing::Range<std::size_t>(0, mutants().size()));
 
 // A law whose output leaves the control box fails closed_loop.control_bounds, although the
 // clamped control it is run with is the optimal one.
