@@ -8,3 +8,5 @@ add_executable(bench_report bench_report.cpp)
 target_link_libraries(bench_report PRIVATE nlohmann_json::nlohmann_json mintime_warnings)
 target_compile_definitions(bench_report PRIVATE
   MINTIME_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE}")
+add_executable(mintime_verify_benchmark verify_benchmark.cpp)
+target_link_libraries(mintime_verify_benchmark PRIVATE mintime::verify benchmark::benchmark mintime_warnings)

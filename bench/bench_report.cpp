@@ -11,8 +11,8 @@
 #include <string>
 
 int main(int argc, char** argv) {
-  if (argc != 3 && argc != 4) {
-    std::cerr << "usage: bench_report SOLVE.json COMMAND [CONTROLLER.json]\n";
+  if (argc < 3 || argc > 5) {
+    std::cerr << "usage: bench_report SOLVE.json COMMAND [CONTROLLER.json [VERIFY.json]]\n";
     return 2;
   }
   std::ifstream in(argv[1]);
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     std::printf("| %s | %s | %.0f |\n", rest.substr(0, rest.find('/')).c_str(), rest.substr(rest.find('/') + 1).c_str(),
                 1e9 / b.value("items_per_second", 1.0));
   });
-  if (argc == 4) {
+  if (argc >= 4) {
     std::ifstream cin_(argv[3]);
     if (!cin_) {
       std::cerr << "bench_report: cannot read " << argv[3] << "\n";
@@ -165,6 +165,26 @@ int main(int argc, char** argv) {
     }
     std::printf("\nWhy the misses, and what each change to the kernels measured: [design.md](design.md),\n"
                 "\"Benchmarks\". At this scale the machine's figures move by 10-30%% between runs.\n");
+  }
+  if (argc == 5) {
+    std::ifstream vin(argv[4]);
+    if (!vin) {
+      std::cerr << "bench_report: cannot read " << argv[4] << "\n";
+      return 2;
+    }
+    const nlohmann::json verifier = nlohmann::json::parse(vin);
+    std::printf("\n## Verification (median of 3 repetitions)\n\n");
+    std::printf("`BM_VerifyState`: the paper-case checks of one initial state, cycling through the default\n"
+                "sweep's 440 states; its rate is `verify --sweep`'s states per second per core. Goal (issue\n"
+                "13): 4x the 27 states/s of 2 cores before warm starts, i.e. 54 per core. The others: one whole\n"
+                "`verify --problem` run each. Measured before and after: [verification.md](verification.md),\n"
+                "\"Sweep throughput\".\n\n");
+    std::printf("| benchmark | ms per item | items per second per core |\n|---|---|---|\n");
+    for (const auto& b : verifier["benchmarks"]) {
+      if (b.value("aggregate_name", "") != "median") continue;
+      const double rate = b.value("items_per_second", 0.0);
+      std::printf("| %s | %.1f | %.1f |\n", b["run_name"].get<std::string>().c_str(), 1e3 / rate, rate);
+    }
   }
   return 0;
 }

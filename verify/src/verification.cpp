@@ -228,6 +228,46 @@ void add_refinement_checks(const Eigen::Vector2d& x0, const VerificationOptions&
                       c.tolerance_source, c.detail});
 }
 
+// The independent method's optimum as a trajectory: its arcs from x0, alternating between the
+// bounds from its first control, sampled 100 times per arc (the collocation interpolates linearly
+// between samples).
+TrajectoryGuess bang_bang_guess(const Eigen::Vector2d& x0, const SwitchingTimeResult& r, const ControlBounds& b) {
+  const int per_arc = 100;
+  std::vector<double> times;
+  std::vector<Eigen::Vector2d> states;
+  std::vector<double> controls;
+  // A sample only where time has moved on: an arc of rounding-level length adds none.
+  const auto add = [&](double t, const Eigen::Vector2d& x, double u) {
+    if (!times.empty() && !(t > times.back())) return;
+    times.push_back(t);
+    states.push_back(x);
+    controls.push_back(u);
+  };
+  // Arcs shorter than 1e-9 tf are left out: NLopt leaves a rounding-level arc where the optimum
+  // has one arc (2e-36 s from (−2, 2)), and its control at the final node led one mesh of the
+  // trapezoidal sequence to a tf 5e-5 above the optimum.
+  Eigen::Vector2d x = x0;
+  double t = 0.0, u = r.first_control, last = r.first_control;
+  for (const double d : r.durations) {
+    if (d > 1e-9 * r.final_time) {
+      for (int q = 0; q < per_arc; ++q) add(t + d * q / per_arc, propagate_constant_control(x, u, d * q / per_arc), u);
+      x = propagate_constant_control(x, u, d);
+      t += d;
+      last = u;
+    }
+    u = u == b.lower ? b.upper : b.lower;
+  }
+  add(t, x, last);
+  const auto n = static_cast<Eigen::Index>(times.size());
+  TrajectoryGuess g{times.back(), Eigen::VectorXd(n), Eigen::MatrixXd(n, 2), Eigen::MatrixXd(n, 1)};
+  for (Eigen::Index k = 0; k < n; ++k) {
+    g.times(k) = times[static_cast<std::size_t>(k)];
+    g.states.row(k) = states[static_cast<std::size_t>(k)].transpose();
+    g.controls(k, 0) = controls[static_cast<std::size_t>(k)];
+  }
+  return g;
+}
+
 void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, double closed_time,
                             std::optional<double> closed_switch, const SwitchingTimeResult& independent,
                             std::vector<Check>& checks) {
@@ -246,14 +286,19 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
     return;
   }
   const std::optional<double> switch_fraction = mesh_switch_fraction(independent);
-  // A start from above the optimal tf is feasible-side and converges best (measured: from (0, 0.4)
-  // at N = 400, tf guess 1.0·T ends at Ipopt's "acceptable level", 1.5·T solves in 31 iterations);
-  // the next guesses are tried only if a solve did not converge.
+  // Each mesh starts from the independent method's bang-bang trajectory sampled onto it: the same
+  // tf to 1e-9 as from the default guess, in half the iterations (docs/benchmarks.md, "Sweep
+  // throughput"). If that does not converge, from the default guess with tf above the optimum
+  // (feasible-side: from (0, 0.4) at N = 400, 1.0·T ended at Ipopt's "acceptable level", 1.5·T
+  // solved in 31 iterations), then the other guesses.
+  const TrajectoryGuess warm = bang_bang_guess(x0, independent, o.bounds);
   auto solve = [&](const MeshOptions& mesh) {
+    const Transcription start(state_problem(x0, o, std::max(1e-3, independent.final_time)), mesh);
     SolveResult r;
+    if (warm.times.size() >= 2) r = solve_with_ipopt(start, {}, start.guess_from(warm));
     for (const double factor : {1.5, 3.0, 1.0}) {
-      r = solve_with_ipopt(Transcription(state_problem(x0, o, factor * std::max(1e-3, independent.final_time)), mesh));
       if (r.converged()) break;
+      r = solve_with_ipopt(Transcription(state_problem(x0, o, factor * std::max(1e-3, independent.final_time)), mesh));
     }
     return r;
   };
@@ -487,7 +532,11 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   }
 
   // 5. The independent method: NLopt on switching times, shooting on the dynamics.
-  const SwitchingTimeResult st = solve_switching_times(state_problem(x0, o));
+  // One RK4 step per arc: exact on the double integrator's quadratic arcs (RK4 integrates
+  // polynomial states of degree ≤ 4 exactly), and 64 times cheaper than the general default.
+  SwitchingTimeOptions shooting;
+  shooting.steps_per_arc = 1;
+  const SwitchingTimeResult st = solve_switching_times(state_problem(x0, o), shooting);
   const std::string source =
       "SLSQP to 1e-12 on the arc durations; RK4 shooting is exact on the quadratic arcs; 1e-8 leaves room for the "
       "1e-10 final-state tolerance";
