@@ -14,7 +14,12 @@ mintime_add_library(mintime_verify verify
   src/law_library.cpp
   src/refinement_report.cpp
   src/check.cpp
+  src/check_text.cpp
   src/verification.cpp
+  src/verification_report.cpp
+  src/paper_closed_loop.cpp
+  src/paper_collocation_checks.cpp
+  src/paper_hjb_checks.cpp
   src/closed_loop.cpp
   src/optimum_search.cpp
   src/problem_verification.cpp

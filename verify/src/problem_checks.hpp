@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "check_text.hpp"
 #include "mintime/check.hpp"
 #include "mintime/error.hpp"
 #include "mintime/closed_loop.hpp"
@@ -82,11 +83,5 @@ void add_coverage_check(const Problem& problem, const LawUnderTest& law, const P
 
 /// The fixed initial state; InvalidInput naming problem.bounds.initial[i] for a free component.
 Eigen::VectorXd fixed_initial_state(const Problem& problem);
-
-/// "(x0, x1, …)" with format_value.
-std::string format_state(const Eigen::VectorXd& x);
-
-/// printf into a string.
-std::string text(const char* format, double a, double b = 0.0, double c = 0.0);
 
 }  // namespace mintime::detail

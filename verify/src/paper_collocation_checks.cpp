@@ -1,0 +1,299 @@
+#include "paper_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <Eigen/QR>
+
+#include "check_text.hpp"
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/error.hpp"
+#include "mintime/ipopt_solver.hpp"
+#include "mintime/switch_aligned_mesh.hpp"
+#include "mintime/switching_time_refinement.hpp"
+
+namespace mintime::paper_case {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+using detail::text;
+
+// Least-squares line through (t, y): returns (a, b) with y ≈ a + b t and the max residual.
+struct Line {
+  double a, b, max_residual;
+};
+
+Line fit_line(const Eigen::VectorXd& t, const Eigen::VectorXd& y) {
+  Eigen::MatrixXd design(t.size(), 2);
+  design.col(0).setOnes();
+  design.col(1) = t;
+  const Eigen::Vector2d coef = design.colPivHouseholderQr().solve(y);
+  return {coef(0), coef(1), (design * coef - y).cwiseAbs().maxCoeff()};
+}
+
+// The widest mesh interval (between nodes; Hermite–Simpson midpoints are not nodes).
+double widest_interval(const SolveResult& r) {
+  double widest = 0.0, last = r.times(0);
+  for (Eigen::Index k = 1; k < r.times.size(); ++k) {
+    if (!r.is_node[static_cast<std::size_t>(k)]) continue;
+    widest = std::max(widest, r.times(k) - last);
+    last = r.times(k);
+  }
+  return widest;
+}
+
+// The costate checks of Pontryagin's principle on one collocation solution whose mesh has a node
+// on the switch: Hermite–Simpson is then exact on the quadratic arcs, so λ, the switch and H are
+// those of the continuous problem up to the NLP tolerance (1e-10), and 1e-6 leaves four orders.
+void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, std::optional<double> closed_switch,
+                           std::vector<Check>& checks) {
+  const double h = widest_interval(r);
+  const Line l1 = fit_line(r.costate_times, r.costates.col(0));
+  const Line l2 = fit_line(r.costate_times, r.costates.col(1));
+  const double lambda1_spread = (r.costates.col(0).maxCoeff() - r.costates.col(0).minCoeff()) /
+                                std::max(1e-300, std::abs(r.costates.col(0).mean()));
+  const std::string exact = "Hermite–Simpson is exact on the arcs with a node on the switch; 1e-6 is four "
+                            "orders above the NLP tolerance";
+  checks.push_back(judged_check("pontryagin.lambda1_constant", lambda1_spread <= 1e-6, lambda1_spread, 1e-6,
+                              "relative spread; " + exact, text("lambda1 = %.9f", r.costates.col(0).mean())));
+  const double lambda2_scale = std::max(1e-300, r.costates.col(1).cwiseAbs().maxCoeff());
+  checks.push_back(judged_check("pontryagin.lambda2_affine", l2.max_residual / lambda2_scale <= 1e-6,
+                              l2.max_residual / lambda2_scale, 1e-6,
+                              "residual of a straight-line fit over max |lambda2|; " + exact,
+                              text("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
+  const double root = -l2.a / l2.b;
+  const double tol_root = 1e-6 * r.final_time;
+  if (closed_switch) {
+    checks.push_back(judged_check("switch.costate_root", std::abs(root - *closed_switch) <= tol_root,
+                                root - *closed_switch, tol_root, "1e-6 tf; " + exact,
+                                text("lambda2 vanishes at t = %.9f", root)));
+  } else {  // one arc: λ2 keeps its sign on (0, tf)
+    const double inside = std::max(0.0, std::min(root, r.final_time - root));
+    checks.push_back(judged_check("switch.costate_root", inside <= tol_root, inside, tol_root,
+                                "no switch: how far inside (0, tf) lambda2 vanishes; 1e-6 tf; " + exact,
+                                text("lambda2 vanishes at t = %.9f", root)));
+  }
+  double worst_u = 0.0;
+  int tested = 0;
+  for (Eigen::Index p = 0; p < r.times.size(); ++p) {
+    const double lambda2 = l2.a + l2.b * r.times(p);
+    if (std::abs(lambda2) <= 0.01 * lambda2_scale || std::abs(r.times(p) - root) <= h) continue;
+    const double expected = lambda2 > 0.0 ? o.bounds.lower : o.bounds.upper;
+    worst_u = std::max(worst_u, std::abs(r.controls(p, 0) - expected));
+    ++tested;
+  }
+  checks.push_back(judged_check("pontryagin.minimum_condition", worst_u <= 1e-6, worst_u, 1e-6,
+                              "|u − (−sgn lambda2 bound)| at nodes where lambda2 is clearly non-zero (Ipopt's "
+                              "interior-point solution stays about 1e-8 inside an active bound)",
+                              std::to_string(tested) + " nodes checked"));
+  // H = 1 + λ1x2 + λ2u at every point, λ from the fitted lines. At the switch node u is between
+  // the bounds (the control jumps there), and the midpoints on either side interpolate it, so the
+  // points within 3h/4 of the switch are left out.
+  double worst_h = 0.0, worst_h_all = 0.0;
+  for (Eigen::Index p = 0; p < r.times.size(); ++p) {
+    const double t = r.times(p);
+    const double value = std::abs(1.0 + (l1.a + l1.b * t) * r.states(p, 1) + (l2.a + l2.b * t) * r.controls(p, 0));
+    worst_h_all = std::max(worst_h_all, value);
+    if (std::abs(t - root) > 0.75 * h) worst_h = std::max(worst_h, value);
+  }
+  checks.push_back(judged_check("pontryagin.hamiltonian_zero", worst_h <= 1e-6, worst_h, 1e-6,
+                              "free tf: H vanishes, not merely constant; at every point farther than 3h/4 from the "
+                              "switch; " + exact,
+                              text("%.2e including the switch's points", worst_h_all)));
+}
+
+// The second method: the Hermite–Simpson optimum's switching times refined (solvers/
+// switching_time_refinement.hpp), tf and the switch against the closed form, and Pontryagin's
+// conditions on the refined trajectory as its certificate gives them.
+void add_refinement_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, const SolveResult& hs,
+                           double closed_time, std::optional<double> closed_switch, std::vector<Check>& checks) {
+  const RefinementResult r = refine_switching_times(state_problem(x0, o, std::max(1e-3, hs.final_time)), hs);
+  const std::string source =
+      "the arcs are integrated exactly (quadratic) and the arc NLP meets x(tf) to 1e-13, which moves tf by "
+      "|nu|*1e-13; 1e-10 leaves room for |nu| up to 1000";
+  if (r.status != RefinementStatus::Refined) {
+    for (const char* name : {"refined.time", "refined.switch", "refined.hamiltonian_zero", "refined.minimum_condition"})
+      checks.push_back(unverified_check(name, 1e-10, source, to_string(r.status) + ": " + r.reason));
+    return;
+  }
+  checks.push_back(judged_check("refined.time", std::abs(r.final_time - closed_time) <= 1e-10, r.final_time - closed_time,
+                              1e-10, source,
+                              text("tf = %.15f from Hermite-Simpson's %.10f", r.final_time, r.collocation_final_time)));
+  const std::vector<double>& switches = r.switch_times[0];
+  if (closed_switch) {
+    const bool one = switches.size() == 1;
+    checks.push_back(judged_check("refined.switch", one && std::abs(switches[0] - *closed_switch) <= 1e-10,
+                                one ? switches[0] - *closed_switch : nan, 1e-10, source,
+                                std::to_string(switches.size()) + " refined switch(es)"));
+  } else {
+    checks.push_back(judged_check("refined.switch", switches.empty(), static_cast<double>(switches.size()), 0.0,
+                                "the closed form has one arc: no switch", std::to_string(switches.size()) +
+                                " refined switch(es)"));
+  }
+  for (const CertificateCondition& c : r.certificate.conditions)
+    checks.push_back({"refined." + c.name, c.passed ? CheckStatus::Pass : CheckStatus::Fail, c.value, c.tolerance,
+                      c.tolerance_source, c.detail});
+}
+
+// The independent method's optimum as a trajectory: its arcs from x0, alternating between the
+// bounds from its first control, sampled 100 times per arc (the collocation interpolates linearly
+// between samples).
+TrajectoryGuess bang_bang_guess(const Eigen::Vector2d& x0, const SwitchingTimeResult& r, const ControlBounds& b) {
+  const int per_arc = 100;
+  std::vector<double> times;
+  std::vector<Eigen::Vector2d> states;
+  std::vector<double> controls;
+  // A sample only where time has moved on: an arc of rounding-level length adds none.
+  const auto add = [&](double t, const Eigen::Vector2d& x, double u) {
+    if (!times.empty() && !(t > times.back())) return;
+    times.push_back(t);
+    states.push_back(x);
+    controls.push_back(u);
+  };
+  // Arcs shorter than 1e-9 tf are left out: NLopt leaves a rounding-level arc where the optimum
+  // has one arc (2e-36 s from (−2, 2)), and its control at the final node led one mesh of the
+  // trapezoidal sequence to a tf 5e-5 above the optimum.
+  Eigen::Vector2d x = x0;
+  double t = 0.0, u = r.first_control, last = r.first_control;
+  for (const double d : r.durations) {
+    if (d > 1e-9 * r.final_time) {
+      for (int q = 0; q < per_arc; ++q) add(t + d * q / per_arc, propagate_constant_control(x, u, d * q / per_arc), u);
+      x = propagate_constant_control(x, u, d);
+      t += d;
+      last = u;
+    }
+    u = u == b.lower ? b.upper : b.lower;
+  }
+  add(t, x, last);
+  const auto n = static_cast<Eigen::Index>(times.size());
+  TrajectoryGuess g{times.back(), Eigen::VectorXd(n), Eigen::MatrixXd(n, 2), Eigen::MatrixXd(n, 1)};
+  for (Eigen::Index k = 0; k < n; ++k) {
+    g.times(k) = times[static_cast<std::size_t>(k)];
+    g.states.row(k) = states[static_cast<std::size_t>(k)].transpose();
+    g.controls(k, 0) = controls[static_cast<std::size_t>(k)];
+  }
+  return g;
+}
+
+}  // namespace
+
+// The double integrator's minimum-time problem from x0 to the origin under the verified bounds.
+Problem state_problem(const Eigen::Vector2d& x0, const VerificationOptions& o, double final_time_guess) {
+  DoubleIntegratorProblemOptions po;
+  po.start = x0;
+  po.bounds = o.bounds;
+  po.final_time_guess = final_time_guess;
+  return double_integrator_problem(po);
+}
+
+// N intervals of width tf/N with a node on the switch at `switch_fraction` of tf (uniform when
+// there is none): the error then comes from the switch node alone and scales as h².
+MeshOptions aligned_mesh(CollocationMethod method, int n, std::optional<double> switch_fraction) {
+  if (!switch_fraction) return MeshOptions{method, n, {}};
+  const std::vector<double> fractions = switch_aligned_fractions(*switch_fraction, n);
+  return MeshOptions{method, static_cast<int>(fractions.size()), fractions};
+}
+
+// Where the independent method puts the one switch, as a fraction of its tf: the node the
+// collocation meshes align with. None when it did not converge or found no switch inside (0, tf).
+std::optional<double> mesh_switch_fraction(const SwitchingTimeResult& independent) {
+  if (!independent.converged || independent.switch_times.size() != 1) return std::nullopt;
+  const double f = independent.switch_times[0] / independent.final_time;
+  if (!(f > 1e-9 && f < 1.0 - 1e-9)) return std::nullopt;
+  return f;
+}
+
+void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, double closed_time,
+                            std::optional<double> closed_switch, const SwitchingTimeResult& independent,
+                            std::vector<Check>& checks) {
+  // The mesh puts a node on the switch the independent method found (not the closed form's), and
+  // starts from its tf. Without it the mesh cannot be aligned and the tolerances below, derived for
+  // a node on the switch, do not apply.
+  const char* names[] = {"time.collocation_trapezoidal", "time.collocation_hermite_simpson", "switch.collocation",
+                         "switch.costate_root",          "pontryagin.lambda1_constant",      "pontryagin.lambda2_affine",
+                         "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero",  "refined.time",
+                         "refined.switch",               "refined.hamiltonian_zero",         "refined.minimum_condition"};
+  auto all_unverified = [&](const std::string& why) {
+    for (const char* name : names) checks.push_back(unverified_check(name, nan, "", why));
+  };
+  if (!independent.converged) {
+    all_unverified("no switch from the independent method to put a mesh node on (" + independent.status + ")");
+    return;
+  }
+  const std::optional<double> switch_fraction = mesh_switch_fraction(independent);
+  // Each mesh starts from the independent method's bang-bang trajectory sampled onto it: the same
+  // tf to 1e-9 as from the default guess, in half the iterations (docs/benchmarks.md, "Sweep
+  // throughput"). If that does not converge, from the default guess with tf above the optimum
+  // (feasible-side: from (0, 0.4) at N = 400, 1.0·T ended at Ipopt's "acceptable level", 1.5·T
+  // solved in 31 iterations), then the other guesses.
+  const TrajectoryGuess warm = bang_bang_guess(x0, independent, o.bounds);
+  auto solve = [&](const MeshOptions& mesh) {
+    const Transcription start(state_problem(x0, o, std::max(1e-3, independent.final_time)), mesh);
+    SolveResult r;
+    if (warm.times.size() >= 2) r = solve_with_ipopt(start, {}, start.guess_from(warm));
+    for (const double factor : {1.5, 3.0, 1.0}) {
+      if (r.converged()) break;
+      r = solve_with_ipopt(Transcription(state_problem(x0, o, factor * std::max(1e-3, independent.final_time)), mesh));
+    }
+    return r;
+  };
+
+  // Minimum time by trapezoidal collocation over a mesh sequence, Richardson-extrapolated.
+  std::vector<double> tf;
+  for (const int n : o.trapezoidal_meshes) {
+    const SolveResult r = solve(aligned_mesh(CollocationMethod::Trapezoidal, n, switch_fraction));
+    if (!r.converged()) {
+      checks.push_back(unverified_check("time.collocation_trapezoidal", nan, "",
+                                  "trapezoidal N = " + std::to_string(n) + ": " + r.solver_status));
+      tf.clear();
+      break;
+    }
+    tf.push_back(r.final_time);
+  }
+  if (!tf.empty()) {
+    const std::size_t k = tf.size() - 1;
+    double extrapolated = tf[k], order = nan;
+    if (k >= 2) {
+      const double d1 = tf[k - 2] - tf[k - 1], d2 = tf[k - 1] - tf[k];
+      if (std::abs(d2) > 1e-12 && d1 / d2 > 1.0) {
+        order = std::log2(d1 / d2);
+        extrapolated = tf[k] + (tf[k] - tf[k - 1]) / (std::pow(2.0, order) - 1.0);
+      }
+    }
+    const double finest_error = std::abs(tf[k] - closed_time);
+    const double tolerance = std::max(1e-7, 0.1 * finest_error);
+    checks.push_back(judged_check(
+        "time.collocation_trapezoidal", std::abs(extrapolated - closed_time) <= tolerance, extrapolated - closed_time,
+        tolerance, "a tenth of the finest mesh's own error, floored at 1e-7 (NLP tolerances)",
+        text("Richardson tf = %.10f from N up to %.0f, observed order %.3f", extrapolated, o.trapezoidal_meshes.back(),
+             order)));
+  }
+
+  // Hermite–Simpson at one mesh: tf, the switch of u, and Pontryagin's conditions.
+  const int n = o.hermite_simpson_intervals;
+  const SolveResult hs = solve(aligned_mesh(CollocationMethod::HermiteSimpson, n, switch_fraction));
+  if (!hs.converged()) {
+    for (std::size_t c = 1; c < std::size(names); ++c) checks.push_back(unverified_check(names[c], nan, "", hs.solver_status));
+    return;
+  }
+  checks.push_back(judged_check("time.collocation_hermite_simpson", std::abs(hs.final_time - closed_time) <= 1e-5,
+                              hs.final_time - closed_time, 1e-5,
+                              "the issue's 1e-5: with a node on the switch the method is exact up to NLP tolerances",
+                              text("tf = %.10f at N = %.0f", hs.final_time, n)));
+  const auto switches = control_switch_times(hs, 0, 1e-6);
+  const double interval = widest_interval(hs);
+  if (closed_switch) {
+    const bool one = switches.size() == 1;
+    checks.push_back(judged_check("switch.collocation", one && std::abs(switches[0] - *closed_switch) <= interval,
+                                one ? switches[0] - *closed_switch : nan, interval, "one Hermite–Simpson interval",
+                                std::to_string(switches.size()) + " switch(es) of u"));
+  } else {
+    checks.push_back(judged_check("switch.collocation", switches.empty(), static_cast<double>(switches.size()), 0.0,
+                                "the closed form has one arc: no switch", std::to_string(switches.size()) +
+                                " switch(es) of u"));
+  }
+  add_pontryagin_checks(hs, o, closed_switch, checks);
+  add_refinement_checks(x0, o, hs, closed_time, closed_switch, checks);
+}
+
+}  // namespace mintime::paper_case

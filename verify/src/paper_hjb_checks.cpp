@@ -1,0 +1,118 @@
+#include "paper_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "check_text.hpp"
+#include "mintime/double_integrator.hpp"
+#include "mintime/error.hpp"
+#include "mintime/random.hpp"
+
+namespace mintime::paper_case {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+using detail::text;
+
+// The states the HJB checks evaluate: the grid, the coverage sample, and pairs on either side
+// of the switching curve at |σ| = 2e-3 (just outside where ∇T is treated as singular), 41 values
+// of x2, so that a law switching on a curve a few per cent off the true one is caught there.
+std::vector<Eigen::Vector2d> hjb_states(const VerificationOptions& o) {
+  std::vector<Eigen::Vector2d> states;
+  const int g = o.hjb_grid;
+  for (int i = 0; i < g; ++i)
+    for (int j = 0; j < g; ++j) states.emplace_back(-4.0 + 8.0 * i / (g - 1), -3.0 + 6.0 * j / (g - 1));
+  RandomEngine engine(o.seed ^ 0x484a42ULL);  // "HJB": its own stream, apart from the closed-loop sample
+  for (int k = 0; k < o.coverage_samples; ++k) states.push_back({uniform(engine, -4.0, 4.0), uniform(engine, -3.0, 3.0)});
+  for (int k = 0; k <= 40; ++k) {
+    const double x2 = -3.0 + 6.0 * k / 40;
+    if (x2 == 0.0) continue;
+    const double on_curve = switching_function(Eigen::Vector2d(0.0, x2), o.bounds);  // σ(0, x2); σ is x1 + that
+    for (const double side : {-2e-3, 2e-3}) states.emplace_back(side - on_curve, x2);
+  }
+  return states;
+}
+
+}  // namespace
+
+void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
+  using AD = Eigen::AutoDiffScalar<Eigen::Vector2d>;
+  const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
+  std::string failure;
+  double worst_closed = 0.0, worst_law = 0.0;
+  Eigen::Vector2d worst_state = Eigen::Vector2d::Zero();
+  int points = 0;
+  for (const Eigen::Vector2d& x : hjb_states(o)) {
+    if (std::abs(switching_function(x, o.bounds)) <= 1e-3) continue;  // ∇T is singular on the curve
+    const Eigen::Matrix<AD, 2, 1> xa(AD(x(0), 2, 0), AD(x(1), 2, 1));
+    const Eigen::Vector2d grad = time_to_go<AD>(xa, o.bounds).derivatives();
+    const auto hamiltonian = [&](double u) { return 1.0 + grad(0) * x(1) + grad(1) * u; };
+    worst_closed = std::max(worst_closed, std::abs(std::min(hamiltonian(o.bounds.lower), hamiltonian(o.bounds.upper))));
+    const std::optional<double> u = fresh_control(*law, x, o.bounds, failure);
+    const double residual = u ? std::abs(hamiltonian(*u)) : std::numeric_limits<double>::infinity();
+    if (residual > worst_law) {
+      worst_law = residual;
+      worst_state = x;
+    }
+    ++points;
+  }
+  const std::string source = "rounding of grad T, which grows like |sigma|^(-1/2) near the curve (|sigma| > 1e-3)";
+  const double t0 = time_to_go(Eigen::Vector2d(0.0, 0.0), o.bounds);
+  const std::string where = text("%.0f states: the %.0f x %.0f grid", points, o.hjb_grid, o.hjb_grid) +
+                            text(", %.0f seeded states and 80 beside the switching curve", o.coverage_samples);
+  checks.push_back(judged_check("hjb.closed_form", worst_closed <= 1e-9 && t0 == 0.0, worst_closed, 1e-9, source,
+                              where + " (off the curve); T(0) = " + format_value(t0)));
+  checks.push_back(judged_check("hjb.law_attains_minimum", worst_law <= 1e-9, worst_law, 1e-9,
+                              "1 + grad T · f(x, law(x)) must vanish wherever T is differentiable",
+                              !failure.empty() ? failure
+                              : worst_law > 1e-9
+                                  ? where + text("; worst at (%.6g, %.6g)", worst_state(0), worst_state(1))
+                                  : where));
+}
+
+// The time-to-go the law claims, when it claims one, on the HJB checks' states: it vanishes at
+// the target, satisfies HJB (1 + min over u of ∇V·f = 0), the law attains that minimum, and it is
+// the true time-to-go T of the closed form.
+void add_claimed_value_checks(const VerificationOptions& o, std::vector<Check>& checks) {
+  if (!o.law.time_to_go) return;
+  const char* names[] = {"hjb.claimed_value_at_target", "hjb.claimed_value", "hjb.law_attains_claimed_minimum",
+                         "hjb.claimed_value_is_time_to_go"};
+  const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
+  Eigen::VectorXd gradient(2);
+  const std::optional<double> at_target = o.law.time_to_go(Eigen::Vector2d::Zero(), gradient);
+  checks.push_back(judged_check(names[0], at_target && std::abs(*at_target) <= 1e-9, at_target ? *at_target : nan, 1e-9,
+                              "V(target) = 0; rounding", at_target ? "" : "the claimed V is not defined at the target"));
+  double worst_hjb = 0.0, worst_law = 0.0, worst_value = 0.0;
+  int points = 0, undefined = 0;
+  std::string failure;
+  for (const Eigen::Vector2d& x : hjb_states(o)) {
+    if (std::abs(switching_function(x, o.bounds)) <= 1e-3) continue;  // ∇T is singular on the curve
+    const std::optional<double> v = o.law.time_to_go(x, gradient);
+    if (!v || !std::isfinite(*v) || !gradient.allFinite()) {
+      ++undefined;
+      continue;
+    }
+    ++points;
+    const auto hamiltonian = [&](double u) { return 1.0 + gradient(0) * x(1) + gradient(1) * u; };
+    worst_hjb = std::max(worst_hjb, std::abs(std::min(hamiltonian(o.bounds.lower), hamiltonian(o.bounds.upper))));
+    worst_value = std::max(worst_value, std::abs(*v - time_to_go(x, o.bounds)) / std::max(1.0, time_to_go(x, o.bounds)));
+    const std::optional<double> u = fresh_control(*law, x, o.bounds, failure);
+    worst_law = std::max(worst_law, u ? std::abs(hamiltonian(*u)) : std::numeric_limits<double>::infinity());
+  }
+  const std::string where = std::to_string(points) + " states where the claimed V is defined (" +
+                            std::to_string(undefined) + " where it is not)";
+  if (points == 0) {
+    for (std::size_t k = 1; k < std::size(names); ++k)
+      checks.push_back(unverified_check(names[k], 1e-9, "", "the claimed V is defined at none of the HJB states"));
+    return;
+  }
+  const std::string source = "as hjb.closed_form: rounding of a gradient that grows like |sigma|^(-1/2) near the curve";
+  checks.push_back(judged_check(names[1], worst_hjb <= 1e-9, worst_hjb, 1e-9, source, where));
+  checks.push_back(judged_check(names[2], worst_law <= 1e-9, worst_law, 1e-9, source, failure.empty() ? where : failure));
+  checks.push_back(judged_check(names[3], worst_value <= 1e-9, worst_value, 1e-9,
+                              "|V − T| / max(1, T) against the closed form; rounding", where));
+}
+
+}  // namespace mintime::paper_case

@@ -1,0 +1,90 @@
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "check_text.hpp"
+#include "mintime/error.hpp"
+#include "mintime/verification.hpp"
+#include "mintime/version.hpp"
+
+namespace mintime {
+
+using detail::text;
+
+nlohmann::json to_json(const VerificationReport& r) {
+  nlohmann::json checks = nlohmann::json::array();
+  for (const auto& j : r.joints)
+    for (const Check& c : j.checks) {
+      nlohmann::json item = to_json(c);
+      item["joint"] = j.joint;
+      checks.push_back(item);
+    }
+  for (const Check& c : r.shared_checks) checks.push_back(to_json(c));
+  nlohmann::json joints = nlohmann::json::array();
+  for (const auto& j : r.joints)
+    joints.push_back({{"joint", j.joint},
+                      {"initial_state", {j.initial_state(0), j.initial_state(1)}},
+                      {"closed_form_time", j.closed_form_time},
+                      {"closed_form_switch_time", j.closed_form_switch_time}});
+  const VerificationOptions& o = r.options;
+  return {{"command", "verify"},
+          {"verdict", to_string(r.verdict)},
+          {"law", o.law.name},
+          {"seed", o.seed},
+          {"parameters",
+           {{"m1", o.arm_case.arm.m1}, {"m2", o.arm_case.arm.m2}, {"l1", o.arm_case.arm.l1}, {"l2", o.arm_case.arm.l2},
+            {"g", o.arm_case.arm.g}, {"start", {o.arm_case.start(0), o.arm_case.start(1)}},
+            {"target", {o.arm_case.target(0), o.arm_case.target(1)}},
+            {"bounds", {{"lower", o.bounds.lower}, {"upper", o.bounds.upper}}},
+            {"closed_loop_step", o.closed_loop_step}, {"arm_sample_period", o.arm_sample_period},
+            {"trapezoidal_meshes", o.trapezoidal_meshes}, {"hermite_simpson_intervals", o.hermite_simpson_intervals},
+            {"hjb_grid", o.hjb_grid}}},
+          {"software", {{"mintime", mintime_version()}, {"eigen", eigen_version()}, {"compiler", compiler_version()}}},
+          {"joints", joints},
+          {"checks", checks}};
+}
+
+std::string format_table(const VerificationReport& r) {
+  std::ostringstream out;
+  char line[512];
+  std::snprintf(line, sizeof line, "mintime verify: law %s, |v| in [%g, %g], seed %llu\n", r.options.law.name.c_str(),
+                r.options.bounds.lower, r.options.bounds.upper, static_cast<unsigned long long>(r.options.seed));
+  out << line;
+  const auto row = [&](const std::string& joint, const Check& c) {
+    std::snprintf(line, sizeof line, "  %-6s %-38s %-10s %11s  tol %-11s %s\n", joint.c_str(), c.name.c_str(),
+                  to_string(c.status).c_str(), std::isfinite(c.value) ? text("%+.3e", c.value).c_str() : "-",
+                  std::isfinite(c.tolerance) ? text("%.4g", c.tolerance).c_str() : "-", c.detail.c_str());
+    out << line;
+  };
+  for (const auto& j : r.joints) {
+    std::snprintf(line, sizeof line, "joint %d: e0 = %.6f rad, closed form T = %.6f s, switch at %.6f s\n", j.joint,
+                  j.initial_state(0), j.closed_form_time, j.closed_form_switch_time);
+    out << line;
+    for (const Check& c : j.checks) row("theta" + std::to_string(j.joint), c);
+  }
+  for (const Check& c : r.shared_checks) row("both", c);
+  out << "verdict: " << to_string(r.verdict) << "\n";
+  return out.str();
+}
+
+std::string markdown_report(const VerificationReport& r) {
+  const VerificationOptions& o = r.options;
+  std::ostringstream out;
+  out << "# mintime verify: " << to_string(r.verdict) << "\n\n";
+  out << "Law under test: `" << o.law.name << "`. Arm m1 = " << o.arm_case.arm.m1 << " kg, m2 = " << o.arm_case.arm.m2
+      << " kg, l1 = " << o.arm_case.arm.l1 << " m, l2 = " << o.arm_case.arm.l2 << " m, g = " << o.arm_case.arm.g
+      << " m/s², " << to_string(o.arm_case.coriolis) << " Coriolis; v in [" << o.bounds.lower << ", " << o.bounds.upper
+      << "] rad/s². mintime " << mintime_version() << ", Eigen " << eigen_version() << ", " << compiler_version()
+      << ". Random draws from seed " << o.seed << ".\n\n";
+  const auto table = [&](const std::string& heading, const std::vector<Check>& checks) {
+    out << "## " << heading << "\n\n" << markdown_table(checks) << "\n";
+  };
+  for (const auto& j : r.joints)
+    table(text("Joint %.0f: e0 = %.6f rad, closed form T = %.6f s", j.joint, j.initial_state(0), j.closed_form_time) +
+              text(", switch at %.6f s", j.closed_form_switch_time),
+          j.checks);
+  table("Shared", r.shared_checks);
+  return out.str();
+}
+
+}  // namespace mintime
