@@ -42,7 +42,8 @@ add_executable(mintime_verify_tests
   verify/verify_cli_test.cpp
   verify/law_library_cli_test.cpp
   verify/problem_verification_test.cpp
-  verify/verify_problem_cli_test.cpp)
+  verify/verify_problem_cli_test.cpp
+  verify/problem_sweep_test.cpp)
 target_link_libraries(mintime_verify_tests PRIVATE mintime::verify GTest::gtest_main mintime_warnings)
 target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>"
                            MINTIME_TEST_LAWS="${PROJECT_BINARY_DIR}/test-laws")

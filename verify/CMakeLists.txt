@@ -27,7 +27,8 @@ mintime_add_library(mintime_verify verify
   src/optimum_checks.cpp
   src/claimed_value_checks.cpp
   src/coverage_checks.cpp
-  src/torque_feasible_law.cpp)
+  src/torque_feasible_law.cpp
+  src/problem_sweep.cpp)
 target_link_libraries(mintime_verify
   PUBLIC mintime::core mintime::solvers nlohmann_json::nlohmann_json
   PRIVATE Threads::Threads ${CMAKE_DL_LIBS})

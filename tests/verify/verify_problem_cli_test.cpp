@@ -75,10 +75,39 @@ TEST(VerifyProblemCli, CompiledLawsOnTheGeneralPath) {
   EXPECT_NE(r.err.find("law"), std::string::npos) << r.err;
 }
 
+TEST(VerifyProblemCli, SweepShardsMergeToTheWholeSweep) {
+  using mintime::testing::read_file;
+  using mintime::testing::scratch_dir;
+  const std::string d = scratch_dir().string();
+  const std::string sweep = "verify --problem double-integrator --sweep --sweep-points 3 --no-plot";
+  Outcome r = mintime(sweep + " --output '" + d + "/whole'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("9 states: 8 pass, 0 fail, 0 unverified, 1 skipped"), std::string::npos) << r.out;
+  ASSERT_EQ(mintime(sweep + " --shard 1/2 --output '" + d + "/s1'").status, 0);
+  ASSERT_EQ(mintime(sweep + " --shard 2/2 --output '" + d + "/s2'").status, 0);
+  r = mintime("merge --no-plot --output '" + d + "/merged' '" + d + "/s1/sweep.csv' '" + d + "/s2/sweep.csv'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_file(d + "/merged/sweep.csv"), read_file(d + "/whole/sweep.csv"));
+  // One shard alone is not the sweep.
+  EXPECT_EQ(mintime("merge --no-plot --output '" + d + "/part' '" + d + "/s1/sweep.csv'").status, 2);
+  // A wrong law fails somewhere; the arm's fitted law fails from seeded states of its box.
+  r = mintime("verify --problem double-integrator --law scaled-curve --sweep --sweep-points 2 --no-plot --output '" +
+              d + "/wrong'");
+  EXPECT_EQ(r.status, 1) << r.err;
+  r = mintime("verify --problem arm-torque --sweep --sweep-samples 2 --no-plot --json --output '" + d + "/arm'");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["failed_checks"], nlohmann::json::array({"gap.arrival"}));
+}
+
 TEST(VerifyProblemCli, BadInputExitsTwoNamingTheOption) {
   mintime::testing::expect_bad_input(
-      "verify", {{"--problem double-integrator --sweep", "--sweep"},
-                 {"--problem arm-torque --hjb-grid 5", "--hjb-grid"},
+      "verify", {{"--problem arm-torque --hjb-grid 5", "--hjb-grid"},
+                 {"--problem double-integrator --sweep-points 5", "--sweep-points"},
+                 {"--problem double-integrator --sweep --x1-min -1", "--x1-min"},
+                 {"--problem arm-torque --x1 1", "--x1"},
+                 {"--problem double-integrator --tau1-max 3", "--tau1-max"},
+                 {"--sample-period 0.01", "--sample-period"},
+                 {"--sweep --sweep-samples 3", "--sweep-samples"},
                  {"--problem double-integrator --sample-lower 1", "--sample-lower"},
                  {"--problem double-integrator --sample-lower 1,2 --sample-upper 0,3", "--sample-lower"},
                  {"--problem double-integrator --sample-period 0", "--sample-period"},

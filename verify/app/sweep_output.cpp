@@ -38,8 +38,7 @@ int finish_sweep(const std::string& csv, const std::string& directory, bool plot
     char line[512];
     std::snprintf(line, sizeof line,
                   "%zu states: %zu pass, %zu fail, %zu unverified, %zu skipped (the target)\n"
-                  "worst relative gap: collocation vs closed form %.3g, closed loop vs closed form "
-                  "%.3g\n",
+                  "worst relative gap to the optimum: collocation %.3g, closed loop %.3g\n",
                   s.states, s.passed, s.failed, s.unverified, s.skipped, s.worst_collocation_gap,
                   s.worst_closed_loop_gap);
     std::cout << line;

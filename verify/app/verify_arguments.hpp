@@ -38,6 +38,8 @@ struct VerifyArguments {
   double tau1_max = 30.0, tau2_max = 30.0;
   ProblemVerificationOptions general;
   std::string sample_lower, sample_upper;
+  int sweep_points = 11;   ///< --problem --sweep: grid points per state component
+  int sweep_samples = 0;   ///< --problem --sweep: seeded states instead of a grid
 };
 
 /// The --meshes sequence: whole numbers, each twice the last; InvalidInput naming --meshes.
@@ -48,5 +50,8 @@ void add_problem_verify_options(CLI::App& command, VerifyArguments& arguments);
 
 /// `mintime verify --problem NAME` for NAME other than "paper": the general verifier.
 int run_problem_verify(const VerifyArguments& arguments, const CLI::App& command);
+
+/// Throws InvalidInput naming the first option given that only --problem uses (the paper's case).
+void refuse_general_options(const CLI::App& command);
 
 }  // namespace mintime::cli

@@ -57,6 +57,7 @@ int run_sweep_command(const VerifyArguments& a) {
 
 int run_verify(VerifyArguments a, const CLI::App& cmd) {
   if (a.problem != "paper") return run_problem_verify(a, cmd);
+  refuse_general_options(cmd);
   const ArmCaseValues values = to_values(a.arm);
   VerificationOptions& o = a.options;
   o.arm_case.arm = values.arm;

@@ -10,8 +10,11 @@
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/law_library.hpp"
+#include "mintime/problem_sweep.hpp"
 #include "mintime/torque_feasible_law.hpp"
 #include "mintime/version.hpp"
+#include "progress_bar.hpp"
+#include "sweep_output.hpp"
 #include "verification_laws.hpp"
 #include "verify_arguments.hpp"
 
@@ -120,18 +123,41 @@ void add_problem_verify_options(CLI::App& cmd, VerifyArguments& a) {
   add(cmd.add_option("--sample-lower", a.sample_lower,
                      "lowest corner of the box of sampled initial states, comma-separated (default: per problem)"));
   add(cmd.add_option("--sample-upper", a.sample_upper, "highest corner of that box"));
+  add(cmd.add_option("--sweep-points", a.sweep_points,
+                     "with --sweep: grid points per state component over the sample box (default 11; "
+                     "64 seeded states instead when the state has more than 2 components)")
+          ->check(CLI::Range(2, 1001)));
+  add(cmd.add_option("--sweep-samples", a.sweep_samples,
+                     "with --sweep: this many seeded states uniform over the sample box instead of a grid")
+          ->check(CLI::Range(0, 1000000)));
   add(cmd.add_option("--hjb-samples", a.general.hjb_samples,
                      "seeded states for the HJB checks of a claimed time-to-go")
           ->check(CLI::Range(0, 1000000)));
 }
 
+void refuse_general_options(const CLI::App& cmd) {
+  for (const char* general : {"--x1", "--x2", "--tau1-max", "--tau2-max", "--sample-period", "--substeps",
+                              "--gap-tolerance", "--sample-lower", "--sample-upper", "--hjb-samples", "--sweep-points",
+                              "--sweep-samples"})
+    if (cmd.count(general) > 0) throw InvalidInput(general, "given", "applies only with --problem other than paper");
+}
+
 int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd) {
-  for (const char* paper_only : {"--sweep", "--no-torque-budget", "--closed-loop-step", "--arm-sample-period",
-                                 "--hjb-grid", "--v-min", "--v-max"}) {
+  for (const char* paper_only : {"--no-torque-budget", "--closed-loop-step", "--arm-sample-period", "--hjb-grid",
+                                 "--v-min", "--v-max", "--x1-min", "--x1-max", "--x1-points", "--x2-min", "--x2-max",
+                                 "--x2-points"}) {
     const bool allowed = a.problem == "double-integrator" && std::string(paper_only).rfind("--v-", 0) == 0;
     if (cmd.count(paper_only) > 0 && !allowed)
       throw InvalidInput(paper_only, "given", "does not apply to --problem " + a.problem);
   }
+  for (const char* sweep_only : {"--sweep-points", "--sweep-samples"})
+    if (cmd.count(sweep_only) > 0 && !a.sweep) throw InvalidInput(sweep_only, "given", "needs --sweep");
+  for (const char* torque_only : {"--tau1-max", "--tau2-max"})
+    if (cmd.count(torque_only) > 0 && a.problem != "arm-torque")
+      throw InvalidInput(torque_only, "given", "does not apply to --problem " + a.problem);
+  for (const char* integrator_only : {"--x1", "--x2"})
+    if (cmd.count(integrator_only) > 0 && a.problem != "double-integrator")
+      throw InvalidInput(integrator_only, "given", "does not apply to --problem " + a.problem);
   const Case c = a.problem == "double-integrator" ? double_integrator_case(a) : arm_torque_case(a);
   ProblemVerificationOptions o = a.general;
   o.seed = a.options.seed;
@@ -169,6 +195,18 @@ int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd) {
                          "fails at the initial state with n = " + std::to_string(n) + ", m = " +
                              std::to_string(c.problem.control_count()) + " (sizes that do not fit?): " + e.what());
     }
+  }
+  if (a.sweep) {
+    // The box is --sample-lower/--sample-upper; each state's checks are those from x0 alone.
+    ProblemSweepOptions sw{o, a.sweep_points, a.sweep_samples, parse_shard(a.shard), a.workers};
+    if (cmd.count("--sweep-points") == 0 && sw.samples == 0 && n > 2) sw.samples = 64;  // 11^n is too many
+    const ProblemSweepReport report = run_problem_sweep(c.problem, c.law, sw, terminal_progress("sweep"));
+    const bool whole = sw.shard.count == 1;
+    // Heat maps over (x1, x2) only where they are the whole state on a grid.
+    const bool plot = whole && !a.no_plot && n == 2 && sw.samples == 0;
+    const int status = finish_sweep(problem_sweep_csv(report), a.output, plot, a.json, "verify --sweep");
+    if (!whole && !a.json) std::cout << "shard " << a.shard << ": join the shards' sweep.csv files with mintime merge\n";
+    return status;
   }
   const ProblemVerification report = verify_problem(c.problem, c.law, o);
   if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report, c.law_note));

@@ -57,15 +57,26 @@ class Rk4 {
 
 }  // namespace
 
-Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& optimum, double Ts) {
+Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& optimum,
+                                     const BangBangTrajectory& refined, double Ts) {
   const int n = problem.state_count();
   Eigen::VectorXd z(n + problem.control_count()), f(n), c(std::max(1, problem.path_count())),
       rate = Eigen::VectorXd::Zero(n);
   double cost = 0.0;
-  for (Eigen::Index p = 0; p < optimum.times.size(); ++p) {
-    z << optimum.states.row(p).transpose(), optimum.controls.row(p).transpose();
+  const auto add = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+    z << x, u;
     problem.functions->values(z.data(), f.data(), c.data(), &cost);
     rate = rate.cwiseMax(f.cwiseAbs());
+  };
+  for (Eigen::Index p = 0; p < optimum.times.size(); ++p)
+    add(optimum.states.row(p).transpose(), optimum.controls.row(p).transpose());
+  const ArcIntegrator integrator(*problem.functions);
+  Eigen::VectorXd x = refined.initial_state;
+  for (const BangBangArc& arc : refined.arcs) {
+    if (!(arc.duration > 0.0)) continue;
+    const ArcPath path = integrator.path(x, arc.control, arc.duration, arc.steps);
+    for (Eigen::Index k = 0; k < path.states.rows(); ++k) add(path.states.row(k).transpose(), arc.control);
+    x = path.states.row(path.states.rows() - 1).transpose();
   }
   return (2.0 * Ts * rate).cwiseMax(1e-9);
 }

@@ -62,12 +62,25 @@ OptimumSearch search_optimum(const Problem& problem, const OptimumSearchOptions&
   validate(problem);
   OptimumSearch s;
   s.trapezoidal_meshes = o.trapezoidal_meshes;
+  // Hermite–Simpson from every guess; the best is refined.
+  const MultiStartResult hs = solve_multistart(
+      Transcription(problem, MeshOptions{CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, {}}),
+      guesses(problem, o.final_time_factors));
+  s.hermite_simpson = hs.result();
+  s.hermite_simpson_starts = static_cast<int>(hs.attempts.size());
+  for (const SolveResult& r : hs.attempts) s.hermite_simpson_converged += r.converged() ? 1 : 0;
+  if (hs.best >= 0) s.refined = refine_switching_times(problem, s.hermite_simpson, o.refinement);
+  else s.refined.reason = "Hermite-Simpson converged from none of its starts: " + s.hermite_simpson.solver_status;
+  // The trapezoidal sequence: the coarsest mesh from Hermite–Simpson's tf (every guess when it
+  // did not converge), each finer one from the coarser one's tf. Only tf is shared: the meshes,
+  // the transcription and the reference it is judged against (the refined arcs) are its own.
   for (const int n : o.trapezoidal_meshes) {
     const Transcription t(problem, MeshOptions{CollocationMethod::Trapezoidal, n, {}});
-    // The coarsest mesh from every guess; a finer one from the coarser optimum's tf.
-    const std::vector<double> g =
-        s.trapezoidal_times.empty() ? guesses(problem, o.final_time_factors) : std::vector<double>{s.trapezoidal_times.back()};
-    const MultiStartResult m = solve_multistart(t, g);
+    const std::vector<double> g = !s.trapezoidal_times.empty() ? std::vector<double>{s.trapezoidal_times.back()}
+                                  : hs.best >= 0 ? std::vector<double>{s.hermite_simpson.final_time}
+                                                 : guesses(problem, o.final_time_factors);
+    MultiStartResult m = solve_multistart(t, g);
+    if (m.best < 0 && g.size() == 1) m = solve_multistart(t, guesses(problem, o.final_time_factors));
     if (m.best < 0) {
       s.trapezoidal_failure = "trapezoidal N = " + std::to_string(n) + ": " + m.result().solver_status;
       break;
@@ -75,16 +88,6 @@ OptimumSearch search_optimum(const Problem& problem, const OptimumSearchOptions&
     s.trapezoidal_times.push_back(m.result().final_time);
   }
   if (!s.trapezoidal_times.empty()) s.trapezoidal = richardson_extrapolation(s.trapezoidal_times);
-
-  std::vector<double> g = guesses(problem, o.final_time_factors);
-  if (!s.trapezoidal_times.empty()) g.insert(g.begin(), s.trapezoidal.final_time);
-  const MultiStartResult hs =
-      solve_multistart(Transcription(problem, MeshOptions{CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, {}}), g);
-  s.hermite_simpson = hs.result();
-  s.hermite_simpson_starts = static_cast<int>(hs.attempts.size());
-  for (const SolveResult& r : hs.attempts) s.hermite_simpson_converged += r.converged() ? 1 : 0;
-  if (hs.best >= 0) s.refined = refine_switching_times(problem, s.hermite_simpson, o.refinement);
-  else s.refined.reason = "Hermite-Simpson converged from none of its starts: " + s.hermite_simpson.solver_status;
   return s;
 }
 

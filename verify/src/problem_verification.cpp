@@ -68,7 +68,8 @@ StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const Pr
   const Eigen::VectorXd x0 = fixed_initial_state(problem);
   const double Ts = o.closed_loop.sample_period;
   s.search = search_optimum(problem, search);
-  // Without a band given, from the optimum's rates; without an optimum, from the rates at x0
+  // Without a band given, from the optimum's rates (collocation points and refined arcs); without
+  // an optimum, from the rates at x0
   // under the box's upper bounds (the run still says whether the law arrives at all).
   s.band = o.closed_loop.arrival_band;
   if (s.band.size() == 0) {
@@ -82,7 +83,8 @@ StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const Pr
         rates.controls(0, j) = std::isfinite(b.upper) ? b.upper : std::isfinite(b.lower) ? b.lower : 0.0;
       }
     }
-    s.band = derived_arrival_band(problem, rates, Ts);
+    const bool refined = s.search.refined.status == RefinementStatus::Refined;
+    s.band = derived_arrival_band(problem, rates, refined ? s.search.refined.trajectory : BangBangTrajectory{}, Ts);
   }
   std::vector<Check> scratch;
   s.optimum = add_optimum_checks(s.search, problem, s.band, Ts, checks ? *checks : scratch);

@@ -231,11 +231,17 @@ std::string merge_sweep_csv(const std::vector<std::string>& shards) {
     if (s == 0) {
       first_line = lines[0];
       header = lines[1];
-      // "x1 [a, b] x N; x2 [c, d] x M": the number of states the whole sweep has.
+      // The number of states the whole sweep has: "; states N" (a --problem sweep), or the
+      // paper's grid "x1 [a, b] x N; x2 [c, d] x M".
+      const std::size_t states = first_line.find("; states ");
       const std::size_t p1 = first_line.find("] x "), p2 = first_line.find("] x ", p1 + 1);
-      if (p1 == std::string::npos || p2 == std::string::npos)
+      if (states != std::string::npos) {
+        expected = std::stoul(first_line.substr(states + 9));
+      } else if (p1 != std::string::npos && p2 != std::string::npos) {
+        expected = std::stoul(first_line.substr(p1 + 4)) * std::stoul(first_line.substr(p2 + 4));
+      } else {
         throw InvalidInput("inputs", which, "has no grid in its first line");
-      expected = std::stoul(first_line.substr(p1 + 4)) * std::stoul(first_line.substr(p2 + 4));
+      }
     } else if (lines[0] != first_line || lines[1] != header) {
       throw InvalidInput("inputs", which, "is of another sweep (its parameters differ from input 1's)");
     }
@@ -294,11 +300,14 @@ void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path,
   // Cell half-widths from the distinct grid coordinates of the sweep.
   const std::vector<std::string> lines = lines_of(csv);
   std::set<double> x1s, x2s;
+  const std::vector<std::string> header = lines.size() > 1 ? split(lines[1], ',') : std::vector<std::string>{};
+  const auto x1 = static_cast<std::size_t>(std::find(header.begin(), header.end(), "x1") - header.begin());
+  const auto x2 = static_cast<std::size_t>(std::find(header.begin(), header.end(), "x2") - header.begin());
   for (std::size_t k = 2; k < lines.size(); ++k) {
     const std::vector<std::string> f = split(lines[k], ',');
-    if (f.size() < 5) continue;
-    x1s.insert(field_number(f[3]));
-    x2s.insert(field_number(f[4]));
+    if (f.size() <= std::max(x1, x2)) continue;
+    x1s.insert(field_number(f[x1]));
+    x2s.insert(field_number(f[x2]));
   }
   auto half_cell = [](const std::set<double>& v) {
     return v.size() > 1 ? (*v.rbegin() - *v.begin()) / (2.0 * static_cast<double>(v.size() - 1)) : 0.5;
@@ -330,10 +339,10 @@ void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path,
     render_figure(commands, directory + "/" + name);
   };
   map("collocation_gap", "relative_gap",
-      "Relative gap |tf - T| / T: Hermite-Simpson collocation vs the closed form",
+      "Relative gap |tf - T| / T: Hermite-Simpson collocation vs the optimum",
       "log10 |tf_HS - T| / T");
   map("closed_loop_gap", "closed_loop_relative_gap",
-      "Relative gap |arrival - T| / T: the law in closed loop vs the closed form",
+      "Relative gap |arrival - T| / T: the law in closed loop vs the optimum",
       "log10 |arrival - T| / T");
 }
 

@@ -41,11 +41,14 @@ struct ClosedLoopRun {
   long samples = 0;              ///< law evaluations
 };
 
-/// 2·Ts·max|ẋᵢ| over the points of `optimum` (floored at 1e-9): a sampled law switches up to a
-/// period late at up to the optimum's rates, which puts it that far off the optimal motion near
-/// the target, so a narrower band makes an optimal sampled law chatter about the target before it
-/// counts as arrived (docs/verification.md, "The arrival band").
-Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& optimum, double sample_period);
+/// 2·Ts·max|ẋᵢ| over the points of `optimum` and, when it has arcs, over every integrator step
+/// of `refined` (floored at 1e-9): a sampled law switches up to a period late at up to the
+/// optimum's rates, which puts it that far off the optimal motion near the target, so a
+/// narrower band makes an optimal sampled law chatter about the target before it counts as
+/// arrived (docs/verification.md, "The arrival band"). The refined arcs matter: a bang-bang
+/// optimum's peak rate is at a switch, which collocation points straddle.
+Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& optimum,
+                                     const BangBangTrajectory& refined, double sample_period);
 
 /// Whether x meets `bounds`' final conditions to within `band`.
 bool in_arrival_band(const ProblemBounds& bounds, const Eigen::VectorXd& x, const Eigen::VectorXd& band);

@@ -19,8 +19,9 @@ struct OptimumSearchOptions {
   /// N of each trapezoidal solve, each twice the last, at least two; empty: no trapezoidal method.
   std::vector<int> trapezoidal_meshes = {50, 100, 200};
   int hermite_simpson_intervals = 50;
-  /// Multiples of the problem's final-time guess to start from (on the coarsest mesh and for
-  /// Hermite–Simpson; a finer trapezoidal mesh starts from the coarser one's tf).
+  /// Multiples of the problem's final-time guess Hermite–Simpson starts from (the trapezoidal
+  /// sequence starts from its tf, each finer mesh from the coarser one's, and from these
+  /// guesses only where that does not converge).
   std::vector<double> final_time_factors = {1.0, 0.5, 0.25, 2.0};
   RefinementOptions refinement;
 };

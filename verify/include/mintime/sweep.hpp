@@ -92,8 +92,8 @@ struct SweepSummary {
 /// Reads the summary back from a sweep CSV (what merge prints).
 SweepSummary summarize_sweep_csv(const std::string& csv);
 
-/// Writes heat maps of log10 of the relative gaps (collocation vs closed form, and the law's
-/// closed-loop arrival vs closed form) over the grid, failed states marked, as
+/// Writes heat maps of log10 of the relative gaps (collocation vs the optimum, and the law's
+/// closed-loop arrival vs the optimum's: the closed form on the paper's sweep) over the grid, failed states marked, as
 /// DIR/collocation_gap.{png,svg} and DIR/closed_loop_gap.{png,svg}: `csv` is the sweep CSV, and
 /// `csv_path` where it is written, which gnuplot reads.
 void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path,

@@ -1,0 +1,71 @@
+#pragma once
+// `mintime verify --problem NAME --sweep`: the general verifier's checks (problem_verification.hpp)
+// from every initial state of an n-dimensional grid or seeded sample of a box, in worker
+// processes, sliceable into shards that `mintime merge` joins as it joins the paper's sweeps.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mintime/parallel_for.hpp"
+#include "mintime/problem_verification.hpp"
+#include "mintime/sweep.hpp"
+
+namespace mintime {
+
+/// What to sweep: the box is verification.sample_lower/upper.
+struct ProblemSweepOptions {
+  /// Per state: the checks from x0 alone (its coverage_samples are not used).
+  ProblemVerificationOptions verification;
+  int points = 11;   ///< grid points per state component, ends included (with samples = 0)
+  int samples = 0;   ///< > 0: this many seeded states uniform over the box instead of a grid
+  Shard shard;
+  unsigned workers = 0;  ///< processes; 0: one per core
+};
+
+/// Throws InvalidInput naming the first bad field for a problem with n states.
+void validate(const ProblemSweepOptions& options, int n);
+
+/// The states in index order: the grid with x1 varying fastest, or the seeded sample.
+std::vector<Eigen::VectorXd> problem_sweep_states(const ProblemSweepOptions& options, int n);
+
+/// One state's outcome; a state that is the target itself is skipped.
+struct ProblemSweepRow {
+  std::size_t index = 0;
+  Eigen::VectorXd x0;
+  bool skipped = false;
+  double optimum_time = 0.0;              ///< NaN: none found
+  std::optional<double> law_arrival, optimum_arrival;
+  double hermite_simpson_time = 0.0;      ///< NaN: did not converge
+  double gap_tolerance = 0.0;
+  std::vector<Check> checks;
+  CheckStatus verdict = CheckStatus::Unverified;
+};
+
+/// The shard's rows in index order.
+struct ProblemSweepReport {
+  std::string problem_name, law_name;
+  ProblemSweepOptions options;
+  std::size_t total_states = 0;  ///< of the whole sweep, every shard
+  std::vector<ProblemSweepRow> rows;
+  CheckStatus verdict = CheckStatus::Unverified;
+};
+
+/// Runs the shard's states (identical results for any number of workers); InvalidInput for bad
+/// options, a problem whose initial state is not free to set, or a law that does not fit.
+ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest& law, const ProblemSweepOptions& options,
+                                     const ProgressCallback& progress = {});
+
+/// The names of the checks a problem sweep reports per state, in CSV column order.
+const std::vector<std::string>& problem_sweep_check_names();
+
+/// The CSV: "# mintime sweep: problem …; law …; box …; grid or sample …; states N; …", a header
+/// (index, x1 … xn, optimum_time, law_arrival, gap, gap_tolerance, relative_gap (Hermite–Simpson
+/// against the optimum), closed_loop_relative_gap (the law's arrival against the optimum's),
+/// verdict, failed_checks, then status and value of each check), one row per state. Shards of one
+/// sweep have the same first line; merge_sweep_csv joins them.
+std::string problem_sweep_csv(const ProblemSweepReport& report);
+
+}  // namespace mintime
