@@ -65,6 +65,17 @@ TEST(ProblemVerification, PaperLawPassesOnEachJointsDoubleIntegrator) {
   }
 }
 
+// From (4/3, −1) the optimum's peak speed √(4/3 + 1/2) = √(11/6) is at its switch, between
+// collocation points: the band, 2·Ts·that speed, comes from the refined arcs, and law (22) at
+// Ts = 1 ms passes (with the collocation points' 1.3455 rad/s it was 0.1 s late).
+TEST(ProblemVerification, ThePeakRateOfTheRefinedArcsSetsTheBand) {
+  const LawUnderTest law = joint_law_under_test("switching-curve", make_switching_curve_law({}));
+  const ProblemVerification r = verify_problem(double_integrator_from(Eigen::Vector2d(4.0 / 3.0, -1.0)), law);
+  EXPECT_NEAR(r.arrival_band(0), 2e-3 * std::sqrt(11.0 / 6.0), 1e-12);
+  EXPECT_NEAR(r.arrival_band(1), 2e-3, 1e-12);  // 2·Ts·|u|
+  EXPECT_EQ(by_name(r).at("gap.arrival").status, CheckStatus::Pass) << format_table(r);
+}
+
 // The same law and states through the paper-case verifier (verify_state): its closed-form,
 // refined and closed-loop figures and the general path's agree to their tolerances.
 TEST(ProblemVerification, AgreesWithThePaperCaseVerifier) {
