@@ -43,10 +43,12 @@ add_executable(mintime_verify_tests
   verify/law_library_cli_test.cpp
   verify/problem_verification_test.cpp
   verify/verify_problem_cli_test.cpp
-  verify/problem_sweep_test.cpp)
+  verify/problem_sweep_test.cpp
+  verify/check_catalog_test.cpp)
 target_link_libraries(mintime_verify_tests PRIVATE mintime::verify GTest::gtest_main mintime_warnings)
 target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>"
-                           MINTIME_TEST_LAWS="${PROJECT_BINARY_DIR}/test-laws")
+                           MINTIME_TEST_LAWS="${PROJECT_BINARY_DIR}/test-laws"
+                           MINTIME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(mintime_verify_tests mintime)
 
 # Laws compiled elsewhere, as a user would: C against mintime/law_abi.h alone, each a shared

@@ -15,6 +15,7 @@ mintime_add_library(mintime_verify verify
   src/refinement_report.cpp
   src/check.cpp
   src/check_text.cpp
+  src/check_catalog.cpp
   src/verification.cpp
   src/verification_report.cpp
   src/paper_closed_loop.cpp

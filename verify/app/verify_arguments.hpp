@@ -40,6 +40,7 @@ struct VerifyArguments {
   std::string sample_lower, sample_upper;
   int sweep_points = 11;   ///< --problem --sweep: grid points per state component
   int sweep_samples = 0;   ///< --problem --sweep: seeded states instead of a grid
+  bool list_checks = false;
 };
 
 /// The --meshes sequence: whole numbers, each twice the last; InvalidInput naming --meshes.

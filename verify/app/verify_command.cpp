@@ -7,6 +7,7 @@
 #include "arm_options.hpp"
 #include "commands.hpp"
 #include "mintime/atomic_file.hpp"
+#include "mintime/check_catalog.hpp"
 #include "mintime/error.hpp"
 #include "mintime/law_library.hpp"
 #include "mintime/sweep.hpp"
@@ -56,6 +57,10 @@ int run_sweep_command(const VerifyArguments& a) {
 }
 
 int run_verify(VerifyArguments a, const CLI::App& cmd) {
+  if (a.list_checks) {
+    std::cout << check_catalog_markdown();
+    return exit_ok;
+  }
   if (a.problem != "paper") return run_problem_verify(a, cmd);
   refuse_general_options(cmd);
   const ArmCaseValues values = to_values(a.arm);
@@ -159,6 +164,9 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
   swept(cmd->add_option("--workers", a.workers, "worker processes (0: one per core)"));
   cmd->add_flag("--no-plot", a.no_plot, "with --sweep: do not draw the heat maps")->needs(sweep)->group(sweep_group);
   add_problem_verify_options(*cmd, a);
+  cmd->add_flag("--list-checks", a.list_checks,
+                "print every check of both verifiers (name, scope, tolerance rule, what it measures) as a "
+                "Markdown table, and exit");
   cmd->callback([&run, arguments, cmd] { run = [arguments, cmd] { return run_verify(*arguments, *cmd); }; });
 }
 

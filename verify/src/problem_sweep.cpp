@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "check_text.hpp"
+#include "mintime/check_catalog.hpp"
 #include "mintime/error.hpp"
 #include "mintime/process_pool.hpp"
 #include "mintime/random.hpp"
@@ -111,11 +112,12 @@ std::vector<Eigen::VectorXd> problem_sweep_states(const ProblemSweepOptions& o, 
 }
 
 const std::vector<std::string>& problem_sweep_check_names() {
-  static const std::vector<std::string> names = {
-      "closed_loop.arrives",         "closed_loop.control_bounds",     "optimum.refined",
-      "optimum.hermite_simpson_agrees", "optimum.trapezoidal_agrees",  "gap.arrival",
-      "pontryagin.hamiltonian_zero", "pontryagin.minimum_condition",   "pontryagin.switch_zero",
-      "pontryagin.switch_regular",   "pontryagin.state_bounds"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const CheckDefinition& d : check_catalog())
+      if (d.verifier == Verifier::General && d.in_sweep) v.emplace_back(d.name);
+    return v;
+  }();
   return names;
 }
 

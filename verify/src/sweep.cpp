@@ -12,6 +12,7 @@
 #include "mintime/error.hpp"
 #include "mintime/atomic_file.hpp"
 #include "mintime/gnuplot.hpp"
+#include "mintime/check_catalog.hpp"
 #include "mintime/joint_laws.hpp"
 #include "mintime/process_pool.hpp"
 #include "mintime/version.hpp"
@@ -133,16 +134,12 @@ std::vector<Eigen::Vector2d> sweep_states(const SweepGrid& g) {
 }
 
 const std::vector<std::string>& sweep_check_names() {
-  static const std::vector<std::string> names = {
-      "time.closed_loop_double_integrator", "switch.closed_loop_double_integrator",
-      "independent.nlopt_time",             "independent.nlopt_switch",
-      "time.collocation_trapezoidal",       "time.collocation_hermite_simpson",
-      "switch.collocation",                 "pontryagin.lambda1_constant",
-      "pontryagin.lambda2_affine",          "switch.costate_root",
-      "pontryagin.minimum_condition",       "pontryagin.hamiltonian_zero",
-      "refined.time",                       "refined.switch",
-      "refined.hamiltonian_zero",           "refined.minimum_condition",
-      "refined.switch_zero",                "refined.switch_regular"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const CheckDefinition& d : check_catalog())
+      if (d.verifier == Verifier::PaperCase && d.in_sweep) v.emplace_back(d.name);
+    return v;
+  }();
   return names;
 }
 

@@ -1,0 +1,38 @@
+#pragma once
+// Every check the two verifiers report, in one table: its name, where it is reported, whether a
+// sweep repeats it per state, the rule its tolerance follows and what it measures. The sweeps'
+// CSV columns and `mintime verify --list-checks` come from it, and a test holds the reports and
+// docs/verification.md to it.
+
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace mintime {
+
+/// The paper's closed-form verifier (verification.hpp) or the general one (problem_verification.hpp).
+enum class Verifier { PaperCase, General };
+
+/// "paper-case", "general".
+std::string_view to_string(Verifier verifier);
+
+/// One check as the catalog defines it.
+struct CheckDefinition {
+  Verifier verifier;
+  std::string_view name;
+  std::string_view scope;       ///< "per joint", "shared", "per state", "from x0"
+  bool in_sweep;                ///< a sweep reports it per state (a CSV column)
+  std::string_view tolerance;   ///< the rule the tolerance follows
+  std::string_view measures;    ///< what the value is
+};
+
+/// Every definition, each verifier's in report order.
+std::span<const CheckDefinition> check_catalog();
+
+/// The definition of `name` in `verifier`'s checks; nullptr when there is none.
+const CheckDefinition* find_check_definition(Verifier verifier, std::string_view name);
+
+/// The catalog as a Markdown table (verifier, check, scope, in sweep, tolerance, measures).
+std::string check_catalog_markdown();
+
+}  // namespace mintime

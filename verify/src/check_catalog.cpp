@@ -1,0 +1,164 @@
+#include "mintime/check_catalog.hpp"
+
+#include <array>
+
+namespace mintime {
+namespace {
+
+using V = Verifier;
+constexpr bool sweep = true, once = false;
+
+// Paper case: report order of verify(); the sweep's columns are the in_sweep ones in this order.
+constexpr std::array catalog{
+    CheckDefinition{V::PaperCase, "time.closed_loop_arm", "per joint", once,
+                    "velocity band / |u| + 5 Ts: the band is entered that early on the last arc",
+                    "the closed-loop arm's arrival minus the closed form's T"},
+    CheckDefinition{V::PaperCase, "switch.closed_loop_arm", "per joint", once, "two sample periods",
+                    "the closed-loop arm's one switch minus the closed form's"},
+    CheckDefinition{V::PaperCase, "time.closed_loop_double_integrator", "per joint", sweep,
+                    "(2 + max/min) h: a switch up to h late, rest within (1 + max/min) h of the curve's end",
+                    "the sampled double integrator's arrival minus T"},
+    CheckDefinition{V::PaperCase, "switch.closed_loop_double_integrator", "per joint", sweep, "two sample steps",
+                    "the sampled double integrator's one switch minus the closed form's"},
+    CheckDefinition{V::PaperCase, "independent.nlopt_time", "per joint", sweep,
+                    "1e-8: SLSQP to 1e-12 on exact quadratic arcs, room for the 1e-10 final-state tolerance",
+                    "NLopt's switching-time optimum minus T"},
+    CheckDefinition{V::PaperCase, "independent.nlopt_switch", "per joint", sweep, "1e-8, as independent.nlopt_time",
+                    "NLopt's switch minus the closed form's"},
+    CheckDefinition{V::PaperCase, "time.collocation_trapezoidal", "per joint", sweep,
+                    "a tenth of the finest mesh's own error, floored at 1e-7",
+                    "the trapezoidal sequence's Richardson tf minus T (meshes with a node on the switch)"},
+    CheckDefinition{V::PaperCase, "time.collocation_hermite_simpson", "per joint", sweep,
+                    "1e-5: exact up to NLP tolerances with a node on the switch", "Hermite-Simpson's tf minus T"},
+    CheckDefinition{V::PaperCase, "switch.collocation", "per joint", sweep, "one Hermite-Simpson interval",
+                    "Hermite-Simpson's switch of u minus the closed form's"},
+    CheckDefinition{V::PaperCase, "pontryagin.lambda1_constant", "per joint", sweep,
+                    "1e-6 relative: exact arcs, four orders above the NLP tolerance", "the spread of lambda1"},
+    CheckDefinition{V::PaperCase, "pontryagin.lambda2_affine", "per joint", sweep, "1e-6, as lambda1_constant",
+                    "lambda2's residual from a straight line over max |lambda2|"},
+    CheckDefinition{V::PaperCase, "switch.costate_root", "per joint", sweep, "1e-6 tf",
+                    "lambda2's root minus the closed form's switch"},
+    CheckDefinition{V::PaperCase, "pontryagin.minimum_condition", "per joint", sweep,
+                    "1e-6: Ipopt stays about 1e-8 inside an active bound",
+                    "|u - (-sgn lambda2) bound| at nodes where lambda2 is clearly non-zero"},
+    CheckDefinition{V::PaperCase, "pontryagin.hamiltonian_zero", "per joint", sweep, "1e-6, as lambda1_constant",
+                    "max |1 + lambda^T f| away from the switch (free tf: H = 0)"},
+    CheckDefinition{V::PaperCase, "refined.time", "per joint", sweep,
+                    "1e-10: the arc NLP's 1e-13 on x(tf) times |nu| up to 1000", "the refined tf minus T"},
+    CheckDefinition{V::PaperCase, "refined.switch", "per joint", sweep, "1e-10, as refined.time",
+                    "the refined switch minus the closed form's"},
+    CheckDefinition{V::PaperCase, "refined.hamiltonian_zero", "per joint", sweep, "the certificate's (docs/solvers.md)",
+                    "max |H| along the refined arcs, lambda integrated backward"},
+    CheckDefinition{V::PaperCase, "refined.minimum_condition", "per joint", sweep, "the certificate's",
+                    "sigma against every control's bound along the refined arcs"},
+    CheckDefinition{V::PaperCase, "refined.switch_zero", "per joint", sweep, "the certificate's", "|sigma| at the switches"},
+    CheckDefinition{V::PaperCase, "refined.switch_regular", "per joint", sweep, "the certificate's",
+                    "the least |d sigma / dt| at a switch"},
+    CheckDefinition{V::PaperCase, "arm.collocation", "per joint", once, "1e-5, as Hermite-Simpson",
+                    "the full arm's Hermite-Simpson tf (this joint's problem) minus T"},
+    CheckDefinition{V::PaperCase, "hjb.closed_form", "shared", once,
+                    "1e-9: rounding of grad T, which grows like |sigma|^(-1/2)",
+                    "max |1 + min_u grad T . f| and T(0) over the HJB states"},
+    CheckDefinition{V::PaperCase, "hjb.law_attains_minimum", "shared", once, "1e-9, as hjb.closed_form",
+                    "max |1 + grad T . f(x, law(x))| over the HJB states"},
+    CheckDefinition{V::PaperCase, "hjb.claimed_value_at_target", "shared", once, "1e-9: rounding",
+                    "the claimed V at the target"},
+    CheckDefinition{V::PaperCase, "hjb.claimed_value", "shared", once, "1e-9, as hjb.closed_form",
+                    "max |1 + min_u grad V . f| over the HJB states where V is defined"},
+    CheckDefinition{V::PaperCase, "hjb.law_attains_claimed_minimum", "shared", once, "1e-9, as hjb.closed_form",
+                    "max |1 + grad V . f(x, law(x))|"},
+    CheckDefinition{V::PaperCase, "hjb.claimed_value_is_time_to_go", "shared", once, "1e-9 relative: rounding",
+                    "max |V - T| / max(1, T) against the closed form"},
+    CheckDefinition{V::PaperCase, "coverage.closed_loop", "shared", once, "(2 + max/min) h, from each state",
+                    "the worst |arrival - T| of the seeded states"},
+    CheckDefinition{V::PaperCase, "torque_budget", "shared", once,
+                    "1 + 1e-3: the trapezoidal overestimate at N = 200",
+                    "the minimum time with the law's peak torques as bounds over the law's time"},
+    // General: report order of verify_problem(); a problem sweep's columns are the in_sweep ones.
+    CheckDefinition{V::General, "closed_loop.arrives", "from x0", sweep, "the horizon, 3 T* + 1 s",
+                    "the first sample in the arrival band (the law sampled every Ts, RK4 on f)"},
+    CheckDefinition{V::General, "closed_loop.control_bounds", "from x0", sweep, "1e-12 of the largest bound: rounding",
+                    "the law's largest distance outside the control box"},
+    CheckDefinition{V::General, "optimum.refined", "from x0", sweep,
+                    "1e-10 plus the integrator's error as it moves tf; unverified unless refined and certified",
+                    "the refined, certified tf (Hermite-Simpson's best start refined)"},
+    CheckDefinition{V::General, "optimum.hermite_simpson", "from x0", once, "unverified only",
+                    "reported when no Hermite-Simpson start converged"},
+    CheckDefinition{V::General, "optimum.hermite_simpson_agrees", "from x0", sweep,
+                    "(s + 1) T / N^2 + 1e-8: the overestimate of s switches inside intervals",
+                    "Hermite-Simpson's tf minus the refined tf"},
+    CheckDefinition{V::General, "optimum.trapezoidal_agrees", "from x0", sweep,
+                    "the sequence's last change |tf_N - tf_N/2| plus the reference's error",
+                    "the finest trapezoidal tf minus the refined tf"},
+    CheckDefinition{V::General, "gap.arrival", "from x0", sweep,
+                    "(s + 1 + rho) Ts: s late switches, the arrival's sample, rho Ts on the last surface",
+                    "the law's arrival minus the optimum's, through the same band"},
+    CheckDefinition{V::General, "pontryagin.certificate", "from x0", once, "unverified only",
+                    "reported when there is no refined optimum to certify"},
+    CheckDefinition{V::General, "pontryagin.hamiltonian_zero", "from x0", sweep,
+                    "the certificate's; pass or unverified (it judges the optimum)",
+                    "max |H| along the refined optimum"},
+    CheckDefinition{V::General, "pontryagin.minimum_condition", "from x0", sweep, "the certificate's",
+                    "sigma against every control's bound along the refined optimum"},
+    CheckDefinition{V::General, "pontryagin.switch_zero", "from x0", sweep, "the certificate's", "|sigma| at the switches"},
+    CheckDefinition{V::General, "pontryagin.switch_regular", "from x0", sweep, "the certificate's",
+                    "the least |d sigma / dt| at a switch"},
+    CheckDefinition{V::General, "pontryagin.state_bounds", "from x0", sweep, "0: the refinement treats them as inactive",
+                    "the largest violation of a state bound along the refined optimum"},
+    CheckDefinition{V::General, "hjb.claimed_value_at_target", "from x0", once, "1e-9: rounding",
+                    "the claimed V at the target"},
+    CheckDefinition{V::General, "hjb.claimed_value", "from x0", once, "1e-9 of 1 + |grad V| max|f|",
+                    "|1 + min_u grad V . f| over seeded states, the first arc and beside every switch"},
+    CheckDefinition{V::General, "hjb.law_attains_claimed_minimum", "from x0", once, "1e-9, as hjb.claimed_value",
+                    "|1 + grad V . f(x, law(x))| over the same states"},
+    CheckDefinition{V::General, "hjb.claimed_value_is_time_to_go", "from x0", once,
+                    "the optimum's own error plus 1e-9", "V(x0) minus T*"},
+    CheckDefinition{V::General, "coverage.closed_loop", "from x0", once, "as gap.arrival, per state",
+                    "the worst gap over the seeded states of the box"},
+};
+
+}  // namespace
+
+std::string_view to_string(Verifier verifier) { return verifier == Verifier::PaperCase ? "paper-case" : "general"; }
+
+std::span<const CheckDefinition> check_catalog() { return catalog; }
+
+const CheckDefinition* find_check_definition(Verifier verifier, std::string_view name) {
+  for (const CheckDefinition& d : catalog)
+    if (d.verifier == verifier && d.name == name) return &d;
+  return nullptr;
+}
+
+namespace {
+
+// A table cell: '|' escaped.
+std::string cell(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string check_catalog_markdown() {
+  std::string out = "| verifier | check | scope | in a sweep | tolerance | measures |\n|---|---|---|---|---|---|\n";
+  for (const CheckDefinition& d : catalog) {
+    out += "| ";
+    out += to_string(d.verifier);
+    out += " | `";
+    out += d.name;
+    out += "` | ";
+    out += d.scope;
+    out += d.in_sweep ? " | yes | " : " | no | ";
+    out += cell(d.tolerance);
+    out += " | ";
+    out += cell(d.measures);
+    out += " |\n";
+  }
+  return out;
+}
+
+}  // namespace mintime
