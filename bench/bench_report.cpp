@@ -175,8 +175,8 @@ int main(int argc, char** argv) {
     const nlohmann::json verifier = nlohmann::json::parse(vin);
     std::printf("\n## Verification (median of 3 repetitions)\n\n");
     std::printf("`BM_VerifyState`: the paper-case checks of one initial state, cycling through the default\n"
-                "sweep's 440 states; its rate is `verify --sweep`'s states per second per core. Goal (issue\n"
-                "13): 4x the 27 states/s of 2 cores before warm starts, i.e. 54 per core. The others: one whole\n"
+                "sweep's 440 states; its rate is `verify --sweep`'s states per second per core. Goal: 4x the\n"
+                "27 states/s that 2 cores did before the warm starts, i.e. 54 per core. The others: one whole\n"
                 "`verify --problem` run each. Measured before and after: [verification.md](verification.md),\n"
                 "\"Sweep throughput\".\n\n");
     std::printf("| benchmark | ms per item | items per second per core |\n|---|---|---|\n");

@@ -129,6 +129,13 @@ const CheckDefinition* find_check_definition(Verifier verifier, std::string_view
   return nullptr;
 }
 
+std::vector<std::string> sweep_check_names(Verifier verifier) {
+  std::vector<std::string> names;
+  for (const CheckDefinition& d : catalog)
+    if (d.verifier == verifier && d.in_sweep) names.emplace_back(d.name);
+  return names;
+}
+
 namespace {
 
 // A table cell: '|' escaped.

@@ -112,12 +112,7 @@ std::vector<Eigen::VectorXd> problem_sweep_states(const ProblemSweepOptions& o, 
 }
 
 const std::vector<std::string>& problem_sweep_check_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> v;
-    for (const CheckDefinition& d : check_catalog())
-      if (d.verifier == Verifier::General && d.in_sweep) v.emplace_back(d.name);
-    return v;
-  }();
+  static const std::vector<std::string> names = sweep_check_names(Verifier::General);
   return names;
 }
 

@@ -134,12 +134,7 @@ std::vector<Eigen::Vector2d> sweep_states(const SweepGrid& g) {
 }
 
 const std::vector<std::string>& sweep_check_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> v;
-    for (const CheckDefinition& d : check_catalog())
-      if (d.verifier == Verifier::PaperCase && d.in_sweep) v.emplace_back(d.name);
-    return v;
-  }();
+  static const std::vector<std::string> names = sweep_check_names(Verifier::PaperCase);
   return names;
 }
 

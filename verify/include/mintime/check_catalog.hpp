@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mintime {
 
@@ -31,6 +32,9 @@ std::span<const CheckDefinition> check_catalog();
 
 /// The definition of `name` in `verifier`'s checks; nullptr when there is none.
 const CheckDefinition* find_check_definition(Verifier verifier, std::string_view name);
+
+/// The names `verifier`'s sweep reports per state, in catalog order: its CSV columns.
+std::vector<std::string> sweep_check_names(Verifier verifier);
 
 /// The catalog as a Markdown table (verifier, check, scope, in sweep, tolerance, measures).
 std::string check_catalog_markdown();
