@@ -85,6 +85,7 @@ ClosedLoopRun run_closed_loop(const Problem& problem, ControlLaw& law, const Eig
                               const ClosedLoopOptions& o) {
   const int n = problem.state_count(), m = problem.control_count();
   validate(o, n);
+  require_positive("horizon", o.horizon);
   if (o.arrival_band.size() != n)
     throw InvalidInput("arrival_band", std::to_string(o.arrival_band.size()) + " values",
                        "needs one per state (" + std::to_string(n) + ")");

@@ -21,7 +21,7 @@ std::string_view to_string(Verifier verifier);
 struct CheckDefinition {
   Verifier verifier;
   std::string_view name;
-  std::string_view scope;       ///< "per joint", "shared", "per state", "from x0"
+  std::string_view scope;       ///< paper case: "per joint" or "shared"; general: "from x0"
   bool in_sweep;                ///< a sweep reports it per state (a CSV column)
   std::string_view tolerance;   ///< the rule the tolerance follows
   std::string_view measures;    ///< what the value is

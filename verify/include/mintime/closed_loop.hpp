@@ -19,7 +19,7 @@ namespace mintime {
 struct ClosedLoopOptions {
   double sample_period = 1e-3;  ///< Ts, s: the law is evaluated at k·Ts and held
   int substeps = 4;             ///< RK4 steps per sample period
-  double horizon = 0.0;         ///< s; the run gives up after it (0: the caller picks one)
+  double horizon = 0.0;         ///< s, the run gives up after it; run_closed_loop needs it > 0 (the verifier: 3 T* + 1)
   /// Per state component: arrived when |xᵢ − targetᵢ| ≤ bandᵢ for every fixed final condition (a
   /// ranged one: within its range widened by bandᵢ). run_closed_loop needs n values; empty, the
   /// general verifier derives it (derived_arrival_band).
@@ -55,6 +55,7 @@ bool in_arrival_band(const ProblemBounds& bounds, const Eigen::VectorXd& x, cons
 
 /// `law` (reset here) from x0 on problem's f; the law's output is clamped into the control box
 /// and how far it was outside is reported (a law that leaves the box fails a check, not the run).
+/// Throws InvalidInput for bad options, a horizon that is not positive or a band of the wrong size.
 ClosedLoopRun run_closed_loop(const Problem& problem, ControlLaw& law, const Eigen::VectorXd& x0,
                               const ClosedLoopOptions& options);
 
