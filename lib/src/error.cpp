@@ -7,7 +7,10 @@ namespace mintime {
 
 InvalidInput::InvalidInput(std::string field, const std::string& value,
                            const std::string& requirement)
-    : std::invalid_argument(field + " = " + value + ": " + requirement), field_(std::move(field)) {}
+    : std::invalid_argument(field + " = " + value + ": " + requirement),
+      field_(std::move(field)),
+      value_(value),
+      requirement_(requirement) {}
 
 std::string format_value(double value) {
   if (std::isnan(value)) return "nan";

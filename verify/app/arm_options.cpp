@@ -37,4 +37,14 @@ ControlBounds checked_bounds(double v_min, double v_max) {
   return {v_min, v_max};
 }
 
+CLI::Validator whole_number() {
+  return CLI::Validator(
+      [](std::string& value) {
+        return !value.empty() && value.size() <= 19 && value.find_first_not_of("0123456789") == std::string::npos
+                   ? std::string()
+                   : std::string("must be a whole number from 0 to 9999999999999999999");
+      },
+      "");
+}
+
 }  // namespace mintime::cli

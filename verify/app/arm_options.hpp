@@ -30,6 +30,9 @@ void add_arm_options(CLI::App& command, ArmArguments& arguments);
 /// Checks each value under its flag's name (InvalidInput) and parses the angles.
 ArmCaseValues to_values(const ArmArguments& arguments);
 
+/// Accepts digits only: a seed (CLI11 would wrap "-1" to 2^64 - 1 for an unsigned option).
+CLI::Validator whole_number();
+
 /// The bounds given by --v-min and --v-max, checked under those names.
 ControlBounds checked_bounds(double v_min, double v_max);
 

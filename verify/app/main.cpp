@@ -1,5 +1,6 @@
 // The `mintime` command line: subcommands, parsing, and the mapping from errors to exit statuses.
 
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
@@ -19,6 +20,12 @@ int main(int argc, char** argv) {
   add_reproduce_command(app, run);
   add_solve_command(app, run);
   add_merge_command(app, run);
+  // An empty value is never meaningful, and CLI11 would read '' as 0 for a number.
+  const CLI::Validator non_empty(
+      [](std::string& value) { return value.empty() ? std::string("must not be empty") : std::string(); }, "");
+  for (CLI::App* command : app.get_subcommands({}))
+    for (CLI::Option* option : command->get_options())
+      if (option->get_type_size_max() > 0) option->check(non_empty);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -30,8 +37,16 @@ int main(int argc, char** argv) {
   } catch (const mintime::InvalidInput& error) {
     std::cerr << "mintime: error: " << error.what() << "\n";
     return exit_bad_input;
-  } catch (const std::exception& error) {
+  } catch (const mintime::OutputError& error) {
     std::cerr << "mintime: error: " << error.what() << "\n";
     return exit_io_error;
+  } catch (const std::filesystem::filesystem_error& error) {  // a directory that cannot be made
+    std::cerr << "mintime: error: " << error.what() << "\n";
+    return exit_io_error;
+  } catch (const std::exception& error) {
+    // Everything else is a computation that could not be completed: a solver, a recursion that
+    // did not converge, a law that returned NaN, a worker process that died.
+    std::cerr << "mintime: failed: " << error.what() << "\n";
+    return exit_solver_failed;
   }
 }

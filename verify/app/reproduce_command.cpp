@@ -216,6 +216,7 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
                         "standard deviation of the Gaussian noise, rad")
             ->capture_default_str());
   noisy(cmd->add_option("--seed", a.seed, "seed of the noise (with --runs: of the first run)")
+            ->check(whole_number())
             ->capture_default_str());
   noisy(cmd->add_option("--observer", a.observer, "the observer on each joint")
             ->check(CLI::IsMember({"kalman", "luenberger"}))

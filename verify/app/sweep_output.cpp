@@ -57,8 +57,10 @@ int finish_sweep(const std::string& csv, const std::string& directory, bool plot
     return exit_check_failed;
   }
   if (s.verdict == CheckStatus::Unverified) {
-    std::cerr << "mintime: unverified at " << s.unverified
-              << " states: a solver did not converge\n";
+    if (s.passed + s.unverified == 0)
+      std::cerr << "mintime: unverified: no state was verified (a shard without states of its own?)\n";
+    else
+      std::cerr << "mintime: unverified at " << s.unverified << " states: a solver did not converge\n";
     return exit_solver_failed;
   }
   return exit_ok;

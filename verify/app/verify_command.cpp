@@ -1,6 +1,7 @@
 // `mintime verify`: every optimality check on the paper's case (or a user's), with a verdict.
 
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -70,15 +71,23 @@ int run_verify(VerifyArguments a, const CLI::App& cmd) {
   o.arm_case.target = values.target;
   o.arm_case.coriolis = *parse_coriolis_model(a.coriolis);
   o.bounds = checked_bounds(o.bounds.lower, o.bounds.upper);
-  require_positive("--closed-loop-step", o.closed_loop_step);
-  require_positive("--arm-sample-period", o.arm_sample_period);
-  if (o.hermite_simpson_intervals < 2 || o.hermite_simpson_intervals > 100000)
-    throw InvalidInput("--hs-intervals", std::to_string(o.hermite_simpson_intervals), "must be between 2 and 100000");
   o.trapezoidal_meshes = parse_meshes(a.meshes);
   o.torque_budget = !a.no_torque_budget;
   // The joint law: n = 2 (e, de/dt), m = 1 (v), each joint and run with a state of its own.
   o.law = a.law_library.empty() ? verification_law(a.law, o.bounds)
                                 : LawLibrary::open(a.law_library, "--law-library")->law(2, 1);
+  // The library validates every field; the command line names its flag.
+  static const std::map<std::string, std::string> flags = {
+      {"trapezoidal_meshes", "--meshes"},        {"hermite_simpson_intervals", "--hs-intervals"},
+      {"closed_loop_step", "--closed-loop-step"}, {"arm_sample_period", "--arm-sample-period"},
+      {"hjb_grid", "--hjb-grid"},                 {"coverage_samples", "--coverage-samples"}};
+  try {
+    validate(o);
+  } catch (const InvalidInput& e) {
+    const auto flag = flags.find(e.field());
+    if (flag == flags.end()) throw;
+    throw e.renamed(flag->second);
+  }
   if (a.sweep) return run_sweep_command(a);
   const VerificationReport report = verify(o);
   if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report));
@@ -141,7 +150,9 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
                   "seeded initial states run closed loop (and as many for HJB) beyond the paper's two; 0: none")
       ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
-  cmd->add_option("--seed", a.options.seed, "seed of the coverage sample (printed and reported)")->capture_default_str();
+  cmd->add_option("--seed", a.options.seed, "seed of the coverage sample (printed and reported)")
+      ->check(whole_number())
+      ->capture_default_str();
   cmd->add_flag("--no-torque-budget", a.no_torque_budget, "skip the torque-budget solve");
   cmd->add_flag("--json", a.json, "print verdict and checks as JSON");
   cmd->add_option("--report", a.report, "also write a Markdown report here");

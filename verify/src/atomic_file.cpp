@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "mintime/error.hpp"
+
 namespace mintime {
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
@@ -13,14 +15,14 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   temporary += ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open '" + temporary.string() + "' for writing");
+    if (!out) throw OutputError("cannot open '" + temporary.string() + "' for writing");
     out << content;
     out.flush();
     if (!out) {
       out.close();
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error("cannot write '" + temporary.string() + "'");
+      throw OutputError("cannot write '" + temporary.string() + "'");
     }
   }
   std::error_code error;
@@ -28,7 +30,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   if (error) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);
-    throw std::runtime_error("cannot rename '" + temporary.string() + "' to '" + path.string() +
+    throw OutputError("cannot rename '" + temporary.string() + "' to '" + path.string() +
                              "': " + error.message());
   }
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mintime/atomic_file.hpp"
+#include "mintime/error.hpp"
 
 extern char** environ;
 
@@ -65,12 +66,12 @@ void render_figure(const std::string& commands, const std::filesystem::path& ste
   renames.pop_back();
   if (spawned != 0) {
     remove_temporaries();
-    throw std::runtime_error("cannot run gnuplot (" + std::string(std::strerror(spawned)) +
+    throw OutputError("cannot run gnuplot (" + std::string(std::strerror(spawned)) +
                              "); ./setup installs gnuplot-nox");
   }
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     remove_temporaries();
-    throw std::runtime_error(
+    throw OutputError(
         "gnuplot failed drawing '" + stem.string() + "' (status " +
         std::to_string(status == -1 || !WIFEXITED(status) ? -1 : WEXITSTATUS(status)) + ")");
   }
@@ -79,7 +80,7 @@ void render_figure(const std::string& commands, const std::filesystem::path& ste
     std::filesystem::rename(temporary, final_path, error);
     if (error) {
       remove_temporaries();
-      throw std::runtime_error("cannot rename '" + temporary.string() + "': " + error.message());
+      throw OutputError("cannot rename '" + temporary.string() + "': " + error.message());
     }
   }
 }

@@ -119,9 +119,7 @@ void validate(const SweepOptions& o) {
   if (o.shard.count < 1 || o.shard.index < 1 || o.shard.index > o.shard.count)
     throw InvalidInput("shard", std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count),
                        "must be K/N with 1 <= K <= N");
-  if (o.verification.trapezoidal_meshes.empty())
-    throw InvalidInput("trapezoidal_meshes", "[]", "needs at least one mesh");
-  (void)instantiate(o.verification.law, 2, 1);  // InvalidInput for a law that does not fit
+  validate(o.verification);  // the arm's fields too: they are defaults, and valid
 }
 
 std::vector<Eigen::Vector2d> sweep_states(const SweepGrid& g) {
@@ -167,7 +165,8 @@ SweepReport run_sweep(const SweepOptions& o, const ProgressCallback& progress) {
     all.insert(all.end(), row.checks.begin(), row.checks.end());
     report.rows.push_back(std::move(row));
   }
-  report.verdict = verdict_of(all);
+  // Nothing verified (a shard without states, or only the target) is not a pass.
+  report.verdict = all.empty() ? CheckStatus::Unverified : verdict_of(all);
   return report;
 }
 
@@ -210,6 +209,19 @@ std::string sweep_csv(const SweepReport& report) {
   return csv;
 }
 
+namespace {
+
+// A whole number at the start of `text` (up to `end`); InvalidInput naming `where` otherwise.
+std::size_t whole_number(const std::string& text, const std::string& where) {
+  std::size_t v = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || ptr == text.data() || (ptr != text.data() + text.size() && *ptr != ',' && *ptr != ';'))
+    throw InvalidInput("inputs", where, "has '" + text.substr(0, 20) + "' where a whole number belongs");
+  return v;
+}
+
+}  // namespace
+
 std::string merge_sweep_csv(const std::vector<std::string>& shards) {
   if (shards.empty()) throw InvalidInput("inputs", "none", "needs at least one sweep CSV");
   std::string first_line, header;
@@ -228,9 +240,10 @@ std::string merge_sweep_csv(const std::vector<std::string>& shards) {
       const std::size_t states = first_line.find("; states ");
       const std::size_t p1 = first_line.find("] x "), p2 = first_line.find("] x ", p1 + 1);
       if (states != std::string::npos) {
-        expected = std::stoul(first_line.substr(states + 9));
+        expected = whole_number(first_line.substr(states + 9), which + " line 1");
       } else if (p1 != std::string::npos && p2 != std::string::npos) {
-        expected = std::stoul(first_line.substr(p1 + 4)) * std::stoul(first_line.substr(p2 + 4));
+        expected = whole_number(first_line.substr(p1 + 4, first_line.find(';', p1) - p1 - 4), which + " line 1") *
+                   whole_number(first_line.substr(p2 + 4, first_line.find(';', p2) - p2 - 4), which + " line 1");
       } else {
         throw InvalidInput("inputs", which, "has no grid in its first line");
       }
@@ -238,7 +251,7 @@ std::string merge_sweep_csv(const std::vector<std::string>& shards) {
       throw InvalidInput("inputs", which, "is of another sweep (its parameters differ from input 1's)");
     }
     for (std::size_t k = 2; k < lines.size(); ++k) {
-      const std::size_t index = std::stoul(lines[k].substr(0, lines[k].find(',')));
+      const std::size_t index = whole_number(lines[k].substr(0, lines[k].find(',')), which + " line " + std::to_string(k + 1));
       if (!rows.emplace(index, lines[k]).second)
         throw InvalidInput("inputs", which, "repeats state " + std::to_string(index));
     }
@@ -283,7 +296,10 @@ SweepSummary summarize_sweep_csv(const std::string& csv) {
     if (std::isfinite(l)) s.worst_closed_loop_gap = std::max(s.worst_closed_loop_gap, std::abs(l));
   }
   s.failed_checks.assign(names.begin(), names.end());
-  s.verdict = s.failed > 0 ? CheckStatus::Fail : s.unverified > 0 ? CheckStatus::Unverified : CheckStatus::Pass;
+  // Nothing verified (no state, or only the target) is not a pass.
+  s.verdict = s.failed > 0                                       ? CheckStatus::Fail
+              : s.unverified > 0 || s.passed == 0                ? CheckStatus::Unverified
+                                                                 : CheckStatus::Pass;
   return s;
 }
 

@@ -91,16 +91,33 @@ std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOpt
   return verify_state_details(x0, o).checks;
 }
 
-VerificationReport verify(const VerificationOptions& o) {
+void validate(const VerificationOptions& o) {
   validate(o.bounds, "bounds.");
   validate(o.arm_case.arm);
   require_positive("closed_loop_step", o.closed_loop_step);
   require_positive("arm_sample_period", o.arm_sample_period);
-  if (o.trapezoidal_meshes.empty()) throw InvalidInput("trapezoidal_meshes", "[]", "needs at least one mesh");
+  const std::vector<int>& meshes = o.trapezoidal_meshes;
+  // Richardson's observed order takes three meshes; with fewer the check could never pass.
+  if (meshes.size() < 3)
+    throw InvalidInput("trapezoidal_meshes", std::to_string(meshes.size()) + " meshes",
+                       "needs at least three (the observed order takes three)");
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    if (meshes[k] < 2 || meshes[k] > 100000)
+      throw InvalidInput("trapezoidal_meshes", std::to_string(meshes[k]), "must be between 2 and 100000");
+    if (k > 0 && meshes[k] != 2 * meshes[k - 1])
+      throw InvalidInput("trapezoidal_meshes", std::to_string(meshes[k]), "must be twice the mesh before it");
+  }
+  if (o.hermite_simpson_intervals < 2 || o.hermite_simpson_intervals > 100000)
+    throw InvalidInput("hermite_simpson_intervals", std::to_string(o.hermite_simpson_intervals),
+                       "must be between 2 and 100000");
   if (o.hjb_grid < 2) throw InvalidInput("hjb_grid", std::to_string(o.hjb_grid), "must be at least 2");
   if (o.coverage_samples < 0 || o.coverage_samples > 1000000)
     throw InvalidInput("coverage_samples", std::to_string(o.coverage_samples), "must be between 0 and 1000000");
   (void)instantiate(o.law, 2, 1);  // a law that does not fit is bad input before any run
+}
+
+VerificationReport verify(const VerificationOptions& o) {
+  validate(o);
 
   VerificationReport report{o, {}, {}, CheckStatus::Pass};
   // The full arm under the law, both joints at once, at a fine sample period.

@@ -1,5 +1,5 @@
 #pragma once
-// Validation errors that name the offending field and its value.
+// Validation errors that name the offending field and its value, and output errors.
 
 #include <stdexcept>
 #include <string>
@@ -13,9 +13,18 @@ class InvalidInput : public std::invalid_argument {
   InvalidInput(std::string field, const std::string& value, const std::string& requirement);
   /// The name of the field that failed validation.
   [[nodiscard]] const std::string& field() const noexcept { return field_; }
+  /// The same error under another name: how a command line reports a library field as its flag.
+  [[nodiscard]] InvalidInput renamed(std::string field) const { return {std::move(field), value_, requirement_}; }
 
  private:
-  std::string field_;
+  std::string field_, value_, requirement_;
+};
+
+/// An output that could not be written (a file, a directory, a figure): the command line's
+/// exit status 4, apart from bad input (2) and a solver or numerical failure (3).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// Formats a double for messages: shortest round-trip form, "nan", "inf", "-inf".

@@ -57,6 +57,10 @@ struct VerificationReport {
 /// independent method): what a sweep repeats over the phase plane.
 std::vector<Check> verify_state(const Eigen::Vector2d& x0, const VerificationOptions& options);
 
+/// Throws InvalidInput naming the first bad field: bounds, arm, steps, a mesh sequence that is not
+/// three or more meshes each twice the last, intervals, grid, samples, a law that does not fit.
+void validate(const VerificationOptions& options);
+
 /// Runs every check; throws InvalidInput for bad options or a law that does not fit (n = 2, m = 1).
 VerificationReport verify(const VerificationOptions& options);
 

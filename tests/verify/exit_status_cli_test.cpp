@@ -1,0 +1,67 @@
+// Exit status by failure class (0 ok, 1 a check failed, 2 bad input, 3 a solver or numerical
+// failure, 4 I/O) on the cases issue 14 found misclassified, each of which exited 0, 1 or 4
+// before: empty values read as 0, a wrapped seed, a mesh sequence the check cannot use, numerical
+// failures reported as I/O, a corrupt shard index, a shard that verifies nothing.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+using mintime::testing::expect_bad_input;
+using mintime::testing::mintime;
+using mintime::testing::Outcome;
+using mintime::testing::read_file;
+using mintime::testing::scratch_dir;
+
+TEST(ExitStatusCli, EmptyValuesAreBadInputNamingTheOption) {
+  expect_bad_input("verify", {{"--g ''", "--g"}, {"--seed ''", "--seed"}, {"--sweep --x1-min ''", "--x1-min"},
+                              {"--sweep --workers ''", "--workers"}, {"--report ''", "--report"}});
+  expect_bad_input("solve", {{"--max-iterations ''", "--max-iterations"}, {"--csv ''", "--csv"}});
+  expect_bad_input("reproduce", {{"--plot ''", "--plot"}, {"--m1 ''", "--m1"}});
+}
+
+TEST(ExitStatusCli, SeedsAreWholeNumbers) {
+  expect_bad_input("verify", {{"--seed -1", "--seed"}, {"--seed 1.5", "--seed"}});
+  expect_bad_input("reproduce", {{"--noise --seed -1", "--seed"}});
+}
+
+// With fewer than three meshes there is no observed order, and the check could never pass.
+TEST(ExitStatusCli, AMeshSequenceTheCheckCannotUseIsBadInput) {
+  expect_bad_input("verify", {{"--meshes 50,100", "--meshes"}, {"--meshes 400", "--meshes"}});
+}
+
+TEST(ExitStatusCli, NumericalFailuresExitThree) {
+  for (const char* arguments : {"reproduce --m1 1e308", "reproduce --noise --acceleration-intensity 1e308"}) {
+    const Outcome r = mintime(arguments);
+    EXPECT_EQ(r.status, 3) << arguments << "\n" << r.err;
+  }
+}
+
+TEST(ExitStatusCli, MergeRefusesACorruptIndexNamingFileAndLine) {
+  const std::string d = scratch_dir().string();
+  ASSERT_EQ(mintime("verify --sweep --x1-points 2 --x2-points 2 --no-plot --shard 1/2 --output '" + d + "/c1'").status, 0);
+  std::string csv = read_file(d + "/c1/sweep.csv");
+  const std::size_t third = csv.find('\n', csv.find('\n', csv.find('\n') + 1) + 1);  // after the first row
+  ASSERT_NE(third, std::string::npos);
+  csv.replace(third + 1, csv.find(',', third + 1) - third - 1, "abc");
+  std::ofstream(d + "/corrupt.csv") << csv;
+  const Outcome r = mintime("merge --no-plot --output '" + d + "/cm' '" + d + "/corrupt.csv'");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("input 1 line 4"), std::string::npos) << r.err;
+}
+
+TEST(ExitStatusCli, AShardThatVerifiesNothingIsNotAPass) {
+  const std::string d = scratch_dir().string();
+  const Outcome r =
+      mintime("verify --sweep --x1-points 2 --x2-points 2 --shard 10/100 --no-plot --output '" + d + "/none'");
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.out.find("verdict: unverified"), std::string::npos) << r.out;
+}
+
+}  // namespace
