@@ -36,8 +36,24 @@ TEST(ExitStatusCli, AMeshSequenceTheCheckCannotUseIsBadInput) {
   expect_bad_input("verify", {{"--meshes 50,100", "--meshes"}, {"--meshes 400", "--meshes"}});
 }
 
+// Each of these was accepted (read as something else, ignored, or left running for ever).
+TEST(ExitStatusCli, NonsenseIsRefusedByTheOptionsName) {
+  expect_bad_input("verify", {{"--theta1-start 0 --theta1-target 0", "--theta1-start"},
+                              {"--m1 1e-30 --m2 1e-30", "--m1"},  // ran for ever in the arm's collocation
+                              {"--g 1e308", "--g"},
+                              {"--theta1-start 1e308", "--theta1-start"},
+                              {"--meshes 50,100,", "--meshes"}});
+  expect_bad_input("solve", {{"--problem double-integrator --tau1-max nan", "--tau1-max"},
+                             {"--problem double-integrator --m1 -1", "--m1"},
+                             {"--problem arm-torque --v-max 2", "--v-max"},
+                             {"--problem dubins-car --x1 1", "--x1"},
+                             {"--tf-guess 1,", "--tf-guess"},
+                             {"--tf-guess ' 1'", "--tf-guess"}});
+}
+
 TEST(ExitStatusCli, NumericalFailuresExitThree) {
-  for (const char* arguments : {"reproduce --m1 1e308", "reproduce --noise --acceleration-intensity 1e308"}) {
+  // (reproduce --m1 1e308, a law returning NaN, exited 4 here; it is now refused as bad input.)
+  for (const char* arguments : {"reproduce --noise --acceleration-intensity 1e308", "solve --max-iterations 1"}) {
     const Outcome r = mintime(arguments);
     EXPECT_EQ(r.status, 3) << arguments << "\n" << r.err;
   }

@@ -17,17 +17,33 @@ void add_arm_options(CLI::App& cmd, ArmArguments& a) {
         ->capture_default_str();
 }
 
+namespace {
+
+// A physical scale within [low, high]: outside it the solves lose all precision or never end
+// (masses of 1e-30 kg left the arm's collocation running for ever).
+void require_scale(const char* flag, double value, double low, double high, const char* unit) {
+  require_finite(flag, value);
+  if (!(value >= low && value <= high))
+    throw InvalidInput(flag, format_value(value),
+                       "must be between " + format_value(low) + " and " + format_value(high) + " " + unit);
+}
+
+}  // namespace
+
 ArmCaseValues to_values(const ArmArguments& a) {
-  require_positive("--m1", a.arm.m1);
-  require_positive("--m2", a.arm.m2);
-  require_positive("--l1", a.arm.l1);
-  require_positive("--l2", a.arm.l2);
-  require_non_negative("--g", a.arm.g);
+  require_scale("--m1", a.arm.m1, 1e-3, 1e3, "kg");
+  require_scale("--m2", a.arm.m2, 1e-3, 1e3, "kg");
+  require_scale("--l1", a.arm.l1, 1e-3, 1e3, "m");
+  require_scale("--l2", a.arm.l2, 1e-3, 1e3, "m");
+  require_scale("--g", a.arm.g, 0.0, 1e3, "m/s^2");
   // Parsed one at a time: a throw inside an Eigen comma initializer trips its assertion.
   const double theta1_start = parse_angle("--theta1-start", a.angles[0]);
   const double theta2_start = parse_angle("--theta2-start", a.angles[1]);
   const double theta1_target = parse_angle("--theta1-target", a.angles[2]);
   const double theta2_target = parse_angle("--theta2-target", a.angles[3]);
+  const char* names[] = {"--theta1-start", "--theta2-start", "--theta1-target", "--theta2-target"};
+  const double angles[] = {theta1_start, theta2_start, theta1_target, theta2_target};
+  for (std::size_t k = 0; k < 4; ++k) require_scale(names[k], angles[k], -1e3, 1e3, "rad");
   return {a.arm, Eigen::Vector2d(theta1_start, theta2_start), Eigen::Vector2d(theta1_target, theta2_target)};
 }
 
@@ -45,6 +61,24 @@ CLI::Validator whole_number() {
                    : std::string("must be a whole number from 0 to 9999999999999999999");
       },
       "");
+}
+
+std::vector<std::string> list_items(const std::string& flag, const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (items.back().empty() || items.back().find_first_of(" \t\n") != std::string::npos)
+      throw InvalidInput(flag, "'" + text + "'", "must be values separated by single commas, without spaces");
+    if (comma == std::string::npos) return items;
+    start = comma + 1;
+  }
+}
+
+void refuse_options(const CLI::App& command, std::initializer_list<const char*> flags, const std::string& what) {
+  for (const char* flag : flags)
+    if (command.count(flag) > 0) throw InvalidInput(flag, "given", "does not apply to " + what);
 }
 
 }  // namespace mintime::cli

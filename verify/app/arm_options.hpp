@@ -3,7 +3,9 @@
 
 #include <CLI/CLI.hpp>
 #include <array>
+#include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "mintime/arm_parameters.hpp"
 #include "mintime/double_integrator.hpp"
@@ -29,6 +31,13 @@ void add_arm_options(CLI::App& command, ArmArguments& arguments);
 
 /// Checks each value under its flag's name (InvalidInput) and parses the angles.
 ArmCaseValues to_values(const ArmArguments& arguments);
+
+/// The items of a comma-separated list, each non-empty and without white space ("1,", " 1" and
+/// "" are refused); InvalidInput naming `flag` otherwise.
+std::vector<std::string> list_items(const std::string& flag, const std::string& text);
+
+/// Throws InvalidInput naming the first of `flags` given on `command`, as not applying to `what`.
+void refuse_options(const CLI::App& command, std::initializer_list<const char*> flags, const std::string& what);
 
 /// Accepts digits only: a seed (CLI11 would wrap "-1" to 2^64 - 1 for an unsigned option).
 CLI::Validator whole_number();

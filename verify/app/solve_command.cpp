@@ -48,6 +48,21 @@ struct SolveArguments {
   std::string csv;
 };
 
+// Options of another problem are refused by name rather than ignored.
+void refuse_other_problems_options(const SolveArguments& a, const CLI::App& cmd) {
+  const std::string what = "--problem " + a.problem;
+  const bool arm = a.problem == "arm-acceleration" || a.problem == "arm-torque";
+  if (a.problem != "double-integrator") refuse_options(cmd, {"--x1", "--x2"}, what);
+  if (a.problem != "dubins-car") refuse_options(cmd, {"--target-x", "--target-y", "--turning-rate-max"}, what);
+  if (a.problem != "arm-torque") refuse_options(cmd, {"--tau1-max", "--tau2-max"}, what);
+  if (a.problem != "arm-acceleration") refuse_options(cmd, {"--joints"}, what);
+  if (!arm)
+    refuse_options(cmd, {"--m1", "--m2", "--l1", "--l2", "--g", "--theta1-start", "--theta2-start", "--theta1-target",
+                         "--theta2-target", "--coriolis"},
+                   what);
+  if (a.problem == "dubins-car" || a.problem == "arm-torque") refuse_options(cmd, {"--v-min", "--v-max"}, what);
+}
+
 SolveReport build(const SolveArguments& a, Problem& problem) {
   if (a.intervals < 1 || a.intervals > 100000)
     throw InvalidInput("--intervals", std::to_string(a.intervals), "must be between 1 and 100000");
@@ -168,8 +183,7 @@ int run_solve(SolveArguments a) {
 
 std::vector<double> parse_guesses(const std::string& text) {
   std::vector<double> guesses;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
+  for (const std::string& item : list_items("--tf-guess", text)) {
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
     if (item.empty() || *end != '\0') throw InvalidInput("--tf-guess", "'" + text + "'", "must be numbers separated by commas");
@@ -257,8 +271,9 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
                 "conditions on it; exit 1 when they fail, 3 when the refinement does not apply or fails");
   cmd->add_flag("--json", a.json, "print the results as JSON instead of a table");
   cmd->add_option("--csv", a.csv, "write the solution and costates here (only when converged)");
-  cmd->callback([&run, arguments, guesses] {
-    run = [arguments, guesses] {
+  cmd->callback([&run, arguments, guesses, cmd] {
+    run = [arguments, guesses, cmd] {
+      refuse_other_problems_options(*arguments, *cmd);
       arguments->tf_guesses = parse_guesses(*guesses);
       return run_solve(*arguments);
     };

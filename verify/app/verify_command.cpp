@@ -25,8 +25,7 @@ namespace {
 
 std::vector<int> parse_meshes(const std::string& text) {
   std::vector<int> meshes;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
+  for (const std::string& item : list_items("--meshes", text)) {
     char* end = nullptr;
     const long v = std::strtol(item.c_str(), &end, 10);
     if (item.empty() || *end != '\0' || v < 2 || v > 100000)
@@ -80,7 +79,8 @@ int run_verify(VerifyArguments a, const CLI::App& cmd) {
   static const std::map<std::string, std::string> flags = {
       {"trapezoidal_meshes", "--meshes"},        {"hermite_simpson_intervals", "--hs-intervals"},
       {"closed_loop_step", "--closed-loop-step"}, {"arm_sample_period", "--arm-sample-period"},
-      {"hjb_grid", "--hjb-grid"},                 {"coverage_samples", "--coverage-samples"}};
+      {"hjb_grid", "--hjb-grid"},                 {"coverage_samples", "--coverage-samples"},
+      {"arm_case.start[0]", "--theta1-start"},    {"arm_case.start[1]", "--theta2-start"}};
   try {
     validate(o);
   } catch (const InvalidInput& e) {

@@ -113,6 +113,14 @@ void validate(const VerificationOptions& o) {
   if (o.hjb_grid < 2) throw InvalidInput("hjb_grid", std::to_string(o.hjb_grid), "must be at least 2");
   if (o.coverage_samples < 0 || o.coverage_samples > 1000000)
     throw InvalidInput("coverage_samples", std::to_string(o.coverage_samples), "must be between 0 and 1000000");
+  for (int i = 0; i < 2; ++i) {
+    const std::string field = "arm_case.start[" + std::to_string(i) + "]";
+    require_finite(field, o.arm_case.start(i));
+    require_finite("arm_case.target[" + std::to_string(i) + "]", o.arm_case.target(i));
+    if (o.arm_case.start(i) == o.arm_case.target(i))
+      throw InvalidInput(field, format_value(o.arm_case.start(i)),
+                         "is the joint's target: it does not move, and T = 0 leaves nothing to verify");
+  }
   (void)instantiate(o.law, 2, 1);  // a law that does not fit is bad input before any run
 }
 
