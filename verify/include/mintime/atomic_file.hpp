@@ -7,7 +7,9 @@
 namespace mintime {
 
 /// Writes `content` to a temporary file beside `path`, then renames it over `path`, so that no
-/// reader sees a partial file; throws std::runtime_error naming the path when it cannot.
+/// reader sees a partial file; a replaced file keeps its permissions, a symbolic link is followed
+/// (the file it names is replaced), and an existing device or FIFO is written through, not
+/// replaced. Throws OutputError naming the path when it cannot (a directory among them).
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 }  // namespace mintime
