@@ -72,6 +72,51 @@ TEST(ExitStatusCli, MergeRefusesACorruptIndexNamingFileAndLine) {
   EXPECT_NE(r.err.find("input 1 line 4"), std::string::npos) << r.err;
 }
 
+// Shards edited after the run: each corruption was merged to "pass" before; now exit 2 naming
+// the file and line.
+TEST(ExitStatusCli, MergeRefusesEveryCorruptionOfARow) {
+  const std::string d = scratch_dir().string();
+  ASSERT_EQ(mintime("verify --sweep --x1-points 3 --x2-points 3 --no-plot --shard 1/2 --output '" + d + "/k1'").status, 0);
+  ASSERT_EQ(mintime("verify --sweep --x1-points 3 --x2-points 3 --no-plot --shard 2/2 --output '" + d + "/k2'").status, 0);
+  const std::string good = read_file(d + "/k1/sweep.csv");
+  // Line 3 is state 0, (-4, -2); its fields: index,i,j,x1,x2,T,..., verdict at 10, failed at 11,
+  // then status/value pairs from 12.
+  const std::size_t start = good.find('\n', good.find('\n') + 1) + 1, end = good.find('\n', start);
+  const std::string row = good.substr(start, end - start);
+  const auto field = [&](std::size_t k) {
+    std::size_t a = 0;
+    for (std::size_t i = 0; i < k; ++i) a = row.find(',', a) + 1;
+    return std::pair{a, row.find(',', a) - a};
+  };
+  const auto with = [&](std::size_t k, const std::string& value) {
+    std::string r = row;
+    const auto [a, n] = field(k);
+    r.replace(a, n, value);
+    return r;
+  };
+  const struct {
+    const char* what;
+    std::string row;
+  } corruptions[] = {
+      {"cut mid-row", row.substr(0, row.size() / 2)},
+      {"a value edited to abc", with(13, "abc")},
+      {"a verdict edited to banana", with(10, "banana")},
+      {"a status set to fail under a verdict of pass", with(12, "fail")},
+      {"coordinates moved off the grid", with(3, "-3.5")},
+      {"a negative closed-form time", with(5, "-1")},
+  };
+  for (const auto& c : corruptions) {
+    std::string csv = good;
+    csv.replace(start, end - start, c.row);
+    std::ofstream(d + "/edited.csv") << csv;
+    const Outcome r = mintime("merge --no-plot --output '" + d + "/em' '" + d + "/edited.csv' '" + d + "/k2/sweep.csv'");
+    EXPECT_EQ(r.status, 2) << c.what << "\n" << r.err;
+    EXPECT_NE(r.err.find("input 1 line 3"), std::string::npos) << c.what << "\n" << r.err;
+  }
+  // The unedited shards still merge.
+  EXPECT_EQ(mintime("merge --no-plot --output '" + d + "/ok' '" + d + "/k1/sweep.csv' '" + d + "/k2/sweep.csv'").status, 0);
+}
+
 TEST(ExitStatusCli, AShardThatVerifiesNothingIsNotAPass) {
   const std::string d = scratch_dir().string();
   const Outcome r =

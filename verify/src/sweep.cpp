@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -215,10 +216,152 @@ namespace {
 std::size_t whole_number(const std::string& text, const std::string& where) {
   std::size_t v = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || ptr == text.data() || (ptr != text.data() + text.size() && *ptr != ',' && *ptr != ';'))
+  if (ec != std::errc() || ptr == text.data() ||
+      (ptr != text.data() + text.size() && *ptr != ',' && *ptr != ';' && *ptr != ' '))
     throw InvalidInput("inputs", where, "has '" + text.substr(0, 20) + "' where a whole number belongs");
   return v;
 }
+
+// A number as the CSVs write it: empty (none), "inf", "-inf", "nan" or a decimal; nullopt for
+// anything else.
+std::optional<double> csv_field_number(const std::string& s) {
+  if (s.empty() || s == "nan") return nan;
+  if (s == "inf") return std::numeric_limits<double>::infinity();
+  if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  double v = nan;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+// The numbers of "[a, b]" (or "(a b …)") after `key` in the first line.
+std::vector<double> numbers_after(const std::string& line, const std::string& key, char open, char close,
+                                  const std::string& where) {
+  const std::size_t at = line.find(key);
+  const std::size_t a = at == std::string::npos ? at : line.find(open, at);
+  const std::size_t b = a == std::string::npos ? a : line.find(close, a);
+  if (b == std::string::npos) throw InvalidInput("inputs", where, "has no '" + key + "' in its first line");
+  std::vector<double> v;
+  std::stringstream in(line.substr(a + 1, b - a - 1));
+  for (std::string item; in >> item;) {
+    if (!item.empty() && item.back() == ',') item.pop_back();
+    const std::optional<double> x = csv_field_number(item);
+    if (!x || !std::isfinite(*x)) throw InvalidInput("inputs", where, "has '" + item + "' in its '" + key + "'");
+    v.push_back(*x);
+  }
+  return v;
+}
+
+// What a row must be: as many fields as the header, numbers where numbers belong, statuses,
+// a verdict and failed checks that agree with the statuses, and, where the sweep is a grid, the
+// coordinates (and for the paper's sweep the closed-form time) of its index. What the first line
+// of input 1 says the sweep is.
+class RowSchema {
+ public:
+  RowSchema(const std::string& first_line, const std::string& header, const std::string& where)
+      : header_(split(header, ',')) {
+    for (std::size_t c = 0; c < header_.size(); ++c) column_[header_[c]] = c;
+    for (const char* name : {"index", "x1", "x2", "verdict", "failed_checks"})
+      if (!column_.count(name)) throw InvalidInput("inputs", where, std::string("has no column ") + name);
+    if (first_line.find("; states ") == std::string::npos) {  // the paper's: bounds and a 2-D grid
+      const std::vector<double> bounds = numbers_after(first_line, "bounds ", '[', ']', where);
+      const std::vector<double> x1 = numbers_after(first_line, "; x1 ", '[', ']', where);
+      const std::vector<double> x2 = numbers_after(first_line, "; x2 ", '[', ']', where);
+      if (bounds.size() != 2 || x1.size() != 2 || x2.size() != 2)
+        throw InvalidInput("inputs", where, "has a malformed grid in its first line");
+      bounds_ = ControlBounds{bounds[0], bounds[1]};
+      lower_ = Eigen::Vector2d(x1[0], x2[0]);
+      upper_ = Eigen::Vector2d(x1[1], x2[1]);
+      const std::size_t p1 = first_line.find("] x "), p2 = first_line.find("] x ", p1 + 1);
+      points_ = {whole_number(first_line.substr(p1 + 4, first_line.find(';', p1) - p1 - 4), where),
+                 whole_number(first_line.substr(p2 + 4, first_line.find(';', p2) - p2 - 4), where)};
+      paper_ = true;
+    } else if (first_line.find("; grid ") != std::string::npos) {  // a --problem grid
+      const std::vector<double> lo = numbers_after(first_line, "; box ", '(', ')', where);
+      const std::size_t to = first_line.find(" to ", first_line.find("; box "));
+      const std::vector<double> hi = numbers_after(first_line.substr(to), " to ", '(', ')', where);
+      const std::size_t per = whole_number(first_line.substr(first_line.find("; grid ") + 7), where);
+      if (lo.size() != hi.size() || lo.empty()) throw InvalidInput("inputs", where, "has a malformed box");
+      lower_ = Eigen::Map<const Eigen::VectorXd>(lo.data(), static_cast<Eigen::Index>(lo.size()));
+      upper_ = Eigen::Map<const Eigen::VectorXd>(hi.data(), static_cast<Eigen::Index>(hi.size()));
+      points_.assign(lo.size(), per);
+    }  // a seeded sample: its coordinates are not recomputed
+  }
+
+  /// Throws InvalidInput naming `where` for the first thing wrong with `line`.
+  void check(const std::string& line, std::size_t index, std::size_t expected, const std::string& where) const {
+    const std::vector<std::string> f = split(line, ',');
+    if (f.size() != header_.size())
+      throw InvalidInput("inputs", where,
+                         "has " + std::to_string(f.size()) + " fields where the header has " + std::to_string(header_.size()));
+    if (index >= expected)
+      throw InvalidInput("inputs", where, "has index " + std::to_string(index) + ", beyond the sweep's " +
+                                              std::to_string(expected) + " states");
+    std::set<std::string> failed_columns;
+    bool unverified = false;
+    for (std::size_t c = 0; c < f.size(); ++c) {
+      const std::string& name = header_[c];
+      if (name == "verdict" || name == "failed_checks") continue;
+      if (name.size() > 7 && name.compare(name.size() - 7, 7, ".status") == 0) {
+        if (f[c] != "pass" && f[c] != "fail" && f[c] != "unverified" && f[c] != "-")
+          throw InvalidInput("inputs", where, "has status '" + f[c] + "' in " + name);
+        if (f[c] == "fail") failed_columns.insert(name.substr(0, name.size() - 7));
+        unverified = unverified || f[c] == "unverified";
+        continue;
+      }
+      if (!csv_field_number(f[c])) throw InvalidInput("inputs", where, "has '" + f[c] + "' in " + name);
+    }
+    const std::string& verdict = f[column_.at("verdict")];
+    const std::vector<std::string> failed = split(f[column_.at("failed_checks")], ';');
+    std::set<std::string> named;
+    for (const std::string& n : failed)
+      if (!n.empty()) named.insert(n);
+    // Every check failing in a column is named; a named one is not passing in its column.
+    for (const std::string& n : failed_columns)
+      if (!named.count(n)) throw InvalidInput("inputs", where, "has " + n + " failing but not among its failed checks");
+    for (const std::string& n : named)
+      if (column_.count(n + ".status") && f[column_.at(n + ".status")] != "fail")
+        throw InvalidInput("inputs", where, "names " + n + " as failed, but its status is not fail");
+    const std::string recomputed = !named.empty() ? "fail" : unverified ? "unverified" : "pass";
+    if (verdict == "skipped") {
+      if (!named.empty() || unverified || failed_columns.size())
+        throw InvalidInput("inputs", where, "is skipped but carries checks");
+    } else if (verdict != recomputed && !(verdict == "unverified" && recomputed == "pass")) {
+      // (unverified over passing columns: a check not in the columns, such as a claimed V's)
+      throw InvalidInput("inputs", where, "has verdict '" + verdict + "' where its checks give '" + recomputed + "'");
+    }
+    if (points_.empty()) return;
+    // The grid's coordinates of this index (x1 fastest), as the sweep wrote them.
+    std::size_t rest = index;
+    for (std::size_t i = 0; i < points_.size(); ++i, rest /= points_[i - 1]) {
+      const double x = lower_(static_cast<Eigen::Index>(i)) +
+                       (upper_(static_cast<Eigen::Index>(i)) - lower_(static_cast<Eigen::Index>(i))) *
+                           static_cast<double>(rest % points_[i]) / static_cast<double>(points_[i] - 1);
+      std::string column = "x";  // (not "x" + …: GCC 12 warns falsely, -Wrestrict)
+      column += std::to_string(i + 1);
+      const std::optional<double> written = csv_field_number(f[column_.at(column)]);
+      if (!written || std::abs(*written - x) > 1e-12 * std::max(1.0, std::abs(x)))
+        throw InvalidInput("inputs", where, "has " + column + " = " + f[column_.at(column)] + " off the grid's " +
+                                                format_value(x) + " for index " + std::to_string(index));
+    }
+    if (paper_ && column_.count("closed_form_time")) {
+      const Eigen::Vector2d x0(*csv_field_number(f[column_.at("x1")]), *csv_field_number(f[column_.at("x2")]));
+      const double t = time_to_go(x0, bounds_);
+      const std::optional<double> written = csv_field_number(f[column_.at("closed_form_time")]);
+      if (!written || std::abs(*written - t) > 1e-12 * std::max(1.0, t))
+        throw InvalidInput("inputs", where, "has closed_form_time " + f[column_.at("closed_form_time")] +
+                                                " where the closed form gives " + format_value(t));
+    }
+  }
+
+ private:
+  std::vector<std::string> header_;
+  std::map<std::string, std::size_t> column_;
+  bool paper_ = false;
+  ControlBounds bounds_;
+  Eigen::VectorXd lower_, upper_;
+  std::vector<std::size_t> points_;
+};
 
 }  // namespace
 
@@ -250,8 +393,11 @@ std::string merge_sweep_csv(const std::vector<std::string>& shards) {
     } else if (lines[0] != first_line || lines[1] != header) {
       throw InvalidInput("inputs", which, "is of another sweep (its parameters differ from input 1's)");
     }
+    const RowSchema schema(first_line, header, "input 1 line 1");
     for (std::size_t k = 2; k < lines.size(); ++k) {
-      const std::size_t index = whole_number(lines[k].substr(0, lines[k].find(',')), which + " line " + std::to_string(k + 1));
+      const std::string where = which + " line " + std::to_string(k + 1);
+      const std::size_t index = whole_number(lines[k].substr(0, lines[k].find(',')), where);
+      schema.check(lines[k], index, expected, where);
       if (!rows.emplace(index, lines[k]).second)
         throw InvalidInput("inputs", which, "repeats state " + std::to_string(index));
     }
