@@ -2,6 +2,7 @@
 
 #include "ipopt_status.hpp"
 #include "ma27_bridge.hpp"
+#include "mintime/error.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -233,7 +234,10 @@ const char* mu_oracle_name(MuOracle oracle, bool linear_dynamics) {
 }
 
 Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o, bool linear_dynamics) {
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  // Ipopt's console output goes to stderr, not stdout: a caller's stdout (`--json`) stays its
+  // own. Named "console", the journal takes print_level as Ipopt's own console would.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  app->Jnlst()->AddFileJournal("console", "stderr", Ipopt::J_ITERSUMMARY);
   app->RethrowNonIpoptException(false);
   Ipopt::OptionsList& opts = *app->Options();
   opts.SetNumericValue("tol", o.tolerance);
@@ -304,6 +308,10 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o, t.problem().linear_dynamics);
   // An empty name reads no file: Ipopt's default would read ./ipopt.opt.
   const Ipopt::ApplicationReturnStatus init = app->Initialize(o.options_file);
+  // The typed options are valid by construction, so a refusal is the options file's.
+  if (init != Ipopt::Solve_Succeeded && !o.options_file.empty())
+    throw InvalidInput("options_file", "'" + o.options_file + "'",
+                       "Ipopt refused it (" + detail::ipopt_status_name(init) + "; its message is above on stderr)");
   if (init != Ipopt::Solve_Succeeded) {
     result.solver_status = detail::ipopt_status_name(init);
     return result;

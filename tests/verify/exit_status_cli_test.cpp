@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <fstream>
 #include <string>
 
@@ -115,6 +116,23 @@ TEST(ExitStatusCli, MergeRefusesEveryCorruptionOfARow) {
   }
   // The unedited shards still merge.
   EXPECT_EQ(mintime("merge --no-plot --output '" + d + "/ok' '" + d + "/k1/sweep.csv' '" + d + "/k2/sweep.csv'").status, 0);
+}
+
+// Ipopt's own output goes to stderr: stdout under --json is JSON only (it was Ipopt's text, three
+// times, for a bad options file, and the iteration log with --ipopt-print-level 3).
+TEST(ExitStatusCli, IpoptWritesToStderrAndABadOptionsFileIsBadInput) {
+  const std::string options = scratch_dir().string() + "/bad.opt";
+  std::ofstream(options) << "nonsense_option 3\n";
+  Outcome r = mintime("solve --json --ipopt-options '" + options + "'");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("--ipopt-options"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nonsense_option"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("nonsense_option"), r.err.rfind("nonsense_option")) << "said more than once:\n" << r.err;
+  r = mintime("solve --json --intervals 10 --ipopt-print-level 3");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NO_THROW((void)nlohmann::json::parse(r.out)) << r.out.substr(0, 200);
+  EXPECT_NE(r.err.find("Number of Iterations"), std::string::npos);  // the log is there, on stderr
 }
 
 TEST(ExitStatusCli, AShardThatVerifiesNothingIsNotAPass) {

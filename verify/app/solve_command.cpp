@@ -152,7 +152,12 @@ int run_solve(SolveArguments a) {
   if (!(a.ipopt.bound_relax_factor >= 0.0 && a.ipopt.bound_relax_factor < 1.0))
     throw InvalidInput("--bound-relax-factor", format_value(a.ipopt.bound_relax_factor), "must lie in [0, 1)");
   const Transcription transcription(problem, report.mesh);
-  report.run = solve_multistart(transcription, a.tf_guesses, a.ipopt);
+  try {
+    report.run = solve_multistart(transcription, a.tf_guesses, a.ipopt);
+  } catch (const InvalidInput& e) {
+    if (e.field() == "options_file") throw e.renamed("--ipopt-options");
+    throw;
+  }
   const bool converged = report.run.best >= 0;
   if (a.refine) report.refinement = refine_switching_times(problem, report.run.result());
   if (!a.csv.empty() && converged) write_file_atomically(a.csv, solution_csv(report));
