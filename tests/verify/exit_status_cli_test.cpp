@@ -48,6 +48,7 @@ TEST(ExitStatusCli, NonsenseIsRefusedByTheOptionsName) {
                              {"--problem double-integrator --m1 -1", "--m1"},
                              {"--problem arm-torque --v-max 2", "--v-max"},
                              {"--problem dubins-car --x1 1", "--x1"},
+                             {"--problem arm-torque --tau1-max 1e308", "--tau1-max"},  // crawled 3 x 3000 iterations
                              {"--tf-guess 1,", "--tf-guess"},
                              {"--tf-guess ' 1'", "--tf-guess"}});
 }

@@ -17,18 +17,12 @@ void add_arm_options(CLI::App& cmd, ArmArguments& a) {
         ->capture_default_str();
 }
 
-namespace {
-
-// A physical scale within [low, high]: outside it the solves lose all precision or never end
-// (masses of 1e-30 kg left the arm's collocation running for ever).
 void require_scale(const char* flag, double value, double low, double high, const char* unit) {
   require_finite(flag, value);
   if (!(value >= low && value <= high))
     throw InvalidInput(flag, format_value(value),
                        "must be between " + format_value(low) + " and " + format_value(high) + " " + unit);
 }
-
-}  // namespace
 
 ArmCaseValues to_values(const ArmArguments& a) {
   require_scale("--m1", a.arm.m1, 1e-3, 1e3, "kg");

@@ -29,6 +29,11 @@ struct ArmCaseValues {
 /// Adds --m1 --m2 --l1 --l2 --g and --theta{1,2}-{start,target}.
 void add_arm_options(CLI::App& command, ArmArguments& arguments);
 
+/// A physical scale within [low, high] (InvalidInput naming `flag` otherwise): outside it the
+/// solves lose all precision or never end (masses of 1e-30 kg ran the arm's collocation for ever,
+/// torque limits of 1e308 N*m crawled through 3 x 3000 iterations).
+void require_scale(const char* flag, double value, double low, double high, const char* unit);
+
 /// Checks each value under its flag's name (InvalidInput) and parses the angles.
 ArmCaseValues to_values(const ArmArguments& arguments);
 

@@ -122,8 +122,8 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
       report.path_names = {"theta1_ddot", "theta2_ddot"};
       report.signals = {{"theta1_ddot", true, 0}, {"theta2_ddot", true, 1}};
     } else {
-      require_positive("--tau1-max", a.tau1_max);
-      require_positive("--tau2-max", a.tau2_max);
+      require_scale("--tau1-max", a.tau1_max, 1e-3, 1e5, "N*m");
+      require_scale("--tau2-max", a.tau2_max, 1e-3, 1e5, "N*m");
       problem = arm_torque_problem(c, Eigen::Vector2d(a.tau1_max, a.tau2_max));
       report.parameters["tau_max"] = {a.tau1_max, a.tau2_max};
       report.signals = {{"tau1", false, 0}, {"tau2", false, 1}};
