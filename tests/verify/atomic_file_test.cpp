@@ -57,7 +57,8 @@ std::string content_of(const std::filesystem::path& path) {
   return content.str();
 }
 
-// Each of these was replaced by a regular 0644 file before (issue 14).
+// An output replaces a file's content, not what the path is: each of these used to become a
+// regular 0644 file.
 TEST(AtomicFile, AReplacedFileKeepsItsPermissions) {
   const auto dir = scratch_dir("mode");
   const auto path = dir / "secret.csv";

@@ -1,6 +1,6 @@
 // Exit status by failure class (0 ok, 1 a check failed, 2 bad input, 3 a solver or numerical
-// failure, 4 I/O) on the cases issue 14 found misclassified, each of which exited 0, 1 or 4
-// before: empty values read as 0, a wrapped seed, a mesh sequence the check cannot use, numerical
+// failure, 4 I/O) on inputs once misclassified, each of which exited 0, 1 or 4 before: empty
+// values read as 0, a wrapped seed, a mesh sequence the check cannot use, numerical
 // failures reported as I/O, a corrupt shard index, a shard that verifies nothing.
 
 #include <gtest/gtest.h>
@@ -132,7 +132,7 @@ TEST(ExitStatusCli, IpoptWritesToStderrAndABadOptionsFileIsBadInput) {
   EXPECT_EQ(r.err.find("nonsense_option"), r.err.rfind("nonsense_option")) << "said more than once:\n" << r.err;
   r = mintime("solve --json --intervals 10 --ipopt-print-level 3");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NO_THROW((void)nlohmann::json::parse(r.out)) << r.out.substr(0, 200);
+  EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out.substr(0, 200);
   EXPECT_NE(r.err.find("Number of Iterations"), std::string::npos);  // the log is there, on stderr
 }
 

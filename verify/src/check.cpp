@@ -35,6 +35,12 @@ Check unverified_check(std::string name, double tolerance, std::string source, s
           std::move(source), std::move(detail)};
 }
 
+const Check* find_check(const std::vector<Check>& checks, const std::string& name) {
+  for (const Check& c : checks)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
 CheckStatus verdict_of(const std::vector<Check>& checks) {
   CheckStatus v = CheckStatus::Pass;
   for (const Check& c : checks) {

@@ -1,10 +1,24 @@
 #include "check_text.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "mintime/error.hpp"
 
 namespace mintime::detail {
+
+std::string csv_number(double value) { return std::isnan(value) ? "" : format_value(value); }
+
+std::optional<double> csv_field_number(const std::string& s) {
+  if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double v = 0.0;
+  // from_chars reads the "inf", "-inf" and "nan" format_value writes.
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
 
 std::string text(const char* format, double a, double b, double c) {
   char buffer[256];

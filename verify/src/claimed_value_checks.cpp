@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dynamics_rate.hpp"
 #include "mintime/arc_integrator.hpp"
 #include "mintime/random.hpp"
 #include "problem_checks.hpp"
@@ -10,25 +11,6 @@ namespace mintime::detail {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-// f(x, u) through the problem's pointwise functions.
-class Rates {
- public:
-  explicit Rates(const Problem& p)
-      : f_(*p.functions), n_(p.state_count()), z_(n_ + p.control_count()), c_(std::max(1, p.path_count())) {}
-  Eigen::VectorXd operator()(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
-    z_ << x, u;
-    Eigen::VectorXd f(n_);
-    double cost = 0.0;
-    f_.values(z_.data(), f.data(), c_.data(), &cost);
-    return f;
-  }
-
- private:
-  const PointFunctions& f_;
-  int n_;
-  Eigen::VectorXd z_, c_;
-};
 
 // The control box's points the minimum over u is taken on: every vertex and a 5-point grid per
 // control (exact for dynamics affine in u, where the minimum is at a vertex).
@@ -108,7 +90,7 @@ void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const O
     for (const char* name : names) checks.push_back(unverified_check(name, nan, "", "the control box is not bounded"));
     return;
   }
-  Rates f(p);
+  DynamicsRate f(p);
   const std::vector<Eigen::VectorXd> box = box_points(p);
   const std::unique_ptr<ControlLaw> instance = instantiate(law, n, m);
   Eigen::VectorXd u(m);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dynamics_rate.hpp"
 #include "mintime/arc_integrator.hpp"
 #include "mintime/error.hpp"
 
@@ -29,45 +30,40 @@ bool in_arrival_band(const ProblemBounds& b, const Eigen::VectorXd& x, const Eig
   return true;
 }
 
+bool is_target(const ProblemBounds& bounds, const Eigen::VectorXd& x) {
+  return in_arrival_band(bounds, x, Eigen::VectorXd::Zero(x.size()));
+}
+
 namespace {
 
-// ẋ = f(x, u) by one classical RK4 step of h, through the problem's pointwise functions.
+// ẋ = f(x, u) by one classical RK4 step of h; its stages in buffers of its own, since a closed
+// loop takes hundreds of thousands of steps.
 class Rk4 {
  public:
-  explicit Rk4(const Problem& p)
-      : f_(*p.functions), n_(p.state_count()), z_(n_ + p.control_count()), c_(std::max(1, p.path_count())) {}
+  explicit Rk4(const Problem& p) : f_(p), k1_(p.state_count()), k2_(k1_), k3_(k1_), k4_(k1_), y_(k1_) {}
   void step(Eigen::VectorXd& x, const Eigen::VectorXd& u, double h) {
-    z_.tail(u.size()) = u;
-    const Eigen::VectorXd k1 = rate(x), k2 = rate(x + 0.5 * h * k1), k3 = rate(x + 0.5 * h * k2), k4 = rate(x + h * k3);
-    x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    k1_ = f_(x, u);
+    y_ = x + 0.5 * h * k1_;
+    k2_ = f_(y_, u);
+    y_ = x + 0.5 * h * k2_;
+    k3_ = f_(y_, u);
+    y_ = x + h * k3_;
+    k4_ = f_(y_, u);
+    x += h / 6.0 * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
   }
 
  private:
-  Eigen::VectorXd rate(const Eigen::VectorXd& x) {
-    z_.head(n_) = x;
-    Eigen::VectorXd dx(n_);
-    double cost = 0.0;
-    f_.values(z_.data(), dx.data(), c_.data(), &cost);
-    return dx;
-  }
-  const PointFunctions& f_;
-  int n_;
-  Eigen::VectorXd z_, c_;
+  detail::DynamicsRate f_;
+  Eigen::VectorXd k1_, k2_, k3_, k4_, y_;
 };
 
 }  // namespace
 
 Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& optimum,
                                      const BangBangTrajectory& refined, double Ts) {
-  const int n = problem.state_count();
-  Eigen::VectorXd z(n + problem.control_count()), f(n), c(std::max(1, problem.path_count())),
-      rate = Eigen::VectorXd::Zero(n);
-  double cost = 0.0;
-  const auto add = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
-    z << x, u;
-    problem.functions->values(z.data(), f.data(), c.data(), &cost);
-    rate = rate.cwiseMax(f.cwiseAbs());
-  };
+  Eigen::VectorXd rate = Eigen::VectorXd::Zero(problem.state_count());
+  detail::DynamicsRate f(problem);
+  const auto add = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u) { rate = rate.cwiseMax(f(x, u).cwiseAbs()); };
   for (Eigen::Index p = 0; p < optimum.times.size(); ++p)
     add(optimum.states.row(p).transpose(), optimum.controls.row(p).transpose());
   const ArcIntegrator integrator(*problem.functions);

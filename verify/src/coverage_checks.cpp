@@ -20,7 +20,7 @@ void add_coverage_check(const Problem& problem, const LawUnderTest& law, const P
     Eigen::VectorXd x0(o.sample_lower.size());
     for (Eigen::Index i = 0; i < x0.size(); ++i) x0(i) = uniform(engine, o.sample_lower(i), o.sample_upper(i));
     const Problem at = starting_at(problem, x0);
-    if (in_arrival_band(at.bounds, x0, Eigen::VectorXd::Zero(x0.size()))) continue;  // the target itself
+    if (is_target(at.bounds, x0)) continue;
     ++run;
     const StateOutcome s = run_state(at, law, o, search, nullptr);
     failed += s.gap.status == CheckStatus::Fail ? 1 : 0;

@@ -278,7 +278,7 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   }
   checks.push_back(judged_check("time.collocation_hermite_simpson", std::abs(hs.final_time - closed_time) <= 1e-5,
                               hs.final_time - closed_time, 1e-5,
-                              "the issue's 1e-5: with a node on the switch the method is exact up to NLP tolerances",
+                              "1e-5: with a node on the switch the method is exact up to NLP tolerances",
                               text("tf = %.10f at N = %.0f", hs.final_time, n)));
   const auto switches = control_switch_times(hs, 0, 1e-6);
   const double interval = widest_interval(hs);

@@ -33,13 +33,7 @@ std::string row_to_text(const ProblemVerification& r) {
       .dump();
 }
 
-const Check* find(const std::vector<Check>& checks, const std::string& name) {
-  for (const Check& c : checks)
-    if (c.name == name) return &c;
-  return nullptr;
-}
-
-std::string csv_number(double v) { return std::isnan(v) ? "" : format_value(v); }
+using detail::csv_number;
 std::string csv_number(const std::optional<double>& v) { return v ? format_value(*v) : ""; }
 
 std::string vector_text(const Eigen::VectorXd& v) {
@@ -132,7 +126,7 @@ ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest&
       mine.size(), o.workers,
       [&](std::size_t m) -> std::string {
         const Problem at = starting_at(problem, states[mine[m]]);
-        if (in_arrival_band(at.bounds, states[mine[m]], Eigen::VectorXd::Zero(n))) return "skipped";
+        if (is_target(at.bounds, states[mine[m]])) return "skipped";
         return row_to_text(verify_problem(at, law, per_state));
       },
       progress);
@@ -152,7 +146,7 @@ ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest&
       row.optimum_arrival = optional_from(j["optimum_arrival"]);
       row.gap_tolerance = j["gap_tolerance"].get<double>();
       for (const auto& c : j["checks"]) row.checks.push_back(check_from_json(c));
-      if (const Check* hs = find(row.checks, "optimum.hermite_simpson_agrees"))
+      if (const Check* hs = find_check(row.checks, "optimum.hermite_simpson_agrees"))
         row.hermite_simpson_time = row.optimum_time + hs->value;
     }
     row.verdict = row.skipped ? CheckStatus::Pass : verdict_of(row.checks);
@@ -202,7 +196,7 @@ std::string problem_sweep_csv(const ProblemSweepReport& report) {
     for (int i = 0; i < n; ++i) field(format_value(r.x0(i)));
     for (const std::string& f : fields) field(f);
     for (const std::string& name : problem_sweep_check_names()) {
-      const Check* c = find(r.checks, name);
+      const Check* c = find_check(r.checks, name);
       field(c ? to_string(c->status) : "-");
       field(c ? csv_number(c->value) : "");
     }

@@ -69,8 +69,8 @@ StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const Pr
   const double Ts = o.closed_loop.sample_period;
   s.search = search_optimum(problem, search);
   // Without a band given, from the optimum's rates (collocation points and refined arcs); without
-  // an optimum, from the rates at x0
-  // under the box's upper bounds (the run still says whether the law arrives at all).
+  // an optimum, from the rates at x0 under the box's upper bounds (the run still says whether
+  // the law arrives at all).
   s.band = o.closed_loop.arrival_band;
   if (s.band.size() == 0) {
     SolveResult rates = s.search.hermite_simpson;
@@ -114,7 +114,7 @@ ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& l
   r.law_name = law.name;
   r.options = o;
   r.initial_state = detail::fixed_initial_state(problem);
-  if (in_arrival_band(problem.bounds, r.initial_state, Eigen::VectorXd::Zero(n)))
+  if (is_target(problem.bounds, r.initial_state))
     throw InvalidInput("x0", detail::format_state(r.initial_state), "is the target: nothing to verify");
 
   std::vector<Check> optimum_checks;

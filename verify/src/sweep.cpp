@@ -13,6 +13,7 @@
 #include "mintime/error.hpp"
 #include "mintime/atomic_file.hpp"
 #include "mintime/gnuplot.hpp"
+#include "check_text.hpp"
 #include "mintime/check_catalog.hpp"
 #include "mintime/joint_laws.hpp"
 #include "mintime/process_pool.hpp"
@@ -34,14 +35,6 @@ std::vector<Check> checks_from_text(const std::string& text) {
   std::vector<Check> checks;
   for (const auto& c : nlohmann::json::parse(text)) checks.push_back(check_from_json(c));
   return checks;
-}
-
-std::string csv_number(double v) { return std::isnan(v) ? "" : format_value(v); }
-
-const Check* find_check(const std::vector<Check>& checks, const std::string& name) {
-  for (const Check& c : checks)
-    if (c.name == name) return &c;
-  return nullptr;
 }
 
 std::vector<std::string> split(const std::string& line, char separator) {
@@ -80,12 +73,8 @@ std::string parameter_line(const SweepOptions& o) {
   return line.str();
 }
 
-double field_number(const std::string& s) {
-  if (s.empty()) return nan;
-  double v = nan;
-  std::from_chars(s.data(), s.data() + s.size(), v);
-  return v;
-}
+// A number field, NaN when empty or malformed (merge has refused malformed rows before).
+double field_number(const std::string& s) { return detail::csv_field_number(s).value_or(nan); }
 
 }  // namespace
 
@@ -191,8 +180,8 @@ std::string sweep_csv(const SweepReport& report) {
       }
     csv += std::to_string(r.index) + "," + std::to_string(r.i) + "," + std::to_string(r.j) + "," +
            format_value(r.x0(0)) + "," + format_value(r.x0(1)) + "," + format_value(t) + "," +
-           csv_number(t + hs_gap) + "," + csv_number(r.skipped ? nan : hs_gap / t) + "," +
-           csv_number(t + loop_gap) + "," + csv_number(r.skipped ? nan : loop_gap / t) + "," +
+           detail::csv_number(t + hs_gap) + "," + detail::csv_number(r.skipped ? nan : hs_gap / t) + "," +
+           detail::csv_number(t + loop_gap) + "," + detail::csv_number(r.skipped ? nan : loop_gap / t) + "," +
            (r.skipped ? "skipped" : to_string(r.verdict)) + "," + failed;
     for (const std::string& name : sweep_check_names()) {
       const Check* c = find_check(r.checks, name);
@@ -203,7 +192,7 @@ std::string sweep_csv(const SweepReport& report) {
       csv += ',';
       csv += to_string(c->status);
       csv += ',';
-      csv += csv_number(c->value);
+      csv += detail::csv_number(c->value);
     }
     csv += "\n";
   }
@@ -222,18 +211,6 @@ std::size_t whole_number(const std::string& text, const std::string& where) {
   return v;
 }
 
-// A number as the CSVs write it: empty (none), "inf", "-inf", "nan" or a decimal; nullopt for
-// anything else.
-std::optional<double> csv_field_number(const std::string& s) {
-  if (s.empty() || s == "nan") return nan;
-  if (s == "inf") return std::numeric_limits<double>::infinity();
-  if (s == "-inf") return -std::numeric_limits<double>::infinity();
-  double v = nan;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
-}
-
 // The numbers of "[a, b]" (or "(a b …)") after `key` in the first line.
 std::vector<double> numbers_after(const std::string& line, const std::string& key, char open, char close,
                                   const std::string& where) {
@@ -245,7 +222,7 @@ std::vector<double> numbers_after(const std::string& line, const std::string& ke
   std::stringstream in(line.substr(a + 1, b - a - 1));
   for (std::string item; in >> item;) {
     if (!item.empty() && item.back() == ',') item.pop_back();
-    const std::optional<double> x = csv_field_number(item);
+    const std::optional<double> x = detail::csv_field_number(item);
     if (!x || !std::isfinite(*x)) throw InvalidInput("inputs", where, "has '" + item + "' in its '" + key + "'");
     v.push_back(*x);
   }
@@ -309,7 +286,7 @@ class RowSchema {
         unverified = unverified || f[c] == "unverified";
         continue;
       }
-      if (!csv_field_number(f[c])) throw InvalidInput("inputs", where, "has '" + f[c] + "' in " + name);
+      if (!detail::csv_field_number(f[c])) throw InvalidInput("inputs", where, "has '" + f[c] + "' in " + name);
     }
     const std::string& verdict = f[column_.at("verdict")];
     const std::vector<std::string> failed = split(f[column_.at("failed_checks")], ';');
@@ -339,15 +316,15 @@ class RowSchema {
                            static_cast<double>(rest % points_[i]) / static_cast<double>(points_[i] - 1);
       std::string column = "x";  // (not "x" + …: GCC 12 warns falsely, -Wrestrict)
       column += std::to_string(i + 1);
-      const std::optional<double> written = csv_field_number(f[column_.at(column)]);
+      const std::optional<double> written = detail::csv_field_number(f[column_.at(column)]);
       if (!written || std::abs(*written - x) > 1e-12 * std::max(1.0, std::abs(x)))
         throw InvalidInput("inputs", where, "has " + column + " = " + f[column_.at(column)] + " off the grid's " +
                                                 format_value(x) + " for index " + std::to_string(index));
     }
     if (paper_ && column_.count("closed_form_time")) {
-      const Eigen::Vector2d x0(*csv_field_number(f[column_.at("x1")]), *csv_field_number(f[column_.at("x2")]));
+      const Eigen::Vector2d x0(*detail::csv_field_number(f[column_.at("x1")]), *detail::csv_field_number(f[column_.at("x2")]));
       const double t = time_to_go(x0, bounds_);
-      const std::optional<double> written = csv_field_number(f[column_.at("closed_form_time")]);
+      const std::optional<double> written = detail::csv_field_number(f[column_.at("closed_form_time")]);
       if (!written || std::abs(*written - t) > 1e-12 * std::max(1.0, t))
         throw InvalidInput("inputs", where, "has closed_form_time " + f[column_.at("closed_form_time")] +
                                                 " where the closed form gives " + format_value(t));

@@ -34,6 +34,9 @@ Check judged_check(std::string name, bool ok, double value, double tolerance, st
 /// Unverified, with no value: why it could not be made goes in `detail`.
 Check unverified_check(std::string name, double tolerance, std::string source, std::string detail);
 
+/// The first check named `name`; nullptr when there is none.
+const Check* find_check(const std::vector<Check>& checks, const std::string& name);
+
 /// fail if any check failed, else unverified if any was, else pass (also for no checks: callers
 /// that can have none decide what nothing verified means).
 CheckStatus verdict_of(const std::vector<Check>& checks);

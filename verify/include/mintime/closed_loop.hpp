@@ -53,6 +53,9 @@ Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& 
 /// Whether x meets `bounds`' final conditions to within `band`.
 bool in_arrival_band(const ProblemBounds& bounds, const Eigen::VectorXd& x, const Eigen::VectorXd& band);
 
+/// Whether x meets `bounds`' final conditions exactly: a start there has nothing to verify.
+bool is_target(const ProblemBounds& bounds, const Eigen::VectorXd& x);
+
 /// `law` (reset here) from x0 on problem's f; the law's output is clamped into the control box
 /// and how far it was outside is reported (a law that leaves the box fails a check, not the run).
 /// Throws InvalidInput for bad options, a horizon that is not positive or a band of the wrong size.
