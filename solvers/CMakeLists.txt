@@ -13,6 +13,8 @@ mintime_add_library(mintime_solvers solvers
   src/arm_problems.cpp
   src/dubins_car_problem.cpp
   src/ipopt_solver.cpp
+  src/ipopt_application.cpp
+  src/warm_start.cpp
   src/switching_time_solver.cpp
   src/switch_aligned_mesh.cpp
   src/multifrontal_ldlt.cpp

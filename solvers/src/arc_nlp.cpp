@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "ipopt_application.hpp"
 #include "ipopt_status.hpp"
 #include "ma27_bridge.hpp"
 
@@ -146,8 +147,7 @@ class ArcNlp final : public Ipopt::TNLP {
 ArcNlpSolution solve_with(const Problem& problem, const BangBangTrajectory& start,
                           const std::vector<FinalCondition>& conditions, double tolerance, double constraint_tolerance,
                           int max_iterations, bool mumps) {
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->RethrowNonIpoptException(false);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new_ipopt_application();
   Ipopt::OptionsList& o = *app->Options();
   o.SetNumericValue("tol", tolerance);
   o.SetNumericValue("constr_viol_tol", constraint_tolerance);

@@ -1,5 +1,6 @@
 #include "mintime/ipopt_solver.hpp"
 
+#include "ipopt_application.hpp"
 #include "ipopt_status.hpp"
 #include "ma27_bridge.hpp"
 #include "mintime/error.hpp"
@@ -26,8 +27,9 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   /// objective_weight 0 turns the solve into a feasibility problem (any point meeting the
   /// constraints); 1 is the problem itself.
   TranscriptionNlp(const Transcription& t, std::vector<double> start, double objective_weight = 1.0,
-                   bool fix_final_time = false)
-      : t_(t), start_(std::move(start)), weight_(objective_weight), fix_final_time_(fix_final_time) {}
+                   bool fix_final_time = false, const PrimalDualPoint* dual_start = nullptr)
+      : t_(t), start_(std::move(start)), weight_(objective_weight), fix_final_time_(fix_final_time),
+        dual_start_(dual_start) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = t_.variable_count();
@@ -48,10 +50,15 @@ class TranscriptionNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                          bool init_lambda, Number*) override {
-    if (init_z || init_lambda) return false;  // only primal starts are supported
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_l, Number* z_u, Index m,
+                          bool init_lambda, Number* lambda) override {
+    if ((init_z || init_lambda) && dual_start_ == nullptr) return false;  // a primal start only
     if (init_x) std::copy(start_.begin(), start_.begin() + n, x);
+    if (init_z) {
+      std::copy_n(dual_start_->lower_bound_multipliers.begin(), n, z_l);
+      std::copy_n(dual_start_->upper_bound_multipliers.begin(), n, z_u);
+    }
+    if (init_lambda) std::copy_n(dual_start_->constraint_multipliers.begin(), m, lambda);
     return true;
   }
 
@@ -115,17 +122,21 @@ class TranscriptionNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                         const Number*, Index m, const Number*, const Number* lambda,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l,
+                         const Number* z_u, Index m, const Number*, const Number* lambda,
                          Number objective, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     solution_.assign(x, x + n);
+    lower_multipliers_.assign(z_l, z_l + n);
+    upper_multipliers_.assign(z_u, z_u + n);
     multipliers_.assign(lambda, lambda + m);
     objective_ = objective;
   }
 
   const std::vector<double>& solution() const { return solution_; }
   const std::vector<double>& multipliers() const { return multipliers_; }
+  /// The final iterate with every multiplier.
+  PrimalDualPoint final_point() const { return {solution_, lower_multipliers_, upper_multipliers_, multipliers_}; }
   double objective() const { return objective_; }
 
  private:
@@ -134,7 +145,9 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   double weight_;
   bool fix_final_time_;
   std::vector<Index> diagonal_;  // positions of the Hessian's diagonal entries
+  const PrimalDualPoint* dual_start_;
   std::vector<double> solution_;
+  std::vector<double> lower_multipliers_, upper_multipliers_;
   std::vector<double> multipliers_;
   double objective_ = 0.0;
 };
@@ -234,11 +247,7 @@ const char* mu_oracle_name(MuOracle oracle, bool linear_dynamics) {
 }
 
 Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o, bool linear_dynamics) {
-  // Ipopt's console output goes to stderr, not stdout: a caller's stdout (`--json`) stays its
-  // own. Named "console", the journal takes print_level as Ipopt's own console would.
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
-  app->Jnlst()->AddFileJournal("console", "stderr", Ipopt::J_ITERSUMMARY);
-  app->RethrowNonIpoptException(false);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = detail::new_ipopt_application();
   Ipopt::OptionsList& opts = *app->Options();
   opts.SetNumericValue("tol", o.tolerance);
   opts.SetNumericValue("constr_viol_tol", o.constraint_tolerance);
@@ -274,6 +283,17 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o,
   return app;
 }
 
+void set_warm_start_options(Ipopt::OptionsList& opts, const WarmStartOptions& w) {
+  opts.SetStringValue("warm_start_init_point", "yes");
+  opts.SetStringValue("mu_strategy", "monotone");
+  opts.SetNumericValue("mu_init", w.barrier);
+  opts.SetNumericValue("warm_start_bound_push", w.bound_push);
+  opts.SetNumericValue("warm_start_slack_bound_push", w.bound_push);
+  opts.SetNumericValue("warm_start_bound_frac", w.bound_fraction);
+  opts.SetNumericValue("warm_start_slack_bound_frac", w.bound_fraction);
+  opts.SetNumericValue("warm_start_mult_bound_push", w.multiplier_bound_push);
+}
+
 int iteration_count(Ipopt::IpoptApplication& app) {
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app.Statistics();
   return Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
@@ -281,7 +301,8 @@ int iteration_count(Ipopt::IpoptApplication& app) {
 
 // One attempt as `o.start` says (Direct or FeasibleFirst). With LinearSolver::Multifrontal the
 // caller holds the Ma27Bridge that serves Ipopt's linear solver.
-SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess) {
+SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess,
+                          const PrimalDualPoint* dual_start = nullptr, const WarmStartOptions& warm = {}) {
   if (o.min_refinement_steps < 0)
     throw std::invalid_argument("min_refinement_steps: " + std::to_string(o.min_refinement_steps) + " is negative");
   if (!(o.residual_ratio_max > 0.0 && o.residual_ratio_max < 1.0))
@@ -306,6 +327,7 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
   SolveResult result;
   result.method = t.method();
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o, t.problem().linear_dynamics);
+  if (dual_start != nullptr) set_warm_start_options(*app->Options(), warm);
   // An empty name reads no file: Ipopt's default would read ./ipopt.opt.
   const Ipopt::ApplicationReturnStatus init = app->Initialize(o.options_file);
   // The typed options are valid by construction, so a refusal is the options file's.
@@ -346,7 +368,7 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
       guess[tf] = std::min(tf_max, guess[tf] * o.final_time_growth);
     }
   }
-  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(t, std::move(guess));
+  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(t, std::move(guess), 1.0, false, dual_start);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   result.solve_seconds = seconds();
   result.solver_status = detail::ipopt_status_name(status);
@@ -356,8 +378,35 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
     fill_trajectory(t, nlp->solution(), nlp->multipliers(), result);
     result.objective = nlp->objective();
     result.max_violation = t.max_violation(nlp->solution().data());
+    result.final_point = nlp->final_point();
   }
   return result;
+}
+
+// attempt(o) with the multifrontal solver's bridge alive when o asks for that solver (created
+// before the attempt's Ipopt application, so that it outlives Ipopt's linear solver), its
+// analyses counted; redone with MUMPS when its fronts grew past o.max_factor_growth.
+template <class Attempt>
+SolveResult with_linear_solver(IpoptOptions o, const Attempt& attempt) {
+  SolveResult result;
+  {
+    std::optional<detail::Ma27Bridge> bridge;
+    if (o.linear_solver == LinearSolver::Multifrontal)
+      bridge.emplace(MultifrontalAnalysisOptions{o.amalgamation}, o.max_factor_growth);
+    result = attempt(o);
+    if (!bridge) return result;
+    result.analyses = bridge->analyses;
+    result.reused_analyses = bridge->reused_analyses;
+    if (!bridge->fronts_grew) return result;
+  }
+  o.linear_solver = LinearSolver::Mumps;
+  SolveResult again = attempt(o);
+  again.iterations += result.iterations;
+  again.analyses += result.analyses;
+  again.reused_analyses += result.reused_analyses;
+  again.solve_seconds += result.solve_seconds;
+  again.linear_solver_fallback = true;
+  return again;
 }
 
 }  // namespace
@@ -389,7 +438,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
     IpoptOptions feasible = o;
     feasible.start = StartStrategy::FeasibleFirst;
     attempts.push_back(feasible);
-    int spent_iterations = 0;
+    int spent_iterations = 0, spent_analyses = 0, spent_reused = 0;
     double spent_seconds = 0.0;
     bool fell_back = false;
     std::string direct_status;
@@ -397,6 +446,8 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       SolveResult r = solve_with_ipopt(t, attempts[k], guess);
       r.iterations += spent_iterations;
       r.solve_seconds += spent_seconds;
+      r.analyses += spent_analyses;
+      r.reused_analyses += spent_reused;
       r.direct_attempt_status = direct_status;
       r.linear_solver_fallback = r.linear_solver_fallback || fell_back;
       if (r.converged() || k + 1 == attempts.size()) return r;
@@ -406,22 +457,28 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       }
       spent_iterations = r.iterations;
       spent_seconds = r.solve_seconds;
+      spent_analyses = r.analyses;
+      spent_reused = r.reused_analyses;
       if (k == plain_direct) direct_status = r.solver_status;
     }
   }
-  // Created before the attempt's Ipopt application, so that it outlives Ipopt's linear solver.
-  std::optional<detail::Ma27Bridge> bridge;
-  if (o.linear_solver == LinearSolver::Multifrontal)
-    bridge.emplace(MultifrontalAnalysisOptions{o.amalgamation}, o.max_factor_growth);
-  SolveResult result = solve_attempt(t, o, guess);
-  if (!bridge || !bridge->fronts_grew) return result;
-  IpoptOptions mumps = o;
-  mumps.linear_solver = LinearSolver::Mumps;
-  SolveResult again = solve_attempt(t, mumps, std::move(guess));
-  again.iterations += result.iterations;
-  again.solve_seconds += result.solve_seconds;
-  again.linear_solver_fallback = true;
-  return again;
+  return with_linear_solver(o, [&](const IpoptOptions& attempt) { return solve_attempt(t, attempt, guess); });
+}
+
+SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, const PrimalDualPoint& start,
+                             const WarmStartOptions& warm) {
+  const auto n = static_cast<std::size_t>(t.variable_count()), m = static_cast<std::size_t>(t.constraint_count());
+  if (start.variables.size() != n || start.lower_bound_multipliers.size() != n ||
+      start.upper_bound_multipliers.size() != n || start.constraint_multipliers.size() != m)
+    throw std::invalid_argument("warm start: sizes " + std::to_string(start.variables.size()) + ", " +
+                                std::to_string(start.constraint_multipliers.size()) + " do not fit the NLP's " +
+                                std::to_string(n) + " variables and " + std::to_string(m) + " constraints");
+  IpoptOptions direct = o;
+  direct.start = StartStrategy::Direct;
+  direct.max_restoration_iterations = 0;  // a start this close that needs restoration is a bad start
+  return with_linear_solver(direct, [&](const IpoptOptions& attempt) {
+    return solve_attempt(t, attempt, start.variables, &start, warm);
+  });
 }
 
 MultiStartResult solve_multistart(const Transcription& t, const std::vector<double>& guesses,

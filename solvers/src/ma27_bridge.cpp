@@ -5,6 +5,7 @@
 #include <HSLLoader.h>
 
 #include <algorithm>
+#include <deque>
 #include <exception>
 #include <mutex>
 #include <span>
@@ -18,6 +19,38 @@ namespace {
 // the bridge's factorization and a tag against reading a stranger's array.
 constexpr ipfint kTag = 0x6d464c44;  // "mFLD"
 thread_local Ma27Bridge* current = nullptr;
+
+// The analyses of the most recently analysed patterns on this thread, newest first.
+struct CachedAnalysis {
+  int n;
+  int amalgamation;
+  std::vector<int> rows, cols;
+  MultifrontalLdlt analysed;
+};
+constexpr std::size_t kCachedPatterns = 32;
+thread_local std::deque<CachedAnalysis> cache;
+
+// An analysed solver for the pattern: a copy of the cached one, or a new analysis (then cached).
+std::unique_ptr<MultifrontalLdlt> analysed_solver(int n, std::vector<int> rows, std::vector<int> cols,
+                                                  const MultifrontalAnalysisOptions& options, bool& reused) {
+  for (auto it = cache.begin(); it != cache.end(); ++it) {
+    if (it->n != n || it->amalgamation != options.amalgamation || it->rows != rows || it->cols != cols) continue;
+    auto solver = std::make_unique<MultifrontalLdlt>(it->analysed);
+    if (it != cache.begin()) {
+      CachedAnalysis hit = std::move(*it);
+      cache.erase(it);
+      cache.push_front(std::move(hit));
+    }
+    reused = true;
+    return solver;
+  }
+  auto solver = std::make_unique<MultifrontalLdlt>();
+  solver->analyze(n, rows, cols, options);
+  cache.push_front(CachedAnalysis{n, options.amalgamation, std::move(rows), std::move(cols), *solver});
+  if (cache.size() > kCachedPatterns) cache.pop_back();
+  reused = false;
+  return solver;
+}
 
 MultifrontalLdlt* lookup(const ipfint* handle) {
   if (current == nullptr || handle[1] != kTag || handle[0] < 0 ||
@@ -51,8 +84,10 @@ void ma27ad(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, ipfint*
       rows[k] = irn[k] - 1;
       cols[k] = icn[k] - 1;
     }
-    auto solver = std::make_unique<MultifrontalLdlt>();
-    solver->analyze(*n, rows, cols, current->analysis);
+    bool reused = false;
+    auto solver = analysed_solver(*n, std::move(rows), std::move(cols), current->analysis, reused);
+    ++current->analyses;
+    if (reused) ++current->reused_analyses;
     *nsteps = std::max(1, solver->front_count());
     ikeep[0] = static_cast<ipfint>(current->solvers.size());
     ikeep[1] = kTag;

@@ -14,6 +14,9 @@ namespace mintime::detail {
 /// factorizations Ipopt starts on this thread until it is destroyed. Once a bridge has existed,
 /// Ipopt's MA27 in this process is mintime's: outside a bridge its entry points report an error,
 /// which Ipopt returns as a failed solve (an HSL library is then not loaded instead).
+/// The analyses of the last few patterns are kept per thread and copied when Ipopt analyses the
+/// same pattern again (the next start, mesh or sweep state of the same size): the analysis
+/// depends on the pattern and the options alone, so the copy factorizes bit for bit alike.
 class Ma27Bridge {
  public:
   Ma27Bridge(const MultifrontalAnalysisOptions& analysis, double max_growth);
@@ -26,6 +29,8 @@ class Ma27Bridge {
   /// Set when a factorization stopped as TooLarge (then reported to Ipopt as an error).
   bool fronts_grew = false;
   std::vector<std::unique_ptr<MultifrontalLdlt>> solvers;  ///< one per MA27 analysis
+  int analyses = 0;          ///< MA27 analyses Ipopt asked for while this bridge was current
+  int reused_analyses = 0;   ///< of them, copies of a cached analysis of the same pattern
 
  private:
   Ma27Bridge* outer_;

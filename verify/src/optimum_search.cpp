@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
@@ -72,20 +73,29 @@ OptimumSearch search_optimum(const Problem& problem, const OptimumSearchOptions&
   if (hs.best >= 0) s.refined = refine_switching_times(problem, s.hermite_simpson, o.refinement);
   else s.refined.reason = "Hermite-Simpson converged from none of its starts: " + s.hermite_simpson.solver_status;
   // The trapezoidal sequence: the coarsest mesh from Hermite–Simpson's tf (every guess when it
-  // did not converge), each finer one from the coarser one's tf. Only tf is shared: the meshes,
-  // the transcription and the reference it is judged against (the refined arcs) are its own.
+  // did not converge), each finer one from the coarser one's solution, multipliers included
+  // (warm_start.hpp), and from its tf alone where that does not converge. Only tf is shared with
+  // Hermite–Simpson: the meshes, the transcription and the reference it is judged against (the
+  // refined arcs) are its own.
+  std::optional<SolveResult> coarser;
   for (const int n : o.trapezoidal_meshes) {
     const Transcription t(problem, MeshOptions{CollocationMethod::Trapezoidal, n, {}});
-    const std::vector<double> g = !s.trapezoidal_times.empty() ? std::vector<double>{s.trapezoidal_times.back()}
-                                  : hs.best >= 0 ? std::vector<double>{s.hermite_simpson.final_time}
-                                                 : guesses(problem, o.final_time_factors);
-    MultiStartResult m = solve_multistart(t, g);
-    if (m.best < 0 && g.size() == 1) m = solve_multistart(t, guesses(problem, o.final_time_factors));
-    if (m.best < 0) {
-      s.trapezoidal_failure = "trapezoidal N = " + std::to_string(n) + ": " + m.result().solver_status;
+    SolveResult r;
+    if (coarser) r = solve_with_ipopt(t, {}, warm_start_point(t, *coarser));
+    if (!r.converged()) {
+      const std::vector<double> g = coarser               ? std::vector<double>{coarser->final_time}
+                                    : hs.best >= 0 ? std::vector<double>{s.hermite_simpson.final_time}
+                                                   : guesses(problem, o.final_time_factors);
+      MultiStartResult m = solve_multistart(t, g);
+      if (m.best < 0 && g.size() == 1) m = solve_multistart(t, guesses(problem, o.final_time_factors));
+      r = m.result();
+    }
+    if (!r.converged()) {
+      s.trapezoidal_failure = "trapezoidal N = " + std::to_string(n) + ": " + r.solver_status;
       break;
     }
-    s.trapezoidal_times.push_back(m.result().final_time);
+    s.trapezoidal_times.push_back(r.final_time);
+    coarser = std::move(r);
   }
   if (!s.trapezoidal_times.empty()) s.trapezoidal = richardson_extrapolation(s.trapezoidal_times);
   return s;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <Eigen/QR>
 
 #include "check_text.hpp"
@@ -221,20 +222,25 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
     return;
   }
   const std::optional<double> switch_fraction = mesh_switch_fraction(independent);
-  // Each mesh starts from the independent method's bang-bang trajectory sampled onto it: the same
-  // tf to 1e-9 as from the default guess, in half the iterations (docs/benchmarks.md, "Sweep
-  // throughput"). If that does not converge, from the default guess with tf above the optimum
-  // (feasible-side: from (0, 0.4) at N = 400, 1.0·T ended at Ipopt's "acceptable level", 1.5·T
-  // solved in 31 iterations), then the other guesses.
+  // The coarsest mesh starts from the independent method's bang-bang trajectory sampled onto it:
+  // the same tf to 1e-9 as from the default guess, in half the iterations; every later mesh from
+  // the one before it, multipliers included (warm_start.hpp), in a third of those again
+  // (docs/verification.md, "Sweep throughput"). If that does not converge, from the bang-bang
+  // trajectory, then from the default guess with tf above the optimum (feasible-side: from
+  // (0, 0.4) at N = 400, 1.0·T ended at Ipopt's "acceptable level", 1.5·T solved in 31
+  // iterations), then the other guesses.
   const TrajectoryGuess warm = bang_bang_guess(x0, independent, o.bounds);
+  std::optional<SolveResult> previous;
   auto solve = [&](const MeshOptions& mesh) {
     const Transcription start(state_problem(x0, o, std::max(1e-3, independent.final_time)), mesh);
     SolveResult r;
-    if (warm.times.size() >= 2) r = solve_with_ipopt(start, {}, start.guess_from(warm));
+    if (previous) r = solve_with_ipopt(start, {}, warm_start_point(start, *previous));
+    if (!r.converged() && warm.times.size() >= 2) r = solve_with_ipopt(start, {}, start.guess_from(warm));
     for (const double factor : {1.5, 3.0, 1.0}) {
       if (r.converged()) break;
       r = solve_with_ipopt(Transcription(state_problem(x0, o, factor * std::max(1e-3, independent.final_time)), mesh));
     }
+    if (r.converged()) previous = r;
     return r;
   };
 

@@ -7,6 +7,7 @@
 
 #include "mintime/solve_result.hpp"
 #include "mintime/transcription.hpp"
+#include "mintime/warm_start.hpp"
 
 namespace mintime {
 
@@ -105,6 +106,12 @@ struct IpoptOptions {
 /// Solves from `guess` (the transcription's default guess when empty).
 SolveResult solve_with_ipopt(const Transcription& transcription, const IpoptOptions& options = {},
                              std::vector<double> guess = {});
+
+/// One direct attempt from a primal-dual point (Ipopt's warm_start_init_point), e.g.
+/// warm_start_point of a coarser mesh's solution; `options.start` is not used. A caller falls
+/// back on the primal overload when it does not converge.
+SolveResult solve_with_ipopt(const Transcription& transcription, const IpoptOptions& options,
+                             const PrimalDualPoint& start, const WarmStartOptions& warm = {});
 
 /// Every attempt of a multi-start solve, and which one is kept.
 struct MultiStartResult {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mintime/transcription.hpp"
+#include "mintime/warm_start.hpp"
 
 namespace mintime {
 
@@ -33,6 +34,11 @@ struct SolveResult {
   /// The multifrontal solver's fronts grew past IpoptOptions::max_factor_growth, and the solve was
   /// redone with MUMPS; iterations and seconds include the abandoned attempt.
   bool linear_solver_fallback = false;
+  /// With the multifrontal solver: symbolic analyses of the KKT pattern Ipopt asked for, and how
+  /// many of them were copies of a cached analysis of the same pattern (an earlier solve of the
+  /// same size on this thread); all attempts included.
+  int analyses = 0;
+  int reused_analyses = 0;  ///< see analyses
   double final_time = 0.0;
   double objective = 0.0;
   double max_violation = 0.0;  ///< of constraints and bounds, recomputed at the solution
@@ -50,6 +56,10 @@ struct SolveResult {
   /// problem is ≈ 0 (docs/solvers.md).
   Eigen::VectorXd costate_times;
   Eigen::MatrixXd costates;    ///< one row per interval
+
+  /// Ipopt's final iterate, multipliers included: a start for the same transcription again
+  /// (solve_with_ipopt's warm-start overload); empty when Ipopt returned none.
+  PrimalDualPoint final_point;
 
   /// True only for SolveStatus::Converged.
   [[nodiscard]] bool converged() const { return status == SolveStatus::Converged; }
