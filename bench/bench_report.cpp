@@ -175,10 +175,10 @@ int main(int argc, char** argv) {
     const nlohmann::json verifier = nlohmann::json::parse(vin);
     std::printf("\n## Verification (median of 3 repetitions)\n\n");
     std::printf("`BM_VerifyState`: the paper-case checks of one initial state, cycling through the default\n"
-                "sweep's 440 states; its rate is `verify --sweep`'s states per second per core. Goal: 4x the\n"
-                "27 states/s that 2 cores did before the warm starts, i.e. 54 per core. The others: one whole\n"
-                "`verify --problem` run each. Measured before and after: [verification.md](verification.md),\n"
-                "\"Sweep throughput\".\n\n");
+                "sweep's 440 states; its rate is `verify --sweep`'s states per second per core. The goal, 4x\n"
+                "the sweep's rate before the warm starts, is a ratio, measured with both binaries alternating\n"
+                "in one run on this noisy machine: [verification.md](verification.md), \"Sweep throughput\"\n"
+                "(4.7x). The others: one whole `verify --problem` run each.\n\n");
     std::printf("| benchmark | ms per item | items per second per core |\n|---|---|---|\n");
     for (const auto& b : verifier["benchmarks"]) {
       if (b.value("aggregate_name", "") != "median") continue;

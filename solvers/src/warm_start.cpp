@@ -10,7 +10,7 @@
 namespace mintime {
 namespace {
 
-// Row r of `values` at time t, linear between the rows' times and constant beyond them.
+// Column `column` of `values` at time t: linear between the rows' times, constant beyond them.
 double interpolate(const Eigen::VectorXd& times, const Eigen::MatrixXd& values, double t, int column) {
   const Eigen::Index rows = times.size();
   if (t <= times(0)) return values(0, column);
@@ -23,7 +23,8 @@ double interpolate(const Eigen::VectorXd& times, const Eigen::MatrixXd& values, 
 
 // λ of each defect row: the interpolated costate through the row's scaling (λ = −scale·μ),
 // Simpson rows only; Hermite rows and path rows stay 0.
-std::vector<double> defect_multipliers(const Transcription& t, const SolveResult& from, double tf) {
+std::vector<double> defect_multipliers(const Transcription& t, const Eigen::VectorXd& costate_times,
+                                       const Eigen::MatrixXd& costates, double tf) {
   std::vector<double> lambda(static_cast<std::size_t>(t.constraint_count()), 0.0);
   const int n = t.problem().state_count();
   double start = 0.0;
@@ -33,7 +34,7 @@ std::vector<double> defect_multipliers(const Transcription& t, const SolveResult
     start += tau;
     for (int i = 0; i < n; ++i)
       lambda[static_cast<std::size_t>(t.defect_row(k) + i)] =
-          -interpolate(from.costate_times, from.costates, middle, i) / t.defect_scale(k);
+          -interpolate(costate_times, costates, middle, i) / t.defect_scale(k);
   }
   return lambda;
 }
@@ -60,9 +61,21 @@ PrimalDualPoint warm_start_point(const Transcription& target, const SolveResult&
   if (from.times.size() < 2 || from.costate_times.size() < 1)
     throw InvalidInput("warm start", std::to_string(from.times.size()) + " points",
                        "needs a solution with a trajectory and costates");
+  return warm_start_point(target, TrajectoryGuess{from.final_time, from.times, from.states, from.controls},
+                          from.costate_times, from.costates, options);
+}
+
+PrimalDualPoint warm_start_point(const Transcription& target, const TrajectoryGuess& trajectory,
+                                 const Eigen::VectorXd& costate_times, const Eigen::MatrixXd& costates,
+                                 const WarmStartOptions& options) {
+  const int n = target.problem().state_count();
+  if (costate_times.size() < 1 || costates.rows() != costate_times.size() || costates.cols() != n)
+    throw InvalidInput("warm start costates", std::to_string(costates.rows()) + "x" + std::to_string(costates.cols()),
+                       "must be costate_times.size() x " + std::to_string(n));
+  if (!costates.allFinite()) throw InvalidInput("warm start costates", "non-finite", "must be finite");
   PrimalDualPoint p;
-  p.variables = target.guess_from(TrajectoryGuess{from.final_time, from.times, from.states, from.controls});
-  p.constraint_multipliers = defect_multipliers(target, from, from.final_time);
+  p.variables = target.guess_from(trajectory);
+  p.constraint_multipliers = defect_multipliers(target, costate_times, costates, trajectory.final_time);
   const std::vector<double> g = lagrangian_gradient(target, p.variables, p.constraint_multipliers);
   const std::size_t count = p.variables.size();
   std::vector<double> lower(count), upper(count);

@@ -1,14 +1,16 @@
 // Primal-dual warm starts (warm_start.hpp) and the reuse of symbolic analyses: a warm start
 // changes where Ipopt starts, never which optimum it reaches.
 
+#include "mintime/warm_start.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
-#include "mintime/warm_start.hpp"
 #include "problem_factory.hpp"
 
 namespace mintime {
@@ -95,6 +97,33 @@ TEST(WarmStart, MappedOntoItsOwnMeshTheSolutionGivesBackIpoptsMultipliers) {
     EXPECT_NEAR(mine, theirs, 1e-8) << "point " << k;
   }
   EXPECT_GT(active, 30);  // bang-bang: all but the switch's points sit on a bound
+}
+
+TEST(WarmStart, PontryaginsCostatesOfTheBangBangArcsStartTheCoarsestMesh) {
+  // From (π, 0) the optimum is u = −1 then +1, switching at √π (x2 = −√π there); Pontryagin's
+  // costates are λ1 = 1/√π and λ2 = 1 − t/√π. With them the trajectory is a primal-dual start,
+  // which must reach the optimum of a primal start from the same trajectory in fewer iterations.
+  const double pi = std::acos(-1.0), ts = std::sqrt(pi), tf = 2.0 * ts;
+  const int samples = 201;
+  TrajectoryGuess g{tf, Eigen::VectorXd(samples), Eigen::MatrixXd(samples, 2), Eigen::MatrixXd(samples, 1)};
+  Eigen::MatrixXd lambda(samples, 2);
+  for (int k = 0; k < samples; ++k) {
+    const double t = tf * k / (samples - 1);
+    const double x1 = t <= ts ? pi - 0.5 * t * t : 0.5 * (tf - t) * (tf - t);
+    const double x2 = t <= ts ? -t : -(tf - t);
+    g.times(k) = t;
+    g.states.row(k) << x1, x2;
+    g.controls(k, 0) = t < ts ? -1.0 : 1.0;
+    lambda.row(k) << 1.0 / ts, 1.0 - t / ts;
+  }
+  const Transcription t = transcription("double-integrator", CollocationMethod::Trapezoidal, 50);
+  const SolveResult primal = solve_with_ipopt(t, {}, t.guess_from(g));
+  const SolveResult dual = solve_with_ipopt(t, {}, warm_start_point(t, g, g.times, lambda));
+  ASSERT_TRUE(primal.converged()) << primal.solver_status;
+  ASSERT_TRUE(dual.converged()) << dual.solver_status;
+  EXPECT_NEAR(dual.final_time, primal.final_time, same_optimum);
+  EXPECT_LT(dual.iterations, primal.iterations);
+  EXPECT_THROW(warm_start_point(t, g, g.times, lambda.leftCols(1)), InvalidInput);
 }
 
 TEST(WarmStart, TheSameMeshFromItsOwnOptimumConvergesAtOnce) {

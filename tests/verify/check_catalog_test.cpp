@@ -1,6 +1,6 @@
 // The check catalog against what the verifiers report and what the docs say: every check a
-// report carries is defined, in the catalog's order, and docs/verification.md carries the
-// catalog's table as `mintime verify --list-checks` prints it.
+// report carries is defined, in the catalog's order, with the catalog's tolerance rule, and
+// docs/verification.md carries the catalog's table as `mintime verify --list-checks` prints it.
 
 #include "mintime/check_catalog.hpp"
 
@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,15 @@ std::vector<std::string> first_appearances(const std::vector<Check>& checks) {
   for (const Check& c : checks)
     if (seen.insert(c.name).second) names.push_back(c.name);
   return names;
+}
+
+// Each check states its catalog row's tolerance rule as its tolerance_source.
+void expect_catalog_sources(Verifier verifier, const std::vector<Check>& checks) {
+  for (const Check& c : checks) {
+    const CheckDefinition* d = find_check_definition(verifier, c.name);
+    ASSERT_NE(d, nullptr) << c.name << " is not in the catalog";
+    EXPECT_EQ(c.tolerance_source, d->tolerance) << c.name;
+  }
 }
 
 // Every name is defined for `verifier`, and the names follow the catalog's order.
@@ -62,6 +72,8 @@ TEST(CheckCatalog, ThePaperCaseReportIsDefinedInOrder) {
   for (const auto& j : r.joints) all.insert(all.end(), j.checks.begin(), j.checks.end());
   expect_defined_in_order(Verifier::PaperCase, first_appearances(all));
   expect_defined_in_order(Verifier::PaperCase, first_appearances(r.shared_checks));
+  expect_catalog_sources(Verifier::PaperCase, all);
+  expect_catalog_sources(Verifier::PaperCase, r.shared_checks);
 }
 
 TEST(CheckCatalog, TheGeneralReportIsDefinedInOrder) {
@@ -74,6 +86,15 @@ TEST(CheckCatalog, TheGeneralReportIsDefinedInOrder) {
   o.coverage_samples = 2;
   const ProblemVerification r = verify_problem(double_integrator_problem(po), paper_law_claiming_its_time_to_go(), o);
   expect_defined_in_order(Verifier::General, first_appearances(r.checks));
+  expect_catalog_sources(Verifier::General, r.checks);
+}
+
+TEST(CheckCatalog, ACheckTheCatalogDoesNotDefineCannotBeMade) {
+  EXPECT_THROW(judged_check(Verifier::General, "time.closed_loop_arm", true, 0.0, 1.0), std::logic_error);
+  EXPECT_THROW(unverified_check(Verifier::PaperCase, "gap.arrival", 1.0, "why"), std::logic_error);
+  const Check c = judged_check(Verifier::PaperCase, "time.closed_loop_arm", false, 2.0, 1.0, "detail");
+  EXPECT_EQ(c.status, CheckStatus::Fail);
+  EXPECT_EQ(c.tolerance_source, find_check_definition(Verifier::PaperCase, "time.closed_loop_arm")->tolerance);
 }
 
 TEST(CheckCatalog, TheDocsCarryTheCatalogsTable) {

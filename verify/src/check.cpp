@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "mintime/error.hpp"
 
@@ -24,15 +25,22 @@ CheckStatus parse_check_status(const std::string& text) {
   return CheckStatus::Unverified;
 }
 
-Check judged_check(std::string name, bool ok, double value, double tolerance, std::string source,
-                   std::string detail) {
-  return {std::move(name), ok ? CheckStatus::Pass : CheckStatus::Fail, value, tolerance, std::move(source),
-          std::move(detail)};
+Check catalog_check(Verifier verifier, std::string name, CheckStatus status, double value, double tolerance,
+                    std::string detail) {
+  const CheckDefinition* definition = find_check_definition(verifier, name);
+  if (definition == nullptr)
+    throw std::logic_error("check " + name + " is not in the " + std::string(to_string(verifier)) + " catalog");
+  return {std::move(name), status, value, tolerance, std::string(definition->tolerance), std::move(detail)};
 }
 
-Check unverified_check(std::string name, double tolerance, std::string source, std::string detail) {
-  return {std::move(name), CheckStatus::Unverified, std::numeric_limits<double>::quiet_NaN(), tolerance,
-          std::move(source), std::move(detail)};
+Check judged_check(Verifier verifier, std::string name, bool ok, double value, double tolerance, std::string detail) {
+  return catalog_check(verifier, std::move(name), ok ? CheckStatus::Pass : CheckStatus::Fail, value, tolerance,
+                       std::move(detail));
+}
+
+Check unverified_check(Verifier verifier, std::string name, double tolerance, std::string detail) {
+  return catalog_check(verifier, std::move(name), CheckStatus::Unverified, std::numeric_limits<double>::quiet_NaN(),
+                       tolerance, std::move(detail));
 }
 
 const Check* find_check(const std::vector<Check>& checks, const std::string& name) {

@@ -80,14 +80,15 @@ void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const O
     target(i) = c.is_fixed() ? c.lower : s.refined.status == RefinementStatus::Refined ? s.refined.final_state(i) : 0.0;
   }
   const std::optional<double> at_target = law.time_to_go(target, gradient);
-  checks.push_back(judged_check("hjb.claimed_value_at_target", at_target && std::abs(*at_target) <= 1e-9,
-                                at_target ? *at_target : nan, 1e-9, "V(target) = 0; rounding",
+  checks.push_back(judged_check(Verifier::General, "hjb.claimed_value_at_target",
+                                at_target && std::abs(*at_target) <= 1e-9, at_target ? *at_target : nan, 1e-9,
                                 at_target ? "" : "the claimed V is not defined at the target"));
   bool finite_box = true;
   for (const Bound& b : p.bounds.controls) finite_box = finite_box && std::isfinite(b.lower) && std::isfinite(b.upper);
   const char* names[] = {"hjb.claimed_value", "hjb.law_attains_claimed_minimum"};
   if (!finite_box) {
-    for (const char* name : names) checks.push_back(unverified_check(name, nan, "", "the control box is not bounded"));
+    for (const char* name : names)
+      checks.push_back(unverified_check(Verifier::General, name, nan, "the control box is not bounded"));
     return;
   }
   DynamicsRate f(p);
@@ -126,21 +127,24 @@ void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const O
       worst_law = std::numeric_limits<double>::infinity();
     }
   }
-  const std::string where = std::to_string(points) + " states where V is defined (" + std::to_string(undefined) +
-                            " where it is not): seeded in the box, along the optimum's first arc and beside its switches";
-  const std::string source = "1e-9 of 1 + |grad V| max|f| (rounding of a gradient that grows near a switching surface)";
+  const std::string where =
+      std::to_string(points) + " states where V is defined (" + std::to_string(undefined) +
+      " where it is not): seeded in the box, along the optimum's first arc and beside its switches";
   if (points == 0) {
-    for (const char* name : names) checks.push_back(unverified_check(name, 1e-9, source, "the claimed V is defined at none of the states"));
+    for (const char* name : names)
+      checks.push_back(
+          unverified_check(Verifier::General, name, 1e-9, "the claimed V is defined at none of the states"));
   } else {
-    checks.push_back(judged_check(names[0], worst_hjb <= 1e-9, worst_hjb, 1e-9,
-                                  source + "; min over u on the box's vertices and a 5-point grid per control", where));
-    checks.push_back(judged_check(names[1], worst_law <= 1e-9, worst_law, 1e-9, source,
-                                  !failure.empty() ? failure : worst_at.empty() ? where : where + "; " + worst_at));
+    checks.push_back(judged_check(Verifier::General, names[0], worst_hjb <= 1e-9, worst_hjb, 1e-9, where));
+    checks.push_back(judged_check(Verifier::General, names[1], worst_law <= 1e-9, worst_law, 1e-9,
+                                  !failure.empty()   ? failure
+                                  : worst_at.empty() ? where
+                                                     : where + "; " + worst_at));
   }
   // V(x0) is the claimed minimum time from x0: against the optimum, within its own error.
   const std::optional<double> v0 = law.time_to_go(fixed_initial_state(p), gradient);
   if (!v0 || !std::isfinite(optimum.time)) {
-    checks.push_back(unverified_check("hjb.claimed_value_is_time_to_go", nan, "",
+    checks.push_back(unverified_check(Verifier::General, "hjb.claimed_value_is_time_to_go", nan,
                                       !v0 ? "the claimed V is not defined at x0" : "no optimum to compare with"));
   } else {
     // A V above the optimum found claims more time than a motion already found needs: wrong
@@ -150,9 +154,9 @@ void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const O
                                : !optimum.trusted                ? CheckStatus::Unverified
                                : d < -tol                        ? CheckStatus::Fail
                                                                  : CheckStatus::Pass;
-    checks.push_back({"hjb.claimed_value_is_time_to_go", status, d, tol,
-                      "the optimum's own error, plus rounding",
-                      text("V(x0) = %.12f s, T*(x0) = %.12f s (", *v0, optimum.time) + optimum.source + ")"});
+    checks.push_back(
+        catalog_check(Verifier::General, "hjb.claimed_value_is_time_to_go", status, d, tol,
+                      text("V(x0) = %.12f s, T*(x0) = %.12f s (", *v0, optimum.time) + optimum.source + ")"));
   }
 }
 

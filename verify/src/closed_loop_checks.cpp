@@ -8,9 +8,8 @@ namespace mintime::detail {
 void add_closed_loop_checks(const ClosedLoopRun& run, const Problem& problem, double horizon,
                             std::vector<Check>& checks) {
   checks.push_back(judged_check(
-      "closed_loop.arrives", run.arrival.has_value(),
+      Verifier::General, "closed_loop.arrives", run.arrival.has_value(),
       run.arrival ? *run.arrival : std::numeric_limits<double>::infinity(), horizon,
-      "the horizon: 3 T* + 1 s unless given",
       run.arrival ? text("arrives at %.6f s after %.0f samples", *run.arrival, static_cast<double>(run.samples))
       : run.failure.empty() ? text("not in the arrival band within %.3f s", horizon)
                             : run.failure));
@@ -20,8 +19,8 @@ void add_closed_loop_checks(const ClosedLoopRun& run, const Problem& problem, do
     for (const double v : {b.lower, b.upper})
       if (std::isfinite(v)) scale = std::max(scale, std::abs(v));
   const double tolerance = 1e-12 * scale;
-  checks.push_back(judged_check("closed_loop.control_bounds", run.bound_violation <= tolerance, run.bound_violation,
-                                tolerance, "rounding, 1e-12 of the largest bound",
+  checks.push_back(judged_check(Verifier::General, "closed_loop.control_bounds", run.bound_violation <= tolerance,
+                                run.bound_violation, tolerance,
                                 "largest distance of the law's output outside the control box"));
 }
 

@@ -40,11 +40,12 @@ void add_coverage_check(const Problem& problem, const LawUnderTest& law, const P
   std::string detail = std::to_string(run) + " states from seed " + std::to_string(o.seed) + " uniform over the box (" +
                        std::to_string(failed) + " late, " + std::to_string(unverified) + " unverified)";
   if (run == 0) {
-    checks.push_back(unverified_check("coverage.closed_loop", 0.0, "", detail + ": every state was the target"));
+    checks.push_back(
+        unverified_check(Verifier::General, "coverage.closed_loop", 0.0, detail + ": every state was the target"));
     return;
   }
-  checks.push_back({"coverage.closed_loop", status, worst_gap, worst_tolerance, "as gap.arrival, from each state",
-                    detail + "; worst " + worst});
+  checks.push_back(catalog_check(Verifier::General, "coverage.closed_loop", status, worst_gap, worst_tolerance,
+                                 detail + "; worst " + worst));
 }
 
 }  // namespace mintime::detail

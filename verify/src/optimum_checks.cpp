@@ -24,8 +24,6 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
   // The refinement's tf: the arc NLP meets x(tf) to 1e-13, which moves tf by |ν|·1e-13, plus
   // the integrator's own error as its first-order effect on tf.
   const double refined_tolerance = 1e-10 + r.final_time_error;
-  const std::string refined_source =
-      "1e-10 (the arc NLP's 1e-13 on x(tf) times |nu| up to 1000) plus the integrator's error as it moves tf";
   if (r.status == RefinementStatus::Refined) {
     e.time = r.final_time;
     e.error = refined_tolerance;
@@ -41,19 +39,18 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
   } else {
     e.time = nan;
   }
-  checks.push_back(
-      r.certified()
-          ? judged_check("optimum.refined", true, r.final_time, refined_tolerance, refined_source,
-                         text("tf = %.15f s from ", r.final_time) + hs_name +
-                             text("'s %.10f s", r.collocation_final_time))
-          : unverified_check("optimum.refined", refined_tolerance, refined_source,
-                             r.status == RefinementStatus::Refined
-                                 ? "refined, but its Pontryagin certificate does not hold (pontryagin.*)"
-                                 : to_string(r.status) + ": " + r.reason));
+  checks.push_back(r.certified()
+                       ? judged_check(Verifier::General, "optimum.refined", true, r.final_time, refined_tolerance,
+                                      text("tf = %.15f s from ", r.final_time) + hs_name +
+                                          text("'s %.10f s", r.collocation_final_time))
+                       : unverified_check(Verifier::General, "optimum.refined", refined_tolerance,
+                                          r.status == RefinementStatus::Refined
+                                              ? "refined, but its Pontryagin certificate does not hold (pontryagin.*)"
+                                              : to_string(r.status) + ": " + r.reason));
   if (!hs_converged)
-    checks.push_back(unverified_check("optimum.hermite_simpson", nan, "", hs_name + " converged from none of " +
-                                                                            std::to_string(s.hermite_simpson_starts) +
-                                                                            " starts: " + hs.solver_status));
+    checks.push_back(unverified_check(Verifier::General, "optimum.hermite_simpson", nan,
+                                      hs_name + " converged from none of " + std::to_string(s.hermite_simpson_starts) +
+                                          " starts: " + hs.solver_status));
   // Agreement of the independent methods: collocation against the refined arcs (solved by
   // shooting), each within its own bang-bang overestimate. A larger difference is two different
   // local optima or a solve gone wrong: the optimum is then not trusted, and nothing passes.
@@ -63,15 +60,15 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
     const double d = hs.final_time - r.final_time;
     const bool ok = std::abs(d) <= tol;
     agree = agree && ok;
-    checks.push_back({"optimum.hermite_simpson_agrees", ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
-                      "(s + 1) T / N^2, the overestimate of a switch inside an interval; 1e-8 for the NLP",
-                      text("tf = %.10f s, best of %.0f converged starts of %.0f", hs.final_time,
-                           s.hermite_simpson_converged, s.hermite_simpson_starts)});
+    checks.push_back(catalog_check(Verifier::General, "optimum.hermite_simpson_agrees",
+                                   ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
+                                   text("tf = %.10f s, best of %.0f converged starts of %.0f", hs.final_time,
+                                        s.hermite_simpson_converged, s.hermite_simpson_starts)));
   }
   if (!s.trapezoidal_meshes.empty()) {
     if (s.trapezoidal_times.size() != s.trapezoidal_meshes.size()) {
       agree = false;
-      checks.push_back(unverified_check("optimum.trapezoidal_agrees", nan, "", s.trapezoidal_failure));
+      checks.push_back(unverified_check(Verifier::General, "optimum.trapezoidal_agrees", nan, s.trapezoidal_failure));
     } else if (std::isfinite(e.time)) {
       // The finest mesh's tf against the reference, within the sequence's last change: for any
       // convergence of order p ≥ 1 the finest error is |tf_N − tf_N/2|/(2^p − 1), at most that
@@ -85,11 +82,10 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
       const double d = finest - e.time;
       const bool ok = std::abs(d) <= tol;
       agree = agree && ok;
-      checks.push_back({"optimum.trapezoidal_agrees", ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
-                        "the mesh sequence's last change |tf_N - tf_N/2| (the finest error for any order >= 1), "
-                        "plus the reference's own error and 1e-8 for the NLP",
-                        text("tf = %.10f s at N = %.0f (Richardson %.10f s", finest, n, s.trapezoidal.final_time) +
-                            text(", observed order %.3f); against ", s.trapezoidal.order) + e.source});
+      checks.push_back(catalog_check(
+          Verifier::General, "optimum.trapezoidal_agrees", ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
+          text("tf = %.10f s at N = %.0f (Richardson %.10f s", finest, n, s.trapezoidal.final_time) +
+              text(", observed order %.3f); against ", s.trapezoidal.order) + e.source));
     }
   }
   e.trusted = agree;
@@ -99,13 +95,14 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
 void add_pontryagin_checks(const OptimumSearch& s, std::vector<Check>& checks) {
   const RefinementResult& r = s.refined;
   if (r.status != RefinementStatus::Refined) {
-    checks.push_back(unverified_check("pontryagin.certificate", nan, "",
+    checks.push_back(unverified_check(Verifier::General, "pontryagin.certificate", nan,
                                       "no refined optimum to check: " + to_string(r.status) + ": " + r.reason));
     return;
   }
   for (const CertificateCondition& c : r.certificate.conditions)
-    checks.push_back({"pontryagin." + c.name, c.passed ? CheckStatus::Pass : CheckStatus::Unverified, c.value,
-                      c.tolerance, c.tolerance_source, c.passed ? c.detail : "the optimum found fails it: " + c.detail});
+    checks.push_back(catalog_check(Verifier::General, "pontryagin." + c.name,
+                                   c.passed ? CheckStatus::Pass : CheckStatus::Unverified, c.value, c.tolerance,
+                                   c.passed ? c.detail : "the optimum found fails it: " + c.detail));
 }
 
 GapOutcome judge_gap(const std::optional<double>& law_arrival, const OptimumEstimate& o, double tolerance) {

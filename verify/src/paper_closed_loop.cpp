@@ -82,10 +82,9 @@ void add_coverage_checks(const VerificationOptions& o, std::vector<Check>& check
                             : run.failure.empty() ? "never arrives within 3T + 1 s" : run.failure);
     }
   }
-  checks.push_back(judged_check("coverage.closed_loop", worst <= tolerance, worst, tolerance,
-                              "as time.closed_loop_double_integrator, from each state",
-                              std::to_string(o.coverage_samples) + " states from seed " + std::to_string(o.seed) +
-                                  " uniform over [-4, 4] x [-3, 3]; " + detail));
+  checks.push_back(judged_check(Verifier::PaperCase, "coverage.closed_loop", worst <= tolerance, worst, tolerance,
+                                std::to_string(o.coverage_samples) + " states from seed " + std::to_string(o.seed) +
+                                    " uniform over [-4, 4] x [-3, 3]; " + detail));
 }
 
 }  // namespace mintime::paper_case

@@ -53,26 +53,23 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
   const Line l2 = fit_line(r.costate_times, r.costates.col(1));
   const double lambda1_spread = (r.costates.col(0).maxCoeff() - r.costates.col(0).minCoeff()) /
                                 std::max(1e-300, std::abs(r.costates.col(0).mean()));
-  const std::string exact = "Hermite–Simpson is exact on the arcs with a node on the switch; 1e-6 is four "
-                            "orders above the NLP tolerance";
-  checks.push_back(judged_check("pontryagin.lambda1_constant", lambda1_spread <= 1e-6, lambda1_spread, 1e-6,
-                              "relative spread; " + exact, text("lambda1 = %.9f", r.costates.col(0).mean())));
+  checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.lambda1_constant", lambda1_spread <= 1e-6,
+                                lambda1_spread, 1e-6, text("lambda1 = %.9f", r.costates.col(0).mean())));
   const double lambda2_scale = std::max(1e-300, r.costates.col(1).cwiseAbs().maxCoeff());
-  checks.push_back(judged_check("pontryagin.lambda2_affine", l2.max_residual / lambda2_scale <= 1e-6,
-                              l2.max_residual / lambda2_scale, 1e-6,
-                              "residual of a straight-line fit over max |lambda2|; " + exact,
-                              text("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
+  checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.lambda2_affine",
+                                l2.max_residual / lambda2_scale <= 1e-6, l2.max_residual / lambda2_scale, 1e-6,
+                                text("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
   const double root = -l2.a / l2.b;
   const double tol_root = 1e-6 * r.final_time;
   if (closed_switch) {
-    checks.push_back(judged_check("switch.costate_root", std::abs(root - *closed_switch) <= tol_root,
-                                root - *closed_switch, tol_root, "1e-6 tf; " + exact,
-                                text("lambda2 vanishes at t = %.9f", root)));
+    checks.push_back(judged_check(Verifier::PaperCase, "switch.costate_root",
+                                  std::abs(root - *closed_switch) <= tol_root, root - *closed_switch, tol_root,
+                                  text("lambda2 vanishes at t = %.9f", root)));
   } else {  // one arc: λ2 keeps its sign on (0, tf)
     const double inside = std::max(0.0, std::min(root, r.final_time - root));
-    checks.push_back(judged_check("switch.costate_root", inside <= tol_root, inside, tol_root,
-                                "no switch: how far inside (0, tf) lambda2 vanishes; 1e-6 tf; " + exact,
-                                text("lambda2 vanishes at t = %.9f", root)));
+    checks.push_back(
+        judged_check(Verifier::PaperCase, "switch.costate_root", inside <= tol_root, inside, tol_root,
+                     text("no switch: how far inside (0, tf) lambda2 vanishes; it does at t = %.9f", root)));
   }
   double worst_u = 0.0;
   int tested = 0;
@@ -83,10 +80,8 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
     worst_u = std::max(worst_u, std::abs(r.controls(p, 0) - expected));
     ++tested;
   }
-  checks.push_back(judged_check("pontryagin.minimum_condition", worst_u <= 1e-6, worst_u, 1e-6,
-                              "|u − (−sgn lambda2 bound)| at nodes where lambda2 is clearly non-zero (Ipopt's "
-                              "interior-point solution stays about 1e-8 inside an active bound)",
-                              std::to_string(tested) + " nodes checked"));
+  checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.minimum_condition", worst_u <= 1e-6, worst_u, 1e-6,
+                                std::to_string(tested) + " nodes checked"));
   // H = 1 + λ1x2 + λ2u at every point, λ from the fitted lines. At the switch node u is between
   // the bounds (the control jumps there), and the midpoints on either side interpolate it, so the
   // points within 3h/4 of the switch are left out.
@@ -97,10 +92,8 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
     worst_h_all = std::max(worst_h_all, value);
     if (std::abs(t - root) > 0.75 * h) worst_h = std::max(worst_h, value);
   }
-  checks.push_back(judged_check("pontryagin.hamiltonian_zero", worst_h <= 1e-6, worst_h, 1e-6,
-                              "free tf: H vanishes, not merely constant; at every point farther than 3h/4 from the "
-                              "switch; " + exact,
-                              text("%.2e including the switch's points", worst_h_all)));
+  checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.hamiltonian_zero", worst_h <= 1e-6, worst_h, 1e-6,
+                                text("%.2e including the switch's points", worst_h_all)));
 }
 
 // The second method: the Hermite–Simpson optimum's switching times refined (solvers/
@@ -109,31 +102,28 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
 void add_refinement_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, const SolveResult& hs,
                            double closed_time, std::optional<double> closed_switch, std::vector<Check>& checks) {
   const RefinementResult r = refine_switching_times(state_problem(x0, o, std::max(1e-3, hs.final_time)), hs);
-  const std::string source =
-      "the arcs are integrated exactly (quadratic) and the arc NLP meets x(tf) to 1e-13, which moves tf by "
-      "|nu|*1e-13; 1e-10 leaves room for |nu| up to 1000";
   if (r.status != RefinementStatus::Refined) {
     for (const char* name : {"refined.time", "refined.switch", "refined.hamiltonian_zero", "refined.minimum_condition"})
-      checks.push_back(unverified_check(name, 1e-10, source, to_string(r.status) + ": " + r.reason));
+      checks.push_back(unverified_check(Verifier::PaperCase, name, 1e-10, to_string(r.status) + ": " + r.reason));
     return;
   }
-  checks.push_back(judged_check("refined.time", std::abs(r.final_time - closed_time) <= 1e-10, r.final_time - closed_time,
-                              1e-10, source,
-                              text("tf = %.15f from Hermite-Simpson's %.10f", r.final_time, r.collocation_final_time)));
+  checks.push_back(judged_check(
+      Verifier::PaperCase, "refined.time", std::abs(r.final_time - closed_time) <= 1e-10, r.final_time - closed_time,
+      1e-10, text("tf = %.15f from Hermite-Simpson's %.10f", r.final_time, r.collocation_final_time)));
   const std::vector<double>& switches = r.switch_times[0];
   if (closed_switch) {
     const bool one = switches.size() == 1;
-    checks.push_back(judged_check("refined.switch", one && std::abs(switches[0] - *closed_switch) <= 1e-10,
-                                one ? switches[0] - *closed_switch : nan, 1e-10, source,
-                                std::to_string(switches.size()) + " refined switch(es)"));
+    checks.push_back(judged_check(
+        Verifier::PaperCase, "refined.switch", one && std::abs(switches[0] - *closed_switch) <= 1e-10,
+        one ? switches[0] - *closed_switch : nan, 1e-10, std::to_string(switches.size()) + " refined switch(es)"));
   } else {
-    checks.push_back(judged_check("refined.switch", switches.empty(), static_cast<double>(switches.size()), 0.0,
-                                "the closed form has one arc: no switch", std::to_string(switches.size()) +
-                                " refined switch(es)"));
+    checks.push_back(
+        judged_check(Verifier::PaperCase, "refined.switch", switches.empty(), static_cast<double>(switches.size()), 0.0,
+                     "the closed form has one arc: " + std::to_string(switches.size()) + " refined switch(es)"));
   }
   for (const CertificateCondition& c : r.certificate.conditions)
-    checks.push_back({"refined." + c.name, c.passed ? CheckStatus::Pass : CheckStatus::Fail, c.value, c.tolerance,
-                      c.tolerance_source, c.detail});
+    checks.push_back(catalog_check(Verifier::PaperCase, "refined." + c.name,
+                                   c.passed ? CheckStatus::Pass : CheckStatus::Fail, c.value, c.tolerance, c.detail));
 }
 
 // The independent method's optimum as a trajectory: its arcs from x0, alternating between the
@@ -176,6 +166,21 @@ TrajectoryGuess bang_bang_guess(const Eigen::Vector2d& x0, const SwitchingTimeRe
   return g;
 }
 
+// The costates of the independent method's arcs, from Pontryagin's conditions on the double
+// integrator: λ1 = c, λ2(t) = c (t_s − t) vanishing at the one switch t_s, and H(0) = 1 + c x2(0)
+// + λ2(0) u0 = 0, so c = −1/(x2(0) + t_s u0), the velocity at the switch. None without exactly one
+// switch. They make the coarsest mesh a primal-dual start like the finer ones.
+std::optional<Eigen::MatrixXd> bang_bang_costates(const Eigen::Vector2d& x0, const SwitchingTimeResult& r,
+                                                  const Eigen::VectorXd& times) {
+  if (r.switch_times.size() != 1) return std::nullopt;
+  const double ts = r.switch_times[0], speed = x0(1) + ts * r.first_control;
+  if (!(std::abs(speed) > 1e-9)) return std::nullopt;
+  const double c = -1.0 / speed;
+  Eigen::MatrixXd lambda(times.size(), 2);
+  for (Eigen::Index k = 0; k < times.size(); ++k) lambda.row(k) << c, c * (ts - times(k));
+  return lambda;
+}
+
 }  // namespace
 
 // The double integrator's minimum-time problem from x0 to the origin under the verified bounds.
@@ -215,26 +220,29 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
                          "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero",  "refined.time",
                          "refined.switch",               "refined.hamiltonian_zero",         "refined.minimum_condition"};
   auto all_unverified = [&](const std::string& why) {
-    for (const char* name : names) checks.push_back(unverified_check(name, nan, "", why));
+    for (const char* name : names) checks.push_back(unverified_check(Verifier::PaperCase, name, nan, why));
   };
   if (!independent.converged) {
     all_unverified("no switch from the independent method to put a mesh node on (" + independent.status + ")");
     return;
   }
   const std::optional<double> switch_fraction = mesh_switch_fraction(independent);
-  // The coarsest mesh starts from the independent method's bang-bang trajectory sampled onto it:
-  // the same tf to 1e-9 as from the default guess, in half the iterations; every later mesh from
-  // the one before it, multipliers included (warm_start.hpp), in a third of those again
-  // (docs/verification.md, "Sweep throughput"). If that does not converge, from the bang-bang
-  // trajectory, then from the default guess with tf above the optimum (feasible-side: from
-  // (0, 0.4) at N = 400, 1.0·T ended at Ipopt's "acceptable level", 1.5·T solved in 31
-  // iterations), then the other guesses.
+  // The coarsest mesh starts from the independent method's bang-bang trajectory sampled onto it,
+  // with Pontryagin's costates of its arcs; every later mesh from the one before it, multipliers
+  // included (warm_start.hpp): the same optimum to 1e-9 in a third of the iterations of a primal
+  // start (docs/verification.md, "Sweep throughput"). If that does not converge, from the
+  // bang-bang trajectory alone, then from the default guess with tf above the optimum
+  // (feasible-side: from (0, 0.4) at N = 400, 1.0·T ended at Ipopt's "acceptable level", 1.5·T
+  // solved in 31 iterations), then the other guesses.
   const TrajectoryGuess warm = bang_bang_guess(x0, independent, o.bounds);
+  const std::optional<Eigen::MatrixXd> warm_costates = bang_bang_costates(x0, independent, warm.times);
   std::optional<SolveResult> previous;
   auto solve = [&](const MeshOptions& mesh) {
     const Transcription start(state_problem(x0, o, std::max(1e-3, independent.final_time)), mesh);
     SolveResult r;
     if (previous) r = solve_with_ipopt(start, {}, warm_start_point(start, *previous));
+    else if (warm_costates)
+      r = solve_with_ipopt(start, {}, warm_start_point(start, warm, warm.times, *warm_costates));
     if (!r.converged() && warm.times.size() >= 2) r = solve_with_ipopt(start, {}, start.guess_from(warm));
     for (const double factor : {1.5, 3.0, 1.0}) {
       if (r.converged()) break;
@@ -249,8 +257,8 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   for (const int n : o.trapezoidal_meshes) {
     const SolveResult r = solve(aligned_mesh(CollocationMethod::Trapezoidal, n, switch_fraction));
     if (!r.converged()) {
-      checks.push_back(unverified_check("time.collocation_trapezoidal", nan, "",
-                                  "trapezoidal N = " + std::to_string(n) + ": " + r.solver_status));
+      checks.push_back(unverified_check(Verifier::PaperCase, "time.collocation_trapezoidal", nan,
+                                        "trapezoidal N = " + std::to_string(n) + ": " + r.solver_status));
       tf.clear();
       break;
     }
@@ -268,35 +276,35 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
     }
     const double finest_error = std::abs(tf[k] - closed_time);
     const double tolerance = std::max(1e-7, 0.1 * finest_error);
-    checks.push_back(judged_check(
-        "time.collocation_trapezoidal", std::abs(extrapolated - closed_time) <= tolerance, extrapolated - closed_time,
-        tolerance, "a tenth of the finest mesh's own error, floored at 1e-7 (NLP tolerances)",
-        text("Richardson tf = %.10f from N up to %.0f, observed order %.3f", extrapolated, o.trapezoidal_meshes.back(),
-             order)));
+    checks.push_back(judged_check(Verifier::PaperCase, "time.collocation_trapezoidal",
+                                  std::abs(extrapolated - closed_time) <= tolerance, extrapolated - closed_time,
+                                  tolerance,
+                                  text("Richardson tf = %.10f from N up to %.0f, observed order %.3f", extrapolated,
+                                       o.trapezoidal_meshes.back(), order)));
   }
 
   // Hermite–Simpson at one mesh: tf, the switch of u, and Pontryagin's conditions.
   const int n = o.hermite_simpson_intervals;
   const SolveResult hs = solve(aligned_mesh(CollocationMethod::HermiteSimpson, n, switch_fraction));
   if (!hs.converged()) {
-    for (std::size_t c = 1; c < std::size(names); ++c) checks.push_back(unverified_check(names[c], nan, "", hs.solver_status));
+    for (std::size_t c = 1; c < std::size(names); ++c)
+      checks.push_back(unverified_check(Verifier::PaperCase, names[c], nan, hs.solver_status));
     return;
   }
-  checks.push_back(judged_check("time.collocation_hermite_simpson", std::abs(hs.final_time - closed_time) <= 1e-5,
-                              hs.final_time - closed_time, 1e-5,
-                              "1e-5: with a node on the switch the method is exact up to NLP tolerances",
-                              text("tf = %.10f at N = %.0f", hs.final_time, n)));
+  checks.push_back(judged_check(Verifier::PaperCase, "time.collocation_hermite_simpson",
+                                std::abs(hs.final_time - closed_time) <= 1e-5, hs.final_time - closed_time, 1e-5,
+                                text("tf = %.10f at N = %.0f", hs.final_time, n)));
   const auto switches = control_switch_times(hs, 0, 1e-6);
   const double interval = widest_interval(hs);
   if (closed_switch) {
     const bool one = switches.size() == 1;
-    checks.push_back(judged_check("switch.collocation", one && std::abs(switches[0] - *closed_switch) <= interval,
-                                one ? switches[0] - *closed_switch : nan, interval, "one Hermite–Simpson interval",
-                                std::to_string(switches.size()) + " switch(es) of u"));
+    checks.push_back(judged_check(
+        Verifier::PaperCase, "switch.collocation", one && std::abs(switches[0] - *closed_switch) <= interval,
+        one ? switches[0] - *closed_switch : nan, interval, std::to_string(switches.size()) + " switch(es) of u"));
   } else {
-    checks.push_back(judged_check("switch.collocation", switches.empty(), static_cast<double>(switches.size()), 0.0,
-                                "the closed form has one arc: no switch", std::to_string(switches.size()) +
-                                " switch(es) of u"));
+    checks.push_back(
+        judged_check(Verifier::PaperCase, "switch.collocation", switches.empty(), static_cast<double>(switches.size()),
+                     0.0, "the closed form has one arc: " + std::to_string(switches.size()) + " switch(es) of u"));
   }
   add_pontryagin_checks(hs, o, closed_switch, checks);
   add_refinement_checks(x0, o, hs, closed_time, closed_switch, checks);

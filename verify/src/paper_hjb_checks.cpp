@@ -58,18 +58,16 @@ void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
     }
     ++points;
   }
-  const std::string source = "rounding of grad T, which grows like |sigma|^(-1/2) near the curve (|sigma| > 1e-3)";
   const double t0 = time_to_go(Eigen::Vector2d(0.0, 0.0), o.bounds);
   const std::string where = text("%.0f states: the %.0f x %.0f grid", points, o.hjb_grid, o.hjb_grid) +
                             text(", %.0f seeded states and 80 beside the switching curve", o.coverage_samples);
-  checks.push_back(judged_check("hjb.closed_form", worst_closed <= 1e-9 && t0 == 0.0, worst_closed, 1e-9, source,
-                              where + " (off the curve); T(0) = " + format_value(t0)));
-  checks.push_back(judged_check("hjb.law_attains_minimum", worst_law <= 1e-9, worst_law, 1e-9,
-                              "1 + grad T · f(x, law(x)) must vanish wherever T is differentiable",
-                              !failure.empty() ? failure
-                              : worst_law > 1e-9
-                                  ? where + text("; worst at (%.6g, %.6g)", worst_state(0), worst_state(1))
-                                  : where));
+  checks.push_back(judged_check(Verifier::PaperCase, "hjb.closed_form", worst_closed <= 1e-9 && t0 == 0.0, worst_closed,
+                                1e-9, where + " (off the curve); T(0) = " + format_value(t0)));
+  checks.push_back(judged_check(Verifier::PaperCase, "hjb.law_attains_minimum", worst_law <= 1e-9, worst_law, 1e-9,
+                                !failure.empty() ? failure
+                                : worst_law > 1e-9
+                                    ? where + text("; worst at (%.6g, %.6g)", worst_state(0), worst_state(1))
+                                    : where));
 }
 
 // The time-to-go the law claims, when it claims one, on the HJB checks' states: it vanishes at
@@ -82,8 +80,9 @@ void add_claimed_value_checks(const VerificationOptions& o, std::vector<Check>& 
   const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
   Eigen::VectorXd gradient(2);
   const std::optional<double> at_target = o.law.time_to_go(Eigen::Vector2d::Zero(), gradient);
-  checks.push_back(judged_check(names[0], at_target && std::abs(*at_target) <= 1e-9, at_target ? *at_target : nan, 1e-9,
-                              "V(target) = 0; rounding", at_target ? "" : "the claimed V is not defined at the target"));
+  checks.push_back(judged_check(Verifier::PaperCase, names[0], at_target && std::abs(*at_target) <= 1e-9,
+                                at_target ? *at_target : nan, 1e-9,
+                                at_target ? "" : "the claimed V is not defined at the target"));
   double worst_hjb = 0.0, worst_law = 0.0, worst_value = 0.0;
   int points = 0, undefined = 0;
   std::string failure;
@@ -105,14 +104,14 @@ void add_claimed_value_checks(const VerificationOptions& o, std::vector<Check>& 
                             std::to_string(undefined) + " where it is not)";
   if (points == 0) {
     for (std::size_t k = 1; k < std::size(names); ++k)
-      checks.push_back(unverified_check(names[k], 1e-9, "", "the claimed V is defined at none of the HJB states"));
+      checks.push_back(
+          unverified_check(Verifier::PaperCase, names[k], 1e-9, "the claimed V is defined at none of the HJB states"));
     return;
   }
-  const std::string source = "as hjb.closed_form: rounding of a gradient that grows like |sigma|^(-1/2) near the curve";
-  checks.push_back(judged_check(names[1], worst_hjb <= 1e-9, worst_hjb, 1e-9, source, where));
-  checks.push_back(judged_check(names[2], worst_law <= 1e-9, worst_law, 1e-9, source, failure.empty() ? where : failure));
-  checks.push_back(judged_check(names[3], worst_value <= 1e-9, worst_value, 1e-9,
-                              "|V − T| / max(1, T) against the closed form; rounding", where));
+  checks.push_back(judged_check(Verifier::PaperCase, names[1], worst_hjb <= 1e-9, worst_hjb, 1e-9, where));
+  checks.push_back(judged_check(Verifier::PaperCase, names[2], worst_law <= 1e-9, worst_law, 1e-9,
+                                failure.empty() ? where : failure));
+  checks.push_back(judged_check(Verifier::PaperCase, names[3], worst_value <= 1e-9, worst_value, 1e-9, where));
 }
 
 }  // namespace mintime::paper_case

@@ -126,11 +126,9 @@ ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& l
   r.arrival_band = s.band;
   detail::add_closed_loop_checks(s.run, problem, s.horizon, r.checks);
   r.checks.insert(r.checks.end(), optimum_checks.begin(), optimum_checks.end());
-  r.checks.push_back({"gap.arrival", s.gap.status, s.gap.gap, s.gap_tolerance,
-                      o.gap_tolerance > 0.0 ? "given"
-                                            : "(s + 1 + rho) Ts: each of the optimum's s switches up to a sample late, "
-                                              "the arrival seen at the next sample, rho Ts riding the last surface",
-                      s.gap.detail});
+  r.checks.push_back(
+      catalog_check(Verifier::General, "gap.arrival", s.gap.status, s.gap.gap, s.gap_tolerance,
+                    o.gap_tolerance > 0.0 ? "tolerance given (gap_tolerance); " + s.gap.detail : s.gap.detail));
   detail::add_pontryagin_checks(s.search, r.checks);
   detail::add_claimed_value_checks(problem, law, s.search, s.optimum, o, r.checks);
   detail::add_coverage_check(problem, law, o, r.checks);

@@ -42,20 +42,20 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
   const SampledRun run = sampled_double_integrator(*law, x0, o.bounds, h, 3.0 * T + 1.0);
   const double tol_di = (2.0 + ratio) * h;
-  checks.push_back(judged_check("time.closed_loop_double_integrator", run.arrival && std::abs(*run.arrival - T) <= tol_di,
-                              run.arrival ? *run.arrival - T : nan, tol_di,
-                              "sampling every h switches up to h late and rests within (1 + max/min)h of the curve's end",
-                              run.arrival           ? text("arrives at %.6f s", *run.arrival)
-                              : run.failure.empty() ? "never arrives within 3T + 1 s"
-                                                    : run.failure));
+  checks.push_back(judged_check(Verifier::PaperCase, "time.closed_loop_double_integrator",
+                                run.arrival && std::abs(*run.arrival - T) <= tol_di,
+                                run.arrival ? *run.arrival - T : nan, tol_di,
+                                run.arrival           ? text("arrives at %.6f s", *run.arrival)
+                                : run.failure.empty() ? "never arrives within 3T + 1 s"
+                                                      : run.failure));
   // (From a state on the curve the sampled law crosses it back and forth while riding it, so its
   // switch count says nothing there; the arrival check above still applies.)
   if (closed_switch) {
     const bool one_switch = run.switches.size() == 1;
-    checks.push_back(judged_check("switch.closed_loop_double_integrator",
-                                one_switch && std::abs(run.switches[0] - ts) <= 2.0 * h,
-                                one_switch ? run.switches[0] - ts : nan, 2.0 * h, "two sample steps",
-                                std::to_string(run.switches.size()) + " switch(es) before arrival"));
+    checks.push_back(judged_check(Verifier::PaperCase, "switch.closed_loop_double_integrator",
+                                  one_switch && std::abs(run.switches[0] - ts) <= 2.0 * h,
+                                  one_switch ? run.switches[0] - ts : nan, 2.0 * h,
+                                  std::to_string(run.switches.size()) + " switch(es) before arrival"));
   }
 
   // 5. The independent method: NLopt on switching times, shooting on the dynamics.
@@ -64,20 +64,18 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   SwitchingTimeOptions shooting;
   shooting.steps_per_arc = 1;
   const SwitchingTimeResult st = solve_switching_times(state_problem(x0, o), shooting);
-  const std::string source =
-      "SLSQP to 1e-12 on the arc durations; RK4 shooting is exact on the quadratic arcs; 1e-8 leaves room for the "
-      "1e-10 final-state tolerance";
   if (!st.converged) {
-    checks.push_back(unverified_check("independent.nlopt_time", 1e-8, source, st.status));
-    checks.push_back(unverified_check("independent.nlopt_switch", 1e-8, source, st.status));
+    checks.push_back(unverified_check(Verifier::PaperCase, "independent.nlopt_time", 1e-8, st.status));
+    checks.push_back(unverified_check(Verifier::PaperCase, "independent.nlopt_switch", 1e-8, st.status));
   } else {
-    checks.push_back(judged_check("independent.nlopt_time", std::abs(st.final_time - T) <= 1e-8, st.final_time - T, 1e-8,
-                                source, text("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
+    checks.push_back(judged_check(Verifier::PaperCase, "independent.nlopt_time", std::abs(st.final_time - T) <= 1e-8,
+                                  st.final_time - T, 1e-8,
+                                  text("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
     // With one arc the parameterization's switch sits at either end of [0, tf].
     const double s = st.switch_times[0];
     const double off = closed_switch ? s - ts : std::min(std::abs(s), std::abs(s - st.final_time));
-    checks.push_back(judged_check("independent.nlopt_switch", std::abs(off) <= 1e-8, off, 1e-8, source,
-                                text("switch at %.12f", s) + (closed_switch ? "" : " (one arc: 0 or tf)")));
+    checks.push_back(judged_check(Verifier::PaperCase, "independent.nlopt_switch", std::abs(off) <= 1e-8, off, 1e-8,
+                                  text("switch at %.12f", s) + (closed_switch ? "" : " (one arc: 0 or tf)")));
   }
 
   // 1–3 by collocation: time, switch, costates and the Hamiltonian.
@@ -164,19 +162,17 @@ VerificationReport verify(const VerificationOptions& o) {
     // The band |ė| ≤ velocity tolerance is entered that tolerance / |u| early on the last arc,
     // u the bound it brakes with (1 ms at |v| = 1; 2 ms braking at 0.5), plus a few samples.
     const double tol_arm = sim.tolerance.velocity / std::abs(plan.second_control) + 5.0 * o.arm_sample_period;
-    checks.push_back(judged_check(
-        "time.closed_loop_arm", joint.arrival_time && std::abs(*joint.arrival_time - T) <= tol_arm,
-        joint.arrival_time ? *joint.arrival_time - T : nan, tol_arm,
-        "the arrival band is entered velocity_tolerance/|u| early on the last arc (1 ms at |v| = 1), plus a "
-        "few samples",
-        joint.arrival_time      ? text("arrives at %.6f s", *joint.arrival_time)
-        : arm_failure.empty() ? "never arrives within the horizon"
-                              : arm_failure));
+    checks.push_back(judged_check(Verifier::PaperCase, "time.closed_loop_arm",
+                                  joint.arrival_time && std::abs(*joint.arrival_time - T) <= tol_arm,
+                                  joint.arrival_time ? *joint.arrival_time - T : nan, tol_arm,
+                                  joint.arrival_time    ? text("arrives at %.6f s", *joint.arrival_time)
+                                  : arm_failure.empty() ? "never arrives within the horizon"
+                                                        : arm_failure));
     const bool arm_one = joint.switch_times.size() == 1;
-    checks.push_back(judged_check("switch.closed_loop_arm",
-                                arm_one && std::abs(joint.switch_times[0] - ts) <= 2.0 * o.arm_sample_period,
-                                arm_one ? joint.switch_times[0] - ts : nan, 2.0 * o.arm_sample_period,
-                                "two sample periods", std::to_string(joint.switch_times.size()) + " switch(es)"));
+    checks.push_back(judged_check(Verifier::PaperCase, "switch.closed_loop_arm",
+                                  arm_one && std::abs(joint.switch_times[0] - ts) <= 2.0 * o.arm_sample_period,
+                                  arm_one ? joint.switch_times[0] - ts : nan, 2.0 * o.arm_sample_period,
+                                  std::to_string(joint.switch_times.size()) + " switch(es)"));
 
     // Closed loop on the double integrator, collocation, costates, the independent method.
     const StateVerification state = verify_state_details(jv.initial_state, o);
@@ -190,11 +186,10 @@ VerificationReport verify(const VerificationOptions& o) {
     const SolveResult ar = solve_with_ipopt(Transcription(
         arm_problem, aligned_mesh(CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, state.switch_fraction)));
     if (ar.converged()) {
-      checks.push_back(judged_check("arm.collocation", std::abs(ar.final_time - T) <= 1e-5, ar.final_time - T, 1e-5,
-                                  "Hermite–Simpson with the switch on a node, as for the double integrator",
-                                  text("tf = %.10f", ar.final_time)));
+      checks.push_back(judged_check(Verifier::PaperCase, "arm.collocation", std::abs(ar.final_time - T) <= 1e-5,
+                                    ar.final_time - T, 1e-5, text("tf = %.10f", ar.final_time)));
     } else {
-      checks.push_back(unverified_check("arm.collocation", 1e-5, "", ar.solver_status));
+      checks.push_back(unverified_check(Verifier::PaperCase, "arm.collocation", 1e-5, ar.solver_status));
     }
     report.joints.push_back(std::move(jv));
   }
@@ -210,7 +205,8 @@ VerificationReport verify(const VerificationOptions& o) {
     const auto& j1 = arm.joints[0];
     const auto& j2 = arm.joints[1];
     if (!j1.arrival_time || !j2.arrival_time) {
-      report.shared_checks.push_back(unverified_check("torque_budget", 1.0, "", "the law does not bring both joints to rest"));
+      report.shared_checks.push_back(
+          unverified_check(Verifier::PaperCase, "torque_budget", 1.0, "the law does not bring both joints to rest"));
     } else {
       Eigen::Vector2d peak = Eigen::Vector2d::Zero();
       for (const ArmSample& s : arm.samples) peak = peak.cwiseMax(s.tau.cwiseAbs());
@@ -220,15 +216,15 @@ VerificationReport verify(const VerificationOptions& o) {
       const Transcription t(arm_torque_problem(c, peak), MeshOptions{CollocationMethod::Trapezoidal, 200, {}});
       const MultiStartResult m = solve_multistart(t, {0.25 * law_time, 0.5 * law_time, law_time});
       if (m.best < 0) {
-        report.shared_checks.push_back(unverified_check("torque_budget", 1.0, "", m.result().solver_status));
+        report.shared_checks.push_back(
+            unverified_check(Verifier::PaperCase, "torque_budget", 1.0, m.result().solver_status));
       } else {
         const double ratio_t = m.result().final_time / law_time;
-        report.shared_checks.push_back(judged_check(
-            "torque_budget", ratio_t <= 1.0 + 1e-3, ratio_t, 1.0 + 1e-3,
-            "the law's own motion meets these torque bounds, so their minimum time cannot be longer (1e-3 for the "
-            "trapezoidal overestimate at N = 200)",
-            text("peak |tau| = (%.3f, %.3f) N*m; minimum time with them %.6f s", peak(0), peak(1), m.result().final_time) +
-                text(" against the law's %.6f s", law_time)));
+        report.shared_checks.push_back(judged_check(Verifier::PaperCase, "torque_budget", ratio_t <= 1.0 + 1e-3,
+                                                    ratio_t, 1.0 + 1e-3,
+                                                    text("peak |tau| = (%.3f, %.3f) N*m; minimum time with them %.6f s",
+                                                         peak(0), peak(1), m.result().final_time) +
+                                                        text(" against the law's %.6f s", law_time)));
       }
     }
   }

@@ -2,8 +2,10 @@
 // A primal-dual starting point for Ipopt, carried from a solution on one mesh to another: with
 // its multipliers a finer mesh starts next to its optimum instead of at Ipopt's barrier start.
 
+#include <Eigen/Core>
 #include <vector>
 
+#include "mintime/problem.hpp"
 #include "mintime/transcription.hpp"
 
 namespace mintime {
@@ -42,6 +44,12 @@ struct WarmStartOptions {
 /// arm started Hermite–Simpson with a defect of 25 and failed; on the double integrator, whose f
 /// jumps by 2 at a switch, it converged in 2 iterations). A caller falls back on a primal start.
 PrimalDualPoint warm_start_point(const Transcription& target, const SolveResult& from,
+                                 const WarmStartOptions& options = {});
+
+/// The same from a trajectory and costates λ(t) known apart from a solve (one row per time of
+/// `costate_times`, increasing), e.g. from Pontryagin's conditions on an independent method's arcs.
+PrimalDualPoint warm_start_point(const Transcription& target, const TrajectoryGuess& trajectory,
+                                 const Eigen::VectorXd& costate_times, const Eigen::MatrixXd& costates,
                                  const WarmStartOptions& options = {});
 
 }  // namespace mintime

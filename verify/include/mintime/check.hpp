@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "mintime/check_catalog.hpp"
+
 namespace mintime {
 
 /// pass, fail, or unverified (a solver did not converge, so the check could not be made).
@@ -27,12 +29,18 @@ struct Check {
   std::string detail;
 };
 
-/// Pass when `ok`, else Fail.
-Check judged_check(std::string name, bool ok, double value, double tolerance, std::string source,
+/// A check with `status` whose tolerance_source is the catalog's tolerance rule for `name`, so
+/// that reports, sweeps and docs state one text; std::logic_error when the catalog does not
+/// define `name` for `verifier` (every check is defined there first).
+Check catalog_check(Verifier verifier, std::string name, CheckStatus status, double value, double tolerance,
+                    std::string detail);
+
+/// catalog_check, Pass when `ok`, else Fail.
+Check judged_check(Verifier verifier, std::string name, bool ok, double value, double tolerance,
                    std::string detail = "");
 
-/// Unverified, with no value: why it could not be made goes in `detail`.
-Check unverified_check(std::string name, double tolerance, std::string source, std::string detail);
+/// catalog_check, Unverified with no value: why it could not be made goes in `detail`.
+Check unverified_check(Verifier verifier, std::string name, double tolerance, std::string detail);
 
 /// The first check named `name`; nullptr when there is none.
 const Check* find_check(const std::vector<Check>& checks, const std::string& name);
