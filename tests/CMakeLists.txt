@@ -34,6 +34,7 @@ add_executable(mintime_verify_tests
   verify/monte_carlo_test.cpp
   verify/process_pool_test.cpp
   verify/atomic_file_test.cpp
+  verify/output_transaction_test.cpp
   verify/reproduce_cli_test.cpp
   verify/reproduce_noise_cli_test.cpp
   verify/solve_cli_test.cpp

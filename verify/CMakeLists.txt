@@ -2,6 +2,7 @@
 mintime_add_library(mintime_verify verify
   src/angle_parse.cpp
   src/atomic_file.cpp
+  src/output_transaction.cpp
   src/gnuplot.cpp
   src/monte_carlo.cpp
   src/paper_figures.cpp

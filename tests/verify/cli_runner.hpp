@@ -39,10 +39,11 @@ inline std::filesystem::path scratch_dir() {
   return dir;
 }
 
-/// Runs `mintime ARGUMENTS` (shell words) with no standard input.
-inline Outcome mintime(const std::string& arguments) {
+/// Runs `mintime ARGUMENTS` (shell words) with no standard input; `environment` (shell words such
+/// as PATH=…) is set for it alone.
+inline Outcome mintime(const std::string& arguments, const std::string& environment = "") {
   const auto out = scratch_dir() / "stdout", err = scratch_dir() / "stderr";
-  const std::string command = std::string("'") + MINTIME_CLI + "' " + arguments + " >'" + out.string() + "' 2>'" +
+  const std::string command = environment + " '" + MINTIME_CLI + "' " + arguments + " >'" + out.string() + "' 2>'" +
                               err.string() + "' </dev/null";
   const int raw = std::system(command.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};

@@ -8,7 +8,7 @@
 
 #include "arm_options.hpp"
 #include "commands.hpp"
-#include "mintime/atomic_file.hpp"
+#include "mintime/output_transaction.hpp"
 #include "mintime/error.hpp"
 #include "mintime/monte_carlo.hpp"
 #include "mintime/paper_figures.hpp"
@@ -118,9 +118,12 @@ int run_reproduce(const ReproduceArguments& arguments) {
   const ReproductionRequest request = to_request(arguments);
   if (arguments.runs > 0) return run_monte_carlo_runs(arguments, request);
   const ReproductionReport report = run_reproduction(request);
-  if (!arguments.csv.empty()) write_file_atomically(arguments.csv, trajectory_csv(report));
+  // --csv and --plot appear together or not at all (a figure gnuplot cannot draw keeps keep.csv).
+  OutputTransaction outputs;
+  if (!arguments.csv.empty()) outputs.stage(arguments.csv, trajectory_csv(report));
   std::vector<std::filesystem::path> figures;
-  if (!arguments.plot.empty()) figures = write_paper_figures(report, arguments.plot);
+  if (!arguments.plot.empty()) figures = write_paper_figures(report, arguments.plot, outputs);
+  outputs.commit();
   if (arguments.json) {
     std::cout << to_json(report).dump(2) << "\n";
   } else {

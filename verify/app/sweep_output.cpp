@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "mintime/atomic_file.hpp"
+#include "mintime/output_transaction.hpp"
 #include "mintime/sweep.hpp"
 
 namespace mintime::cli {
@@ -15,8 +15,12 @@ int finish_sweep(const std::string& csv, const std::string& directory, bool plot
                  const std::string& what) {
   std::filesystem::create_directories(directory);
   const std::string path = (std::filesystem::path(directory) / "sweep.csv").string();
-  write_file_atomically(path, csv);
-  if (plot) write_sweep_heat_maps(csv, path, directory);
+  // The CSV and its heat maps appear together or not at all: a figure gnuplot cannot draw
+  // leaves an earlier sweep's CSV and figures as they were.
+  OutputTransaction outputs;
+  const std::filesystem::path staged = outputs.stage(path, csv);
+  if (plot) write_sweep_heat_maps(csv, staged.string(), directory, outputs);
+  outputs.commit();
   const SweepSummary s = summarize_sweep_csv(csv);
   if (json) {
     std::cout << nlohmann::json{{"command", what},

@@ -25,35 +25,25 @@ std::string gnuplot_quote(const std::string& text) {
   return quoted + "'";
 }
 
-void render_figure(const std::string& commands, const std::filesystem::path& stem) {
+void render_figure(const std::string& commands, const std::filesystem::path& stem, OutputTransaction& outputs) {
   struct Output {
     const char* extension;
     const char* terminal;
   };
-  const Output outputs[] = {
+  const Output formats[] = {
       {".png", "set terminal pngcairo size 1100,750 enhanced font 'DejaVu Sans,11'"},
       {".svg", "set terminal svg size 1100,750 dynamic enhanced font 'DejaVu Sans,11'"}};
   std::string script;
-  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> renames;
-  for (const Output& o : outputs) {
+  for (const Output& o : formats) {
     std::filesystem::path final_path = stem;
     final_path += o.extension;
-    std::filesystem::path temporary = final_path;
-    temporary += ".tmp-" + std::to_string(::getpid());
-    script += "reset\n" + std::string(o.terminal) + "\nset output " +
-              gnuplot_quote(temporary.string()) + "\n" + commands + "\nunset output\n";
-    renames.emplace_back(temporary, final_path);
+    script += "reset\n" + std::string(o.terminal) + "\nset output " + gnuplot_quote(outputs.reserve(final_path).string()) +
+              "\n" + commands + "\nunset output\n";
   }
-  auto remove_temporaries = [&] {
-    std::error_code ignored;
-    for (const auto& [temporary, _] : renames) std::filesystem::remove(temporary, ignored);
-  };
-
-  // The script goes to a file and gnuplot is spawned without a shell: no quoting of paths, and
-  // no SIGPIPE if gnuplot stops reading early.
+  // The script goes to a file of its own and gnuplot is spawned without a shell: no quoting of
+  // paths, and no SIGPIPE if gnuplot stops reading early.
   std::filesystem::path script_path = stem;
   script_path += ".gp.tmp-" + std::to_string(::getpid());
-  renames.emplace_back(script_path, std::filesystem::path());  // removed with the temporaries
   write_file_atomically(script_path, script);
   const std::string program = "gnuplot", argument = script_path.string();
   char* argv[] = {const_cast<char*>(program.c_str()), const_cast<char*>(argument.c_str()), nullptr};
@@ -63,26 +53,11 @@ void render_figure(const std::string& commands, const std::filesystem::path& ste
   if (spawned == 0 && ::waitpid(pid, &status, 0) == -1) status = -1;
   std::error_code ignored;
   std::filesystem::remove(script_path, ignored);
-  renames.pop_back();
-  if (spawned != 0) {
-    remove_temporaries();
-    throw OutputError("cannot run gnuplot (" + std::string(std::strerror(spawned)) +
-                             "); ./setup installs gnuplot-nox");
-  }
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    remove_temporaries();
-    throw OutputError(
-        "gnuplot failed drawing '" + stem.string() + "' (status " +
-        std::to_string(status == -1 || !WIFEXITED(status) ? -1 : WEXITSTATUS(status)) + ")");
-  }
-  for (const auto& [temporary, final_path] : renames) {
-    std::error_code error;
-    std::filesystem::rename(temporary, final_path, error);
-    if (error) {
-      remove_temporaries();
-      throw OutputError("cannot rename '" + temporary.string() + "': " + error.message());
-    }
-  }
+  if (spawned != 0)
+    throw OutputError("cannot run gnuplot (" + std::string(std::strerror(spawned)) + "); ./setup installs gnuplot-nox");
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw OutputError("gnuplot failed drawing '" + stem.string() + "' (status " +
+                      std::to_string(status == -1 || !WIFEXITED(status) ? -1 : WEXITSTATUS(status)) + ")");
 }
 
 }  // namespace mintime

@@ -1,7 +1,6 @@
 #include "mintime/paper_figures.hpp"
 
 #include "mintime/arm_kinematics.hpp"
-#include "mintime/atomic_file.hpp"
 #include "mintime/error.hpp"
 #include "mintime/gnuplot.hpp"
 
@@ -20,10 +19,12 @@ std::string preamble(const std::string& title) {
 }  // namespace
 
 std::vector<std::filesystem::path> write_paper_figures(const ReproductionReport& report,
-                                                       const std::filesystem::path& directory) {
+                                                       const std::filesystem::path& directory,
+                                                       OutputTransaction& outputs) {
   std::filesystem::create_directories(directory);
   const std::filesystem::path csv = directory / "trajectory.csv";
-  write_file_atomically(csv, trajectory_csv(report));
+  // gnuplot reads the staged CSV: until the command commits, the one in place may be an earlier run's.
+  const std::filesystem::path staged_csv = outputs.stage(csv, trajectory_csv(report));
   std::vector<std::filesystem::path> files{csv};
 
   const ArmSimulationOptions& o = report.request.simulation;
@@ -37,9 +38,9 @@ std::vector<std::filesystem::path> write_paper_figures(const ReproductionReport&
   } else {
     what += ", exact measurements";
   }
-  const std::string data = gnuplot_quote(csv.string());
+  const std::string data = gnuplot_quote(staged_csv.string());
   auto draw = [&](const std::string& name, const std::string& commands) {
-    render_figure(commands, directory / name);
+    render_figure(commands, directory / name, outputs);
     files.push_back(directory / (name + ".png"));
     files.push_back(directory / (name + ".svg"));
   };

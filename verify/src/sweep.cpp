@@ -426,8 +426,8 @@ SweepSummary summarize_sweep_csv(const std::string& csv) {
   return s;
 }
 
-void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path,
-                           const std::string& directory) {
+void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path, const std::string& directory,
+                           OutputTransaction& outputs) {
   // Cell half-widths from the distinct grid coordinates of the sweep.
   const std::vector<std::string> lines = lines_of(csv);
   std::set<double> x1s, x2s;
@@ -467,7 +467,7 @@ void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path,
         " noenhanced\nplot " + data + " using 'x1':'x2':(dx):(dy):(log10(abs(column('" + column +
         "')) + 1e-17)) with boxxyerror fs solid 1.0 noborder lc palette title '', " + data +
         " using 'x1':(failed('x2')) with points pt 2 ps 1.5 lc rgb 'black' title 'a check failed'\n";
-    render_figure(commands, directory + "/" + name);
+    render_figure(commands, directory + "/" + name, outputs);
   };
   map("collocation_gap", "relative_gap",
       "Relative gap |tf - T| / T: Hermite-Simpson collocation vs the optimum",

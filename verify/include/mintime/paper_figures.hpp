@@ -5,15 +5,18 @@
 #include <string>
 #include <vector>
 
+#include "mintime/output_transaction.hpp"
 #include "mintime/reproduction.hpp"
 
 namespace mintime {
 
-/// Writes into `directory` (created if missing) trajectory.csv, the data behind every figure, and
+/// Stages into `directory` (created if missing) trajectory.csv, the data behind every figure, and
 /// as PNG and SVG: fig2_end_effector (true and estimated path), fig3_joint1 and fig4_joint2
 /// (measured, estimated, true and desired angle, angular velocity, v), fig5_angle_errors and
-/// fig6_torques. Returns the files written; throws std::runtime_error when gnuplot fails.
+/// fig6_torques, in `outputs` (they appear when it commits). Returns the files staged; throws
+/// OutputError when gnuplot fails.
 std::vector<std::filesystem::path> write_paper_figures(const ReproductionReport& report,
-                                                       const std::filesystem::path& directory);
+                                                       const std::filesystem::path& directory,
+                                                       OutputTransaction& outputs);
 
 }  // namespace mintime

@@ -12,6 +12,8 @@
 #include "mintime/parallel_for.hpp"
 #include "mintime/verification.hpp"
 
+#include "mintime/output_transaction.hpp"
+
 namespace mintime {
 
 /// The box of initial error states (x1, x2) = (e, ė) and the points per side, ends included.
@@ -94,9 +96,9 @@ SweepSummary summarize_sweep_csv(const std::string& csv);
 
 /// Writes heat maps of log10 of the relative gaps (collocation vs the optimum, and the law's
 /// closed-loop arrival vs the optimum's: the closed form on the paper's sweep) over the grid, failed states marked, as
-/// DIR/collocation_gap.{png,svg} and DIR/closed_loop_gap.{png,svg}: `csv` is the sweep CSV, and
-/// `csv_path` where it is written, which gnuplot reads.
-void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path,
-                           const std::string& directory);
+/// DIR/collocation_gap.{png,svg} and DIR/closed_loop_gap.{png,svg}, staged in `outputs`: `csv` is
+/// the sweep CSV, and `csv_path` a file holding it, which gnuplot reads (its staged copy).
+void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path, const std::string& directory,
+                           OutputTransaction& outputs);
 
 }  // namespace mintime
