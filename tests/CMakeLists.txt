@@ -57,7 +57,7 @@ add_dependencies(mintime_verify_tests mintime)
 # Laws compiled elsewhere, as a user would: C against mintime/law_abi.h alone, each a shared
 # library that `mintime verify --law-library` loads (tests/verify/law_library_cli_test.cpp).
 enable_language(C)
-foreach(law switching_curve_law sign_error_law remembering_law no_law_symbol nan_law arm_pd_law)
+foreach(law switching_curve_law sign_error_law remembering_law no_law_symbol nan_law arm_pd_law stopping_law)
   add_library(test_law_${law} MODULE verify/laws/${law}.c)
   target_include_directories(test_law_${law} PRIVATE ${PROJECT_SOURCE_DIR}/verify/include)
   target_compile_options(test_law_${law} PRIVATE -Wall -Wextra -Wpedantic)

@@ -9,6 +9,7 @@ mintime_add_library(mintime_verify verify
   src/parallel_for.cpp
   src/process_pool.cpp
   src/sweep.cpp
+  src/sweep_budget.cpp
   src/version.cpp
   src/reproduction.cpp
   src/solve_report.cpp

@@ -79,4 +79,22 @@ TEST(LawLibraryCli, ALibraryWithoutTheLawOrNoLibraryAtAllIsBadInput) {
   // those sizes at creation is bad input naming mintime_law_create (not exercised by these laws).
 }
 
+// A worker stopped mid-sweep (here by the law itself, at the state (4, 2)): the watchdog kills it
+// after --state-timeout, reports that state unverified with the reason, and the sweep verifies
+// every other state. Before, the parent waited for ever.
+TEST(LawLibraryCli, ASweepWorkerStoppedAtOneStateCostsThatStateOnly) {
+  const std::string dir = (mintime::testing::scratch_dir() / "stopped-worker").string();
+  for (const char* workers : {"1", "2"}) {
+    const Outcome r = mintime("verify --sweep --x1-points 3 --x2-points 3 --no-plot --state-timeout 1 --workers " +
+                              std::string(workers) + " --output '" + dir + "' " + law("stopping_law"));
+    EXPECT_EQ(r.status, 3) << r.err;  // unverified: a state has no result
+    EXPECT_NE(r.out.find("9 states: 7 pass, 0 fail, 1 unverified, 1 skipped"), std::string::npos) << r.out;
+    const std::string csv = mintime::testing::read_file(dir + "/sweep.csv");
+    const std::size_t row = csv.find("\n8,2,2,4,2,");
+    ASSERT_NE(row, std::string::npos) << csv;
+    const std::string line = csv.substr(row + 1, csv.find('\n', row + 1) - row - 1);
+    EXPECT_NE(line.find(",unverified,"), std::string::npos) << line;
+  }
+}
+
 }  // namespace

@@ -5,9 +5,11 @@
 #include "mintime/problem_sweep.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <cmath>
 
+#include "mintime/check_catalog.hpp"
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/joint_laws.hpp"
@@ -76,6 +78,32 @@ TEST(ProblemSweep, AWrongLawFailsAndNothingVerifiedIsNotAPass) {
   ProblemSweepOptions empty = grid(2);
   empty.shard = {5, 5};
   EXPECT_EQ(run_problem_sweep(double_integrator(), wrong, empty).verdict, CheckStatus::Unverified);
+}
+
+// A state whose worker stops (here the law stops its own process from (4, 3)): the watchdog
+// reports it unverified, with every sweep check and the reason, and the others are verified.
+TEST(ProblemSweep, AStateWhoseWorkerStopsIsUnverifiedAndTheOthersPass) {
+  const JointLaw curve = make_switching_curve_law({});
+  const LawUnderTest stopping = joint_law_under_test("stops at (4, 3)", [curve](const Eigen::Vector2d& x) {
+    if (x == Eigen::Vector2d(4.0, 3.0)) ::raise(SIGSTOP);
+    return curve(x);
+  });
+  ProblemSweepOptions o = grid(2);
+  o.workers = 2;
+  o.state_seconds = 1.0;
+  const ProblemSweepReport r = run_problem_sweep(double_integrator(), stopping, o);
+  EXPECT_EQ(r.verdict, CheckStatus::Unverified);
+  ASSERT_EQ(r.rows.size(), 4u);
+  for (const ProblemSweepRow& row : r.rows) {
+    if (row.x0 != Eigen::Vector2d(4.0, 3.0)) {
+      EXPECT_EQ(row.verdict, CheckStatus::Pass) << row.index;
+      continue;
+    }
+    EXPECT_EQ(row.verdict, CheckStatus::Unverified);
+    ASSERT_EQ(row.checks.size(), sweep_check_names(Verifier::General).size());
+    EXPECT_NE(row.checks[0].detail.find("no result within 1 s"), std::string::npos) << row.checks[0].detail;
+  }
+  EXPECT_NE(problem_sweep_csv(r).find("unverified"), std::string::npos);
 }
 
 TEST(ProblemSweep, RefusesBadOptionsByName) {

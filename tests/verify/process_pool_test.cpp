@@ -1,10 +1,13 @@
-// Worker processes: results by index whatever the number of workers, errors carried back.
+// Worker processes: results by index whatever the number of workers, errors carried back, and a
+// watchdog that times out a stopped or hung job without losing the others.
 
 #include "mintime/process_pool.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -49,6 +52,33 @@ TEST(ProcessPool, AJobsExceptionIsRethrownWithItsMessage) {
       EXPECT_NE(std::string(e.what()).find("state 3 is bad"), std::string::npos) << workers;
     }
   }
+}
+
+// Job 3 stops its own worker (as SIGSTOP from outside would) or hangs; every other job must still
+// come back, and job 3 as timed out. Before the watchdog the parent waited for ever.
+TEST(ProcessPool, AStoppedOrHungJobTimesOutAndTheOthersComeBack) {
+  const JobBudget budget{0.5, "timed out"};
+  for (const bool stop : {true, false}) {
+    for (const unsigned workers : {1u, 2u}) {
+      const auto job = [stop](std::size_t i) -> std::string {
+        if (i == 3) {
+          if (stop) ::raise(SIGSTOP);
+          for (;;) ::pause();
+        }
+        return std::to_string(i * i);
+      };
+      const std::vector<std::string> r = run_in_processes(8, workers, job, {}, budget);
+      ASSERT_EQ(r.size(), 8u);
+      for (std::size_t i = 0; i < 8; ++i)
+        EXPECT_EQ(r[i], i == 3 ? "timed out" : std::to_string(i * i)) << "stop " << stop << ", workers " << workers;
+    }
+  }
+}
+
+TEST(ProcessPool, ABudgetThatIsNotANumberIsRefused) {
+  const auto job = [](std::size_t) { return std::string("ok"); };
+  EXPECT_THROW(run_in_processes(2, 2, job, {}, JobBudget{-1.0}), std::invalid_argument);
+  EXPECT_THROW(run_in_processes(2, 2, job, {}, JobBudget{std::nan("")}), std::invalid_argument);
 }
 
 }  // namespace

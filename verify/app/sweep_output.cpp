@@ -64,7 +64,8 @@ int finish_sweep(const std::string& csv, const std::string& directory, bool plot
     if (s.passed + s.unverified == 0)
       std::cerr << "mintime: unverified: no state was verified (a shard without states of its own?)\n";
     else
-      std::cerr << "mintime: unverified at " << s.unverified << " states: a solver did not converge\n";
+      std::cerr << "mintime: unverified at " << s.unverified
+              << " states: a solver did not converge, or a state ran out of its time (--state-timeout)\n";
     return exit_solver_failed;
   }
   return exit_ok;

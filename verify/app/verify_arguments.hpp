@@ -30,6 +30,7 @@ struct VerifyArguments {
   std::string shard = "1/1";
   std::string output = "sweep";
   unsigned workers = 0;
+  double state_seconds = 300.0;
   bool no_plot = false;
   // --problem other than the paper's case
   std::string problem = "paper";

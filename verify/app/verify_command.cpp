@@ -41,7 +41,7 @@ std::vector<int> parse_meshes(const std::string& text) {
 namespace {
 
 int run_sweep_command(const VerifyArguments& a) {
-  SweepOptions s{a.options, a.grid, parse_shard(a.shard), a.workers};
+  SweepOptions s{a.options, a.grid, parse_shard(a.shard), a.workers, a.state_seconds};
   const SweepGrid& g = s.grid;
   for (const auto& [name, value] : {std::pair{"--x1-min", g.x1_min}, std::pair{"--x1-max", g.x1_max},
                                     std::pair{"--x2-min", g.x2_min}, std::pair{"--x2-max", g.x2_max}})
@@ -173,6 +173,10 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
   swept(cmd->add_option("--shard", a.shard, "run slice K of N (states i with i mod N = K-1); join with mintime merge"));
   swept(cmd->add_option("--output", a.output, "directory for sweep.csv and the heat maps"));
   swept(cmd->add_option("--workers", a.workers, "worker processes (0: one per core)"));
+  swept(cmd->add_option("--state-timeout", a.state_seconds,
+                        "seconds a state may take before its worker is killed and the state reported unverified "
+                        "(0: no watchdog)")
+            ->check(CLI::Range(0.0, 1e6)));
   cmd->add_flag("--no-plot", a.no_plot, "with --sweep: do not draw the heat maps")->needs(sweep)->group(sweep_group);
   add_problem_verify_options(*cmd, a);
   cmd->add_flag("--list-checks", a.list_checks,

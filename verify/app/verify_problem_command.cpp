@@ -198,7 +198,7 @@ int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd) {
   }
   if (a.sweep) {
     // The box is --sample-lower/--sample-upper; each state's checks are those from x0 alone.
-    ProblemSweepOptions sw{o, a.sweep_points, a.sweep_samples, parse_shard(a.shard), a.workers};
+    ProblemSweepOptions sw{o, a.sweep_points, a.sweep_samples, parse_shard(a.shard), a.workers, a.state_seconds};
     if (cmd.count("--sweep-points") == 0 && sw.samples == 0 && n > 2) sw.samples = 64;  // 11^n is too many
     const ProblemSweepReport report = run_problem_sweep(c.problem, c.law, sw, terminal_progress("sweep"));
     const bool whole = sw.shard.count == 1;

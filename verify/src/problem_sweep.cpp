@@ -10,6 +10,7 @@
 #include "mintime/process_pool.hpp"
 #include "mintime/random.hpp"
 #include "mintime/version.hpp"
+#include "sweep_budget.hpp"
 
 namespace mintime {
 namespace {
@@ -34,6 +35,8 @@ std::string row_to_text(const ProblemVerification& r) {
 }
 
 using detail::csv_number;
+using detail::timed_out_checks;
+using detail::validate_state_seconds;
 std::string csv_number(const std::optional<double>& v) { return v ? format_value(*v) : ""; }
 
 std::string vector_text(const Eigen::VectorXd& v) {
@@ -79,6 +82,7 @@ void validate(const ProblemSweepOptions& o, int n) {
   if (o.shard.count < 1 || o.shard.index < 1 || o.shard.index > o.shard.count)
     throw InvalidInput("shard", std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count),
                        "must be K/N with 1 <= K <= N");
+  validate_state_seconds(o.state_seconds);
 }
 
 std::vector<Eigen::VectorXd> problem_sweep_states(const ProblemSweepOptions& o, int n) {
@@ -129,7 +133,7 @@ ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest&
         if (is_target(at.bounds, states[mine[m]])) return "skipped";
         return row_to_text(verify_problem(at, law, per_state));
       },
-      progress);
+      progress, JobBudget{o.state_seconds, "timeout"});
 
   ProblemSweepReport report{problem.name, law.name, o, states.size(), {}, CheckStatus::Pass};
   std::vector<Check> all;
@@ -139,7 +143,10 @@ ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest&
     row.x0 = states[mine[m]];
     row.skipped = results[m] == "skipped";
     row.optimum_time = row.hermite_simpson_time = nan;
-    if (!row.skipped) {
+    if (results[m] == "timeout") {
+      row.gap_tolerance = nan;
+      row.checks = timed_out_checks(Verifier::General, o.state_seconds);
+    } else if (!row.skipped) {
       const nlohmann::json j = nlohmann::json::parse(results[m]);
       if (!j["optimum_time"].is_null()) row.optimum_time = j["optimum_time"].get<double>();
       row.law_arrival = optional_from(j["law_arrival"]);

@@ -1,10 +1,15 @@
 #include "mintime/process_pool.hpp"
 
 #include <poll.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -48,9 +53,10 @@ bool write_all(int fd, const std::string& data) {
 }
 
 // Takes every complete record off the front of `buffer`.
+// `last` is set to the index of the last record taken.
 void parse_records(std::string& buffer, std::vector<std::string>& results, std::vector<bool>& have,
                    std::string& error, std::size_t& done, std::size_t count,
-                   const ProgressCallback& progress) {
+                   const ProgressCallback& progress, std::size_t& last) {
   for (;;) {
     const std::size_t newline = buffer.find('\n');
     if (newline == std::string::npos) return;
@@ -61,6 +67,7 @@ void parse_records(std::string& buffer, std::vector<std::string>& results, std::
     if (buffer.size() < newline + 1 + size) return;
     std::string payload = buffer.substr(newline + 1, size);
     buffer.erase(0, newline + 1 + size);
+    last = index;
     if (kind == 'E') {
       if (error.empty()) error = payload;
       continue;
@@ -78,10 +85,13 @@ void parse_records(std::string& buffer, std::vector<std::string>& results, std::
 
 std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
                                           const std::function<std::string(std::size_t)>& job,
-                                          const ProgressCallback& progress) {
+                                          const ProgressCallback& progress, const JobBudget& budget) {
+  if (!(budget.seconds >= 0.0) || !std::isfinite(budget.seconds))
+    throw std::invalid_argument("job budget: " + std::to_string(budget.seconds) + " s must be finite and >= 0");
   std::vector<std::string> results(count);
   const unsigned n = thread_count(workers, count);
-  if (n <= 1) {
+  const bool watched = budget.seconds > 0.0;
+  if (n == 0 || (n == 1 && !watched)) {
     for (std::size_t i = 0; i < count; ++i) {
       results[i] = job(i);
       if (progress) progress(i + 1, count);
@@ -90,36 +100,58 @@ std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
   }
   std::cout.flush();  // a child must not inherit unwritten output
   std::fflush(nullptr);
+  using Clock = std::chrono::steady_clock;
   struct Worker {
     pid_t pid;
     int fd;
     std::string buffer;
     bool open;
+    std::size_t next;  // the job it is on: the first of its jobs not reported yet
+    Clock::time_point heard;  // when it started or last reported
   };
   std::vector<Worker> pool;
-  for (unsigned w = 0; w < n; ++w) {
+  // A worker doing jobs first, first + n, …
+  auto start = [&](std::size_t first) -> Worker {
     int fds[2];
     if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
     if (pid == 0) {
       ::close(fds[0]);
-      for (const Worker& other : pool) ::close(other.fd);
-      run_worker(fds[1], count, w, n, job);
+      for (const Worker& other : pool)
+        if (other.open) ::close(other.fd);
+      run_worker(fds[1], count, first, n, job);
     }
     ::close(fds[1]);
-    pool.push_back({pid, fds[0], {}, true});
-  }
+    return {pid, fds[0], {}, true, first, Clock::now()};
+  };
+  for (unsigned w = 0; w < n; ++w) pool.push_back(start(w));
   std::vector<bool> have(count, false);
   std::size_t done = 0;
-  std::string error;
+  std::string error, died;
+  auto reap = [&](const Worker& w) {
+    int status = 0;
+    ::waitpid(w.pid, &status, 0);
+    if (!WIFEXITED(status) && died.empty())
+      died = "a worker process was killed by signal " + std::to_string(WTERMSIG(status));
+  };
+  const auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget.seconds));
   std::vector<pollfd> polled;
   for (;;) {
     polled.clear();
-    for (const Worker& w : pool)
-      if (w.open) polled.push_back({w.fd, POLLIN, 0});
+    Clock::time_point deadline = Clock::time_point::max();
+    for (const Worker& w : pool) {
+      if (!w.open) continue;
+      polled.push_back({w.fd, POLLIN, 0});
+      if (watched) deadline = std::min(deadline, w.heard + limit);
+    }
     if (polled.empty()) break;
-    if (::poll(polled.data(), polled.size(), -1) < 0) {
+    int wait_ms = -1;
+    if (watched) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+      wait_ms = static_cast<int>(std::clamp<long long>(left + 1, 0, 60000));
+    }
+    if (::poll(polled.data(), polled.size(), wait_ms) < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
     }
@@ -127,25 +159,40 @@ std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
       if (!w.open) continue;
       bool ready = false;
       for (const pollfd& p : polled) ready = ready || (p.fd == w.fd && p.revents != 0);
-      if (!ready) continue;  // reading it now would block
-      char chunk[65536];
-      const ssize_t got = ::read(w.fd, chunk, sizeof chunk);
-      if (got < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-      if (got <= 0) {
-        w.open = false;
-        ::close(w.fd);
+      if (ready) {
+        char chunk[65536];
+        const ssize_t got = ::read(w.fd, chunk, sizeof chunk);
+        if (got < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+        if (got <= 0) {
+          w.open = false;
+          ::close(w.fd);
+          reap(w);
+          continue;
+        }
+        w.buffer.append(chunk, static_cast<std::size_t>(got));
+        std::size_t last = w.next;
+        const std::size_t before = done;
+        parse_records(w.buffer, results, have, error, done, count, progress, last);
+        if (done != before) {
+          w.next = last + n;
+          w.heard = Clock::now();
+        }
         continue;
       }
-      w.buffer.append(chunk, static_cast<std::size_t>(got));
-      parse_records(w.buffer, results, have, error, done, count, progress);
+      if (!watched || Clock::now() < w.heard + limit) continue;
+      // Silent past its budget: its job is timed out, and a fresh worker takes the jobs after it.
+      ::kill(w.pid, SIGKILL);
+      ::waitpid(w.pid, nullptr, 0);
+      ::close(w.fd);
+      w.open = false;
+      if (w.next < count && !have[w.next]) {
+        results[w.next] = budget.timed_out;
+        have[w.next] = true;
+        ++done;
+        if (progress) progress(done, count);
+      }
+      if (w.next + n < count) w = start(w.next + n);
     }
-  }
-  std::string died;
-  for (const Worker& w : pool) {
-    int status = 0;
-    ::waitpid(w.pid, &status, 0);
-    if (!WIFEXITED(status) && died.empty())
-      died = "a worker process was killed by signal " + std::to_string(WTERMSIG(status));
   }
   if (!error.empty()) throw std::runtime_error(error);
   if (!died.empty()) throw std::runtime_error(died);

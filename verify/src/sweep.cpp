@@ -18,8 +18,13 @@
 #include "mintime/joint_laws.hpp"
 #include "mintime/process_pool.hpp"
 #include "mintime/version.hpp"
+#include "sweep_budget.hpp"
 
 namespace mintime {
+
+using detail::timed_out_checks;
+using detail::validate_state_seconds;
+
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -109,6 +114,7 @@ void validate(const SweepOptions& o) {
   if (o.shard.count < 1 || o.shard.index < 1 || o.shard.index > o.shard.count)
     throw InvalidInput("shard", std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count),
                        "must be K/N with 1 <= K <= N");
+  validate_state_seconds(o.state_seconds);
   validate(o.verification);  // the arm's fields too: they are defaults, and valid
 }
 
@@ -140,7 +146,7 @@ SweepReport run_sweep(const SweepOptions& o, const ProgressCallback& progress) {
         if (x0.isZero(0.0)) return "skipped";
         return checks_to_text(verify_state(x0, o.verification));
       },
-      progress);
+      progress, JobBudget{o.state_seconds, checks_to_text(timed_out_checks(Verifier::PaperCase, o.state_seconds))});
 
   SweepReport report{o, {}, CheckStatus::Pass};
   std::vector<Check> all;

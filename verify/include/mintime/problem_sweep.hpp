@@ -23,6 +23,9 @@ struct ProblemSweepOptions {
   int samples = 0;   ///< > 0: this many seeded states uniform over the box instead of a grid
   Shard shard;
   unsigned workers = 0;  ///< processes; 0: one per core
+  /// The watchdog's budget per state (process_pool.hpp, JobBudget): a state without a result
+  /// after this long is unverified, and the sweep goes on; 0: no watchdog.
+  double state_seconds = 300.0;
 };
 
 /// Throws InvalidInput naming the first bad field for a problem with n states.

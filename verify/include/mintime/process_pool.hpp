@@ -12,12 +12,21 @@
 
 namespace mintime {
 
+/// A watchdog on the workers: one that reports nothing for `seconds` (stopped, hung, swapped out)
+/// is killed, the job it was on gets `timed_out` as its result, and a fresh worker goes on with
+/// the jobs after it, so that one stuck job costs its own result only, never the run.
+struct JobBudget {
+  double seconds = 0.0;  ///< per job; 0: no watchdog
+  std::string timed_out = "timeout";
+};
+
 /// Runs job(i) for i in [0, count) in thread_count(workers, count) processes, worker w taking
 /// i ≡ w (mod workers), and returns the strings by index, so the result does not depend on the
-/// number of workers. With one worker the jobs run in this process. An exception in a job is
-/// rethrown here as std::runtime_error with its message; a worker that dies is reported too.
+/// number of workers. With one worker and no budget the jobs run in this process (with a budget,
+/// in one worker process, which the watchdog can stop). An exception in a job is rethrown here as
+/// std::runtime_error with its message; a worker that dies is reported too.
 std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
                                           const std::function<std::string(std::size_t)>& job,
-                                          const ProgressCallback& progress = {});
+                                          const ProgressCallback& progress = {}, const JobBudget& budget = {});
 
 }  // namespace mintime

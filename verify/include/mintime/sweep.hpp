@@ -39,6 +39,9 @@ struct SweepOptions {
   SweepGrid grid;
   Shard shard;
   unsigned workers = 0;  ///< processes; 0: one per core
+  /// The watchdog's budget per state (process_pool.hpp, JobBudget): a state without a result
+  /// after this long is unverified, and the sweep goes on; 0: no watchdog.
+  double state_seconds = 300.0;
 };
 
 /// Throws InvalidInput naming the first bad field.
