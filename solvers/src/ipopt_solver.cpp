@@ -10,6 +10,7 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstring>
 #include <fstream>
@@ -27,9 +28,20 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   /// objective_weight 0 turns the solve into a feasibility problem (any point meeting the
   /// constraints); 1 is the problem itself.
   TranscriptionNlp(const Transcription& t, std::vector<double> start, double objective_weight = 1.0,
-                   bool fix_final_time = false, const PrimalDualPoint* dual_start = nullptr)
+                   bool fix_final_time = false, const PrimalDualPoint* dual_start = nullptr,
+                   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max())
       : t_(t), start_(std::move(start)), weight_(objective_weight), fix_final_time_(fix_final_time),
-        dual_start_(dual_start) {}
+        dual_start_(dual_start), deadline_(deadline) {}
+
+  // The wall-clock budget: asking Ipopt to stop is the only way in at every iteration.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
+                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (std::chrono::steady_clock::now() < deadline_) return true;
+    out_of_time_ = true;
+    return false;
+  }
+  /// True when the solve was stopped by the wall-clock budget.
+  bool out_of_time() const { return out_of_time_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = t_.variable_count();
@@ -146,6 +158,8 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   bool fix_final_time_;
   std::vector<Index> diagonal_;  // positions of the Hessian's diagonal entries
   const PrimalDualPoint* dual_start_;
+  std::chrono::steady_clock::time_point deadline_;
+  bool out_of_time_ = false;
   std::vector<double> solution_;
   std::vector<double> lower_multipliers_, upper_multipliers_;
   std::vector<double> multipliers_;
@@ -316,6 +330,8 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
     throw std::invalid_argument("max_factor_growth: " + std::to_string(o.max_factor_growth) + " is negative or NaN");
   if (!(o.bound_relax_factor >= 0.0 && o.bound_relax_factor < 1.0))
     throw std::invalid_argument("bound_relax_factor: " + std::to_string(o.bound_relax_factor) + " is not in [0, 1)");
+  if (!(o.max_wall_seconds >= 0.0) || !std::isfinite(o.max_wall_seconds))
+    throw std::invalid_argument("max_wall_seconds: " + std::to_string(o.max_wall_seconds) + " is negative or not finite");
   if (o.amalgamation < 1)
     throw std::invalid_argument("amalgamation: " + std::to_string(o.amalgamation) + " is below 1");
   if (!o.options_file.empty() && !std::ifstream(o.options_file))
@@ -344,10 +360,24 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
   };
   const auto tf = static_cast<std::size_t>(t.final_time_index());
   const double tf_max = t.problem().bounds.final_time_max;
+  const auto deadline = o.max_wall_seconds > 0.0
+                            ? begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                          std::chrono::duration<double>(o.max_wall_seconds))
+                            : std::chrono::steady_clock::time_point::max();
+  // Ipopt's status, or the budget's when it was the budget that stopped the solve.
+  const auto stopped = [&](const TranscriptionNlp& nlp, Ipopt::ApplicationReturnStatus s) {
+    if (nlp.out_of_time()) {
+      result.solver_status = "Maximum_WallTime_Exceeded";
+      result.status = SolveStatus::IterationLimit;
+    } else {
+      result.solver_status = detail::ipopt_status_name(s);
+      result.status = classify(s);
+    }
+  };
   if (o.start == StartStrategy::FeasibleFirst) {
     // Phase 1: a feasible trajectory at fixed tf, growing tf until one exists.
     for (int step = 0;; ++step) {
-      Ipopt::SmartPtr<TranscriptionNlp> phase1 = new TranscriptionNlp(t, guess, 0.0, true);
+      Ipopt::SmartPtr<TranscriptionNlp> phase1 = new TranscriptionNlp(t, guess, 0.0, true, nullptr, deadline);
       const Ipopt::ApplicationReturnStatus s1 = app->OptimizeTNLP(Ipopt::GetRawPtr(phase1));
       result.feasibility_iterations += iteration_count(*app);
       if (s1 == Ipopt::Solve_Succeeded) {
@@ -358,8 +388,7 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
       const bool grow = s1 == Ipopt::Infeasible_Problem_Detected && step < o.final_time_growth_steps &&
                         guess[tf] < tf_max;
       if (!grow) {
-        result.solver_status = detail::ipopt_status_name(s1);
-        result.status = classify(s1);
+        stopped(*phase1, s1);
         if (result.status == SolveStatus::Converged) result.status = SolveStatus::Failed;
         result.iterations = result.feasibility_iterations;
         result.solve_seconds = seconds();
@@ -368,11 +397,10 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
       guess[tf] = std::min(tf_max, guess[tf] * o.final_time_growth);
     }
   }
-  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(t, std::move(guess), 1.0, false, dual_start);
+  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(t, std::move(guess), 1.0, false, dual_start, deadline);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   result.solve_seconds = seconds();
-  result.solver_status = detail::ipopt_status_name(status);
-  result.status = classify(status);
+  stopped(*nlp, status);
   result.iterations = result.feasibility_iterations + iteration_count(*app);
   if (!nlp->solution().empty()) {
     fill_trajectory(t, nlp->solution(), nlp->multipliers(), result);
@@ -443,6 +471,8 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
     bool fell_back = false;
     std::string direct_status;
     for (std::size_t k = 0;; ++k) {
+      // The attempts share the solve's wall-clock budget.
+      if (o.max_wall_seconds > 0.0) attempts[k].max_wall_seconds = std::max(1e-3, o.max_wall_seconds - spent_seconds);
       SolveResult r = solve_with_ipopt(t, attempts[k], guess);
       r.iterations += spent_iterations;
       r.solve_seconds += spent_seconds;
@@ -450,7 +480,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       r.reused_analyses += spent_reused;
       r.direct_attempt_status = direct_status;
       r.linear_solver_fallback = r.linear_solver_fallback || fell_back;
-      if (r.converged() || k + 1 == attempts.size()) return r;
+      if (r.converged() || k + 1 == attempts.size() || r.solver_status == "Maximum_WallTime_Exceeded") return r;
       if (r.linear_solver_fallback && !fell_back) {  // the later attempts go straight to MUMPS
         fell_back = true;
         for (IpoptOptions& a : attempts) a.linear_solver = LinearSolver::Mumps;

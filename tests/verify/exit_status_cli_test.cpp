@@ -61,6 +61,16 @@ TEST(ExitStatusCli, NumericalFailuresExitThree) {
   }
 }
 
+// A solve that would take seconds (Hermite-Simpson, N = 800, the torque-limited arm: about 0.3 s
+// when it converges) stopped by its wall-clock budget of 20 ms: unconverged, exit 3, the reason
+// named, well within a budget a hang would never meet.
+TEST(ExitStatusCli, ASolvePastItsWallClockBudgetEndsUnverified) {
+  const Outcome r = mintime("solve --problem arm-torque --method hermite-simpson --intervals 800 --max-seconds 0.02");
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("Maximum_WallTime_Exceeded: past --max-seconds"), std::string::npos) << r.err;
+  expect_bad_input("solve", {{"--max-seconds -1", "--max-seconds"}, {"--max-seconds nan", "--max-seconds"}});
+}
+
 TEST(ExitStatusCli, MergeRefusesACorruptIndexNamingFileAndLine) {
   const std::string d = scratch_dir().string();
   ASSERT_EQ(mintime("verify --sweep --x1-points 2 --x2-points 2 --no-plot --shard 1/2 --output '" + d + "/c1'").status, 0);

@@ -1,5 +1,7 @@
 // The `mintime` command line: subcommands, parsing, and the mapping from errors to exit statuses.
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -23,9 +25,19 @@ int main(int argc, char** argv) {
   // An empty value is never meaningful, and CLI11 would read '' as 0 for a number.
   const CLI::Validator non_empty(
       [](std::string& value) { return value.empty() ? std::string("must not be empty") : std::string(); }, "");
+  // NaN and infinities are no value for a number option (a range check lets NaN through).
+  const CLI::Validator finite(
+      [](std::string& value) {
+        char* end = nullptr;
+        const double v = std::strtod(value.c_str(), &end);
+        return end != value.c_str() && *end == '\0' && !std::isfinite(v) ? std::string("must be finite") : std::string();
+      },
+      "");
   for (CLI::App* command : app.get_subcommands({}))
-    for (CLI::Option* option : command->get_options())
+    for (CLI::Option* option : command->get_options()) {
       if (option->get_type_size_max() > 0) option->check(non_empty);
+      if (option->get_type_name().rfind("FLOAT", 0) == 0) option->check(finite);
+    }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -167,8 +167,10 @@ int run_solve(SolveArguments a) {
     std::cout << format_table(report);
   }
   if (!converged) {
-    std::cerr << "mintime: error: the solver did not converge (" << report.run.result().solver_status
-              << "); the result is unverified" << (a.csv.empty() ? "" : " and no CSV was written") << "\n";
+    const std::string& status = report.run.result().solver_status;
+    std::cerr << "mintime: error: the solver did not converge (" << status
+              << (status == "Maximum_WallTime_Exceeded" ? ": past --max-seconds" : "") << "); the result is unverified"
+              << (a.csv.empty() ? "" : " and no CSV was written") << "\n";
     return exit_solver_failed;
   }
   if (report.refinement && report.refinement->status != RefinementStatus::Refined) {
@@ -239,6 +241,10 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--tf-max", a.tf_max, "upper bound on the final time, s")->capture_default_str();
   cmd->add_option("--tolerance", a.ipopt.tolerance, "Ipopt tol")->capture_default_str();
   cmd->add_option("--max-iterations", a.ipopt.max_iterations, "Ipopt max_iter")->capture_default_str();
+  cmd->add_option("--max-seconds", a.ipopt.max_wall_seconds,
+                  "wall-clock budget of each final-time guess's solve, s (0: none); past it the solve is unconverged")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
   cmd->add_option("--ipopt-print-level", a.ipopt.print_level, "Ipopt print_level")
       ->check(CLI::Range(0, 12))
       ->capture_default_str();

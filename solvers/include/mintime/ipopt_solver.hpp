@@ -50,6 +50,10 @@ struct IpoptOptions {
   double constraint_tolerance = 1e-10;  ///< constr_viol_tol
   int max_iterations = 3000;          ///< max_iter
   double max_cpu_seconds = 600.0;     ///< max_cpu_time
+  /// Wall-clock budget of one attempt, checked at every iteration (Ipopt 3.11 has none of its
+  /// own; its CPU limit does not see a process that waits): past it the solve ends as
+  /// SolveStatus::IterationLimit, "Maximum_WallTime_Exceeded". 0: none.
+  double max_wall_seconds = 600.0;
   int print_level = 0;                ///< print_level (0 silent … 12)
   LinearSolver linear_solver = LinearSolver::Multifrontal;
   MumpsOrdering mumps_ordering = MumpsOrdering::Amd;  ///< with LinearSolver::Mumps
