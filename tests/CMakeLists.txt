@@ -47,7 +47,8 @@ add_executable(mintime_verify_tests
   verify/verify_problem_cli_test.cpp
   verify/problem_sweep_test.cpp
   verify/check_catalog_test.cpp
-  verify/exit_status_cli_test.cpp)
+  verify/exit_status_cli_test.cpp
+  verify/bad_input_fuzz_test.cpp)
 target_link_libraries(mintime_verify_tests PRIVATE mintime::verify GTest::gtest_main mintime_warnings)
 target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>"
                            MINTIME_TEST_LAWS="${PROJECT_BINARY_DIR}/test-laws"

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
 #include "mintime/error.hpp"
@@ -38,6 +39,16 @@ int main(int argc, char** argv) {
       if (option->get_type_size_max() > 0) option->check(non_empty);
       if (option->get_type_name().rfind("FLOAT", 0) == 0) option->check(finite);
     }
+  // `--name=` with nothing after it would make CLI11 take the next argument as the value (a
+  // `--csv= --intervals=1.5` wrote a file named "--intervals=1.5"): refused by the option's name.
+  for (int k = 1; k < argc; ++k) {
+    const std::string argument = argv[k];
+    if (argument.size() > 3 && argument.rfind("--", 0) == 0 && argument.back() == '=' &&
+        argument.find('=') == argument.size() - 1) {
+      std::cerr << argument.substr(0, argument.size() - 1) << ": must not be empty\nRun with --help for more information.\n";
+      return exit_bad_input;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
