@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
+#include <vector>
 
 #include "cli_runner.hpp"
 
@@ -32,6 +33,30 @@ TEST(SolveCli, DoubleIntegratorJsonHasTheIssueFields) {
   EXPECT_NEAR(j["final_time"].get<double>(), t2_closed, 2 * t2_closed / 1e4);
   ASSERT_EQ(j["switch_times"]["u"].size(), 1u);
   EXPECT_NEAR(j["switch_times"]["u"][0].get<double>(), t2_closed / 2, t2_closed / 100);
+}
+
+// A collocation optimum is local: on the torque-limited arm from the issue's state, Hermite-Simpson
+// from tf = 2 ends 10 % above the best of the four default starts, which solve now runs and
+// reports by default where there is no closed form.
+TEST(SolveCli, ProblemsWithoutAClosedFormStartFromSeveralGuessesByDefault) {
+  const std::string state =
+      "solve --problem arm-torque --method hermite-simpson --theta1-start=2.006094 --theta2-start=2.286982 "
+      "--theta1-target=-1.392222 --theta2-target=-0.532208 --json";
+  const Outcome best = mintime(state);
+  ASSERT_EQ(best.status, 0) << best.err;
+  const auto j = nlohmann::json::parse(best.out);
+  ASSERT_EQ(j["attempts"].size(), 4u);
+  std::vector<double> guesses;
+  double least = 1e300;
+  for (const auto& a : j["attempts"]) {
+    guesses.push_back(a["final_time_guess"].get<double>());
+    if (a["status"] == "converged") least = std::min(least, a["final_time"].get<double>());
+  }
+  EXPECT_EQ(guesses, (std::vector<double>{1.0, 0.5, 0.25, 2.0}));
+  EXPECT_EQ(j["final_time"].get<double>(), least);
+  const Outcome one = mintime(state + " --tf-guess 2");
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_GT(nlohmann::json::parse(one.out)["final_time"].get<double>(), 1.05 * least);  // a local optimum
 }
 
 TEST(SolveCli, HermiteSimpsonAtFiftyIntervalsIsWithin1e5) {

@@ -236,8 +236,9 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--target-y", a.target_y, "dubins-car: the point to reach, y")->capture_default_str();
   cmd->add_option("--turning-rate-max", a.turning_rate_max, "dubins-car: |omega| bound, rad/s")->capture_default_str();
   cmd->add_option("--tf-guess", *guesses,
-                  "final-time guesses, comma-separated: one solve each, the best converged kept")
-      ->capture_default_str();
+                  "final-time guesses, comma-separated: one solve each, the best converged kept (default 1 for "
+                  "the double integrator, whose optimum is unique; 1,0.5,0.25,2 for the others, whose collocation "
+                  "optima are local)");
   cmd->add_option("--tf-max", a.tf_max, "upper bound on the final time, s")->capture_default_str();
   cmd->add_option("--tolerance", a.ipopt.tolerance, "Ipopt tol")->capture_default_str();
   cmd->add_option("--max-iterations", a.ipopt.max_iterations, "Ipopt max_iter")->capture_default_str();
@@ -285,7 +286,11 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   cmd->callback([&run, arguments, guesses, cmd] {
     run = [arguments, guesses, cmd] {
       refuse_other_problems_options(*arguments, *cmd);
-      arguments->tf_guesses = parse_guesses(*guesses);
+      // A collocation optimum is local: where there is no closed form, several starts by default
+      // (from one start the torque-limited arm's Hermite-Simpson solve can end 35 % above the best).
+      arguments->tf_guesses = cmd->count("--tf-guess") == 0 && arguments->problem != "double-integrator"
+                                  ? std::vector<double>{1.0, 0.5, 0.25, 2.0}
+                                  : parse_guesses(*guesses);
       return run_solve(*arguments);
     };
   });
