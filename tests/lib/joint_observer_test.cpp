@@ -7,6 +7,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "mintime/error.hpp"
 #include "mintime/random.hpp"
@@ -100,6 +102,16 @@ TEST(JointObserver, BadDesignInputsNameTheField) {
     FAIL();
   } catch (const InvalidInput& e) {
     EXPECT_EQ(e.field(), "measurement_variance");
+  }
+}
+
+TEST(JointObserver, ARecursionThatCannotConvergeSaysForWhichInputs) {
+  // q = 1e-20 against r = 3e-4: the steady state is below what double precision resolves.
+  try {
+    kalman_design(1e-3, 3e-4, 1e-20);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("acceleration_intensity = 1e-20"), std::string::npos) << e.what();
   }
 }
 

@@ -44,6 +44,8 @@ TEST(ExitStatusCli, NonsenseIsRefusedByTheOptionsName) {
                               {"--g 1e308", "--g"},
                               {"--theta1-start 1e308", "--theta1-start"},
                               {"--meshes 50,100,", "--meshes"}});
+  expect_bad_input("reproduce", {{"--noise --acceleration-intensity 1e308", "--acceleration-intensity"},
+                                 {"--noise --acceleration-intensity 1e-20", "--acceleration-intensity"}});
   expect_bad_input("solve", {{"--problem double-integrator --tau1-max nan", "--tau1-max"},
                              {"--problem double-integrator --m1 -1", "--m1"},
                              {"--problem arm-torque --v-max 2", "--v-max"},
@@ -54,8 +56,9 @@ TEST(ExitStatusCli, NonsenseIsRefusedByTheOptionsName) {
 }
 
 TEST(ExitStatusCli, NumericalFailuresExitThree) {
-  // (reproduce --m1 1e308, a law returning NaN, exited 4 here; it is now refused as bad input.)
-  for (const char* arguments : {"reproduce --noise --acceleration-intensity 1e308", "solve --max-iterations 1"}) {
+  // (reproduce --m1 1e308, a law returning NaN, and --noise --acceleration-intensity 1e308, a
+  // Riccati recursion that could not converge, exited 4 here; both are now refused as bad input.)
+  for (const char* arguments : {"solve --max-iterations 1"}) {
     const Outcome r = mintime(arguments);
     EXPECT_EQ(r.status, 3) << arguments << "\n" << r.err;
   }

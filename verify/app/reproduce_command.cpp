@@ -90,7 +90,8 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
     require_positive("--noise-bound", e.noise.half_width);
     require_positive("--noise-sigma", e.noise.standard_deviation);
     e.observer.kind = a.observer == "luenberger" ? ObserverKind::Luenberger : ObserverKind::Kalman;
-    require_positive("--acceleration-intensity", e.observer.acceleration_intensity);
+    // Beyond these the Kalman design's Riccati recursion loses its precision (1e-20 did not converge).
+    require_scale("--acceleration-intensity", e.observer.acceleration_intensity, 1e-12, 1e12, "rad^2/s^3");
     require_positive("--observer-bandwidth", e.observer.bandwidth);
     if (e.observer.kind == ObserverKind::Kalman && e.noise.distribution == NoiseDistribution::None)
       throw InvalidInput("--noise-distribution", "none",
