@@ -90,7 +90,9 @@ TEST(ProblemSweep, AStateWhoseWorkerStopsIsUnverifiedAndTheOthersPass) {
   });
   ProblemSweepOptions o = grid(2);
   o.workers = 2;
-  o.state_seconds = 1.0;
+  // Far above a state's time (about 0.3 s here, 10 times that under the sanitizers, where 1 s
+  // timed every state out): the stopped state costs the test this long.
+  o.state_seconds = 15.0;
   const ProblemSweepReport r = run_problem_sweep(double_integrator(), stopping, o);
   EXPECT_EQ(r.verdict, CheckStatus::Unverified);
   ASSERT_EQ(r.rows.size(), 4u);
@@ -101,7 +103,7 @@ TEST(ProblemSweep, AStateWhoseWorkerStopsIsUnverifiedAndTheOthersPass) {
     }
     EXPECT_EQ(row.verdict, CheckStatus::Unverified);
     ASSERT_EQ(row.checks.size(), sweep_check_names(Verifier::General).size());
-    EXPECT_NE(row.checks[0].detail.find("no result within 1 s"), std::string::npos) << row.checks[0].detail;
+    EXPECT_NE(row.checks[0].detail.find("no result within 15 s"), std::string::npos) << row.checks[0].detail;
   }
   EXPECT_NE(problem_sweep_csv(r).find("unverified"), std::string::npos);
 }
