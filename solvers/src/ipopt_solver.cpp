@@ -367,7 +367,7 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
   // Ipopt's status, or the budget's when it was the budget that stopped the solve.
   const auto stopped = [&](const TranscriptionNlp& nlp, Ipopt::ApplicationReturnStatus s) {
     if (nlp.out_of_time()) {
-      result.solver_status = "Maximum_WallTime_Exceeded";
+      result.solver_status = wall_time_exceeded_status;
       result.status = SolveStatus::IterationLimit;
     } else {
       result.solver_status = detail::ipopt_status_name(s);
@@ -480,7 +480,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       r.reused_analyses += spent_reused;
       r.direct_attempt_status = direct_status;
       r.linear_solver_fallback = r.linear_solver_fallback || fell_back;
-      if (r.converged() || k + 1 == attempts.size() || r.solver_status == "Maximum_WallTime_Exceeded") return r;
+      if (r.converged() || k + 1 == attempts.size() || r.solver_status == wall_time_exceeded_status) return r;
       if (r.linear_solver_fallback && !fell_back) {  // the later attempts go straight to MUMPS
         fell_back = true;
         for (IpoptOptions& a : attempts) a.linear_solver = LinearSolver::Mumps;

@@ -35,9 +35,9 @@ TEST(SolveCli, DoubleIntegratorJsonHasTheIssueFields) {
   EXPECT_NEAR(j["switch_times"]["u"][0].get<double>(), t2_closed / 2, t2_closed / 100);
 }
 
-// A collocation optimum is local: on the torque-limited arm from the issue's state, Hermite-Simpson
-// from tf = 2 ends 10 % above the best of the four default starts, which solve now runs and
-// reports by default where there is no closed form.
+// A collocation optimum is local: from this state of the torque-limited arm, Hermite-Simpson
+// from tf = 2 ends 10 % above the best of the four default starts, which solve runs and reports
+// by default where there is no closed form.
 TEST(SolveCli, ProblemsWithoutAClosedFormStartFromSeveralGuessesByDefault) {
   const std::string state =
       "solve --problem arm-torque --method hermite-simpson --theta1-start=2.006094 --theta2-start=2.286982 "

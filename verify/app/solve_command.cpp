@@ -169,7 +169,7 @@ int run_solve(SolveArguments a) {
   if (!converged) {
     const std::string& status = report.run.result().solver_status;
     std::cerr << "mintime: error: the solver did not converge (" << status
-              << (status == "Maximum_WallTime_Exceeded" ? ": past --max-seconds" : "") << "); the result is unverified"
+              << (status == wall_time_exceeded_status ? ": past --max-seconds" : "") << "); the result is unverified"
               << (a.csv.empty() ? "" : " and no CSV was written") << "\n";
     return exit_solver_failed;
   }
@@ -287,7 +287,7 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
     run = [arguments, guesses, cmd] {
       refuse_other_problems_options(*arguments, *cmd);
       // A collocation optimum is local: where there is no closed form, several starts by default
-      // (from one start the torque-limited arm's Hermite-Simpson solve can end 35 % above the best).
+      // (docs/solvers.md, "Command line").
       arguments->tf_guesses = cmd->count("--tf-guess") == 0 && arguments->problem != "double-integrator"
                                   ? std::vector<double>{1.0, 0.5, 0.25, 2.0}
                                   : parse_guesses(*guesses);

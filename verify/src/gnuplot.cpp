@@ -5,9 +5,7 @@
 #include <unistd.h>
 
 #include <cstring>
-#include <stdexcept>
 #include <system_error>
-#include <vector>
 
 #include "mintime/atomic_file.hpp"
 #include "mintime/error.hpp"

@@ -107,10 +107,4 @@ void OutputTransaction::commit() {
   staged_.clear();
 }
 
-std::vector<std::filesystem::path> OutputTransaction::targets() const {
-  std::vector<std::filesystem::path> t;
-  for (const Staged& s : staged_) t.push_back(s.target);
-  return t;
-}
-
 }  // namespace mintime

@@ -10,6 +10,7 @@
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
+#include "mintime/optimum_search.hpp"
 #include "mintime/switch_aligned_mesh.hpp"
 #include "mintime/switching_time_refinement.hpp"
 
@@ -265,16 +266,9 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
     tf.push_back(r.final_time);
   }
   if (!tf.empty()) {
-    const std::size_t k = tf.size() - 1;
-    double extrapolated = tf[k], order = nan;
-    if (k >= 2) {
-      const double d1 = tf[k - 2] - tf[k - 1], d2 = tf[k - 1] - tf[k];
-      if (std::abs(d2) > 1e-12 && d1 / d2 > 1.0) {
-        order = std::log2(d1 / d2);
-        extrapolated = tf[k] + (tf[k] - tf[k - 1]) / (std::pow(2.0, order) - 1.0);
-      }
-    }
-    const double finest_error = std::abs(tf[k] - closed_time);
+    const RichardsonEstimate richardson = richardson_extrapolation(tf);
+    const double extrapolated = richardson.final_time, order = richardson.order;
+    const double finest_error = std::abs(tf.back() - closed_time);
     const double tolerance = std::max(1e-7, 0.1 * finest_error);
     checks.push_back(judged_check(Verifier::PaperCase, "time.collocation_trapezoidal",
                                   std::abs(extrapolated - closed_time) <= tolerance, extrapolated - closed_time,

@@ -6,9 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
-
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>

@@ -238,7 +238,7 @@ std::vector<double> numbers_after(const std::string& line, const std::string& ke
 // What a row must be: as many fields as the header, numbers where numbers belong, statuses,
 // a verdict and failed checks that agree with the statuses, and, where the sweep is a grid, the
 // coordinates (and for the paper's sweep the closed-form time) of its index. What the first line
-// of input 1 says the sweep is.
+// of input 1 says the sweep is, and how many states it has.
 class RowSchema {
  public:
   RowSchema(const std::string& first_line, const std::string& header, const std::string& where)
@@ -256,10 +256,17 @@ class RowSchema {
       lower_ = Eigen::Vector2d(x1[0], x2[0]);
       upper_ = Eigen::Vector2d(x1[1], x2[1]);
       const std::size_t p1 = first_line.find("] x "), p2 = first_line.find("] x ", p1 + 1);
+      if (p1 == std::string::npos || p2 == std::string::npos)
+        throw InvalidInput("inputs", where, "has no grid in its first line");
       points_ = {whole_number(first_line.substr(p1 + 4, first_line.find(';', p1) - p1 - 4), where),
                  whole_number(first_line.substr(p2 + 4, first_line.find(';', p2) - p2 - 4), where)};
+      states_ = points_[0] * points_[1];
       paper_ = true;
-    } else if (first_line.find("; grid ") != std::string::npos) {  // a --problem grid
+      return;
+    }
+    // A --problem sweep: "; states N", and a grid or a seeded sample.
+    states_ = whole_number(first_line.substr(first_line.find("; states ") + 9), where);
+    if (first_line.find("; grid ") != std::string::npos) {  // a --problem grid
       const std::vector<double> lo = numbers_after(first_line, "; box ", '(', ')', where);
       const std::size_t to = first_line.find(" to ", first_line.find("; box "));
       const std::vector<double> hi = numbers_after(first_line.substr(to), " to ", '(', ')', where);
@@ -271,15 +278,18 @@ class RowSchema {
     }  // a seeded sample: its coordinates are not recomputed
   }
 
+  /// The number of states of the whole sweep.
+  [[nodiscard]] std::size_t states() const { return states_; }
+
   /// Throws InvalidInput naming `where` for the first thing wrong with `line`.
-  void check(const std::string& line, std::size_t index, std::size_t expected, const std::string& where) const {
+  void check(const std::string& line, std::size_t index, const std::string& where) const {
     const std::vector<std::string> f = split(line, ',');
     if (f.size() != header_.size())
       throw InvalidInput("inputs", where,
                          "has " + std::to_string(f.size()) + " fields where the header has " + std::to_string(header_.size()));
-    if (index >= expected)
+    if (index >= states_)
       throw InvalidInput("inputs", where, "has index " + std::to_string(index) + ", beyond the sweep's " +
-                                              std::to_string(expected) + " states");
+                                              std::to_string(states_) + " states");
     std::set<std::string> failed_columns;
     bool unverified = false;
     for (std::size_t c = 0; c < f.size(); ++c) {
@@ -341,6 +351,7 @@ class RowSchema {
   std::vector<std::string> header_;
   std::map<std::string, std::size_t> column_;
   bool paper_ = false;
+  std::size_t states_ = 0;
   ControlBounds bounds_;
   Eigen::VectorXd lower_, upper_;
   std::vector<std::size_t> points_;
@@ -352,7 +363,7 @@ std::string merge_sweep_csv(const std::vector<std::string>& shards) {
   if (shards.empty()) throw InvalidInput("inputs", "none", "needs at least one sweep CSV");
   std::string first_line, header;
   std::map<std::size_t, std::string> rows;
-  std::size_t expected = 0;
+  std::optional<RowSchema> schema;  // what input 1's first line says the sweep is
   for (std::size_t s = 0; s < shards.size(); ++s) {
     const std::vector<std::string> lines = lines_of(shards[s]);
     const std::string which = "input " + std::to_string(s + 1);
@@ -361,30 +372,19 @@ std::string merge_sweep_csv(const std::vector<std::string>& shards) {
     if (s == 0) {
       first_line = lines[0];
       header = lines[1];
-      // The number of states the whole sweep has: "; states N" (a --problem sweep), or the
-      // paper's grid "x1 [a, b] x N; x2 [c, d] x M".
-      const std::size_t states = first_line.find("; states ");
-      const std::size_t p1 = first_line.find("] x "), p2 = first_line.find("] x ", p1 + 1);
-      if (states != std::string::npos) {
-        expected = whole_number(first_line.substr(states + 9), which + " line 1");
-      } else if (p1 != std::string::npos && p2 != std::string::npos) {
-        expected = whole_number(first_line.substr(p1 + 4, first_line.find(';', p1) - p1 - 4), which + " line 1") *
-                   whole_number(first_line.substr(p2 + 4, first_line.find(';', p2) - p2 - 4), which + " line 1");
-      } else {
-        throw InvalidInput("inputs", which, "has no grid in its first line");
-      }
+      schema.emplace(first_line, header, which + " line 1");
     } else if (lines[0] != first_line || lines[1] != header) {
       throw InvalidInput("inputs", which, "is of another sweep (its parameters differ from input 1's)");
     }
-    const RowSchema schema(first_line, header, "input 1 line 1");
     for (std::size_t k = 2; k < lines.size(); ++k) {
       const std::string where = which + " line " + std::to_string(k + 1);
       const std::size_t index = whole_number(lines[k].substr(0, lines[k].find(',')), where);
-      schema.check(lines[k], index, expected, where);
+      schema->check(lines[k], index, where);
       if (!rows.emplace(index, lines[k]).second)
         throw InvalidInput("inputs", which, "repeats state " + std::to_string(index));
     }
   }
+  const std::size_t expected = schema->states();
   for (std::size_t k = 0; k < expected; ++k)
     if (rows.count(k) == 0)
       throw InvalidInput("inputs", "state " + std::to_string(k),

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mintime/solve_result.hpp"
@@ -53,7 +54,7 @@ struct IpoptOptions {
   /// Wall-clock budget of one attempt, checked at every iteration (Ipopt 3.11 has none of its
   /// own; its CPU limit does not see a process that waits): past it the solve ends as
   /// SolveStatus::IterationLimit, "Maximum_WallTime_Exceeded". 0: none.
-  double max_wall_seconds = 600.0;
+  double max_wall_seconds = 600.0;  ///< see wall_time_exceeded_status
   int print_level = 0;                ///< print_level (0 silent … 12)
   LinearSolver linear_solver = LinearSolver::Multifrontal;
   MumpsOrdering mumps_ordering = MumpsOrdering::Amd;  ///< with LinearSolver::Mumps
@@ -106,6 +107,10 @@ struct IpoptOptions {
   std::string options_file;
   int file_print_level = 5;           ///< file_print_level
 };
+
+/// SolveResult::solver_status of a solve stopped by IpoptOptions::max_wall_seconds (the name Ipopt
+/// 3.14 gives its own wall-clock limit).
+inline constexpr std::string_view wall_time_exceeded_status = "Maximum_WallTime_Exceeded";
 
 /// Solves from `guess` (the transcription's default guess when empty).
 SolveResult solve_with_ipopt(const Transcription& transcription, const IpoptOptions& options = {},

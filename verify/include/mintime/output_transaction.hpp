@@ -33,9 +33,6 @@ class OutputTransaction {
   /// (those before it are in place, the rest are removed).
   void commit();
 
-  /// The targets, in staging order.
-  [[nodiscard]] std::vector<std::filesystem::path> targets() const;
-
  private:
   struct Staged {
     std::filesystem::path temporary;
