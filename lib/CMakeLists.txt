@@ -2,7 +2,6 @@
 mintime_add_library(mintime_core core
   src/error.cpp
   src/arm_parameters.cpp
-  src/coriolis_model.cpp
   src/double_integrator.cpp
   src/energy_check.cpp
   src/arm_simulation.cpp

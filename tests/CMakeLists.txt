@@ -15,6 +15,7 @@ gtest_discover_tests(mintime_lib_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(mintime_solvers_tests
   solvers/transcription_test.cpp
+  solvers/enum_names_test.cpp
   solvers/double_integrator_solve_test.cpp
   solvers/warm_start_test.cpp
   solvers/arm_problems_test.cpp

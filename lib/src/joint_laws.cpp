@@ -71,14 +71,16 @@ JointLaw make_ptos_law(const ControlBounds& bounds, const PtosParameters& p) {
   };
 }
 
-std::vector<std::string> law_names() { return {"switching-curve", "sign-at-sample", "ptos"}; }
-
-std::optional<JointLaw> make_law(std::string_view name, const ControlBounds& bounds,
-                                 double sample_period, const PtosParameters& ptos) {
-  if (name == "ptos") return make_ptos_law(bounds, ptos);
-  if (name == "switching-curve") return make_sampled_switching_curve_law(bounds, sample_period);
-  if (name == "sign-at-sample") return make_sign_at_sample_law(bounds);
-  return std::nullopt;
+JointLaw make_law(JointLawKind kind, const ControlBounds& bounds, double sample_period, const PtosParameters& ptos) {
+  switch (kind) {
+    case JointLawKind::SwitchingCurve:
+      return make_sampled_switching_curve_law(bounds, sample_period);
+    case JointLawKind::SignAtSample:
+      return make_sign_at_sample_law(bounds);
+    case JointLawKind::Ptos:
+      return make_ptos_law(bounds, ptos);
+  }
+  throw InvalidInput("law", std::to_string(static_cast<int>(kind)), "is not a JointLawKind");
 }
 
 }  // namespace mintime

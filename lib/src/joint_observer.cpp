@@ -78,10 +78,6 @@ KalmanDesign kalman_design(double ts, double r, double q) {
   return {p, posterior, l, k, residual};
 }
 
-std::string_view to_string(ObserverKind kind) {
-  return kind == ObserverKind::Kalman ? "kalman" : "luenberger";
-}
-
 ObserverGain observer_gain(const ObserverDesign& d, double ts, double r) {
   if (d.kind == ObserverKind::Luenberger) return luenberger_gain_for_bandwidth(ts, d.bandwidth);
   if (!(r > 0.0))

@@ -8,18 +8,6 @@
 
 namespace mintime {
 
-std::string_view to_string(NoiseDistribution d) {
-  switch (d) {
-    case NoiseDistribution::None:
-      return "none";
-    case NoiseDistribution::Uniform:
-      return "uniform";
-    case NoiseDistribution::Gaussian:
-      return "gaussian";
-  }
-  return "unknown";
-}
-
 void validate(const MeasurementNoise& n, std::string_view prefix) {
   const std::string p(prefix);
   if (n.distribution == NoiseDistribution::Uniform)

@@ -250,14 +250,10 @@ std::vector<double> control_switch_times(const SolveResult& r, int component, do
 
 namespace {
 
-const char* mu_oracle_name(MuOracle oracle, bool linear_dynamics) {
-  switch (oracle) {
-    case MuOracle::Automatic: return linear_dynamics ? "probing" : "quality-function";
-    case MuOracle::QualityFunction: return "quality-function";
-    case MuOracle::Probing: return "probing";
-    case MuOracle::Loqo: return "loqo";
-  }
-  return "quality-function";
+// Ipopt's mu_oracle value: the table's name, Automatic resolved by the problem's dynamics.
+std::string mu_oracle_name(MuOracle oracle, bool linear_dynamics) {
+  if (oracle == MuOracle::Automatic) oracle = linear_dynamics ? MuOracle::Probing : MuOracle::QualityFunction;
+  return std::string(enum_name(oracle));
 }
 
 Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o, bool linear_dynamics) {
@@ -279,7 +275,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o,
     opts.SetNumericValue("ma27_pivtolmax", o.pivot_tolerance_max);
   }
   opts.SetStringValue("hessian_approximation", "exact");
-  opts.SetStringValue("mu_strategy", o.mu_strategy == MuStrategy::Adaptive ? "adaptive" : "monotone");
+  opts.SetStringValue("mu_strategy", std::string(enum_name(o.mu_strategy)));
   opts.SetStringValue("mu_oracle", mu_oracle_name(o.mu_oracle, linear_dynamics));
   opts.SetNumericValue("bound_relax_factor", o.bound_relax_factor);
   opts.SetIntegerValue("min_refinement_steps", o.min_refinement_steps);

@@ -9,16 +9,6 @@
 
 namespace mintime {
 
-std::string_view to_string(CollocationMethod method) {
-  return method == CollocationMethod::Trapezoidal ? "trapezoidal" : "hermite-simpson";
-}
-
-std::optional<CollocationMethod> parse_collocation_method(std::string_view name) {
-  if (name == "trapezoidal") return CollocationMethod::Trapezoidal;
-  if (name == "hermite-simpson") return CollocationMethod::HermiteSimpson;
-  return std::nullopt;
-}
-
 Transcription::Transcription(Problem problem, MeshOptions mesh)
     : problem_(std::move(problem)), mesh_(std::move(mesh)) {
   validate(problem_);

@@ -19,8 +19,8 @@ constexpr double pi = std::numbers::pi;
 const double t1_closed = 2.0 * std::sqrt(5.0 * pi / 6.0);
 const double t2_closed = 2.0 * std::sqrt(pi);
 
-ArmSimulationResult run(const ArmSimulationOptions& o, const char* law = "switching-curve") {
-  return simulate_arm(o, *make_law(law, o.bounds, o.sample_period));
+ArmSimulationResult run(const ArmSimulationOptions& o, JointLawKind law = JointLawKind::SwitchingCurve) {
+  return simulate_arm(o, make_law(law, o.bounds, o.sample_period));
 }
 
 TEST(ArmSimulation, PaperCaseArrivesAtTheClosedFormTimesWithOneSwitch) {
@@ -106,7 +106,7 @@ TEST(ArmSimulation, SignAtSampleLawOvershootsByTheSamplingDelay) {
   // target and needs 2√σ more: arrival ≈ T + δ + 2√σ. Checked to 10%, the size of the terms
   // this estimate drops (O(δ) in σ and the 1 ms band).
   const ArmSimulationOptions o;
-  const ArmSimulationResult r = run(o, "sign-at-sample");
+  const ArmSimulationResult r = run(o, JointLawKind::SignAtSample);
   const double ts = o.sample_period;
   const double closed[] = {t1_closed, t2_closed};
   for (int i = 0; i < 2; ++i) {
@@ -126,7 +126,7 @@ TEST(ArmSimulation, SignAtSampleLawConvergesAsTheSamplePeriodShrinks) {
   ArmSimulationOptions o;
   o.sample_period = 1e-5;
   o.substeps = 1;
-  const ArmSimulationResult r = run(o, "sign-at-sample");
+  const ArmSimulationResult r = run(o, JointLawKind::SignAtSample);
   ASSERT_TRUE(r.joints[1].arrival_time.has_value());
   EXPECT_NEAR(*r.joints[1].arrival_time, t2_closed, 1.5e-3);  // band 1 ms early, + samples
   EXPECT_EQ(r.joints[1].switch_times.size(), 1u);

@@ -78,7 +78,7 @@ TEST(NoisyClosedLoop, ExactMeasurementsThroughAnObserverGiveTheExactStateRun) {
   observed.estimation.enabled = true;
   observed.estimation.noise.distribution = NoiseDistribution::None;
   observed.estimation.observer.kind = ObserverKind::Luenberger;
-  const JointLaw law = *make_law("switching-curve", exact.bounds, exact.sample_period);
+  const JointLaw law = make_law(JointLawKind::SwitchingCurve, exact.bounds, exact.sample_period);
   const ArmSimulationResult a = simulate_arm(exact, law), b = simulate_arm(observed, law);
   double worst = 0.0;
   for (const ArmSample& s : b.samples)
@@ -96,7 +96,7 @@ TEST(NoisyClosedLoop, ExactMeasurementsThroughAnObserverGiveTheExactStateRun) {
 
 TEST(NoisyClosedLoop, MeasuresWithinTheBoundAndIsReproducibleFromTheSeed) {
   const ArmSimulationOptions o = noisy(7);
-  const JointLaw law = *make_law("ptos", o.bounds, o.sample_period);
+  const JointLaw law = make_law(JointLawKind::Ptos, o.bounds, o.sample_period);
   const ArmSimulationResult a = simulate_arm(o, law), b = simulate_arm(o, law);
   const ArmSimulationResult c = simulate_arm(noisy(8), law);
   ASSERT_EQ(a.samples.size(), b.samples.size());
@@ -117,9 +117,9 @@ TEST(NoisyClosedLoop, KalmanAndPtosArriveNearTheClosedFormAndSwitchLessThanTheFa
   // entered at most 50 ms before an exact arrival, PTOS brakes at 0.95 U (T·√(1.95/1.9) = +1.3%);
   // 3% covers both. The paper-faithful law switches more than once on the same noise.
   const ArmSimulationOptions o = noisy(1);
-  const ArmSimulationResult ptos = simulate_arm(o, *make_law("ptos", o.bounds, o.sample_period));
+  const ArmSimulationResult ptos = simulate_arm(o, make_law(JointLawKind::Ptos, o.bounds, o.sample_period));
   const ArmSimulationResult faithful =
-      simulate_arm(o, *make_law("switching-curve", o.bounds, o.sample_period));
+      simulate_arm(o, make_law(JointLawKind::SwitchingCurve, o.bounds, o.sample_period));
   for (std::size_t i = 0; i < 2; ++i) {
     ASSERT_TRUE(ptos.joints[i].arrival_time.has_value());
     EXPECT_NEAR(*ptos.joints[i].arrival_time / t_closed[i], 1.0, 0.03) << "joint " << i + 1;
@@ -134,7 +134,7 @@ TEST(NoisyClosedLoop, KalmanAndPtosArriveNearTheClosedFormAndSwitchLessThanTheFa
 TEST(NoisyClosedLoop, KalmanNeedsNoiseAndBadObserverInputsNameTheField) {
   ArmSimulationOptions o = noisy(1);
   o.estimation.noise.distribution = NoiseDistribution::None;
-  const JointLaw law = *make_law("ptos", o.bounds, o.sample_period);
+  const JointLaw law = make_law(JointLawKind::Ptos, o.bounds, o.sample_period);
   try {
     simulate_arm(o, law);
     FAIL() << "a Kalman observer without measurement noise was accepted";

@@ -60,7 +60,7 @@ TEST(MonteCarlo, KalmanWithPtosMeetsTheIssueOverAHundredRuns) {
   ASSERT_EQ(r.laws.size(), 2u);
   const LawMonteCarlo& faithful = r.laws[0];
   const LawMonteCarlo& ptos = r.laws[1];
-  ASSERT_EQ(ptos.law, "ptos");
+  ASSERT_EQ(ptos.law, JointLawKind::Ptos);
   const double closed[] = {2.0 * std::sqrt(5.0 * pi / 6.0), 2.0 * std::sqrt(pi)};
   for (std::size_t i = 0; i < 2; ++i) {
     SCOPED_TRACE("joint " + std::to_string(i + 1));
@@ -86,8 +86,17 @@ TEST(MonteCarlo, BadRequestsNameTheField) {
   r.base.simulation.estimation.enabled = false;
   EXPECT_THROW(run_monte_carlo(r), InvalidInput);
   r = noisy_request(3, 1);
-  r.laws = {"no-such-law"};
+  r.laws = {};
   EXPECT_THROW(run_monte_carlo(r), InvalidInput);
+  // PTOS's tuning is checked before any run starts, under its field's name.
+  r = noisy_request(3, 1);
+  r.base.ptos.acceleration_fraction = 1.5;
+  try {
+    run_monte_carlo(r);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "ptos.acceleration_fraction");
+  }
 }
 
 }  // namespace

@@ -8,9 +8,10 @@
 
 #include "arm_options.hpp"
 #include "commands.hpp"
-#include "mintime/output_transaction.hpp"
+#include "enum_option.hpp"
 #include "mintime/error.hpp"
 #include "mintime/monte_carlo.hpp"
+#include "mintime/output_transaction.hpp"
 #include "mintime/paper_figures.hpp"
 #include "mintime/reproduction.hpp"
 #include "progress_bar.hpp"
@@ -20,11 +21,8 @@ namespace {
 
 struct ReproduceArguments {
   ArmArguments arm;
-  ArmSimulationOptions sim;
-  std::string law = "switching-curve";
-  std::string plant_coriolis = "euler-lagrange";
-  std::string controller_coriolis = "euler-lagrange";
-  std::string torque_at = "midpoint";
+  ArmSimulationOptions sim;  // its enums are bound to their flags directly
+  JointLawKind law = JointLawKind::SwitchingCurve;
   std::array<double, 4> controller_arm = {1.0, 1.0, 1.0, 1.0};
   std::array<CLI::Option*, 4> controller_arm_options{};
   bool no_hold = false;
@@ -32,8 +30,6 @@ struct ReproduceArguments {
   std::string csv;
   // Measurement noise and observers.
   bool noise = false;
-  std::string noise_distribution = "uniform";
-  std::string observer = "kalman";
   std::uint64_t seed = 1;
   PtosParameters ptos;
   CLI::Option* position_tolerance = nullptr;
@@ -71,10 +67,6 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
   require_positive("--position-tolerance", o.tolerance.position);
   require_positive("--velocity-tolerance", o.tolerance.velocity);
   require_positive("--hold-bandwidth", o.hold.bandwidth);
-  o.plant_coriolis = *parse_coriolis_model(a.plant_coriolis);  // IsMember checked the names
-  o.controller_coriolis = *parse_coriolis_model(a.controller_coriolis);
-  o.torque_evaluation = a.torque_at == "sample" ? TorqueEvaluation::SampleStart
-                                                : TorqueEvaluation::PredictedMidpoint;
   o.hold.enabled = !a.no_hold;
   require_positive("--ptos-bandwidth", a.ptos.bandwidth);
   if (!(a.ptos.acceleration_fraction > 0.0 && a.ptos.acceleration_fraction <= 1.0))
@@ -83,13 +75,9 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
   EstimationOptions& e = o.estimation;
   e.enabled = a.noise;
   if (a.noise) {
-    e.noise.distribution = a.noise_distribution == "none"       ? NoiseDistribution::None
-                           : a.noise_distribution == "gaussian" ? NoiseDistribution::Gaussian
-                                                                : NoiseDistribution::Uniform;
     e.noise.seed = a.seed;
     require_positive("--noise-bound", e.noise.half_width);
     require_positive("--noise-sigma", e.noise.standard_deviation);
-    e.observer.kind = a.observer == "luenberger" ? ObserverKind::Luenberger : ObserverKind::Kalman;
     // Beyond these the Kalman design's Riccati recursion loses its precision (1e-20 did not converge).
     require_scale("--acceleration-intensity", e.observer.acceleration_intensity, 1e-12, 1e12, "rad^2/s^3");
     require_positive("--observer-bandwidth", e.observer.bandwidth);
@@ -105,7 +93,7 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
 
 int run_monte_carlo_runs(const ReproduceArguments& arguments, const ReproductionRequest& request) {
   MonteCarloRequest mc{request, arguments.runs, {request.law}, arguments.threads};
-  if (request.law != "ptos") mc.laws.push_back("ptos");  // the remedy beside the law asked for
+  if (request.law != JointLawKind::Ptos) mc.laws.push_back(JointLawKind::Ptos);  // the remedy beside the law asked for
   const MonteCarloReport report = run_monte_carlo(mc, terminal_progress("runs"));
   if (arguments.json) {
     std::cout << to_json(report).dump(2) << "\n";
@@ -158,22 +146,13 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_option("--v-max", a.sim.bounds.upper, "upper bound on each v_i, rad/s^2")
       ->capture_default_str();
-  cmd->add_option("--law", a.law, "the law on each joint")
-      ->check(CLI::IsMember(law_names()))
-      ->capture_default_str();
-  const std::vector<std::string> coriolis = {"euler-lagrange", "paper"};
-  cmd->add_option("--plant-coriolis", a.plant_coriolis, "the plant's Coriolis vector")
-      ->check(CLI::IsMember(coriolis))
-      ->capture_default_str();
-  cmd->add_option("--controller-coriolis", a.controller_coriolis,
-                  "the Coriolis vector in the feedback linearization")
-      ->check(CLI::IsMember(coriolis))
-      ->capture_default_str();
-  cmd->add_option("--torque-at", a.torque_at,
+  add_enum_option(*cmd, "--law", a.law, "the law on each joint");
+  add_enum_option(*cmd, "--plant-coriolis", a.sim.plant_coriolis, "the plant's Coriolis vector");
+  add_enum_option(*cmd, "--controller-coriolis", a.sim.controller_coriolis,
+                  "the Coriolis vector in the feedback linearization");
+  add_enum_option(*cmd, "--torque-at", a.sim.torque_evaluation,
                   "where the held torque (4) is evaluated: the predicted mid-sample state, or the "
-                  "sampled state")
-      ->check(CLI::IsMember({"midpoint", "sample"}))
-      ->capture_default_str();
+                  "sampled state");
   cmd->add_option("--sample-period", a.sim.sample_period, "controller sample period Ts, s")
       ->capture_default_str();
   cmd->add_option("--substeps", a.sim.substeps, "RK4 steps of the plant per sample period")
@@ -210,9 +189,7 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
                     "the torque (4) use the estimates")
           ->group(noise_group);
   auto noisy = [&](CLI::Option* option) { option->needs(noise)->group(noise_group); };
-  noisy(cmd->add_option("--noise-distribution", a.noise_distribution, "noise on each angle")
-            ->check(CLI::IsMember({"uniform", "gaussian", "none"}))
-            ->capture_default_str());
+  noisy(add_enum_option(*cmd, "--noise-distribution", a.sim.estimation.noise.distribution, "noise on each angle"));
   noisy(cmd->add_option("--noise-bound", a.sim.estimation.noise.half_width,
                         "half-width of the uniform noise, rad")
             ->capture_default_str());
@@ -222,9 +199,7 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
   noisy(cmd->add_option("--seed", a.seed, "seed of the noise (with --runs: of the first run)")
             ->check(whole_number())
             ->capture_default_str());
-  noisy(cmd->add_option("--observer", a.observer, "the observer on each joint")
-            ->check(CLI::IsMember({"kalman", "luenberger"}))
-            ->capture_default_str());
+  noisy(add_enum_option(*cmd, "--observer", a.sim.estimation.observer.kind, "the observer on each joint"));
   noisy(cmd->add_option("--acceleration-intensity",
                         a.sim.estimation.observer.acceleration_intensity,
                         "q of the Kalman design (white acceleration noise), rad^2/s^3")

@@ -7,6 +7,7 @@
 
 #include "arm_options.hpp"
 #include "commands.hpp"
+#include "enum_option.hpp"
 #include "mintime/angle_parse.hpp"
 #include "mintime/arm_problems.hpp"
 #include "mintime/atomic_file.hpp"
@@ -20,15 +21,15 @@ namespace {
 
 struct SolveArguments {
   std::string problem = "double-integrator";
-  std::string method = "trapezoidal";
+  CollocationMethod method = CollocationMethod::Trapezoidal;
   int intervals = 100;
   // double integrator
   std::string x1 = "pi";
   double x2 = 0.0;
   // arm
   ArmArguments arm;
-  std::string coriolis = "euler-lagrange";
-  std::string joints = "both";
+  CoriolisModel coriolis = CoriolisModel::EulerLagrange;
+  ArmJoints joints = ArmJoints::Both;
   double tau1_max = 30.0, tau2_max = 30.0;
   // Dubins car
   double target_x = 2.0, target_y = 2.0, turning_rate_max = 1.0;
@@ -37,12 +38,7 @@ struct SolveArguments {
   std::vector<double> tf_guesses = {1.0};
   double tf_max = 100.0;
   // Ipopt
-  IpoptOptions ipopt;
-  std::string linear_solver = "multifrontal";
-  std::string mumps_ordering = "amd";
-  std::string mu_strategy = "adaptive";
-  std::string mu_oracle = "automatic";
-  std::string start = "direct-then-feasible";
+  IpoptOptions ipopt;  // the enums are bound to their flags directly
   bool json = false;
   bool refine = false;
   std::string csv;
@@ -76,7 +72,7 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
     throw InvalidInput("--max-iterations", std::to_string(a.ipopt.max_iterations), "must not be negative");
   SolveReport report;
   report.problem = a.problem;
-  report.mesh = {*parse_collocation_method(a.method), a.intervals, {}};
+  report.mesh = {a.method, a.intervals, {}};
   const ControlBounds bounds = checked_bounds(a.v_min, a.v_max);
   if (a.problem == "double-integrator") {
     DoubleIntegratorProblemOptions o;
@@ -106,17 +102,20 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
     report.signals = {{"omega", false, 0}};
   } else {
     const ArmCaseValues values = to_values(a.arm);
-    ArmCase c{values.arm, *parse_coriolis_model(a.coriolis), values.start, values.target,
-              a.tf_guesses.front(), a.tf_max};
-    report.parameters = {{"m1", c.arm.m1}, {"m2", c.arm.m2}, {"l1", c.arm.l1}, {"l2", c.arm.l2},
-                         {"g", c.arm.g}, {"coriolis", a.coriolis},
-                         {"start", {c.start(0), c.start(1)}}, {"target", {c.target(0), c.target(1)}}};
+    ArmCase c{values.arm, a.coriolis, values.start, values.target, a.tf_guesses.front(), a.tf_max};
+    report.parameters = {{"m1", c.arm.m1},
+                         {"m2", c.arm.m2},
+                         {"l1", c.arm.l1},
+                         {"l2", c.arm.l2},
+                         {"g", c.arm.g},
+                         {"coriolis", to_string(a.coriolis)},
+                         {"start", {c.start(0), c.start(1)}},
+                         {"target", {c.target(0), c.target(1)}}};
     report.state_names = {"theta1", "theta2", "theta1_dot", "theta2_dot"};
     report.control_names = {"tau1", "tau2"};
     if (a.problem == "arm-acceleration") {
-      const ArmJoints joints = a.joints == "1" ? ArmJoints::Joint1 : a.joints == "2" ? ArmJoints::Joint2 : ArmJoints::Both;
-      problem = arm_acceleration_problem(c, bounds, joints);
-      report.parameters["joints"] = a.joints;
+      problem = arm_acceleration_problem(c, bounds, a.joints);
+      report.parameters["joints"] = enum_name(a.joints);
       report.parameters["v_min"] = bounds.lower;
       report.parameters["v_max"] = bounds.upper;
       report.path_names = {"theta1_ddot", "theta2_ddot"};
@@ -135,20 +134,6 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
 int run_solve(SolveArguments a) {
   Problem problem;
   SolveReport report = build(a, problem);
-  a.ipopt.linear_solver = a.linear_solver == "mumps" ? LinearSolver::Mumps : LinearSolver::Multifrontal;
-  a.ipopt.mumps_ordering = a.mumps_ordering == "amd" ? MumpsOrdering::Amd
-                           : a.mumps_ordering == "metis" ? MumpsOrdering::Metis
-                           : a.mumps_ordering == "pord" ? MumpsOrdering::Pord
-                           : a.mumps_ordering == "scotch" ? MumpsOrdering::Scotch
-                                                          : MumpsOrdering::Automatic;
-  a.ipopt.mu_strategy = a.mu_strategy == "monotone" ? MuStrategy::Monotone : MuStrategy::Adaptive;
-  a.ipopt.mu_oracle = a.mu_oracle == "quality-function" ? MuOracle::QualityFunction
-                      : a.mu_oracle == "probing"        ? MuOracle::Probing
-                      : a.mu_oracle == "loqo"           ? MuOracle::Loqo
-                                                        : MuOracle::Automatic;
-  a.ipopt.start = a.start == "direct" ? StartStrategy::Direct
-                  : a.start == "feasible-first" ? StartStrategy::FeasibleFirst
-                                                : StartStrategy::DirectThenFeasibleFirst;
   if (!(a.ipopt.bound_relax_factor >= 0.0 && a.ipopt.bound_relax_factor < 1.0))
     throw InvalidInput("--bound-relax-factor", format_value(a.ipopt.bound_relax_factor), "must lie in [0, 1)");
   const Transcription transcription(problem, report.mesh);
@@ -213,9 +198,7 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--problem", a.problem, "the problem")
       ->check(CLI::IsMember({"double-integrator", "arm-acceleration", "arm-torque", "dubins-car"}))
       ->capture_default_str();
-  cmd->add_option("--method", a.method, "the transcription")
-      ->check(CLI::IsMember({"trapezoidal", "hermite-simpson"}))
-      ->capture_default_str();
+  add_enum_option(*cmd, "--method", a.method, "the transcription");
   cmd->add_option("--intervals", a.intervals, "mesh intervals N")->capture_default_str();
   cmd->add_option("--x1", a.x1, "double integrator: initial position (pi forms accepted); target 0")
       ->capture_default_str();
@@ -224,12 +207,8 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_option("--v-max", a.v_max, "upper bound on u or on each joint acceleration")->capture_default_str();
   add_arm_options(*cmd, a.arm);
-  cmd->add_option("--coriolis", a.coriolis, "arm: the Coriolis vector of the model")
-      ->check(CLI::IsMember({"euler-lagrange", "paper"}))
-      ->capture_default_str();
-  cmd->add_option("--joints", a.joints, "arm-acceleration: which joints must reach their targets")
-      ->check(CLI::IsMember({"both", "1", "2"}))
-      ->capture_default_str();
+  add_enum_option(*cmd, "--coriolis", a.coriolis, "arm: the Coriolis vector of the model");
+  add_enum_option(*cmd, "--joints", a.joints, "arm-acceleration: which joints must reach their targets");
   cmd->add_option("--tau1-max", a.tau1_max, "arm-torque: |tau1| bound, N*m")->capture_default_str();
   cmd->add_option("--tau2-max", a.tau2_max, "arm-torque: |tau2| bound, N*m")->capture_default_str();
   cmd->add_option("--target-x", a.target_x, "dubins-car: the point to reach, x")->capture_default_str();
@@ -249,31 +228,22 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--ipopt-print-level", a.ipopt.print_level, "Ipopt print_level")
       ->check(CLI::Range(0, 12))
       ->capture_default_str();
-  cmd->add_option("--linear-solver", a.linear_solver,
+  add_enum_option(*cmd, "--linear-solver", a.ipopt.linear_solver,
                   "sparse LDL^T of the KKT systems: mintime's multifrontal solver (through Ipopt's MA27 "
-                  "interface) or Debian's MUMPS")
-      ->check(CLI::IsMember({"multifrontal", "mumps"}))
-      ->capture_default_str();
-  cmd->add_option("--mumps-ordering", a.mumps_ordering, "MUMPS ordering (amd is reproducible), with --linear-solver mumps")
-      ->check(CLI::IsMember({"amd", "metis", "pord", "scotch", "automatic"}))
-      ->capture_default_str();
-  cmd->add_option("--mu-strategy", a.mu_strategy, "Ipopt mu_strategy")
-      ->check(CLI::IsMember({"adaptive", "monotone"}))
-      ->capture_default_str();
-  cmd->add_option("--mu-oracle", a.mu_oracle,
+                  "interface) or Debian's MUMPS");
+  add_enum_option(*cmd, "--mumps-ordering", a.ipopt.mumps_ordering,
+                  "MUMPS ordering (amd is reproducible), with --linear-solver mumps");
+  add_enum_option(*cmd, "--mu-strategy", a.ipopt.mu_strategy, "Ipopt mu_strategy");
+  add_enum_option(*cmd, "--mu-oracle", a.ipopt.mu_oracle,
                   "Ipopt mu_oracle for adaptive mu; automatic: probing for linear dynamics (the double "
-                  "integrator), quality-function otherwise")
-      ->check(CLI::IsMember({"automatic", "quality-function", "probing", "loqo"}))
-      ->capture_default_str();
+                  "integrator), quality-function otherwise");
   cmd->add_option("--ipopt-options", a.ipopt.options_file,
                   "an Ipopt options file (name value per line) read after mintime's options, so its "
                   "values win; none by default, not even ./ipopt.opt")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--start", a.start,
+  add_enum_option(*cmd, "--start", a.ipopt.start,
                   "direct, feasible-first (fixed-tf feasibility, tf grown until feasible), or "
-                  "direct then feasible-first on failure")
-      ->check(CLI::IsMember({"direct", "feasible-first", "direct-then-feasible"}))
-      ->capture_default_str();
+                  "direct then feasible-first on failure");
   cmd->add_option("--bound-relax-factor", a.ipopt.bound_relax_factor,
                   "Ipopt bound_relax_factor: bounds relaxed by this factor before the solve (Ipopt's own "
                   "default 1e-8 shortens a bang-bang tf by about as much)")

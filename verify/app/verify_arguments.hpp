@@ -18,7 +18,7 @@ struct VerifyArguments {
   std::string law = "switching-curve";
   std::string law_library;
   ArmArguments arm;
-  std::string coriolis = "euler-lagrange";
+  CoriolisModel coriolis = CoriolisModel::EulerLagrange;
   VerificationOptions options;
   std::string meshes = "50,100,200,400";
   bool no_torque_budget = false;

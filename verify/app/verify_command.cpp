@@ -7,6 +7,7 @@
 
 #include "arm_options.hpp"
 #include "commands.hpp"
+#include "enum_option.hpp"
 #include "mintime/atomic_file.hpp"
 #include "mintime/check_catalog.hpp"
 #include "mintime/error.hpp"
@@ -68,7 +69,7 @@ int run_verify(VerifyArguments a, const CLI::App& cmd) {
   o.arm_case.arm = values.arm;
   o.arm_case.start = values.start;
   o.arm_case.target = values.target;
-  o.arm_case.coriolis = *parse_coriolis_model(a.coriolis);
+  o.arm_case.coriolis = a.coriolis;
   o.bounds = checked_bounds(o.bounds.lower, o.bounds.upper);
   o.trapezoidal_meshes = parse_meshes(a.meshes);
   o.torque_budget = !a.no_torque_budget;
@@ -131,9 +132,7 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
                   "n = 2: (e, de/dt), m = 1: v)")
       ->excludes(law);
   add_arm_options(*cmd, a.arm);
-  cmd->add_option("--coriolis", a.coriolis, "the arm's Coriolis vector")
-      ->check(CLI::IsMember({"euler-lagrange", "paper"}))
-      ->capture_default_str();
+  add_enum_option(*cmd, "--coriolis", a.coriolis, "the arm's Coriolis vector");
   cmd->add_option("--v-min", a.options.bounds.lower, "lower bound on each v_i, rad/s^2")->capture_default_str();
   cmd->add_option("--v-max", a.options.bounds.upper, "upper bound on each v_i, rad/s^2")->capture_default_str();
   cmd->add_option("--closed-loop-step", a.options.closed_loop_step, "sample step of the double-integrator run, s")

@@ -59,7 +59,7 @@ Case arm_torque_case(const VerifyArguments& a) {
   arm.arm = values.arm;
   arm.start = values.start;
   arm.target = values.target;
-  arm.coriolis = *parse_coriolis_model(a.coriolis);
+  arm.coriolis = a.coriolis;
   require_scale("--tau1-max", a.tau1_max, 1e-3, 1e5, "N*m");
   require_scale("--tau2-max", a.tau2_max, 1e-3, 1e5, "N*m");
   const Eigen::Vector2d limit(a.tau1_max, a.tau2_max);

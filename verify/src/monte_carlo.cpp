@@ -52,9 +52,8 @@ MonteCarloReport run_monte_carlo(const MonteCarloRequest& request,
   if (!base.estimation.enabled)
     throw InvalidInput("estimation.enabled", "false",
                        "must be true: without noise every run is the same");
-  for (const std::string& law : request.laws)
-    if (!make_law(law, base.bounds, base.sample_period, request.base.ptos))
-      throw InvalidInput("law", "'" + law + "'", "is not a known law");
+  for (const JointLawKind law : request.laws)
+    if (law == JointLawKind::Ptos) validate(request.base.ptos, "ptos.");
 
   MonteCarloReport report{request, {}, {}};
   for (int i = 0; i < 2; ++i)
@@ -126,7 +125,7 @@ nlohmann::json to_json(const MonteCarloReport& report) {
            {"rms_error_after_arrival", statistics_json(j.rms_error_after_arrival)},
            {"peak_abs_torque", statistics_json(j.peak_abs_torque)}});
     }
-    laws.push_back({{"law", law.law}, {"joints", joints}});
+    laws.push_back({{"law", to_string(law.law)}, {"joints", joints}});
   }
   return {{"command", "reproduce --runs"},
           {"software",
@@ -176,15 +175,13 @@ std::string format_table(const MonteCarloReport& report) {
           {"peak |tau|, N*m", &j.peak_abs_torque}};
       for (const auto& [name, s] : rows) {
         std::snprintf(line, sizeof line, "%-16s %-26s %9.5g %9.3g %9.5g %9.5g %9.5g\n",
-                      law.law.c_str(), name, s->mean, s->standard_deviation, s->min, s->max,
+                      std::string(to_string(law.law)).c_str(), name, s->mean, s->standard_deviation, s->min, s->max,
                       s->p95);
         out << line;
       }
-      std::snprintf(
-          line, sizeof line, "%-16s arrived in %zu of %zu runs; mean arrival %+.2f%% of T\n",
-          law.law.c_str(), j.arrived, report.request.runs,
-          j.arrived ? 100.0 * (j.arrival_time.mean / report.closed_form_arrival_time[i] - 1.0)
-                    : 0.0);
+      std::snprintf(line, sizeof line, "%-16s arrived in %zu of %zu runs; mean arrival %+.2f%% of T\n",
+                    std::string(to_string(law.law)).c_str(), j.arrived, report.request.runs,
+                    j.arrived ? 100.0 * (j.arrival_time.mean / report.closed_form_arrival_time[i] - 1.0) : 0.0);
       out << line;
     }
   }

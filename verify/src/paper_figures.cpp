@@ -30,7 +30,7 @@ std::vector<std::filesystem::path> write_paper_figures(const ReproductionReport&
   const ArmSimulationOptions& o = report.request.simulation;
   const bool estimating = o.estimation.enabled;
   std::string what = (is_paper_case(o) ? "the paper's case" : "user case") + std::string(", law ") +
-                     report.request.law;
+                     std::string(to_string(report.request.law));
   if (estimating) {
     what += ", " + std::string(to_string(o.estimation.noise.distribution)) + " noise, " +
             std::string(to_string(o.estimation.observer.kind)) + " observer, seed " +

@@ -79,11 +79,10 @@ bool is_paper_case(const ArmSimulationOptions& o) {
 ReproductionReport run_reproduction(const ReproductionRequest& request) {
   const ArmSimulationOptions& o = request.simulation;
   validate(o);
-  if (request.law == "ptos") validate(request.ptos, "ptos.");
-  const std::optional<JointLaw> law = make_law(request.law, o.bounds, o.sample_period, request.ptos);
-  if (!law) throw InvalidInput("law", "'" + request.law + "'", "is not a known law");
+  if (request.law == JointLawKind::Ptos) validate(request.ptos, "ptos.");
+  const JointLaw law = make_law(request.law, o.bounds, o.sample_period, request.ptos);
 
-  ReproductionReport report{request, simulate_arm(o, *law), {}};
+  ReproductionReport report{request, simulate_arm(o, law), {}};
   const bool paper_case = is_paper_case(o);
   for (int i = 0; i < 2; ++i) {
     const auto u = static_cast<std::size_t>(i);
@@ -110,25 +109,22 @@ ReproductionReport run_reproduction(const ReproductionRequest& request) {
 
 nlohmann::json parameters_json(const ReproductionRequest& request, double duration) {
   const ArmSimulationOptions& o = request.simulation;
-  return {{"plant", arm_json(o.plant, o.plant_coriolis)},
-        {"controller_model", arm_json(o.controller_model, o.controller_coriolis)},
-        {"start", {o.start(0), o.start(1)}},
-        {"start_velocity", {o.start_velocity(0), o.start_velocity(1)}},
-        {"target", {o.target(0), o.target(1)}},
-        {"bounds", {{"lower", o.bounds.lower}, {"upper", o.bounds.upper}}},
-        {"law", request.law},
-        {"sample_period", o.sample_period},
-        {"substeps", o.substeps},
-        {"torque_evaluation",
-         o.torque_evaluation == TorqueEvaluation::PredictedMidpoint ? "midpoint" : "sample"},
-        {"duration", duration},
-        {"arrival_tolerance",
-         {{"position", o.tolerance.position}, {"velocity", o.tolerance.velocity}}},
-        {"hold", {{"enabled", o.hold.enabled}, {"bandwidth", o.hold.bandwidth}}},
-        {"ptos",
-         {{"bandwidth", request.ptos.bandwidth},
-          {"acceleration_fraction", request.ptos.acceleration_fraction}}},
-        {"estimation", estimation_json(o.estimation, o.sample_period)}};
+  return {
+      {"plant", arm_json(o.plant, o.plant_coriolis)},
+      {"controller_model", arm_json(o.controller_model, o.controller_coriolis)},
+      {"start", {o.start(0), o.start(1)}},
+      {"start_velocity", {o.start_velocity(0), o.start_velocity(1)}},
+      {"target", {o.target(0), o.target(1)}},
+      {"bounds", {{"lower", o.bounds.lower}, {"upper", o.bounds.upper}}},
+      {"law", to_string(request.law)},
+      {"sample_period", o.sample_period},
+      {"substeps", o.substeps},
+      {"torque_evaluation", enum_name(o.torque_evaluation)},
+      {"duration", duration},
+      {"arrival_tolerance", {{"position", o.tolerance.position}, {"velocity", o.tolerance.velocity}}},
+      {"hold", {{"enabled", o.hold.enabled}, {"bandwidth", o.hold.bandwidth}}},
+      {"ptos", {{"bandwidth", request.ptos.bandwidth}, {"acceleration_fraction", request.ptos.acceleration_fraction}}},
+      {"estimation", estimation_json(o.estimation, o.sample_period)}};
 }
 
 nlohmann::json to_json(const ReproductionReport& report) {
@@ -170,9 +166,8 @@ std::string format_table(const ReproductionReport& report) {
   const ArmSimulationOptions& o = report.request.simulation;
   std::ostringstream out;
   char line[512];
-  std::snprintf(line, sizeof line,
-                "mintime reproduce: %s, law %s, Ts = %g s, plant C %s, controller C %s\n",
-                is_paper_case(o) ? "the paper's case" : "user case", report.request.law.c_str(),
+  std::snprintf(line, sizeof line, "mintime reproduce: %s, law %s, Ts = %g s, plant C %s, controller C %s\n",
+                is_paper_case(o) ? "the paper's case" : "user case", std::string(to_string(report.request.law)).c_str(),
                 o.sample_period, std::string(to_string(o.plant_coriolis)).c_str(),
                 std::string(to_string(o.controller_coriolis)).c_str());
   out << line;

@@ -10,6 +10,7 @@
 #include "mintime/arm_parameters.hpp"
 #include "mintime/coriolis_model.hpp"
 #include "mintime/double_integrator.hpp"
+#include "mintime/enum_names.hpp"
 #include "mintime/joint_laws.hpp"
 #include "mintime/joint_observer.hpp"
 #include "mintime/measurement_noise.hpp"
@@ -40,6 +41,11 @@ struct HoldOptions {
 /// predicts for mid-sample, θ + θ̇Ts/2 + vTs²/8 and θ̇ + vTs/2, which cancels that bias to first
 /// order (the mean of θ̈ − v over the sample becomes O(Ts²)).
 enum class TorqueEvaluation { SampleStart, PredictedMidpoint };
+
+/// The names of TorqueEvaluation (enum_names.hpp), the default first.
+constexpr std::array<EnumName<TorqueEvaluation>, 2> enum_names(TorqueEvaluation) {
+  return {{{TorqueEvaluation::PredictedMidpoint, "midpoint"}, {TorqueEvaluation::SampleStart, "sample"}}};
+}
 
 /// What the controller measures. Disabled, it reads the true (θ, θ̇); enabled, it reads θ + n once
 /// per sample and runs an observer per joint, whose (ê, ê̇) feed the law, the hold and the torque

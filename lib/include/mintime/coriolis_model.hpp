@@ -1,8 +1,10 @@
 #pragma once
 // Which Coriolis and centrifugal vector C(θ, θ̇) a model uses.
 
-#include <optional>
+#include <array>
 #include <string_view>
+
+#include "mintime/enum_names.hpp"
 
 namespace mintime {
 
@@ -10,9 +12,12 @@ namespace mintime {
 /// the vector printed in the paper's Section 2, kept for reproducing Fig. 6 and mismatch studies.
 enum class CoriolisModel { EulerLagrange, PaperPrinted };
 
+/// The names of CoriolisModel (enum_names.hpp), the default first.
+constexpr std::array<EnumName<CoriolisModel>, 2> enum_names(CoriolisModel) {
+  return {{{CoriolisModel::EulerLagrange, "euler-lagrange"}, {CoriolisModel::PaperPrinted, "paper"}}};
+}
+
 /// The command-line name: "euler-lagrange" or "paper".
-std::string_view to_string(CoriolisModel model);
-/// Parses a command-line name; nullopt when it is neither.
-std::optional<CoriolisModel> parse_coriolis_model(std::string_view name);
+inline std::string_view to_string(CoriolisModel model) { return enum_name(model); }
 
 }  // namespace mintime

@@ -1,14 +1,13 @@
 #pragma once
-// Feedback laws for one joint, v = law(e, ė), by name, so that the law under test is a parameter.
+// Feedback laws for one joint, v = law(e, ė), each a named function, so that the law is a parameter.
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
-#include <optional>
-#include <string>
 #include <string_view>
-#include <vector>
 
 #include "mintime/double_integrator.hpp"
+#include "mintime/enum_names.hpp"
 
 namespace mintime {
 
@@ -44,11 +43,23 @@ JointLaw make_sign_error_law(const ControlBounds& bounds);
 /// A linear PD law saturated at the bounds, v = sat(−kp x1 − kd x2): stable, but not time-optimal.
 JointLaw make_saturated_pd_law(const ControlBounds& bounds, double kp, double kd);
 
-/// The law names the command line accepts, default first.
-std::vector<std::string> law_names();
-/// The law of that name for these bounds and sample period; nullopt for an unknown name.
-std::optional<JointLaw> make_law(std::string_view name, const ControlBounds& bounds,
-                                 double sample_period, const PtosParameters& ptos = {});
+/// The laws a simulation of the arm can run on its joints, each one of the functions above.
+enum class JointLawKind { SwitchingCurve, SignAtSample, Ptos };
+
+/// The names of JointLawKind (enum_names.hpp), the default first.
+constexpr std::array<EnumName<JointLawKind>, 3> enum_names(JointLawKind) {
+  return {{{JointLawKind::SwitchingCurve, "switching-curve"},
+           {JointLawKind::SignAtSample, "sign-at-sample"},
+           {JointLawKind::Ptos, "ptos"}}};
+}
+
+/// "switching-curve", "sign-at-sample" or "ptos".
+inline std::string_view to_string(JointLawKind kind) { return enum_name(kind); }
+
+/// The law of that kind for these bounds and sample period (the sampled switching curve, law
+/// (22) at each sample, or PTOS with `ptos`).
+JointLaw make_law(JointLawKind kind, const ControlBounds& bounds, double sample_period,
+                  const PtosParameters& ptos = {});
 
 /// Throws InvalidInput naming the PTOS field that is out of range.
 void validate(const PtosParameters& parameters, std::string_view prefix = "");

@@ -10,8 +10,11 @@
 // X̂̇ = AX̂ + Bv − K(Y − Ŷ), uses K = −L in this sign convention (ERRATA.md).
 
 #include <Eigen/Core>
+#include <array>
 #include <complex>
 #include <string_view>
+
+#include "mintime/enum_names.hpp"
 
 namespace mintime {
 
@@ -47,8 +50,13 @@ Eigen::Matrix2d riccati_residual(const Eigen::Matrix2d& p, double sample_period,
 /// Which observer the closed loop runs on each joint, and its tuning.
 enum class ObserverKind { Kalman, Luenberger };
 
+/// The names of ObserverKind (enum_names.hpp), the default first.
+constexpr std::array<EnumName<ObserverKind>, 2> enum_names(ObserverKind) {
+  return {{{ObserverKind::Kalman, "kalman"}, {ObserverKind::Luenberger, "luenberger"}}};
+}
+
 /// "kalman" or "luenberger".
-std::string_view to_string(ObserverKind kind);
+inline std::string_view to_string(ObserverKind kind) { return enum_name(kind); }
 
 /// The observer design the simulation uses for both joints.
 struct ObserverDesign {

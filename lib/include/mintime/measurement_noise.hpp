@@ -2,9 +2,11 @@
 // Noise on the measured joint angles, drawn once per controller sample from a seeded generator.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <string_view>
 
+#include "mintime/enum_names.hpp"
 #include "mintime/random.hpp"
 
 namespace mintime {
@@ -16,8 +18,15 @@ enum class NoiseDistribution {
   Gaussian,  ///< normal with zero mean and standard_deviation
 };
 
-/// "none", "uniform" or "gaussian".
-std::string_view to_string(NoiseDistribution distribution);
+/// The names of NoiseDistribution (enum_names.hpp), the command line's default first.
+constexpr std::array<EnumName<NoiseDistribution>, 3> enum_names(NoiseDistribution) {
+  return {{{NoiseDistribution::Uniform, "uniform"},
+           {NoiseDistribution::Gaussian, "gaussian"},
+           {NoiseDistribution::None, "none"}}};
+}
+
+/// "uniform", "gaussian" or "none".
+inline std::string_view to_string(NoiseDistribution distribution) { return enum_name(distribution); }
 
 /// The noise model and its seed. The defaults are the paper's: uniform on ±0.03 rad; the Gaussian
 /// default has the same variance, 0.03²/3.

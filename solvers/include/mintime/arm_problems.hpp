@@ -9,10 +9,12 @@
 // (b) arm-torque: |τᵢ| ≤ τmaxᵢ, the arm's true minimum-time problem (no closed form).
 
 #include <Eigen/Core>
+#include <array>
 
 #include "mintime/arm_dynamics.hpp"
 #include "mintime/autodiff_point_functions.hpp"
 #include "mintime/double_integrator.hpp"
+#include "mintime/enum_names.hpp"
 #include "mintime/paper_case.hpp"
 #include "mintime/problem.hpp"
 
@@ -54,6 +56,11 @@ struct ArmAccelerationModel : ArmModel {
 
 /// Which joints must reach their targets: both, or one (the other's final state is then free).
 enum class ArmJoints { Both, Joint1, Joint2 };
+
+/// The names of ArmJoints (enum_names.hpp), the default first.
+constexpr std::array<EnumName<ArmJoints>, 3> enum_names(ArmJoints) {
+  return {{{ArmJoints::Both, "both"}, {ArmJoints::Joint1, "1"}, {ArmJoints::Joint2, "2"}}};
+}
 
 /// The arm's case: parameters, start and target at rest, final-time guess.
 struct ArmCase {

@@ -1,11 +1,13 @@
 #pragma once
 // Solves a Transcription with Ipopt (exact Jacobian and Hessian), reporting Ipopt's status.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "mintime/enum_names.hpp"
 #include "mintime/solve_result.hpp"
 #include "mintime/transcription.hpp"
 #include "mintime/warm_start.hpp"
@@ -16,14 +18,35 @@ namespace mintime {
 /// default (Automatic) may choose a randomized ordering and vary the iteration count.
 enum class MumpsOrdering { Amd = 0, Amf = 2, Scotch = 3, Pord = 4, Metis = 5, Qamd = 6, Automatic = 7 };
 
+/// The names of MumpsOrdering (enum_names.hpp), the default first.
+constexpr std::array<EnumName<MumpsOrdering>, 7> enum_names(MumpsOrdering) {
+  return {{{MumpsOrdering::Amd, "amd"},
+           {MumpsOrdering::Amf, "amf"},
+           {MumpsOrdering::Metis, "metis"},
+           {MumpsOrdering::Pord, "pord"},
+           {MumpsOrdering::Qamd, "qamd"},
+           {MumpsOrdering::Scotch, "scotch"},
+           {MumpsOrdering::Automatic, "automatic"}}};
+}
+
 /// The sparse symmetric indefinite solver of Ipopt's KKT systems. Multifrontal, the default:
 /// mintime's MultifrontalLdlt, which Ipopt calls through its MA27 interface (linear_solver ma27,
 /// no linear-system scaling); 1.9–5.9× faster than Mumps over the benchmark grid, to the same
 /// optima (docs/solvers.md, "Session 4"). Mumps: Debian's MUMPS 5.5 (linear_solver mumps).
 enum class LinearSolver { Mumps, Multifrontal };
 
+/// The names of LinearSolver (enum_names.hpp), the default first.
+constexpr std::array<EnumName<LinearSolver>, 2> enum_names(LinearSolver) {
+  return {{{LinearSolver::Multifrontal, "multifrontal"}, {LinearSolver::Mumps, "mumps"}}};
+}
+
 /// Ipopt's barrier parameter update (mu_strategy).
 enum class MuStrategy { Monotone, Adaptive };
+
+/// The names of MuStrategy (enum_names.hpp), the default first; also Ipopt's.
+constexpr std::array<EnumName<MuStrategy>, 2> enum_names(MuStrategy) {
+  return {{{MuStrategy::Adaptive, "adaptive"}, {MuStrategy::Monotone, "monotone"}}};
+}
 
 /// How adaptive mu picks the next barrier parameter (mu_oracle). Automatic: Probing for problems
 /// flagged linear_dynamics, QualityFunction (Ipopt's default) otherwise. Probing (Mehrotra's
@@ -32,6 +55,14 @@ enum class MuStrategy { Monotone, Adaptive };
 /// torque-limited arm's iterations and took the acceleration-bounded arm at N = 800
 /// (Hermite–Simpson) from 24 to 66 (docs/solvers.md).
 enum class MuOracle { Automatic, QualityFunction, Probing, Loqo };
+
+/// The names of MuOracle (enum_names.hpp), the default first; the others are also Ipopt's.
+constexpr std::array<EnumName<MuOracle>, 4> enum_names(MuOracle) {
+  return {{{MuOracle::Automatic, "automatic"},
+           {MuOracle::QualityFunction, "quality-function"},
+           {MuOracle::Probing, "probing"},
+           {MuOracle::Loqo, "loqo"}}};
+}
 
 /// How the solve starts. Direct hands the guess to Ipopt as it is. FeasibleFirst first solves
 /// for any trajectory meeting every constraint at the guessed tf held fixed (for linear dynamics
@@ -44,6 +75,13 @@ enum class MuOracle { Automatic, QualityFunction, Probing, Loqo };
 /// again with the monotone update, and falls back on FeasibleFirst; with mehrotra_iterations > 0,
 /// problems with linear dynamics get a capped Mehrotra attempt before all of these.
 enum class StartStrategy { Direct, FeasibleFirst, DirectThenFeasibleFirst };
+
+/// The names of StartStrategy (enum_names.hpp), the default last (the command line's order).
+constexpr std::array<EnumName<StartStrategy>, 3> enum_names(StartStrategy) {
+  return {{{StartStrategy::Direct, "direct"},
+           {StartStrategy::FeasibleFirst, "feasible-first"},
+           {StartStrategy::DirectThenFeasibleFirst, "direct-then-feasible"}}};
+}
 
 /// Typed Ipopt options; each maps to the Ipopt option of the same name.
 struct IpoptOptions {

@@ -13,10 +13,12 @@
 // their point. Derivatives are exact: the PointFunctions' AD Jacobians and Hessians, assembled.
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string_view>
 #include <vector>
 
+#include "mintime/enum_names.hpp"
 #include "mintime/problem.hpp"
 
 namespace mintime {
@@ -24,10 +26,13 @@ namespace mintime {
 /// The collocation scheme.
 enum class CollocationMethod { Trapezoidal, HermiteSimpson };
 
+/// The names of CollocationMethod (enum_names.hpp), the default first.
+constexpr std::array<EnumName<CollocationMethod>, 2> enum_names(CollocationMethod) {
+  return {{{CollocationMethod::Trapezoidal, "trapezoidal"}, {CollocationMethod::HermiteSimpson, "hermite-simpson"}}};
+}
+
 /// "trapezoidal" or "hermite-simpson".
-std::string_view to_string(CollocationMethod method);
-/// Parses a command-line name; nullopt for anything else.
-std::optional<CollocationMethod> parse_collocation_method(std::string_view name);
+inline std::string_view to_string(CollocationMethod method) { return enum_name(method); }
 
 /// The mesh: N intervals, uniform unless fractions (positive, summing to 1) are given.
 struct MeshOptions {

@@ -18,7 +18,7 @@ namespace mintime {
 struct MonteCarloRequest {
   ReproductionRequest base;
   std::size_t runs = 100;
-  std::vector<std::string> laws = {"switching-curve", "ptos"};
+  std::vector<JointLawKind> laws = {JointLawKind::SwitchingCurve, JointLawKind::Ptos};
   unsigned threads = 0;  ///< 0: every core
 };
 
@@ -44,7 +44,7 @@ struct JointMonteCarlo {
 
 /// One law's results.
 struct LawMonteCarlo {
-  std::string law;
+  JointLawKind law;
   std::array<JointMonteCarlo, 2> joints;
 };
 
@@ -56,7 +56,7 @@ struct MonteCarloReport {
 };
 
 /// Runs runs × laws simulations on request.threads threads; the result does not depend on the
-/// number of threads. Throws InvalidInput for bad options, a law name, or runs = 0.
+/// number of threads. Throws InvalidInput for bad options, no law, or runs = 0.
 MonteCarloReport run_monte_carlo(const MonteCarloRequest& request,
                                  const ProgressCallback& progress = {});
 

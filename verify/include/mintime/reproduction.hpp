@@ -12,11 +12,11 @@
 
 namespace mintime {
 
-/// What to simulate, and with which named law (joint_laws.hpp).
+/// What to simulate, and with which law (joint_laws.hpp).
 struct ReproductionRequest {
   ArmSimulationOptions simulation;
-  std::string law = "switching-curve";
-  PtosParameters ptos;  ///< used when law is "ptos"
+  JointLawKind law = JointLawKind::SwitchingCurve;
+  PtosParameters ptos;  ///< used when law is Ptos
 };
 
 /// One joint's figures: closed form, simulated, printed in the paper.
@@ -46,7 +46,7 @@ struct ReproductionReport {
 /// True when arm, start, target and start velocity are the paper's (so its printed times apply).
 bool is_paper_case(const ArmSimulationOptions& options);
 
-/// Runs the simulation and gathers the figures; throws InvalidInput for bad options or law name.
+/// Runs the simulation and gathers the figures; throws InvalidInput for bad options.
 ReproductionReport run_reproduction(const ReproductionRequest& request);
 
 /// The report as JSON: parameters, software versions and per joint `switch_times`,
