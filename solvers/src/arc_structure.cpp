@@ -114,15 +114,6 @@ void add_bang_arcs(const SolveResult& s, const std::vector<PointLabel>& labels, 
 
 }  // namespace
 
-std::string to_string(ArcKind kind) {
-  switch (kind) {
-    case ArcKind::Lower: return "lower";
-    case ArcKind::Upper: return "upper";
-    case ArcKind::Interior: return "interior";
-  }
-  return "interior";
-}
-
 bool ArcStructure::bang_bang() const {
   for (const ControlStructure& c : controls)
     for (const ControlArc& a : c.arcs)

@@ -215,17 +215,6 @@ void fill_trajectory(const Transcription& t, const std::vector<double>& z,
 
 }  // namespace
 
-std::string to_string(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::Converged: return "converged";
-    case SolveStatus::Acceptable: return "acceptable";
-    case SolveStatus::Infeasible: return "infeasible";
-    case SolveStatus::IterationLimit: return "iteration-limit";
-    case SolveStatus::Failed: return "failed";
-  }
-  return "failed";
-}
-
 std::vector<double> sign_change_times(const Eigen::VectorXd& times, const Eigen::VectorXd& values,
                                       double threshold) {
   std::vector<double> switches;

@@ -190,15 +190,6 @@ double seconds_since(std::chrono::steady_clock::time_point begin) {
 
 }  // namespace
 
-std::string to_string(RefinementStatus status) {
-  switch (status) {
-    case RefinementStatus::Refined: return "refined";
-    case RefinementStatus::NotApplicable: return "not-applicable";
-    case RefinementStatus::Failed: return "failed";
-  }
-  return "failed";
-}
-
 RefinementResult refine_arcs(const Problem& problem, const BangBangTrajectory& start, const RefinementOptions& o) {
   validate(o);
   validate(problem);

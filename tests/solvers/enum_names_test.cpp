@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "mintime/arc_structure.hpp"
 #include "mintime/arm_problems.hpp"
 #include "mintime/arm_simulation.hpp"
 #include "mintime/coriolis_model.hpp"
@@ -15,6 +16,7 @@
 #include "mintime/joint_laws.hpp"
 #include "mintime/joint_observer.hpp"
 #include "mintime/measurement_noise.hpp"
+#include "mintime/switching_time_refinement.hpp"
 #include "mintime/transcription.hpp"
 
 namespace mintime {
@@ -50,6 +52,9 @@ TEST(EnumNames, EveryTableNamesEachValueOnceAndParsesItBack) {
   expect_one_to_one<MuStrategy>(2);
   expect_one_to_one<MuOracle>(4);
   expect_one_to_one<StartStrategy>(3);
+  expect_one_to_one<SolveStatus>(5);
+  expect_one_to_one<RefinementStatus>(3);
+  expect_one_to_one<ArcKind>(3);
 }
 
 TEST(EnumNames, NamesAreTheCommandLinesSpelling) {

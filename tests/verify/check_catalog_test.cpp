@@ -97,6 +97,16 @@ TEST(CheckCatalog, ACheckTheCatalogDoesNotDefineCannotBeMade) {
   EXPECT_EQ(c.tolerance_source, find_check_definition(Verifier::PaperCase, "time.closed_loop_arm")->tolerance);
 }
 
+TEST(CheckCatalog, AStatusReadBackIsTrustedOnlyWhenSpelledExactly) {
+  // A merged record with a status the table lacks cannot pass: it reads back as unverified.
+  EXPECT_EQ(parse_check_status("pass"), CheckStatus::Pass);
+  EXPECT_EQ(parse_check_status("fail"), CheckStatus::Fail);
+  EXPECT_EQ(parse_check_status("unverified"), CheckStatus::Unverified);
+  EXPECT_EQ(parse_check_status("Pass"), CheckStatus::Unverified);
+  EXPECT_EQ(parse_check_status("pass "), CheckStatus::Unverified);
+  EXPECT_EQ(to_string(Verifier::PaperCase), "paper-case");
+}
+
 TEST(CheckCatalog, TheDocsCarryTheCatalogsTable) {
   std::ifstream in(std::string(MINTIME_SOURCE_DIR) + "/docs/verification.md");
   ASSERT_TRUE(in) << "docs/verification.md";

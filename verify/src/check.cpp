@@ -10,19 +10,8 @@
 
 namespace mintime {
 
-std::string to_string(CheckStatus status) {
-  switch (status) {
-    case CheckStatus::Pass: return "pass";
-    case CheckStatus::Fail: return "fail";
-    case CheckStatus::Unverified: return "unverified";
-  }
-  return "unverified";
-}
-
 CheckStatus parse_check_status(const std::string& text) {
-  if (text == "pass") return CheckStatus::Pass;
-  if (text == "fail") return CheckStatus::Fail;
-  return CheckStatus::Unverified;
+  return parse_enum<CheckStatus>(text).value_or(CheckStatus::Unverified);
 }
 
 Check catalog_check(Verifier verifier, std::string name, CheckStatus status, double value, double tolerance,

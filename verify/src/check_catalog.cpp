@@ -121,8 +121,6 @@ constexpr std::array catalog{
 
 }  // namespace
 
-std::string_view to_string(Verifier verifier) { return verifier == Verifier::PaperCase ? "paper-case" : "general"; }
-
 std::span<const CheckDefinition> check_catalog() { return catalog; }
 
 const CheckDefinition* find_check_definition(Verifier verifier, std::string_view name) {

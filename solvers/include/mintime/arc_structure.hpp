@@ -8,9 +8,11 @@
 // describes it.
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
+#include "mintime/enum_names.hpp"
 #include "mintime/problem.hpp"
 #include "mintime/solve_result.hpp"
 
@@ -19,8 +21,13 @@ namespace mintime {
 /// Where a control is on an arc.
 enum class ArcKind { Lower, Upper, Interior };
 
+/// The names of ArcKind (enum_names.hpp).
+constexpr std::array<EnumName<ArcKind>, 3> enum_names(ArcKind) {
+  return {{{ArcKind::Lower, "lower"}, {ArcKind::Upper, "upper"}, {ArcKind::Interior, "interior"}}};
+}
+
 /// "lower", "upper", "interior".
-std::string to_string(ArcKind kind);
+inline std::string to_string(ArcKind kind) { return std::string(enum_name(kind)); }
 
 /// One arc of one control, [start, end] in seconds.
 struct ControlArc {

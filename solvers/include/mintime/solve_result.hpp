@@ -2,9 +2,11 @@
 // What a collocation solve returns. A solve that did not converge says so; it is never an optimum.
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
+#include "mintime/enum_names.hpp"
 #include "mintime/transcription.hpp"
 #include "mintime/warm_start.hpp"
 
@@ -19,8 +21,17 @@ enum class SolveStatus {
   Failed,              ///< anything else: restoration failure, bad numbers, exceptions
 };
 
+/// The names of SolveStatus (enum_names.hpp).
+constexpr std::array<EnumName<SolveStatus>, 5> enum_names(SolveStatus) {
+  return {{{SolveStatus::Converged, "converged"},
+           {SolveStatus::Acceptable, "acceptable"},
+           {SolveStatus::Infeasible, "infeasible"},
+           {SolveStatus::IterationLimit, "iteration-limit"},
+           {SolveStatus::Failed, "failed"}}};
+}
+
 /// "converged", "acceptable", "infeasible", "iteration-limit", "failed".
-std::string to_string(SolveStatus status);
+inline std::string to_string(SolveStatus status) { return std::string(enum_name(status)); }
 
 /// A collocation solution with Ipopt's diagnostics and costate estimates.
 struct SolveResult {

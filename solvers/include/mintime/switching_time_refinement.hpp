@@ -16,11 +16,13 @@
 // interior arc, is declined as RefinementStatus::NotApplicable with the reason.
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
 #include "mintime/arc_structure.hpp"
 #include "mintime/bang_bang_trajectory.hpp"
+#include "mintime/enum_names.hpp"
 #include "mintime/pontryagin_certificate.hpp"
 #include "mintime/problem.hpp"
 #include "mintime/solve_result.hpp"
@@ -57,8 +59,15 @@ enum class RefinementStatus {
   Failed,         ///< the arc NLP or the integrator failed
 };
 
+/// The names of RefinementStatus (enum_names.hpp).
+constexpr std::array<EnumName<RefinementStatus>, 3> enum_names(RefinementStatus) {
+  return {{{RefinementStatus::Refined, "refined"},
+           {RefinementStatus::NotApplicable, "not-applicable"},
+           {RefinementStatus::Failed, "failed"}}};
+}
+
 /// "refined", "not-applicable", "failed".
-std::string to_string(RefinementStatus status);
+inline std::string to_string(RefinementStatus status) { return std::string(enum_name(status)); }
 
 /// The refined optimum, how accurate it is and what it cost.
 struct RefinementResult {

@@ -2,19 +2,26 @@
 // One optimality condition checked: its record, its verdict and its one JSON form, shared by
 // `mintime verify`, the general verifier, the sweep's worker results and `mintime merge`.
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "mintime/check_catalog.hpp"
+#include "mintime/enum_names.hpp"
 
 namespace mintime {
 
 /// pass, fail, or unverified (a solver did not converge, so the check could not be made).
 enum class CheckStatus { Pass, Fail, Unverified };
 
+/// The names of CheckStatus (enum_names.hpp).
+constexpr std::array<EnumName<CheckStatus>, 3> enum_names(CheckStatus) {
+  return {{{CheckStatus::Pass, "pass"}, {CheckStatus::Fail, "fail"}, {CheckStatus::Unverified, "unverified"}}};
+}
+
 /// "pass", "fail", "unverified".
-std::string to_string(CheckStatus status);
+inline std::string to_string(CheckStatus status) { return std::string(enum_name(status)); }
 
 /// The inverse of to_string; anything else is Unverified (a record that cannot be trusted).
 CheckStatus parse_check_status(const std::string& text);

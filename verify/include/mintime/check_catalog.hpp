@@ -4,18 +4,26 @@
 // CSV columns and `mintime verify --list-checks` come from it, and a test holds the reports and
 // docs/verification.md to it.
 
+#include <array>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "mintime/enum_names.hpp"
 
 namespace mintime {
 
 /// The paper's closed-form verifier (verification.hpp) or the general one (problem_verification.hpp).
 enum class Verifier { PaperCase, General };
 
+/// The names of Verifier (enum_names.hpp).
+constexpr std::array<EnumName<Verifier>, 2> enum_names(Verifier) {
+  return {{{Verifier::PaperCase, "paper-case"}, {Verifier::General, "general"}}};
+}
+
 /// "paper-case", "general".
-std::string_view to_string(Verifier verifier);
+inline std::string_view to_string(Verifier verifier) { return enum_name(verifier); }
 
 /// One check as the catalog defines it.
 struct CheckDefinition {
