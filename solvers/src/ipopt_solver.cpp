@@ -302,29 +302,11 @@ int iteration_count(Ipopt::IpoptApplication& app) {
 // caller holds the Ma27Bridge that serves Ipopt's linear solver.
 SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess,
                           const PrimalDualPoint* dual_start = nullptr, const WarmStartOptions& warm = {}) {
-  if (o.min_refinement_steps < 0)
-    throw std::invalid_argument("min_refinement_steps: " + std::to_string(o.min_refinement_steps) + " is negative");
-  if (!(o.residual_ratio_max > 0.0 && o.residual_ratio_max < 1.0))
-    throw std::invalid_argument("residual_ratio_max: " + std::to_string(o.residual_ratio_max) + " is not in (0, 1)");
-  if (!(o.pivot_tolerance > 0.0 && o.pivot_tolerance < 1.0))
-    throw std::invalid_argument("pivot_tolerance: " + std::to_string(o.pivot_tolerance) + " is not in (0, 1)");
-  if (!(o.pivot_tolerance_max >= o.pivot_tolerance && o.pivot_tolerance_max < 1.0))
-    throw std::invalid_argument("pivot_tolerance_max: " + std::to_string(o.pivot_tolerance_max) +
-                                " is not in [pivot_tolerance, 1)");
-  if (!(o.max_factor_growth >= 0.0))
-    throw std::invalid_argument("max_factor_growth: " + std::to_string(o.max_factor_growth) + " is negative or NaN");
-  if (!(o.bound_relax_factor >= 0.0 && o.bound_relax_factor < 1.0))
-    throw std::invalid_argument("bound_relax_factor: " + std::to_string(o.bound_relax_factor) + " is not in [0, 1)");
-  if (!(o.max_wall_seconds >= 0.0) || !std::isfinite(o.max_wall_seconds))
-    throw std::invalid_argument("max_wall_seconds: " + std::to_string(o.max_wall_seconds) + " is negative or not finite");
-  if (o.amalgamation < 1)
-    throw std::invalid_argument("amalgamation: " + std::to_string(o.amalgamation) + " is below 1");
-  if (!o.options_file.empty() && !std::ifstream(o.options_file))
-    throw std::invalid_argument("options_file: cannot read '" + o.options_file + "'");
+  validate(o);
   if (guess.empty()) guess = t.default_guess();
   if (guess.size() != static_cast<std::size_t>(t.variable_count()))
-    throw std::invalid_argument("guess has " + std::to_string(guess.size()) + " values, the NLP " +
-                                std::to_string(t.variable_count()));
+    throw InvalidInput("guess", std::to_string(guess.size()) + " values",
+                       "must have one per NLP variable (" + std::to_string(t.variable_count()) + ")");
   SolveResult result;
   result.method = t.method();
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o, t.problem().linear_dynamics);
@@ -485,9 +467,11 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, cons
   const auto n = static_cast<std::size_t>(t.variable_count()), m = static_cast<std::size_t>(t.constraint_count());
   if (start.variables.size() != n || start.lower_bound_multipliers.size() != n ||
       start.upper_bound_multipliers.size() != n || start.constraint_multipliers.size() != m)
-    throw std::invalid_argument("warm start: sizes " + std::to_string(start.variables.size()) + ", " +
-                                std::to_string(start.constraint_multipliers.size()) + " do not fit the NLP's " +
-                                std::to_string(n) + " variables and " + std::to_string(m) + " constraints");
+    throw InvalidInput(
+        "start",
+        std::to_string(start.variables.size()) + " variables and " +
+            std::to_string(start.constraint_multipliers.size()) + " multipliers",
+        "must fit the NLP's " + std::to_string(n) + " variables and " + std::to_string(m) + " constraints");
   IpoptOptions direct = o;
   direct.start = StartStrategy::Direct;
   direct.max_restoration_iterations = 0;  // a start this close that needs restoration is a bad start
@@ -496,9 +480,52 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, cons
   });
 }
 
+void validate(const IpoptOptions& o) {
+  require_positive("tolerance", o.tolerance);
+  require_positive("constraint_tolerance", o.constraint_tolerance);
+  if (o.max_iterations < 0)
+    throw InvalidInput("max_iterations", std::to_string(o.max_iterations), "must not be negative");
+  require_non_negative("max_cpu_seconds", o.max_cpu_seconds);
+  if (!(o.max_wall_seconds >= 0.0 && o.max_wall_seconds <= 1e6))
+    throw InvalidInput("max_wall_seconds", format_value(o.max_wall_seconds), "must be between 0 (none) and 1e6 s");
+  if (o.print_level < 0 || o.print_level > 12)
+    throw InvalidInput("print_level", std::to_string(o.print_level), "must be between 0 and 12");
+  if (!(o.pivot_tolerance > 0.0 && o.pivot_tolerance < 1.0))
+    throw InvalidInput("pivot_tolerance", format_value(o.pivot_tolerance), "must lie in (0, 1)");
+  if (!(o.pivot_tolerance_max >= o.pivot_tolerance && o.pivot_tolerance_max < 1.0))
+    throw InvalidInput("pivot_tolerance_max", format_value(o.pivot_tolerance_max), "must lie in [pivot_tolerance, 1)");
+  if (o.amalgamation < 1) throw InvalidInput("amalgamation", std::to_string(o.amalgamation), "must be at least 1");
+  require_non_negative("max_factor_growth", o.max_factor_growth);
+  if (o.min_refinement_steps < 0)
+    throw InvalidInput("min_refinement_steps", std::to_string(o.min_refinement_steps), "must not be negative");
+  if (!(o.residual_ratio_max > 0.0 && o.residual_ratio_max < 1.0))
+    throw InvalidInput("residual_ratio_max", format_value(o.residual_ratio_max), "must lie in (0, 1)");
+  if (!(o.bound_relax_factor >= 0.0 && o.bound_relax_factor < 1.0))
+    throw InvalidInput("bound_relax_factor", format_value(o.bound_relax_factor), "must lie in [0, 1)");
+  require_positive("derivative_test_tolerance", o.derivative_test_tolerance);
+  if (o.mehrotra_iterations < 0)
+    throw InvalidInput("mehrotra_iterations", std::to_string(o.mehrotra_iterations), "must not be negative");
+  if (!(o.final_time_growth > 1.0) || !std::isfinite(o.final_time_growth))
+    throw InvalidInput("final_time_growth", format_value(o.final_time_growth), "must be finite and above 1");
+  if (o.final_time_growth_steps < 0)
+    throw InvalidInput("final_time_growth_steps", std::to_string(o.final_time_growth_steps), "must not be negative");
+  if (!o.options_file.empty() && !std::ifstream(o.options_file))
+    throw InvalidInput("options_file", "'" + o.options_file + "'", "cannot be read");
+}
+
 MultiStartResult solve_multistart(const Transcription& t, const std::vector<double>& guesses,
                                   const IpoptOptions& options) {
-  if (guesses.empty()) throw std::invalid_argument("solve_multistart needs at least one final-time guess");
+  if (guesses.empty()) throw InvalidInput("final_time_guesses", "[]", "needs at least one guess");
+  validate(options);
+  for (std::size_t k = 0; k < guesses.size(); ++k) {
+    const std::string field = "final_time_guesses[" + std::to_string(k) + "]";
+    require_positive(field, guesses[k]);
+    if (guesses[k] < t.problem().bounds.final_time_min || guesses[k] > t.problem().bounds.final_time_max)
+      throw InvalidInput(field, format_value(guesses[k]),
+                         "must lie within [final_time_min, final_time_max] = [" +
+                             format_value(t.problem().bounds.final_time_min) + ", " +
+                             format_value(t.problem().bounds.final_time_max) + "]");
+  }
   MultiStartResult out;
   out.final_time_guesses = guesses;
   for (const double guess : guesses) {

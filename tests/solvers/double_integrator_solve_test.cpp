@@ -1,7 +1,6 @@
 // Collocation of the double integrator against its closed form: final time, switch, costates.
 
 #include <gtest/gtest.h>
-
 #include <stdlib.h>
 
 #include <cmath>
@@ -13,6 +12,7 @@
 
 #include "mintime/double_integrator.hpp"
 #include "mintime/double_integrator_problem.hpp"
+#include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/random.hpp"
 
@@ -200,16 +200,12 @@ TEST(DoubleIntegratorSolve, AnOptionsFileIsReadAndItsValuesWin) {
   EXPECT_FALSE(r.converged());
   EXPECT_EQ(r.iterations, 0);
   o.options_file = (folder.path / "missing.txt").string();
-  EXPECT_THROW(
-      {
-        try {
-          solve_with_ipopt(t, o);
-        } catch (const std::invalid_argument& e) {
-          EXPECT_NE(std::string(e.what()).find("options_file"), std::string::npos) << e.what();
-          throw;
-        }
-      },
-      std::invalid_argument);
+  try {
+    solve_with_ipopt(t, o);
+    FAIL() << "a missing options file was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "options_file") << e.what();
+  }
 }
 
 TEST(DoubleIntegratorSolve, AnIpoptOptInTheWorkingFolderIsIgnored) {
@@ -238,13 +234,37 @@ TEST(DoubleIntegratorSolve, LighterIterativeRefinementKeepsTheIteratesAndTheOpti
     EXPECT_EQ(ours.iterations, theirs.iterations) << to_string(method);
     EXPECT_NEAR(ours.final_time, theirs.final_time, 1e-10) << to_string(method);
   }
-  IpoptOptions bad;
-  bad.residual_ratio_max = 1.5;
+}
+
+TEST(DoubleIntegratorSolve, EveryIpoptOptionOutOfRangeIsRefusedByItsName) {
   const Transcription t(double_integrator_problem(from(pi, 0.0)), MeshOptions{CollocationMethod::Trapezoidal, 10, {}});
-  EXPECT_THROW(solve_with_ipopt(t, bad), std::invalid_argument);
-  bad = {};
-  bad.min_refinement_steps = -1;
-  EXPECT_THROW(solve_with_ipopt(t, bad), std::invalid_argument);
+  const auto expect_refused = [&](const char* field, auto&& spoil) {
+    IpoptOptions bad;
+    spoil(bad);
+    try {
+      solve_with_ipopt(t, bad);
+      ADD_FAILURE() << field << ": accepted";
+    } catch (const InvalidInput& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+    }
+  };
+  expect_refused("residual_ratio_max", [](IpoptOptions& o) { o.residual_ratio_max = 1.5; });
+  expect_refused("min_refinement_steps", [](IpoptOptions& o) { o.min_refinement_steps = -1; });
+  expect_refused("tolerance", [](IpoptOptions& o) { o.tolerance = std::nan(""); });
+  expect_refused("max_iterations", [](IpoptOptions& o) { o.max_iterations = -1; });
+  expect_refused("max_wall_seconds", [](IpoptOptions& o) { o.max_wall_seconds = -1.0; });
+  expect_refused("max_wall_seconds", [](IpoptOptions& o) { o.max_wall_seconds = INFINITY; });
+  expect_refused("print_level", [](IpoptOptions& o) { o.print_level = 13; });
+  expect_refused("pivot_tolerance_max", [](IpoptOptions& o) { o.pivot_tolerance_max = 1e-9; });
+  expect_refused("bound_relax_factor", [](IpoptOptions& o) { o.bound_relax_factor = 1.0; });
+  expect_refused("final_time_growth", [](IpoptOptions& o) { o.final_time_growth = 1.0; });
+  // A multi-start checks its guesses against the problem's final-time bounds (default [0, 100]).
+  try {
+    solve_multistart(t, {1.0, 200.0});
+    ADD_FAILURE() << "a guess above final_time_max was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "final_time_guesses[1]") << e.what();
+  }
 }
 
 }  // namespace

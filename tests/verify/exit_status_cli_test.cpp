@@ -34,7 +34,12 @@ TEST(ExitStatusCli, SeedsAreWholeNumbers) {
 
 // With fewer than three meshes there is no observed order, and the check could never pass.
 TEST(ExitStatusCli, AMeshSequenceTheCheckCannotUseIsBadInput) {
-  expect_bad_input("verify", {{"--meshes 50,100", "--meshes"}, {"--meshes 400", "--meshes"}});
+  expect_bad_input("verify", {{"--meshes 50,100", "--meshes"},
+                              {"--meshes 400", "--meshes"},
+                              {"--meshes 50,100,300", "--meshes = 300: must be twice the mesh before it"},
+                              {"--meshes 1,2,4", "--meshes = 1: must be between 2 and 100000"},
+                              {"--meshes 50,1e2,200", "--meshes = '50,1e2,200': must be whole numbers"},
+                              {"--hjb-grid 1001", "--hjb-grid = 1001"}});
 }
 
 // Each of these was accepted (read as something else, ignored, or left running for ever).

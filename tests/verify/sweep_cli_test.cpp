@@ -63,11 +63,16 @@ TEST(SweepCli, AWrongLawFailsTheSweepNamingTheCheck) {
 }
 
 TEST(SweepCli, BadSweepOptionsExitTwoNamingTheField) {
-  expect_bad_input("verify",
-                   {{"--sweep --shard 3/2", "--shard"}, {"--sweep --shard x", "--shard"},
-                    {"--x1-points 5", "--sweep"}, {"--sweep --x1-points 1", "--x1-points"},
-                    {"--sweep --x2-min 2 --x2-max 1", "--x2-min"},
-                    {"--sweep --x1-max nan", "--x1-max"}});
+  expect_bad_input("verify", {{"--sweep --shard 3/2", "--shard"},
+                              {"--sweep --shard x", "--shard"},
+                              {"--x1-points 5", "--sweep"},
+                              {"--sweep --x1-points 1", "--x1-points"},
+                              {"--sweep --x2-min 2 --x2-max 1", "--x2-min"},
+                              {"--sweep --x1-max nan", "--x1-max"},
+                              // The library's rules under the flags' names (sweep.hpp's fields).
+                              {"--sweep --x1-min 3 --x1-max 2", "--x1-min = 3: must be below --x1-max"},
+                              {"--sweep --x2-points 1002", "--x2-points = 1002: must be between 2 and 1001"},
+                              {"--sweep --state-timeout -1", "--state-timeout = -1"}});
 }
 
 }  // namespace

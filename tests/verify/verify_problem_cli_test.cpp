@@ -113,7 +113,14 @@ TEST(VerifyProblemCli, BadInputExitsTwoNamingTheOption) {
                  {"--problem double-integrator --sample-period 0", "--sample-period"},
                  {"--problem double-integrator --gap-tolerance -1", "--gap-tolerance"},
                  {"--problem double-integrator --x1 0 --x2 0", "--x1"},
-                 {"--problem double-integrator --meshes 100", "trapezoidal_meshes"},
+                 {"--problem double-integrator --meshes 100", "--meshes = 100: needs at least two meshes"},
+                 // The library's rule under the flag's name, with the component it concerns.
+                 {"--problem double-integrator --meshes 50,101",
+                  "--meshes = 101: must be twice the mesh before it (component 2)"},
+                 {"--problem double-integrator --sample-lower 0,1 --sample-upper 1,0",
+                  "--sample-lower = 1: must be below --sample-upper (component 2)"},
+                 {"--problem double-integrator --substeps 0", "--substeps = 0"},
+                 {"--problem double-integrator --sweep --sweep-samples 2000000", "--sweep-samples = 2000000"},
                  {"--problem arm-torque --tau1-max 0", "--tau1-max"},
                  {"--problem arm-torque --tau1-max 5", "torque_limit"},
                  {"--problem nonsense", "--problem"}});

@@ -8,6 +8,7 @@
 #include "arm_options.hpp"
 #include "commands.hpp"
 #include "enum_option.hpp"
+#include "flag_names.hpp"
 #include "mintime/angle_parse.hpp"
 #include "mintime/arm_problems.hpp"
 #include "mintime/atomic_file.hpp"
@@ -59,17 +60,19 @@ void refuse_other_problems_options(const SolveArguments& a, const CLI::App& cmd)
   if (a.problem == "dubins-car" || a.problem == "arm-torque") refuse_options(cmd, {"--v-min", "--v-max"}, what);
 }
 
+// The fields of the transcription, the problem's bounds, IpoptOptions and solve_multistart as flags.
+const FlagNames solve_flags = {{"intervals", "--intervals"},
+                               {"final_time_guesses", "--tf-guess"},
+                               {"final_time_guess", "--tf-guess"},
+                               {"final_time_max", "--tf-max"},
+                               {"tolerance", "--tolerance"},
+                               {"max_iterations", "--max-iterations"},
+                               {"max_wall_seconds", "--max-seconds"},
+                               {"print_level", "--ipopt-print-level"},
+                               {"bound_relax_factor", "--bound-relax-factor"},
+                               {"options_file", "--ipopt-options"}};
+
 SolveReport build(const SolveArguments& a, Problem& problem) {
-  if (a.intervals < 1 || a.intervals > 100000)
-    throw InvalidInput("--intervals", std::to_string(a.intervals), "must be between 1 and 100000");
-  for (const double g : a.tf_guesses) require_positive("--tf-guess", g);
-  require_positive("--tf-max", a.tf_max);
-  for (const double g : a.tf_guesses)
-    if (g > a.tf_max)
-      throw InvalidInput("--tf-guess", format_value(g), "is above --tf-max = " + format_value(a.tf_max));
-  require_positive("--tolerance", a.ipopt.tolerance);
-  if (a.ipopt.max_iterations < 0)
-    throw InvalidInput("--max-iterations", std::to_string(a.ipopt.max_iterations), "must not be negative");
   SolveReport report;
   report.problem = a.problem;
   report.mesh = {a.method, a.intervals, {}};
@@ -133,16 +136,12 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
 
 int run_solve(SolveArguments a) {
   Problem problem;
-  SolveReport report = build(a, problem);
-  if (!(a.ipopt.bound_relax_factor >= 0.0 && a.ipopt.bound_relax_factor < 1.0))
-    throw InvalidInput("--bound-relax-factor", format_value(a.ipopt.bound_relax_factor), "must lie in [0, 1)");
-  const Transcription transcription(problem, report.mesh);
-  try {
-    report.run = solve_multistart(transcription, a.tf_guesses, a.ipopt);
-  } catch (const InvalidInput& e) {
-    if (e.field() == "options_file") throw e.renamed("--ipopt-options");
-    throw;
-  }
+  SolveReport report = validate_under_flags(solve_flags, [&] { return build(a, problem); });
+  // The library validates every field (before any solve starts); the flags name them.
+  const Transcription transcription =
+      validate_under_flags(solve_flags, [&] { return Transcription(problem, report.mesh); });
+  report.run =
+      validate_under_flags(solve_flags, [&] { return solve_multistart(transcription, a.tf_guesses, a.ipopt); });
   const bool converged = report.run.best >= 0;
   if (a.refine) report.refinement = refine_switching_times(problem, report.run.result());
   if (!a.csv.empty() && converged) write_file_atomically(a.csv, solution_csv(report));
@@ -223,11 +222,8 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--max-iterations", a.ipopt.max_iterations, "Ipopt max_iter")->capture_default_str();
   cmd->add_option("--max-seconds", a.ipopt.max_wall_seconds,
                   "wall-clock budget of each final-time guess's solve, s (0: none); past it the solve is unconverged")
-      ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
-  cmd->add_option("--ipopt-print-level", a.ipopt.print_level, "Ipopt print_level")
-      ->check(CLI::Range(0, 12))
-      ->capture_default_str();
+  cmd->add_option("--ipopt-print-level", a.ipopt.print_level, "Ipopt print_level (0 to 12)")->capture_default_str();
   add_enum_option(*cmd, "--linear-solver", a.ipopt.linear_solver,
                   "sparse LDL^T of the KKT systems: mintime's multifrontal solver (through Ipopt's MA27 "
                   "interface) or Debian's MUMPS");

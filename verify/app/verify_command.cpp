@@ -1,13 +1,14 @@
 // `mintime verify`: every optimality check on the paper's case (or a user's), with a verdict.
 
+#include <charconv>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <sstream>
 
 #include "arm_options.hpp"
 #include "commands.hpp"
 #include "enum_option.hpp"
+#include "flag_names.hpp"
 #include "mintime/atomic_file.hpp"
 #include "mintime/check_catalog.hpp"
 #include "mintime/error.hpp"
@@ -27,28 +28,28 @@ namespace {
 std::vector<int> parse_meshes(const std::string& text) {
   std::vector<int> meshes;
   for (const std::string& item : list_items("--meshes", text)) {
-    char* end = nullptr;
-    const long v = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0' || v < 2 || v > 100000)
-      throw InvalidInput("--meshes", "'" + text + "'", "must be whole numbers from 2 to 100000, separated by commas");
-    if (!meshes.empty() && v != 2 * meshes.back())
-      throw InvalidInput("--meshes", "'" + text + "'", "each mesh must have twice the intervals of the one before");
-    meshes.push_back(static_cast<int>(v));
+    int v = 0;
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (error != std::errc() || end != item.data() + item.size())
+      throw InvalidInput("--meshes", "'" + text + "'", "must be whole numbers separated by commas");
+    meshes.push_back(v);
   }
-  if (meshes.empty()) throw InvalidInput("--meshes", "''", "needs at least one mesh");
-  return meshes;
+  return meshes;  // their sizes and doubling are the library's rules (validate)
 }
 
 namespace {
 
 int run_sweep_command(const VerifyArguments& a) {
-  SweepOptions s{a.options, a.grid, parse_shard(a.shard), a.workers, a.state_seconds};
-  const SweepGrid& g = s.grid;
-  for (const auto& [name, value] : {std::pair{"--x1-min", g.x1_min}, std::pair{"--x1-max", g.x1_max},
-                                    std::pair{"--x2-min", g.x2_min}, std::pair{"--x2-max", g.x2_max}})
-    require_finite(name, value);
-  if (!(g.x1_min < g.x1_max)) throw InvalidInput("--x1-min", format_value(g.x1_min), "must be below --x1-max");
-  if (!(g.x2_min < g.x2_max)) throw InvalidInput("--x2-min", format_value(g.x2_min), "must be below --x2-max");
+  const SweepOptions s{a.options, a.grid, parse_shard(a.shard), a.workers, a.state_seconds};
+  validate_under_flags({{"x1_min", "--x1-min"},
+                        {"x1_max", "--x1-max"},
+                        {"x2_min", "--x2-min"},
+                        {"x2_max", "--x2-max"},
+                        {"x1_points", "--x1-points"},
+                        {"x2_points", "--x2-points"},
+                        {"shard", "--shard"},
+                        {"state_seconds", "--state-timeout"}},
+                       [&] { validate(s); });
   const SweepReport report = run_sweep(s, terminal_progress("sweep"));
   const bool whole = s.shard.count == 1;
   const int status = finish_sweep(sweep_csv(report), a.output, whole && !a.no_plot, a.json, "verify --sweep");
@@ -77,18 +78,15 @@ int run_verify(VerifyArguments a, const CLI::App& cmd) {
   o.law = a.law_library.empty() ? verification_law(a.law, o.bounds)
                                 : LawLibrary::open(a.law_library, "--law-library")->law(2, 1);
   // The library validates every field; the command line names its flag.
-  static const std::map<std::string, std::string> flags = {
-      {"trapezoidal_meshes", "--meshes"},        {"hermite_simpson_intervals", "--hs-intervals"},
-      {"closed_loop_step", "--closed-loop-step"}, {"arm_sample_period", "--arm-sample-period"},
-      {"hjb_grid", "--hjb-grid"},                 {"coverage_samples", "--coverage-samples"},
-      {"arm_case.start[0]", "--theta1-start"},    {"arm_case.start[1]", "--theta2-start"}};
-  try {
-    validate(o);
-  } catch (const InvalidInput& e) {
-    const auto flag = flags.find(e.field());
-    if (flag == flags.end()) throw;
-    throw e.renamed(flag->second);
-  }
+  validate_under_flags({{"trapezoidal_meshes", "--meshes"},
+                        {"hermite_simpson_intervals", "--hs-intervals"},
+                        {"closed_loop_step", "--closed-loop-step"},
+                        {"arm_sample_period", "--arm-sample-period"},
+                        {"hjb_grid", "--hjb-grid"},
+                        {"coverage_samples", "--coverage-samples"},
+                        {"arm_case.start[0]", "--theta1-start"},
+                        {"arm_case.start[1]", "--theta2-start"}},
+                       [&] { validate(o); });
   if (a.sweep) return run_sweep_command(a);
   const VerificationReport report = verify(o);
   if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report));
@@ -142,12 +140,9 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--meshes", a.meshes, "trapezoidal mesh sequence, each twice the last")->capture_default_str();
   cmd->add_option("--hs-intervals", a.options.hermite_simpson_intervals, "Hermite–Simpson intervals")
       ->capture_default_str();
-  cmd->add_option("--hjb-grid", a.options.hjb_grid, "HJB grid points per side")
-      ->check(CLI::Range(2, 1000))
-      ->capture_default_str();
+  cmd->add_option("--hjb-grid", a.options.hjb_grid, "HJB grid points per side")->capture_default_str();
   cmd->add_option("--coverage-samples", a.options.coverage_samples,
                   "seeded initial states run closed loop (and as many for HJB) beyond the paper's two; 0: none")
-      ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
   cmd->add_option("--seed", a.options.seed, "seed of the coverage sample (printed and reported)")
       ->check(whole_number())
@@ -165,17 +160,16 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
   auto swept = [&](CLI::Option* option) { option->needs(sweep)->group(sweep_group)->capture_default_str(); };
   swept(cmd->add_option("--x1-min", a.grid.x1_min, "box: lowest e, rad"));
   swept(cmd->add_option("--x1-max", a.grid.x1_max, "box: highest e, rad"));
-  swept(cmd->add_option("--x1-points", a.grid.x1_points, "grid points along e")->check(CLI::Range(2, 1001)));
+  swept(cmd->add_option("--x1-points", a.grid.x1_points, "grid points along e"));
   swept(cmd->add_option("--x2-min", a.grid.x2_min, "box: lowest de/dt, rad/s"));
   swept(cmd->add_option("--x2-max", a.grid.x2_max, "box: highest de/dt, rad/s"));
-  swept(cmd->add_option("--x2-points", a.grid.x2_points, "grid points along de/dt")->check(CLI::Range(2, 1001)));
+  swept(cmd->add_option("--x2-points", a.grid.x2_points, "grid points along de/dt"));
   swept(cmd->add_option("--shard", a.shard, "run slice K of N (states i with i mod N = K-1); join with mintime merge"));
   swept(cmd->add_option("--output", a.output, "directory for sweep.csv and the heat maps"));
   swept(cmd->add_option("--workers", a.workers, "worker processes (0: one per core)"));
   swept(cmd->add_option("--state-timeout", a.state_seconds,
                         "seconds a state may take before its worker is killed and the state reported unverified "
-                        "(0: no watchdog)")
-            ->check(CLI::Range(0.0, 1e6)));
+                        "(0: no watchdog)"));
   cmd->add_flag("--no-plot", a.no_plot, "with --sweep: do not draw the heat maps")->needs(sweep)->group(sweep_group);
   add_problem_verify_options(*cmd, a);
   cmd->add_flag("--list-checks", a.list_checks,

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "flag_names.hpp"
 #include "mintime/angle_parse.hpp"
 #include "mintime/atomic_file.hpp"
 #include "mintime/double_integrator_problem.hpp"
@@ -20,6 +21,21 @@
 
 namespace mintime::cli {
 namespace {
+
+// The general verifier's and its sweep's fields (problem_verification.hpp, problem_sweep.hpp) as flags.
+const FlagNames general_flags = {{"closed_loop.sample_period", "--sample-period"},
+                                 {"closed_loop.substeps", "--substeps"},
+                                 {"gap_tolerance", "--gap-tolerance"},
+                                 {"sample_lower", "--sample-lower"},
+                                 {"sample_upper", "--sample-upper"},
+                                 {"coverage_samples", "--coverage-samples"},
+                                 {"hjb_samples", "--hjb-samples"},
+                                 {"optimum.trapezoidal_meshes", "--meshes"},
+                                 {"optimum.hermite_simpson_intervals", "--hs-intervals"},
+                                 {"points", "--sweep-points"},
+                                 {"samples", "--sweep-samples"},
+                                 {"shard", "--shard"},
+                                 {"state_seconds", "--state-timeout"}};
 
 // "a,b,…" as numbers, each finite; InvalidInput naming `field`.
 Eigen::VectorXd parse_numbers(const std::string& field, const std::string& text) {
@@ -116,8 +132,7 @@ void add_problem_verify_options(CLI::App& cmd, VerifyArguments& a) {
   add(cmd.add_option("--tau2-max", a.tau2_max, "arm-torque: |tau2| bound, N*m"));
   add(cmd.add_option("--sample-period", a.general.closed_loop.sample_period,
                      "the law's sample period Ts (zero-order hold), s"));
-  add(cmd.add_option("--substeps", a.general.closed_loop.substeps, "RK4 steps per sample period")
-          ->check(CLI::Range(1, 100000)));
+  add(cmd.add_option("--substeps", a.general.closed_loop.substeps, "RK4 steps per sample period"));
   add(cmd.add_option("--gap-tolerance", a.general.gap_tolerance,
                      "largest passing T_law - T*, s; 0: derived, (switches + 1 + rho) Ts"));
   add(cmd.add_option("--sample-lower", a.sample_lower,
@@ -125,14 +140,11 @@ void add_problem_verify_options(CLI::App& cmd, VerifyArguments& a) {
   add(cmd.add_option("--sample-upper", a.sample_upper, "highest corner of that box"));
   add(cmd.add_option("--sweep-points", a.sweep_points,
                      "with --sweep: grid points per state component over the sample box (default 11; "
-                     "64 seeded states instead when the state has more than 2 components)")
-          ->check(CLI::Range(2, 1001)));
+                     "64 seeded states instead when the state has more than 2 components)"));
   add(cmd.add_option("--sweep-samples", a.sweep_samples,
-                     "with --sweep: this many seeded states uniform over the sample box instead of a grid")
-          ->check(CLI::Range(0, 1000000)));
+                     "with --sweep: this many seeded states uniform over the sample box instead of a grid"));
   add(cmd.add_option("--hjb-samples", a.general.hjb_samples,
-                     "seeded states for the HJB checks of a claimed time-to-go")
-          ->check(CLI::Range(0, 1000000)));
+                     "seeded states for the HJB checks of a claimed time-to-go"));
 }
 
 void refuse_general_options(const CLI::App& cmd) {
@@ -162,25 +174,12 @@ int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd) {
   ProblemVerificationOptions o = a.general;
   o.seed = a.options.seed;
   if (cmd.count("--meshes") > 0) o.optimum.trapezoidal_meshes = parse_meshes(a.meshes);
-  if (cmd.count("--hs-intervals") > 0) {
-    if (a.options.hermite_simpson_intervals < 2 || a.options.hermite_simpson_intervals > 100000)
-      throw InvalidInput("--hs-intervals", std::to_string(a.options.hermite_simpson_intervals),
-                         "must be between 2 and 100000");
-    o.optimum.hermite_simpson_intervals = a.options.hermite_simpson_intervals;
-  }
+  if (cmd.count("--hs-intervals") > 0) o.optimum.hermite_simpson_intervals = a.options.hermite_simpson_intervals;
   if (cmd.count("--coverage-samples") > 0) o.coverage_samples = a.options.coverage_samples;
   const int n = c.problem.state_count();
   o.sample_lower = a.sample_lower.empty() ? c.sample_lower : parse_numbers("--sample-lower", a.sample_lower);
   o.sample_upper = a.sample_upper.empty() ? c.sample_upper : parse_numbers("--sample-upper", a.sample_upper);
-  if (o.sample_lower.size() != n) throw InvalidInput("--sample-lower", a.sample_lower, "needs " + std::to_string(n) + " numbers");
-  if (o.sample_upper.size() != n) throw InvalidInput("--sample-upper", a.sample_upper, "needs " + std::to_string(n) + " numbers");
-  for (int i = 0; i < n; ++i)
-    if (!(o.sample_lower(i) < o.sample_upper(i)))
-      throw InvalidInput("--sample-lower", format_value(o.sample_lower(i)),
-                         "must be below --sample-upper in every component (component " + std::to_string(i + 1) + ")");
-  require_positive("--sample-period", o.closed_loop.sample_period);
-  require_finite("--gap-tolerance", o.gap_tolerance);
-  if (o.gap_tolerance < 0.0) throw InvalidInput("--gap-tolerance", format_value(o.gap_tolerance), "must not be negative");
+  validate_under_flags(general_flags, [&] { validate(o, n); });
 
   if (!a.law_library.empty()) {
     // The C ABI cannot declare its sizes: a law that refuses the very first state it is given
@@ -200,6 +199,7 @@ int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd) {
     // The box is --sample-lower/--sample-upper; each state's checks are those from x0 alone.
     ProblemSweepOptions sw{o, a.sweep_points, a.sweep_samples, parse_shard(a.shard), a.workers, a.state_seconds};
     if (cmd.count("--sweep-points") == 0 && sw.samples == 0 && n > 2) sw.samples = 64;  // 11^n is too many
+    validate_under_flags(general_flags, [&] { validate(sw, n); });
     const ProblemSweepReport report = run_problem_sweep(c.problem, c.law, sw, terminal_progress("sweep"));
     const bool whole = sw.shard.count == 1;
     // Heat maps over (x1, x2) only where they are the whole state on a grid.

@@ -108,7 +108,8 @@ void validate(const VerificationOptions& o) {
   if (o.hermite_simpson_intervals < 2 || o.hermite_simpson_intervals > 100000)
     throw InvalidInput("hermite_simpson_intervals", std::to_string(o.hermite_simpson_intervals),
                        "must be between 2 and 100000");
-  if (o.hjb_grid < 2) throw InvalidInput("hjb_grid", std::to_string(o.hjb_grid), "must be at least 2");
+  if (o.hjb_grid < 2 || o.hjb_grid > 1000)
+    throw InvalidInput("hjb_grid", std::to_string(o.hjb_grid), "must be between 2 and 1000");
   if (o.coverage_samples < 0 || o.coverage_samples > 1000000)
     throw InvalidInput("coverage_samples", std::to_string(o.coverage_samples), "must be between 0 and 1000000");
   for (int i = 0; i < 2; ++i) {

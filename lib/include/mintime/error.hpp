@@ -13,6 +13,10 @@ class InvalidInput : public std::invalid_argument {
   InvalidInput(std::string field, const std::string& value, const std::string& requirement);
   /// The name of the field that failed validation.
   [[nodiscard]] const std::string& field() const noexcept { return field_; }
+  /// The offending value as text.
+  [[nodiscard]] const std::string& value() const noexcept { return value_; }
+  /// The rule the value broke.
+  [[nodiscard]] const std::string& requirement() const noexcept { return requirement_; }
   /// The same error under another name: how a command line reports a library field as its flag.
   [[nodiscard]] InvalidInput renamed(std::string field) const { return {std::move(field), value_, requirement_}; }
 

@@ -146,6 +146,9 @@ struct IpoptOptions {
   int file_print_level = 5;           ///< file_print_level
 };
 
+/// Throws InvalidInput naming the first field out of its range (every solve calls it).
+void validate(const IpoptOptions& options);
+
 /// SolveResult::solver_status of a solve stopped by IpoptOptions::max_wall_seconds (the name Ipopt
 /// 3.14 gives its own wall-clock limit).
 inline constexpr std::string_view wall_time_exceeded_status = "Maximum_WallTime_Exceeded";

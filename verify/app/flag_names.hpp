@@ -1,0 +1,32 @@
+#pragma once
+// The library validates every field of its option structs once, under the field's name; a command
+// reports the same error under the flag that set the field. This is that mapping.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mintime/error.hpp"
+
+namespace mintime::cli {
+
+/// Pairs (library field, flag) of one command, e.g. {"trapezoidal_meshes", "--meshes"}.
+using FlagNames = std::vector<std::pair<std::string, std::string>>;
+
+/// `error` under the flags' names: its field (exactly a listed field, or one with an index
+/// "[k]", reported as component k + 1) and every listed field its requirement mentions. Fields
+/// without a flag keep their names.
+InvalidInput under_flag_names(const InvalidInput& error, const FlagNames& flags);
+
+/// Runs `check` (a library validation, or a call that validates) and returns its result; its
+/// InvalidInput is rethrown under the flags' names.
+template <class Check>
+decltype(auto) validate_under_flags(const FlagNames& flags, Check&& check) {
+  try {
+    return std::forward<Check>(check)();
+  } catch (const InvalidInput& e) {
+    throw under_flag_names(e, flags);
+  }
+}
+
+}  // namespace mintime::cli
