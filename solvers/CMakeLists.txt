@@ -18,6 +18,7 @@ mintime_add_library(mintime_solvers solvers
   src/switching_time_solver.cpp
   src/switch_aligned_mesh.cpp
   src/multifrontal_ldlt.cpp
+  src/multifrontal_analysis.cpp
   src/ma27_bridge.cpp
   src/ipopt_status.cpp
   src/arc_integrator.cpp

@@ -1,13 +1,13 @@
 #include "mintime/multifrontal_ldlt.hpp"
 
-#include <Eigen/OrderingMethods>
-#include <Eigen/SparseCore>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "mintime/multifrontal_analysis.hpp"
 
 namespace mintime {
 namespace {
@@ -29,22 +29,126 @@ void swap_symmetric(const Front& f, int* index, int p, int q) {
   std::swap(index[p], index[q]);
 }
 
-// Elimination tree of the permuted pattern (Liu 1986, with path compression); upper[k] holds the
-// columns i < k of row k.
-std::vector<int> elimination_tree(int n, const std::vector<int>& upper_start,
-                                  const std::vector<int>& upper) {
-  std::vector<int> parent(n, -1), ancestor(n, -1);
-  for (int k = 0; k < n; ++k) {
-    for (int e = upper_start[k]; e < upper_start[k + 1]; ++e) {
-      for (int i = upper[e]; i != -1 && i < k;) {
-        const int next = ancestor[i];
-        ancestor[i] = k;
-        if (next == -1) parent[i] = k;
-        i = next;
-      }
+// A pivot: none (kind 0: the rest waits for the parent front), 1×1 at p, or 2×2 at (p, q).
+struct Pivot {
+  int kind = 0, p = -1, q = -1;
+};
+
+// Bunch and Kaufman (1977) at step k of a root front: growth bounded by (1 + 1/α) per step,
+// α = (1 + √17)/8. nullopt when column k is zero to zero_pivot (the matrix is singular).
+std::optional<Pivot> bunch_kaufman_pivot(const Front& f, int k, double zero_pivot) {
+  const double alpha = (1.0 + std::sqrt(17.0)) / 8.0;
+  const double* ck = f.column(k);
+  double lambda = 0.0;
+  int r = -1;
+  for (int i = k + 1; i < f.n; ++i) {
+    if (std::abs(ck[i]) > lambda) {
+      lambda = std::abs(ck[i]);
+      r = i;
     }
   }
-  return parent;
+  const double akk = std::abs(ck[k]);
+  if (std::max(akk, lambda) <= zero_pivot) return std::nullopt;
+  if (akk >= alpha * lambda) return Pivot{1, k, -1};
+  const double* cr = f.column(r);
+  double sigma = 0.0;
+  for (int i = k; i < f.n; ++i)
+    if (i != r) sigma = std::max(sigma, std::abs(cr[i]));
+  if (akk * sigma >= alpha * lambda * lambda) return Pivot{1, k, -1};
+  if (std::abs(cr[r]) >= alpha * sigma) return Pivot{1, r, -1};
+  return Pivot{2, k, r};
+}
+
+// The threshold test (Duff and Reid 1983) over the candidate columns k … candidates − 1: the
+// first 1×1 pivot that passes, else a 2×2 one with the candidate row of largest magnitude.
+Pivot threshold_pivot(const Front& f, int k, int candidates, double u, double zero_pivot) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (int j = k; j < candidates; ++j) {
+    const double* cj = f.column(j);
+    double column_max = 0.0, partner_max = 0.0;
+    int r = -1;
+    for (int i = k; i < f.n; ++i) {
+      if (i == j) continue;
+      const double v = std::abs(cj[i]);
+      column_max = std::max(column_max, v);
+      if (i < candidates && v > partner_max) partner_max = v, r = i;
+    }
+    const double ajj = std::abs(cj[j]);
+    if (ajj > zero_pivot && ajj >= u * column_max) return {1, j, -1};
+    if (r < 0) continue;
+    const double* cr = f.column(r);
+    const double a = cj[j], b = cj[r], c = cr[r];
+    const double det = a * c - b * b;
+    // Cancellation in det would make D⁻¹ noise.
+    if (!(std::abs(det) > 4.0 * eps * (std::abs(a * c) + b * b))) continue;
+    double max_j = 0.0, max_r = 0.0;
+    for (int i = k; i < f.n; ++i) {
+      if (i == j || i == r) continue;
+      max_j = std::max(max_j, std::abs(cj[i]));
+      max_r = std::max(max_r, std::abs(cr[i]));
+    }
+    const double bound = std::abs(det) / u;
+    if (std::abs(c) * max_j + std::abs(b) * max_r <= bound && std::abs(b) * max_j + std::abs(a) * max_r <= bound)
+      return {2, j, r};
+  }
+  return {};
+}
+
+// Eliminates the 1×1 pivot at (k, k): L's column k scaled, the trailing block updated, 1/d
+// stored; `negatives` counts d < 0.
+FactorizationStatus eliminate_1x1(const Front& f, int k, double zero_pivot, double* inverse, std::int8_t* pivot_kind,
+                                  int& negatives) {
+  double* ck = f.column(k);
+  const double d = ck[k];
+  if (!std::isfinite(d)) return FactorizationStatus::NotFinite;
+  if (std::abs(d) <= zero_pivot) return FactorizationStatus::Singular;
+  const double inv = 1.0 / d;
+  for (int j = k + 1; j < f.n; ++j) {
+    const double lj = ck[j] * inv;
+    if (lj == 0.0) continue;
+    double* cj = f.column(j);
+    for (int i = k + 1; i < f.n; ++i) cj[i] -= ck[i] * lj;
+  }
+  for (int i = k + 1; i < f.n; ++i) ck[i] *= inv;
+  inverse[0] = inv;
+  inverse[1] = 0.0;
+  pivot_kind[0] = 1;
+  if (d < 0) ++negatives;
+  return FactorizationStatus::Success;
+}
+
+// Eliminates the 2×2 pivot at rows k, k + 1: D⁻¹ of the pair stored, L's two columns and the
+// trailing block updated; `negatives` counts the pair's negative eigenvalues.
+FactorizationStatus eliminate_2x2(const Front& f, int k, double* inverse, std::int8_t* pivot_kind, int& negatives) {
+  double* ck = f.column(k);
+  double* ck1 = f.column(k + 1);
+  const double a = ck[k], b = ck[k + 1], c = ck1[k + 1];
+  const double det = a * c - b * b;
+  if (!std::isfinite(det)) return FactorizationStatus::NotFinite;
+  if (det == 0.0) return FactorizationStatus::Singular;
+  const double ia = c / det, ib = -b / det, ic = a / det;
+  for (int j = k + 2; j < f.n; ++j) {
+    const double l1 = ck[j] * ia + ck1[j] * ib;
+    const double l2 = ck[j] * ib + ck1[j] * ic;
+    if (l1 == 0.0 && l2 == 0.0) continue;
+    double* cj = f.column(j);
+    for (int i = k + 2; i < f.n; ++i) cj[i] -= ck[i] * l1 + ck1[i] * l2;
+  }
+  for (int i = k + 2; i < f.n; ++i) {
+    const double x = ck[i], y = ck1[i];
+    ck[i] = x * ia + y * ib;
+    ck1[i] = x * ib + y * ic;
+  }
+  ck[k + 1] = 0.0;  // D holds the pair's coupling, L does not
+  inverse[0] = ia;
+  inverse[1] = ib;
+  inverse[2] = ic;
+  inverse[3] = 0.0;
+  pivot_kind[0] = 2;
+  pivot_kind[1] = 0;
+  // det < 0: one eigenvalue of each sign; det > 0: both of the sign of a.
+  negatives += det < 0 ? 1 : (a < 0 ? 2 : 0);
+  return FactorizationStatus::Success;
 }
 
 }  // namespace
@@ -71,161 +175,29 @@ void MultifrontalLdlt::analyze(int n, std::span<const int> rows, std::span<const
   analysed_entries_ = 0;
   if (n == 0) return;
 
-  // Approximate minimum degree on the symmetric pattern, given as its lower triangle (the
-  // self-adjoint view saves forming A + Aᵀ); order[k] is the k-th variable. Eigen's AMD needs
-  // every diagonal entry in the pattern (without them it returned the identity).
-  std::vector<Eigen::Triplet<double, int>> pattern_entries;
-  pattern_entries.reserve(rows.size() + static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) pattern_entries.emplace_back(i, i, 1.0);
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    if (rows[k] != cols[k])
-      pattern_entries.emplace_back(std::max(rows[k], cols[k]), std::min(rows[k], cols[k]), 1.0);
-  Eigen::SparseMatrix<double, Eigen::ColMajor, int> pattern(n, n);
-  pattern.setFromTriplets(pattern_entries.begin(), pattern_entries.end());
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation;
-  Eigen::AMDOrdering<int>()(pattern.selfadjointView<Eigen::Lower>(), permutation);
-  std::vector<int> order(permutation.indices().data(), permutation.indices().data() + n);
-  std::vector<int> position(n);
-  for (int k = 0; k < n; ++k) position[order[k]] = k;
-
-  // The permuted lower pattern by columns (rows > j) and by rows (columns < i).
-  std::vector<int> lower_start(n + 1, 0), upper_start(n + 1, 0);
+  // The phases of multifrontal_analysis.hpp, then one Node per front in postorder.
+  const multifrontal::Ordering ordering = multifrontal::minimum_degree_ordering(n, rows, cols);
+  const multifrontal::Pattern pattern = multifrontal::permuted_pattern(n, rows, cols, ordering.position);
+  const std::vector<int> parent = multifrontal::elimination_tree(pattern);
+  const multifrontal::ColumnStructures structures = multifrontal::column_structures(pattern, parent);
+  multifrontal::Supernodes supernodes = multifrontal::fundamental_supernodes(parent, structures);
+  const std::vector<int> merged_into = multifrontal::amalgamate(supernodes, options.amalgamation);
+  const multifrontal::AssemblyTree tree = multifrontal::postorder(supernodes, merged_into);
+  for (std::size_t k = 0; k < tree.fronts.size(); ++k) {
+    const int s = tree.fronts[k];
+    Node node;
+    for (const int j : supernodes.columns[s]) node.pivots.push_back(ordering.order[j]);
+    for (const int i : structures.of(supernodes.columns[s].back())) node.structure.push_back(ordering.order[i]);
+    node.children = tree.children[k];
+    node.root = supernodes.parent[s] < 0;
+    analysed_entries_ += (node.pivots.size() + node.structure.size()) * node.pivots.size();
+    nodes_.push_back(std::move(node));
+  }
+  // Each triplet is assembled in the front that eliminates the first of its two variables.
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const int a = position[rows[k]], b = position[cols[k]];
-    if (a == b) continue;
-    ++lower_start[std::min(a, b) + 1];
-    ++upper_start[std::max(a, b) + 1];
-  }
-  for (int j = 0; j < n; ++j) {
-    lower_start[j + 1] += lower_start[j];
-    upper_start[j + 1] += upper_start[j];
-  }
-  std::vector<int> lower(lower_start[n]), upper(upper_start[n]);
-  {
-    std::vector<int> lower_next(lower_start.begin(), lower_start.end() - 1);
-    std::vector<int> upper_next(upper_start.begin(), upper_start.end() - 1);
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      const int a = position[rows[k]], b = position[cols[k]];
-      if (a == b) continue;
-      const int lo = std::min(a, b), hi = std::max(a, b);
-      lower[lower_next[lo]++] = hi;
-      upper[upper_next[hi]++] = lo;
-    }
-  }
-  const std::vector<int> parent = elimination_tree(n, upper_start, upper);
-
-  // Column structures of L: struct(j) = pattern below j ∪ the children's structures, less j,
-  // one after another in one array (children precede their parent).
-  std::vector<int> child_start(n + 1, 0), child_list(n);
-  for (int j = 0; j < n; ++j)
-    if (parent[j] >= 0) ++child_start[parent[j] + 1];
-  for (int j = 0; j < n; ++j) child_start[j + 1] += child_start[j];
-  {
-    std::vector<int> next(child_start.begin(), child_start.end() - 1);
-    for (int j = 0; j < n; ++j)
-      if (parent[j] >= 0) child_list[next[parent[j]]++] = j;
-  }
-  std::vector<std::size_t> structure_start(n + 1, 0);
-  std::vector<int> structure_entries;
-  structure_entries.reserve(lower.size() * 2);
-  std::vector<int> marker(n, -1);
-  for (int j = 0; j < n; ++j) {
-    marker[j] = j;
-    auto add = [&](int i) {
-      if (marker[i] != j) {
-        marker[i] = j;
-        structure_entries.push_back(i);
-      }
-    };
-    for (int e = lower_start[j]; e < lower_start[j + 1]; ++e) add(lower[e]);
-    for (int e = child_start[j]; e < child_start[j + 1]; ++e) {
-      const int c = child_list[e];
-      for (std::size_t k = structure_start[c]; k < structure_start[c + 1]; ++k)
-        add(structure_entries[k]);  // by value: add may reallocate the array
-    }
-    structure_start[j + 1] = structure_entries.size();
-  }
-  const auto structure_size = [&](int j) { return structure_start[j + 1] - structure_start[j]; };
-
-  // Supernodes: a column joins its predecessor's when it is that one's parent and their
-  // structures nest exactly.
-  std::vector<int> supernode_of(n);
-  std::vector<std::vector<int>> supernode_columns;
-  for (int j = 0; j < n; ++j) {
-    if (j > 0 && parent[j - 1] == j && structure_size(j - 1) == structure_size(j) + 1) {
-      supernode_of[j] = supernode_of[j - 1];
-    } else {
-      supernode_of[j] = static_cast<int>(supernode_columns.size());
-      supernode_columns.emplace_back();
-    }
-    supernode_columns[supernode_of[j]].push_back(j);
-  }
-  const int supernodes = static_cast<int>(supernode_columns.size());
-  std::vector<int> supernode_parent(supernodes, -1);
-  for (int s = 0; s < supernodes; ++s) {
-    const int last = supernode_columns[s].back();
-    if (parent[last] >= 0) supernode_parent[s] = supernode_of[parent[last]];
-  }
-
-  // Amalgamation: a child merges into its parent while both eliminate fewer than nemin. The
-  // merged front's structure is the parent's, since a child's lies in its parent's front.
-  std::vector<int> merged_into(supernodes, -1);
-  auto representative = [&](int s) {
-    while (merged_into[s] >= 0) s = merged_into[s];
-    return s;
-  };
-  for (int s = 0; s < supernodes; ++s) {
-    if (supernode_parent[s] < 0) continue;
-    const int p = representative(supernode_parent[s]);
-    auto& child = supernode_columns[s];
-    auto& into = supernode_columns[p];
-    if (static_cast<int>(child.size()) < options.amalgamation &&
-        static_cast<int>(into.size()) < options.amalgamation) {
-      into.insert(into.begin(), child.begin(), child.end());
-      child.clear();
-      merged_into[s] = p;
-    }
-  }
-
-  // Postorder of the remaining tree, so that each front's children sit on top of the stack.
-  std::vector<std::vector<int>> tree_children(supernodes);
-  std::vector<int> roots;
-  for (int s = 0; s < supernodes; ++s) {
-    if (merged_into[s] >= 0) continue;
-    if (supernode_parent[s] < 0) {
-      roots.push_back(s);
-    } else {
-      tree_children[representative(supernode_parent[s])].push_back(s);
-    }
-  }
-  std::vector<int> node_of_supernode(supernodes, -1);
-  std::vector<std::pair<int, std::size_t>> dfs;
-  for (int root : roots) {
-    dfs.emplace_back(root, 0);
-    while (!dfs.empty()) {
-      auto& [s, next] = dfs.back();
-      if (next < tree_children[s].size()) {
-        const int c = tree_children[s][next++];
-        dfs.emplace_back(c, 0);
-        continue;
-      }
-      node_of_supernode[s] = static_cast<int>(nodes_.size());
-      Node node;
-      for (int j : supernode_columns[s]) node.pivots.push_back(order[j]);
-      const int last = supernode_columns[s].back();
-      for (std::size_t k = structure_start[last]; k < structure_start[last + 1]; ++k)
-        node.structure.push_back(order[structure_entries[k]]);
-      node.children = static_cast<int>(tree_children[s].size());
-      node.root = supernode_parent[s] < 0;
-      analysed_entries_ += (node.pivots.size() + node.structure.size()) * node.pivots.size();
-      nodes_.push_back(std::move(node));
-      dfs.pop_back();
-    }
-  }
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const int first = std::min(position[rows[k]], position[cols[k]]);
-    nodes_[node_of_supernode[representative(supernode_of[first])]].entries.push_back(
-        static_cast<int>(k));
+    const int first = std::min(ordering.position[rows[k]], ordering.position[cols[k]]);
+    const int s = multifrontal::representative(merged_into, supernodes.of_column[first]);
+    nodes_[static_cast<std::size_t>(tree.front_of[s])].entries.push_back(static_cast<int>(k));
   }
 }
 
@@ -234,146 +206,31 @@ int MultifrontalLdlt::partial_factorize(int front_size, int candidates, bool roo
                                         FactorizationStatus& status) {
   const Front f{front_.data(), front_size};
   int* index = front_index_.data();
-  const double u = o.pivot_threshold;
-  const double eps = std::numeric_limits<double>::epsilon();
   int k = 0;
   while (k < candidates) {
-    int kind = 0, p = -1, q = -1;
+    Pivot pivot;
     if (root) {
-      // Bunch and Kaufman (1977): growth bounded by (1 + 1/α) per step, α = (1 + √17)/8.
-      const double alpha = (1.0 + std::sqrt(17.0)) / 8.0;
-      const double* ck = f.column(k);
-      double lambda = 0.0;
-      int r = -1;
-      for (int i = k + 1; i < front_size; ++i) {
-        if (std::abs(ck[i]) > lambda) {
-          lambda = std::abs(ck[i]);
-          r = i;
-        }
-      }
-      const double akk = std::abs(ck[k]);
-      if (std::max(akk, lambda) <= o.zero_pivot) {
+      const std::optional<Pivot> chosen = bunch_kaufman_pivot(f, k, o.zero_pivot);
+      if (!chosen) {
         status = FactorizationStatus::Singular;
         return k;
       }
-      if (akk >= alpha * lambda) {
-        kind = 1, p = k;
-      } else {
-        const double* cr = f.column(r);
-        double sigma = 0.0;
-        for (int i = k; i < front_size; ++i)
-          if (i != r) sigma = std::max(sigma, std::abs(cr[i]));
-        if (akk * sigma >= alpha * lambda * lambda) {
-          kind = 1, p = k;
-        } else if (std::abs(cr[r]) >= alpha * sigma) {
-          kind = 1, p = r;
-        } else {
-          kind = 2, p = k, q = r;
-        }
-      }
+      pivot = *chosen;
     } else {
-      // Threshold test over every candidate column, 1×1 first, then 2×2 with the candidate row
-      // of largest magnitude (Duff and Reid 1983).
-      for (int j = k; j < candidates && kind == 0; ++j) {
-        const double* cj = f.column(j);
-        double column_max = 0.0, partner_max = 0.0;
-        int r = -1;
-        for (int i = k; i < front_size; ++i) {
-          if (i == j) continue;
-          const double v = std::abs(cj[i]);
-          column_max = std::max(column_max, v);
-          if (i < candidates && v > partner_max) partner_max = v, r = i;
-        }
-        const double ajj = std::abs(cj[j]);
-        if (ajj > o.zero_pivot && ajj >= u * column_max) {
-          kind = 1, p = j;
-          break;
-        }
-        if (r < 0) continue;
-        const double* cr = f.column(r);
-        const double a = cj[j], b = cj[r], c = cr[r];
-        const double det = a * c - b * b;
-        // Cancellation in det would make D⁻¹ noise.
-        if (!(std::abs(det) > 4.0 * eps * (std::abs(a * c) + b * b))) continue;
-        double max_j = 0.0, max_r = 0.0;
-        for (int i = k; i < front_size; ++i) {
-          if (i == j || i == r) continue;
-          max_j = std::max(max_j, std::abs(cj[i]));
-          max_r = std::max(max_r, std::abs(cr[i]));
-        }
-        const double bound = std::abs(det) / u;
-        if (std::abs(c) * max_j + std::abs(b) * max_r <= bound &&
-            std::abs(b) * max_j + std::abs(a) * max_r <= bound)
-          kind = 2, p = j, q = r;
-      }
-      if (kind == 0) return k;  // the rest waits for the parent front
+      pivot = threshold_pivot(f, k, candidates, o.pivot_threshold, o.zero_pivot);
+      if (pivot.kind == 0) return k;  // the rest waits for the parent front
     }
-
     double* inverse = pivot_inverse_.data() + 2 * (pivot_offset + k);
     std::int8_t* pivot_kind = pivot_kind_.data() + pivot_offset + k;
-    swap_symmetric(f, index, p, k);
-    double* ck = f.column(k);
-    if (kind == 1) {
-      const double d = ck[k];
-      if (!std::isfinite(d)) {
-        status = FactorizationStatus::NotFinite;
-        return k;
-      }
-      if (std::abs(d) <= o.zero_pivot) {
-        status = FactorizationStatus::Singular;
-        return k;
-      }
-      const double inv = 1.0 / d;
-      for (int j = k + 1; j < front_size; ++j) {
-        const double lj = ck[j] * inv;
-        if (lj == 0.0) continue;
-        double* cj = f.column(j);
-        for (int i = k + 1; i < front_size; ++i) cj[i] -= ck[i] * lj;
-      }
-      for (int i = k + 1; i < front_size; ++i) ck[i] *= inv;
-      inverse[0] = inv;
-      inverse[1] = 0.0;
-      pivot_kind[0] = 1;
-      if (d < 0) ++negative_eigenvalues_;
-      k += 1;
-    } else {
-      if (q == k) q = p;  // the partner moved to p in the first swap
+    swap_symmetric(f, index, pivot.p, k);
+    if (pivot.kind == 2) {
+      const int q = pivot.q == k ? pivot.p : pivot.q;  // the partner moved to p in the first swap
       swap_symmetric(f, index, q, k + 1);
-      double* ck1 = f.column(k + 1);
-      const double a = ck[k], b = ck[k + 1], c = ck1[k + 1];
-      const double det = a * c - b * b;
-      if (!std::isfinite(det)) {
-        status = FactorizationStatus::NotFinite;
-        return k;
-      }
-      if (det == 0.0) {
-        status = FactorizationStatus::Singular;
-        return k;
-      }
-      const double ia = c / det, ib = -b / det, ic = a / det;
-      for (int j = k + 2; j < front_size; ++j) {
-        const double l1 = ck[j] * ia + ck1[j] * ib;
-        const double l2 = ck[j] * ib + ck1[j] * ic;
-        if (l1 == 0.0 && l2 == 0.0) continue;
-        double* cj = f.column(j);
-        for (int i = k + 2; i < front_size; ++i) cj[i] -= ck[i] * l1 + ck1[i] * l2;
-      }
-      for (int i = k + 2; i < front_size; ++i) {
-        const double x = ck[i], y = ck1[i];
-        ck[i] = x * ia + y * ib;
-        ck1[i] = x * ib + y * ic;
-      }
-      ck[k + 1] = 0.0;  // D holds the pair's coupling, L does not
-      inverse[0] = ia;
-      inverse[1] = ib;
-      inverse[2] = ic;
-      inverse[3] = 0.0;
-      pivot_kind[0] = 2;
-      pivot_kind[1] = 0;
-      // det < 0: one eigenvalue of each sign; det > 0: both of the sign of a.
-      negative_eigenvalues_ += det < 0 ? 1 : (a < 0 ? 2 : 0);
-      k += 2;
     }
+    status = pivot.kind == 1 ? eliminate_1x1(f, k, o.zero_pivot, inverse, pivot_kind, negative_eigenvalues_)
+                             : eliminate_2x2(f, k, inverse, pivot_kind, negative_eigenvalues_);
+    if (status != FactorizationStatus::Success) return k;
+    k += pivot.kind;
   }
   return k;
 }
