@@ -262,23 +262,7 @@ FactorizationStatus MultifrontalLdlt::factorize(std::span<const double> values,
   std::size_t pivot_offset = 0;
   for (const Node& node : nodes_) {
     const std::size_t first_child = stack_.size() - node.children;
-    front_index_.assign(node.pivots.begin(), node.pivots.end());
-    for (std::size_t c = first_child; c < stack_.size(); ++c)
-      front_index_.insert(front_index_.end(), stack_indices_.begin() + stack_[c].indices,
-                          stack_indices_.begin() + stack_[c].indices + stack_[c].delayed);
-    const int candidates = static_cast<int>(front_index_.size());
-    front_index_.insert(front_index_.end(), node.structure.begin(), node.structure.end());
-    for (std::size_t r = 0; r < front_index_.size(); ++r) local_[front_index_[r]] = static_cast<int>(r);
-    // A child's contribution rows lie in this front by the tree's construction; kept safe anyway.
-    for (std::size_t c = first_child; c < stack_.size(); ++c) {
-      for (int e = 0; e < stack_[c].size; ++e) {
-        const int g = stack_indices_[stack_[c].indices + e];
-        if (local_[g] < 0) {
-          local_[g] = static_cast<int>(front_index_.size());
-          front_index_.push_back(g);
-        }
-      }
-    }
+    const int candidates = gather_front(node, first_child);
     const int front_size = static_cast<int>(front_index_.size());
     max_front_ = std::max(max_front_, front_size);
     if (o.max_growth > 0.0 && static_cast<double>(factor_values_.size()) + double(front_size) * candidates >
@@ -286,28 +270,7 @@ FactorizationStatus MultifrontalLdlt::factorize(std::span<const double> values,
       for (int g : front_index_) local_[g] = -1;
       return FactorizationStatus::TooLarge;
     }
-    front_.assign(static_cast<std::size_t>(front_size) * front_size, 0.0);
-    const Front f{front_.data(), front_size};
-    for (int k : node.entries) {
-      const int a = local_[rows_[k]], b = local_[cols_[k]];
-      f(a, b) += values[k];
-      if (a != b) f(b, a) += values[k];
-    }
-    for (std::size_t c = first_child; c < stack_.size(); ++c) {
-      const ContributionBlock& cb = stack_[c];
-      const int* cb_index = stack_indices_.data() + cb.indices;
-      const double* cb_values = stack_values_.data() + cb.values;
-      for (int j = 0; j < cb.size; ++j) {
-        double* column = f.column(local_[cb_index[j]]);
-        const double* source = cb_values + static_cast<std::size_t>(j) * cb.size;
-        for (int i = 0; i < cb.size; ++i) column[local_[cb_index[i]]] += source[i];
-      }
-    }
-    if (first_child < stack_.size()) {
-      stack_values_.resize(stack_[first_child].values);
-      stack_indices_.resize(stack_[first_child].indices);
-      stack_.resize(first_child);
-    }
+    assemble_front(node, values, first_child);
 
     const int eliminated = partial_factorize(front_size, candidates, node.root, o, pivot_offset, status);
     node_factors_.push_back({factor_rows_.size(), factor_values_.size(), pivot_offset, front_size,
@@ -324,15 +287,67 @@ FactorizationStatus MultifrontalLdlt::factorize(std::span<const double> values,
       continue;
     }
     delayed_ += candidates - eliminated;
-    const int size = front_size - eliminated;
-    stack_.push_back({stack_values_.size(), stack_indices_.size(), size, candidates - eliminated});
-    stack_indices_.insert(stack_indices_.end(), front_index_.begin() + eliminated, front_index_.end());
-    for (int j = eliminated; j < front_size; ++j) {
-      const double* column = f.column(j);
-      stack_values_.insert(stack_values_.end(), column + eliminated, column + front_size);
-    }
+    push_contribution(eliminated, candidates);
   }
   return rank_ == n_ ? FactorizationStatus::Success : FactorizationStatus::Singular;
+}
+
+int MultifrontalLdlt::gather_front(const Node& node, std::size_t first_child) {
+  front_index_.assign(node.pivots.begin(), node.pivots.end());
+  for (std::size_t c = first_child; c < stack_.size(); ++c)
+    front_index_.insert(front_index_.end(), stack_indices_.begin() + stack_[c].indices,
+                        stack_indices_.begin() + stack_[c].indices + stack_[c].delayed);
+  const int candidates = static_cast<int>(front_index_.size());
+  front_index_.insert(front_index_.end(), node.structure.begin(), node.structure.end());
+  for (std::size_t r = 0; r < front_index_.size(); ++r) local_[front_index_[r]] = static_cast<int>(r);
+  // A child's contribution rows lie in this front by the tree's construction; kept safe anyway.
+  for (std::size_t c = first_child; c < stack_.size(); ++c) {
+    for (int e = 0; e < stack_[c].size; ++e) {
+      const int g = stack_indices_[stack_[c].indices + e];
+      if (local_[g] < 0) {
+        local_[g] = static_cast<int>(front_index_.size());
+        front_index_.push_back(g);
+      }
+    }
+  }
+  return candidates;
+}
+
+void MultifrontalLdlt::assemble_front(const Node& node, std::span<const double> values, std::size_t first_child) {
+  const int front_size = static_cast<int>(front_index_.size());
+  front_.assign(static_cast<std::size_t>(front_size) * front_size, 0.0);
+  const Front f{front_.data(), front_size};
+  for (int k : node.entries) {
+    const int a = local_[rows_[k]], b = local_[cols_[k]];
+    f(a, b) += values[k];
+    if (a != b) f(b, a) += values[k];
+  }
+  for (std::size_t c = first_child; c < stack_.size(); ++c) {
+    const ContributionBlock& cb = stack_[c];
+    const int* cb_index = stack_indices_.data() + cb.indices;
+    const double* cb_values = stack_values_.data() + cb.values;
+    for (int j = 0; j < cb.size; ++j) {
+      double* column = f.column(local_[cb_index[j]]);
+      const double* source = cb_values + static_cast<std::size_t>(j) * cb.size;
+      for (int i = 0; i < cb.size; ++i) column[local_[cb_index[i]]] += source[i];
+    }
+  }
+  if (first_child < stack_.size()) {
+    stack_values_.resize(stack_[first_child].values);
+    stack_indices_.resize(stack_[first_child].indices);
+    stack_.resize(first_child);
+  }
+}
+
+void MultifrontalLdlt::push_contribution(int eliminated, int candidates) {
+  const int front_size = static_cast<int>(front_index_.size());
+  const Front f{front_.data(), front_size};
+  stack_.push_back({stack_values_.size(), stack_indices_.size(), front_size - eliminated, candidates - eliminated});
+  stack_indices_.insert(stack_indices_.end(), front_index_.begin() + eliminated, front_index_.end());
+  for (int j = eliminated; j < front_size; ++j) {
+    const double* column = f.column(j);
+    stack_values_.insert(stack_values_.end(), column + eliminated, column + front_size);
+  }
 }
 
 void MultifrontalLdlt::solve(std::span<double> b) const {

@@ -93,6 +93,12 @@ class MultifrontalLdlt {
     int delayed = 0;  // its first `delayed` indices are uneliminated pivots of the child
   };
 
+  // One front of factorize: its indices (pivots, children's delayed pivots, structure; returns
+  // how many are pivot candidates), its values (triplets and children's contribution blocks,
+  // which leave the stack), the partial factorization, and its own contribution block pushed.
+  int gather_front(const Node& node, std::size_t first_child);
+  void assemble_front(const Node& node, std::span<const double> values, std::size_t first_child);
+  void push_contribution(int eliminated, int candidates);
   int partial_factorize(int front_size, int candidates, bool root, const MultifrontalLdltOptions& o,
                         std::size_t pivot_offset, FactorizationStatus& status);
 
