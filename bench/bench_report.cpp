@@ -1,5 +1,5 @@
 // Renders Google Benchmark JSON from the solve suite as the Markdown table in docs/benchmarks.md,
-// with the CasADi anchors and the targets (half of the anchors) where the issue gives them, and
+// with the CasADi anchors and the targets (half of the anchors) for the rows that have an anchor, and
 // the same solves through MUMPS beside them.
 // Usage: bench_report RESULTS.json COMMAND > docs/benchmarks.md
 
@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   }
   const nlohmann::json results = nlohmann::json::parse(in);
   // CasADi Opti (SX, expanded) on the same Ipopt and MUMPS, N = 200, measured on this machine
-  // (issue 3); the target is half.
+  // (the anchors of docs/benchmarks.md); the performance goal is half.
   const std::map<std::string, double> anchors = {
       {"double-integrator/trapezoidal", 35.0}, {"double-integrator/hermite-simpson", 67.0},
       {"arm-acceleration/trapezoidal", 112.0}, {"arm-torque/trapezoidal", 203.0}};
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
               "  the default guess as fit in the minimum time\n\n");
   std::printf("## Collocation solves (Ipopt 3.11 with mintime's multifrontal LDLᵀ, reference BLAS)\n\n");
   std::printf("Anchor: the same transcription in CasADi's Opti (SX, expanded) on the same Ipopt with MUMPS,\n"
-              "measured on this machine at N = 200 (issue 3); target: half of it. The last column is the\n"
+              "measured on this machine at N = 200; target: half of it. The last column is the\n"
               "same solve through MUMPS (`IpoptOptions::linear_solver`), measured in the same run.\n\n");
   std::printf("What was measured and tried: [solvers.md](solvers.md), \"Performance\".\n\n");
   std::printf("| problem / method | N | solve, ms | Ipopt iterations | tf, s | anchor, ms | target, ms | meets "
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
   });
   std::printf("\n### A formulation experiment (not shipped)\n\n");
   std::printf("The acceleration-bounded arm with θ̈ as controls (bounded) and the inverse dynamics\n"
-              "M(θ)θ̈ + C + G − τ = 0 as path equalities, instead of issue 3's θ̈ = M⁻¹(τ − C − G) as a\n"
+              "M(θ)θ̈ + C + G − τ = 0 as path equalities, instead of the shipped θ̈ = M⁻¹(τ − C − G) as a\n"
               "bounded path constraint; same optimum, same default guess (docs/solvers.md).\n\n");
   std::printf("| method | N | solve, ms | Ipopt iterations | tf, s |\n|---|---|---|---|---|\n");
   for_each_median("Variant/", [](const nlohmann::json& b, const std::string& name) {  // problem/method/N:200/…
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     const nlohmann::json controller = nlohmann::json::parse(cin_);
-    // Issue 6's targets, ns per call (per state for the batched ones).
+    // The goals set for the control laws, ns per call (per state for the batched ones).
     const std::map<std::string, std::pair<double, std::string>> targets = {
         {"BM_Law", {1.5, "hand-written -sgn(x1 + 0.5 x2|x2|): 1.2-1.8 ns; CasADi SX call 79 ns, generated C 3.7 ns"}},
         {"BM_TimeToGo", {3.0, "hand-written: 2.5 ns"}},
@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
                 "from a measurement to its torque. `BM_MpcStep` is the MPC alternative: a warm-started\n"
                 "trapezoidal re-solve (N intervals, Ipopt) of one joint's remaining minimum-time problem\n"
                 "at every control step.\n\n");
-    std::printf("| benchmark | ns per item | target, ns | meets | anchor measured here (issue 6) |\n|---|---|---|---|---|\n");
+    std::printf("| benchmark | ns per item | target, ns | meets | anchor measured here |\n|---|---|---|---|---|\n");
     for (const auto& b : controller["benchmarks"]) {
       if (b.value("aggregate_name", "") != "median") continue;
       const std::string name = b["run_name"];

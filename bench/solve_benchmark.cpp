@@ -25,7 +25,7 @@ using namespace mintime;
 
 // A formulation experiment, not a shipped problem: the acceleration-bounded arm with θ̈ as two
 // more controls (|θ̈ᵢ| ≤ 1 as bounds) and the inverse dynamics M(θ)θ̈ + C + G − τ = 0 as path
-// equalities, instead of θ̈ = M⁻¹(τ − C − G) bounded as a path constraint (issue 3's form).
+// equalities, instead of θ̈ = M⁻¹(τ − C − G) bounded as a path constraint (the form the CasADi anchors were measured with).
 struct ArmInverseDynamicsModel {
   static constexpr int state_count = 4;
   static constexpr int control_count = 4;  // τ1, τ2, θ̈1, θ̈2

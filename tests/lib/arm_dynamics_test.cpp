@@ -99,7 +99,7 @@ TEST(ArmDynamics, GravityIsTheGradientOfPotentialEnergy) {
 
 TEST(ArmDynamics, EulerLagrangeCoriolisFollowsFromKineticEnergy) {
   // Lagrange's equations give C = Ṁθ̇ − ∂KE/∂θ. ∂KE/∂θ by automatic differentiation; the
-  // printed C of the paper differs from it (ERRATA.md).
+  // printed C of the paper differs from it (docs/errata.md, "The Coriolis vector").
   RandomEngine engine(25);
   double worst_printed = 0.0;
   for (int n = 0; n < 1000; ++n) {
@@ -168,7 +168,7 @@ double energy_drift(const ArmParameters& p, CoriolisModel model, double duration
 
 TEST(ArmDynamics, UnforcedArmConservesEnergyOnlyWithEulerLagrangeCoriolis) {
   // RK4 at h = 1e-4 over 2 s has a global error ~1e-13 relative here; the printed C, with
-  // τ = 0 and g = 0, changes the kinetic energy by tens of percent (ERRATA.md).
+  // τ = 0 and g = 0, changes the kinetic energy by tens of percent (docs/errata.md, "The Coriolis vector").
   ArmParameters horizontal = ArmParameters{};
   horizontal.g = 0.0;
   EXPECT_LT(energy_drift(ArmParameters{}, CoriolisModel::EulerLagrange, 2.0), 1e-9);

@@ -45,7 +45,7 @@ TEST(ArmSimulation, PaperCaseArrivesAtTheClosedFormTimesWithOneSwitch) {
 }
 
 TEST(ArmSimulation, TimesDoNotDependOnCoriolisWhenPlantAndControllerAgree) {
-  // ERRATA.md: with the same model in plant and controller the linearization is exact, so the
+  // docs/errata.md, "Consequences of the printed C": with the same model in plant and controller the linearization is exact, so the
   // printed C changes only the torques.
   ArmSimulationOptions printed;
   printed.plant_coriolis = printed.controller_coriolis = CoriolisModel::PaperPrinted;
@@ -58,7 +58,7 @@ TEST(ArmSimulation, TimesDoNotDependOnCoriolisWhenPlantAndControllerAgree) {
 }
 
 TEST(ArmSimulation, PrintedCoriolisChangesTheTorquesByTheErrataAmounts) {
-  // ERRATA.md: along the nominal trajectory (g = 9.81) the printed C is off by up to about
+  // docs/errata.md, "Consequences of the printed C": along the nominal trajectory (g = 9.81) the printed C is off by up to about
   // 0.49 N·m on τ1 and 0.21 N·m on τ2, against peaks near 24.5 and 7.7 N·m ("about": ±0.01).
   const ArmSimulationOptions o;
   const ArmSimulationResult r = run(o);

@@ -19,7 +19,7 @@ namespace {
 
 TEST(ControllerKernels, SharedTrigTorqueMatchesTheGenericTorqueTo1e14) {
   // The angle-sum identity and shared sin/cos reorder a few roundings: agreement to 1e-14
-  // relative to the torque's scale (the requirement).
+  // relative to the torque's scale (a few roundings of terms of that scale).
   RandomEngine engine(61);
   for (const CoriolisModel model : {CoriolisModel::EulerLagrange, CoriolisModel::PaperPrinted}) {
     for (int n = 0; n < 100000; ++n) {

@@ -34,7 +34,7 @@ DoubleIntegratorProblemOptions from(double x1, double x2) {
 
 TEST(DoubleIntegratorSolve, TrapezoidalFinalTimeWithinTwoTOverNSquared) {
   // From (π, 0) at |u| ≤ 1 the minimum time is 2√π. The trapezoidal rule cannot represent the
-  // jump of u and overestimates tf by about T/N²; the issue allows 2T/N².
+  // jump of u and overestimates tf by about T/N²; twice that is the bound asserted.
   const double exact = 2.0 * std::sqrt(pi);
   const int n = 100;
   const SolveResult r = solve(from(pi, 0.0), CollocationMethod::Trapezoidal, n);

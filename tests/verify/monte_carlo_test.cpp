@@ -1,5 +1,5 @@
 // Monte Carlo over noise seeds: the statistics, independence from the thread count, and the
-// issue's must-show figures for the Kalman observer with the PTOS remedy.
+// figures required of the Kalman observer with the PTOS remedy.
 
 #include "mintime/monte_carlo.hpp"
 
@@ -53,7 +53,7 @@ TEST(MonteCarlo, ResultsDoNotDependOnTheNumberOfThreads) {
 }
 
 TEST(MonteCarlo, KalmanWithPtosMeetsTheIssueOverAHundredRuns) {
-  // Issue 5's must-show: 100 runs at the paper's noise (uniform ±0.03 rad), Kalman observer and the
+  // The requirement: 100 runs at the paper's noise (uniform ±0.03 rad), Kalman observer and the
   // remedy: mean arrival within 2% of 2√(5π/6) and 2√π, RMS error after arrival below 0.01 rad.
   // The paper-faithful law's extra switches are counted: it switches more than once on average.
   const MonteCarloReport r = run_monte_carlo(noisy_request(100, 0));

@@ -1,4 +1,4 @@
-// `mintime reproduce` end to end: the "must show" figures, bad input, and the CSV.
+// `mintime reproduce` end to end: the closed-form switch and arrival figures, bad input, and the CSV.
 
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@ TEST(ReproduceCli, JsonReportsThePaperTimes) {
   const Outcome r = mintime("reproduce --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto report = nlohmann::json::parse(r.out);
-  // (√(5π/6) = 1.618022; the 1.61803 is within its own 0.003 s.)
+  // (√(5π/6) = 1.618022; the 1.61803 written below is within the same 0.003 s.)
   const double arrival[] = {3.23604, 3.54491}, switching[] = {1.61803, 1.77245};
   const double distance[] = {5 * std::numbers::pi / 6, std::numbers::pi};
   ASSERT_EQ(report["joints"].size(), 2u);

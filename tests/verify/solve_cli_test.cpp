@@ -1,4 +1,4 @@
-// `mintime solve` end to end: JSON fields, the figures, solver failure and bad input.
+// `mintime solve` end to end: JSON fields, the closed-form figures, solver failure and bad input.
 
 #include <gtest/gtest.h>
 

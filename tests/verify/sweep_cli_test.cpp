@@ -1,4 +1,4 @@
-// `mintime verify --sweep` and `mintime merge` end to end: the must-show (shards 1/2 and
+// `mintime verify --sweep` and `mintime merge` end to end: the required behaviour (shards 1/2 and
 // 2/2 merged equal the unsharded sweep), the files written, bad input.
 
 #include <gtest/gtest.h>

@@ -49,7 +49,7 @@ TEST(Verification, PaperLawPassesEveryCheck) {
   // The closed form the checks compare against: 2√(5π/6) and 2√π.
   EXPECT_NEAR(r.joints[0].closed_form_time, 3.23604, 1e-5);
   EXPECT_NEAR(r.joints[1].closed_form_time, 3.54491, 1e-5);
-  // Every optimality condition of the issue is there: time, switches, costates, H, HJB, arm, torque.
+  // Every optimality condition the verifier promises is there: time, switches, costates, H, HJB, arm, torque.
   const std::set<std::string> passed = named(r, CheckStatus::Pass);
   for (const char* name :
        {"time.closed_loop_double_integrator", "time.closed_loop_arm", "time.collocation_trapezoidal",

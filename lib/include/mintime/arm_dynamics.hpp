@@ -2,7 +2,7 @@
 // Equations of motion of the two-link planar arm, M(θ)θ̈ + C(θ, θ̇) + G(θ) = τ  (paper eq. 2).
 //
 // Point masses m1, m2 at the link ends; angles from the upward vertical, y up, gravity along −y
-// (ERRATA.md). Every function is a template on the scalar type S, so the same code evaluates in
+// (docs/errata.md). Every function is a template on the scalar type S, so the same code evaluates in
 // double and under automatic differentiation (e.g. Eigen::AutoDiffScalar).
 
 #include <Eigen/Core>
@@ -41,7 +41,7 @@ Matrix2<S> inertia_matrix_rate(const ArmParameters& p, const Vector2<S>& theta,
   return m;
 }
 
-/// Coriolis and centrifugal vector C(θ, θ̇), h = m2 l1 l2 sin θ2 (ERRATA.md table).
+/// Coriolis and centrifugal vector C(θ, θ̇), h = m2 l1 l2 sin θ2 (docs/errata.md, "The Coriolis vector").
 /// EulerLagrange: (−h(2θ̇1θ̇2 + θ̇2²), hθ̇1²). PaperPrinted: (−h(2θ̇1θ̇2 + θ̇1²), −hθ̇1θ̇2).
 template <class S>
 Vector2<S> coriolis_vector(const ArmParameters& p, const Vector2<S>& theta,

@@ -4,7 +4,7 @@
 namespace mintime {
 
 /// Masses (kg) at the ends of links of lengths (m), and gravity (m/s²) acting along −y.
-/// Defaults are the paper's arm (Section 5); the paper gives no g, 9.81 is ERRATA's choice.
+/// Defaults are the paper's arm (Section 5); the paper gives no g, 9.81 is the choice of docs/errata.md.
 struct ArmParameters {
   double m1 = 1.0;  ///< mass at the elbow (end of link 1), kg
   double m2 = 1.0;  ///< mass at the end effector (end of link 2), kg

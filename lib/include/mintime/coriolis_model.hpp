@@ -8,7 +8,7 @@
 
 namespace mintime {
 
-/// EulerLagrange is derived from the Lagrangian (the default, see ERRATA.md); PaperPrinted is
+/// EulerLagrange is derived from the Lagrangian (the default, docs/errata.md); PaperPrinted is
 /// the vector printed in the paper's Section 2, kept for reproducing Fig. 6 and mismatch studies.
 enum class CoriolisModel { EulerLagrange, PaperPrinted };
 

@@ -14,7 +14,7 @@
 namespace mintime {
 
 /// Control bounds lower ≤ u ≤ upper of the double integrator, lower < 0 < upper.
-/// The defaults are the paper's |v| ≤ 1 (eq. 13 with the absolute value restored, ERRATA.md).
+/// The defaults are the paper's |v| ≤ 1 (eq. 13 with the absolute value restored, docs/errata.md).
 struct ControlBounds {
   double lower = -1.0;  ///< most negative control, < 0
   double upper = 1.0;   ///< most positive control, > 0

@@ -7,7 +7,7 @@
 // "Digital Control of Dynamic Systems", 3rd ed., 1998, §8.2):
 //   predict  x̄_k = A x̂_{k−1} + B v_{k−1},   correct  x̂_k = x̄_k + L (y_k − C x̄_k),
 // with error dynamics x̃_k = (I − L C) A x̃_{k−1}. The paper's continuous form (23)–(24),
-// X̂̇ = AX̂ + Bv − K(Y − Ŷ), uses K = −L in this sign convention (ERRATA.md).
+// X̂̇ = AX̂ + Bv − K(Y − Ŷ), uses K = −L in this sign convention (docs/errata.md).
 
 #include <Eigen/Core>
 #include <array>

@@ -9,7 +9,7 @@
 
 namespace mintime::paper {
 
-/// M1 = M2 = 1 kg, L1 = L2 = 1 m; g = 9.81 m/s² (not given in the paper, ERRATA.md).
+/// M1 = M2 = 1 kg, L1 = L2 = 1 m; g = 9.81 m/s² (not given in the paper, docs/errata.md).
 inline ArmParameters arm() { return ArmParameters{}; }
 /// θ(0) = (−π/3, π/2), at rest.
 inline Eigen::Vector2d start() { return {-std::numbers::pi / 3.0, std::numbers::pi / 2.0}; }

@@ -31,8 +31,8 @@ constexpr std::array<EnumName<MumpsOrdering>, 7> enum_names(MumpsOrdering) {
 
 /// The sparse symmetric indefinite solver of Ipopt's KKT systems. Multifrontal, the default:
 /// mintime's MultifrontalLdlt, which Ipopt calls through its MA27 interface (linear_solver ma27,
-/// no linear-system scaling); 1.9–5.9× faster than Mumps over the benchmark grid, to the same
-/// optima (docs/solvers.md, "Session 4"). Mumps: Debian's MUMPS 5.5 (linear_solver mumps).
+/// no linear-system scaling), because MUMPS spends most of these small solves in per-call
+/// overhead (docs/solvers.md, "Session 4"). Mumps: Debian's MUMPS 5.5 (linear_solver mumps).
 enum class LinearSolver { Mumps, Multifrontal };
 
 /// The names of LinearSolver (enum_names.hpp), the default first.
@@ -49,11 +49,8 @@ constexpr std::array<EnumName<MuStrategy>, 2> enum_names(MuStrategy) {
 }
 
 /// How adaptive mu picks the next barrier parameter (mu_oracle). Automatic: Probing for problems
-/// flagged linear_dynamics, QualityFunction (Ipopt's default) otherwise. Probing (Mehrotra's
-/// affine-scaling probe) needs fewer KKT solves per iteration and took the double integrator at
-/// N = 200 from 17 to 11 iterations (trapezoidal) and 27 to 11 (Hermite–Simpson), but doubled the
-/// torque-limited arm's iterations and took the acceleration-bounded arm at N = 800
-/// (Hermite–Simpson) from 24 to 66 (docs/solvers.md).
+/// flagged linear_dynamics, QualityFunction (Ipopt's default) otherwise, because Mehrotra's probe
+/// saves iterations on linear dynamics and costs them on the arm (docs/solvers.md, "Session 3").
 enum class MuOracle { Automatic, QualityFunction, Probing, Loqo };
 
 /// The names of MuOracle (enum_names.hpp), the default first; the others are also Ipopt's.
@@ -67,13 +64,12 @@ constexpr std::array<EnumName<MuOracle>, 4> enum_names(MuOracle) {
 /// How the solve starts. Direct hands the guess to Ipopt as it is. FeasibleFirst first solves
 /// for any trajectory meeting every constraint at the guessed tf held fixed (for linear dynamics
 /// a convex problem), multiplying tf by final_time_growth while that is infeasible, then
-/// minimizes from the feasible trajectory. On the double integrator from random states Direct
-/// fell into local infeasibility (tf → 0) from 11% of starts even with five tf guesses;
-/// FeasibleFirst converged from all, at about three times the iterations (docs/solvers.md).
-/// DirectThenFeasibleFirst, the default, tries Direct without Ipopt's restoration phase (which
-/// took 19 s at N = 400 to end in local infeasibility), then, if mu_strategy is Adaptive, Direct
-/// again with the monotone update, and falls back on FeasibleFirst; with mehrotra_iterations > 0,
-/// problems with linear dynamics get a capped Mehrotra attempt before all of these.
+/// minimizes from the feasible trajectory. DirectThenFeasibleFirst, the default, tries Direct
+/// without Ipopt's restoration phase, then, if mu_strategy is Adaptive, Direct again with the
+/// monotone update, and falls back on FeasibleFirst; with mehrotra_iterations > 0, problems with
+/// linear dynamics get a capped Mehrotra attempt before all of these. Why: Direct alone falls into
+/// local infeasibility (tf → 0) from some starts, and the restoration phase is slow to find that
+/// out (docs/solvers.md, "Start strategies").
 enum class StartStrategy { Direct, FeasibleFirst, DirectThenFeasibleFirst };
 
 /// The names of StartStrategy (enum_names.hpp), the default last (the command line's order).
@@ -105,25 +101,21 @@ struct IpoptOptions {
   int amalgamation = 4;
   /// With LinearSolver::Multifrontal: when delayed pivots would grow a factorization past this
   /// multiple of its analysed size, the solve is redone with Mumps (SolveResult::
-  /// linear_solver_fallback; 0: never). Without it, a few of 120 random arm problems grew
-  /// factorizations 8–44× (fronts of up to 1400 rows) and took 2–20× MUMPS's time; with it none
-  /// took more than 1.08×, and no benchmark solve grows beyond 1.34× (docs/solvers.md, "Session 4").
+  /// linear_solver_fallback; 0: never), because a chain of delays can make the root front dense
+  /// (docs/solvers.md, "Session 4").
   double max_factor_growth = 4.0;
-  /// mu_strategy. Adaptive converged from more starting points in fewer iterations on the
-  /// double integrator (docs/solvers.md), so it is the default.
+  /// mu_strategy; Adaptive converged from more starting points in fewer iterations
+  /// (docs/solvers.md, "Start strategies").
   MuStrategy mu_strategy = MuStrategy::Adaptive;
   MuOracle mu_oracle = MuOracle::Automatic;  ///< mu_oracle (used with Adaptive)
   /// Iterative refinement of each KKT solve: min_refinement_steps and residual_ratio_max. Ipopt's
-  /// defaults (1 and 1e-10) refine every solve at least once; MUMPS's first solve already meets
-  /// 1e-6, and with (0, 1e-6) every benchmark problem and N took the same iterations to the same
-  /// tf (to 1e-13) with 25–40% fewer back-solves and 5–30% less time (docs/solvers.md).
+  /// defaults (1 and 1e-10) refine every solve at least once; the first solve of these systems
+  /// already meets 1e-6, so refining it changes no iterate (docs/solvers.md, "Session 3").
   int min_refinement_steps = 0;
   double residual_ratio_max = 1e-6;  ///< see min_refinement_steps
   /// bound_relax_factor: Ipopt relaxes every bound by this factor (relative) before it starts, so
-  /// a bang-bang control can end that far beyond its bound. Ipopt's default 1e-8 put Hermite–
-  /// Simpson's tf on the double integrator 1.7e-8 below 2√π at N = 50 and the sweep's worst
-  /// collocation gap at 6.4e-8; with 0 they are 1e-9 and 2.1e-9, with the same convergence on
-  /// 152 random problems and iterations within 1 % (docs/solvers.md, "Bound relaxation").
+  /// a bang-bang control can end that far beyond its bound and arrive early by as much; 0 keeps
+  /// the bounds exact at the same convergence (docs/solvers.md, "Bound relaxation").
   double bound_relax_factor = 0.0;
   bool check_derivatives = false;     ///< derivative_test second-order (then check the output)
   double derivative_test_tolerance = 1e-4;  ///< derivative_test_tol
@@ -131,10 +123,8 @@ struct IpoptOptions {
   int max_restoration_iterations = -1;  ///< max_resto_iter; −1 keeps Ipopt's default
   bool mehrotra = false;              ///< mehrotra_algorithm
   /// DirectThenFeasibleFirst on a problem with linear_dynamics: a first attempt with Mehrotra's
-  /// predictor–corrector of at most this many iterations (0: none, the default). It takes the
-  /// rest-to-rest double integrator in 7 iterations against adaptive mu's 17 (40 → 16 ms at
-  /// N = 200), but converged within 15 from only 68 of 120 sweep states, so a default sweep took
-  /// 66 s instead of 55 s with it (docs/solvers.md); a choice for rest-to-rest work, not a default.
+  /// predictor–corrector of at most this many iterations (0: none, the default): fast from rest,
+  /// unreliable from general states, so not a default (docs/solvers.md, "Performance").
   int mehrotra_iterations = 0;
   double final_time_growth = 2.0;     ///< FeasibleFirst: tf factor after an infeasible phase 1
   int final_time_growth_steps = 12;   ///< FeasibleFirst: at most this many growths (capped at tf_max)
