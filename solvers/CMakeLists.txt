@@ -13,6 +13,10 @@ mintime_add_library(mintime_solvers solvers
   src/arm_problems.cpp
   src/dubins_car_problem.cpp
   src/ipopt_solver.cpp
+  src/ipopt_attempt.cpp
+  src/ipopt_options.cpp
+  src/transcription_nlp.cpp
+  src/solve_result.cpp
   src/ipopt_application.cpp
   src/warm_start.cpp
   src/switching_time_solver.cpp

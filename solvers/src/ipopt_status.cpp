@@ -27,4 +27,20 @@ std::string ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
   return "Unknown_Status_" + std::to_string(static_cast<int>(s));
 }
 
+SolveStatus classify(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+      return SolveStatus::Converged;
+    case Ipopt::Solved_To_Acceptable_Level:
+      return SolveStatus::Acceptable;
+    case Ipopt::Infeasible_Problem_Detected:
+      return SolveStatus::Infeasible;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolveStatus::IterationLimit;
+    default:
+      return SolveStatus::Failed;
+  }
+}
+
 }  // namespace mintime::detail

@@ -1,0 +1,43 @@
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "mintime/error.hpp"
+#include "mintime/ipopt_solver.hpp"
+
+namespace mintime {
+
+void validate(const IpoptOptions& o) {
+  require_positive("tolerance", o.tolerance);
+  require_positive("constraint_tolerance", o.constraint_tolerance);
+  if (o.max_iterations < 0)
+    throw InvalidInput("max_iterations", std::to_string(o.max_iterations), "must not be negative");
+  require_non_negative("max_cpu_seconds", o.max_cpu_seconds);
+  if (!(o.max_wall_seconds >= 0.0 && o.max_wall_seconds <= 1e6))
+    throw InvalidInput("max_wall_seconds", format_value(o.max_wall_seconds), "must be between 0 (none) and 1e6 s");
+  if (o.print_level < 0 || o.print_level > 12)
+    throw InvalidInput("print_level", std::to_string(o.print_level), "must be between 0 and 12");
+  if (!(o.pivot_tolerance > 0.0 && o.pivot_tolerance < 1.0))
+    throw InvalidInput("pivot_tolerance", format_value(o.pivot_tolerance), "must lie in (0, 1)");
+  if (!(o.pivot_tolerance_max >= o.pivot_tolerance && o.pivot_tolerance_max < 1.0))
+    throw InvalidInput("pivot_tolerance_max", format_value(o.pivot_tolerance_max), "must lie in [pivot_tolerance, 1)");
+  if (o.amalgamation < 1) throw InvalidInput("amalgamation", std::to_string(o.amalgamation), "must be at least 1");
+  require_non_negative("max_factor_growth", o.max_factor_growth);
+  if (o.min_refinement_steps < 0)
+    throw InvalidInput("min_refinement_steps", std::to_string(o.min_refinement_steps), "must not be negative");
+  if (!(o.residual_ratio_max > 0.0 && o.residual_ratio_max < 1.0))
+    throw InvalidInput("residual_ratio_max", format_value(o.residual_ratio_max), "must lie in (0, 1)");
+  if (!(o.bound_relax_factor >= 0.0 && o.bound_relax_factor < 1.0))
+    throw InvalidInput("bound_relax_factor", format_value(o.bound_relax_factor), "must lie in [0, 1)");
+  require_positive("derivative_test_tolerance", o.derivative_test_tolerance);
+  if (o.mehrotra_iterations < 0)
+    throw InvalidInput("mehrotra_iterations", std::to_string(o.mehrotra_iterations), "must not be negative");
+  if (!(o.final_time_growth > 1.0) || !std::isfinite(o.final_time_growth))
+    throw InvalidInput("final_time_growth", format_value(o.final_time_growth), "must be finite and above 1");
+  if (o.final_time_growth_steps < 0)
+    throw InvalidInput("final_time_growth_steps", std::to_string(o.final_time_growth_steps), "must not be negative");
+  if (!o.options_file.empty() && !std::ifstream(o.options_file))
+    throw InvalidInput("options_file", "'" + o.options_file + "'", "cannot be read");
+}
+
+}  // namespace mintime
