@@ -319,9 +319,10 @@ void Transcription::hessian_values(const double* z, double objective_factor,
   }
 }
 
-std::vector<double> Transcription::default_guess() const {
+std::vector<double> Transcription::default_guess(double final_time) const {
+  require_positive("final_time", final_time);
   const ProblemBounds& b = problem_.bounds;
-  if (problem_.guess) return guess_from(problem_.guess(b.final_time_guess));
+  if (problem_.guess) return guess_from(problem_.guess(final_time));
   std::vector<double> z(static_cast<std::size_t>(variable_count()));
   std::vector<double> lower(z.size()), upper(z.size());
   variable_bounds(lower.data(), upper.data());
@@ -343,7 +344,7 @@ std::vector<double> Transcription::default_guess() const {
       z[static_cast<std::size_t>(control_index(p, j))] = bound_middle(c.lower, c.upper);
     }
   }
-  z.back() = b.final_time_guess;
+  z.back() = final_time;
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
   return z;
 }

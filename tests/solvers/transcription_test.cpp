@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -234,6 +235,27 @@ TEST(Transcription, PointsAndSizes) {
   EXPECT_DOUBLE_EQ(hs.point_fraction(1), 0.05);
   EXPECT_FALSE(hs.is_node(1));
   EXPECT_EQ(hs.point_fraction(20), 1.0);
+}
+
+TEST(Transcription, DefaultGuessAtAFinalTimeDiffersFromTheBoundsGuessOnlyInTf) {
+  // The double integrator has no guess of its own: interpolated states, mid-bound controls, tf.
+  const Problem p = testing::factory_problem("double-integrator");
+  const Transcription t(p, MeshOptions{CollocationMethod::HermiteSimpson, 10, {}});
+  const std::vector<double> at_bounds = t.default_guess(), at_two = t.default_guess(2.0);
+  EXPECT_EQ(at_bounds, t.default_guess(p.bounds.final_time_guess));
+  ASSERT_EQ(at_two.size(), at_bounds.size());
+  EXPECT_EQ(at_two.back(), 2.0);
+  EXPECT_TRUE(std::equal(at_two.begin(), at_two.end() - 1, at_bounds.begin()));
+  // A problem with a guess of its own is asked for it at that final time.
+  Problem own = p;
+  double asked = 0.0;
+  own.guess = [&](double tf) {
+    asked = tf;
+    return TrajectoryGuess{tf, Eigen::Vector2d(0.0, tf), Eigen::MatrixXd::Zero(2, 2), Eigen::MatrixXd::Zero(2, 1)};
+  };
+  EXPECT_EQ(Transcription(own, MeshOptions{CollocationMethod::Trapezoidal, 4, {}}).default_guess(3.0).back(), 3.0);
+  EXPECT_EQ(asked, 3.0);
+  EXPECT_THROW((void)t.default_guess(0.0), InvalidInput);
 }
 
 TEST(Transcription, BadMeshNamesTheField) {

@@ -90,11 +90,14 @@ class Transcription {
   void hessian_values(const double* z, double objective_factor, const double* multipliers,
                       double* values) const;
 
-  /// The problem's own guess (Problem::guess) at final_time_guess when it has one; otherwise
+  /// The problem's own guess (Problem::guess) at `final_time` when it has one; otherwise
   /// linear interpolation between the boundary conditions (free ones: the middle of their
   /// bounds, or of the state bounds, or 0), controls at the middle of their bounds (0 when
-  /// unbounded), tf from final_time_guess.
-  [[nodiscard]] std::vector<double> default_guess() const;
+  /// unbounded), tf = final_time; clipped into the bounds. A multi-start calls it once per
+  /// guess on one transcription.
+  [[nodiscard]] std::vector<double> default_guess(double final_time) const;
+  /// default_guess at the problem's ProblemBounds::final_time_guess.
+  [[nodiscard]] std::vector<double> default_guess() const { return default_guess(problem_.bounds.final_time_guess); }
   /// A caller's trajectory on the points, clipped into the bounds.
   [[nodiscard]] std::vector<double> guess_from(const TrajectoryGuess& trajectory) const;
 
