@@ -3,7 +3,11 @@ find_package(benchmark REQUIRED)
 add_executable(mintime_solve_benchmark solve_benchmark.cpp)
 target_link_libraries(mintime_solve_benchmark PRIVATE mintime::solvers benchmark::benchmark mintime_warnings)
 add_executable(mintime_controller_benchmark controller_benchmark.cpp)
-target_link_libraries(mintime_controller_benchmark PRIVATE mintime::solvers benchmark::benchmark mintime_warnings)
+# SLEEF (libsleef-dev, found by pkg-config) is measured beside fast_sincos, not used by mintime.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+target_link_libraries(mintime_controller_benchmark PRIVATE mintime::solvers benchmark::benchmark PkgConfig::SLEEF
+                                                           mintime_warnings)
 add_executable(bench_report bench_report.cpp)
 target_link_libraries(bench_report PRIVATE nlohmann_json::nlohmann_json mintime_warnings)
 target_compile_definitions(bench_report PRIVATE

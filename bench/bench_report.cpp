@@ -156,6 +156,8 @@ int main(int argc, char** argv) {
         meets = per_item <= t->second.first ? "yes" : text;
         anchor = t->second.second;
       }
+      if (name.rfind("BM_SinCos", 0) == 0)
+        anchor = "largest error " + std::to_string(static_cast<int>(b.value("max_ulp", 0.0))) + " ulp of glibc";
       if (name.rfind("BM_MpcStep", 0) == 0) {
         std::printf("| %s | %.0f (%.2f ms, %.1f Ipopt iterations) | — | — | the law's own step is the row BM_ControllerStep |\n",
                     name.c_str(), per_item, per_item * 1e-6, b.value("ipopt_iterations", 0.0));

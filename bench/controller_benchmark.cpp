@@ -3,8 +3,10 @@
 // Inputs cycle through 4096 random states so that branches are not predicted for free.
 
 #include <benchmark/benchmark.h>
+#include <sleef.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -14,6 +16,7 @@
 #include "mintime/batched_laws.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/double_integrator_problem.hpp"
+#include "mintime/fast_sincos.hpp"
 #include "mintime/feedback_linearization.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/joint_observer.hpp"
@@ -313,6 +316,53 @@ void BM_BatchedTimeToGo(benchmark::State& state) {
 
 }  // namespace
 
+// sin and cos of one angle, as the torque (4) needs twice per step: glibc (std::sin and std::cos,
+// which GCC merges into one sincos call), mintime's fast_sincos, and SLEEF's scalar functions
+// with 1.0- and 3.5-ulp error bounds. Counter max_ulp: the largest difference from glibc over the
+// 4096 angles, in units in the last place of glibc's value.
+enum class SinCosImplementation { Glibc, Fast, SleefU10, SleefU35 };
+
+SinCos sincos_by(SinCosImplementation which, double x) {
+  switch (which) {
+    case SinCosImplementation::Glibc:
+      return {std::sin(x), std::cos(x)};
+    case SinCosImplementation::Fast:
+      return fast_sincos(x);
+    case SinCosImplementation::SleefU10: {
+      const Sleef_double2 r = Sleef_sincos_u10(x);
+      return {r.x, r.y};
+    }
+    case SinCosImplementation::SleefU35: {
+      const Sleef_double2 r = Sleef_sincos_u35(x);
+      return {r.x, r.y};
+    }
+  }
+  return {};
+}
+
+double ulps(double value, double reference) {
+  const double ulp = std::nextafter(std::abs(reference), INFINITY) - std::abs(reference);
+  return std::abs(value - reference) / ulp;
+}
+
+template <SinCosImplementation Which>
+void BM_SinCos(benchmark::State& state) {
+  const Inputs& in = inputs();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double x = in.theta[i](0);
+    const SinCos r = sincos_by(Which, x);
+    worst = std::max({worst, ulps(r.sin, std::sin(x)), ulps(r.cos, std::cos(x))});
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const SinCos r = sincos_by(Which, in.theta[i++ & (count - 1)](0));
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["max_ulp"] = worst;
+}
+
 BENCHMARK(BM_Law);
 BENCHMARK(BM_LawFunction);
 BENCHMARK(BM_LawReference);
@@ -328,4 +378,8 @@ BENCHMARK(BM_ControllerStepWithObserverLatency);
 BENCHMARK(BM_MpcStep)->Arg(20)->Arg(50)->ArgName("N")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatchedLaw);
 BENCHMARK(BM_BatchedTimeToGo);
+BENCHMARK(BM_SinCos<SinCosImplementation::Glibc>);
+BENCHMARK(BM_SinCos<SinCosImplementation::Fast>);
+BENCHMARK(BM_SinCos<SinCosImplementation::SleefU10>);
+BENCHMARK(BM_SinCos<SinCosImplementation::SleefU35>);
 BENCHMARK_MAIN();
