@@ -37,9 +37,10 @@ int main(int argc, char** argv) {
   std::printf("- each figure: the median of the repetitions; one repetition is as many full solves from\n"
               "  the default guess as fit in the minimum time\n\n");
   std::printf("## Collocation solves (Ipopt 3.11 with mintime's multifrontal LDLᵀ, reference BLAS)\n\n");
-  std::printf("Anchor: the same transcription in CasADi's Opti (SX, expanded) on the same Ipopt with MUMPS,\n"
-              "measured on this machine at N = 200; target: half of it. The last column is the\n"
-              "same solve through MUMPS (`IpoptOptions::linear_solver`), measured in the same run.\n\n");
+  std::printf(
+      "Anchor: the same transcription in CasADi's Opti (SX, expanded) on the same Ipopt with MUMPS,\n"
+      "measured on this machine at N = 200; target: half of it. The last column is the\n"
+      "same solve through MUMPS (`IpoptOptions::linear.solver`), measured in the same run.\n\n");
   std::printf("What was measured and tried: [solvers.md](solvers.md), \"Performance\".\n\n");
   std::printf("| problem / method | N | solve, ms | Ipopt iterations | tf, s | anchor, ms | target, ms | meets "
               "| through MUMPS: ms, iterations |\n");

@@ -79,7 +79,7 @@ void solve(benchmark::State& state, const std::string& problem, CollocationMetho
            LinearSolver linear_solver = LinearSolver::Multifrontal) {
   const Transcription t(make(problem), MeshOptions{method, static_cast<int>(state.range(0)), {}});
   IpoptOptions options;
-  options.linear_solver = linear_solver;
+  options.linear.solver = linear_solver;
   SolveResult r;
   for (auto _ : state) {
     r = solve_with_ipopt(t, options);

@@ -29,14 +29,14 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_application(const IpoptOptions& o,
   opts.SetNumericValue("max_cpu_time", o.max_cpu_seconds);
   opts.SetIntegerValue("print_level", o.print_level);
   opts.SetStringValue("sb", "yes");  // no banner
-  if (o.linear_solver == LinearSolver::Mumps) {
+  if (o.linear.solver == LinearSolver::Mumps) {
     opts.SetStringValue("linear_solver", "mumps");
-    opts.SetIntegerValue("mumps_pivot_order", static_cast<int>(o.mumps_ordering));
+    opts.SetIntegerValue("mumps_pivot_order", static_cast<int>(o.linear.mumps_ordering));
   } else {
     opts.SetStringValue("linear_solver", "ma27");          // served by Ma27Bridge
     opts.SetStringValue("linear_system_scaling", "none");  // MC19 would need HSL
-    opts.SetNumericValue("ma27_pivtol", o.pivot_tolerance);
-    opts.SetNumericValue("ma27_pivtolmax", o.pivot_tolerance_max);
+    opts.SetNumericValue("ma27_pivtol", o.linear.pivot_tolerance);
+    opts.SetNumericValue("ma27_pivtolmax", o.linear.pivot_tolerance_max);
   }
   opts.SetStringValue("hessian_approximation", "exact");
   opts.SetStringValue("mu_strategy", std::string(enum_name(o.mu_strategy)));
@@ -114,7 +114,7 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
       result.status = classify(s);
     }
   };
-  if (o.start == StartStrategy::FeasibleFirst) {
+  if (o.start.strategy == StartStrategy::FeasibleFirst) {
     // Phase 1: a feasible trajectory at fixed tf, growing tf until one exists.
     for (int step = 0;; ++step) {
       Ipopt::SmartPtr<TranscriptionNlp> phase1 = new TranscriptionNlp(t, guess, 0.0, true, nullptr, deadline);
@@ -126,7 +126,7 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
         break;
       }
       const bool grow =
-          s1 == Ipopt::Infeasible_Problem_Detected && step < o.final_time_growth_steps && guess[tf] < tf_max;
+          s1 == Ipopt::Infeasible_Problem_Detected && step < o.start.final_time_growth_steps && guess[tf] < tf_max;
       if (!grow) {
         stopped(*phase1, s1);
         if (result.status == SolveStatus::Converged) result.status = SolveStatus::Failed;
@@ -134,7 +134,7 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
         result.solve_seconds = seconds();
         return result;
       }
-      guess[tf] = std::min(tf_max, guess[tf] * o.final_time_growth);
+      guess[tf] = std::min(tf_max, guess[tf] * o.start.final_time_growth);
     }
   }
   Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(t, std::move(guess), 1.0, false, dual_start, deadline);

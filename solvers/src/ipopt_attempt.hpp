@@ -11,7 +11,7 @@
 
 namespace mintime::detail {
 
-/// One attempt as `o.start` says (Direct or FeasibleFirst) from `guess` (the default guess when
+/// One attempt as `o.start.strategy` says (Direct or FeasibleFirst) from `guess` (the default guess when
 /// empty), or from `dual_start` with Ipopt's warm start. With LinearSolver::Multifrontal the
 /// caller holds the Ma27Bridge that serves Ipopt's linear solver (with_linear_solver).
 SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess,
@@ -19,21 +19,21 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
 
 // attempt(o) with the multifrontal solver's bridge alive when o asks for that solver (created
 // before the attempt's Ipopt application, so that it outlives Ipopt's linear solver), its
-// analyses counted; redone with MUMPS when its fronts grew past o.max_factor_growth.
+// analyses counted; redone with MUMPS when its fronts grew past o.linear.max_factor_growth.
 template <class Attempt>
 SolveResult with_linear_solver(IpoptOptions o, const Attempt& attempt) {
   SolveResult result;
   {
     std::optional<detail::Ma27Bridge> bridge;
-    if (o.linear_solver == LinearSolver::Multifrontal)
-      bridge.emplace(MultifrontalAnalysisOptions{o.amalgamation}, o.max_factor_growth);
+    if (o.linear.solver == LinearSolver::Multifrontal)
+      bridge.emplace(MultifrontalAnalysisOptions{o.linear.amalgamation}, o.linear.max_factor_growth);
     result = attempt(o);
     if (!bridge) return result;
     result.analyses = bridge->analyses;
     result.reused_analyses = bridge->reused_analyses;
     if (!bridge->fronts_grew) return result;
   }
-  o.linear_solver = LinearSolver::Mumps;
+  o.linear.solver = LinearSolver::Mumps;
   SolveResult again = attempt(o);
   again.iterations += result.iterations;
   again.analyses += result.analyses;

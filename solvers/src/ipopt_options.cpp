@@ -17,12 +17,14 @@ void validate(const IpoptOptions& o) {
     throw InvalidInput("max_wall_seconds", format_value(o.max_wall_seconds), "must be between 0 (none) and 1e6 s");
   if (o.print_level < 0 || o.print_level > 12)
     throw InvalidInput("print_level", std::to_string(o.print_level), "must be between 0 and 12");
-  if (!(o.pivot_tolerance > 0.0 && o.pivot_tolerance < 1.0))
-    throw InvalidInput("pivot_tolerance", format_value(o.pivot_tolerance), "must lie in (0, 1)");
-  if (!(o.pivot_tolerance_max >= o.pivot_tolerance && o.pivot_tolerance_max < 1.0))
-    throw InvalidInput("pivot_tolerance_max", format_value(o.pivot_tolerance_max), "must lie in [pivot_tolerance, 1)");
-  if (o.amalgamation < 1) throw InvalidInput("amalgamation", std::to_string(o.amalgamation), "must be at least 1");
-  require_non_negative("max_factor_growth", o.max_factor_growth);
+  if (!(o.linear.pivot_tolerance > 0.0 && o.linear.pivot_tolerance < 1.0))
+    throw InvalidInput("linear.pivot_tolerance", format_value(o.linear.pivot_tolerance), "must lie in (0, 1)");
+  if (!(o.linear.pivot_tolerance_max >= o.linear.pivot_tolerance && o.linear.pivot_tolerance_max < 1.0))
+    throw InvalidInput("linear.pivot_tolerance_max", format_value(o.linear.pivot_tolerance_max),
+                       "must lie in [linear.pivot_tolerance, 1)");
+  if (o.linear.amalgamation < 1)
+    throw InvalidInput("linear.amalgamation", std::to_string(o.linear.amalgamation), "must be at least 1");
+  require_non_negative("linear.max_factor_growth", o.linear.max_factor_growth);
   if (o.min_refinement_steps < 0)
     throw InvalidInput("min_refinement_steps", std::to_string(o.min_refinement_steps), "must not be negative");
   if (!(o.residual_ratio_max > 0.0 && o.residual_ratio_max < 1.0))
@@ -30,12 +32,15 @@ void validate(const IpoptOptions& o) {
   if (!(o.bound_relax_factor >= 0.0 && o.bound_relax_factor < 1.0))
     throw InvalidInput("bound_relax_factor", format_value(o.bound_relax_factor), "must lie in [0, 1)");
   require_positive("derivative_test_tolerance", o.derivative_test_tolerance);
-  if (o.mehrotra_iterations < 0)
-    throw InvalidInput("mehrotra_iterations", std::to_string(o.mehrotra_iterations), "must not be negative");
-  if (!(o.final_time_growth > 1.0) || !std::isfinite(o.final_time_growth))
-    throw InvalidInput("final_time_growth", format_value(o.final_time_growth), "must be finite and above 1");
-  if (o.final_time_growth_steps < 0)
-    throw InvalidInput("final_time_growth_steps", std::to_string(o.final_time_growth_steps), "must not be negative");
+  if (o.start.mehrotra_iterations < 0)
+    throw InvalidInput("start.mehrotra_iterations", std::to_string(o.start.mehrotra_iterations),
+                       "must not be negative");
+  if (!(o.start.final_time_growth > 1.0) || !std::isfinite(o.start.final_time_growth))
+    throw InvalidInput("start.final_time_growth", format_value(o.start.final_time_growth),
+                       "must be finite and above 1");
+  if (o.start.final_time_growth_steps < 0)
+    throw InvalidInput("start.final_time_growth_steps", std::to_string(o.start.final_time_growth_steps),
+                       "must not be negative");
   if (!o.options_file.empty() && !std::ifstream(o.options_file))
     throw InvalidInput("options_file", "'" + o.options_file + "'", "cannot be read");
 }

@@ -15,17 +15,17 @@ using detail::solve_attempt;
 using detail::with_linear_solver;
 
 SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess) {
-  if (o.start == StartStrategy::DirectThenFeasibleFirst) {
+  if (o.start.strategy == StartStrategy::DirectThenFeasibleFirst) {
     // The attempts in order, each only when none before it converged; iterations and seconds add
     // up, and a failed plain direct attempt's status is kept in direct_attempt_status.
     IpoptOptions direct = o;
-    direct.start = StartStrategy::Direct;
+    direct.start.strategy = StartStrategy::Direct;
     direct.max_restoration_iterations = 0;
     std::vector<IpoptOptions> attempts;
-    if (t.problem().linear_dynamics && o.mehrotra_iterations > 0 && !o.mehrotra) {
+    if (t.problem().linear_dynamics && o.start.mehrotra_iterations > 0 && !o.mehrotra) {
       IpoptOptions mehrotra = direct;
       mehrotra.mehrotra = true;
-      mehrotra.max_iterations = std::min(o.max_iterations, o.mehrotra_iterations);
+      mehrotra.max_iterations = std::min(o.max_iterations, o.start.mehrotra_iterations);
       attempts.push_back(mehrotra);
     }
     const std::size_t plain_direct = attempts.size();
@@ -39,7 +39,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       attempts.push_back(monotone);
     }
     IpoptOptions feasible = o;
-    feasible.start = StartStrategy::FeasibleFirst;
+    feasible.start.strategy = StartStrategy::FeasibleFirst;
     attempts.push_back(feasible);
     int spent_iterations = 0, spent_analyses = 0, spent_reused = 0;
     double spent_seconds = 0.0;
@@ -58,7 +58,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       if (r.converged() || k + 1 == attempts.size() || r.solver_status == wall_time_exceeded_status) return r;
       if (r.linear_solver_fallback && !fell_back) {  // the later attempts go straight to MUMPS
         fell_back = true;
-        for (IpoptOptions& a : attempts) a.linear_solver = LinearSolver::Mumps;
+        for (IpoptOptions& a : attempts) a.linear.solver = LinearSolver::Mumps;
       }
       spent_iterations = r.iterations;
       spent_seconds = r.solve_seconds;
@@ -81,7 +81,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, cons
             std::to_string(start.constraint_multipliers.size()) + " multipliers",
         "must fit the NLP's " + std::to_string(n) + " variables and " + std::to_string(m) + " constraints");
   IpoptOptions direct = o;
-  direct.start = StartStrategy::Direct;
+  direct.start.strategy = StartStrategy::Direct;
   direct.max_restoration_iterations = 0;  // a start this close that needs restoration is a bad start
   return with_linear_solver(direct, [&](const IpoptOptions& attempt) {
     return solve_attempt(t, attempt, start.variables, &start, warm);

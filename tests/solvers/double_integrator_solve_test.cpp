@@ -144,7 +144,7 @@ TEST(DoubleIntegratorSolve, LinearDynamicsCanTakeACappedMehrotraAttemptFirst) {
     for (const int n : {100, 200}) {
       const Transcription t(p, MeshOptions{method, n, {}});
       IpoptOptions mehrotra;
-      mehrotra.mehrotra_iterations = 15;
+      mehrotra.start.mehrotra_iterations = 15;
       const SolveResult with = solve_with_ipopt(t, mehrotra);
       const SolveResult without = solve_with_ipopt(t);
       ASSERT_TRUE(with.converged() && without.converged()) << with.solver_status << " " << without.solver_status;
@@ -193,7 +193,7 @@ TEST(DoubleIntegratorSolve, AnOptionsFileIsReadAndItsValuesWin) {
   const std::filesystem::path file = folder.path / "options.txt";
   std::ofstream(file) << "max_iter 0\n";
   IpoptOptions o;
-  o.start = StartStrategy::Direct;
+  o.start.strategy = StartStrategy::Direct;
   o.options_file = file.string();
   const Transcription t(double_integrator_problem(from(pi, 0.0)), MeshOptions{CollocationMethod::Trapezoidal, 20, {}});
   const SolveResult r = solve_with_ipopt(t, o);
@@ -255,9 +255,9 @@ TEST(DoubleIntegratorSolve, EveryIpoptOptionOutOfRangeIsRefusedByItsName) {
   expect_refused("max_wall_seconds", [](IpoptOptions& o) { o.max_wall_seconds = -1.0; });
   expect_refused("max_wall_seconds", [](IpoptOptions& o) { o.max_wall_seconds = INFINITY; });
   expect_refused("print_level", [](IpoptOptions& o) { o.print_level = 13; });
-  expect_refused("pivot_tolerance_max", [](IpoptOptions& o) { o.pivot_tolerance_max = 1e-9; });
+  expect_refused("linear.pivot_tolerance_max", [](IpoptOptions& o) { o.linear.pivot_tolerance_max = 1e-9; });
   expect_refused("bound_relax_factor", [](IpoptOptions& o) { o.bound_relax_factor = 1.0; });
-  expect_refused("final_time_growth", [](IpoptOptions& o) { o.final_time_growth = 1.0; });
+  expect_refused("start.final_time_growth", [](IpoptOptions& o) { o.start.final_time_growth = 1.0; });
   // A multi-start checks its guesses against the problem's final-time bounds (default [0, 100]).
   try {
     solve_multistart(t, {1.0, 200.0});

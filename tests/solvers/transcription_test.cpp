@@ -181,7 +181,7 @@ std::string derivative_checker_log(const Transcription& t, IpoptOptions o, std::
 
 TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoError) {
   IpoptOptions o;
-  o.start = StartStrategy::Direct;  // the transcription's own NLP, not the feasibility phase
+  o.start.strategy = StartStrategy::Direct;  // the transcription's own NLP, not the feasibility phase
   const std::string log = derivative_checker_log(make(), o, 33);
   EXPECT_NE(log.find("Starting derivative checker for second derivatives"), std::string::npos);
   EXPECT_NE(log.find("No errors detected by derivative checker."), std::string::npos) << log;
@@ -190,8 +190,8 @@ TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoError) {
 TEST_P(TranscriptionChecks, IpoptDerivativeCheckerFindsNoErrorInTheFeasibilityPhase) {
   // The fixed-tf phase adds ½ρ‖z − z_start‖² as its objective; its derivatives are checked too.
   IpoptOptions o;
-  o.start = StartStrategy::FeasibleFirst;
-  o.final_time_growth_steps = 0;
+  o.start.strategy = StartStrategy::FeasibleFirst;
+  o.start.final_time_growth_steps = 0;
   const std::string log = derivative_checker_log(make(), o, 34);
   EXPECT_NE(log.find("No errors detected by derivative checker."), std::string::npos) << log;
 }
@@ -202,7 +202,7 @@ TEST_P(TranscriptionChecks, BothLinearSolversReachTheSameOptimum) {
   // the same optimum, to a few times the NLP tolerance (1e-10) in tf.
   const Transcription t(testing::factory_problem(GetParam().problem), MeshOptions{GetParam().method, 30, {}});
   IpoptOptions mumps;
-  mumps.linear_solver = LinearSolver::Mumps;
+  mumps.linear.solver = LinearSolver::Mumps;
   const SolveResult ours = solve_with_ipopt(t);
   const SolveResult theirs = solve_with_ipopt(t, mumps);
   ASSERT_TRUE(ours.converged()) << ours.solver_status;
@@ -214,7 +214,7 @@ TEST_P(TranscriptionChecks, BothLinearSolversReachTheSameOptimum) {
   // A growth limit below the analysed size stops the first factorization: the solve is redone
   // with MUMPS, to MUMPS's optimum, and says so.
   IpoptOptions no_growth;
-  no_growth.max_factor_growth = 0.5;
+  no_growth.linear.max_factor_growth = 0.5;
   const SolveResult redone = solve_with_ipopt(t, no_growth);
   ASSERT_TRUE(redone.converged()) << redone.solver_status;
   EXPECT_TRUE(redone.linear_solver_fallback);

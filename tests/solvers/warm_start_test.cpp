@@ -162,7 +162,7 @@ TEST(AnalysisReuse, ASecondSolveOfTheSamePatternCopiesTheAnalysisAndFactorizesAl
 
 TEST(AnalysisReuse, MumpsSolvesReportNoAnalyses) {
   IpoptOptions o;
-  o.linear_solver = LinearSolver::Mumps;
+  o.linear.solver = LinearSolver::Mumps;
   const SolveResult r = solve_with_ipopt(transcription("double-integrator", CollocationMethod::Trapezoidal, 20), o);
   ASSERT_TRUE(r.converged());
   EXPECT_EQ(r.analyses, 0);

@@ -224,10 +224,10 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
                   "wall-clock budget of each final-time guess's solve, s (0: none); past it the solve is unconverged")
       ->capture_default_str();
   cmd->add_option("--ipopt-print-level", a.ipopt.print_level, "Ipopt print_level (0 to 12)")->capture_default_str();
-  add_enum_option(*cmd, "--linear-solver", a.ipopt.linear_solver,
+  add_enum_option(*cmd, "--linear-solver", a.ipopt.linear.solver,
                   "sparse LDL^T of the KKT systems: mintime's multifrontal solver (through Ipopt's MA27 "
                   "interface) or Debian's MUMPS");
-  add_enum_option(*cmd, "--mumps-ordering", a.ipopt.mumps_ordering,
+  add_enum_option(*cmd, "--mumps-ordering", a.ipopt.linear.mumps_ordering,
                   "MUMPS ordering (amd is reproducible), with --linear-solver mumps");
   add_enum_option(*cmd, "--mu-strategy", a.ipopt.mu_strategy, "Ipopt mu_strategy");
   add_enum_option(*cmd, "--mu-oracle", a.ipopt.mu_oracle,
@@ -237,7 +237,7 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
                   "an Ipopt options file (name value per line) read after mintime's options, so its "
                   "values win; none by default, not even ./ipopt.opt")
       ->check(CLI::ExistingFile);
-  add_enum_option(*cmd, "--start", a.ipopt.start,
+  add_enum_option(*cmd, "--start", a.ipopt.start.strategy,
                   "direct, feasible-first (fixed-tf feasibility, tf grown until feasible), or "
                   "direct then feasible-first on failure");
   cmd->add_option("--bound-relax-factor", a.ipopt.bound_relax_factor,

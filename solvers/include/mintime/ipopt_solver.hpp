@@ -79,18 +79,9 @@ constexpr std::array<EnumName<StartStrategy>, 3> enum_names(StartStrategy) {
            {StartStrategy::DirectThenFeasibleFirst, "direct-then-feasible"}}};
 }
 
-/// Typed Ipopt options; each maps to the Ipopt option of the same name.
-struct IpoptOptions {
-  double tolerance = 1e-10;           ///< tol
-  double constraint_tolerance = 1e-10;  ///< constr_viol_tol
-  int max_iterations = 3000;          ///< max_iter
-  double max_cpu_seconds = 600.0;     ///< max_cpu_time
-  /// Wall-clock budget of one attempt, checked at every iteration (Ipopt 3.11 has none of its
-  /// own; its CPU limit does not see a process that waits): past it the solve ends as
-  /// SolveStatus::IterationLimit, "Maximum_WallTime_Exceeded". 0: none.
-  double max_wall_seconds = 600.0;  ///< see wall_time_exceeded_status
-  int print_level = 0;                ///< print_level (0 silent … 12)
-  LinearSolver linear_solver = LinearSolver::Multifrontal;
+/// The sparse LDLᵀ of Ipopt's KKT systems and its tuning.
+struct LinearSolverOptions {
+  LinearSolver solver = LinearSolver::Multifrontal;
   MumpsOrdering mumps_ordering = MumpsOrdering::Amd;  ///< with LinearSolver::Mumps
   /// With LinearSolver::Multifrontal: the threshold u of the pivot test (ma27_pivtol), and the
   /// largest u Ipopt raises it to when a solve is inaccurate (ma27_pivtolmax).
@@ -104,6 +95,31 @@ struct IpoptOptions {
   /// linear_solver_fallback; 0: never), because a chain of delays can make the root front dense
   /// (docs/solvers.md, "Session 4").
   double max_factor_growth = 4.0;
+};
+
+/// How a solve starts, and what it tries next when an attempt fails (StartStrategy).
+struct StartOptions {
+  StartStrategy strategy = StartStrategy::DirectThenFeasibleFirst;
+  /// DirectThenFeasibleFirst on a problem with linear_dynamics: a first attempt with Mehrotra's
+  /// predictor–corrector of at most this many iterations (0: none, the default): fast from rest,
+  /// unreliable from general states, so not a default (docs/solvers.md, "Performance").
+  int mehrotra_iterations = 0;
+  double final_time_growth = 2.0;    ///< FeasibleFirst: tf factor after an infeasible phase 1
+  int final_time_growth_steps = 12;  ///< FeasibleFirst: at most this many growths (capped at tf_max)
+};
+
+/// Everything a solve is given: Ipopt's own options (each field maps to the Ipopt option of the
+/// same name), the linear solver's and the start's.
+struct IpoptOptions {
+  double tolerance = 1e-10;             ///< tol
+  double constraint_tolerance = 1e-10;  ///< constr_viol_tol
+  int max_iterations = 3000;            ///< max_iter
+  double max_cpu_seconds = 600.0;       ///< max_cpu_time
+  /// Wall-clock budget of one solve, its attempts together, checked at every iteration (Ipopt
+  /// 3.11 has none of its own; its CPU limit does not see a process that waits): past it the
+  /// solve ends as SolveStatus::IterationLimit, "Maximum_WallTime_Exceeded". 0: none.
+  double max_wall_seconds = 600.0;  ///< see wall_time_exceeded_status
+  int print_level = 0;              ///< print_level (0 silent … 12)
   /// mu_strategy; Adaptive converged from more starting points in fewer iterations
   /// (docs/solvers.md, "Start strategies").
   MuStrategy mu_strategy = MuStrategy::Adaptive;
@@ -119,21 +135,16 @@ struct IpoptOptions {
   double bound_relax_factor = 0.0;
   bool check_derivatives = false;     ///< derivative_test second-order (then check the output)
   double derivative_test_tolerance = 1e-4;  ///< derivative_test_tol
-  StartStrategy start = StartStrategy::DirectThenFeasibleFirst;
   int max_restoration_iterations = -1;  ///< max_resto_iter; −1 keeps Ipopt's default
-  bool mehrotra = false;              ///< mehrotra_algorithm
-  /// DirectThenFeasibleFirst on a problem with linear_dynamics: a first attempt with Mehrotra's
-  /// predictor–corrector of at most this many iterations (0: none, the default): fast from rest,
-  /// unreliable from general states, so not a default (docs/solvers.md, "Performance").
-  int mehrotra_iterations = 0;
-  double final_time_growth = 2.0;     ///< FeasibleFirst: tf factor after an infeasible phase 1
-  int final_time_growth_steps = 12;   ///< FeasibleFirst: at most this many growths (capped at tf_max)
+  bool mehrotra = false;                ///< mehrotra_algorithm
   std::string output_file;            ///< output_file (Ipopt's log), empty for none
   /// An Ipopt options file ("name value" lines) read after the options above, so its values win;
   /// for Ipopt options this struct does not type. Empty, the default: no file, not even an
   /// ipopt.opt in the working directory, so a result does not depend on where a solve runs.
   std::string options_file;
   int file_print_level = 5;           ///< file_print_level
+  LinearSolverOptions linear;         ///< the KKT systems' solver
+  StartOptions start;                 ///< the order of attempts
 };
 
 /// Throws InvalidInput naming the first field out of its range (every solve calls it).
