@@ -75,8 +75,18 @@ int iteration_count(Ipopt::IpoptApplication& app) {
 
 }  // namespace
 
-SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess,
-                          const PrimalDualPoint* dual_start, const WarmStartOptions& warm) {
+namespace {
+
+// What an attempt with these options is, for SolveResult::attempts.
+AttemptKind attempt_kind(const IpoptOptions& o, const PrimalDualPoint* dual_start) {
+  if (dual_start != nullptr) return AttemptKind::WarmStart;
+  if (o.start.strategy == StartStrategy::FeasibleFirst) return AttemptKind::FeasibleFirst;
+  if (o.mehrotra) return AttemptKind::Mehrotra;
+  return o.mu_strategy == MuStrategy::Monotone ? AttemptKind::DirectMonotone : AttemptKind::Direct;
+}
+
+SolveResult unrecorded_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess,
+                               const PrimalDualPoint* dual_start, const WarmStartOptions& warm) {
   validate(o);
   if (guess.empty()) guess = t.default_guess();
   if (guess.size() != static_cast<std::size_t>(t.variable_count()))
@@ -117,7 +127,8 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
   if (o.start.strategy == StartStrategy::FeasibleFirst) {
     // Phase 1: a feasible trajectory at fixed tf, growing tf until one exists.
     for (int step = 0;; ++step) {
-      Ipopt::SmartPtr<TranscriptionNlp> phase1 = new TranscriptionNlp(t, guess, 0.0, true, nullptr, deadline);
+      Ipopt::SmartPtr<TranscriptionNlp> phase1 =
+          new TranscriptionNlp(t, guess, NlpPhase::Feasibility, nullptr, deadline);
       const Ipopt::ApplicationReturnStatus s1 = app->OptimizeTNLP(Ipopt::GetRawPtr(phase1));
       result.feasibility_iterations += iteration_count(*app);
       if (s1 == Ipopt::Solve_Succeeded) {
@@ -137,7 +148,8 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
       guess[tf] = std::min(tf_max, guess[tf] * o.start.final_time_growth);
     }
   }
-  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(t, std::move(guess), 1.0, false, dual_start, deadline);
+  Ipopt::SmartPtr<TranscriptionNlp> nlp =
+      new TranscriptionNlp(t, std::move(guess), NlpPhase::Minimize, dual_start, deadline);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   result.solve_seconds = seconds();
   stopped(*nlp, status);
@@ -149,6 +161,16 @@ SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::ve
     result.final_point = nlp->final_point();
   }
   return result;
+}
+
+}  // namespace
+
+SolveResult solve_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess,
+                          const PrimalDualPoint* dual_start, const WarmStartOptions& warm) {
+  SolveResult r = unrecorded_attempt(t, o, std::move(guess), dual_start, warm);
+  r.attempts = {SolveAttempt{attempt_kind(o, dual_start), o.linear.solver == LinearSolver::Mumps, r.solver_status,
+                             r.iterations, r.solve_seconds}};
+  return r;
 }
 
 }  // namespace mintime::detail

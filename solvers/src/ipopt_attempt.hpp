@@ -40,6 +40,7 @@ SolveResult with_linear_solver(IpoptOptions o, const Attempt& attempt) {
   again.reused_analyses += result.reused_analyses;
   again.solve_seconds += result.solve_seconds;
   again.linear_solver_fallback = true;
+  again.attempts.insert(again.attempts.begin(), result.attempts.begin(), result.attempts.end());
   return again;
 }
 

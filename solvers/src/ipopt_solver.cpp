@@ -45,6 +45,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
     double spent_seconds = 0.0;
     bool fell_back = false;
     std::string direct_status;
+    std::vector<SolveAttempt> spent_attempts;
     for (std::size_t k = 0;; ++k) {
       // The attempts share the solve's wall-clock budget.
       if (o.max_wall_seconds > 0.0) attempts[k].max_wall_seconds = std::max(1e-3, o.max_wall_seconds - spent_seconds);
@@ -55,6 +56,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       r.reused_analyses += spent_reused;
       r.direct_attempt_status = direct_status;
       r.linear_solver_fallback = r.linear_solver_fallback || fell_back;
+      r.attempts.insert(r.attempts.begin(), spent_attempts.begin(), spent_attempts.end());
       if (r.converged() || k + 1 == attempts.size() || r.solver_status == wall_time_exceeded_status) return r;
       if (r.linear_solver_fallback && !fell_back) {  // the later attempts go straight to MUMPS
         fell_back = true;
@@ -64,6 +66,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       spent_seconds = r.solve_seconds;
       spent_analyses = r.analyses;
       spent_reused = r.reused_analyses;
+      spent_attempts = r.attempts;
       if (k == plain_direct) direct_status = r.solver_status;
     }
   }

@@ -17,20 +17,18 @@ namespace mintime::detail {
 using Ipopt::Index;
 using Ipopt::Number;
 
+/// What the NLP asks: the problem itself, or FeasibleFirst's phase 1, any point meeting the
+/// constraints at the start's tf held fixed (the objective a small proximal term, ½ρ‖z − start‖²
+/// without tf, which keeps the KKT matrix regular).
+enum class NlpPhase { Minimize, Feasibility };
+
 // The Ipopt view of a Transcription; keeps the final iterate and multipliers.
 class TranscriptionNlp final : public Ipopt::TNLP {
  public:
-  /// objective_weight 0 turns the solve into a feasibility problem (any point meeting the
-  /// constraints); 1 is the problem itself.
-  TranscriptionNlp(const Transcription& t, std::vector<double> start, double objective_weight = 1.0,
-                   bool fix_final_time = false, const PrimalDualPoint* dual_start = nullptr,
+  TranscriptionNlp(const Transcription& t, std::vector<double> start, NlpPhase phase = NlpPhase::Minimize,
+                   const PrimalDualPoint* dual_start = nullptr,
                    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max())
-      : t_(t),
-        start_(std::move(start)),
-        weight_(objective_weight),
-        fix_final_time_(fix_final_time),
-        dual_start_(dual_start),
-        deadline_(deadline) {}
+      : t_(t), start_(std::move(start)), phase_(phase), dual_start_(dual_start), deadline_(deadline) {}
 
   // The wall-clock budget: asking Ipopt to stop is the only way in at every iteration.
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
@@ -54,7 +52,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
     t_.variable_bounds(x_l, x_u);
     t_.constraint_bounds(g_l, g_u);
-    if (fix_final_time_) {
+    if (phase_ == NlpPhase::Feasibility) {
       const auto tf = static_cast<std::size_t>(t_.final_time_index());
       x_l[tf] = x_u[tf] = start_[tf];
     }
@@ -73,13 +71,13 @@ class TranscriptionNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  // The feasibility phase (weight 0) minimizes ½ρ‖z − z_start‖² instead of nothing: with no
+  // The feasibility phase minimizes ½ρ‖z − z_start‖² instead of nothing: with no
   // objective at all the KKT matrix is nearly singular and MUMPS's pivoting blew a 400-interval
   // phase 1 up to seconds per iteration; ρ small keeps it a feasibility problem.
   static constexpr double proximal = 1e-4;
 
   bool eval_f(Index n, const Number* x, bool, Number& value) override {
-    if (weight_ == 0.0) {  // tf, held fixed in this phase, is left out (the Hessian has no tf-tf entry)
+    if (phase_ == NlpPhase::Feasibility) {  // tf, held fixed, is left out (the Hessian has no tf-tf entry)
       value = 0.0;
       for (Index i = 0; i < n; ++i) {
         if (i == t_.final_time_index()) continue;
@@ -88,18 +86,17 @@ class TranscriptionNlp final : public Ipopt::TNLP {
       }
       return true;
     }
-    value = weight_ * t_.objective(x);
+    value = t_.objective(x);
     return true;
   }
 
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
-    if (weight_ == 0.0) {
+    if (phase_ == NlpPhase::Feasibility) {
       for (Index i = 0; i < n; ++i)
         grad[i] = i == t_.final_time_index() ? 0.0 : proximal * (x[i] - start_[static_cast<std::size_t>(i)]);
       return true;
     }
     t_.objective_gradient(x, grad);
-    for (Index i = 0; i < t_.variable_count(); ++i) grad[i] *= weight_;
     return true;
   }
 
@@ -125,8 +122,9 @@ class TranscriptionNlp final : public Ipopt::TNLP {
       for (Index k = 0; k < t_.hessian_nonzeros(); ++k)
         if (rows[k] == cols[k]) diagonal_.push_back(k);
     } else {
-      t_.hessian_values(x, weight_ * obj_factor, lambda, values);
-      if (weight_ == 0.0)
+      const bool feasibility = phase_ == NlpPhase::Feasibility;
+      t_.hessian_values(x, feasibility ? 0.0 : obj_factor, lambda, values);
+      if (feasibility)
         for (const Index k : diagonal_) values[k] += obj_factor * proximal;
     }
     return true;
@@ -151,8 +149,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
  private:
   const Transcription& t_;
   std::vector<double> start_;
-  double weight_;
-  bool fix_final_time_;
+  NlpPhase phase_;
   std::vector<Index> diagonal_;  // positions of the Hessian's diagonal entries
   const PrimalDualPoint* dual_start_;
   std::chrono::steady_clock::time_point deadline_;

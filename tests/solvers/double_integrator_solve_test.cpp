@@ -105,6 +105,19 @@ TEST(DoubleIntegratorSolve, TooShortAFinalTimeIsInfeasibleNotAnOptimum) {
   EXPECT_FALSE(r.converged());
   EXPECT_EQ(r.status, SolveStatus::Infeasible) << r.solver_status;
   EXPECT_EQ(r.solver_status, "Infeasible_Problem_Detected");
+  // The default start made every attempt it has, in order, and the scalars sum them.
+  ASSERT_EQ(r.attempts.size(), 3u);
+  EXPECT_EQ(r.attempts[0].kind, AttemptKind::Direct);
+  EXPECT_EQ(r.attempts[1].kind, AttemptKind::DirectMonotone);
+  EXPECT_EQ(r.attempts[2].kind, AttemptKind::FeasibleFirst);
+  EXPECT_EQ(r.attempts[0].solver_status, r.direct_attempt_status);
+  EXPECT_EQ(r.attempts[2].solver_status, r.solver_status);
+  int iterations = 0;
+  for (const SolveAttempt& a : r.attempts) {
+    EXPECT_FALSE(a.mumps);
+    iterations += a.iterations;
+  }
+  EXPECT_EQ(iterations, r.iterations);
 }
 
 TEST(DoubleIntegratorSolve, NonUniformMeshAndSuppliedGuess) {
@@ -149,6 +162,8 @@ TEST(DoubleIntegratorSolve, LinearDynamicsCanTakeACappedMehrotraAttemptFirst) {
       const SolveResult without = solve_with_ipopt(t);
       ASSERT_TRUE(with.converged() && without.converged()) << with.solver_status << " " << without.solver_status;
       EXPECT_LE(with.iterations, 10) << to_string(method) << " N = " << n;
+      ASSERT_EQ(with.attempts.size(), 1u);  // Mehrotra's converged: nothing else was tried
+      EXPECT_EQ(with.attempts[0].kind, AttemptKind::Mehrotra);
       EXPECT_GT(without.iterations, with.iterations) << to_string(method) << " N = " << n;
       EXPECT_NEAR(with.final_time, without.final_time, 1e-8);
     }

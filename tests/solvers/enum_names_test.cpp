@@ -55,6 +55,7 @@ TEST(EnumNames, EveryTableNamesEachValueOnceAndParsesItBack) {
   expect_one_to_one<SolveStatus>(5);
   expect_one_to_one<RefinementStatus>(3);
   expect_one_to_one<ArcKind>(3);
+  expect_one_to_one<AttemptKind>(5);
 }
 
 TEST(EnumNames, NamesAreTheCommandLinesSpelling) {

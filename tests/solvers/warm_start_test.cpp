@@ -37,6 +37,8 @@ TEST_P(WarmStartTest, AFinerMeshFromACoarserSolutionReachesTheColdStartOptimumIn
   EXPECT_NEAR(warm.final_time, cold.final_time, same_optimum);
   EXPECT_LT(warm.iterations, cold.iterations);
   EXPECT_LT(warm.max_violation, 1e-8);
+  ASSERT_EQ(warm.attempts.size(), 1u);  // one direct attempt from the point, no fallback
+  EXPECT_EQ(warm.attempts[0].kind, AttemptKind::WarmStart);
 }
 
 TEST_P(WarmStartTest, HermiteSimpsonFromItsOwnCoarserSolutionReachesItsOwnOptimum) {

@@ -33,6 +33,33 @@ constexpr std::array<EnumName<SolveStatus>, 5> enum_names(SolveStatus) {
 /// "converged", "acceptable", "infeasible", "iteration-limit", "failed".
 inline std::string to_string(SolveStatus status) { return std::string(enum_name(status)); }
 
+/// What one Ipopt attempt of a solve was (IpoptOptions::start says which are made, in order).
+enum class AttemptKind {
+  Mehrotra,        ///< Mehrotra's predictor–corrector, capped (StartOptions::mehrotra_iterations)
+  Direct,          ///< from the guess as it is
+  DirectMonotone,  ///< from the guess, with the monotone barrier update
+  FeasibleFirst,   ///< a fixed-tf feasibility phase, then the problem from its point
+  WarmStart,       ///< from a primal-dual point (warm_start.hpp)
+};
+
+/// The names of AttemptKind (enum_names.hpp).
+constexpr std::array<EnumName<AttemptKind>, 5> enum_names(AttemptKind) {
+  return {{{AttemptKind::Mehrotra, "mehrotra"},
+           {AttemptKind::Direct, "direct"},
+           {AttemptKind::DirectMonotone, "direct-monotone"},
+           {AttemptKind::FeasibleFirst, "feasible-first"},
+           {AttemptKind::WarmStart, "warm-start"}}};
+}
+
+/// One Ipopt attempt: what it was, through which linear solver, and how it ended.
+struct SolveAttempt {
+  AttemptKind kind = AttemptKind::Direct;
+  bool mumps = false;         ///< through MUMPS (chosen, or the multifrontal solver's fallback)
+  std::string solver_status;  ///< Ipopt's name for how it ended
+  int iterations = 0;         ///< feasibility phase included
+  double solve_seconds = 0.0;
+};
+
 /// A collocation solution with Ipopt's diagnostics and costate estimates.
 struct SolveResult {
   SolveStatus status = SolveStatus::Failed;
@@ -50,6 +77,8 @@ struct SolveResult {
   /// same size on this thread); all attempts included.
   int analyses = 0;
   int reused_analyses = 0;  ///< see analyses
+  /// Every Ipopt attempt, in order, the last one the result's; the scalar fields above sum them.
+  std::vector<SolveAttempt> attempts;
   double final_time = 0.0;
   double objective = 0.0;
   double max_violation = 0.0;  ///< of constraints and bounds, recomputed at the solution
