@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 #include "point_evaluator.hpp"
 
 namespace mintime {
@@ -125,8 +126,8 @@ std::string ArcStructure::first_interior_arc() const {
   for (std::size_t j = 0; j < controls.size(); ++j)
     for (const ControlArc& a : controls[j].arcs)
       if (a.kind == ArcKind::Interior) {
-        char text[160];
-        std::snprintf(text, sizeof text, "control %zu on [%.6g, %.6g] s", j, a.start, a.end);
+        std::string text;
+        text = printf_string("control %zu on [%.6g, %.6g] s", j, a.start, a.end);
         return text;
       }
   return "";

@@ -7,6 +7,7 @@
 
 #include "mintime/arc_integrator.hpp"
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 #include "point_evaluator.hpp"
 
 namespace mintime {
@@ -15,12 +16,6 @@ namespace {
 using detail::PointEvaluator;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-std::string text(const char* format, double a, double b = 0.0) {
-  char buffer[200];
-  std::snprintf(buffer, sizeof buffer, format, a, b);
-  return buffer;
-}
 
 void require_sizes(const Problem& problem, const BangBangTrajectory& t, const Eigen::VectorXd& nu) {
   const int n = problem.state_count(), m = problem.control_count();
@@ -201,7 +196,7 @@ std::vector<CertificateCondition> switch_conditions(const Problem& problem, cons
           {"switch_regular", least_slope, o.minimum_slope, least_slope >= o.minimum_slope,
            "the least slope dsigma_j/dt*tf/max|sigma_j| in the switch's direction, on both sides: a regular switch "
            "crosses zero, a tangency or a singular junction has 0",
-           text("least slope %.3g over %.0f switch(es)", least_slope, switches)}};
+           printf_string("least slope %.3g over %d switch(es)", least_slope, switches)}};
 }
 
 // Phase 5: finite state bounds hold along the trajectory (the refinement assumes none is active);

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "mintime/output_transaction.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/sweep.hpp"
 
 namespace mintime::cli {
@@ -39,12 +40,11 @@ int finish_sweep(const std::string& csv, const std::string& directory, bool plot
               << "\n";
   } else {
     std::cout << csv.substr(0, csv.find('\n')) << "\n";
-    char line[512];
-    std::snprintf(line, sizeof line,
-                  "%zu states: %zu pass, %zu fail, %zu unverified, %zu skipped (the target)\n"
-                  "worst relative gap to the optimum: collocation %.3g, closed loop %.3g\n",
-                  s.states, s.passed, s.failed, s.unverified, s.skipped, s.worst_collocation_gap,
-                  s.worst_closed_loop_gap);
+    std::string line;
+    line = printf_string(
+        "%zu states: %zu pass, %zu fail, %zu unverified, %zu skipped (the target)\n"
+        "worst relative gap to the optimum: collocation %.3g, closed loop %.3g\n",
+        s.states, s.passed, s.failed, s.unverified, s.skipped, s.worst_collocation_gap, s.worst_closed_loop_gap);
     std::cout << line;
     if (!s.failed_checks.empty()) {
       std::cout << "failed somewhere:";

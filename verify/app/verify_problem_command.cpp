@@ -11,6 +11,7 @@
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/law_library.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/problem_sweep.hpp"
 #include "mintime/torque_feasible_law.hpp"
 #include "mintime/version.hpp"
@@ -97,9 +98,9 @@ Case arm_torque_case(const VerifyArguments& a) {
       a.general.closed_loop.sample_period);
   c.law = fitted.law;
   c.law.name = "feedback-linearized " + a.law;
-  char note[256];
-  std::snprintf(note, sizeof note, "|v| <= %.6f rad/s^2 keeps |tau| <= 0.99 tau_max (peak %.3f, %.3f N*m)",
-                fitted.acceleration, fitted.peak_torque(0), fitted.peak_torque(1));
+  std::string note;
+  note = printf_string("|v| <= %.6f rad/s^2 keeps |tau| <= 0.99 tau_max (peak %.3f, %.3f N*m)", fitted.acceleration,
+                       fitted.peak_torque(0), fitted.peak_torque(1));
   c.law_note = note;
   return c;
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 
 namespace mintime {
 
@@ -88,8 +89,8 @@ std::string markdown_table(const std::vector<Check>& checks) {
     return escaped;
   };
   const auto number = [](double v) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    std::string buffer;
+    buffer = printf_string("%.6g", v);
     return std::isfinite(v) ? std::string(buffer) : std::string("-");
   };
   std::ostringstream out;

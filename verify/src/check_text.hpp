@@ -7,9 +7,6 @@
 
 namespace mintime::detail {
 
-/// printf into a string (up to 255 characters).
-std::string text(const char* format, double a, double b = 0.0, double c = 0.0);
-
 /// A CSV field: format_value, or empty for NaN (nothing measured).
 std::string csv_number(double value);
 

@@ -4,6 +4,7 @@
 
 #include "dynamics_rate.hpp"
 #include "mintime/arc_integrator.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/random.hpp"
 #include "problem_checks.hpp"
 
@@ -156,7 +157,7 @@ void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const O
                                                                  : CheckStatus::Pass;
     checks.push_back(
         catalog_check(Verifier::General, "hjb.claimed_value_is_time_to_go", status, d, tol,
-                      text("V(x0) = %.12f s, T*(x0) = %.12f s (", *v0, optimum.time) + optimum.source + ")"));
+                      printf_string("V(x0) = %.12f s, T*(x0) = %.12f s (", *v0, optimum.time) + optimum.source + ")"));
   }
 }
 

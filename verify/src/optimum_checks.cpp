@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mintime/printf_string.hpp"
 #include "problem_checks.hpp"
 
 namespace mintime::detail {
@@ -41,8 +42,8 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
   }
   checks.push_back(r.certified()
                        ? judged_check(Verifier::General, "optimum.refined", true, r.final_time, refined_tolerance,
-                                      text("tf = %.15f s from ", r.final_time) + hs_name +
-                                          text("'s %.10f s", r.collocation_final_time))
+                                      printf_string("tf = %.15f s from ", r.final_time) + hs_name +
+                                          printf_string("'s %.10f s", r.collocation_final_time))
                        : unverified_check(Verifier::General, "optimum.refined", refined_tolerance,
                                           r.status == RefinementStatus::Refined
                                               ? "refined, but its Pontryagin certificate does not hold (pontryagin.*)"
@@ -62,8 +63,8 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
     agree = agree && ok;
     checks.push_back(catalog_check(Verifier::General, "optimum.hermite_simpson_agrees",
                                    ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
-                                   text("tf = %.10f s, best of %.0f converged starts of %.0f", hs.final_time,
-                                        s.hermite_simpson_converged, s.hermite_simpson_starts)));
+                                   printf_string("tf = %.10f s, best of %d converged starts of %d", hs.final_time,
+                                                 s.hermite_simpson_converged, s.hermite_simpson_starts)));
   }
   if (!s.trapezoidal_meshes.empty()) {
     if (s.trapezoidal_times.size() != s.trapezoidal_meshes.size()) {
@@ -84,8 +85,8 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
       agree = agree && ok;
       checks.push_back(catalog_check(
           Verifier::General, "optimum.trapezoidal_agrees", ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
-          text("tf = %.10f s at N = %.0f (Richardson %.10f s", finest, n, s.trapezoidal.final_time) +
-              text(", observed order %.3f); against ", s.trapezoidal.order) + e.source));
+          printf_string("tf = %.10f s at N = %d (Richardson %.10f s", finest, n, s.trapezoidal.final_time) +
+              printf_string(", observed order %.3f); against ", s.trapezoidal.order) + e.source));
     }
   }
   e.trusted = agree;
@@ -110,8 +111,8 @@ GapOutcome judge_gap(const std::optional<double>& law_arrival, const OptimumEsti
   if (!o.arrival) return {CheckStatus::Unverified, nan, "no optimum whose arrival to compare with"};
   const double gap = *law_arrival - *o.arrival;
   const double margin = tolerance + o.error;
-  const std::string times = text("law %.6f s, optimum %.6f s (", *law_arrival, *o.arrival) + o.source +
-                            text(", tf = %.9f s)", o.time);
+  const std::string times = printf_string("law %.6f s, optimum %.6f s (", *law_arrival, *o.arrival) + o.source +
+                            printf_string(", tf = %.9f s)", o.time);
   // Later than even an untrusted optimum: the optimum found is a feasible motion, so the law is
   // not time-optimal whatever the true optimum is.
   if (gap > margin) return {CheckStatus::Fail, gap, times + ": the law arrives measurably late"};

@@ -1,5 +1,3 @@
-#include "paper_checks.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,11 +5,11 @@
 #include "check_text.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/random.hpp"
+#include "paper_checks.hpp"
 
 namespace mintime::paper_case {
-
-using detail::text;
 
 SampledRun sampled_double_integrator(ControlLaw& law, const Eigen::Vector2d& x0, const ControlBounds& b,
                                      double h, double horizon) {
@@ -77,9 +75,10 @@ void add_coverage_checks(const VerificationOptions& o, std::vector<Check>& check
     const double gap = run.arrival ? std::abs(*run.arrival - T) : std::numeric_limits<double>::infinity();
     if (gap > worst || (k == 0 && detail.empty())) {
       worst = std::max(worst, gap);
-      detail = text("worst from (%.6g, %.6g): ", x0(0), x0(1)) +
-               (run.arrival ? text("arrives at %.6f s, T = %.6f s", *run.arrival, T)
-                            : run.failure.empty() ? "never arrives within 3T + 1 s" : run.failure);
+      detail = printf_string("worst from (%.6g, %.6g): ", x0(0), x0(1)) +
+               (run.arrival           ? printf_string("arrives at %.6f s, T = %.6f s", *run.arrival, T)
+                : run.failure.empty() ? "never arrives within 3T + 1 s"
+                                      : run.failure);
     }
   }
   checks.push_back(judged_check(Verifier::PaperCase, "coverage.closed_loop", worst <= tolerance, worst, tolerance,

@@ -1,24 +1,23 @@
-#include "paper_checks.hpp"
-
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <Eigen/QR>
 
 #include "check_text.hpp"
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/optimum_search.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/switch_aligned_mesh.hpp"
 #include "mintime/switching_time_refinement.hpp"
+#include "paper_checks.hpp"
 
 namespace mintime::paper_case {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-using detail::text;
 
 // Least-squares line through (t, y): returns (a, b) with y ≈ a + b t and the max residual.
 struct Line {
@@ -55,22 +54,22 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
   const double lambda1_spread = (r.costates.col(0).maxCoeff() - r.costates.col(0).minCoeff()) /
                                 std::max(1e-300, std::abs(r.costates.col(0).mean()));
   checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.lambda1_constant", lambda1_spread <= 1e-6,
-                                lambda1_spread, 1e-6, text("lambda1 = %.9f", r.costates.col(0).mean())));
+                                lambda1_spread, 1e-6, printf_string("lambda1 = %.9f", r.costates.col(0).mean())));
   const double lambda2_scale = std::max(1e-300, r.costates.col(1).cwiseAbs().maxCoeff());
   checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.lambda2_affine",
                                 l2.max_residual / lambda2_scale <= 1e-6, l2.max_residual / lambda2_scale, 1e-6,
-                                text("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
+                                printf_string("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
   const double root = -l2.a / l2.b;
   const double tol_root = 1e-6 * r.final_time;
   if (closed_switch) {
     checks.push_back(judged_check(Verifier::PaperCase, "switch.costate_root",
                                   std::abs(root - *closed_switch) <= tol_root, root - *closed_switch, tol_root,
-                                  text("lambda2 vanishes at t = %.9f", root)));
+                                  printf_string("lambda2 vanishes at t = %.9f", root)));
   } else {  // one arc: λ2 keeps its sign on (0, tf)
     const double inside = std::max(0.0, std::min(root, r.final_time - root));
     checks.push_back(
         judged_check(Verifier::PaperCase, "switch.costate_root", inside <= tol_root, inside, tol_root,
-                     text("no switch: how far inside (0, tf) lambda2 vanishes; it does at t = %.9f", root)));
+                     printf_string("no switch: how far inside (0, tf) lambda2 vanishes; it does at t = %.9f", root)));
   }
   double worst_u = 0.0;
   int tested = 0;
@@ -94,7 +93,7 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
     if (std::abs(t - root) > 0.75 * h) worst_h = std::max(worst_h, value);
   }
   checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.hamiltonian_zero", worst_h <= 1e-6, worst_h, 1e-6,
-                                text("%.2e including the switch's points", worst_h_all)));
+                                printf_string("%.2e including the switch's points", worst_h_all)));
 }
 
 // The second method: the Hermite–Simpson optimum's switching times refined (solvers/
@@ -110,7 +109,7 @@ void add_refinement_checks(const Eigen::Vector2d& x0, const VerificationOptions&
   }
   checks.push_back(judged_check(
       Verifier::PaperCase, "refined.time", std::abs(r.final_time - closed_time) <= 1e-10, r.final_time - closed_time,
-      1e-10, text("tf = %.15f from Hermite-Simpson's %.10f", r.final_time, r.collocation_final_time)));
+      1e-10, printf_string("tf = %.15f from Hermite-Simpson's %.10f", r.final_time, r.collocation_final_time)));
   const std::vector<double>& switches = r.switch_times[0];
   if (closed_switch) {
     const bool one = switches.size() == 1;
@@ -273,8 +272,8 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
     checks.push_back(judged_check(Verifier::PaperCase, "time.collocation_trapezoidal",
                                   std::abs(extrapolated - closed_time) <= tolerance, extrapolated - closed_time,
                                   tolerance,
-                                  text("Richardson tf = %.10f from N up to %.0f, observed order %.3f", extrapolated,
-                                       o.trapezoidal_meshes.back(), order)));
+                                  printf_string("Richardson tf = %.10f from N up to %d, observed order %.3f",
+                                                extrapolated, o.trapezoidal_meshes.back(), order)));
   }
 
   // Hermite–Simpson at one mesh: tf, the switch of u, and Pontryagin's conditions.
@@ -287,7 +286,7 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   }
   checks.push_back(judged_check(Verifier::PaperCase, "time.collocation_hermite_simpson",
                                 std::abs(hs.final_time - closed_time) <= 1e-5, hs.final_time - closed_time, 1e-5,
-                                text("tf = %.10f at N = %.0f", hs.final_time, n)));
+                                printf_string("tf = %.10f at N = %d", hs.final_time, n)));
   const auto switches = control_switch_times(hs, 0, 1e-6);
   const double interval = widest_interval(hs);
   if (closed_switch) {

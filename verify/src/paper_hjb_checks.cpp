@@ -1,5 +1,3 @@
-#include "paper_checks.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,13 +6,14 @@
 #include "check_text.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/random.hpp"
+#include "paper_checks.hpp"
 
 namespace mintime::paper_case {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-using detail::text;
 
 // The states the HJB checks evaluate: the grid, the coverage sample, and pairs on either side
 // of the switching curve at |σ| = 2e-3 (just outside where ∇T is treated as singular), 41 values
@@ -59,14 +58,14 @@ void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
     ++points;
   }
   const double t0 = time_to_go(Eigen::Vector2d(0.0, 0.0), o.bounds);
-  const std::string where = text("%.0f states: the %.0f x %.0f grid", points, o.hjb_grid, o.hjb_grid) +
-                            text(", %.0f seeded states and 80 beside the switching curve", o.coverage_samples);
+  const std::string where = printf_string("%d states: the %d x %d grid", points, o.hjb_grid, o.hjb_grid) +
+                            printf_string(", %d seeded states and 80 beside the switching curve", o.coverage_samples);
   checks.push_back(judged_check(Verifier::PaperCase, "hjb.closed_form", worst_closed <= 1e-9 && t0 == 0.0, worst_closed,
                                 1e-9, where + " (off the curve); T(0) = " + format_value(t0)));
   checks.push_back(judged_check(Verifier::PaperCase, "hjb.law_attains_minimum", worst_law <= 1e-9, worst_law, 1e-9,
                                 !failure.empty() ? failure
                                 : worst_law > 1e-9
-                                    ? where + text("; worst at (%.6g, %.6g)", worst_state(0), worst_state(1))
+                                    ? where + printf_string("; worst at (%.6g, %.6g)", worst_state(0), worst_state(1))
                                     : where));
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/version.hpp"
 #include "problem_checks.hpp"
 
@@ -171,15 +172,19 @@ nlohmann::json to_json(const ProblemVerification& r) {
 
 std::string format_table(const ProblemVerification& r) {
   std::ostringstream out;
-  char line[512];
-  const auto time = [](const std::optional<double>& t) { return t ? detail::text("%.6f s", *t) : std::string("never"); };
+  std::string line;
+  const auto time = [](const std::optional<double>& t) {
+    return t ? printf_string("%.6f s", *t) : std::string("never");
+  };
   out << "mintime verify: problem " << r.problem_name << ", law " << r.law_name << ", seed " << r.options.seed << "\n";
-  out << "x0 = " << detail::format_state(r.initial_state) << ": the law arrives " << time(r.law_arrival) << ", the optimum " << time(r.optimum_arrival)
-      << (std::isfinite(r.optimum_time) ? detail::text(" (tf = %.9f s)", r.optimum_time) : std::string()) << "\n";
+  out << "x0 = " << detail::format_state(r.initial_state) << ": the law arrives " << time(r.law_arrival)
+      << ", the optimum " << time(r.optimum_arrival)
+      << (std::isfinite(r.optimum_time) ? printf_string(" (tf = %.9f s)", r.optimum_time) : std::string()) << "\n";
   for (const Check& c : r.checks) {
-    std::snprintf(line, sizeof line, "  %-36s %-10s %11s  tol %-11s %s\n", c.name.c_str(), to_string(c.status).c_str(),
-                  std::isfinite(c.value) ? detail::text("%+.3e", c.value).c_str() : "-",
-                  std::isfinite(c.tolerance) ? detail::text("%.4g", c.tolerance).c_str() : "-", c.detail.c_str());
+    line =
+        printf_string("  %-36s %-10s %11s  tol %-11s %s\n", c.name.c_str(), to_string(c.status).c_str(),
+                      std::isfinite(c.value) ? printf_string("%+.3e", c.value).c_str() : "-",
+                      std::isfinite(c.tolerance) ? printf_string("%.4g", c.tolerance).c_str() : "-", c.detail.c_str());
     out << line;
   }
   out << "verdict: " << to_string(r.verdict) << "\n";

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "mintime/printf_string.hpp"
+
 namespace mintime {
 namespace {
 
@@ -83,34 +85,34 @@ nlohmann::json to_json(const RefinementResult& r, const RefinementNames& names) 
 
 std::string format_refinement(const RefinementResult& r, const RefinementNames& names) {
   std::ostringstream out;
-  char line[512];
+  std::string line;
   if (r.status != RefinementStatus::Refined) {
     out << "refinement: " << to_string(r.status) << ": " << r.reason << "\n";
-    std::snprintf(line, sizeof line, "  the collocation result stands: tf = %.9f s\n", r.collocation_final_time);
+    line = printf_string("  the collocation result stands: tf = %.9f s\n", r.collocation_final_time);
     out << line;
     return out.str();
   }
-  std::snprintf(line, sizeof line, "refined final time %.15f s (%+.3e from collocation; integrator error worth %.1e s)\n",
-                r.final_time, r.final_time - r.collocation_final_time, r.final_time_error);
+  line = printf_string("refined final time %.15f s (%+.3e from collocation; integrator error worth %.1e s)\n",
+                       r.final_time, r.final_time - r.collocation_final_time, r.final_time_error);
   out << line;
   for (std::size_t j = 0; j < r.switch_times.size() && j < names.controls.size(); ++j) {
     out << "  refined switches of " << names.controls[j] << ":";
     for (const double t : r.switch_times[j]) {
-      std::snprintf(line, sizeof line, " %.15f", t);
+      line = printf_string(" %.15f", t);
       out << line;
     }
     out << "\n";
   }
-  std::snprintf(line, sizeof line,
-                "  %zu arcs (%d removed), terminal defect %.1e, integrator error %.1e, %d Ipopt iterations in %d "
-                "solve(s), %.1f ms\n",
-                r.trajectory.arcs.size(), r.removed_arcs, r.terminal_defect, r.integrator_error, r.iterations, r.solves,
-                r.seconds * 1e3);
+  line = printf_string(
+      "  %zu arcs (%d removed), terminal defect %.1e, integrator error %.1e, %d Ipopt iterations in %d "
+      "solve(s), %.1f ms\n",
+      r.trajectory.arcs.size(), r.removed_arcs, r.terminal_defect, r.integrator_error, r.iterations, r.solves,
+      r.seconds * 1e3);
   out << line;
   out << "  Pontryagin certificate: " << (r.certificate.passed() ? "pass" : "FAIL") << "\n";
   for (const CertificateCondition& c : r.certificate.conditions) {
-    std::snprintf(line, sizeof line, "    %-18s %-5s %10.3e  tol %-8.3g %s\n", c.name.c_str(), c.passed ? "pass" : "fail",
-                  c.value, c.tolerance, c.detail.c_str());
+    line = printf_string("    %-18s %-5s %10.3e  tol %-8.3g %s\n", c.name.c_str(), c.passed ? "pass" : "fail", c.value,
+                         c.tolerance, c.detail.c_str());
     out << line;
   }
   return out.str();

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/refinement_report.hpp"
 #include "mintime/version.hpp"
 
@@ -70,29 +71,28 @@ nlohmann::json to_json(const SolveReport& report) {
 std::string format_table(const SolveReport& report) {
   const SolveResult& r = report.run.result();
   std::ostringstream out;
-  char line[512];
-  std::snprintf(line, sizeof line, "mintime solve: %s, %s, %d intervals\n", report.problem.c_str(),
-                std::string(to_string(report.mesh.method)).c_str(), report.mesh.intervals);
+  std::string line;
+  line = printf_string("mintime solve: %s, %s, %d intervals\n", report.problem.c_str(),
+                       std::string(to_string(report.mesh.method)).c_str(), report.mesh.intervals);
   out << line;
   for (std::size_t i = 0; i < report.run.attempts.size(); ++i) {
     const SolveResult& a = report.run.attempts[i];
-    std::snprintf(line, sizeof line, "  guess tf = %-8g %-28s tf = %.9f  %4d iterations  %8.1f ms%s\n",
-                  report.run.final_time_guesses[i], a.solver_status.c_str(), a.final_time,
-                  a.iterations, a.solve_seconds * 1e3,
-                  static_cast<int>(i) == report.run.best ? "  <- kept" : "");
+    line = printf_string("  guess tf = %-8g %-28s tf = %.9f  %4d iterations  %8.1f ms%s\n",
+                         report.run.final_time_guesses[i], a.solver_status.c_str(), a.final_time, a.iterations,
+                         a.solve_seconds * 1e3, static_cast<int>(i) == report.run.best ? "  <- kept" : "");
     out << line;
   }
   if (report.run.best < 0) {
     out << "no attempt converged: the result is unverified\n";
     return out.str();
   }
-  std::snprintf(line, sizeof line, "final time   %.9f s\nmax violation %.2e\n", r.final_time, r.max_violation);
+  line = printf_string("final time   %.9f s\nmax violation %.2e\n", r.final_time, r.max_violation);
   out << line;
   const nlohmann::json switches = switch_times_json(report);
   for (const SwitchingSignal& s : report.signals) {
     out << "switches of " << s.name << ":";
     for (const auto& t : switches[s.name]) {
-      std::snprintf(line, sizeof line, " %.6f", t.get<double>());
+      line = printf_string(" %.6f", t.get<double>());
       out << line;
     }
     out << "\n";

@@ -6,6 +6,7 @@
 
 #include "check_text.hpp"
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 
 namespace mintime::detail {
 
@@ -16,7 +17,8 @@ void validate_state_seconds(double seconds) {
 
 std::vector<Check> timed_out_checks(Verifier verifier, double seconds) {
   std::vector<Check> checks;
-  const std::string why = text("no result within %g s: the state's worker was stopped or hung, and was killed", seconds);
+  const std::string why =
+      printf_string("no result within %g s: the state's worker was stopped or hung, and was killed", seconds);
   for (const std::string& name : sweep_check_names(verifier))
     checks.push_back(unverified_check(verifier, name, std::numeric_limits<double>::quiet_NaN(), why));
   return checks;

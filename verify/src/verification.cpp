@@ -8,6 +8,7 @@
 #include "mintime/arm_simulation.hpp"
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/switching_time_solver.hpp"
 #include "paper_checks.hpp"
 
@@ -15,7 +16,6 @@ namespace mintime {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-using detail::text;
 using namespace paper_case;
 
 // The checks of one state, and the switch fraction its collocation meshes were aligned with.
@@ -45,7 +45,7 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   checks.push_back(judged_check(Verifier::PaperCase, "time.closed_loop_double_integrator",
                                 run.arrival && std::abs(*run.arrival - T) <= tol_di,
                                 run.arrival ? *run.arrival - T : nan, tol_di,
-                                run.arrival           ? text("arrives at %.6f s", *run.arrival)
+                                run.arrival           ? printf_string("arrives at %.6f s", *run.arrival)
                                 : run.failure.empty() ? "never arrives within 3T + 1 s"
                                                       : run.failure));
   // (From a state on the curve the sampled law crosses it back and forth while riding it, so its
@@ -70,12 +70,12 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   } else {
     checks.push_back(judged_check(Verifier::PaperCase, "independent.nlopt_time", std::abs(st.final_time - T) <= 1e-8,
                                   st.final_time - T, 1e-8,
-                                  text("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
+                                  printf_string("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
     // With one arc the parameterization's switch sits at either end of [0, tf].
     const double s = st.switch_times[0];
     const double off = closed_switch ? s - ts : std::min(std::abs(s), std::abs(s - st.final_time));
     checks.push_back(judged_check(Verifier::PaperCase, "independent.nlopt_switch", std::abs(off) <= 1e-8, off, 1e-8,
-                                  text("switch at %.12f", s) + (closed_switch ? "" : " (one arc: 0 or tf)")));
+                                  printf_string("switch at %.12f", s) + (closed_switch ? "" : " (one arc: 0 or tf)")));
   }
 
   // 1–3 by collocation: time, switch, costates and the Hamiltonian.
@@ -166,7 +166,7 @@ VerificationReport verify(const VerificationOptions& o) {
     checks.push_back(judged_check(Verifier::PaperCase, "time.closed_loop_arm",
                                   joint.arrival_time && std::abs(*joint.arrival_time - T) <= tol_arm,
                                   joint.arrival_time ? *joint.arrival_time - T : nan, tol_arm,
-                                  joint.arrival_time    ? text("arrives at %.6f s", *joint.arrival_time)
+                                  joint.arrival_time    ? printf_string("arrives at %.6f s", *joint.arrival_time)
                                   : arm_failure.empty() ? "never arrives within the horizon"
                                                         : arm_failure));
     const bool arm_one = joint.switch_times.size() == 1;
@@ -188,7 +188,7 @@ VerificationReport verify(const VerificationOptions& o) {
         arm_problem, aligned_mesh(CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, state.switch_fraction)));
     if (ar.converged()) {
       checks.push_back(judged_check(Verifier::PaperCase, "arm.collocation", std::abs(ar.final_time - T) <= 1e-5,
-                                    ar.final_time - T, 1e-5, text("tf = %.10f", ar.final_time)));
+                                    ar.final_time - T, 1e-5, printf_string("tf = %.10f", ar.final_time)));
     } else {
       checks.push_back(unverified_check(Verifier::PaperCase, "arm.collocation", 1e-5, ar.solver_status));
     }
@@ -221,11 +221,11 @@ VerificationReport verify(const VerificationOptions& o) {
             unverified_check(Verifier::PaperCase, "torque_budget", 1.0, m.result().solver_status));
       } else {
         const double ratio_t = m.result().final_time / law_time;
-        report.shared_checks.push_back(judged_check(Verifier::PaperCase, "torque_budget", ratio_t <= 1.0 + 1e-3,
-                                                    ratio_t, 1.0 + 1e-3,
-                                                    text("peak |tau| = (%.3f, %.3f) N*m; minimum time with them %.6f s",
-                                                         peak(0), peak(1), m.result().final_time) +
-                                                        text(" against the law's %.6f s", law_time)));
+        report.shared_checks.push_back(
+            judged_check(Verifier::PaperCase, "torque_budget", ratio_t <= 1.0 + 1e-3, ratio_t, 1.0 + 1e-3,
+                         printf_string("peak |tau| = (%.3f, %.3f) N*m; minimum time with them %.6f s", peak(0), peak(1),
+                                       m.result().final_time) +
+                             printf_string(" against the law's %.6f s", law_time)));
       }
     }
   }

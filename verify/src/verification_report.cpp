@@ -4,12 +4,11 @@
 
 #include "check_text.hpp"
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/verification.hpp"
 #include "mintime/version.hpp"
 
 namespace mintime {
-
-using detail::text;
 
 nlohmann::json to_json(const VerificationReport& r) {
   nlohmann::json checks = nlohmann::json::array();
@@ -46,19 +45,20 @@ nlohmann::json to_json(const VerificationReport& r) {
 
 std::string format_table(const VerificationReport& r) {
   std::ostringstream out;
-  char line[512];
-  std::snprintf(line, sizeof line, "mintime verify: law %s, |v| in [%g, %g], seed %llu\n", r.options.law.name.c_str(),
-                r.options.bounds.lower, r.options.bounds.upper, static_cast<unsigned long long>(r.options.seed));
+  std::string line;
+  line = printf_string("mintime verify: law %s, |v| in [%g, %g], seed %llu\n", r.options.law.name.c_str(),
+                       r.options.bounds.lower, r.options.bounds.upper, static_cast<unsigned long long>(r.options.seed));
   out << line;
   const auto row = [&](const std::string& joint, const Check& c) {
-    std::snprintf(line, sizeof line, "  %-6s %-38s %-10s %11s  tol %-11s %s\n", joint.c_str(), c.name.c_str(),
-                  to_string(c.status).c_str(), std::isfinite(c.value) ? text("%+.3e", c.value).c_str() : "-",
-                  std::isfinite(c.tolerance) ? text("%.4g", c.tolerance).c_str() : "-", c.detail.c_str());
+    line = printf_string(
+        "  %-6s %-38s %-10s %11s  tol %-11s %s\n", joint.c_str(), c.name.c_str(), to_string(c.status).c_str(),
+        std::isfinite(c.value) ? printf_string("%+.3e", c.value).c_str() : "-",
+        std::isfinite(c.tolerance) ? printf_string("%.4g", c.tolerance).c_str() : "-", c.detail.c_str());
     out << line;
   };
   for (const auto& j : r.joints) {
-    std::snprintf(line, sizeof line, "joint %d: e0 = %.6f rad, closed form T = %.6f s, switch at %.6f s\n", j.joint,
-                  j.initial_state(0), j.closed_form_time, j.closed_form_switch_time);
+    line = printf_string("joint %d: e0 = %.6f rad, closed form T = %.6f s, switch at %.6f s\n", j.joint,
+                         j.initial_state(0), j.closed_form_time, j.closed_form_switch_time);
     out << line;
     for (const Check& c : j.checks) row("theta" + std::to_string(j.joint), c);
   }
@@ -80,8 +80,9 @@ std::string markdown_report(const VerificationReport& r) {
     out << "## " << heading << "\n\n" << markdown_table(checks) << "\n";
   };
   for (const auto& j : r.joints)
-    table(text("Joint %.0f: e0 = %.6f rad, closed form T = %.6f s", j.joint, j.initial_state(0), j.closed_form_time) +
-              text(", switch at %.6f s", j.closed_form_switch_time),
+    table(printf_string("Joint %d: e0 = %.6f rad, closed form T = %.6f s", j.joint, j.initial_state(0),
+                        j.closed_form_time) +
+              printf_string(", switch at %.6f s", j.closed_form_switch_time),
           j.checks);
   table("Shared", r.shared_checks);
   return out.str();
