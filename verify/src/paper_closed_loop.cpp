@@ -1,3 +1,5 @@
+#include "paper_checks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,7 +9,6 @@
 #include "mintime/error.hpp"
 #include "mintime/printf_string.hpp"
 #include "mintime/random.hpp"
-#include "paper_checks.hpp"
 
 namespace mintime::paper_case {
 

@@ -1,3 +1,5 @@
+#include "paper_checks.hpp"
+
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -12,7 +14,6 @@
 #include "mintime/printf_string.hpp"
 #include "mintime/switch_aligned_mesh.hpp"
 #include "mintime/switching_time_refinement.hpp"
-#include "paper_checks.hpp"
 
 namespace mintime::paper_case {
 namespace {
