@@ -9,6 +9,7 @@
 #include "arm_options.hpp"
 #include "commands.hpp"
 #include "enum_option.hpp"
+#include "flag_names.hpp"
 #include "mintime/error.hpp"
 #include "mintime/monte_carlo.hpp"
 #include "mintime/output_transaction.hpp"
@@ -44,7 +45,23 @@ struct ReproduceArguments {
 constexpr double noisy_position_tolerance = 0.01;  // rad
 constexpr double noisy_velocity_tolerance = 0.05;  // rad/s
 
-// Checks every value under its flag's name, before anything runs or is written.
+// ArmSimulationOptions' fields (validate in arm_simulation.hpp) that a flag sets.
+const FlagNames simulation_flags = {{"controller_model.m1", "--controller-m1"},
+                                    {"controller_model.m2", "--controller-m2"},
+                                    {"controller_model.l1", "--controller-l1"},
+                                    {"controller_model.l2", "--controller-l2"},
+                                    {"sample_period", "--sample-period"},
+                                    {"substeps", "--substeps"},
+                                    {"duration", "--duration"},
+                                    {"tolerance.position", "--position-tolerance"},
+                                    {"tolerance.velocity", "--velocity-tolerance"},
+                                    {"hold.bandwidth", "--hold-bandwidth"},
+                                    {"estimation.observer.bandwidth", "--observer-bandwidth"},
+                                    {"estimation.noise.distribution", "--noise-distribution"}};
+
+// Checks every value under its flag's name, before anything runs or is written: the library's
+// rules through simulation_flags, and here what the library leaves open (physical scales, and
+// options given that the run does not use).
 ReproductionRequest to_request(const ReproduceArguments& a) {
   ReproductionRequest request{a.sim, a.law, a.ptos};
   ArmSimulationOptions& o = request.simulation;
@@ -56,17 +73,9 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
   o.controller_model = o.plant;
   double* model[] = {&o.controller_model.m1, &o.controller_model.m2, &o.controller_model.l1,
                      &o.controller_model.l2};
-  for (std::size_t k = 0; k < 4; ++k) {
-    if (a.controller_arm_options[k]->count() == 0) continue;
-    require_positive(a.controller_arm_options[k]->get_name(), a.controller_arm[k]);
-    *model[k] = a.controller_arm[k];
-  }
+  for (std::size_t k = 0; k < 4; ++k)
+    if (a.controller_arm_options[k]->count() > 0) *model[k] = a.controller_arm[k];
   o.bounds = checked_bounds(o.bounds.lower, o.bounds.upper);
-  require_positive("--sample-period", o.sample_period);
-  require_non_negative("--duration", o.duration);
-  require_positive("--position-tolerance", o.tolerance.position);
-  require_positive("--velocity-tolerance", o.tolerance.velocity);
-  require_positive("--hold-bandwidth", o.hold.bandwidth);
   o.hold.enabled = !a.no_hold;
   require_positive("--ptos-bandwidth", a.ptos.bandwidth);
   if (!(a.ptos.acceleration_fraction > 0.0 && a.ptos.acceleration_fraction <= 1.0))
@@ -80,14 +89,10 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
     require_positive("--noise-sigma", e.noise.standard_deviation);
     // Beyond these the Kalman design's Riccati recursion loses its precision (1e-20 did not converge).
     require_scale("--acceleration-intensity", e.observer.acceleration_intensity, 1e-12, 1e12, "rad^2/s^3");
-    require_positive("--observer-bandwidth", e.observer.bandwidth);
-    if (e.observer.kind == ObserverKind::Kalman && e.noise.distribution == NoiseDistribution::None)
-      throw InvalidInput("--noise-distribution", "none",
-                         "leaves the Kalman observer no measurement variance; use --observer "
-                         "luenberger");
     if (a.position_tolerance->count() == 0) o.tolerance.position = noisy_position_tolerance;
     if (a.velocity_tolerance->count() == 0) o.tolerance.velocity = noisy_velocity_tolerance;
   }
+  validate_under_flags(simulation_flags, [&] { validate(o); });
   return request;
 }
 
@@ -155,9 +160,7 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
                   "sampled state");
   cmd->add_option("--sample-period", a.sim.sample_period, "controller sample period Ts, s")
       ->capture_default_str();
-  cmd->add_option("--substeps", a.sim.substeps, "RK4 steps of the plant per sample period")
-      ->check(CLI::Range(1, 10000))
-      ->capture_default_str();
+  cmd->add_option("--substeps", a.sim.substeps, "RK4 steps of the plant per sample period")->capture_default_str();
   cmd->add_option("--duration", a.sim.duration,
                   "simulated horizon, s (0: the slower joint's closed-form time + 1 s)")
       ->capture_default_str();
