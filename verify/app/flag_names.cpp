@@ -1,12 +1,18 @@
 #include "flag_names.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <string>
 #include <string_view>
 
 namespace mintime::cli {
 namespace {
 
-bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; }
+// '-' counts, so that a field inside a flag already substituted ("samples" in "--coverage-samples")
+// is not a word of its own.
+bool is_name_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
+}
 
 // `text` with every whole-word occurrence of a listed field (optionally indexed) replaced by its flag.
 std::string with_flags(std::string text, const FlagNames& flags) {
