@@ -81,11 +81,13 @@ TEST(LawLibraryCli, ALibraryWithoutTheLawOrNoLibraryAtAllIsBadInput) {
 
 // A worker stopped mid-sweep (here by the law itself, at the state (4, 2)): the watchdog kills it
 // after --state-timeout, reports that state unverified with the reason, and the sweep verifies
-// every other state. Before, the parent waited for ever.
+// every other state. Before, the parent waited for ever. The budget, 10 s, is far above a state's
+// time (tens of ms here; 1 s timed a second state out under the sanitizers on a loaded machine):
+// the stopped state costs the test this long for each worker count.
 TEST(LawLibraryCli, ASweepWorkerStoppedAtOneStateCostsThatStateOnly) {
   const std::string dir = (mintime::testing::scratch_dir() / "stopped-worker").string();
   for (const char* workers : {"1", "2"}) {
-    const Outcome r = mintime("verify --sweep --x1-points 3 --x2-points 3 --no-plot --state-timeout 1 --workers " +
+    const Outcome r = mintime("verify --sweep --x1-points 3 --x2-points 3 --no-plot --state-timeout 10 --workers " +
                               std::string(workers) + " --output '" + dir + "' " + law("stopping_law"));
     EXPECT_EQ(r.status, 3) << r.err;  // unverified: a state has no result
     EXPECT_NE(r.out.find("9 states: 7 pass, 0 fail, 1 unverified, 1 skipped"), std::string::npos) << r.out;
