@@ -95,15 +95,8 @@ MultiStartResult solve_multistart(const Transcription& t, const std::vector<doub
                                   const IpoptOptions& options) {
   if (guesses.empty()) throw InvalidInput("final_time_guesses", "[]", "needs at least one guess");
   validate(options);
-  for (std::size_t k = 0; k < guesses.size(); ++k) {
-    const std::string field = "final_time_guesses[" + std::to_string(k) + "]";
-    require_positive(field, guesses[k]);
-    if (guesses[k] < t.problem().bounds.final_time_min || guesses[k] > t.problem().bounds.final_time_max)
-      throw InvalidInput(field, format_value(guesses[k]),
-                         "must lie within [final_time_min, final_time_max] = [" +
-                             format_value(t.problem().bounds.final_time_min) + ", " +
-                             format_value(t.problem().bounds.final_time_max) + "]");
-  }
+  for (std::size_t k = 0; k < guesses.size(); ++k)
+    validate_final_time_guess("final_time_guesses[" + std::to_string(k) + "]", guesses[k], t.problem().bounds);
   MultiStartResult out;
   out.final_time_guesses = guesses;
   for (const double guess : guesses) {

@@ -59,12 +59,16 @@ void validate(const Problem& problem) {
   if (std::isnan(b.final_time_max) || b.final_time_max <= b.final_time_min)
     throw InvalidInput("final_time_max", format_value(b.final_time_max),
                        "must be above final_time_min = " + format_value(b.final_time_min));
-  require_positive("final_time_guess", b.final_time_guess);
-  if (b.final_time_guess < b.final_time_min || b.final_time_guess > b.final_time_max)
-    throw InvalidInput("final_time_guess", format_value(b.final_time_guess),
-                       "must lie in [final_time_min, final_time_max] = [" +
-                           format_value(b.final_time_min) + ", " + format_value(b.final_time_max) + "]");
+  validate_final_time_guess("final_time_guess", b.final_time_guess, b);
   require_non_negative("running_cost_weight", b.running_cost_weight);
+}
+
+void validate_final_time_guess(const std::string& field, double guess, const ProblemBounds& b) {
+  require_positive(field, guess);
+  if (guess < b.final_time_min || guess > b.final_time_max)
+    throw InvalidInput(field, format_value(guess),
+                       "must lie in [final_time_min, final_time_max] = [" + format_value(b.final_time_min) + ", " +
+                           format_value(b.final_time_max) + "]");
 }
 
 }  // namespace mintime

@@ -14,6 +14,20 @@ bool is_name_char(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
 }
 
+// The length of a leading index "[k]" of `text` (0 when there is none), and k in `index`.
+std::size_t leading_index(std::string_view text, std::size_t& index) {
+  if (text.size() < 3 || text.front() != '[') return 0;
+  const std::size_t close = text.find(']');
+  if (close == std::string_view::npos || close == 1) return 0;
+  const std::string_view digits = text.substr(1, close - 1);
+  if (digits.find_first_not_of("0123456789") != std::string_view::npos) return 0;
+  index = std::stoul(std::string(digits));
+  return close + 1;
+}
+
+// How a message names element k of a flag's list.
+std::string component(std::size_t index) { return " (component " + std::to_string(index + 1) + ")"; }
+
 // `text` with every whole-word occurrence of a listed field (optionally indexed) replaced by its flag.
 std::string with_flags(std::string text, const FlagNames& flags) {
   for (const auto& [field, flag] : flags) {
@@ -24,19 +38,10 @@ std::string with_flags(std::string text, const FlagNames& flags) {
         at = end;
         continue;
       }
-      std::size_t replaced = end;
-      std::string name = flag;
-      if (end < text.size() && text[end] == '[') {
-        const std::size_t close = text.find(']', end);
-        if (close != std::string::npos) {
-          const std::string index = text.substr(end + 1, close - end - 1);
-          if (!index.empty() && index.find_first_not_of("0123456789") == std::string::npos) {
-            name += " (component " + std::to_string(std::stoul(index) + 1) + ")";
-            replaced = close + 1;
-          }
-        }
-      }
-      text.replace(at, replaced - at, name);
+      std::size_t index = 0;
+      const std::size_t indexed = leading_index(std::string_view(text).substr(end), index);
+      const std::string name = indexed > 0 ? flag + component(index) : flag;
+      text.replace(at, end + indexed - at, name);
       at += name.size();
     }
   }
@@ -49,16 +54,14 @@ InvalidInput under_flag_names(const InvalidInput& error, const FlagNames& flags)
   const std::string& field = error.field();
   for (const auto& [name, flag] : flags) {
     if (field == name) return {flag, error.value(), with_flags(error.requirement(), flags)};
-    const std::string_view rest = std::string_view(field).substr(std::min(name.size(), field.size()));
-    if (field.compare(0, name.size(), name) == 0 && rest.size() > 2 && rest.front() == '[' && rest.back() == ']' &&
-        rest.substr(1, rest.size() - 2).find_first_not_of("0123456789") == std::string_view::npos) {
-      const std::string component =
-          " (component " + std::to_string(std::stoul(std::string(rest.substr(1, rest.size() - 2))) + 1) + ")";
-      std::string requirement = with_flags(error.requirement(), flags);
-      // "must be below --sample-upper (component 1)" names the component already.
-      if (requirement.find(component) == std::string::npos) requirement += component;
-      return {flag, error.value(), requirement};
-    }
+    std::size_t index = 0;
+    if (field.compare(0, name.size(), name) != 0 || field.size() <= name.size() ||
+        leading_index(std::string_view(field).substr(name.size()), index) != field.size() - name.size())
+      continue;
+    std::string requirement = with_flags(error.requirement(), flags);
+    // "must be below --sample-upper (component 1)" names the component already.
+    if (requirement.find(component(index)) == std::string::npos) requirement += component(index);
+    return {flag, error.value(), requirement};
   }
   return {field, error.value(), with_flags(error.requirement(), flags)};
 }

@@ -77,10 +77,9 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
     if (a.controller_arm_options[k]->count() > 0) *model[k] = a.controller_arm[k];
   o.bounds = checked_bounds(o.bounds.lower, o.bounds.upper);
   o.hold.enabled = !a.no_hold;
-  require_positive("--ptos-bandwidth", a.ptos.bandwidth);
-  if (!(a.ptos.acceleration_fraction > 0.0 && a.ptos.acceleration_fraction <= 1.0))
-    throw InvalidInput("--ptos-alpha", format_value(a.ptos.acceleration_fraction),
-                       "must be in (0, 1]");
+  // PTOS's tuning is checked whatever the law, so that a bad value given is never ignored.
+  validate_under_flags({{"ptos.bandwidth", "--ptos-bandwidth"}, {"ptos.acceleration_fraction", "--ptos-alpha"}},
+                       [&] { validate(a.ptos, "ptos."); });
   EstimationOptions& e = o.estimation;
   e.enabled = a.noise;
   if (a.noise) {

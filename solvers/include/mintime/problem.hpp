@@ -104,4 +104,9 @@ struct Problem {
 /// NaN, lower above upper, tf_min < 0, a guess outside [tf_min, tf_max].
 void validate(const Problem& problem);
 
+/// Throws InvalidInput naming `field` unless `guess` is a positive final time within the bounds'
+/// [final_time_min, final_time_max]: the rule for ProblemBounds::final_time_guess and for every
+/// guess of a multi-start.
+void validate_final_time_guess(const std::string& field, double guess, const ProblemBounds& bounds);
+
 }  // namespace mintime
