@@ -41,6 +41,7 @@ add_executable(mintime_verify_tests
   verify/reproduce_noise_cli_test.cpp
   verify/solve_cli_test.cpp
   verify/sweep_test.cpp
+  verify/sweep_parameter_line_test.cpp
   verify/sweep_cli_test.cpp
   verify/verification_test.cpp
   verify/verify_cli_test.cpp

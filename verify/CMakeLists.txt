@@ -10,6 +10,7 @@ mintime_add_library(mintime_verify verify
   src/process_pool.cpp
   src/sweep.cpp
   src/sweep_budget.cpp
+  src/sweep_parameter_line.cpp
   src/version.cpp
   src/reproduction.cpp
   src/solve_report.cpp

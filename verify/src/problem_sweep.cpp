@@ -9,6 +9,7 @@
 #include "mintime/error.hpp"
 #include "mintime/process_pool.hpp"
 #include "mintime/random.hpp"
+#include "mintime/sweep_parameter_line.hpp"
 #include "mintime/version.hpp"
 #include "sweep_budget.hpp"
 
@@ -39,29 +40,23 @@ using detail::timed_out_checks;
 using detail::validate_state_seconds;
 std::string csv_number(const std::optional<double>& v) { return v ? format_value(*v) : ""; }
 
-std::string vector_text(const Eigen::VectorXd& v) {
-  std::string s = "(";
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (i > 0) s += ' ';
-    s += format_value(v(i));
-  }
-  return s + ")";
-}
-
 std::string parameter_line(const ProblemSweepReport& r, int n) {
   const ProblemSweepOptions& o = r.options;
   const ProblemVerificationOptions& v = o.verification;
-  std::ostringstream line;
-  line << "# mintime sweep: problem " << r.problem_name << "; law " << r.law_name << "; box "
-       << vector_text(v.sample_lower) << " to " << vector_text(v.sample_upper) << "; ";
-  if (o.samples > 0) line << "sample of " << o.samples << " from seed " << v.seed;
-  else line << "grid " << o.points << " per component";
-  line << "; states " << r.total_states << "; n " << n << "; sample period " << format_value(v.closed_loop.sample_period)
-       << "; substeps " << v.closed_loop.substeps << "; hermite-simpson " << v.optimum.hermite_simpson_intervals
-       << "; trapezoidal meshes";
-  for (const int m : v.optimum.trapezoidal_meshes) line << " " << m;
-  line << "; mintime " << mintime_version();
-  return line.str();
+  return sweep_parameter_line(ProblemSweepParameters{.problem = r.problem_name,
+                                                     .law = r.law_name,
+                                                     .lower = v.sample_lower,
+                                                     .upper = v.sample_upper,
+                                                     .samples = o.samples,
+                                                     .seed = v.seed,
+                                                     .points = o.points,
+                                                     .states = r.total_states,
+                                                     .n = n,
+                                                     .sample_period = v.closed_loop.sample_period,
+                                                     .substeps = v.closed_loop.substeps,
+                                                     .hermite_simpson_intervals = v.optimum.hermite_simpson_intervals,
+                                                     .trapezoidal_meshes = v.optimum.trapezoidal_meshes,
+                                                     .version = mintime_version()});
 }
 
 }  // namespace

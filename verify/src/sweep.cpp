@@ -5,18 +5,19 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
-#include "mintime/error.hpp"
-#include "mintime/atomic_file.hpp"
-#include "mintime/gnuplot.hpp"
 #include "check_text.hpp"
+#include "mintime/atomic_file.hpp"
 #include "mintime/check_catalog.hpp"
+#include "mintime/error.hpp"
+#include "mintime/gnuplot.hpp"
 #include "mintime/joint_laws.hpp"
 #include "mintime/process_pool.hpp"
+#include "mintime/sweep_parameter_line.hpp"
 #include "mintime/version.hpp"
 #include "sweep_budget.hpp"
 
@@ -61,21 +62,13 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 std::string parameter_line(const SweepOptions& o) {
   const VerificationOptions& v = o.verification;
-  const SweepGrid& g = o.grid;
-  std::string meshes;
-  for (const int n : v.trapezoidal_meshes) {
-    if (!meshes.empty()) meshes += ' ';
-    meshes += std::to_string(n);
-  }
-  std::ostringstream line;
-  line << "# mintime sweep: law " << v.law.name << "; bounds [" << format_value(v.bounds.lower) << ", "
-       << format_value(v.bounds.upper) << "]; x1 [" << format_value(g.x1_min) << ", "
-       << format_value(g.x1_max) << "] x " << g.x1_points << "; x2 [" << format_value(g.x2_min)
-       << ", " << format_value(g.x2_max) << "] x " << g.x2_points << "; trapezoidal meshes "
-       << meshes << "; hermite-simpson " << v.hermite_simpson_intervals << "; closed-loop step "
-       << format_value(v.closed_loop_step) << "; mintime " << mintime_version()
-       << "; deterministic grid, no random draws";
-  return line.str();
+  return sweep_parameter_line(PaperSweepParameters{.law = v.law.name,
+                                                   .bounds = v.bounds,
+                                                   .grid = o.grid,
+                                                   .trapezoidal_meshes = v.trapezoidal_meshes,
+                                                   .hermite_simpson_intervals = v.hermite_simpson_intervals,
+                                                   .closed_loop_step = v.closed_loop_step,
+                                                   .version = mintime_version()});
 }
 
 // A number field, NaN when empty or malformed (merge has refused malformed rows before).
@@ -217,65 +210,31 @@ std::size_t whole_number(const std::string& text, const std::string& where) {
   return v;
 }
 
-// The numbers of "[a, b]" (or "(a b …)") after `key` in the first line.
-std::vector<double> numbers_after(const std::string& line, const std::string& key, char open, char close,
-                                  const std::string& where) {
-  const std::size_t at = line.find(key);
-  const std::size_t a = at == std::string::npos ? at : line.find(open, at);
-  const std::size_t b = a == std::string::npos ? a : line.find(close, a);
-  if (b == std::string::npos) throw InvalidInput("inputs", where, "has no '" + key + "' in its first line");
-  std::vector<double> v;
-  std::stringstream in(line.substr(a + 1, b - a - 1));
-  for (std::string item; in >> item;) {
-    if (!item.empty() && item.back() == ',') item.pop_back();
-    const std::optional<double> x = detail::csv_field_number(item);
-    if (!x || !std::isfinite(*x)) throw InvalidInput("inputs", where, "has '" + item + "' in its '" + key + "'");
-    v.push_back(*x);
-  }
-  return v;
-}
-
 // What a row must be: as many fields as the header, numbers where numbers belong, statuses,
 // a verdict and failed checks that agree with the statuses, and, where the sweep is a grid, the
 // coordinates (and for the paper's sweep the closed-form time) of its index. What the first line
-// of input 1 says the sweep is, and how many states it has.
+// of input 1 says the sweep is (sweep_parameter_line.hpp), and how many states it has.
 class RowSchema {
  public:
-  RowSchema(const std::string& first_line, const std::string& header, const std::string& where)
-      : header_(split(header, ',')) {
+  RowSchema(const SweepParameters& parameters, const std::string& header, const std::string& where)
+      : header_(split(header, ',')), states_(sweep_state_count(parameters)) {
     for (std::size_t c = 0; c < header_.size(); ++c) column_[header_[c]] = c;
     for (const char* name : {"index", "x1", "x2", "verdict", "failed_checks"})
       if (!column_.count(name)) throw InvalidInput("inputs", where, std::string("has no column ") + name);
-    if (first_line.find("; states ") == std::string::npos) {  // the paper's: bounds and a 2-D grid
-      const std::vector<double> bounds = numbers_after(first_line, "bounds ", '[', ']', where);
-      const std::vector<double> x1 = numbers_after(first_line, "; x1 ", '[', ']', where);
-      const std::vector<double> x2 = numbers_after(first_line, "; x2 ", '[', ']', where);
-      if (bounds.size() != 2 || x1.size() != 2 || x2.size() != 2)
-        throw InvalidInput("inputs", where, "has a malformed grid in its first line");
-      bounds_ = ControlBounds{bounds[0], bounds[1]};
-      lower_ = Eigen::Vector2d(x1[0], x2[0]);
-      upper_ = Eigen::Vector2d(x1[1], x2[1]);
-      const std::size_t p1 = first_line.find("] x "), p2 = first_line.find("] x ", p1 + 1);
-      if (p1 == std::string::npos || p2 == std::string::npos)
-        throw InvalidInput("inputs", where, "has no grid in its first line");
-      points_ = {whole_number(first_line.substr(p1 + 4, first_line.find(';', p1) - p1 - 4), where),
-                 whole_number(first_line.substr(p2 + 4, first_line.find(';', p2) - p2 - 4), where)};
-      states_ = points_[0] * points_[1];
+    if (const auto* paper = std::get_if<PaperSweepParameters>(&parameters)) {  // bounds and a 2-D grid
+      const SweepGrid& g = paper->grid;
+      bounds_ = paper->bounds;
+      lower_ = Eigen::Vector2d(g.x1_min, g.x2_min);
+      upper_ = Eigen::Vector2d(g.x1_max, g.x2_max);
+      points_ = {static_cast<std::size_t>(g.x1_points), static_cast<std::size_t>(g.x2_points)};
       paper_ = true;
       return;
     }
-    // A --problem sweep: "; states N", and a grid or a seeded sample.
-    states_ = whole_number(first_line.substr(first_line.find("; states ") + 9), where);
-    if (first_line.find("; grid ") != std::string::npos) {  // a --problem grid
-      const std::vector<double> lo = numbers_after(first_line, "; box ", '(', ')', where);
-      const std::size_t to = first_line.find(" to ", first_line.find("; box "));
-      const std::vector<double> hi = numbers_after(first_line.substr(to), " to ", '(', ')', where);
-      const std::size_t per = whole_number(first_line.substr(first_line.find("; grid ") + 7), where);
-      if (lo.size() != hi.size() || lo.empty()) throw InvalidInput("inputs", where, "has a malformed box");
-      lower_ = Eigen::Map<const Eigen::VectorXd>(lo.data(), static_cast<Eigen::Index>(lo.size()));
-      upper_ = Eigen::Map<const Eigen::VectorXd>(hi.data(), static_cast<Eigen::Index>(hi.size()));
-      points_.assign(lo.size(), per);
-    }  // a seeded sample: its coordinates are not recomputed
+    const auto& problem = std::get<ProblemSweepParameters>(parameters);
+    if (problem.samples > 0) return;  // a seeded sample: its coordinates are not recomputed
+    lower_ = problem.lower;
+    upper_ = problem.upper;
+    points_.assign(static_cast<std::size_t>(problem.lower.size()), static_cast<std::size_t>(problem.points));
   }
 
   /// The number of states of the whole sweep.
@@ -372,7 +331,7 @@ std::string merge_sweep_csv(const std::vector<std::string>& shards) {
     if (s == 0) {
       first_line = lines[0];
       header = lines[1];
-      schema.emplace(first_line, header, which + " line 1");
+      schema.emplace(parse_sweep_parameter_line(first_line, which + " line 1"), header, which + " line 1");
     } else if (lines[0] != first_line || lines[1] != header) {
       throw InvalidInput("inputs", which, "is of another sweep (its parameters differ from input 1's)");
     }
@@ -452,10 +411,9 @@ void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path, 
   const std::string data = gnuplot_quote(csv_path);
   const double dx = half_cell(x1s), dy = half_cell(x2s);
   std::string law;
-  if (!lines.empty()) {
-    const std::size_t at = lines[0].find("law ");
-    if (at != std::string::npos) law = ", law " + lines[0].substr(at + 4, lines[0].find(';', at) - at - 4);
-  }
+  if (!lines.empty())
+    law = ", law " +
+          std::visit([](const auto& p) { return p.law; }, parse_sweep_parameter_line(lines[0], "the sweep CSV"));
   std::string ranges;
   if (!x1s.empty() && !x2s.empty())
     ranges = "set xrange [" + format_value(*x1s.begin() - dx) + ":" + format_value(*x1s.rbegin() + dx) +
