@@ -1,5 +1,6 @@
 #include "arm_options.hpp"
 
+#include "flag_names.hpp"
 #include "mintime/angle_parse.hpp"
 #include "mintime/error.hpp"
 
@@ -42,9 +43,9 @@ ArmCaseValues to_values(const ArmArguments& a) {
 }
 
 ControlBounds checked_bounds(double v_min, double v_max) {
-  require_negative("--v-min", v_min);
-  require_positive("--v-max", v_max);
-  return {v_min, v_max};
+  const ControlBounds bounds{v_min, v_max};
+  validate_under_flags({{"lower", "--v-min"}, {"upper", "--v-max"}}, [&] { validate(bounds); });
+  return bounds;
 }
 
 CLI::Validator whole_number() {

@@ -47,7 +47,7 @@ void refuse_options(const CLI::App& command, std::initializer_list<const char*> 
 /// Accepts digits only: a seed (CLI11 would wrap "-1" to 2^64 - 1 for an unsigned option).
 CLI::Validator whole_number();
 
-/// The bounds given by --v-min and --v-max, checked under those names.
+/// The bounds given by --v-min and --v-max, validated by the library under those names.
 ControlBounds checked_bounds(double v_min, double v_max);
 
 }  // namespace mintime::cli

@@ -72,33 +72,37 @@ const FlagNames solve_flags = {{"intervals", "--intervals"},
                                {"bound_relax_factor", "--bound-relax-factor"},
                                {"options_file", "--ipopt-options"}};
 
+// Each built-in problem's fields as flags (its builder validates them).
+const FlagNames double_integrator_flags = {
+    {"start[0]", "--x1"}, {"start[1]", "--x2"}, {"bounds.lower", "--v-min"}, {"bounds.upper", "--v-max"}};
+const FlagNames dubins_car_flags = {
+    {"target[0]", "--target-x"}, {"target[1]", "--target-y"}, {"turning_rate_max", "--turning-rate-max"}};
+const FlagNames arm_acceleration_flags = {{"acceleration.lower", "--v-min"}, {"acceleration.upper", "--v-max"}};
+const FlagNames arm_torque_flags = {{"torque_limit[0]", "--tau1-max"}, {"torque_limit[1]", "--tau2-max"}};
+
 SolveReport build(const SolveArguments& a, Problem& problem) {
   SolveReport report;
   report.problem = a.problem;
   report.mesh = {a.method, a.intervals, {}};
-  const ControlBounds bounds = checked_bounds(a.v_min, a.v_max);
+  const ControlBounds bounds{a.v_min, a.v_max};  // validated by the problem that uses them
   if (a.problem == "double-integrator") {
     DoubleIntegratorProblemOptions o;
     o.start = {parse_angle("--x1", a.x1), a.x2};
-    require_finite("--x2", a.x2);
     o.bounds = bounds;
     o.final_time_guess = a.tf_guesses.front();
     o.final_time_max = a.tf_max;
-    problem = double_integrator_problem(o);
+    problem = validate_under_flags(double_integrator_flags, [&] { return double_integrator_problem(o); });
     report.parameters = {{"start", {o.start(0), o.start(1)}}, {"v_min", bounds.lower}, {"v_max", bounds.upper}};
     report.state_names = {"x1", "x2"};
     report.control_names = {"u"};
     report.signals = {{"u", false, 0}};
   } else if (a.problem == "dubins-car") {
     DubinsCarProblemOptions o;
-    require_finite("--target-x", a.target_x);
-    require_finite("--target-y", a.target_y);
-    require_positive("--turning-rate-max", a.turning_rate_max);
     o.target = {a.target_x, a.target_y};
     o.turning_rate_max = a.turning_rate_max;
     o.final_time_guess = a.tf_guesses.front();
     o.final_time_max = a.tf_max;
-    problem = dubins_car_problem(o);
+    problem = validate_under_flags(dubins_car_flags, [&] { return dubins_car_problem(o); });
     report.parameters = {{"target", {a.target_x, a.target_y}}, {"turning_rate_max", a.turning_rate_max}};
     report.state_names = {"x", "y", "psi"};
     report.control_names = {"omega"};
@@ -117,7 +121,8 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
     report.state_names = {"theta1", "theta2", "theta1_dot", "theta2_dot"};
     report.control_names = {"tau1", "tau2"};
     if (a.problem == "arm-acceleration") {
-      problem = arm_acceleration_problem(c, bounds, a.joints);
+      problem =
+          validate_under_flags(arm_acceleration_flags, [&] { return arm_acceleration_problem(c, bounds, a.joints); });
       report.parameters["joints"] = enum_name(a.joints);
       report.parameters["v_min"] = bounds.lower;
       report.parameters["v_max"] = bounds.upper;
@@ -126,7 +131,8 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
     } else {
       require_scale("--tau1-max", a.tau1_max, 1e-3, 1e5, "N*m");
       require_scale("--tau2-max", a.tau2_max, 1e-3, 1e5, "N*m");
-      problem = arm_torque_problem(c, Eigen::Vector2d(a.tau1_max, a.tau2_max));
+      problem = validate_under_flags(arm_torque_flags,
+                                     [&] { return arm_torque_problem(c, Eigen::Vector2d(a.tau1_max, a.tau2_max)); });
       report.parameters["tau_max"] = {a.tau1_max, a.tau2_max};
       report.signals = {{"tau1", false, 0}, {"tau2", false, 1}};
     }
