@@ -180,11 +180,10 @@ ArcNlpSolution solve_with(const Problem& problem, const BangBangTrajectory& star
   return out;
 }
 
-}  // namespace
-
-ArcNlpSolution solve_arc_nlp(const Problem& problem, const BangBangTrajectory& start,
-                             const std::vector<FinalCondition>& conditions, double tolerance,
-                             double constraint_tolerance, int max_iterations) {
+// One solve, through mintime's LDLᵀ, again through MUMPS where its fronts grew past the bound.
+ArcNlpSolution solve_arc_nlp_once(const Problem& problem, const BangBangTrajectory& start,
+                                  const std::vector<FinalCondition>& conditions, double tolerance,
+                                  double constraint_tolerance, int max_iterations) {
   ArcNlpSolution out;
   {
     const Ma27Bridge bridge(MultifrontalAnalysisOptions{}, 4.0);
@@ -193,6 +192,24 @@ ArcNlpSolution solve_arc_nlp(const Problem& problem, const BangBangTrajectory& s
   }
   const int spent = out.iterations;
   out = solve_with(problem, start, conditions, tolerance, constraint_tolerance, max_iterations, true);
+  out.iterations += spent;
+  return out;
+}
+
+}  // namespace
+
+ArcNlpSolution solve_arc_nlp(const Problem& problem, const BangBangTrajectory& start,
+                             const std::vector<FinalCondition>& conditions, double tolerance,
+                             double constraint_tolerance, int max_iterations) {
+  ArcNlpSolution out = solve_arc_nlp_once(problem, start, conditions, tolerance, constraint_tolerance, max_iterations);
+  if (out.converged || out.status != "Search_Direction_Becomes_Too_Small" ||
+      out.durations.size() != static_cast<Eigen::Index>(start.arcs.size()))
+    return out;
+  BangBangTrajectory from = start;
+  for (std::size_t k = 0; k < from.arcs.size(); ++k)
+    from.arcs[k].duration = out.durations(static_cast<Eigen::Index>(k));
+  const int spent = out.iterations;
+  out = solve_arc_nlp_once(problem, from, conditions, tolerance, constraint_tolerance, max_iterations);
   out.iterations += spent;
   return out;
 }

@@ -39,7 +39,10 @@ struct ArcNlpSolution {
   Eigen::VectorXd multipliers;  ///< one per condition, Ipopt's sign (Lagrangian Σd + μᵀg)
 };
 
-/// Solves from the durations of `start`; tolerances and limits as given.
+/// Solves from the durations of `start`; tolerances and limits as given. A solve that stops with
+/// Search_Direction_Becomes_Too_Small (the L-BFGS step below machine precision while the dual
+/// infeasibility is still above `tolerance`) is restarted once from where it stopped, with fresh
+/// curvature pairs; the iterations add up, and only Solve_Succeeded counts as converged.
 ArcNlpSolution solve_arc_nlp(const Problem& problem, const BangBangTrajectory& start,
                              const std::vector<FinalCondition>& conditions, double tolerance,
                              double constraint_tolerance, int max_iterations);

@@ -100,10 +100,7 @@ MultiStartResult solve_multistart(const Transcription& t, const std::vector<doub
   MultiStartResult out;
   out.final_time_guesses = guesses;
   for (const double guess : guesses) {
-    Problem p = t.problem();
-    p.bounds.final_time_guess = guess;
-    const Transcription attempt(std::move(p), MeshOptions{t.method(), t.intervals(), t.fractions()});
-    out.attempts.push_back(solve_with_ipopt(attempt, options));
+    out.attempts.push_back(solve_with_ipopt(t, options, t.default_guess(guess)));
     const SolveResult& r = out.attempts.back();
     if (r.converged() && (out.best < 0 || r.objective < out.attempts[static_cast<std::size_t>(out.best)].objective))
       out.best = static_cast<int>(out.attempts.size()) - 1;

@@ -109,7 +109,7 @@ TEST(SwitchingTimeRefinement, TorqueLimitedArmAgreesFromEveryMesh) {
       const MultiStartResult m = solve_multistart(Transcription(p, MeshOptions{method, n, {}}), {0.5, 1.0, 2.0});
       ASSERT_GE(m.best, 0) << name(method) << " " << n;
       const RefinementResult r = refine_switching_times(p, m.result());
-      ASSERT_EQ(r.status, RefinementStatus::Refined) << r.reason;
+      ASSERT_EQ(r.status, RefinementStatus::Refined) << name(method) << " N = " << n << ": " << r.reason;
       EXPECT_TRUE(r.certified()) << name(method) << " N = " << n;
       EXPECT_LE(r.final_time_error, 1e-11);
       ASSERT_EQ(r.switch_times[0].size(), 1u);

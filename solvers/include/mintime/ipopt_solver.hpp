@@ -176,8 +176,8 @@ struct MultiStartResult {
   [[nodiscard]] const SolveResult& result() const { return attempts[best < 0 ? 0 : static_cast<std::size_t>(best)]; }
 };
 
-/// Solves from the default guess once per final-time guess and keeps the best converged solve:
-/// the way to step around local minima and local infeasibility from a poor start.
+/// Solves from transcription.default_guess(tf) for each final-time guess tf and keeps the best
+/// converged solve: the way to step around local minima and local infeasibility from a poor start.
 MultiStartResult solve_multistart(const Transcription& transcription,
                                   const std::vector<double>& final_time_guesses,
                                   const IpoptOptions& options = {});
