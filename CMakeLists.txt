@@ -48,12 +48,19 @@ if(MINTIME_BUILD_BENCHMARKS)
 endif()
 
 include(CMakePackageConfigHelpers)
-install(TARGETS mintime_core mintime_solvers mintime_verify mintime EXPORT mintimeTargets
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# One export set per component, so that find_package(mintime COMPONENTS core) needs only Eigen.
+foreach(component core solvers verify)
+  set(targets mintime_${component})
+  if(component STREQUAL "verify")
+    list(APPEND targets mintime)  # the executable
+  endif()
+  install(TARGETS ${targets} EXPORT mintime_${component}Targets
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT mintime_${component}Targets NAMESPACE mintime:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mintime)
+endforeach()
 install(DIRECTORY lib/include/ solvers/include/ verify/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT mintimeTargets NAMESPACE mintime:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mintime)
 configure_package_config_file(cmake/mintimeConfig.cmake.in
   ${PROJECT_BINARY_DIR}/mintimeConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mintime)

@@ -40,3 +40,6 @@ target_compile_definitions(mintime_verify PRIVATE MINTIME_VERSION="${PROJECT_VER
 
 add_executable(mintime app/main.cpp app/arm_options.cpp app/progress_bar.cpp app/sweep_output.cpp app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp app/verification_laws.cpp app/flag_names.cpp app/verify_problem_command.cpp)
 target_link_libraries(mintime PRIVATE mintime::verify CLI11::CLI11 mintime_warnings)
+# The command line's helpers (angle parsing, files, worker processes, gnuplot, the version) are
+# verify/'s private headers, in src/: not installed, not part of the API.
+target_include_directories(mintime PRIVATE src)

@@ -2,6 +2,8 @@
 // independent implementation of the same derivatives: every operator and function, at random
 // points, value, gradient and Hessian equal to rounding.
 
+#include "mintime/second_order_dual.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -11,8 +13,8 @@
 #include <unsupported/Eigen/AutoDiff>
 #include <vector>
 
+#include "mintime/autodiff_point_functions.hpp"
 #include "mintime/random.hpp"
-#include "mintime/second_order_dual.hpp"
 
 namespace mintime {
 namespace {
@@ -129,6 +131,38 @@ TEST(SecondOrderDual, KnownDerivativesAndEigenMatrices) {
   EXPECT_TRUE(std::isinf(root.hessian(0, 0)));
   const D2 square = pow(D2::variable(0.0, 0), 2.0);
   EXPECT_DOUBLE_EQ(square.hessian(0, 0), 2.0);
+}
+
+// A model's powers: `using std::pow;` then `pow(…)`, which finds the AD scalars' overloads by
+// argument-dependent lookup (std::pow names only the arithmetic types' overloads, and adding
+// overloads to std is not allowed). Integer and fractional exponents, through all three scalars.
+struct PowerModel {
+  static constexpr int state_count = 2;
+  static constexpr int control_count = 1;
+  template <class S>
+  Eigen::Matrix<S, 2, 1> dynamics(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
+    using std::pow;
+    return {pow(x(1), 3), pow(x(0), 0.5) * u(0)};
+  }
+};
+
+TEST(SecondOrderDual, AModelWritesPowersByArgumentDependentLookup) {
+  // z = (x1, x2, u) = (4, 2, 3): f = (x2³, √x1·u) = (8, 6); ∂f1/∂x2 = 3x2² = 12; ∂f2/∂x1 =
+  // u/(2√x1) = 0.75, ∂f2/∂u = √x1 = 2; with weights (1, 1) the Hessian's lower triangle has
+  // ∂²/∂x1² = −u/(4 x1^1.5) = −0.09375, ∂²/∂x2² = 6x2 = 12, ∂²/∂u∂x1 = 1/(2√x1) = 0.25.
+  const Problem p = make_problem("powers", PowerModel{}, {});
+  const double z[3] = {4.0, 2.0, 3.0};
+  double f[2], jf[6], c[1], jc[3], cost, gcost[3];
+  p.functions->first_derivatives(z, f, jf, c, jc, &cost, gcost);
+  EXPECT_DOUBLE_EQ(f[0], 8.0);
+  EXPECT_DOUBLE_EQ(f[1], 6.0);
+  const double expected_jf[6] = {0.0, 12.0, 0.0, 0.75, 0.0, 2.0};
+  for (int k = 0; k < 6; ++k) EXPECT_DOUBLE_EQ(jf[k], expected_jf[k]) << k;
+  const double w[2] = {1.0, 1.0};
+  double hessian[6], jf2[6], gcost2[3];
+  p.functions->weighted_hessian(z, w, nullptr, 0.0, hessian, jf2, gcost2);
+  const double expected_hessian[6] = {-0.09375, 0.0, 12.0, 0.25, 0.0, 0.0};  // (0,0) (1,0) (1,1) (2,0) (2,1) (2,2)
+  for (int k = 0; k < 6; ++k) EXPECT_DOUBLE_EQ(hessian[k], expected_hessian[k]) << k;
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "mintime/angle_parse.hpp"
+#include "angle_parse.hpp"
 
 #include <gtest/gtest.h>
 

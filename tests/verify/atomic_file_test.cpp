@@ -1,12 +1,11 @@
-#include "mintime/atomic_file.hpp"
+#include "atomic_file.hpp"
 
 #include <gtest/gtest.h>
-
-#include <fstream>
-#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "mintime/error.hpp"

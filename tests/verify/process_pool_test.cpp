@@ -1,7 +1,7 @@
 // Worker processes: results by index whatever the number of workers, errors carried back, and a
 // watchdog that times out a stopped or hung job without losing the others.
 
-#include "mintime/process_pool.hpp"
+#include "process_pool.hpp"
 
 #include <gtest/gtest.h>
 #include <signal.h>

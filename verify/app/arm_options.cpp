@@ -1,7 +1,7 @@
 #include "arm_options.hpp"
 
+#include "angle_parse.hpp"
 #include "flag_names.hpp"
-#include "mintime/angle_parse.hpp"
 #include "mintime/error.hpp"
 
 namespace mintime::cli {

@@ -8,7 +8,7 @@
 
 #include "commands.hpp"
 #include "mintime/error.hpp"
-#include "mintime/version.hpp"
+#include "version.hpp"
 
 int main(int argc, char** argv) {
   using namespace mintime::cli;

@@ -5,13 +5,13 @@
 #include <sstream>
 #include <string>
 
+#include "angle_parse.hpp"
 #include "arm_options.hpp"
+#include "atomic_file.hpp"
 #include "commands.hpp"
 #include "enum_option.hpp"
 #include "flag_names.hpp"
-#include "mintime/angle_parse.hpp"
 #include "mintime/arm_problems.hpp"
-#include "mintime/atomic_file.hpp"
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/dubins_car_problem.hpp"
 #include "mintime/error.hpp"

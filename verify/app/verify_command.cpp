@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "arm_options.hpp"
+#include "atomic_file.hpp"
 #include "commands.hpp"
 #include "enum_option.hpp"
 #include "flag_names.hpp"
-#include "mintime/atomic_file.hpp"
 #include "mintime/check_catalog.hpp"
 #include "mintime/error.hpp"
 #include "mintime/law_library.hpp"

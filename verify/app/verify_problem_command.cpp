@@ -4,21 +4,21 @@
 #include <iostream>
 #include <sstream>
 
+#include "angle_parse.hpp"
+#include "atomic_file.hpp"
 #include "commands.hpp"
 #include "flag_names.hpp"
-#include "mintime/angle_parse.hpp"
-#include "mintime/atomic_file.hpp"
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/law_library.hpp"
 #include "mintime/printf_string.hpp"
 #include "mintime/problem_sweep.hpp"
 #include "mintime/torque_feasible_law.hpp"
-#include "mintime/version.hpp"
 #include "progress_bar.hpp"
 #include "sweep_output.hpp"
 #include "verification_laws.hpp"
 #include "verify_arguments.hpp"
+#include "version.hpp"
 
 namespace mintime::cli {
 namespace {

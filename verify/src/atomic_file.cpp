@@ -1,4 +1,4 @@
-#include "mintime/atomic_file.hpp"
+#include "atomic_file.hpp"
 
 #include "mintime/output_transaction.hpp"
 

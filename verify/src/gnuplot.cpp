@@ -1,4 +1,4 @@
-#include "mintime/gnuplot.hpp"
+#include "gnuplot.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <system_error>
 
-#include "mintime/atomic_file.hpp"
+#include "atomic_file.hpp"
 #include "mintime/error.hpp"
 
 extern char** environ;

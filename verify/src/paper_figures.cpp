@@ -1,8 +1,8 @@
 #include "mintime/paper_figures.hpp"
 
+#include "gnuplot.hpp"
 #include "mintime/arm_kinematics.hpp"
 #include "mintime/error.hpp"
-#include "mintime/gnuplot.hpp"
 
 namespace mintime {
 namespace {

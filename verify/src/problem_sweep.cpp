@@ -7,11 +7,11 @@
 #include "check_text.hpp"
 #include "mintime/check_catalog.hpp"
 #include "mintime/error.hpp"
-#include "mintime/process_pool.hpp"
 #include "mintime/random.hpp"
 #include "mintime/sweep_parameter_line.hpp"
-#include "mintime/version.hpp"
+#include "process_pool.hpp"
 #include "sweep_budget.hpp"
+#include "version.hpp"
 
 namespace mintime {
 namespace {

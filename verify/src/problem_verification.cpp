@@ -6,8 +6,8 @@
 
 #include "mintime/error.hpp"
 #include "mintime/printf_string.hpp"
-#include "mintime/version.hpp"
 #include "problem_checks.hpp"
+#include "version.hpp"
 
 namespace mintime {
 

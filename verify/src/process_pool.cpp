@@ -1,4 +1,4 @@
-#include "mintime/process_pool.hpp"
+#include "process_pool.hpp"
 
 #include <poll.h>
 #include <signal.h>

@@ -9,7 +9,7 @@
 #include "mintime/arm_kinematics.hpp"
 #include "mintime/error.hpp"
 #include "mintime/printf_string.hpp"
-#include "mintime/version.hpp"
+#include "version.hpp"
 
 namespace mintime {
 namespace {

@@ -6,7 +6,7 @@
 #include "mintime/error.hpp"
 #include "mintime/printf_string.hpp"
 #include "mintime/refinement_report.hpp"
-#include "mintime/version.hpp"
+#include "version.hpp"
 
 namespace mintime {
 namespace {

@@ -10,16 +10,16 @@
 #include <set>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "check_text.hpp"
-#include "mintime/atomic_file.hpp"
+#include "gnuplot.hpp"
 #include "mintime/check_catalog.hpp"
 #include "mintime/error.hpp"
-#include "mintime/gnuplot.hpp"
 #include "mintime/joint_laws.hpp"
-#include "mintime/process_pool.hpp"
 #include "mintime/sweep_parameter_line.hpp"
-#include "mintime/version.hpp"
+#include "process_pool.hpp"
 #include "sweep_budget.hpp"
+#include "version.hpp"
 
 namespace mintime {
 

@@ -1,4 +1,4 @@
-#include "mintime/version.hpp"
+#include "version.hpp"
 
 #include <Eigen/Core>
 

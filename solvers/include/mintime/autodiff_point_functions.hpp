@@ -13,7 +13,9 @@
 //   template <class S> S running_cost(x, u) const;
 // with x an Eigen::Matrix<S, state_count, 1> and u an Eigen::Matrix<S, control_count, 1>. S is
 // double, Eigen::AutoDiffScalar or mintime::SecondOrderDual; the functions both provide are
-// listed in second_order_dual.hpp.
+// listed in second_order_dual.hpp. Call them unqualified after `using std::sin;` and the like
+// (`using std::pow; pow(x(0), 3)`): argument-dependent lookup then finds the AD scalars' own,
+// while `std::pow(x(0), 3)` names only the arithmetic types' overloads and does not compile.
 
 #include <Eigen/Core>
 #include <concepts>
