@@ -1,5 +1,5 @@
 # Numbered runnable examples; each is also run by CTest and checked against its known answer.
-foreach(example 01_dubins_car 02_triple_integrator)
+foreach(example 01_dubins_car 02_triple_integrator 04_minimum_energy 05_circle_target)
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE mintime::solvers mintime_warnings)
 endforeach()
@@ -19,4 +19,14 @@ if(MINTIME_BUILD_TESTS)
   add_test(NAME example_03_harmonic_oscillator COMMAND example_03_harmonic_oscillator)
   set_tests_properties(example_03_harmonic_oscillator PROPERTIES PASS_REGULAR_EXPRESSION
                        "verdict: pass.*T\\* = 3\\.605240263 s")
+  # The continuous optimum sampled (example's comment): J = 12, u(0) = 6, u(T) = -6 to 1e-6
+  # either side (the NLP's tolerance is 1e-8).
+  add_test(NAME example_04_minimum_energy COMMAND example_04_minimum_energy)
+  set_tests_properties(example_04_minimum_energy PROPERTIES PASS_REGULAR_EXPRESSION
+                       "J = (12\\.000000|11\\.999999).*tf = 1\\.000000000.*u\\(0\\) = (6\\.000000|5\\.999999)[0-9]*, u\\(T\\) = -(6\\.000000|5\\.999999)")
+  # u = 1 throughout, integrated exactly: tf = sqrt(2(sqrt 2 - 1)) = 0.9101797211 to 1e-9, on the
+  # circle to 1e-8 (the NLP's constraint tolerance).
+  add_test(NAME example_05_circle_target COMMAND example_05_circle_target)
+  set_tests_properties(example_05_circle_target PROPERTIES PASS_REGULAR_EXPRESSION
+                       "tf = 0\\.91017972[01].*psi = (1\\.00000000|0\\.99999999).*u\\(0\\) = (1\\.000000|0\\.999999)")
 endif()

@@ -55,12 +55,35 @@ void validate(const Problem& problem) {
     require_interval(indexed("path", i), b.path[i].lower, b.path[i].upper);
   validate_boundary("initial", b.initial, b.states);
   validate_boundary("final", b.final, b.states);
+  require_count("endpoint", b.endpoint.size(), problem.endpoint_count());
+  if (problem.endpoints && problem.endpoints->state_count() != problem.state_count())
+    throw InvalidInput("endpoints", std::to_string(problem.endpoints->state_count()) + " states",
+                       "must equal the model's " + std::to_string(problem.state_count()));
+  for (std::size_t i = 0; i < b.endpoint.size(); ++i)
+    require_interval(indexed("endpoint", i), b.endpoint[i].lower, b.endpoint[i].upper);
   require_non_negative("final_time_min", b.final_time_min);
-  if (std::isnan(b.final_time_max) || b.final_time_max <= b.final_time_min)
+  // Equal bounds fix the final time (a positive one: the mesh is tf times its fractions).
+  if (std::isnan(b.final_time_max) || b.final_time_max < b.final_time_min || !(b.final_time_max > 0.0))
     throw InvalidInput("final_time_max", format_value(b.final_time_max),
-                       "must be above final_time_min = " + format_value(b.final_time_min));
+                       "must be positive and at least final_time_min = " + format_value(b.final_time_min));
   validate_final_time_guess("final_time_guess", b.final_time_guess, b);
+  require_non_negative("final_time_weight", b.final_time_weight);
   require_non_negative("running_cost_weight", b.running_cost_weight);
+  if (b.final_time_weight == 0.0 && !problem.has_running_cost() && !problem.has_mayer_cost())
+    throw InvalidInput("final_time_weight", "0",
+                       "leaves the objective empty: the problem has no running cost (with a nonzero weight) and no "
+                       "Mayer cost");
+}
+
+std::string not_minimum_time(const Problem& p) {
+  const ProblemBounds& b = p.bounds;
+  if (b.final_time_weight != 1.0) return "the objective weighs tf by " + format_value(b.final_time_weight) + ", not 1";
+  if (p.has_running_cost())
+    return "the objective has a running cost (weight " + format_value(b.running_cost_weight) + ")";
+  if (p.has_mayer_cost()) return "the objective has a Mayer cost";
+  if (b.final_time_min == b.final_time_max) return "the final time is fixed";
+  if (p.endpoint_count() > 0) return std::to_string(p.endpoint_count()) + " endpoint constraint(s)";
+  return "";
 }
 
 void validate_final_time_guess(const std::string& field, double guess, const ProblemBounds& b) {

@@ -42,9 +42,8 @@ std::vector<FinalCondition> final_conditions(const Problem& p) {
 // Why the problem is not one the arc problem describes; empty when it is.
 std::string inapplicable(const Problem& p, const SolveResult& collocation) {
   const ProblemBounds& b = p.bounds;
-  if (b.running_cost_weight != 0.0 && p.functions->has_running_cost())
-    return "the objective has a running cost (weight " + format_value(b.running_cost_weight) +
-           "); the refinement minimizes tf alone";
+  if (const std::string why = not_minimum_time(p); !why.empty())
+    return why + ": the refinement is for minimum time (tf alone) with boxed final conditions";
   if (p.path_count() > 0)
     return std::to_string(p.path_count()) + " path constraint(s): arcs on which they are active are not described "
                                             "by switching times";

@@ -33,6 +33,8 @@ Transcription::Transcription(Problem problem, MeshOptions mesh)
   m_ = problem_.control_count();
   nc_ = problem_.path_count();
   nz_ = n_ + m_;
+  ne_ = 2 * n_ + 1;
+  nk_ = problem_.endpoint_count();
   build_points();
   build_blocks();
   build_sparsity();
@@ -48,8 +50,20 @@ bool Transcription::is_node(int p) const {
   return mesh_.method == CollocationMethod::Trapezoidal || p % 2 == 0;
 }
 
-int Transcription::constraint_count() const {
-  return static_cast<int>(blocks_.size()) * n_ + point_count() * nc_;
+int Transcription::constraint_count() const { return endpoint_row() + nk_; }
+
+int Transcription::endpoint_row() const { return static_cast<int>(blocks_.size()) * n_ + point_count() * nc_; }
+
+int Transcription::endpoint_variable(int a) const {
+  if (a < n_) return state_index(0, a);
+  if (a < 2 * n_) return state_index(point_count() - 1, a - n_);
+  return final_time_index();
+}
+
+std::vector<double> Transcription::endpoint_values(const double* z) const {
+  std::vector<double> e(static_cast<std::size_t>(ne_));
+  for (int a = 0; a < ne_; ++a) e[static_cast<std::size_t>(a)] = z[endpoint_variable(a)];
+  return e;
 }
 
 int Transcription::defect_row(int interval) const {
@@ -118,6 +132,11 @@ void Transcription::build_sparsity() {
         jac_rows_.push_back(path_row + p * nc_ + i);
         jac_cols_.push_back(p * nz_ + j);
       }
+  for (int i = 0; i < nk_; ++i)
+    for (int a = 0; a < ne_; ++a) {
+      jac_rows_.push_back(endpoint_row() + i);
+      jac_cols_.push_back(endpoint_variable(a));
+    }
   hess_rows_.clear();
   hess_cols_.clear();
   for (int p = 0; p < point_count(); ++p) {
@@ -131,6 +150,14 @@ void Transcription::build_sparsity() {
       hess_cols_.push_back(p * nz_ + j);
     }
   }
+  // The endpoint functions' lower triangle in e, row by row; endpoint_variable increases with a,
+  // so each (a, b ≤ a) is a lower-triangle entry of z. Ipopt sums the entries it repeats.
+  if (problem_.endpoints)
+    for (int a = 0; a < ne_; ++a)
+      for (int b = 0; b <= a; ++b) {
+        hess_rows_.push_back(endpoint_variable(a));
+        hess_cols_.push_back(endpoint_variable(b));
+      }
 }
 
 double Transcription::bound_middle(double lower, double upper) const {
@@ -174,6 +201,10 @@ void Transcription::constraint_bounds(double* lower, double* upper) const {
       lower[defects + p * nc_ + i] = problem_.bounds.path[static_cast<std::size_t>(i)].lower;
       upper[defects + p * nc_ + i] = problem_.bounds.path[static_cast<std::size_t>(i)].upper;
     }
+  for (int i = 0; i < nk_; ++i) {
+    lower[endpoint_row() + i] = problem_.bounds.endpoint[static_cast<std::size_t>(i)].lower;
+    upper[endpoint_row() + i] = problem_.bounds.endpoint[static_cast<std::size_t>(i)].upper;
+  }
 }
 
 void Transcription::jacobian_structure(int* rows, int* cols) const {
@@ -188,23 +219,39 @@ void Transcription::hessian_structure(int* rows, int* cols) const {
 
 double Transcription::objective(const double* z) const {
   const double tf = z[final_time_index()];
-  const double w = problem_.bounds.running_cost_weight;
-  if (w == 0.0 || !problem_.functions->has_running_cost()) return tf;
-  std::vector<double> f(static_cast<std::size_t>(n_)), c(static_cast<std::size_t>(nc_));
-  double integral = 0.0;
-  for (int p = 0; p < point_count(); ++p) {
-    double cost = 0.0;
-    problem_.functions->values(z + p * nz_, f.data(), c.data(), &cost);
-    integral += quadrature_[static_cast<std::size_t>(p)] * cost;
+  const ProblemBounds& b = problem_.bounds;
+  double value = b.final_time_weight * tf;
+  if (problem_.has_running_cost()) {
+    std::vector<double> f(static_cast<std::size_t>(n_)), c(static_cast<std::size_t>(nc_));
+    double integral = 0.0;
+    for (int p = 0; p < point_count(); ++p) {
+      double cost = 0.0;
+      problem_.functions->values(z + p * nz_, f.data(), c.data(), &cost);
+      integral += quadrature_[static_cast<std::size_t>(p)] * cost;
+    }
+    value = tf * (b.final_time_weight + b.running_cost_weight * integral);
   }
-  return tf * (1.0 + w * integral);
+  if (problem_.has_mayer_cost()) {
+    std::vector<double> psi(static_cast<std::size_t>(std::max(1, nk_)));
+    double phi = 0.0;
+    problem_.endpoints->values(endpoint_values(z).data(), psi.data(), &phi);
+    value += phi;
+  }
+  return value;
 }
 
 void Transcription::objective_gradient(const double* z, double* gradient) const {
   std::fill(gradient, gradient + variable_count(), 0.0);
-  gradient[final_time_index()] = 1.0;
+  gradient[final_time_index()] = problem_.bounds.final_time_weight;
+  if (problem_.has_mayer_cost()) {
+    std::vector<double> psi(static_cast<std::size_t>(std::max(1, nk_))),
+        jpsi(static_cast<std::size_t>(std::max(1, nk_ * ne_))), g(static_cast<std::size_t>(ne_));
+    double phi = 0.0;
+    problem_.endpoints->first_derivatives(endpoint_values(z).data(), psi.data(), jpsi.data(), &phi, g.data());
+    for (int a = 0; a < ne_; ++a) gradient[endpoint_variable(a)] += g[static_cast<std::size_t>(a)];
+  }
   const double w = problem_.bounds.running_cost_weight;
-  if (w == 0.0 || !problem_.functions->has_running_cost()) return;
+  if (!problem_.has_running_cost()) return;
   const double tf = z[final_time_index()];
   std::vector<double> f(static_cast<std::size_t>(n_)), jf(static_cast<std::size_t>(n_ * nz_)),
       c(static_cast<std::size_t>(nc_)), jc(static_cast<std::size_t>(nc_ * nz_)),
@@ -241,6 +288,10 @@ void Transcription::constraints(const double* z, double* values) const {
   const int defects = static_cast<int>(blocks_.size()) * n_;
   std::copy(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(points * static_cast<std::size_t>(nc_)),
             values + defects);
+  if (nk_ > 0) {
+    double phi = 0.0;
+    problem_.endpoints->values(endpoint_values(z).data(), values + endpoint_row(), &phi);
+  }
 }
 
 void Transcription::jacobian_values(const double* z, double* values) const {
@@ -277,6 +328,12 @@ void Transcription::jacobian_values(const double* z, double* values) const {
     }
   }
   std::copy(jc.begin(), jc.begin() + static_cast<std::ptrdiff_t>(points * nc * nz), values + k);
+  k += points * nc * nz;
+  if (nk_ > 0) {
+    std::vector<double> psi(static_cast<std::size_t>(nk_)), g(static_cast<std::size_t>(ne_));
+    double phi = 0.0;
+    problem_.endpoints->first_derivatives(endpoint_values(z).data(), psi.data(), values + k, &phi, g.data());
+  }
 }
 
 void Transcription::hessian_values(const double* z, double objective_factor,
@@ -298,7 +355,7 @@ void Transcription::hessian_values(const double* z, double objective_factor,
       }
   }
   for (std::size_t i = 0; i < wf.size(); ++i) wf[i] = tf * mu_f[i];
-  const bool cost = problem_.bounds.running_cost_weight != 0.0 && problem_.functions->has_running_cost();
+  const bool cost = problem_.has_running_cost();
   const double w = problem_.bounds.running_cost_weight;
   const std::size_t defects = blocks_.size() * n;
   std::vector<double> jf(n * nz), g(nz), h(nz * (nz + 1) / 2);
@@ -317,6 +374,9 @@ void Transcription::hessian_values(const double* z, double objective_factor,
       values[k++] = cross;
     }
   }
+  if (problem_.endpoints)
+    problem_.endpoints->weighted_hessian(endpoint_values(z).data(), nk_ > 0 ? multipliers + endpoint_row() : nullptr,
+                                         problem_.has_mayer_cost() ? objective_factor : 0.0, values + k);
 }
 
 std::vector<double> Transcription::default_guess(double final_time) const {

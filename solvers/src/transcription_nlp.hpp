@@ -118,9 +118,15 @@ class TranscriptionNlp final : public Ipopt::TNLP {
               Index* cols, Number* values) override {
     if (values == nullptr) {
       t_.hessian_structure(rows, cols);
+      // One entry per variable but tf (held fixed, outside the proximal term), though the
+      // endpoint functions' entries may repeat a point's diagonal.
       diagonal_.clear();
+      std::vector<bool> seen(static_cast<std::size_t>(t_.variable_count()), false);
       for (Index k = 0; k < t_.hessian_nonzeros(); ++k)
-        if (rows[k] == cols[k]) diagonal_.push_back(k);
+        if (rows[k] == cols[k] && rows[k] != t_.final_time_index() && !seen[static_cast<std::size_t>(rows[k])]) {
+          seen[static_cast<std::size_t>(rows[k])] = true;
+          diagonal_.push_back(k);
+        }
     } else {
       const bool feasibility = phase_ == NlpPhase::Feasibility;
       t_.hessian_values(x, feasibility ? 0.0 : obj_factor, lambda, values);

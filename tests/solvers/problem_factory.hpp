@@ -47,6 +47,30 @@ inline Problem nonlinear_test_problem() {
   return make_problem("nonlinear-test", NonlinearTestModel{}, b);
 }
 
+/// The nonlinear test model with endpoint functions that couple x(0), x(tf) and tf nonlinearly:
+/// two endpoint constraints and a Mayer cost, so that every entry of their derivatives is used.
+struct EndpointTestModel : NonlinearTestModel {
+  static constexpr int endpoint_count = 2;
+  template <class S>
+  Eigen::Matrix<S, 2, 1> endpoint(const Eigen::Matrix<S, 3, 1>& x0, const Eigen::Matrix<S, 3, 1>& xf,
+                                  const S& tf) const {
+    using std::sin;
+    return {x0(2) * xf(2) + xf(1) * xf(1), sin(xf(2)) * tf - x0(2) * xf(1)};
+  }
+  template <class S>
+  S mayer_cost(const Eigen::Matrix<S, 3, 1>& x0, const Eigen::Matrix<S, 3, 1>& xf, const S& tf) const {
+    using std::cos;
+    return 0.1 * (xf(1) - 0.5) * (xf(1) - 0.5) * tf + 0.05 * cos(x0(2) + xf(2));
+  }
+};
+
+inline Problem endpoint_test_problem() {
+  Problem p = nonlinear_test_problem();
+  ProblemBounds b = p.bounds;
+  b.endpoint = {Bound{-1.0, 1.0}, Bound{-infinity, 3.0}};
+  return make_problem("endpoint-test", EndpointTestModel{}, b);
+}
+
 /// x''' = u, |u| ≤ 1.
 struct TripleIntegratorModel {
   static constexpr int state_count = 3;
@@ -71,8 +95,8 @@ inline Problem triple_integrator_problem(double final_time_guess = 1.0) {
 
 /// The names below, each a problem that every transcription check runs on.
 inline std::vector<std::string> factory_problem_names() {
-  return {"double-integrator", "double-integrator-asymmetric", "nonlinear-test", "arm-acceleration",
-          "arm-acceleration-joint2", "arm-torque"};
+  return {"double-integrator", "double-integrator-asymmetric", "nonlinear-test", "endpoint-test",
+          "arm-acceleration",  "arm-acceleration-joint2",      "arm-torque"};
 }
 
 inline Problem factory_problem(const std::string& name) {
@@ -90,6 +114,7 @@ inline Problem factory_problem(const std::string& name) {
   if (name == "arm-acceleration") return arm_acceleration_problem(ArmCase{});
   if (name == "arm-acceleration-joint2") return arm_acceleration_problem(ArmCase{}, {}, ArmJoints::Joint2);
   if (name == "arm-torque") return arm_torque_problem(ArmCase{}, Eigen::Vector2d(30.0, 30.0));
+  if (name == "endpoint-test") return endpoint_test_problem();
   return nonlinear_test_problem();
 }
 

@@ -227,7 +227,7 @@ TEST(SwitchingTimeRefinement, DeclinesASingularArc) {
 
 TEST(SwitchingTimeRefinement, DeclinesWhatSwitchingTimesDoNotDescribe) {
   // Path constraints (the acceleration-bounded arm), a running cost (the factory's nonlinear
-  // test problem), and a collocation solve that did not converge.
+  // test problem), a fixed final time, and a collocation solve that did not converge.
   const Problem arm = arm_acceleration_problem(ArmCase{}, {}, ArmJoints::Joint2);
   const SolveResult a = collocate(arm, CollocationMethod::Trapezoidal, 50);
   ASSERT_TRUE(a.converged());
@@ -239,6 +239,16 @@ TEST(SwitchingTimeRefinement, DeclinesWhatSwitchingTimesDoNotDescribe) {
   const SolveResult n = collocate(nonlinear, CollocationMethod::Trapezoidal, 20);
   r = refine_switching_times(nonlinear, n);
   EXPECT_EQ(r.status, RefinementStatus::NotApplicable);
+  EXPECT_NE(r.reason.find("running cost"), std::string::npos) << r.reason;
+
+  // A fixed final time (4 s, above the minimum 2√π from (π, 0)): not minimum time.
+  Problem fixed = testing::factory_problem("double-integrator");
+  fixed.bounds.final_time_min = fixed.bounds.final_time_max = fixed.bounds.final_time_guess = 4.0;
+  const SolveResult f = collocate(fixed, CollocationMethod::Trapezoidal, 30);
+  ASSERT_TRUE(f.converged()) << f.solver_status;
+  r = refine_switching_times(fixed, f);
+  EXPECT_EQ(r.status, RefinementStatus::NotApplicable);
+  EXPECT_NE(r.reason.find("the final time is fixed"), std::string::npos) << r.reason;
 
   SolveResult failed;
   failed.status = SolveStatus::IterationLimit;

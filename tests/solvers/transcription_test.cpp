@@ -149,8 +149,11 @@ TEST_P(TranscriptionChecks, EachDefectDependsOnlyOnItsIntervalAndTheFinalTime) {
       const int first = hs ? 2 * interval : interval, last = hs ? first + 2 : first + 1;
       ASSERT_GE(point, first);
       ASSERT_LE(point, last);
-    } else {
+    } else if (r[k] < t.endpoint_row()) {
       ASSERT_EQ(point, (r[k] - defect_rows) / std::max(1, t.problem().path_count()));
+    } else {  // an endpoint constraint: the first and last points' states only
+      ASSERT_TRUE(point == 0 || point == t.point_count() - 1) << "point " << point;
+      ASSERT_LT(c[k] % nz, n) << "a control in an endpoint constraint";
     }
   }
 }
@@ -303,6 +306,100 @@ TEST(Problem, ValidationNamesTheField) {
   q = p;
   q.bounds.final_time_guess = 200.0;
   EXPECT_EQ(field_of(q), "final_time_guess");
+  q = p;
+  q.bounds.final_time_max = 0.5;  // the guess 1 now lies above it
+  EXPECT_EQ(field_of(q), "final_time_guess");
+  q = p;
+  q.bounds.final_time_min = 2.0;
+  q.bounds.final_time_max = 1.5;
+  EXPECT_EQ(field_of(q), "final_time_max");
+  q = p;
+  q.bounds.final_time_min = q.bounds.final_time_max = q.bounds.final_time_guess = 5.0;  // a fixed tf is valid
+  EXPECT_EQ(field_of(q), "");
+  q = p;
+  q.bounds.final_time_weight = -1.0;
+  EXPECT_EQ(field_of(q), "final_time_weight");
+  q = p;
+  q.bounds.final_time_weight = NAN;
+  EXPECT_EQ(field_of(q), "final_time_weight");
+  q = p;
+  q.bounds.final_time_weight = 0.0;  // and no running or Mayer cost: nothing to minimize
+  EXPECT_EQ(field_of(q), "final_time_weight");
+  q = p;
+  q.bounds.endpoint = {Bound{}};  // the model has no endpoint constraint
+  EXPECT_EQ(field_of(q), "endpoint.size()");
+  Problem e = testing::factory_problem("endpoint-test");
+  EXPECT_EQ(field_of(e), "");
+  q = e;
+  q.bounds.endpoint[1] = Bound{2.0, 1.0};
+  EXPECT_EQ(field_of(q), "endpoint[1]");
+  q = e;
+  q.bounds.endpoint[0].upper = NAN;
+  EXPECT_EQ(field_of(q), "endpoint[0].upper");
+  q = e;
+  q.bounds.final_time_weight = 0.0;  // the running cost (weight 0.1) and Φ remain
+  EXPECT_EQ(field_of(q), "");
+}
+
+TEST(Problem, NotMinimumTimeSaysWhy) {
+  Problem p = testing::factory_problem("double-integrator");
+  EXPECT_EQ(not_minimum_time(p), "");
+  Problem q = p;
+  q.bounds.final_time_min = q.bounds.final_time_max = q.bounds.final_time_guess = 5.0;
+  EXPECT_EQ(not_minimum_time(q), "the final time is fixed");
+  q = p;
+  q.bounds.final_time_weight = 2.0;
+  EXPECT_EQ(not_minimum_time(q), "the objective weighs tf by 2, not 1");
+  EXPECT_NE(not_minimum_time(testing::factory_problem("nonlinear-test")).find("running cost"), std::string::npos);
+  EXPECT_NE(not_minimum_time(testing::factory_problem("endpoint-test")).find("running cost"), std::string::npos);
+}
+
+// The double integrator with a Mayer cost Φ = tf in place of the time term.
+struct MayerTimeModel {
+  static constexpr int state_count = 2;
+  static constexpr int control_count = 1;
+  template <class S>
+  Eigen::Matrix<S, 2, 1> dynamics(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
+    return {x(1), u(0)};
+  }
+  template <class S>
+  S mayer_cost(const Eigen::Matrix<S, 2, 1>&, const Eigen::Matrix<S, 2, 1>&, const S& tf) const {
+    return tf;
+  }
+};
+
+TEST(Transcription, AMayerCostOfTfAloneIsTheMinimumTimeProblem) {
+  // Φ = tf with w_t = 0 is the same NLP as w_t = 1 without Φ, with a Hessian pattern larger by
+  // the endpoint block (zeros): both must reach the same optimum, 2√π from (π, 0), to a few
+  // times the NLP tolerance (as BothLinearSolversReachTheSameOptimum).
+  const Problem minimum_time = testing::factory_problem("double-integrator");
+  ProblemBounds b = minimum_time.bounds;
+  b.final_time_weight = 0.0;
+  const Problem mayer = make_problem("mayer-time", MayerTimeModel{}, b);
+  ASSERT_TRUE(mayer.has_mayer_cost());
+  EXPECT_EQ(not_minimum_time(mayer), "the objective weighs tf by 0, not 1");
+  const MeshOptions mesh{CollocationMethod::HermiteSimpson, 30, {}};
+  const SolveResult a = solve_with_ipopt(Transcription(minimum_time, mesh));
+  const SolveResult c = solve_with_ipopt(Transcription(mayer, mesh));
+  ASSERT_TRUE(a.converged()) << a.solver_status;
+  ASSERT_TRUE(c.converged()) << c.solver_status;
+  EXPECT_NEAR(c.final_time, a.final_time, 1e-8 * a.final_time);
+  EXPECT_NEAR(c.objective, c.final_time, 1e-12);                      // J = Φ = tf
+  EXPECT_NEAR(a.final_time, 2.0 * std::sqrt(std::acos(-1.0)), 1e-4);  // Hermite–Simpson at N = 30, switch off the nodes
+}
+
+TEST(Transcription, AFixedFinalTimeBelowTheMinimumIsInfeasible) {
+  // From (π, 0) the minimum time is 2√π = 3.545: tf fixed at 3 cannot reach the target, and a
+  // solve must say so rather than return a trajectory.
+  Problem p = testing::factory_problem("double-integrator");
+  p.bounds.final_time_min = p.bounds.final_time_max = p.bounds.final_time_guess = 3.0;
+  const SolveResult r = solve_with_ipopt(Transcription(p, MeshOptions{CollocationMethod::Trapezoidal, 30, {}}));
+  EXPECT_FALSE(r.converged()) << r.solver_status;
+  // Fixed above the minimum, it is feasible and tf stays where it is fixed.
+  p.bounds.final_time_min = p.bounds.final_time_max = p.bounds.final_time_guess = 4.0;
+  const SolveResult s = solve_with_ipopt(Transcription(p, MeshOptions{CollocationMethod::Trapezoidal, 30, {}}));
+  ASSERT_TRUE(s.converged()) << s.solver_status;
+  EXPECT_EQ(s.final_time, 4.0);
 }
 
 }  // namespace

@@ -221,6 +221,13 @@ TEST(ProblemVerification, RefusesBadInputByName) {
   o = {};
   o.optimum.trapezoidal_meshes = {50, 120};
   EXPECT_EQ(field_of(double_integrator_from(paper_joint1), law, o), "optimum.trapezoidal_meshes[1]");
+  // The checks are minimum time's: a fixed final time or another objective is refused.
+  Problem fixed = double_integrator_from(paper_joint1);
+  fixed.bounds.final_time_min = fixed.bounds.final_time_max = fixed.bounds.final_time_guess = 5.0;
+  EXPECT_EQ(field_of(fixed, law, {}), "problem");
+  Problem weighted = double_integrator_from(paper_joint1);
+  weighted.bounds.final_time_weight = 2.0;
+  EXPECT_EQ(field_of(weighted, law, {}), "problem");
 }
 
 }  // namespace

@@ -84,4 +84,8 @@ void add_coverage_check(const Problem& problem, const LawUnderTest& law, const P
 /// The fixed initial state; InvalidInput naming problem.bounds.initial[i] for a free component.
 Eigen::VectorXd fixed_initial_state(const Problem& problem);
 
+/// Throws InvalidInput (field `problem`) unless the problem is plain minimum time
+/// (not_minimum_time): the checks are minimum time's (time, switches, H = 0, HJB of T).
+void require_minimum_time(const Problem& problem);
+
 }  // namespace mintime::detail

@@ -9,6 +9,7 @@
 #include "mintime/error.hpp"
 #include "mintime/random.hpp"
 #include "mintime/sweep_parameter_line.hpp"
+#include "problem_checks.hpp"
 #include "process_pool.hpp"
 #include "sweep_budget.hpp"
 #include "version.hpp"
@@ -112,6 +113,7 @@ const std::vector<std::string>& problem_sweep_check_names() {
 ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest& law, const ProblemSweepOptions& o,
                                      const ProgressCallback& progress) {
   validate(problem);
+  detail::require_minimum_time(problem);
   const int n = problem.state_count();
   validate(o, n);
   (void)instantiate(law, n, problem.control_count());

@@ -63,6 +63,11 @@ Eigen::VectorXd fixed_initial_state(const Problem& p) {
   return x0;
 }
 
+void require_minimum_time(const Problem& p) {
+  if (const std::string why = not_minimum_time(p); !why.empty())
+    throw InvalidInput("problem", p.name, why + ": a law is verified against a minimum-time problem");
+}
+
 StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& o,
                        const OptimumSearchOptions& search, std::vector<Check>* checks) {
   StateOutcome s;
@@ -107,6 +112,7 @@ StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const Pr
 ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& law,
                                    const ProblemVerificationOptions& o) {
   validate(problem);
+  detail::require_minimum_time(problem);
   const int n = problem.state_count(), m = problem.control_count();
   validate(o, n);
   (void)instantiate(law, n, m);  // a law that does not fit is bad input before any run

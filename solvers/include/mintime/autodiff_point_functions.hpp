@@ -11,6 +11,7 @@
 //   template <class S> Eigen::Matrix<S, path_count, 1> path(x, u) const;
 //   template <class S> void dynamics_and_path(x, u, f&, c&) const;  // both at once, when they share work
 //   template <class S> S running_cost(x, u) const;
+// and the endpoint functions of autodiff_endpoint_functions.hpp (constraints ψ, a Mayer cost Φ),
 // with x an Eigen::Matrix<S, state_count, 1> and u an Eigen::Matrix<S, control_count, 1>. S is
 // double, Eigen::AutoDiffScalar or mintime::SecondOrderDual; the functions both provide are
 // listed in second_order_dual.hpp. Call them unqualified after `using std::sin;` and the like
@@ -22,6 +23,7 @@
 #include <unsupported/Eigen/AutoDiff>
 #include <utility>
 
+#include "mintime/autodiff_endpoint_functions.hpp"
 #include "mintime/problem.hpp"
 #include "mintime/second_order_dual.hpp"
 
@@ -159,11 +161,13 @@ class AutoDiffPointFunctions final : public PointFunctions {
   M model_;
 };
 
-/// Wraps a model and its bounds into a Problem with exact derivatives.
+/// Wraps a model and its bounds into a Problem with exact derivatives (its endpoint functions
+/// too, when it defines endpoint constraints or a Mayer cost: autodiff_endpoint_functions.hpp).
 template <DynamicsModel M>
 Problem make_problem(std::string name, M model, ProblemBounds bounds) {
-  return Problem{std::move(name), std::make_shared<AutoDiffPointFunctions<M>>(std::move(model)),
-                 std::move(bounds), {}, false};
+  Problem p{std::move(name), std::make_shared<AutoDiffPointFunctions<M>>(model), std::move(bounds), {}, false, {}};
+  if constexpr (detail::has_endpoint_functions<M>) p.endpoints = std::make_shared<AutoDiffEndpointFunctions<M>>(model);
+  return p;
 }
 
 }  // namespace mintime

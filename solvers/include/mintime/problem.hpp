@@ -1,7 +1,8 @@
 #pragma once
-// A typed description of a minimum-time optimal-control problem:
-//   minimize tf (+ ∫ L(x, u) dt)  subject to  ẋ = f(x, u),  box bounds on x and u,
-//   c_lo ≤ c(x, u) ≤ c_hi,  initial and final conditions,  tf_min ≤ tf ≤ tf_max.
+// A typed description of an optimal-control problem, minimum time by default:
+//   minimize w_t tf + w_L ∫ L(x, u) dt + Φ(x(0), x(tf), tf)  subject to  ẋ = f(x, u),
+//   box bounds on x and u,  c_lo ≤ c(x, u) ≤ c_hi,  initial and final conditions,
+//   ψ_lo ≤ ψ(x(0), x(tf), tf) ≤ ψ_hi,  tf_min ≤ tf ≤ tf_max (equal: a fixed final time).
 //
 // A user writes the dynamics once, as a template on the scalar type, in a small struct (see
 // docs/examples/); make_problem() wraps it with its bounds into a Problem, which the
@@ -13,6 +14,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "mintime/endpoint_functions.hpp"
 
 namespace mintime {
 
@@ -38,17 +41,19 @@ struct BoundaryCondition {
   [[nodiscard]] bool is_fixed() const { return lower == upper; }
 };
 
-/// Everything but the dynamics: bounds, boundary conditions and the final time.
+/// Everything but the dynamics: bounds, boundary conditions, the final time and the objective's weights.
 struct ProblemBounds {
   std::vector<Bound> states;            ///< n: box bounds on x(t)
   std::vector<Bound> controls;          ///< m: box bounds on u(t)
   std::vector<Bound> path;              ///< nc: c_lo ≤ c(x, u) ≤ c_hi
   std::vector<BoundaryCondition> initial;  ///< n: x(0)
   std::vector<BoundaryCondition> final;    ///< n: x(tf)
+  std::vector<Bound> endpoint;             ///< one per endpoint constraint: ψ_lo ≤ ψ(x(0), x(tf), tf) ≤ ψ_hi
   double final_time_min = 0.0;
-  double final_time_max = 100.0;
+  double final_time_max = 100.0;  ///< equal to final_time_min: the final time is fixed
   double final_time_guess = 1.0;
-  double running_cost_weight = 0.0;  ///< multiplies ∫ L dt when the model has a running cost
+  double final_time_weight = 1.0;    ///< w_t, multiplies tf in the objective (0: no time term)
+  double running_cost_weight = 1.0;  ///< w_L, multiplies ∫ L dt when the model has a running cost
 };
 
 /// Pointwise functions of z = (x, u) and their exact derivatives: what a transcription needs.
@@ -94,15 +99,29 @@ struct Problem {
   /// only nonlinearity is tf·f: the solver may then try Mehrotra's predictor–corrector first
   /// (IpoptOptions::mehrotra_iterations).
   bool linear_dynamics = false;
-  /// n, m, nc.
+  /// Optional: ψ and Φ of the endpoints (null: neither); make_problem sets it from the model.
+  std::shared_ptr<const EndpointFunctions> endpoints;
+  /// n, m, nc, and the number of endpoint constraints.
   [[nodiscard]] int state_count() const { return functions->state_count(); }
   [[nodiscard]] int control_count() const { return functions->control_count(); }
   [[nodiscard]] int path_count() const { return functions->path_count(); }
+  [[nodiscard]] int endpoint_count() const { return endpoints ? endpoints->constraint_count() : 0; }
+  /// True when the objective has a running cost ∫ L (the model's, with a nonzero weight) or a Φ.
+  [[nodiscard]] bool has_running_cost() const {
+    return bounds.running_cost_weight != 0.0 && functions->has_running_cost();
+  }
+  [[nodiscard]] bool has_mayer_cost() const { return endpoints && endpoints->has_mayer_cost(); }
 };
 
 /// Throws InvalidInput naming the first inconsistent field: sizes that disagree with the model,
-/// NaN, lower above upper, tf_min < 0, a guess outside [tf_min, tf_max].
+/// NaN, lower above upper, tf_min < 0, tf_max < tf_min, a guess outside [tf_min, tf_max], a
+/// negative or non-finite weight, an objective with nothing in it.
 void validate(const Problem& problem);
+
+/// Why the problem is not plain minimum time (empty when it is): an objective other than tf
+/// alone (w_t ≠ 1, a running cost, a Mayer cost), a fixed final time, endpoint constraints. The
+/// verifier, the switching-time refinement and Pontryagin's certificate assume tf alone.
+std::string not_minimum_time(const Problem& problem);
 
 /// Throws InvalidInput naming `field` unless `guess` is a positive final time within the bounds'
 /// [final_time_min, final_time_max]: the rule for ProblemBounds::final_time_guess and for every

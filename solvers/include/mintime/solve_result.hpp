@@ -89,6 +89,7 @@ struct SolveResult {
   Eigen::MatrixXd controls;    ///< one row per point
   Eigen::MatrixXd path_values; ///< c(x, u) at each point, one row per point (nc columns)
   std::vector<bool> is_node;   ///< false for Hermite–Simpson midpoints
+  Eigen::VectorXd endpoint_values;  ///< ψ(x(0), x(tf), tf), one per endpoint constraint
 
   /// Costate estimate per interval, at the interval's midpoint time: λ = −μ, μ the multipliers
   /// of the trapezoidal (or Simpson) defects written as x_{k+1} − x_k − h(…) = 0 (Ipopt's

@@ -10,7 +10,9 @@
 // (Betts, "Practical Methods for Optimal Control Using Nonlinear Programming", 2nd ed., 2010,
 // §4.6), each row divided by τ_k (defect_scale). Each defect depends only on its own interval's
 // points and tf; path constraints only on
-// their point. Derivatives are exact: the PointFunctions' AD Jacobians and Hessians, assembled.
+// their point; endpoint constraints ψ(x_0, x_last, tf) and a Mayer cost Φ only on the first and
+// last points and tf. Derivatives are exact: the PointFunctions' and EndpointFunctions' AD
+// Jacobians and Hessians, assembled.
 
 #include <Eigen/Core>
 #include <array>
@@ -65,8 +67,11 @@ class Transcription {
   [[nodiscard]] int final_time_index() const { return point_count() * nz_; }
 
   [[nodiscard]] int variable_count() const { return final_time_index() + 1; }
-  /// Defect rows first (per interval: trapezoidal; or Simpson then Hermite), then path rows.
+  /// Defect rows first (per interval: trapezoidal; or Simpson then Hermite), then path rows
+  /// (per point), then the endpoint constraints.
   [[nodiscard]] int constraint_count() const;
+  /// The first endpoint constraint's row.
+  [[nodiscard]] int endpoint_row() const;
   /// Rows of the defects of interval k (n rows from this one; Hermite–Simpson: Simpson rows).
   [[nodiscard]] int defect_row(int interval) const;
   /// Each defect row of interval k is stored multiplied by 1/τ_k (a difference quotient rather
@@ -123,6 +128,9 @@ class Transcription {
   void build_blocks();
   void build_sparsity();
   [[nodiscard]] double bound_middle(double lower, double upper) const;
+  // e = (x_0, x_last, tf): the index in z of e's component a, and e gathered from z.
+  [[nodiscard]] int endpoint_variable(int a) const;
+  [[nodiscard]] std::vector<double> endpoint_values(const double* z) const;
 
   Problem problem_;
   MeshOptions mesh_;
@@ -130,7 +138,7 @@ class Transcription {
   std::vector<double> point_fraction_;
   std::vector<double> quadrature_;  // running-cost weight of each point (Σ = 1)
   std::vector<DefectBlock> blocks_;
-  int n_, m_, nc_, nz_;
+  int n_, m_, nc_, nz_, ne_, nk_;  // ne_ = 2n + 1 endpoint variables, nk_ endpoint constraints
   std::vector<int> jac_rows_, jac_cols_;
   std::vector<int> hess_rows_, hess_cols_;
 };

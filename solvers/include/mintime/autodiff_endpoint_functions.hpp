@@ -1,0 +1,117 @@
+#pragma once
+// EndpointFunctions for a user's model, by automatic differentiation as for its dynamics
+// (autodiff_point_functions.hpp): first derivatives by Eigen's AutoDiff, the weighted Hessian by
+// SecondOrderDual. A model opts in with either or both of
+//   static constexpr int endpoint_count;
+//   template <class S> Eigen::Matrix<S, endpoint_count, 1> endpoint(x0, xf, tf) const;  // ψ
+//   template <class S> S mayer_cost(x0, xf, tf) const;                                 // Φ
+// with x0, xf an Eigen::Matrix<S, state_count, 1> and tf an S; ProblemBounds::endpoint bounds ψ.
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+#include <utility>
+
+#include "mintime/endpoint_functions.hpp"
+#include "mintime/second_order_dual.hpp"
+
+namespace mintime {
+
+namespace detail {
+
+template <class M>
+constexpr int endpoint_count_of() {
+  if constexpr (requires { M::endpoint_count; }) {
+    return M::endpoint_count;
+  } else {
+    return 0;
+  }
+}
+
+template <class M, class S>
+constexpr bool has_mayer = requires(const M& m, const Eigen::Matrix<S, M::state_count, 1>& x, const S& t) {
+  m.template mayer_cost<S>(x, x, t);
+};
+
+/// True when the model defines endpoint constraints or a Mayer cost.
+template <class M>
+constexpr bool has_endpoint_functions = endpoint_count_of<M>() > 0 || has_mayer<M, double>;
+
+}  // namespace detail
+
+/// The model's ψ and Φ with exact derivatives, behind the EndpointFunctions interface.
+template <class M>
+class AutoDiffEndpointFunctions final : public EndpointFunctions {
+ public:
+  static constexpr int n = M::state_count;
+  static constexpr int k = detail::endpoint_count_of<M>();
+  static constexpr int ne = 2 * n + 1;
+
+  explicit AutoDiffEndpointFunctions(M model) : model_(std::move(model)) {}
+
+  int state_count() const override { return n; }
+  int constraint_count() const override { return k; }
+  bool has_mayer_cost() const override { return detail::has_mayer<M, double>; }
+
+  void values(const double* e, double* psi, double* phi) const override {
+    Eigen::Matrix<double, ne, 1> ee;
+    for (int i = 0; i < ne; ++i) ee(i) = e[i];
+    const auto out = evaluate<double>(ee);
+    for (int i = 0; i < k; ++i) psi[i] = out.psi(i);
+    *phi = out.phi;
+  }
+
+  void first_derivatives(const double* e, double* psi, double* jpsi, double* phi, double* gphi) const override {
+    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, ne, 1>>;
+    Eigen::Matrix<AD, ne, 1> ee;
+    for (int i = 0; i < ne; ++i) ee(i) = AD(e[i], ne, i);
+    const auto out = evaluate<AD>(ee);
+    for (int i = 0; i < k; ++i) {
+      psi[i] = out.psi(i).value();
+      for (int j = 0; j < ne; ++j) jpsi[i * ne + j] = derivative(out.psi(i), j);
+    }
+    *phi = out.phi.value();
+    for (int j = 0; j < ne; ++j) gphi[j] = derivative(out.phi, j);
+  }
+
+  void weighted_hessian(const double* e, const double* wpsi, double wphi, double* hessian) const override {
+    using Dual = SecondOrderDual<ne>;
+    Eigen::Matrix<Dual, ne, 1> ee;
+    for (int i = 0; i < ne; ++i) ee(i) = Dual::variable(e[i], i);
+    const auto out = evaluate<Dual>(ee);
+    Dual sum = out.phi * wphi;
+    for (int i = 0; i < k; ++i) sum += out.psi(i) * wpsi[i];
+    const auto& packed = sum.packed_hessian();
+    for (int j = 0; j < Dual::packed_size; ++j) hessian[j] = packed(j);
+  }
+
+ private:
+  template <class S>
+  struct Outputs {
+    Eigen::Matrix<S, k, 1> psi;
+    S phi;
+  };
+
+  template <class S>
+  Outputs<S> evaluate(const Eigen::Matrix<S, ne, 1>& e) const {
+    const Eigen::Matrix<S, n, 1> x0 = e.template head<n>(), xf = e.template segment<n>(n);
+    const S tf = e(2 * n);
+    Outputs<S> out;
+    if constexpr (k > 0) out.psi = model_.template endpoint<S>(x0, xf, tf);
+    if constexpr (detail::has_mayer<M, S>) {
+      out.phi = model_.template mayer_cost<S>(x0, xf, tf);
+    } else {
+      out.phi = S(0.0);
+    }
+    return out;
+  }
+
+  // A constant (an output that does not depend on e) has an empty derivative vector.
+  template <class AD>
+  static double derivative(const AD& y, int j) {
+    return y.derivatives().size() == 0 ? 0.0 : y.derivatives()(j);
+  }
+
+  M model_;
+};
+
+}  // namespace mintime
