@@ -131,6 +131,7 @@ SolveResult unrecorded_attempt(const Transcription& t, const IpoptOptions& o, st
           new TranscriptionNlp(t, guess, NlpPhase::Feasibility, nullptr, deadline);
       const Ipopt::ApplicationReturnStatus s1 = app->OptimizeTNLP(Ipopt::GetRawPtr(phase1));
       result.feasibility_iterations += iteration_count(*app);
+      result.regularized_iterations += phase1->regularized_iterations();
       if (s1 == Ipopt::Solve_Succeeded) {
         guess = phase1->solution();
         result.feasible_final_time = guess[tf];
@@ -154,6 +155,7 @@ SolveResult unrecorded_attempt(const Transcription& t, const IpoptOptions& o, st
   result.solve_seconds = seconds();
   stopped(*nlp, status);
   result.iterations = result.feasibility_iterations + iteration_count(*app);
+  result.regularized_iterations += nlp->regularized_iterations();
   if (!nlp->solution().empty()) {
     fill_trajectory(t, nlp->solution(), nlp->multipliers(), result);
     result.objective = nlp->objective();

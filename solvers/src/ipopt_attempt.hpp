@@ -36,6 +36,7 @@ SolveResult with_linear_solver(IpoptOptions o, const Attempt& attempt) {
   o.linear.solver = LinearSolver::Mumps;
   SolveResult again = attempt(o);
   again.iterations += result.iterations;
+  again.regularized_iterations += result.regularized_iterations;
   again.analyses += result.analyses;
   again.reused_analyses += result.reused_analyses;
   again.solve_seconds += result.solve_seconds;

@@ -405,8 +405,47 @@ std::vector<double> Transcription::default_guess(double final_time) const {
     }
   }
   z.back() = final_time;
+  roll_out_free_states(z);
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
   return z;
+}
+
+void Transcription::roll_out_free_states(std::vector<double>& z) const {
+  const ProblemBounds& b = problem_.bounds;
+  std::vector<int> free;  // final condition free and unbounded: nothing but the dynamics to go by
+  for (int i = 0; i < n_; ++i) {
+    const BoundaryCondition& c = b.final[static_cast<std::size_t>(i)];
+    if (!std::isfinite(c.lower) && !std::isfinite(c.upper)) free.push_back(i);
+  }
+  if (free.empty()) return;
+  // Classical Runge–Kutta, 4 steps between consecutive points, under the guess's controls (held
+  // at each step's start point's); x(0) as the guess has it.
+  const double tf = z.back();
+  std::vector<double> point(static_cast<std::size_t>(nz_)), f(static_cast<std::size_t>(n_)),
+      c(static_cast<std::size_t>(std::max(1, nc_)));
+  Eigen::VectorXd x(n_), k1(n_), k2(n_), k3(n_), k4(n_);
+  for (int i = 0; i < n_; ++i) x(i) = z[static_cast<std::size_t>(state_index(0, i))];
+  const auto rate = [&](const Eigen::VectorXd& state, int p, Eigen::VectorXd& out) {
+    for (int i = 0; i < n_; ++i) point[static_cast<std::size_t>(i)] = state(i);
+    for (int j = 0; j < m_; ++j)
+      point[static_cast<std::size_t>(n_ + j)] = z[static_cast<std::size_t>(control_index(p, j))];
+    double cost = 0.0;
+    problem_.functions->values(point.data(), f.data(), c.data(), &cost);
+    for (int i = 0; i < n_; ++i) out(i) = f[static_cast<std::size_t>(i)];
+  };
+  constexpr int steps = 4;
+  for (int p = 0; p + 1 < point_count(); ++p) {
+    const double h = (point_fraction(p + 1) - point_fraction(p)) * tf / steps;
+    for (int k = 0; k < steps; ++k) {
+      rate(x, p, k1);
+      rate(x + 0.5 * h * k1, p, k2);
+      rate(x + 0.5 * h * k2, p, k3);
+      rate(x + h * k3, p, k4);
+      x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    if (!x.allFinite()) return;  // the dynamics ran away: the points from here keep their values
+    for (const int i : free) z[static_cast<std::size_t>(state_index(p + 1, i))] = x(i);
+  }
 }
 
 std::vector<double> Transcription::guess_from(const TrajectoryGuess& g) const {

@@ -30,15 +30,20 @@ class TranscriptionNlp final : public Ipopt::TNLP {
                    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max())
       : t_(t), start_(std::move(start)), phase_(phase), dual_start_(dual_start), deadline_(deadline) {}
 
-  // The wall-clock budget: asking Ipopt to stop is the only way in at every iteration.
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
-                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  // The wall-clock budget: asking Ipopt to stop is the only way in at every iteration; and the
+  // iterations whose KKT matrix Ipopt regularized (δ_w > 0) are counted.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
+                             Number regularization_size, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    if (regularization_size > 0.0) ++regularized_iterations_;
     if (std::chrono::steady_clock::now() < deadline_) return true;
     out_of_time_ = true;
     return false;
   }
   /// True when the solve was stopped by the wall-clock budget.
   bool out_of_time() const { return out_of_time_; }
+  /// Iterations Ipopt reported with a regularized KKT matrix.
+  int regularized_iterations() const { return regularized_iterations_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = t_.variable_count();
@@ -159,6 +164,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   std::vector<Index> diagonal_;  // positions of the Hessian's diagonal entries
   const PrimalDualPoint* dual_start_;
   std::chrono::steady_clock::time_point deadline_;
+  int regularized_iterations_ = 0;
   bool out_of_time_ = false;
   std::vector<double> solution_;
   std::vector<double> lower_multipliers_, upper_multipliers_;

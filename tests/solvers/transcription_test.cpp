@@ -388,6 +388,46 @@ TEST(Transcription, AMayerCostOfTfAloneIsTheMinimumTimeProblem) {
   EXPECT_NEAR(a.final_time, 2.0 * std::sqrt(std::acos(-1.0)), 1e-4);  // Hermite–Simpson at N = 30, switch off the nodes
 }
 
+// ẍ = t·u, |u| ≤ 1, with the clock t as a third state, ẋ₃ = 1, x₃(0) = 0, x₃(tf) free.
+struct ClockGainModel {
+  static constexpr int state_count = 3;
+  static constexpr int control_count = 1;
+  template <class S>
+  Eigen::Matrix<S, 3, 1> dynamics(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
+    return {x(1), x(2) * u(0), S(1.0)};
+  }
+};
+
+TEST(Transcription, DefaultGuessFollowsTheDynamicsOfAFreeFinalState) {
+  // The clock's final value is free and unbounded: guessed as 0 throughout, ∂f/∂u = x₃ vanished
+  // at every point (trapezoidal N = 100 then took 159 iterations and fell back to MUMPS). Rolled
+  // out, it is t itself (classical Runge–Kutta is exact on ẋ₃ = 1), while the fixed components
+  // keep their linear interpolation. From rest to x = 1 at rest: u = +1 then −1, x₂(tf) = 0 puts
+  // the switch at tf/√2 and x₁(tf) = tf³(√2 − 1)/(3√2) = 1 gives tf = (6 + 3√2)^(1/3).
+  ProblemBounds b;
+  b.states = {Bound{}, Bound{}, Bound{}};
+  b.controls = {Bound{-1.0, 1.0}};
+  b.initial = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
+  b.final = {BoundaryCondition::fixed(1.0), BoundaryCondition::fixed(0.0), BoundaryCondition::free()};
+  b.final_time_guess = 1.5;
+  const Transcription t(make_problem("clock-gain", ClockGainModel{}, b),
+                        MeshOptions{CollocationMethod::Trapezoidal, 100, {}});
+  const std::vector<double> z = t.default_guess();
+  for (int p = 0; p < t.point_count(); ++p) {
+    const double s = t.point_fraction(p);
+    EXPECT_NEAR(z[static_cast<std::size_t>(t.state_index(p, 2))], 1.5 * s, 1e-12) << p;
+    EXPECT_DOUBLE_EQ(z[static_cast<std::size_t>(t.state_index(p, 0))], s) << p;
+    EXPECT_DOUBLE_EQ(z[static_cast<std::size_t>(t.state_index(p, 1))], 0.0) << p;
+  }
+  const SolveResult r = solve_with_ipopt(t);
+  ASSERT_TRUE(r.converged()) << r.solver_status;
+  EXPECT_FALSE(r.linear_solver_fallback);
+  const double tf = std::cbrt(6.0 + 3.0 * std::sqrt(2.0));
+  EXPECT_GE(r.final_time, tf - 1e-9);                  // trapezoidal bang-bang overestimates
+  EXPECT_LE(r.final_time, tf + tf / (100.0 * 100.0));  // by about T/N²
+  EXPECT_LE(r.regularized_iterations, r.iterations);
+}
+
 TEST(Transcription, AFixedFinalTimeBelowTheMinimumIsInfeasible) {
   // From (π, 0) the minimum time is 2√π = 3.545: tf fixed at 3 cannot reach the target, and a
   // solve must say so rather than return a trajectory.

@@ -19,6 +19,7 @@ nlohmann::json attempt_json(double guess, const SolveResult& r) {
           {"final_time", r.final_time},
           {"iterations", r.iterations},
           {"feasibility_iterations", r.feasibility_iterations},
+          {"regularized_iterations", r.regularized_iterations},
           {"solve_seconds", r.solve_seconds},
           {"linear_solver_fallback", r.linear_solver_fallback},
           {"max_violation", r.max_violation}};
@@ -88,6 +89,11 @@ std::string format_table(const SolveReport& report) {
   }
   line = printf_string("final time   %.9f s\nmax violation %.2e\n", r.final_time, r.max_violation);
   out << line;
+  // What a user should know of how the kept solve got there: a degenerate start or a fallback.
+  if (r.iterations > 0 && r.regularized_iterations == r.iterations)
+    out << "note: Ipopt regularized the KKT matrix at every iteration (a degenerate start?)\n";
+  if (r.linear_solver_fallback)
+    out << "note: the multifrontal solver's fronts grew past the limit; the solve was redone with MUMPS\n";
   const nlohmann::json switches = switch_times_json(report);
   for (const SwitchingSignal& s : report.signals) {
     out << "switches of " << s.name << ":";

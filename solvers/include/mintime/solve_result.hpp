@@ -65,6 +65,9 @@ struct SolveResult {
   SolveStatus status = SolveStatus::Failed;
   std::string solver_status;  ///< Ipopt's own name for it, e.g. "Solve_Succeeded"
   int iterations = 0;           ///< all Ipopt iterations, the feasibility phase included
+  /// Of them, those whose KKT matrix Ipopt regularized (δ_w > 0, its inertia correction): at
+  /// every iteration, the mark of a degenerate start or a rank-deficient constraint Jacobian.
+  int regularized_iterations = 0;
   int feasibility_iterations = 0;  ///< of them, in the fixed-tf feasibility phase
   double feasible_final_time = 0.0;  ///< tf at which the feasibility phase succeeded (0: none run)
   std::string direct_attempt_status;  ///< Ipopt's status for a failed direct attempt before it

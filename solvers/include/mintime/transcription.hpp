@@ -96,10 +96,12 @@ class Transcription {
                       double* values) const;
 
   /// The problem's own guess (Problem::guess) at `final_time` when it has one; otherwise
-  /// linear interpolation between the boundary conditions (free ones: the middle of their
-  /// bounds, or of the state bounds, or 0), controls at the middle of their bounds (0 when
-  /// unbounded), tf = final_time; clipped into the bounds. A multi-start calls it once per
-  /// guess on one transcription.
+  /// controls at the middle of their bounds (0 when unbounded), states by linear interpolation
+  /// between the boundary conditions (free ones: the middle of their bounds, or of the state
+  /// bounds, or 0), except components whose final condition is free and unbounded, which follow
+  /// the dynamics from x(0) under those controls (where a constant 0 can make a control's
+  /// Jacobian column vanish); tf = final_time; clipped into the bounds. A multi-start calls it
+  /// once per guess on one transcription.
   [[nodiscard]] std::vector<double> default_guess(double final_time) const;
   /// default_guess at the problem's ProblemBounds::final_time_guess.
   [[nodiscard]] std::vector<double> default_guess() const { return default_guess(problem_.bounds.final_time_guess); }
@@ -128,6 +130,8 @@ class Transcription {
   void build_blocks();
   void build_sparsity();
   [[nodiscard]] double bound_middle(double lower, double upper) const;
+  // The default guess's free, unbounded final components replaced by a rollout of the dynamics.
+  void roll_out_free_states(std::vector<double>& z) const;
   // e = (x_0, x_last, tf): the index in z of e's component a, and e gathered from z.
   [[nodiscard]] int endpoint_variable(int a) const;
   [[nodiscard]] std::vector<double> endpoint_values(const double* z) const;
