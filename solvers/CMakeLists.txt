@@ -17,6 +17,7 @@ mintime_add_library(mintime_solvers solvers
   src/ipopt_options.cpp
   src/transcription_nlp.cpp
   src/solve_result.cpp
+  src/collocation_trajectory.cpp
   src/ipopt_application.cpp
   src/warm_start.cpp
   src/switching_time_solver.cpp

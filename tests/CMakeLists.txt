@@ -24,6 +24,7 @@ add_executable(mintime_solvers_tests
   solvers/second_order_dual_test.cpp
   solvers/multifrontal_ldlt_test.cpp
   solvers/multifrontal_analysis_test.cpp
+  solvers/collocation_trajectory_test.cpp
   solvers/arc_integrator_test.cpp
   solvers/arc_structure_test.cpp
   solvers/pontryagin_certificate_test.cpp
