@@ -93,6 +93,42 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, cons
   });
 }
 
+SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, const TrajectoryGuess& trajectory) {
+  return solve_with_ipopt(t, o, t.guess_from(trajectory));
+}
+
+namespace {
+
+// Keeps the converged attempt with the least objective.
+void keep_best(MultiStartResult& out) {
+  const SolveResult& r = out.attempts.back();
+  if (r.converged() && (out.best < 0 || r.objective < out.attempts[static_cast<std::size_t>(out.best)].objective))
+    out.best = static_cast<int>(out.attempts.size()) - 1;
+}
+
+}  // namespace
+
+MultiStartResult solve_multistart(const Transcription& t, std::span<const TrajectoryGuess> trajectories,
+                                  const IpoptOptions& options) {
+  if (trajectories.empty()) throw InvalidInput("trajectories", "[]", "needs at least one guess");
+  validate(options);
+  std::vector<std::vector<double>> starts;  // all checked before any solve
+  for (std::size_t k = 0; k < trajectories.size(); ++k) {
+    try {
+      starts.push_back(t.guess_from(trajectories[k]));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("trajectories[" + std::to_string(k) + "]." + e.field(), e.value(), e.requirement());
+    }
+  }
+  MultiStartResult out;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    out.final_time_guesses.push_back(trajectories[k].final_time);
+    out.attempts.push_back(solve_with_ipopt(t, options, std::move(starts[k])));
+    keep_best(out);
+  }
+  return out;
+}
+
 MultiStartResult solve_multistart(const Transcription& t, const std::vector<double>& guesses,
                                   const IpoptOptions& options) {
   if (guesses.empty()) throw InvalidInput("final_time_guesses", "[]", "needs at least one guess");
@@ -103,9 +139,7 @@ MultiStartResult solve_multistart(const Transcription& t, const std::vector<doub
   out.final_time_guesses = guesses;
   for (const double guess : guesses) {
     out.attempts.push_back(solve_with_ipopt(t, options, t.default_guess(guess)));
-    const SolveResult& r = out.attempts.back();
-    if (r.converged() && (out.best < 0 || r.objective < out.attempts[static_cast<std::size_t>(out.best)].objective))
-      out.best = static_cast<int>(out.attempts.size()) - 1;
+    keep_best(out);
   }
   return out;
 }

@@ -133,9 +133,30 @@ TEST(DoubleIntegratorSolve, NonUniformMeshAndSuppliedGuess) {
   TrajectoryGuess g{3.0, Eigen::VectorXd::LinSpaced(3, 0.0, 3.0), Eigen::MatrixXd(3, 2), Eigen::MatrixXd(3, 1)};
   g.states << pi, 0.0, pi / 2, -1.0, 0.0, 0.0;
   g.controls << -1.0, 0.0, 1.0;
-  const SolveResult b = solve_with_ipopt(t, IpoptOptions{}, t.guess_from(g));
+  const SolveResult b = solve_with_ipopt(t, IpoptOptions{}, g);  // one call: guess_from inside
   ASSERT_TRUE(b.converged()) << b.solver_status;
   EXPECT_NEAR(b.final_time, a.final_time, 1e-7);
+  EXPECT_EQ(b.final_time,
+            solve_with_ipopt(t, IpoptOptions{}, t.guess_from(g)).final_time);  // the same NLP, bit for bit
+  // A multi-start from trajectories: each start is one, the best converged one is kept, and a
+  // malformed one is refused by its index before any solve.
+  TrajectoryGuess slow = g;
+  slow.final_time = 6.0;
+  slow.times *= 2.0;
+  const std::vector<TrajectoryGuess> guesses{slow, g};
+  const MultiStartResult m = solve_multistart(t, guesses);
+  ASSERT_EQ(m.attempts.size(), 2u);
+  EXPECT_EQ(m.final_time_guesses, (std::vector<double>{6.0, 3.0}));
+  ASSERT_GE(m.best, 0);
+  EXPECT_NEAR(m.result().final_time, a.final_time, 1e-7);
+  TrajectoryGuess broken = g;
+  broken.times.resize(1);
+  try {
+    (void)solve_multistart(t, std::vector<TrajectoryGuess>{g, broken});
+    ADD_FAILURE() << "a one-point trajectory was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "trajectories[1].guess.times.size()");
+  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -161,6 +162,10 @@ inline constexpr std::string_view wall_time_exceeded_status = "Maximum_WallTime_
 SolveResult solve_with_ipopt(const Transcription& transcription, const IpoptOptions& options = {},
                              std::vector<double> guess = {});
 
+/// Solves from a caller's trajectory: Transcription::guess_from(trajectory) in one call.
+SolveResult solve_with_ipopt(const Transcription& transcription, const IpoptOptions& options,
+                             const TrajectoryGuess& trajectory);
+
 /// One direct attempt from a primal-dual point (Ipopt's warm_start_init_point), e.g.
 /// warm_start_point of a coarser mesh's solution; `options.start` is not used. A caller falls
 /// back on the primal overload when it does not converge.
@@ -180,6 +185,11 @@ struct MultiStartResult {
 /// converged solve: the way to step around local minima and local infeasibility from a poor start.
 MultiStartResult solve_multistart(const Transcription& transcription,
                                   const std::vector<double>& final_time_guesses,
+                                  const IpoptOptions& options = {});
+
+/// Solves from each of a caller's trajectories (guess_from) and keeps the best converged solve;
+/// final_time_guesses holds their final times.
+MultiStartResult solve_multistart(const Transcription& transcription, std::span<const TrajectoryGuess> trajectories,
                                   const IpoptOptions& options = {});
 
 }  // namespace mintime
