@@ -6,9 +6,20 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+
+// Google Benchmark's JSON, read whole: it writes a counter's undefined aggregate (the coefficient
+// of variation of a counter that is 0 in every repetition) as the bare literal NaN, which JSON has
+// not; as null here.
+nlohmann::json read_benchmark_json(std::istream& in) {
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at = text.find(": NaN"); at != std::string::npos; at = text.find(": NaN", at))
+    text.replace(at, 5, ": null");
+  return nlohmann::json::parse(text);
+}
 
 int main(int argc, char** argv) {
   if (argc < 3 || argc > 5) {
@@ -20,7 +31,7 @@ int main(int argc, char** argv) {
     std::cerr << "bench_report: cannot read " << argv[1] << "\n";
     return 2;
   }
-  const nlohmann::json results = nlohmann::json::parse(in);
+  const nlohmann::json results = read_benchmark_json(in);
   // CasADi Opti (SX, expanded) on the same Ipopt and MUMPS, N = 200, measured on this machine
   // (the anchors of docs/benchmarks.md); the performance goal is half.
   const std::map<std::string, double> anchors = {
@@ -127,7 +138,7 @@ int main(int argc, char** argv) {
       std::cerr << "bench_report: cannot read " << argv[3] << "\n";
       return 2;
     }
-    const nlohmann::json controller = nlohmann::json::parse(cin_);
+    const nlohmann::json controller = read_benchmark_json(cin_);
     // The goals set for the control laws, ns per call (per state for the batched ones).
     const std::map<std::string, std::pair<double, std::string>> targets = {
         {"BM_Law", {1.5, "hand-written -sgn(x1 + 0.5 x2|x2|): 1.2-1.8 ns; CasADi SX call 79 ns, generated C 3.7 ns"}},
@@ -175,7 +186,7 @@ int main(int argc, char** argv) {
       std::cerr << "bench_report: cannot read " << argv[4] << "\n";
       return 2;
     }
-    const nlohmann::json verifier = nlohmann::json::parse(vin);
+    const nlohmann::json verifier = read_benchmark_json(vin);
     std::printf("\n## Verification (median of 3 repetitions)\n\n");
     std::printf("`BM_VerifyState`: the paper-case checks of one initial state, cycling through the default\n"
                 "sweep's 440 states; its rate is `verify --sweep`'s states per second per core. The goal, 4x\n"
