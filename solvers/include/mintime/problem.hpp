@@ -106,10 +106,11 @@ struct Problem {
   [[nodiscard]] int control_count() const { return functions->control_count(); }
   [[nodiscard]] int path_count() const { return functions->path_count(); }
   [[nodiscard]] int endpoint_count() const { return endpoints ? endpoints->constraint_count() : 0; }
-  /// True when the objective has a running cost ∫ L (the model's, with a nonzero weight) or a Φ.
+  /// True when the objective has a running cost: the model's L with a nonzero weight.
   [[nodiscard]] bool has_running_cost() const {
     return bounds.running_cost_weight != 0.0 && functions->has_running_cost();
   }
+  /// True when the objective has a Mayer cost Φ (the model defines mayer_cost).
   [[nodiscard]] bool has_mayer_cost() const { return endpoints && endpoints->has_mayer_cost(); }
 };
 
