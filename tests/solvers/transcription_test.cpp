@@ -26,6 +26,10 @@ struct Case {
   CollocationMethod method;
 };
 
+// GoogleTest prints a parameter it cannot print as its bytes, padding included (which valgrind
+// reports as uninitialised); by name instead.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.problem << "/" << to_string(c.method); }
+
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   std::string name = info.param.problem + "_" + std::string(to_string(info.param.method));
   for (char& c : name)
