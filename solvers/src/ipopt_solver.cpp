@@ -99,11 +99,18 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, cons
 
 namespace {
 
-// Keeps the converged attempt with the least objective.
-void keep_best(MultiStartResult& out) {
-  const SolveResult& r = out.attempts.back();
-  if (r.converged() && (out.best < 0 || r.objective < out.attempts[static_cast<std::size_t>(out.best)].objective))
-    out.best = static_cast<int>(out.attempts.size()) - 1;
+// One solve per start, in order, keeping the converged one with the least objective.
+MultiStartResult solve_each(const Transcription& t, std::vector<std::vector<double>> starts,
+                            std::vector<double> final_time_guesses, const IpoptOptions& options) {
+  MultiStartResult out;
+  out.final_time_guesses = std::move(final_time_guesses);
+  for (std::vector<double>& start : starts) {
+    out.attempts.push_back(solve_with_ipopt(t, options, std::move(start)));
+    const SolveResult& r = out.attempts.back();
+    if (r.converged() && (out.best < 0 || r.objective < out.attempts[static_cast<std::size_t>(out.best)].objective))
+      out.best = static_cast<int>(out.attempts.size()) - 1;
+  }
+  return out;
 }
 
 }  // namespace
@@ -113,20 +120,16 @@ MultiStartResult solve_multistart(const Transcription& t, std::span<const Trajec
   if (trajectories.empty()) throw InvalidInput("trajectories", "[]", "needs at least one guess");
   validate(options);
   std::vector<std::vector<double>> starts;  // all checked before any solve
+  std::vector<double> final_times;
   for (std::size_t k = 0; k < trajectories.size(); ++k) {
     try {
       starts.push_back(t.guess_from(trajectories[k]));
     } catch (const InvalidInput& e) {
       throw InvalidInput("trajectories[" + std::to_string(k) + "]." + e.field(), e.value(), e.requirement());
     }
+    final_times.push_back(trajectories[k].final_time);
   }
-  MultiStartResult out;
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    out.final_time_guesses.push_back(trajectories[k].final_time);
-    out.attempts.push_back(solve_with_ipopt(t, options, std::move(starts[k])));
-    keep_best(out);
-  }
-  return out;
+  return solve_each(t, std::move(starts), std::move(final_times), options);
 }
 
 MultiStartResult solve_multistart(const Transcription& t, const std::vector<double>& guesses,
@@ -135,13 +138,9 @@ MultiStartResult solve_multistart(const Transcription& t, const std::vector<doub
   validate(options);
   for (std::size_t k = 0; k < guesses.size(); ++k)
     validate_final_time_guess("final_time_guesses[" + std::to_string(k) + "]", guesses[k], t.problem().bounds);
-  MultiStartResult out;
-  out.final_time_guesses = guesses;
-  for (const double guess : guesses) {
-    out.attempts.push_back(solve_with_ipopt(t, options, t.default_guess(guess)));
-    keep_best(out);
-  }
-  return out;
+  std::vector<std::vector<double>> starts;
+  for (const double guess : guesses) starts.push_back(t.default_guess(guess));
+  return solve_each(t, std::move(starts), guesses, options);
 }
 
 }  // namespace mintime

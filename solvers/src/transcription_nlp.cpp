@@ -27,12 +27,8 @@ void fill_trajectory(const Transcription& t, const std::vector<double>& z, const
   }
   r.endpoint_values.resize(t.problem().endpoint_count());
   if (r.endpoint_values.size() > 0) {
-    std::vector<double> e;
-    for (const int index : {0, points - 1})
-      for (int i = 0; i < n; ++i) e.push_back(z[static_cast<std::size_t>(t.state_index(index, i))]);
-    e.push_back(r.final_time);
     double phi = 0.0;
-    t.problem().endpoints->values(e.data(), r.endpoint_values.data(), &phi);
+    t.problem().endpoints->values(t.endpoint_values(z.data()).data(), r.endpoint_values.data(), &phi);
   }
   r.costate_times.resize(t.intervals());
   r.costates.resize(t.intervals(), n);

@@ -72,6 +72,9 @@ class Transcription {
   [[nodiscard]] int constraint_count() const;
   /// The first endpoint constraint's row.
   [[nodiscard]] int endpoint_row() const;
+  /// The index in z of component a of the endpoints e = (x_0, x_last, tf), and e gathered from z.
+  [[nodiscard]] int endpoint_variable(int a) const;
+  [[nodiscard]] std::vector<double> endpoint_values(const double* z) const;
   /// Rows of the defects of interval k (n rows from this one; Hermite–Simpson: Simpson rows).
   [[nodiscard]] int defect_row(int interval) const;
   /// Each defect row of interval k is stored multiplied by 1/τ_k (a difference quotient rather
@@ -132,9 +135,6 @@ class Transcription {
   [[nodiscard]] double bound_middle(double lower, double upper) const;
   // The default guess's free, unbounded final components replaced by a rollout of the dynamics.
   void roll_out_free_states(std::vector<double>& z) const;
-  // e = (x_0, x_last, tf): the index in z of e's component a, and e gathered from z.
-  [[nodiscard]] int endpoint_variable(int a) const;
-  [[nodiscard]] std::vector<double> endpoint_values(const double* z) const;
 
   Problem problem_;
   MeshOptions mesh_;
