@@ -32,6 +32,13 @@ constexpr bool has_mayer = requires(const M& m, const Eigen::Matrix<S, M::state_
   m.template mayer_cost<S>(x, x, t);
 };
 
+/// ∂y/∂z_j of an Eigen AutoDiff result; a constant (an output that does not depend on the
+/// variables) has an empty derivative vector, so 0. For the point and the endpoint functions.
+template <class AD>
+double derivative(const AD& y, int j) {
+  return y.derivatives().size() == 0 ? 0.0 : y.derivatives()(j);
+}
+
 /// True when the model defines endpoint constraints or a Mayer cost.
 template <class M>
 constexpr bool has_endpoint_functions = endpoint_count_of<M>() > 0 || has_mayer<M, double>;
@@ -67,10 +74,10 @@ class AutoDiffEndpointFunctions final : public EndpointFunctions {
     const auto out = evaluate<AD>(ee);
     for (int i = 0; i < k; ++i) {
       psi[i] = out.psi(i).value();
-      for (int j = 0; j < ne; ++j) jpsi[i * ne + j] = derivative(out.psi(i), j);
+      for (int j = 0; j < ne; ++j) jpsi[i * ne + j] = detail::derivative(out.psi(i), j);
     }
     *phi = out.phi.value();
-    for (int j = 0; j < ne; ++j) gphi[j] = derivative(out.phi, j);
+    for (int j = 0; j < ne; ++j) gphi[j] = detail::derivative(out.phi, j);
   }
 
   void weighted_hessian(const double* e, const double* wpsi, double wphi, double* hessian) const override {
@@ -103,12 +110,6 @@ class AutoDiffEndpointFunctions final : public EndpointFunctions {
       out.phi = S(0.0);
     }
     return out;
-  }
-
-  // A constant (an output that does not depend on e) has an empty derivative vector.
-  template <class AD>
-  static double derivative(const AD& y, int j) {
-    return y.derivatives().size() == 0 ? 0.0 : y.derivatives()(j);
   }
 
   M model_;

@@ -101,14 +101,14 @@ class AutoDiffPointFunctions final : public PointFunctions {
     const auto out = evaluate<AD>(zz.template head<n>(), zz.template tail<m>());
     for (int i = 0; i < n; ++i) {
       f[i] = out.f(i).value();
-      for (int j = 0; j < nz; ++j) jf[i * nz + j] = derivative(out.f(i), j);
+      for (int j = 0; j < nz; ++j) jf[i * nz + j] = detail::derivative(out.f(i), j);
     }
     for (int i = 0; i < nc; ++i) {
       c[i] = out.c(i).value();
-      for (int j = 0; j < nz; ++j) jc[i * nz + j] = derivative(out.c(i), j);
+      for (int j = 0; j < nz; ++j) jc[i * nz + j] = detail::derivative(out.c(i), j);
     }
     *cost = out.cost.value();
-    for (int j = 0; j < nz; ++j) gcost[j] = derivative(out.cost, j);
+    for (int j = 0; j < nz; ++j) gcost[j] = detail::derivative(out.cost, j);
   }
 
   void weighted_hessian(const double* z, const double* wf, const double* wc, double wcost,
@@ -150,12 +150,6 @@ class AutoDiffPointFunctions final : public PointFunctions {
       out.cost = S(0.0);
     }
     return out;
-  }
-
-  // A constant (an output that does not depend on z) has an empty derivative vector.
-  template <class AD>
-  static double derivative(const AD& y, int j) {
-    return y.derivatives().size() == 0 ? 0.0 : y.derivatives()(j);
   }
 
   M model_;
