@@ -1,5 +1,5 @@
 # Numbered runnable examples; each is also run by CTest and checked against its known answer.
-foreach(example 01_dubins_car 02_triple_integrator 04_minimum_energy 05_circle_target)
+foreach(example 01_dubins_car 02_triple_integrator 04_minimum_energy 05_circle_target 06_actuator_gain)
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE mintime::solvers mintime_warnings)
 endforeach()
@@ -29,4 +29,9 @@ if(MINTIME_BUILD_TESTS)
   add_test(NAME example_05_circle_target COMMAND example_05_circle_target)
   set_tests_properties(example_05_circle_target PROPERTIES PASS_REGULAR_EXPRESSION
                        "tf = 0\\.91017972[01].*psi = (1\\.00000000|0\\.99999999).*u\\(0\\) = (1\\.000000|0\\.999999)")
+  # The continuous optimum (example's comment): p = 2, J = 9, u(0) = 3, u(T) = -3 to 1e-6 either
+  # side (the NLP's tolerance is 1e-8).
+  add_test(NAME example_06_actuator_gain COMMAND example_06_actuator_gain)
+  set_tests_properties(example_06_actuator_gain PROPERTIES PASS_REGULAR_EXPRESSION
+                       "p = (2\\.000000|1\\.999999).*J = (9\\.000000|8\\.999999).*u\\(0\\) = (3\\.000000|2\\.999999)[0-9]*, u\\(T\\) = -(3\\.000000|2\\.999999)")
 endif()

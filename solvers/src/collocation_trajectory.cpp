@@ -20,12 +20,18 @@ CollocationTrajectory::CollocationTrajectory(const Problem& problem, const Solve
                            " controls at every point");
   for (Eigen::Index p = 0; p < points; ++p)
     if (r.is_node[static_cast<std::size_t>(p)]) nodes_.push_back(static_cast<int>(p));
+  const int np = problem.parameter_count();
+  if (r.parameters.size() != np)
+    throw InvalidInput("result.parameters", std::to_string(r.parameters.size()) + " values",
+                       "must fit the problem's " + std::to_string(np) + " parameters");
   rates_.resize(points, n);
-  std::vector<double> z(static_cast<std::size_t>(n + m)), f(static_cast<std::size_t>(n)),
+  std::vector<double> z(static_cast<std::size_t>(problem.functions->input_count())), f(static_cast<std::size_t>(n)),
       c(static_cast<std::size_t>(std::max(1, problem.path_count())));
-  for (Eigen::Index p = 0; p < points; ++p) {
+  for (Eigen::Index p = 0; p < points; ++p) {  // z = (x, u, p, t) as PointFunctions takes it
     for (int i = 0; i < n; ++i) z[static_cast<std::size_t>(i)] = r.states(p, i);
     for (int j = 0; j < m; ++j) z[static_cast<std::size_t>(n + j)] = r.controls(p, j);
+    for (int k = 0; k < np; ++k) z[static_cast<std::size_t>(n + m + k)] = r.parameters(k);
+    if (problem.time_dependent()) z.back() = r.times(p);
     double cost = 0.0;
     problem.functions->values(z.data(), f.data(), c.data(), &cost);
     for (int i = 0; i < n; ++i) rates_(p, i) = f[static_cast<std::size_t>(i)];

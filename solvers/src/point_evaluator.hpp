@@ -24,7 +24,9 @@ class PointEvaluator {
         c_(static_cast<std::size_t>(std::max(1, functions.path_count())), 0.0),
         jc_(static_cast<std::size_t>(std::max(1, functions.path_count() * nz_))),
         g_(static_cast<std::size_t>(nz_)),
-        hessian_(static_cast<std::size_t>(nz_ * (nz_ + 1) / 2)) {}
+        hessian_(static_cast<std::size_t>(nz_ * (nz_ + 1) / 2)) {
+    require_autonomous(functions, "problem");
+  }
 
   void at(const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
     for (int i = 0; i < n_; ++i) z_[static_cast<std::size_t>(i)] = x(i);

@@ -61,6 +61,12 @@ void validate(const Problem& problem) {
                        "must equal the model's " + std::to_string(problem.state_count()));
   for (std::size_t i = 0; i < b.endpoint.size(); ++i)
     require_interval(indexed("endpoint", i), b.endpoint[i].lower, b.endpoint[i].upper);
+  require_count("parameters", b.parameters.size(), problem.parameter_count());
+  if (problem.endpoints && problem.endpoints->parameter_count() != problem.parameter_count())
+    throw InvalidInput("endpoints", std::to_string(problem.endpoints->parameter_count()) + " parameters",
+                       "must equal the model's " + std::to_string(problem.parameter_count()));
+  for (std::size_t i = 0; i < b.parameters.size(); ++i)
+    require_interval(indexed("parameters", i), b.parameters[i].lower, b.parameters[i].upper);
   require_non_negative("final_time_min", b.final_time_min);
   // Equal bounds fix the final time (a positive one: the mesh is tf times its fractions).
   if (std::isnan(b.final_time_max) || b.final_time_max < b.final_time_min || !(b.final_time_max > 0.0))
@@ -83,7 +89,17 @@ std::string not_minimum_time(const Problem& p) {
   if (p.has_mayer_cost()) return "the objective has a Mayer cost";
   if (b.final_time_min == b.final_time_max) return "the final time is fixed";
   if (p.endpoint_count() > 0) return std::to_string(p.endpoint_count()) + " endpoint constraint(s)";
+  if (p.parameter_count() > 0) return std::to_string(p.parameter_count()) + " static parameter(s)";
+  if (p.time_dependent()) return "the dynamics, path or running cost depend on t";
   return "";
+}
+
+void require_autonomous(const PointFunctions& functions, const std::string& field) {
+  if (functions.parameter_count() > 0)
+    throw InvalidInput(field, std::to_string(functions.parameter_count()) + " static parameter(s)",
+                       "only f(x, u) without parameters is supported here");
+  if (functions.time_dependent())
+    throw InvalidInput(field, "time-dependent functions", "only f(x, u) without t is supported here");
 }
 
 void validate_final_time_guess(const std::string& field, double guess, const ProblemBounds& b) {

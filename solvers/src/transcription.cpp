@@ -33,7 +33,10 @@ Transcription::Transcription(Problem problem, MeshOptions mesh)
   m_ = problem_.control_count();
   nc_ = problem_.path_count();
   nz_ = n_ + m_;
-  ne_ = 2 * n_ + 1;
+  np_ = problem_.parameter_count();
+  timed_ = problem_.time_dependent();
+  ny_ = problem_.functions->input_count();
+  ne_ = 2 * n_ + np_ + 1;
   nk_ = problem_.endpoint_count();
   build_points();
   build_blocks();
@@ -57,7 +60,23 @@ int Transcription::endpoint_row() const { return static_cast<int>(blocks_.size()
 int Transcription::endpoint_variable(int a) const {
   if (a < n_) return state_index(0, a);
   if (a < 2 * n_) return state_index(point_count() - 1, a - n_);
+  if (a < 2 * n_ + np_) return parameter_index(a - 2 * n_);
   return final_time_index();
+}
+
+const double* Transcription::input(const double* z, int p, std::vector<double>& buffer) const {
+  if (ny_ == nz_) return z + p * nz_;
+  buffer.resize(static_cast<std::size_t>(ny_));
+  std::copy(z + p * nz_, z + (p + 1) * nz_, buffer.begin());
+  std::copy(z + parameter_index(0), z + parameter_index(0) + np_, buffer.begin() + nz_);
+  if (timed_) buffer.back() = point_fraction(p) * z[final_time_index()];
+  return buffer.data();
+}
+
+std::vector<double> Transcription::point_input(const double* z, int p) const {
+  std::vector<double> buffer;
+  const double* y = input(z, p, buffer);
+  return {y, y + ny_};
 }
 
 std::vector<double> Transcription::endpoint_values(const double* z) const {
@@ -114,24 +133,26 @@ void Transcription::build_sparsity() {
   jac_rows_.clear();
   jac_cols_.clear();
   const int tf = final_time_index();
+  const auto add = [&](int row, int col) {
+    jac_rows_.push_back(row);
+    jac_cols_.push_back(col);
+  };
+  // Each row's entries: its points' (x, u), then the parameters, then tf.
   for (const DefectBlock& block : blocks_) {
     for (int i = 0; i < n_; ++i) {
       for (const int p : block.points)
-        for (int j = 0; j < nz_; ++j) {
-          jac_rows_.push_back(block.row + i);
-          jac_cols_.push_back(p * nz_ + j);
-        }
-      jac_rows_.push_back(block.row + i);
-      jac_cols_.push_back(tf);
+        for (int j = 0; j < nz_; ++j) add(block.row + i, p * nz_ + j);
+      for (int k = 0; k < np_; ++k) add(block.row + i, parameter_index(k));
+      add(block.row + i, tf);
     }
   }
   const int path_row = static_cast<int>(blocks_.size()) * n_;
   for (int p = 0; p < point_count(); ++p)
-    for (int i = 0; i < nc_; ++i)
-      for (int j = 0; j < nz_; ++j) {
-        jac_rows_.push_back(path_row + p * nc_ + i);
-        jac_cols_.push_back(p * nz_ + j);
-      }
+    for (int i = 0; i < nc_; ++i) {
+      for (int j = 0; j < nz_; ++j) add(path_row + p * nc_ + i, p * nz_ + j);
+      for (int k = 0; k < np_; ++k) add(path_row + p * nc_ + i, parameter_index(k));
+      if (timed_) add(path_row + p * nc_ + i, tf);
+    }
   for (int i = 0; i < nk_; ++i)
     for (int a = 0; a < ne_; ++a) {
       jac_rows_.push_back(endpoint_row() + i);
@@ -139,16 +160,23 @@ void Transcription::build_sparsity() {
     }
   hess_rows_.clear();
   hess_cols_.clear();
+  const auto entry = [&](int row, int col) {
+    hess_rows_.push_back(row);
+    hess_cols_.push_back(col);
+  };
+  // Per point, in hessian_values' order: (x, u)'s lower triangle, tf × (x, u); with parameters,
+  // p_k × (x, u) and p_k × p_l (l ≤ k), then tf × p; with t, tf × tf. Ipopt sums the entries of
+  // different points that fall on the same (row, column).
   for (int p = 0; p < point_count(); ++p) {
     for (int r = 0; r < nz_; ++r)
-      for (int c = 0; c <= r; ++c) {
-        hess_rows_.push_back(p * nz_ + r);
-        hess_cols_.push_back(p * nz_ + c);
-      }
-    for (int j = 0; j < nz_; ++j) {
-      hess_rows_.push_back(tf);
-      hess_cols_.push_back(p * nz_ + j);
+      for (int c = 0; c <= r; ++c) entry(p * nz_ + r, p * nz_ + c);
+    for (int j = 0; j < nz_; ++j) entry(tf, p * nz_ + j);
+    for (int k = 0; k < np_; ++k) {
+      for (int j = 0; j < nz_; ++j) entry(parameter_index(k), p * nz_ + j);
+      for (int l = 0; l <= k; ++l) entry(parameter_index(k), parameter_index(l));
     }
+    for (int k = 0; k < np_; ++k) entry(tf, parameter_index(k));
+    if (timed_) entry(tf, tf);
   }
   // The endpoint functions' lower triangle in e, row by row; endpoint_variable increases with a,
   // so each (a, b ≤ a) is a lower-triangle entry of z. Ipopt sums the entries it repeats.
@@ -188,6 +216,10 @@ void Transcription::variable_bounds(double* lower, double* upper) const {
       upper[control_index(p, j)] = b.controls[static_cast<std::size_t>(j)].upper;
     }
   }
+  for (int k = 0; k < np_; ++k) {
+    lower[parameter_index(k)] = b.parameters[static_cast<std::size_t>(k)].lower;
+    upper[parameter_index(k)] = b.parameters[static_cast<std::size_t>(k)].upper;
+  }
   lower[final_time_index()] = b.final_time_min;
   upper[final_time_index()] = b.final_time_max;
 }
@@ -222,11 +254,11 @@ double Transcription::objective(const double* z) const {
   const ProblemBounds& b = problem_.bounds;
   double value = b.final_time_weight * tf;
   if (problem_.has_running_cost()) {
-    std::vector<double> f(static_cast<std::size_t>(n_)), c(static_cast<std::size_t>(nc_));
+    std::vector<double> f(static_cast<std::size_t>(n_)), c(static_cast<std::size_t>(nc_)), y;
     double integral = 0.0;
     for (int p = 0; p < point_count(); ++p) {
       double cost = 0.0;
-      problem_.functions->values(z + p * nz_, f.data(), c.data(), &cost);
+      problem_.functions->values(input(z, p, y), f.data(), c.data(), &cost);
       integral += quadrature_[static_cast<std::size_t>(p)] * cost;
     }
     value = tf * (b.final_time_weight + b.running_cost_weight * integral);
@@ -253,16 +285,17 @@ void Transcription::objective_gradient(const double* z, double* gradient) const 
   const double w = problem_.bounds.running_cost_weight;
   if (!problem_.has_running_cost()) return;
   const double tf = z[final_time_index()];
-  std::vector<double> f(static_cast<std::size_t>(n_)), jf(static_cast<std::size_t>(n_ * nz_)),
-      c(static_cast<std::size_t>(nc_)), jc(static_cast<std::size_t>(nc_ * nz_)),
-      g(static_cast<std::size_t>(nz_));
+  std::vector<double> f(static_cast<std::size_t>(n_)), jf(static_cast<std::size_t>(n_ * ny_)),
+      c(static_cast<std::size_t>(nc_)), jc(static_cast<std::size_t>(nc_ * ny_)), g(static_cast<std::size_t>(ny_)), y;
   for (int p = 0; p < point_count(); ++p) {
     double cost = 0.0;
-    problem_.functions->first_derivatives(z + p * nz_, f.data(), jf.data(), c.data(), jc.data(),
-                                          &cost, g.data());
+    problem_.functions->first_derivatives(input(z, p, y), f.data(), jf.data(), c.data(), jc.data(), &cost, g.data());
     const double q = quadrature_[static_cast<std::size_t>(p)];
     gradient[final_time_index()] += w * q * cost;
     for (int j = 0; j < nz_; ++j) gradient[p * nz_ + j] += w * tf * q * g[static_cast<std::size_t>(j)];
+    for (int k = 0; k < np_; ++k) gradient[parameter_index(k)] += w * tf * q * g[static_cast<std::size_t>(nz_ + k)];
+    // t_p = s_p tf: the cost's rate in t enters the tf derivative.
+    if (timed_) gradient[final_time_index()] += w * tf * q * point_fraction(p) * g.back();
   }
 }
 
@@ -270,10 +303,10 @@ void Transcription::constraints(const double* z, double* values) const {
   const double tf = z[final_time_index()];
   const auto points = static_cast<std::size_t>(point_count());
   std::vector<double> f(points * static_cast<std::size_t>(n_));
-  std::vector<double> c(std::max<std::size_t>(1, points * static_cast<std::size_t>(nc_)));
+  std::vector<double> c(std::max<std::size_t>(1, points * static_cast<std::size_t>(nc_))), y;
   for (int p = 0; p < point_count(); ++p) {
     double cost = 0.0;
-    problem_.functions->values(z + p * nz_, f.data() + p * n_, c.data() + p * nc_, &cost);
+    problem_.functions->values(input(z, p, y), f.data() + p * n_, c.data() + p * nc_, &cost);
   }
   for (const DefectBlock& block : blocks_) {
     const double tau = fractions_[static_cast<std::size_t>(block.interval)];
@@ -297,15 +330,16 @@ void Transcription::constraints(const double* z, double* values) const {
 void Transcription::jacobian_values(const double* z, double* values) const {
   const double tf = z[final_time_index()];
   const auto points = static_cast<std::size_t>(point_count());
-  const auto n = static_cast<std::size_t>(n_), nz = static_cast<std::size_t>(nz_),
+  const auto n = static_cast<std::size_t>(n_), nz = static_cast<std::size_t>(nz_), ny = static_cast<std::size_t>(ny_),
              nc = static_cast<std::size_t>(nc_);
-  std::vector<double> f(points * n), jf(points * n * nz), c(std::max<std::size_t>(1, points * nc)),
-      jc(std::max<std::size_t>(1, points * nc * nz)), g(nz);
+  std::vector<double> f(points * n), jf(points * n * ny), c(std::max<std::size_t>(1, points * nc)),
+      jc(std::max<std::size_t>(1, points * nc * ny)), g(ny), y;
   for (std::size_t p = 0; p < points; ++p) {
     double cost = 0.0;
-    problem_.functions->first_derivatives(z + p * nz, f.data() + p * n, jf.data() + p * n * nz,
-                                          c.data() + p * nc, jc.data() + p * nc * nz, &cost, g.data());
+    problem_.functions->first_derivatives(input(z, static_cast<int>(p), y), f.data() + p * n, jf.data() + p * n * ny,
+                                          c.data() + p * nc, jc.data() + p * nc * ny, &cost, g.data());
   }
+  const std::size_t t_column = ny - 1;  // ∂/∂t, when the functions take t
   std::size_t k = 0;
   for (const DefectBlock& block : blocks_) {
     const double tau = fractions_[static_cast<std::size_t>(block.interval)];
@@ -319,20 +353,34 @@ void Transcription::jacobian_values(const double* z, double* values) const {
         for (const Term& t : block.dynamics)
           if (t.point == point) beta += t.coefficient;
         for (std::size_t j = 0; j < nz; ++j)
-          values[k++] = rs * ((j == i ? linear : 0.0) - tf * tau * beta * jf[(p * n + i) * nz + j]);
+          values[k++] = rs * ((j == i ? linear : 0.0) - tf * tau * beta * jf[(p * n + i) * ny + j]);
+      }
+      for (std::size_t l = 0; l < static_cast<std::size_t>(np_); ++l) {
+        double d_p = 0.0;
+        for (const Term& t : block.dynamics)
+          d_p -= tf * tau * t.coefficient * jf[(static_cast<std::size_t>(t.point) * n + i) * ny + nz + l];
+        values[k++] = rs * d_p;
       }
       double d_tf = 0.0;
       for (const Term& t : block.dynamics)
         d_tf -= tau * t.coefficient * f[static_cast<std::size_t>(t.point) * n + i];
+      if (timed_)  // through t_q = s_q tf
+        for (const Term& t : block.dynamics)
+          d_tf -= tf * tau * t.coefficient * point_fraction(t.point) *
+                  jf[(static_cast<std::size_t>(t.point) * n + i) * ny + t_column];
       values[k++] = rs * d_tf;
     }
   }
-  std::copy(jc.begin(), jc.begin() + static_cast<std::ptrdiff_t>(points * nc * nz), values + k);
-  k += points * nc * nz;
+  for (std::size_t p = 0; p < points; ++p)
+    for (std::size_t i = 0; i < nc; ++i) {
+      const double* row = jc.data() + (p * nc + i) * ny;
+      for (std::size_t j = 0; j < nz + static_cast<std::size_t>(np_); ++j) values[k++] = row[j];
+      if (timed_) values[k++] = point_fraction(static_cast<int>(p)) * row[t_column];
+    }
   if (nk_ > 0) {
-    std::vector<double> psi(static_cast<std::size_t>(nk_)), g(static_cast<std::size_t>(ne_));
+    std::vector<double> psi(static_cast<std::size_t>(nk_)), ge(static_cast<std::size_t>(ne_));
     double phi = 0.0;
-    problem_.endpoints->first_derivatives(endpoint_values(z).data(), psi.data(), values + k, &phi, g.data());
+    problem_.endpoints->first_derivatives(endpoint_values(z).data(), psi.data(), values + k, &phi, ge.data());
   }
 }
 
@@ -340,8 +388,8 @@ void Transcription::hessian_values(const double* z, double objective_factor,
                                    const double* multipliers, double* values) const {
   const double tf = z[final_time_index()];
   const auto points = static_cast<std::size_t>(point_count());
-  const auto n = static_cast<std::size_t>(n_), nz = static_cast<std::size_t>(nz_),
-             nc = static_cast<std::size_t>(nc_);
+  const auto n = static_cast<std::size_t>(n_), nz = static_cast<std::size_t>(nz_), ny = static_cast<std::size_t>(ny_),
+             nc = static_cast<std::size_t>(nc_), np = static_cast<std::size_t>(np_);
   // Per point: weights on f (from the defects) and the tf cross term Σ −τβ μᵀ∂f/∂z.
   std::vector<double> wf(points * n, 0.0);
   std::vector<double> mu_f(points * n, 0.0);  // Σ −τβ μ, so that cross = J_fᵀ mu_f
@@ -358,21 +406,35 @@ void Transcription::hessian_values(const double* z, double objective_factor,
   const bool cost = problem_.has_running_cost();
   const double w = problem_.bounds.running_cost_weight;
   const std::size_t defects = blocks_.size() * n;
-  std::vector<double> jf(n * nz), g(nz), h(nz * (nz + 1) / 2);
+  std::vector<double> jf(n * ny), g(ny), h(ny * (ny + 1) / 2), y;
+  // The point's Lagrangian is tf·A(z_p) + B(z_p), A = mu_fᵀf + σ w q L and B = μ_cᵀc, with
+  // z_p = (x, u, p, s tf): its derivative in tf at fixed z_p is A, and t adds s ∂/∂t.
+  const auto packed = [&](std::size_t r, std::size_t c) { return h[r * (r + 1) / 2 + c]; };  // c ≤ r
   std::size_t k = 0;
   for (std::size_t p = 0; p < points; ++p) {
-    const double wcost = cost ? objective_factor * w * tf * quadrature_[p] : 0.0;
-    problem_.functions->weighted_hessian(z + p * nz, wf.data() + p * n,
-                                         nc > 0 ? multipliers + defects + p * nc : nullptr, wcost,
-                                         h.data(), jf.data(), g.data());
-    std::copy(h.begin(), h.end(), values + k);
-    k += h.size();
-    for (std::size_t j = 0; j < nz; ++j) {
+    const double q = quadrature_[p];
+    const double s = point_fraction(static_cast<int>(p));
+    const double wcost = cost ? objective_factor * w * tf * q : 0.0;
+    problem_.functions->weighted_hessian(input(z, static_cast<int>(p), y), wf.data() + p * n,
+                                         nc > 0 ? multipliers + defects + p * nc : nullptr, wcost, h.data(), jf.data(),
+                                         g.data());
+    std::copy(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(nz * (nz + 1) / 2), values + k);
+    k += nz * (nz + 1) / 2;
+    const auto a_gradient = [&](std::size_t j) {  // ∂A/∂z_j
       double cross = 0.0;
-      for (std::size_t i = 0; i < n; ++i) cross += jf[i * nz + j] * mu_f[p * n + i];
-      if (cost) cross += objective_factor * w * quadrature_[p] * g[j];
-      values[k++] = cross;
+      for (std::size_t i = 0; i < n; ++i) cross += jf[i * ny + j] * mu_f[p * n + i];
+      if (cost) cross += objective_factor * w * q * g[j];
+      return cross;
+    };
+    const std::size_t t = ny - 1;
+    for (std::size_t j = 0; j < nz; ++j) values[k++] = timed_ ? a_gradient(j) + s * packed(t, j) : a_gradient(j);
+    for (std::size_t l = 0; l < np; ++l) {
+      for (std::size_t j = 0; j < nz; ++j) values[k++] = packed(nz + l, j);
+      for (std::size_t r = 0; r <= l; ++r) values[k++] = packed(nz + l, nz + r);
     }
+    for (std::size_t l = 0; l < np; ++l)
+      values[k++] = timed_ ? a_gradient(nz + l) + s * packed(t, nz + l) : a_gradient(nz + l);
+    if (timed_) values[k++] = 2.0 * s * a_gradient(t) + s * s * packed(t, t);
   }
   if (problem_.endpoints)
     problem_.endpoints->weighted_hessian(endpoint_values(z).data(), nk_ > 0 ? multipliers + endpoint_row() : nullptr,
@@ -404,6 +466,10 @@ std::vector<double> Transcription::default_guess(double final_time) const {
       z[static_cast<std::size_t>(control_index(p, j))] = bound_middle(c.lower, c.upper);
     }
   }
+  for (int k = 0; k < np_; ++k) {
+    const Bound& c = b.parameters[static_cast<std::size_t>(k)];
+    z[static_cast<std::size_t>(parameter_index(k))] = bound_middle(c.lower, c.upper);
+  }
   z.back() = final_time;
   roll_out_free_states(z);
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
@@ -421,14 +487,15 @@ void Transcription::roll_out_free_states(std::vector<double>& z) const {
   // Classical Runge–Kutta, 4 steps between consecutive points, under the guess's controls (held
   // at each step's start point's); x(0) as the guess has it.
   const double tf = z.back();
-  std::vector<double> point(static_cast<std::size_t>(nz_)), f(static_cast<std::size_t>(n_)),
-      c(static_cast<std::size_t>(std::max(1, nc_)));
+  std::vector<double> point = point_input(z.data(), 0), f(static_cast<std::size_t>(n_)),
+                      c(static_cast<std::size_t>(std::max(1, nc_)));
   Eigen::VectorXd x(n_), k1(n_), k2(n_), k3(n_), k4(n_);
   for (int i = 0; i < n_; ++i) x(i) = z[static_cast<std::size_t>(state_index(0, i))];
-  const auto rate = [&](const Eigen::VectorXd& state, int p, Eigen::VectorXd& out) {
+  const auto rate = [&](const Eigen::VectorXd& state, int p, double t, Eigen::VectorXd& out) {
     for (int i = 0; i < n_; ++i) point[static_cast<std::size_t>(i)] = state(i);
     for (int j = 0; j < m_; ++j)
       point[static_cast<std::size_t>(n_ + j)] = z[static_cast<std::size_t>(control_index(p, j))];
+    if (timed_) point.back() = t;  // the parameters stay where point_input put them
     double cost = 0.0;
     problem_.functions->values(point.data(), f.data(), c.data(), &cost);
     for (int i = 0; i < n_; ++i) out(i) = f[static_cast<std::size_t>(i)];
@@ -437,10 +504,11 @@ void Transcription::roll_out_free_states(std::vector<double>& z) const {
   for (int p = 0; p + 1 < point_count(); ++p) {
     const double h = (point_fraction(p + 1) - point_fraction(p)) * tf / steps;
     for (int k = 0; k < steps; ++k) {
-      rate(x, p, k1);
-      rate(x + 0.5 * h * k1, p, k2);
-      rate(x + 0.5 * h * k2, p, k3);
-      rate(x + h * k3, p, k4);
+      const double t = point_fraction(p) * tf + k * h;
+      rate(x, p, t, k1);
+      rate(x + 0.5 * h * k1, p, t + 0.5 * h, k2);
+      rate(x + 0.5 * h * k2, p, t + 0.5 * h, k3);
+      rate(x + h * k3, p, t + h, k4);
       x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
     if (!x.allFinite()) return;  // the dynamics ran away: the points from here keep their values
@@ -463,6 +531,10 @@ std::vector<double> Transcription::guess_from(const TrajectoryGuess& g) const {
       throw InvalidInput("guess.times[" + std::to_string(r) + "]", format_value(g.times(r)), "must increase");
   if (!g.states.allFinite()) throw InvalidInput("guess.states", "non-finite", "must be finite");
   if (!g.controls.allFinite()) throw InvalidInput("guess.controls", "non-finite", "must be finite");
+  if (g.parameters.size() != 0 && g.parameters.size() != np_)
+    throw InvalidInput("guess.parameters.size()", std::to_string(g.parameters.size()),
+                       "must be 0 (the middle of their bounds) or the problem's " + std::to_string(np_));
+  if (!g.parameters.allFinite()) throw InvalidInput("guess.parameters", "non-finite", "must be finite");
   std::vector<double> z(static_cast<std::size_t>(variable_count()));
   std::vector<double> lower(z.size()), upper(z.size());
   variable_bounds(lower.data(), upper.data());
@@ -475,6 +547,11 @@ std::vector<double> Transcription::guess_from(const TrajectoryGuess& g) const {
       z[static_cast<std::size_t>(state_index(p, i))] = (1 - a) * g.states(r, i) + a * g.states(r + 1, i);
     for (int j = 0; j < m_; ++j)
       z[static_cast<std::size_t>(control_index(p, j))] = (1 - a) * g.controls(r, j) + a * g.controls(r + 1, j);
+  }
+  for (int k = 0; k < np_; ++k) {
+    const Bound& c = problem_.bounds.parameters[static_cast<std::size_t>(k)];
+    z[static_cast<std::size_t>(parameter_index(k))] =
+        g.parameters.size() != 0 ? g.parameters(k) : bound_middle(c.lower, c.upper);
   }
   z.back() = g.final_time;
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);

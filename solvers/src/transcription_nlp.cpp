@@ -7,6 +7,8 @@ void fill_trajectory(const Transcription& t, const std::vector<double>& z, const
   const int points = t.point_count();
   const int n = t.problem().state_count(), m = t.problem().control_count();
   r.final_time = z[static_cast<std::size_t>(t.final_time_index())];
+  r.parameters.resize(t.problem().parameter_count());
+  for (int k = 0; k < r.parameters.size(); ++k) r.parameters(k) = z[static_cast<std::size_t>(t.parameter_index(k))];
   r.times.resize(points);
   r.states.resize(points, n);
   r.controls.resize(points, m);
@@ -22,7 +24,7 @@ void fill_trajectory(const Transcription& t, const std::vector<double>& z, const
   std::vector<double> f(static_cast<std::size_t>(n)), c(static_cast<std::size_t>(std::max(1, nc)));
   for (int p = 0; p < points && nc > 0; ++p) {
     double cost = 0.0;
-    t.problem().functions->values(z.data() + t.state_index(p, 0), f.data(), c.data(), &cost);
+    t.problem().functions->values(t.point_input(z.data(), p).data(), f.data(), c.data(), &cost);
     for (int i = 0; i < nc; ++i) r.path_values(p, i) = c[static_cast<std::size_t>(i)];
   }
   r.endpoint_values.resize(t.problem().endpoint_count());

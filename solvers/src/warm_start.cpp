@@ -61,7 +61,8 @@ PrimalDualPoint warm_start_point(const Transcription& target, const SolveResult&
   if (from.times.size() < 2 || from.costate_times.size() < 1)
     throw InvalidInput("warm start", std::to_string(from.times.size()) + " points",
                        "needs a solution with a trajectory and costates");
-  return warm_start_point(target, TrajectoryGuess{from.final_time, from.times, from.states, from.controls},
+  return warm_start_point(target,
+                          TrajectoryGuess{from.final_time, from.times, from.states, from.controls, from.parameters},
                           from.costate_times, from.costates, options);
 }
 

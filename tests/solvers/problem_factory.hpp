@@ -71,6 +71,66 @@ inline Problem endpoint_test_problem() {
   return make_problem("endpoint-test", EndpointTestModel{}, b);
 }
 
+/// The nonlinear test model with two static parameters and the time in its functions, each
+/// function taking a different selection of (t, x, u, p), so that every chain-rule term of the
+/// transcription (parameters, t = s·tf) and every signature a model may use are exercised.
+struct ParameterTimeTestModel {
+  static constexpr int state_count = 3;
+  static constexpr int control_count = 2;
+  static constexpr int path_count = 1;
+  static constexpr int parameter_count = 2;
+  static constexpr int endpoint_count = 1;
+  template <class S>
+  Eigen::Matrix<S, 3, 1> dynamics(const S& t, const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u,
+                                  const Eigen::Matrix<S, 2, 1>& p) const {
+    using std::cos;
+    using std::sin;
+    return {x(1) * cos(x(2) * p(1)) + u(0) * p(0), sin(x(0) + t) * u(1) - x(1) * x(1) * p(1),
+            x(0) * x(2) * t + u(0) * u(1) + p(0) * p(1) * t};
+  }
+  template <class S>
+  Eigen::Matrix<S, 1, 1> path(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u,
+                              const Eigen::Matrix<S, 2, 1>& p) const {
+    return Eigen::Matrix<S, 1, 1>(x(0) * x(0) * p(0) + u(1) * u(1));
+  }
+  template <class S>
+  S running_cost(const S& t, const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u) const {
+    using std::cos;
+    return u(0) * u(0) * cos(t) + x(2) * u(1) * t;
+  }
+  template <class S>
+  Eigen::Matrix<S, 1, 1> endpoint(const Eigen::Matrix<S, 3, 1>& x0, const Eigen::Matrix<S, 3, 1>& xf, const S& tf,
+                                  const Eigen::Matrix<S, 2, 1>& p) const {
+    return Eigen::Matrix<S, 1, 1>(x0(2) * xf(2) * p(1) + xf(1) * tf);
+  }
+  template <class S>
+  S mayer_cost(const Eigen::Matrix<S, 3, 1>& x0, const Eigen::Matrix<S, 3, 1>& xf, const S& tf,
+               const Eigen::Matrix<S, 2, 1>& p) const {
+    return 0.1 * (p(0) - 0.3) * (p(0) - 0.3) * tf + 0.05 * p(1) * xf(1) * x0(2);
+  }
+};
+
+inline Problem parameter_time_test_problem() {
+  ProblemBounds b = nonlinear_test_problem().bounds;
+  b.parameters = {Bound{0.5, 2.0}, Bound{-1.0, 1.0}};
+  b.endpoint = {Bound{-2.0, 2.0}};
+  return make_problem("parameter-time-test", ParameterTimeTestModel{}, b);
+}
+
+/// The nonlinear test model with only its dynamics depending on t (no parameters), so that t is
+/// the point functions' input right after u.
+struct TimeTestModel : NonlinearTestModel {
+  template <class S>
+  Eigen::Matrix<S, 3, 1> dynamics(const S& t, const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u) const {
+    using std::sin;
+    return NonlinearTestModel::dynamics<S>(x, u) + Eigen::Matrix<S, 3, 1>(sin(t) * x(1), t * u(0), t * x(0));
+  }
+};
+
+inline Problem time_test_problem() {
+  return make_problem("time-test", TimeTestModel{}, nonlinear_test_problem().bounds);
+}
+
 /// x''' = u, |u| ≤ 1.
 struct TripleIntegratorModel {
   static constexpr int state_count = 3;
@@ -95,7 +155,8 @@ inline Problem triple_integrator_problem(double final_time_guess = 1.0) {
 
 /// The names below, each a problem that every transcription check runs on.
 inline std::vector<std::string> factory_problem_names() {
-  return {"double-integrator", "double-integrator-asymmetric", "nonlinear-test", "endpoint-test",
+  return {"double-integrator", "double-integrator-asymmetric", "nonlinear-test",
+          "endpoint-test",     "parameter-time-test",          "time-test",
           "arm-acceleration",  "arm-acceleration-joint2",      "arm-torque"};
 }
 
@@ -115,6 +176,8 @@ inline Problem factory_problem(const std::string& name) {
   if (name == "arm-acceleration-joint2") return arm_acceleration_problem(ArmCase{}, {}, ArmJoints::Joint2);
   if (name == "arm-torque") return arm_torque_problem(ArmCase{}, Eigen::Vector2d(30.0, 30.0));
   if (name == "endpoint-test") return endpoint_test_problem();
+  if (name == "parameter-time-test") return parameter_time_test_problem();
+  if (name == "time-test") return time_test_problem();
   return nonlinear_test_problem();
 }
 

@@ -135,7 +135,7 @@ TEST_P(TranscriptionChecks, HessianMatchesDifferencesOfTheLagrangianGradient) {
   }
 }
 
-TEST_P(TranscriptionChecks, EachDefectDependsOnlyOnItsIntervalAndTheFinalTime) {
+TEST_P(TranscriptionChecks, EachDefectDependsOnlyOnItsIntervalTheParametersAndTheFinalTime) {
   const Transcription t = make();
   const int n = t.problem().state_count();
   const int nz = n + t.problem().control_count();
@@ -146,7 +146,7 @@ TEST_P(TranscriptionChecks, EachDefectDependsOnlyOnItsIntervalAndTheFinalTime) {
   std::set<std::pair<int, int>> seen;
   for (std::size_t k = 0; k < r.size(); ++k) {
     ASSERT_TRUE(seen.insert({r[k], c[k]}).second) << "duplicate entry";
-    if (c[k] == t.final_time_index()) continue;
+    if (c[k] >= t.parameter_index(0)) continue;  // the parameters and tf, shared by every row
     const int point = c[k] / nz;
     if (r[k] < defect_rows) {
       const int interval = hs ? r[k] / (2 * n) : r[k] / n;

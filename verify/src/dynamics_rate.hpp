@@ -17,7 +17,9 @@ class DynamicsRate {
         n_(problem.state_count()),
         z_(n_ + problem.control_count()),
         f_(n_),
-        c_(std::max(1, problem.path_count())) {}
+        c_(std::max(1, problem.path_count())) {
+    require_autonomous(*problem.functions, "problem");
+  }
 
   /// f(x, u) (n values); valid until the next call.
   const Eigen::VectorXd& operator()(const Eigen::Ref<const Eigen::VectorXd>& x,

@@ -34,8 +34,11 @@ struct ArcPath {
 /// Uniform-step Fehlberg 7(8) on one arc of a problem's dynamics.
 class ArcIntegrator {
  public:
-  /// Integrates `functions`' f (path constraints and running cost are not used).
-  explicit ArcIntegrator(const PointFunctions& functions) : functions_(functions) {}
+  /// Integrates `functions`' f (path constraints and running cost are not used); InvalidInput
+  /// (field `functions`) when f takes parameters or t.
+  explicit ArcIntegrator(const PointFunctions& functions) : functions_(functions) {
+    require_autonomous(functions, "functions");
+  }
 
   /// x at the end of an arc of `duration` under `control` from `start`, in `steps` uniform
   /// steps; with `sensitivities`, also ∂x_end/∂x_start and ∂x_end/∂d of the discrete map.

@@ -6,6 +6,8 @@
 //   template <class S> Eigen::Matrix<S, endpoint_count, 1> endpoint(x0, xf, tf) const;  // ψ
 //   template <class S> S mayer_cost(x0, xf, tf) const;                                 // Φ
 // with x0, xf an Eigen::Matrix<S, state_count, 1> and tf an S; ProblemBounds::endpoint bounds ψ.
+// A model with static parameters (parameter_count) may give either a last argument p, an
+// Eigen::Matrix<S, parameter_count, 1>: endpoint(x0, xf, tf, p).
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
@@ -27,10 +29,24 @@ constexpr int endpoint_count_of() {
   }
 }
 
+/// The model's static parameter count, 0 unless it declares parameter_count.
+template <class M>
+constexpr int parameter_count_of() {
+  if constexpr (requires { M::parameter_count; }) {
+    return M::parameter_count;
+  } else {
+    return 0;
+  }
+}
+
 template <class M, class S>
-constexpr bool has_mayer = requires(const M& m, const Eigen::Matrix<S, M::state_count, 1>& x, const S& t) {
+constexpr bool has_mayer = requires(const M& m, const Eigen::Matrix<S, M::state_count, 1>& x, const S& t,
+                                    const Eigen::Matrix<S, parameter_count_of<M>(), 1>& p) {
   m.template mayer_cost<S>(x, x, t);
-};
+}
+|| (parameter_count_of<M>() > 0 &&
+    requires(const M& m, const Eigen::Matrix<S, M::state_count, 1>& x, const S& t,
+             const Eigen::Matrix<S, parameter_count_of<M>(), 1>& p) { m.template mayer_cost<S>(x, x, t, p); });
 
 /// ∂y/∂z_j of an Eigen AutoDiff result; a constant (an output that does not depend on the
 /// variables) has an empty derivative vector, so 0. For the point and the endpoint functions.
@@ -51,11 +67,13 @@ class AutoDiffEndpointFunctions final : public EndpointFunctions {
  public:
   static constexpr int n = M::state_count;
   static constexpr int k = detail::endpoint_count_of<M>();
-  static constexpr int ne = 2 * n + 1;
+  static constexpr int np = detail::parameter_count_of<M>();
+  static constexpr int ne = 2 * n + np + 1;  // e = (x0, xf, p, tf)
 
   explicit AutoDiffEndpointFunctions(M model) : model_(std::move(model)) {}
 
   int state_count() const override { return n; }
+  int parameter_count() const override { return np; }
   int constraint_count() const override { return k; }
   bool has_mayer_cost() const override { return detail::has_mayer<M, double>; }
 
@@ -101,10 +119,19 @@ class AutoDiffEndpointFunctions final : public EndpointFunctions {
   template <class S>
   Outputs<S> evaluate(const Eigen::Matrix<S, ne, 1>& e) const {
     const Eigen::Matrix<S, n, 1> x0 = e.template head<n>(), xf = e.template segment<n>(n);
-    const S tf = e(2 * n);
+    const Eigen::Matrix<S, np, 1> p = e.template segment<np>(2 * n);
+    const S tf = e(ne - 1);
     Outputs<S> out;
-    if constexpr (k > 0) out.psi = model_.template endpoint<S>(x0, xf, tf);
-    if constexpr (detail::has_mayer<M, S>) {
+    if constexpr (k > 0) {
+      if constexpr (requires { model_.template endpoint<S>(x0, xf, tf, p); }) {
+        out.psi = model_.template endpoint<S>(x0, xf, tf, p);
+      } else {
+        out.psi = model_.template endpoint<S>(x0, xf, tf);
+      }
+    }
+    if constexpr (requires { model_.template mayer_cost<S>(x0, xf, tf, p); }) {
+      out.phi = model_.template mayer_cost<S>(x0, xf, tf, p);
+    } else if constexpr (detail::has_mayer<M, S>) {
       out.phi = model_.template mayer_cost<S>(x0, xf, tf);
     } else {
       out.phi = S(0.0);

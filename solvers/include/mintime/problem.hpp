@@ -1,8 +1,9 @@
 #pragma once
 // A typed description of an optimal-control problem, minimum time by default:
-//   minimize w_t tf + w_L ∫ L(x, u) dt + Φ(x(0), x(tf), tf)  subject to  ẋ = f(x, u),
-//   box bounds on x and u,  c_lo ≤ c(x, u) ≤ c_hi,  initial and final conditions,
-//   ψ_lo ≤ ψ(x(0), x(tf), tf) ≤ ψ_hi,  tf_min ≤ tf ≤ tf_max (equal: a fixed final time).
+//   minimize w_t tf + w_L ∫ L(x, u, p, t) dt + Φ(x(0), x(tf), tf, p)  subject to  ẋ = f(x, u, p, t),
+//   box bounds on x, u and the static parameters p,  c_lo ≤ c(x, u, p, t) ≤ c_hi,  initial and
+//   final conditions,  ψ_lo ≤ ψ(x(0), x(tf), tf, p) ≤ ψ_hi,  tf_min ≤ tf ≤ tf_max (equal: a fixed
+//   final time), with t from 0 to tf. A model uses p and t only when it declares them.
 //
 // A user writes the dynamics once, as a template on the scalar type, in a small struct (see
 // docs/examples/); make_problem() wraps it with its bounds into a Problem, which the
@@ -48,7 +49,8 @@ struct ProblemBounds {
   std::vector<Bound> path;              ///< nc: c_lo ≤ c(x, u) ≤ c_hi
   std::vector<BoundaryCondition> initial;  ///< n: x(0)
   std::vector<BoundaryCondition> final;    ///< n: x(tf)
-  std::vector<Bound> endpoint;             ///< one per endpoint constraint: ψ_lo ≤ ψ(x(0), x(tf), tf) ≤ ψ_hi
+  std::vector<Bound> endpoint;             ///< one per endpoint constraint: ψ_lo ≤ ψ(x(0), x(tf), tf, p) ≤ ψ_hi
+  std::vector<Bound> parameters;           ///< one per static parameter: p_lo ≤ p ≤ p_hi
   double final_time_min = 0.0;
   double final_time_max = 100.0;  ///< equal to final_time_min: the final time is fixed
   double final_time_guess = 1.0;
@@ -56,7 +58,8 @@ struct ProblemBounds {
   double running_cost_weight = 1.0;  ///< w_L, multiplies ∫ L dt when the model has a running cost
 };
 
-/// Pointwise functions of z = (x, u) and their exact derivatives: what a transcription needs.
+/// Pointwise functions of z = (x, u, p, t) and their exact derivatives: what a transcription
+/// needs. z has n + m + np components, and one more, t, when the functions are time dependent.
 /// Matrices are row-major; `hessian` fills the lower triangle packed row by row.
 class PointFunctions {
  public:
@@ -66,6 +69,14 @@ class PointFunctions {
   [[nodiscard]] virtual int control_count() const = 0;
   [[nodiscard]] virtual int path_count() const = 0;
   [[nodiscard]] virtual bool has_running_cost() const = 0;
+  /// np, the static parameters z carries after u (none unless the model declares them).
+  [[nodiscard]] virtual int parameter_count() const { return 0; }
+  /// True when f, c or L depend on t, which z then carries last.
+  [[nodiscard]] virtual bool time_dependent() const { return false; }
+  /// The size of z: n + m + np (+ 1 for t).
+  [[nodiscard]] int input_count() const {
+    return state_count() + control_count() + parameter_count() + (time_dependent() ? 1 : 0);
+  }
   /// f(z) (n), c(z) (nc), L(z) (1).
   virtual void values(const double* z, double* f, double* c, double* cost) const = 0;
   /// Values and first derivatives: jf (n × nz), jc (nc × nz), gcost (nz).
@@ -79,12 +90,13 @@ class PointFunctions {
 };
 
 /// A trajectory to start from: states and controls at increasing times from 0 to final_time,
-/// interpolated linearly onto the collocation points.
+/// interpolated linearly onto the collocation points, and the static parameters.
 struct TrajectoryGuess {
   double final_time;
-  Eigen::VectorXd times;     ///< increasing, from 0 to final_time
-  Eigen::MatrixXd states;    ///< one row per time
-  Eigen::MatrixXd controls;  ///< one row per time
+  Eigen::VectorXd times;            ///< increasing, from 0 to final_time
+  Eigen::MatrixXd states;           ///< one row per time
+  Eigen::MatrixXd controls;         ///< one row per time
+  Eigen::VectorXd parameters = {};  ///< np values; empty: the middle of their bounds (as the default guess)
 };
 
 /// A problem ready to transcribe: the pointwise functions, the bounds and a name.
@@ -101,11 +113,14 @@ struct Problem {
   bool linear_dynamics = false;
   /// Optional: ψ and Φ of the endpoints (null: neither); make_problem sets it from the model.
   std::shared_ptr<const EndpointFunctions> endpoints;
-  /// n, m, nc, and the number of endpoint constraints.
+  /// n, m, nc, np, and the number of endpoint constraints.
   [[nodiscard]] int state_count() const { return functions->state_count(); }
   [[nodiscard]] int control_count() const { return functions->control_count(); }
   [[nodiscard]] int path_count() const { return functions->path_count(); }
+  [[nodiscard]] int parameter_count() const { return functions->parameter_count(); }
   [[nodiscard]] int endpoint_count() const { return endpoints ? endpoints->constraint_count() : 0; }
+  /// True when f, c or L depend on t.
+  [[nodiscard]] bool time_dependent() const { return functions->time_dependent(); }
   /// True when the objective has a running cost: the model's L with a nonzero weight.
   [[nodiscard]] bool has_running_cost() const {
     return bounds.running_cost_weight != 0.0 && functions->has_running_cost();
@@ -119,10 +134,15 @@ struct Problem {
 /// negative or non-finite weight, an objective with nothing in it.
 void validate(const Problem& problem);
 
-/// Why the problem is not plain minimum time (empty when it is): an objective other than tf
-/// alone (w_t ≠ 1, a running cost, a Mayer cost), a fixed final time, endpoint constraints. The
-/// verifier, the switching-time refinement and Pontryagin's certificate assume tf alone.
+/// Why the problem is not plain autonomous minimum time (empty when it is): an objective other
+/// than tf alone (w_t ≠ 1, a running cost, a Mayer cost), a fixed final time, endpoint
+/// constraints, static parameters, time-dependent functions. The verifier, the switching-time
+/// refinement and Pontryagin's certificate assume tf alone and f(x, u).
 std::string not_minimum_time(const Problem& problem);
+
+/// Throws InvalidInput naming `field` when `functions` take static parameters or t: for the
+/// integrators and checks that evaluate f(x, u) alone (arcs, certificates, closed loops).
+void require_autonomous(const PointFunctions& functions, const std::string& field);
 
 /// Throws InvalidInput naming `field` unless `guess` is a positive final time within the bounds'
 /// [final_time_min, final_time_max]: the rule for ProblemBounds::final_time_guess and for every

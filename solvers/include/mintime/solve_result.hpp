@@ -83,6 +83,7 @@ struct SolveResult {
   /// Every Ipopt attempt, in order, the last one the result's; the scalar fields above sum them.
   std::vector<SolveAttempt> attempts;
   double final_time = 0.0;
+  Eigen::VectorXd parameters;  ///< the static parameters' optimum (none unless the problem has them)
   double objective = 0.0;
   double max_violation = 0.0;  ///< of constraints and bounds, recomputed at the solution
 
@@ -90,9 +91,9 @@ struct SolveResult {
   Eigen::VectorXd times;       ///< every collocation point, nodes and midpoints, in order
   Eigen::MatrixXd states;      ///< one row per point
   Eigen::MatrixXd controls;    ///< one row per point
-  Eigen::MatrixXd path_values; ///< c(x, u) at each point, one row per point (nc columns)
+  Eigen::MatrixXd path_values;  ///< c(x, u, p, t) at each point, one row per point (nc columns)
   std::vector<bool> is_node;   ///< false for Hermite–Simpson midpoints
-  Eigen::VectorXd endpoint_values;  ///< ψ(x(0), x(tf), tf), one per endpoint constraint
+  Eigen::VectorXd endpoint_values;  ///< ψ(x(0), x(tf), tf, p), one per endpoint constraint
 
   /// Costate estimate per interval, at the interval's midpoint time: λ = −μ, μ the multipliers
   /// of the trapezoidal (or Simpson) defects written as x_{k+1} − x_k − h(…) = 0 (Ipopt's

@@ -1,18 +1,20 @@
 #pragma once
 // Direct collocation of a Problem on a mesh of N intervals with free final time, as a sparse NLP.
 //
-// Variables z = (x_p, u_p for each collocation point p in time order, tf). Points are the N + 1
+// Variables z = (x_p, u_p for each collocation point p in time order, the static parameters, tf),
+// tf last. Points are the N + 1
 // nodes (trapezoidal), or the nodes and the N interval midpoints (Hermite–Simpson, separated
 // form: midpoint states and controls are variables). With h_k = τ_k tf (τ_k the mesh fractions):
 //   trapezoidal     x_{k+1} − x_k − h_k (f_k + f_{k+1})/2 = 0
 //   Simpson         x_{k+1} − x_k − h_k (f_k + 4 f_m + f_{k+1})/6 = 0
 //   Hermite         x_m − (x_k + x_{k+1})/2 − h_k (f_k − f_{k+1})/8 = 0
 // (Betts, "Practical Methods for Optimal Control Using Nonlinear Programming", 2nd ed., 2010,
-// §4.6), each row divided by τ_k (defect_scale). Each defect depends only on its own interval's
-// points and tf; path constraints only on
-// their point; endpoint constraints ψ(x_0, x_last, tf) and a Mayer cost Φ only on the first and
-// last points and tf. Derivatives are exact: the PointFunctions' and EndpointFunctions' AD
-// Jacobians and Hessians, assembled.
+// §4.6), each row divided by τ_k (defect_scale). The point functions see z_p = (x_p, u_p, p, t_p)
+// with t_p = tf·(t/tf of point p). Each defect depends only on its own interval's points, the
+// parameters and tf; path constraints only on their point, the parameters (and tf, when they
+// depend on t); endpoint constraints ψ(x_0, x_last, tf, p) and a Mayer cost Φ only on the first
+// and last points, p and tf. Derivatives are exact: the PointFunctions' and EndpointFunctions' AD
+// Jacobians and Hessians, assembled with the chain rule through t_p.
 
 #include <Eigen/Core>
 #include <array>
@@ -61,10 +63,14 @@ class Transcription {
   [[nodiscard]] double point_fraction(int p) const { return point_fraction_[static_cast<std::size_t>(p)]; }
   /// True for mesh nodes, false for Hermite–Simpson midpoints.
   [[nodiscard]] bool is_node(int p) const;
-  /// Index of x_p[i], u_p[j] and tf in z.
+  /// Index of x_p[i], u_p[j], the static parameter k and tf (the last variable) in z.
   [[nodiscard]] int state_index(int p, int i) const { return p * nz_ + i; }
   [[nodiscard]] int control_index(int p, int j) const { return p * nz_ + n_ + j; }
-  [[nodiscard]] int final_time_index() const { return point_count() * nz_; }
+  [[nodiscard]] int parameter_index(int k) const { return point_count() * nz_ + k; }
+  [[nodiscard]] int final_time_index() const { return point_count() * nz_ + np_; }
+  /// The point functions' input at point p, (x_p, u_p, parameters, t_p), from z
+  /// (PointFunctions::input_count values).
+  [[nodiscard]] std::vector<double> point_input(const double* z, int p) const;
 
   [[nodiscard]] int variable_count() const { return final_time_index() + 1; }
   /// Defect rows first (per interval: trapezoidal; or Simpson then Hermite), then path rows
@@ -72,7 +78,7 @@ class Transcription {
   [[nodiscard]] int constraint_count() const;
   /// The first endpoint constraint's row.
   [[nodiscard]] int endpoint_row() const;
-  /// The index in z of component a of the endpoints e = (x_0, x_last, tf), and e gathered from z.
+  /// The index in z of component a of the endpoints e = (x_0, x_last, p, tf), and e gathered from z.
   [[nodiscard]] int endpoint_variable(int a) const;
   [[nodiscard]] std::vector<double> endpoint_values(const double* z) const;
   /// Rows of the defects of interval k (n rows from this one; Hermite–Simpson: Simpson rows).
@@ -103,8 +109,8 @@ class Transcription {
   /// between the boundary conditions (free ones: the middle of their bounds, or of the state
   /// bounds, or 0), except components whose final condition is free and unbounded, which follow
   /// the dynamics from x(0) under those controls (where a constant 0 can make a control's
-  /// Jacobian column vanish); tf = final_time; clipped into the bounds. A multi-start calls it
-  /// once per guess on one transcription.
+  /// Jacobian column vanish); parameters at the middle of their bounds; tf = final_time; clipped
+  /// into the bounds. A multi-start calls it once per guess on one transcription.
   [[nodiscard]] std::vector<double> default_guess(double final_time) const;
   /// default_guess at the problem's ProblemBounds::final_time_guess.
   [[nodiscard]] std::vector<double> default_guess() const { return default_guess(problem_.bounds.final_time_guess); }
@@ -135,6 +141,9 @@ class Transcription {
   [[nodiscard]] double bound_middle(double lower, double upper) const;
   // The default guess's free, unbounded final components replaced by a rollout of the dynamics.
   void roll_out_free_states(std::vector<double>& z) const;
+  // z_p for the point functions: into `buffer` (input_count values), or z's own (x_p, u_p) when
+  // the functions take neither parameters nor t.
+  const double* input(const double* z, int p, std::vector<double>& buffer) const;
 
   Problem problem_;
   MeshOptions mesh_;
@@ -142,7 +151,9 @@ class Transcription {
   std::vector<double> point_fraction_;
   std::vector<double> quadrature_;  // running-cost weight of each point (Σ = 1)
   std::vector<DefectBlock> blocks_;
-  int n_, m_, nc_, nz_, ne_, nk_;  // ne_ = 2n + 1 endpoint variables, nk_ endpoint constraints
+  int n_, m_, nc_, nz_, ne_, nk_;  // nz_ = n + m, ne_ = 2n + np + 1 endpoint variables, nk_ endpoint constraints
+  int np_, ny_;                    // parameters, and the point functions' input size (nz_ + np_ + 1 with t)
+  bool timed_;
   std::vector<int> jac_rows_, jac_cols_;
   std::vector<int> hess_rows_, hess_cols_;
 };
