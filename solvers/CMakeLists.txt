@@ -9,6 +9,7 @@ find_package(Boost 1.74 REQUIRED)
 mintime_add_library(mintime_solvers solvers
   src/problem.cpp
   src/transcription.cpp
+  src/multiphase_problem.cpp
   src/double_integrator_problem.cpp
   src/arm_problems.cpp
   src/dubins_car_problem.cpp

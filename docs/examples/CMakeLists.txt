@@ -1,5 +1,6 @@
 # Numbered runnable examples; each is also run by CTest and checked against its known answer.
-foreach(example 01_dubins_car 02_triple_integrator 04_minimum_energy 05_circle_target 06_actuator_gain)
+foreach(example 01_dubins_car 02_triple_integrator 04_minimum_energy 05_circle_target 06_actuator_gain
+        07_two_phases)
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE mintime::solvers mintime_warnings)
 endforeach()
@@ -34,4 +35,9 @@ if(MINTIME_BUILD_TESTS)
   add_test(NAME example_06_actuator_gain COMMAND example_06_actuator_gain)
   set_tests_properties(example_06_actuator_gain PROPERTIES PASS_REGULAR_EXPRESSION
                        "p = (2\\.000000|1\\.999999).*J = (9\\.000000|8\\.999999).*u\\(0\\) = (3\\.000000|2\\.999999)[0-9]*, u\\(T\\) = -(3\\.000000|2\\.999999)")
+  # Exact at any N (example's comment): T1 = 1, T2 = 1/2, tf = 3/2, hand-over at 1/2 with speed
+  # 1, to 1e-6 either side (the NLP's tolerance is 1e-8).
+  add_test(NAME example_07_two_phases COMMAND example_07_two_phases)
+  set_tests_properties(example_07_two_phases PROPERTIES PASS_REGULAR_EXPRESSION
+                       "T1 = (1\\.000000|0\\.999999).*T2 = (0\\.500000|0\\.499999).*tf = (1\\.500000|1\\.499999).*x = (0\\.500000|0\\.499999)[0-9]* with speed (1\\.000000|0\\.999999)")
 endif()

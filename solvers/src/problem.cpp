@@ -1,5 +1,6 @@
 #include "mintime/problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -67,6 +68,15 @@ void validate(const Problem& problem) {
                        "must equal the model's " + std::to_string(problem.parameter_count()));
   for (std::size_t i = 0; i < b.parameters.size(); ++i)
     require_interval(indexed("parameters", i), b.parameters[i].lower, b.parameters[i].upper);
+  if (!b.parameter_guess.empty()) {
+    require_count("parameter_guess", b.parameter_guess.size(), problem.parameter_count());
+    for (std::size_t i = 0; i < b.parameter_guess.size(); ++i) {
+      require_finite(indexed("parameter_guess", i), b.parameter_guess[i]);
+      if (b.parameter_guess[i] < b.parameters[i].lower || b.parameter_guess[i] > b.parameters[i].upper)
+        throw InvalidInput(indexed("parameter_guess", i), format_value(b.parameter_guess[i]),
+                           "lies outside the bounds of parameters[" + std::to_string(i) + "]");
+    }
+  }
   require_non_negative("final_time_min", b.final_time_min);
   // Equal bounds fix the final time (a positive one: the mesh is tf times its fractions).
   if (std::isnan(b.final_time_max) || b.final_time_max < b.final_time_min || !(b.final_time_max > 0.0))
@@ -92,6 +102,13 @@ std::string not_minimum_time(const Problem& p) {
   if (p.parameter_count() > 0) return std::to_string(p.parameter_count()) + " static parameter(s)";
   if (p.time_dependent()) return "the dynamics, path or running cost depend on t";
   return "";
+}
+
+double bound_middle(const Bound& b) {
+  if (std::isfinite(b.lower) && std::isfinite(b.upper)) return 0.5 * (b.lower + b.upper);
+  if (std::isfinite(b.lower)) return std::max(b.lower, 0.0);
+  if (std::isfinite(b.upper)) return std::min(b.upper, 0.0);
+  return 0.0;
 }
 
 void require_autonomous(const PointFunctions& functions, const std::string& field) {

@@ -188,11 +188,11 @@ void Transcription::build_sparsity() {
       }
 }
 
-double Transcription::bound_middle(double lower, double upper) const {
-  if (std::isfinite(lower) && std::isfinite(upper)) return 0.5 * (lower + upper);
-  if (std::isfinite(lower)) return std::max(lower, 0.0);
-  if (std::isfinite(upper)) return std::min(upper, 0.0);
-  return 0.0;
+double Transcription::parameter_guess(int k) const {
+  const ProblemBounds& b = problem_.bounds;
+  if (!b.parameter_guess.empty()) return b.parameter_guess[static_cast<std::size_t>(k)];
+  const Bound& c = b.parameters[static_cast<std::size_t>(k)];
+  return bound_middle(c);
 }
 
 void Transcription::variable_bounds(double* lower, double* upper) const {
@@ -450,8 +450,8 @@ std::vector<double> Transcription::default_guess(double final_time) const {
   variable_bounds(lower.data(), upper.data());
   const auto end_value = [&](const BoundaryCondition& c, const Bound& s) {
     if (c.is_fixed()) return c.lower;
-    if (std::isfinite(c.lower) || std::isfinite(c.upper)) return bound_middle(c.lower, c.upper);
-    return bound_middle(s.lower, s.upper);
+    if (std::isfinite(c.lower) || std::isfinite(c.upper)) return bound_middle(Bound{c.lower, c.upper});
+    return bound_middle(s);
   };
   for (int p = 0; p < point_count(); ++p) {
     const double s = point_fraction(p);
@@ -463,13 +463,10 @@ std::vector<double> Transcription::default_guess(double final_time) const {
     }
     for (int j = 0; j < m_; ++j) {
       const Bound& c = b.controls[static_cast<std::size_t>(j)];
-      z[static_cast<std::size_t>(control_index(p, j))] = bound_middle(c.lower, c.upper);
+      z[static_cast<std::size_t>(control_index(p, j))] = bound_middle(c);
     }
   }
-  for (int k = 0; k < np_; ++k) {
-    const Bound& c = b.parameters[static_cast<std::size_t>(k)];
-    z[static_cast<std::size_t>(parameter_index(k))] = bound_middle(c.lower, c.upper);
-  }
+  for (int k = 0; k < np_; ++k) z[static_cast<std::size_t>(parameter_index(k))] = parameter_guess(k);
   z.back() = final_time;
   roll_out_free_states(z);
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
@@ -548,11 +545,8 @@ std::vector<double> Transcription::guess_from(const TrajectoryGuess& g) const {
     for (int j = 0; j < m_; ++j)
       z[static_cast<std::size_t>(control_index(p, j))] = (1 - a) * g.controls(r, j) + a * g.controls(r + 1, j);
   }
-  for (int k = 0; k < np_; ++k) {
-    const Bound& c = problem_.bounds.parameters[static_cast<std::size_t>(k)];
-    z[static_cast<std::size_t>(parameter_index(k))] =
-        g.parameters.size() != 0 ? g.parameters(k) : bound_middle(c.lower, c.upper);
-  }
+  for (int k = 0; k < np_; ++k)
+    z[static_cast<std::size_t>(parameter_index(k))] = g.parameters.size() != 0 ? g.parameters(k) : parameter_guess(k);
   z.back() = g.final_time;
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
   return z;

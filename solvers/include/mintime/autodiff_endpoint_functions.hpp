@@ -59,6 +59,28 @@ double derivative(const AD& y, int j) {
 template <class M>
 constexpr bool has_endpoint_functions = endpoint_count_of<M>() > 0 || has_mayer<M, double>;
 
+/// The model's ψ, called with p when it takes it.
+template <class S, class M, class X, class P>
+auto call_endpoint(const M& model, const X& x0, const X& xf, const S& tf, const P& p) {
+  if constexpr (requires { model.template endpoint<S>(x0, xf, tf, p); }) {
+    return model.template endpoint<S>(x0, xf, tf, p);
+  } else {
+    return model.template endpoint<S>(x0, xf, tf);
+  }
+}
+
+/// The model's Φ, called with p when it takes it; 0 without one.
+template <class S, class M, class X, class P>
+S call_mayer(const M& model, const X& x0, const X& xf, const S& tf, const P& p) {
+  if constexpr (requires { model.template mayer_cost<S>(x0, xf, tf, p); }) {
+    return model.template mayer_cost<S>(x0, xf, tf, p);
+  } else if constexpr (has_mayer<M, S>) {
+    return model.template mayer_cost<S>(x0, xf, tf);
+  } else {
+    return S(0.0);
+  }
+}
+
 }  // namespace detail
 
 /// The model's ψ and Φ with exact derivatives, behind the EndpointFunctions interface.
@@ -122,20 +144,8 @@ class AutoDiffEndpointFunctions final : public EndpointFunctions {
     const Eigen::Matrix<S, np, 1> p = e.template segment<np>(2 * n);
     const S tf = e(ne - 1);
     Outputs<S> out;
-    if constexpr (k > 0) {
-      if constexpr (requires { model_.template endpoint<S>(x0, xf, tf, p); }) {
-        out.psi = model_.template endpoint<S>(x0, xf, tf, p);
-      } else {
-        out.psi = model_.template endpoint<S>(x0, xf, tf);
-      }
-    }
-    if constexpr (requires { model_.template mayer_cost<S>(x0, xf, tf, p); }) {
-      out.phi = model_.template mayer_cost<S>(x0, xf, tf, p);
-    } else if constexpr (detail::has_mayer<M, S>) {
-      out.phi = model_.template mayer_cost<S>(x0, xf, tf);
-    } else {
-      out.phi = S(0.0);
-    }
+    if constexpr (k > 0) out.psi = detail::call_endpoint<S>(model_, x0, xf, tf, p);
+    out.phi = detail::call_mayer<S>(model_, x0, xf, tf, p);
     return out;
   }
 

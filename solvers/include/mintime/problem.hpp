@@ -51,6 +51,7 @@ struct ProblemBounds {
   std::vector<BoundaryCondition> final;    ///< n: x(tf)
   std::vector<Bound> endpoint;             ///< one per endpoint constraint: ψ_lo ≤ ψ(x(0), x(tf), tf, p) ≤ ψ_hi
   std::vector<Bound> parameters;           ///< one per static parameter: p_lo ≤ p ≤ p_hi
+  std::vector<double> parameter_guess;     ///< the default guess's p (empty: the middle of their bounds)
   double final_time_min = 0.0;
   double final_time_max = 100.0;  ///< equal to final_time_min: the final time is fixed
   double final_time_guess = 1.0;
@@ -96,7 +97,7 @@ struct TrajectoryGuess {
   Eigen::VectorXd times;            ///< increasing, from 0 to final_time
   Eigen::MatrixXd states;           ///< one row per time
   Eigen::MatrixXd controls;         ///< one row per time
-  Eigen::VectorXd parameters = {};  ///< np values; empty: the middle of their bounds (as the default guess)
+  Eigen::VectorXd parameters = {};  ///< np values; empty: the default guess's (ProblemBounds::parameter_guess)
 };
 
 /// A problem ready to transcribe: the pointwise functions, the bounds and a name.
@@ -139,6 +140,10 @@ void validate(const Problem& problem);
 /// constraints, static parameters, time-dependent functions. The verifier, the switching-time
 /// refinement and Pontryagin's certificate assume tf alone and f(x, u).
 std::string not_minimum_time(const Problem& problem);
+
+/// A value inside `bound` to start from: its middle when both sides are finite, else the finite
+/// side's value nearest 0 (0 itself when inside), else 0.
+double bound_middle(const Bound& bound);
 
 /// Throws InvalidInput naming `field` when `functions` take static parameters or t: for the
 /// integrators and checks that evaluate f(x, u) alone (arcs, certificates, closed loops).

@@ -109,7 +109,8 @@ class Transcription {
   /// between the boundary conditions (free ones: the middle of their bounds, or of the state
   /// bounds, or 0), except components whose final condition is free and unbounded, which follow
   /// the dynamics from x(0) under those controls (where a constant 0 can make a control's
-  /// Jacobian column vanish); parameters at the middle of their bounds; tf = final_time; clipped
+  /// Jacobian column vanish); parameters at ProblemBounds::parameter_guess, or the middle of
+  /// their bounds; tf = final_time; clipped
   /// into the bounds. A multi-start calls it once per guess on one transcription.
   [[nodiscard]] std::vector<double> default_guess(double final_time) const;
   /// default_guess at the problem's ProblemBounds::final_time_guess.
@@ -138,7 +139,8 @@ class Transcription {
   void build_points();
   void build_blocks();
   void build_sparsity();
-  [[nodiscard]] double bound_middle(double lower, double upper) const;
+  // ProblemBounds::parameter_guess[k], or the middle of parameter k's bounds without one.
+  [[nodiscard]] double parameter_guess(int k) const;
   // The default guess's free, unbounded final components replaced by a rollout of the dynamics.
   void roll_out_free_states(std::vector<double>& z) const;
   // z_p for the point functions: into `buffer` (input_count values), or z's own (x_p, u_p) when
