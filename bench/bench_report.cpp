@@ -124,6 +124,24 @@ int main(int argc, char** argv) {
                 std::stoi(rest.substr(rest.find("/N:") + 3)), b["real_time"].get<double>(),
                 b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0));
   });
+  std::printf("\n### A free final state's default guess (`Guess/clock-gain/…`)\n\n");
+  std::printf(
+      "ẍ = t·u with the clock t as a state whose final value is free and unbounded: a clock guessed\n"
+      "as 0 makes ∂f/∂u vanish at every point. The default guess rolls the clock out along the\n"
+      "dynamics; beside it a plain user guess (x linear, the clock t, u = 0) and the zero clock the\n"
+      "default guess used to give (docs/solvers.md, \"Start strategies\"). Same optimum in each row.\n\n");
+  std::printf(
+      "| method | N | guess | solve, ms | Ipopt iterations | regularized | linear solver | tf, s |\n"
+      "|---|---|---|---|---|---|---|---|\n");
+  for_each_median("Guess/clock-gain/", [](const nlohmann::json& b, const std::string& rest) {  // method/guess/N:400
+    const std::string method = rest.substr(0, rest.find('/'));
+    const std::string guess = rest.substr(rest.find('/') + 1, rest.find("/N:") - rest.find('/') - 1);
+    std::printf("| %s | %d | %s | %.1f | %.0f | %.0f | %s | %.6f |\n", method.c_str(),
+                std::stoi(rest.substr(rest.find("/N:") + 3)), guess.c_str(), b["real_time"].get<double>(),
+                b.value("ipopt_iterations", 0.0), b.value("regularized_iterations", 0.0),
+                b.value("linear_solver", 1.0) == 3.0 ? "redone with MUMPS" : "multifrontal",
+                b.value("final_time", 0.0));
+  });
   std::printf("\n### One collocation point's derivatives (median of the repetitions)\n\n");
   std::printf("What the transcription evaluates at every point and iteration: the model's Jacobian (Eigen's\n"
               "AutoDiff, n + m directions) and the weighted Hessian of its outputs (SecondOrderDual).\n\n");

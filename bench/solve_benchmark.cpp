@@ -5,6 +5,7 @@
 // point's derivatives (Point/…), which every solve evaluates at each point and iteration, and a
 // formulation experiment (Variant/…, below). Refine/… times the switching-time refinement of a
 // converged collocation solve (solved once, outside the loop), beside the solve it refines.
+// Guess/… solves a problem whose zero guess degenerates from three guesses (clock_gain below).
 
 #include <benchmark/benchmark.h>
 
@@ -149,7 +150,63 @@ void point_derivatives(benchmark::State& state, const std::string& problem, bool
   state.SetItemsProcessed(state.iterations());
 }
 
+// ẍ = t·u, |u| ≤ 1, with the clock t as a third state whose final value is free and unbounded,
+// from rest at 0 to rest at 1 (tests/solvers/transcription_test.cpp states its optimum): a zero
+// clock makes ∂f/∂u vanish at every point. Solved from the default guess (the clock rolled out
+// along the dynamics), from a plain user guess (x linear, the clock t, u = 0), and from the zero
+// clock the default guess used to give.
+struct ClockGainModel {
+  static constexpr int state_count = 3;
+  static constexpr int control_count = 1;
+  template <class S>
+  Eigen::Matrix<S, 3, 1> dynamics(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
+    return {x(1), x(2) * u(0), S(1.0)};
+  }
+};
+
+enum class ClockGuess { Default, User, ZeroClock };
+
+void clock_gain(benchmark::State& state, CollocationMethod method, ClockGuess kind) {
+  ProblemBounds b;
+  b.states = {Bound{}, Bound{}, Bound{}};
+  b.controls = {Bound{-1.0, 1.0}};
+  b.initial = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
+  b.final = {BoundaryCondition::fixed(1.0), BoundaryCondition::fixed(0.0), BoundaryCondition::free()};
+  b.final_time_guess = 1.5;
+  const Transcription t(make_problem("clock-gain", ClockGainModel{}, b),
+                        MeshOptions{method, static_cast<int>(state.range(0)), {}});
+  TrajectoryGuess g{1.5, Eigen::Vector2d(0.0, 1.5), Eigen::MatrixXd::Zero(2, 3), Eigen::MatrixXd::Zero(2, 1)};
+  g.states(1, 0) = 1.0;                                // x from 0 to 1
+  if (kind == ClockGuess::User) g.states(1, 2) = 1.5;  // the clock is t
+  const std::vector<double> start = kind == ClockGuess::Default ? t.default_guess() : t.guess_from(g);
+  SolveResult r;
+  for (auto _ : state) {
+    r = solve_with_ipopt(t, IpoptOptions{}, start);
+    if (!r.converged()) {
+      state.SkipWithError(("not converged: " + r.solver_status).c_str());
+      break;
+    }
+    const double final_time = r.final_time;
+    benchmark::DoNotOptimize(final_time);
+  }
+  state.counters["ipopt_iterations"] = r.iterations;
+  state.counters["regularized_iterations"] = r.regularized_iterations;
+  state.counters["final_time"] = r.final_time;
+  state.counters["linear_solver"] = r.linear_solver_fallback ? 3.0 : 1.0;  // as solve()'s
+}
+
 void register_all() {
+  for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson})
+    for (const auto& [kind, label] : {std::pair{ClockGuess::Default, "default"}, std::pair{ClockGuess::User, "user"},
+                                      std::pair{ClockGuess::ZeroClock, "zero-clock"}}) {
+      const std::string name = "Guess/clock-gain/" + std::string(to_string(method)) + "/" + label;
+      benchmark::RegisterBenchmark(name.c_str(),
+                                   [method, kind = kind](benchmark::State& s) { clock_gain(s, method, kind); })
+          ->ArgName("N")
+          ->Arg(400)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
   for (const char* problem : {"double-integrator", "arm-torque"})
     for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
       const std::string name = std::string("Refine/") + problem + "/" + std::string(to_string(method));

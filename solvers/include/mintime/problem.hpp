@@ -46,7 +46,7 @@ struct BoundaryCondition {
 struct ProblemBounds {
   std::vector<Bound> states;            ///< n: box bounds on x(t)
   std::vector<Bound> controls;          ///< m: box bounds on u(t)
-  std::vector<Bound> path;              ///< nc: c_lo ≤ c(x, u) ≤ c_hi
+  std::vector<Bound> path;              ///< nc: c_lo ≤ c(x, u, p, t) ≤ c_hi
   std::vector<BoundaryCondition> initial;  ///< n: x(0)
   std::vector<BoundaryCondition> final;    ///< n: x(tf)
   std::vector<Bound> endpoint;             ///< one per endpoint constraint: ψ_lo ≤ ψ(x(0), x(tf), tf, p) ≤ ψ_hi
@@ -80,7 +80,7 @@ class PointFunctions {
   }
   /// f(z) (n), c(z) (nc), L(z) (1).
   virtual void values(const double* z, double* f, double* c, double* cost) const = 0;
-  /// Values and first derivatives: jf (n × nz), jc (nc × nz), gcost (nz).
+  /// Values and first derivatives: jf (n × nz), jc (nc × nz), gcost (nz), nz = input_count().
   virtual void first_derivatives(const double* z, double* f, double* jf, double* c, double* jc,
                                  double* cost, double* gcost) const = 0;
   /// Lower triangle of Σ wf_i ∇²f_i + Σ wc_j ∇²c_j + wcost ∇²L at z; also jf (n × nz) and gcost
