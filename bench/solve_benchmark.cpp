@@ -76,14 +76,13 @@ Problem make(const std::string& name) {
   return arm_torque_problem(ArmCase{}, Eigen::Vector2d(30.0, 30.0));
 }
 
-void solve(benchmark::State& state, const std::string& problem, CollocationMethod method,
-           LinearSolver linear_solver = LinearSolver::Multifrontal) {
-  const Transcription t(make(problem), MeshOptions{method, static_cast<int>(state.range(0)), {}});
-  IpoptOptions options;
-  options.linear.solver = linear_solver;
+// Full solves of `t` from `start` (empty: the default guess) as long as the benchmark runs; the
+// last one's result, or an error instead of a time when one does not converge.
+SolveResult timed_solves(benchmark::State& state, const Transcription& t, const IpoptOptions& options,
+                         const std::vector<double>& start) {
   SolveResult r;
   for (auto _ : state) {
-    r = solve_with_ipopt(t, options);
+    r = solve_with_ipopt(t, options, start);
     if (!r.converged()) {
       state.SkipWithError(("not converged: " + r.solver_status).c_str());
       break;
@@ -93,6 +92,15 @@ void solve(benchmark::State& state, const std::string& problem, CollocationMetho
     const double final_time = r.final_time;
     benchmark::DoNotOptimize(final_time);
   }
+  return r;
+}
+
+void solve(benchmark::State& state, const std::string& problem, CollocationMethod method,
+           LinearSolver linear_solver = LinearSolver::Multifrontal) {
+  const Transcription t(make(problem), MeshOptions{method, static_cast<int>(state.range(0)), {}});
+  IpoptOptions options;
+  options.linear.solver = linear_solver;
+  const SolveResult r = timed_solves(state, t, options, {});
   state.counters["ipopt_iterations"] = r.iterations;
   state.counters["final_time"] = r.final_time;
   // 1 multifrontal, 2 MUMPS, 3 multifrontal redone with MUMPS (never 0: Google Benchmark writes
@@ -179,16 +187,7 @@ void clock_gain(benchmark::State& state, CollocationMethod method, ClockGuess ki
   g.states(1, 0) = 1.0;                                // x from 0 to 1
   if (kind == ClockGuess::User) g.states(1, 2) = 1.5;  // the clock is t
   const std::vector<double> start = kind == ClockGuess::Default ? t.default_guess() : t.guess_from(g);
-  SolveResult r;
-  for (auto _ : state) {
-    r = solve_with_ipopt(t, IpoptOptions{}, start);
-    if (!r.converged()) {
-      state.SkipWithError(("not converged: " + r.solver_status).c_str());
-      break;
-    }
-    const double final_time = r.final_time;
-    benchmark::DoNotOptimize(final_time);
-  }
+  const SolveResult r = timed_solves(state, t, IpoptOptions{}, start);
   state.counters["ipopt_iterations"] = r.iterations;
   state.counters["regularized_iterations"] = r.regularized_iterations;
   state.counters["final_time"] = r.final_time;
