@@ -92,6 +92,23 @@ int main(int argc, char** argv) {
                 b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(),
                 target_text.c_str(), meets.c_str(), mumps == through_mumps.end() ? "—" : mumps->second.c_str());
   });
+  std::printf("\n### Symbolic analyses and factorizations per solve (multifrontal rows above)\n\n");
+  std::printf(
+      "Counted in the last solve of each benchmark (`SolveResult::analyses`, `reused_analyses`,\n"
+      "`factorizations`): the KKT pattern is analysed once per pattern on a thread and copied for\n"
+      "every later solve of it (the same transcription again, the next start, mesh or state of the\n"
+      "same size); a factorization is Ipopt's, one per iteration and more where it corrects the\n"
+      "inertia.\n\n");
+  std::printf(
+      "| problem / method | N | Ipopt iterations | analyses | of them copies | factorizations "
+      "| factorizations per iteration |\n|---|---|---|---|---|---|---|\n");
+  for_each_median("Solve/", [&](const nlohmann::json& b, const std::string& rest) {
+    const double iterations = b.value("ipopt_iterations", 0.0);
+    const double factorizations = b.value("factorizations", 0.0);
+    std::printf("| %s | %d | %.0f | %.0f | %.0f | %.0f | %.2f |\n", rest.substr(0, rest.find("/N:")).c_str(),
+                std::stoi(rest.substr(rest.find("/N:") + 3)), iterations, b.value("analyses", 0.0),
+                b.value("reused_analyses", 0.0), factorizations, iterations > 0 ? factorizations / iterations : 0.0);
+  });
   std::printf("\n### Switching-time refinement of the solves above (`solve --refine`)\n\n");
   std::printf("`refine_switching_times` on the converged solve of the row above with the same problem,\n"
               "method and N: structure, arc NLP, integrator check and certificate (docs/solvers.md,\n"

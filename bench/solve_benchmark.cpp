@@ -102,6 +102,10 @@ void solve(benchmark::State& state, const std::string& problem, CollocationMetho
   options.linear.solver = linear_solver;
   const SolveResult r = timed_solves(state, t, options, {});
   state.counters["ipopt_iterations"] = r.iterations;
+  // The last solve's: its analyses are copies of an earlier solve's when the pattern repeats.
+  state.counters["analyses"] = r.analyses;
+  state.counters["reused_analyses"] = r.reused_analyses;
+  state.counters["factorizations"] = r.factorizations;
   state.counters["final_time"] = r.final_time;
   // 1 multifrontal, 2 MUMPS, 3 multifrontal redone with MUMPS (never 0: Google Benchmark writes
   // the coefficient of variation of an all-zero counter as NaN, which is not JSON).

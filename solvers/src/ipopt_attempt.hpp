@@ -31,6 +31,7 @@ SolveResult with_linear_solver(IpoptOptions o, const Attempt& attempt) {
     if (!bridge) return result;
     result.analyses = bridge->analyses;
     result.reused_analyses = bridge->reused_analyses;
+    result.factorizations = bridge->factorizations;
     if (!bridge->fronts_grew) return result;
   }
   o.linear.solver = LinearSolver::Mumps;
@@ -39,6 +40,7 @@ SolveResult with_linear_solver(IpoptOptions o, const Attempt& attempt) {
   again.regularized_iterations += result.regularized_iterations;
   again.analyses += result.analyses;
   again.reused_analyses += result.reused_analyses;
+  again.factorizations += result.factorizations;
   again.solve_seconds += result.solve_seconds;
   again.linear_solver_fallback = true;
   again.attempts.insert(again.attempts.begin(), result.attempts.begin(), result.attempts.end());

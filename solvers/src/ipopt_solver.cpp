@@ -41,7 +41,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
     IpoptOptions feasible = o;
     feasible.start.strategy = StartStrategy::FeasibleFirst;
     attempts.push_back(feasible);
-    int spent_iterations = 0, spent_analyses = 0, spent_reused = 0, spent_regularized = 0;
+    int spent_iterations = 0, spent_analyses = 0, spent_reused = 0, spent_regularized = 0, spent_factorizations = 0;
     double spent_seconds = 0.0;
     bool fell_back = false;
     std::string direct_status;
@@ -55,6 +55,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       r.analyses += spent_analyses;
       r.regularized_iterations += spent_regularized;
       r.reused_analyses += spent_reused;
+      r.factorizations += spent_factorizations;
       r.direct_attempt_status = direct_status;
       r.linear_solver_fallback = r.linear_solver_fallback || fell_back;
       r.attempts.insert(r.attempts.begin(), spent_attempts.begin(), spent_attempts.end());
@@ -68,6 +69,7 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std:
       spent_analyses = r.analyses;
       spent_regularized = r.regularized_iterations;
       spent_reused = r.reused_analyses;
+      spent_factorizations = r.factorizations;
       spent_attempts = r.attempts;
       if (k == plain_direct) direct_status = r.solver_status;
     }

@@ -108,6 +108,7 @@ void ma27bd(ipfint* /*n*/, ipfint* nz, const ipfint* /*irn*/, const ipfint* /*ic
     info[0] = kError;
     return;
   }
+  ++current->factorizations;
   try {
     MultifrontalLdltOptions options;
     options.pivot_threshold = std::clamp(cntl[0], 0.0, 0.5);  // MA27 caps u at 0.5

@@ -31,6 +31,7 @@ class Ma27Bridge {
   std::vector<std::unique_ptr<MultifrontalLdlt>> solvers;  ///< one per MA27 analysis
   int analyses = 0;          ///< MA27 analyses Ipopt asked for while this bridge was current
   int reused_analyses = 0;   ///< of them, copies of a cached analysis of the same pattern
+  int factorizations = 0;    ///< numeric factorizations (MA27BD calls) while this bridge was current
 
  private:
   Ma27Bridge* outer_;

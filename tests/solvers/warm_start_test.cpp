@@ -160,6 +160,10 @@ TEST(AnalysisReuse, ASecondSolveOfTheSamePatternCopiesTheAnalysisAndFactorizesAl
   EXPECT_GT(second.reused_analyses, 0);
   EXPECT_EQ(second.iterations, first.iterations);
   EXPECT_EQ(second.final_time, first.final_time);
+  // Every iteration solves with a factorization of its KKT matrix (the first one's included),
+  // more when the inertia needs correcting; the copy changes none of them.
+  EXPECT_GE(first.factorizations, first.iterations);
+  EXPECT_EQ(second.factorizations, first.factorizations);
 }
 
 TEST(AnalysisReuse, MumpsSolvesReportNoAnalyses) {
@@ -168,6 +172,7 @@ TEST(AnalysisReuse, MumpsSolvesReportNoAnalyses) {
   const SolveResult r = solve_with_ipopt(transcription("double-integrator", CollocationMethod::Trapezoidal, 20), o);
   ASSERT_TRUE(r.converged());
   EXPECT_EQ(r.analyses, 0);
+  EXPECT_EQ(r.factorizations, 0);  // counted by the multifrontal solver only
 }
 
 }  // namespace

@@ -80,6 +80,9 @@ struct SolveResult {
   /// same size on this thread); all attempts included.
   int analyses = 0;
   int reused_analyses = 0;  ///< see analyses
+  /// With the multifrontal solver: numeric factorizations of the KKT matrix, Ipopt's inertia
+  /// corrections included (several per iteration when it regularizes); all attempts included.
+  int factorizations = 0;
   /// Every Ipopt attempt, in order, the last one the result's; the scalar fields above sum them.
   std::vector<SolveAttempt> attempts;
   double final_time = 0.0;
