@@ -144,25 +144,22 @@ std::string format_table(const MonteCarloReport& report) {
   const ArmSimulationOptions& o = report.request.base.simulation;
   const std::uint64_t seed = o.estimation.noise.seed;
   std::ostringstream out;
-  std::string line;
-  line = printf_string(
+  out << printf_string(
       "mintime reproduce --runs %zu: seeds %llu..%llu, %s noise (variance %.3g rad^2), "
       "%s observer\n",
       report.request.runs, static_cast<unsigned long long>(seed),
       static_cast<unsigned long long>(seed + report.request.runs - 1),
       std::string(to_string(o.estimation.noise.distribution)).c_str(), noise_variance(o.estimation.noise),
       std::string(to_string(o.estimation.observer.kind)).c_str());
-  out << line;
-  line = printf_string(
+  out << printf_string(
       "arrival: first sample from which |e| <= %g rad and |de| <= %g rad/s hold to the "
       "end; statistics over the runs that arrived\n",
       o.tolerance.position, o.tolerance.velocity);
-  out << line;
   for (std::size_t i = 0; i < 2; ++i) {
-    line = printf_string("\ntheta%zu (closed-form T = %.5f s)\n", i + 1, report.closed_form_arrival_time[i]);
-    out << line;
-    line = printf_string("%-16s %-26s %9s %9s %9s %9s %9s\n", "law", "figure", "mean", "std", "min", "max", "p95");
-    out << line << std::string(line.size() - 1, '-') << "\n";
+    out << printf_string("\ntheta%zu (closed-form T = %.5f s)\n", i + 1, report.closed_form_arrival_time[i]);
+    const std::string header =
+        printf_string("%-16s %-26s %9s %9s %9s %9s %9s\n", "law", "figure", "mean", "std", "min", "max", "p95");
+    out << header << std::string(header.size() - 1, '-') << "\n";
     for (const LawMonteCarlo& law : report.laws) {
       const JointMonteCarlo& j = law.joints[i];
       const std::pair<const char*, const SampleStatistics*> rows[] = {
@@ -172,14 +169,12 @@ std::string format_table(const MonteCarloReport& report) {
           {"RMS error after arr., rad", &j.rms_error_after_arrival},
           {"peak |tau|, N*m", &j.peak_abs_torque}};
       for (const auto& [name, s] : rows) {
-        line = printf_string("%-16s %-26s %9.5g %9.3g %9.5g %9.5g %9.5g\n", std::string(to_string(law.law)).c_str(),
+        out << printf_string("%-16s %-26s %9.5g %9.3g %9.5g %9.5g %9.5g\n", std::string(to_string(law.law)).c_str(),
                              name, s->mean, s->standard_deviation, s->min, s->max, s->p95);
-        out << line;
       }
-      line = printf_string("%-16s arrived in %zu of %zu runs; mean arrival %+.2f%% of T\n",
+      out << printf_string("%-16s arrived in %zu of %zu runs; mean arrival %+.2f%% of T\n",
                            std::string(to_string(law.law)).c_str(), j.arrived, report.request.runs,
                            j.arrived ? 100.0 * (j.arrival_time.mean / report.closed_form_arrival_time[i] - 1.0) : 0.0);
-      out << line;
     }
   }
   return out.str();

@@ -85,35 +85,29 @@ nlohmann::json to_json(const RefinementResult& r, const RefinementNames& names) 
 
 std::string format_refinement(const RefinementResult& r, const RefinementNames& names) {
   std::ostringstream out;
-  std::string line;
   if (r.status != RefinementStatus::Refined) {
     out << "refinement: " << to_string(r.status) << ": " << r.reason << "\n";
-    line = printf_string("  the collocation result stands: tf = %.9f s\n", r.collocation_final_time);
-    out << line;
+    out << printf_string("  the collocation result stands: tf = %.9f s\n", r.collocation_final_time);
     return out.str();
   }
-  line = printf_string("refined final time %.15f s (%+.3e from collocation; integrator error worth %.1e s)\n",
+  out << printf_string("refined final time %.15f s (%+.3e from collocation; integrator error worth %.1e s)\n",
                        r.final_time, r.final_time - r.collocation_final_time, r.final_time_error);
-  out << line;
   for (std::size_t j = 0; j < r.switch_times.size() && j < names.controls.size(); ++j) {
     out << "  refined switches of " << names.controls[j] << ":";
     for (const double t : r.switch_times[j]) {
-      line = printf_string(" %.15f", t);
-      out << line;
+      out << printf_string(" %.15f", t);
     }
     out << "\n";
   }
-  line = printf_string(
+  out << printf_string(
       "  %zu arcs (%d removed), terminal defect %.1e, integrator error %.1e, %d Ipopt iterations in %d "
       "solve(s), %.1f ms\n",
       r.trajectory.arcs.size(), r.removed_arcs, r.terminal_defect, r.integrator_error, r.iterations, r.solves,
       r.seconds * 1e3);
-  out << line;
   out << "  Pontryagin certificate: " << (r.certificate.passed() ? "pass" : "FAIL") << "\n";
   for (const CertificateCondition& c : r.certificate.conditions) {
-    line = printf_string("    %-18s %-5s %10.3e  tol %-8.3g %s\n", c.name.c_str(), c.passed ? "pass" : "fail", c.value,
+    out << printf_string("    %-18s %-5s %10.3e  tol %-8.3g %s\n", c.name.c_str(), c.passed ? "pass" : "fail", c.value,
                          c.tolerance, c.detail.c_str());
-    out << line;
   }
   return out.str();
 }

@@ -166,51 +166,45 @@ nlohmann::json to_json(const ReproductionReport& report) {
 std::string format_table(const ReproductionReport& report) {
   const ArmSimulationOptions& o = report.request.simulation;
   std::ostringstream out;
-  std::string line;
-  line = printf_string("mintime reproduce: %s, law %s, Ts = %g s, plant C %s, controller C %s\n",
+  out << printf_string("mintime reproduce: %s, law %s, Ts = %g s, plant C %s, controller C %s\n",
                        is_paper_case(o) ? "the paper's case" : "user case",
                        std::string(to_string(report.request.law)).c_str(), o.sample_period,
                        std::string(to_string(o.plant_coriolis)).c_str(),
                        std::string(to_string(o.controller_coriolis)).c_str());
-  out << line;
   const EstimationOptions& e = o.estimation;
   if (e.enabled) {
-    line =
-        printf_string("measured angles: %s noise (variance %.3g rad^2), seed %llu; %s observer\n",
-                      std::string(to_string(e.noise.distribution)).c_str(), noise_variance(e.noise),
-                      static_cast<unsigned long long>(e.noise.seed), std::string(to_string(e.observer.kind)).c_str());
-    out << line;
+    out << printf_string("measured angles: %s noise (variance %.3g rad^2), seed %llu; %s observer\n",
+                         std::string(to_string(e.noise.distribution)).c_str(), noise_variance(e.noise),
+                         static_cast<unsigned long long>(e.noise.seed),
+                         std::string(to_string(e.observer.kind)).c_str());
   }
-  line = printf_string(
+  out << printf_string(
       "arrival: first sample from which |e| <= %g rad and |de| <= %g rad/s hold to the "
       "end (%g s)\n\n",
       o.tolerance.position, o.tolerance.velocity, report.simulation.duration);
-  out << line;
-  line = printf_string("%-6s %9s %9s | %9s %9s %9s %8s | %9s %9s %9s | %6s %9s\n", "joint", "start", "target",
-                       "switch*", "switch", "diff", "switches", "arrival*", "arrival", "diff", "paper", "diff");
-  out << line;
-  out << std::string(line.size() - 1, '-') << "\n";
+  const std::string header =
+      printf_string("%-6s %9s %9s | %9s %9s %9s %8s | %9s %9s %9s | %6s %9s\n", "joint", "start", "target", "switch*",
+                    "switch", "diff", "switches", "arrival*", "arrival", "diff", "paper", "diff");
+  out << header << std::string(header.size() - 1, '-') << "\n";
   for (std::size_t i = 0; i < 2; ++i) {
     const JointReproduction& j = report.joints[i];
-    line = printf_string("theta%zu %9.5f %9.5f | %9.5f %9s %9s %8zu | %9.5f %9s %9s | %6s %9s\n", i + 1, j.start,
+    out << printf_string("theta%zu %9.5f %9.5f | %9.5f %9s %9s %8zu | %9.5f %9s %9s | %6s %9s\n", i + 1, j.start,
                          j.target, j.closed_form_switch_time, fixed(first_switch(j)).c_str(),
                          signed_fixed(difference(first_switch(j), j.closed_form_switch_time)).c_str(),
                          j.switch_times.size(), j.closed_form_arrival_time, fixed(j.arrival_time).c_str(),
                          signed_fixed(difference(j.arrival_time, j.closed_form_arrival_time)).c_str(),
                          fixed(j.paper_arrival_time, 2).c_str(),
                          signed_fixed(difference(j.arrival_time, j.paper_arrival_time)).c_str());
-    out << line;
   }
   out << "\n* closed form for the double integrator from (theta0 - thetad, dtheta0): its switch "
          "time and T; from rest with |v| <= U, T = 2*sqrt(|e0|/U), switch at T/2.\n";
   for (std::size_t i = 0; i < 2; ++i) {
     const JointReproduction& j = report.joints[i];
-    line = printf_string(
+    out << printf_string(
         "theta%zu: peak |tau| %.3f N*m, hold from %s s, %d sign changes of v (%d after "
         "arrival), RMS error after arrival %s rad\n",
         i + 1, j.peak_abs_torque, fixed(j.hold_time, 3).c_str(), j.sign_changes, j.sign_changes_after_arrival,
         fixed(j.rms_error_after_arrival, 6).c_str());
-    out << line;
   }
   return out.str();
 }

@@ -72,23 +72,19 @@ nlohmann::json to_json(const SolveReport& report) {
 std::string format_table(const SolveReport& report) {
   const SolveResult& r = report.run.result();
   std::ostringstream out;
-  std::string line;
-  line = printf_string("mintime solve: %s, %s, %d intervals\n", report.problem.c_str(),
+  out << printf_string("mintime solve: %s, %s, %d intervals\n", report.problem.c_str(),
                        std::string(to_string(report.mesh.method)).c_str(), report.mesh.intervals);
-  out << line;
   for (std::size_t i = 0; i < report.run.attempts.size(); ++i) {
     const SolveResult& a = report.run.attempts[i];
-    line = printf_string("  guess tf = %-8g %-28s tf = %.9f  %4d iterations  %8.1f ms%s\n",
+    out << printf_string("  guess tf = %-8g %-28s tf = %.9f  %4d iterations  %8.1f ms%s\n",
                          report.run.final_time_guesses[i], a.solver_status.c_str(), a.final_time, a.iterations,
                          a.solve_seconds * 1e3, static_cast<int>(i) == report.run.best ? "  <- kept" : "");
-    out << line;
   }
   if (report.run.best < 0) {
     out << "no attempt converged: the result is unverified\n";
     return out.str();
   }
-  line = printf_string("final time   %.9f s\nmax violation %.2e\n", r.final_time, r.max_violation);
-  out << line;
+  out << printf_string("final time   %.9f s\nmax violation %.2e\n", r.final_time, r.max_violation);
   // What a user should know of how the kept solve got there: a degenerate start or a fallback.
   if (r.iterations > 0 && r.regularized_iterations == r.iterations)
     out << "note: Ipopt regularized the KKT matrix at every iteration (a degenerate start?)\n";
@@ -98,8 +94,7 @@ std::string format_table(const SolveReport& report) {
   for (const SwitchingSignal& s : report.signals) {
     out << "switches of " << s.name << ":";
     for (const auto& t : switches[s.name]) {
-      line = printf_string(" %.6f", t.get<double>());
-      out << line;
+      out << printf_string(" %.6f", t.get<double>());
     }
     out << "\n";
   }

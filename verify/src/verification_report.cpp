@@ -45,21 +45,17 @@ nlohmann::json to_json(const VerificationReport& r) {
 
 std::string format_table(const VerificationReport& r) {
   std::ostringstream out;
-  std::string line;
-  line = printf_string("mintime verify: law %s, |v| in [%g, %g], seed %llu\n", r.options.law.name.c_str(),
+  out << printf_string("mintime verify: law %s, |v| in [%g, %g], seed %llu\n", r.options.law.name.c_str(),
                        r.options.bounds.lower, r.options.bounds.upper, static_cast<unsigned long long>(r.options.seed));
-  out << line;
   const auto row = [&](const std::string& joint, const Check& c) {
-    line = printf_string(
+    out << printf_string(
         "  %-6s %-38s %-10s %11s  tol %-11s %s\n", joint.c_str(), c.name.c_str(), to_string(c.status).c_str(),
         std::isfinite(c.value) ? printf_string("%+.3e", c.value).c_str() : "-",
         std::isfinite(c.tolerance) ? printf_string("%.4g", c.tolerance).c_str() : "-", c.detail.c_str());
-    out << line;
   };
   for (const auto& j : r.joints) {
-    line = printf_string("joint %d: e0 = %.6f rad, closed form T = %.6f s, switch at %.6f s\n", j.joint,
+    out << printf_string("joint %d: e0 = %.6f rad, closed form T = %.6f s, switch at %.6f s\n", j.joint,
                          j.initial_state(0), j.closed_form_time, j.closed_form_switch_time);
-    out << line;
     for (const Check& c : j.checks) row("theta" + std::to_string(j.joint), c);
   }
   for (const Check& c : r.shared_checks) row("both", c);
