@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -162,6 +163,67 @@ void point_derivatives(benchmark::State& state, const std::string& problem, bool
   state.SetItemsProcessed(state.iterations());
 }
 
+// An experiment for the per-point Hessian (issue 17; docs/solvers.md, "Performance"): the weighted
+// Hessian Σ w_i ∇²f_i of a model affine in u, f = a(x) + B(x)u, from one SecondOrderDual pass over
+// x alone (u constant) for the x × x block, one first-order AutoDiff pass over x per control at
+// u + e_j for the u_j × x row, ∇_x wᵀf(x, u + e_j) − ∇_x wᵀf(x, u), and 0 for u × u; jf's control
+// columns are f(x, u + e_j) − f(x, u). Exact for affine f up to the rounding of that difference.
+template <class M>
+void control_affine_hessian(const M& model, const double* z, const double* wf, double* hessian, double* jf) {
+  constexpr int n = M::state_count, m = M::control_count, nz = n + m;
+  using Dual = SecondOrderDual<n>;
+  Eigen::Matrix<Dual, n, 1> x;
+  for (int i = 0; i < n; ++i) x(i) = Dual::variable(z[i], i);
+  Eigen::Matrix<Dual, m, 1> u;
+  for (int j = 0; j < m; ++j) u(j) = Dual(z[n + j]);
+  const Eigen::Matrix<Dual, n, 1> f = model.template dynamics<Dual>(x, u);
+  Dual sum = f(0) * wf[0];
+  for (int i = 1; i < n; ++i) sum += f(i) * wf[i];
+  for (int k = 0; k < Dual::packed_size; ++k) hessian[k] = sum.packed_hessian()(k);  // rows r < n coincide
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < n; ++c) jf[i * nz + c] = f(i).gradient()(c);
+  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, n, 1>>;
+  Eigen::Matrix<AD, n, 1> xa;
+  for (int i = 0; i < n; ++i) xa(i) = AD(z[i], n, i);
+  for (int j = 0; j < m; ++j) {
+    Eigen::Matrix<AD, m, 1> ua;
+    for (int l = 0; l < m; ++l) ua(l) = AD(z[n + l] + (l == j ? 1.0 : 0.0));
+    const Eigen::Matrix<AD, n, 1> fa = model.template dynamics<AD>(xa, ua);
+    const int r = n + j;
+    for (int i = 0; i < n; ++i) jf[i * nz + r] = fa(i).value() - f(i).value();
+    for (int c = 0; c < n; ++c) {
+      double cross = 0.0;
+      for (int i = 0; i < n; ++i) cross += wf[i] * (detail::derivative(fa(i), c) - f(i).gradient()(c));
+      hessian[r * (r + 1) / 2 + c] = cross;
+    }
+    for (int c = n; c <= r; ++c) hessian[r * (r + 1) / 2 + c] = 0.0;
+  }
+}
+
+// The torque-limited arm's point Hessian by control_affine_hessian; its largest difference from
+// AutoDiffPointFunctions' (SecondOrderDual over all of z) at the benchmark's point is a counter.
+void control_affine_point_hessian(benchmark::State& state) {
+  const ArmModel model{ArmCase{}.arm, ArmCase{}.coriolis};
+  const Problem p = make("arm-torque");
+  constexpr int nz = 6;
+  std::vector<double> z(nz, 0.3), wf(4, 0.5), h(nz * (nz + 1) / 2), jf(4 * nz), h_ad(h.size()), jf_ad(jf.size()), g(nz);
+  for (int i = 0; i < nz; ++i) z[static_cast<std::size_t>(i)] += 0.1 * i;
+  control_affine_hessian(model, z.data(), wf.data(), h.data(), jf.data());
+  p.functions->weighted_hessian(z.data(), wf.data(), nullptr, 0.0, h_ad.data(), jf_ad.data(), g.data());
+  double difference = 0.0;
+  for (std::size_t k = 0; k < h.size(); ++k) difference = std::max(difference, std::abs(h[k] - h_ad[k]));
+  for (std::size_t k = 0; k < jf.size(); ++k) difference = std::max(difference, std::abs(jf[k] - jf_ad[k]));
+  for (auto _ : state) {
+    z[0] += 1e-12;  // a new point each call
+    control_affine_hessian(model, z.data(), wf.data(), h.data(), jf.data());
+    benchmark::DoNotOptimize(h.data());
+    benchmark::DoNotOptimize(jf.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["max_difference"] = difference + 1e-300;
+}
+
 // ẍ = t·u, |u| ≤ 1, with the clock t as a third state whose final value is free and unbounded,
 // from rest at 0 to rest at 1 (tests/solvers/transcription_test.cpp states its optimum): a zero
 // clock makes ∂f/∂u vanish at every point. Solved from the default guess (the clock rolled out
@@ -230,6 +292,7 @@ void register_all() {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
+  benchmark::RegisterBenchmark("Point/arm-torque/weighted-hessian-control-affine", control_affine_point_hessian);
   for (const char* problem : {"double-integrator", "arm-acceleration", "arm-torque"})
     for (const bool hessian : {false, true}) {
       const std::string name =
