@@ -8,6 +8,7 @@
 // Guess/… solves a problem whose zero guess degenerates from three guesses (clock_gain below).
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
@@ -260,7 +261,19 @@ void clock_gain(benchmark::State& state, CollocationMethod method, ClockGuess ki
   state.counters["linear_solver"] = r.linear_solver_fallback ? 3.0 : 1.0;  // as solve()'s
 }
 
+// One getrusage(RUSAGE_SELF), the system call Ipopt 3.11's CpuTime() and SysTime() make at every
+// start and end of its always-on timers (docs/solvers.md, "Performance").
+void getrusage_call(benchmark::State& state) {
+  rusage usage{};
+  for (auto _ : state) {
+    getrusage(RUSAGE_SELF, &usage);
+    benchmark::DoNotOptimize(usage.ru_utime.tv_usec);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void register_all() {
+  benchmark::RegisterBenchmark("Overhead/getrusage", getrusage_call);
   for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson})
     for (const auto& [kind, label] : {std::pair{ClockGuess::Default, "default"}, std::pair{ClockGuess::User, "user"},
                                       std::pair{ClockGuess::ZeroClock, "zero-clock"}}) {
