@@ -35,6 +35,23 @@ TEST(SolveCli, DoubleIntegratorJsonHasTheIssueFields) {
   EXPECT_NEAR(j["switch_times"]["u"][0].get<double>(), t2_closed / 2, t2_closed / 100);
 }
 
+TEST(SolveCli, JsonCountsTheLinearSolversWork) {
+  // With mintime's multifrontal solver (the default): one symbolic analysis of the KKT pattern
+  // at least, and a factorization per iteration at least (more where Ipopt corrects the
+  // inertia); through MUMPS neither is counted. Per attempt (the double integrator makes one).
+  const Outcome ours = mintime("solve --intervals 40 --json");
+  ASSERT_EQ(ours.status, 0) << ours.err;
+  const auto j = nlohmann::json::parse(ours.out)["attempts"][0];
+  EXPECT_GE(j["analyses"].get<int>(), 1);
+  EXPECT_LE(j["reused_analyses"].get<int>(), j["analyses"].get<int>());
+  EXPECT_GE(j["factorizations"].get<int>(), j["iterations"].get<int>());
+  const Outcome mumps = mintime("solve --intervals 40 --linear-solver mumps --json");
+  ASSERT_EQ(mumps.status, 0) << mumps.err;
+  const auto k = nlohmann::json::parse(mumps.out)["attempts"][0];
+  EXPECT_EQ(k["analyses"].get<int>(), 0);
+  EXPECT_EQ(k["factorizations"].get<int>(), 0);
+}
+
 // A collocation optimum is local: from this state of the torque-limited arm, Hermite-Simpson
 // from tf = 2 ends 10 % above the best of the four default starts, which solve runs and reports
 // by default where there is no closed form.

@@ -20,6 +20,9 @@ nlohmann::json attempt_json(double guess, const SolveResult& r) {
           {"iterations", r.iterations},
           {"feasibility_iterations", r.feasibility_iterations},
           {"regularized_iterations", r.regularized_iterations},
+          {"analyses", r.analyses},
+          {"reused_analyses", r.reused_analyses},
+          {"factorizations", r.factorizations},
           {"solve_seconds", r.solve_seconds},
           {"linear_solver_fallback", r.linear_solver_fallback},
           {"max_violation", r.max_violation}};
