@@ -1,6 +1,5 @@
 #include "mintime/multiphase_problem.hpp"
 
-#include <cmath>
 #include <string>
 
 namespace mintime {
@@ -15,13 +14,8 @@ MultiPhaseBounds combine_phase_bounds(const std::vector<Problem>& phases, int li
   if (linkage_bounds.size() != static_cast<std::size_t>(linkage_count))
     throw InvalidInput("linkage_bounds.size()", std::to_string(linkage_bounds.size()),
                        "must equal the linkage's " + std::to_string(linkage_count));
-  for (std::size_t j = 0; j < linkage_bounds.size(); ++j) {
-    const Bound& l = linkage_bounds[j];
-    if (std::isnan(l.lower) || std::isnan(l.upper) || l.lower > l.upper)
-      throw InvalidInput("linkage_bounds[" + std::to_string(j) + "]",
-                         "[" + format_value(l.lower) + ", " + format_value(l.upper) + "]",
-                         "must be numbers with lower at most upper");
-  }
+  for (std::size_t j = 0; j < linkage_bounds.size(); ++j)
+    validate_bound("linkage_bounds[" + std::to_string(j) + "]", linkage_bounds[j]);
   b.endpoint = linkage_bounds;
   int states = 0, controls = 0, parameters = count;
   for (int i = 0; i < count; ++i) {
@@ -54,11 +48,8 @@ MultiPhaseBounds combine_phase_bounds(const std::vector<Problem>& phases, int li
   }
   for (const Problem& phase : phases)
     for (int k = 0; k < phase.parameter_count(); ++k) {
-      const Bound& bound = phase.bounds.parameters[static_cast<std::size_t>(k)];
-      b.parameters.push_back(bound);
-      b.parameter_guess.push_back(phase.bounds.parameter_guess.empty()
-                                      ? bound_middle(bound)
-                                      : phase.bounds.parameter_guess[static_cast<std::size_t>(k)]);
+      b.parameters.push_back(phase.bounds.parameters[static_cast<std::size_t>(k)]);
+      b.parameter_guess.push_back(parameter_guess(phase.bounds, k));
     }
   // s runs over [0, 1]; the objective is the phases' (durations and Φ in the Mayer term).
   b.final_time_min = b.final_time_max = b.final_time_guess = 1.0;

@@ -111,6 +111,13 @@ double bound_middle(const Bound& b) {
   return 0.0;
 }
 
+double parameter_guess(const ProblemBounds& b, int k) {
+  const auto i = static_cast<std::size_t>(k);
+  return b.parameter_guess.empty() ? bound_middle(b.parameters[i]) : b.parameter_guess[i];
+}
+
+void validate_bound(const std::string& field, const Bound& bound) { require_interval(field, bound.lower, bound.upper); }
+
 void require_autonomous(const PointFunctions& functions, const std::string& field) {
   if (functions.parameter_count() > 0)
     throw InvalidInput(field, std::to_string(functions.parameter_count()) + " static parameter(s)",

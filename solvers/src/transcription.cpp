@@ -154,10 +154,7 @@ void Transcription::build_sparsity() {
       if (timed_) add(path_row + p * nc_ + i, tf);
     }
   for (int i = 0; i < nk_; ++i)
-    for (int a = 0; a < ne_; ++a) {
-      jac_rows_.push_back(endpoint_row() + i);
-      jac_cols_.push_back(endpoint_variable(a));
-    }
+    for (int a = 0; a < ne_; ++a) add(endpoint_row() + i, endpoint_variable(a));
   hess_rows_.clear();
   hess_cols_.clear();
   const auto entry = [&](int row, int col) {
@@ -186,13 +183,6 @@ void Transcription::build_sparsity() {
         hess_rows_.push_back(endpoint_variable(a));
         hess_cols_.push_back(endpoint_variable(b));
       }
-}
-
-double Transcription::parameter_guess(int k) const {
-  const ProblemBounds& b = problem_.bounds;
-  if (!b.parameter_guess.empty()) return b.parameter_guess[static_cast<std::size_t>(k)];
-  const Bound& c = b.parameters[static_cast<std::size_t>(k)];
-  return bound_middle(c);
 }
 
 void Transcription::variable_bounds(double* lower, double* upper) const {
@@ -362,12 +352,12 @@ void Transcription::jacobian_values(const double* z, double* values) const {
         values[k++] = rs * d_p;
       }
       double d_tf = 0.0;
-      for (const Term& t : block.dynamics)
-        d_tf -= tau * t.coefficient * f[static_cast<std::size_t>(t.point) * n + i];
-      if (timed_)  // through t_q = s_q tf
-        for (const Term& t : block.dynamics)
-          d_tf -= tf * tau * t.coefficient * point_fraction(t.point) *
-                  jf[(static_cast<std::size_t>(t.point) * n + i) * ny + t_column];
+      for (const Term& t : block.dynamics) {
+        const auto q = static_cast<std::size_t>(t.point);
+        d_tf -= tau * t.coefficient * f[q * n + i];
+        // Through t_q = s_q tf as well.
+        if (timed_) d_tf -= tf * tau * t.coefficient * point_fraction(t.point) * jf[(q * n + i) * ny + t_column];
+      }
       values[k++] = rs * d_tf;
     }
   }
@@ -466,7 +456,7 @@ std::vector<double> Transcription::default_guess(double final_time) const {
       z[static_cast<std::size_t>(control_index(p, j))] = bound_middle(c);
     }
   }
-  for (int k = 0; k < np_; ++k) z[static_cast<std::size_t>(parameter_index(k))] = parameter_guess(k);
+  for (int k = 0; k < np_; ++k) z[static_cast<std::size_t>(parameter_index(k))] = parameter_guess(b, k);
   z.back() = final_time;
   roll_out_free_states(z);
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
@@ -530,7 +520,7 @@ std::vector<double> Transcription::guess_from(const TrajectoryGuess& g) const {
   if (!g.controls.allFinite()) throw InvalidInput("guess.controls", "non-finite", "must be finite");
   if (g.parameters.size() != 0 && g.parameters.size() != np_)
     throw InvalidInput("guess.parameters.size()", std::to_string(g.parameters.size()),
-                       "must be 0 (the middle of their bounds) or the problem's " + std::to_string(np_));
+                       "must be 0 (ProblemBounds::parameter_guess) or the problem's " + std::to_string(np_));
   if (!g.parameters.allFinite()) throw InvalidInput("guess.parameters", "non-finite", "must be finite");
   std::vector<double> z(static_cast<std::size_t>(variable_count()));
   std::vector<double> lower(z.size()), upper(z.size());
@@ -546,7 +536,8 @@ std::vector<double> Transcription::guess_from(const TrajectoryGuess& g) const {
       z[static_cast<std::size_t>(control_index(p, j))] = (1 - a) * g.controls(r, j) + a * g.controls(r + 1, j);
   }
   for (int k = 0; k < np_; ++k)
-    z[static_cast<std::size_t>(parameter_index(k))] = g.parameters.size() != 0 ? g.parameters(k) : parameter_guess(k);
+    z[static_cast<std::size_t>(parameter_index(k))] =
+        g.parameters.size() != 0 ? g.parameters(k) : parameter_guess(problem_.bounds, k);
   z.back() = g.final_time;
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
   return z;

@@ -40,8 +40,7 @@ constexpr int parameter_count_of() {
 }
 
 template <class M, class S>
-constexpr bool has_mayer = requires(const M& m, const Eigen::Matrix<S, M::state_count, 1>& x, const S& t,
-                                    const Eigen::Matrix<S, parameter_count_of<M>(), 1>& p) {
+constexpr bool has_mayer = requires(const M& m, const Eigen::Matrix<S, M::state_count, 1>& x, const S& t) {
   m.template mayer_cost<S>(x, x, t);
 }
 || (parameter_count_of<M>() > 0 &&

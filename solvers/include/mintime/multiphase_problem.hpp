@@ -185,26 +185,36 @@ struct MultiPhaseModel {
     return p(static_cast<Eigen::Index>(I));
   }
 
-  // Phase I's arguments at s: its states, controls and parameters, and t = d_1 + … + s d_I.
+  // Phase I's own static parameters, after the K durations.
+  template <std::size_t I, class S>
+  static Eigen::Matrix<S, np_of[I], 1> phase_parameters(const P<S>& p) {
+    Eigen::Matrix<S, np_of[I], 1> pp;
+    if constexpr (np_of[I] > 0) pp = p.template segment<np_of[I]>(K + prefix_sum(np_of, I));
+    return pp;
+  }
+
+  // Phase I's arguments at s: its states, controls and parameters, and, when the phase's
+  // functions take it, t = d_1 + … + d_{I−1} + s d_I (0 otherwise: no AD work for a t unused).
   template <std::size_t I, class S>
   PointArguments<PhaseModel<I>, S> arguments(const S& s, const X<S>& x, const U<S>& u, const P<S>& p) const {
     PointArguments<PhaseModel<I>, S> a;
     a.x = x.template segment<n_of[I]>(prefix_sum(n_of, I));
     a.u = u.template segment<m_of[I]>(prefix_sum(m_of, I));
-    if constexpr (np_of[I] > 0) a.p = p.template segment<np_of[I]>(K + prefix_sum(np_of, I));
-    S start = S(0.0);
-    for (std::size_t j = 0; j < I; ++j) start += p(static_cast<Eigen::Index>(j));
-    a.t = start + s * duration<I>(p);
+    a.p = phase_parameters<I, S>(p);
+    a.t = S(0.0);
+    if constexpr (is_time_dependent<PhaseModel<I>>) {
+      for (std::size_t j = 0; j < I; ++j) a.t += p(static_cast<Eigen::Index>(j));
+      a.t += s * duration<I>(p);
+    }
     return a;
   }
 
   template <std::size_t I, class S>
   auto phase_ends(const X<S>& x0, const X<S>& xf, const P<S>& p) const {
     using V = Eigen::Matrix<S, n_of[I], 1>;
-    Eigen::Matrix<S, np_of[I], 1> pp;
-    if constexpr (np_of[I] > 0) pp = p.template segment<np_of[I]>(K + prefix_sum(np_of, I));
     return std::tuple<V, V, Eigen::Matrix<S, np_of[I], 1>>(x0.template segment<n_of[I]>(prefix_sum(n_of, I)),
-                                                           xf.template segment<n_of[I]>(prefix_sum(n_of, I)), pp);
+                                                           xf.template segment<n_of[I]>(prefix_sum(n_of, I)),
+                                                           phase_parameters<I, S>(p));
   }
 
   template <class S>

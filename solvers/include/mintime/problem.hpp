@@ -145,6 +145,14 @@ std::string not_minimum_time(const Problem& problem);
 /// side's value nearest 0 (0 itself when inside), else 0.
 double bound_middle(const Bound& bound);
 
+/// Where a default guess starts parameter k: ProblemBounds::parameter_guess[k], or without one
+/// the bound_middle of parameters[k].
+double parameter_guess(const ProblemBounds& bounds, int k);
+
+/// Throws InvalidInput naming `field` (`field.lower` or `field.upper` for a NaN side) unless
+/// lower ≤ upper: the rule every Bound of a problem follows.
+void validate_bound(const std::string& field, const Bound& bound);
+
 /// Throws InvalidInput naming `field` when `functions` take static parameters or t: for the
 /// integrators and checks that evaluate f(x, u) alone (arcs, certificates, closed loops).
 void require_autonomous(const PointFunctions& functions, const std::string& field);

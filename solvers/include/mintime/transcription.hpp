@@ -139,8 +139,6 @@ class Transcription {
   void build_points();
   void build_blocks();
   void build_sparsity();
-  // ProblemBounds::parameter_guess[k], or the middle of parameter k's bounds without one.
-  [[nodiscard]] double parameter_guess(int k) const;
   // The default guess's free, unbounded final components replaced by a rollout of the dynamics.
   void roll_out_free_states(std::vector<double>& z) const;
   // z_p for the point functions: into `buffer` (input_count values), or z's own (x_p, u_p) when
