@@ -21,6 +21,7 @@
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/switching_time_refinement.hpp"
+#include "problem_factory.hpp"  // tests/solvers: the problems the tests state the optima of
 
 namespace {
 
@@ -164,7 +165,7 @@ void point_derivatives(benchmark::State& state, const std::string& problem, bool
   state.SetItemsProcessed(state.iterations());
 }
 
-// An experiment for the per-point Hessian (issue 17; docs/solvers.md, "Performance"): the weighted
+// An experiment toward a cheaper per-point Hessian (docs/solvers.md, "Performance"): the weighted
 // Hessian Σ w_i ∇²f_i of a model affine in u, f = a(x) + B(x)u, from one SecondOrderDual pass over
 // x alone (u constant) for the x × x block, one first-order AutoDiff pass over x per control at
 // u + e_j for the u_j × x row, ∇_x wᵀf(x, u + e_j) − ∇_x wᵀf(x, u), and 0 for u × u; jf's control
@@ -225,31 +226,13 @@ void control_affine_point_hessian(benchmark::State& state) {
   state.counters["max_difference"] = difference + 1e-300;
 }
 
-// ẍ = t·u, |u| ≤ 1, with the clock t as a third state whose final value is free and unbounded,
-// from rest at 0 to rest at 1 (tests/solvers/transcription_test.cpp states its optimum): a zero
-// clock makes ∂f/∂u vanish at every point. Solved from the default guess (the clock rolled out
-// along the dynamics), from a plain user guess (x linear, the clock t, u = 0), and from the zero
-// clock the default guess used to give.
-struct ClockGainModel {
-  static constexpr int state_count = 3;
-  static constexpr int control_count = 1;
-  template <class S>
-  Eigen::Matrix<S, 3, 1> dynamics(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
-    return {x(1), x(2) * u(0), S(1.0)};
-  }
-};
-
+// The tests' clock-gain problem (problem_factory.hpp: a zero clock makes ∂f/∂u vanish at every
+// point), solved from the default guess (the clock rolled out along the dynamics), from a plain
+// user guess (x linear, the clock t, u = 0), and from the zero clock the default guess used to give.
 enum class ClockGuess { Default, User, ZeroClock };
 
 void clock_gain(benchmark::State& state, CollocationMethod method, ClockGuess kind) {
-  ProblemBounds b;
-  b.states = {Bound{}, Bound{}, Bound{}};
-  b.controls = {Bound{-1.0, 1.0}};
-  b.initial = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  b.final = {BoundaryCondition::fixed(1.0), BoundaryCondition::fixed(0.0), BoundaryCondition::free()};
-  b.final_time_guess = 1.5;
-  const Transcription t(make_problem("clock-gain", ClockGainModel{}, b),
-                        MeshOptions{method, static_cast<int>(state.range(0)), {}});
+  const Transcription t(testing::clock_gain_problem(), MeshOptions{method, static_cast<int>(state.range(0)), {}});
   TrajectoryGuess g{1.5, Eigen::Vector2d(0.0, 1.5), Eigen::MatrixXd::Zero(2, 3), Eigen::MatrixXd::Zero(2, 1)};
   g.states(1, 0) = 1.0;                                // x from 0 to 1
   if (kind == ClockGuess::User) g.states(1, 2) = 1.5;  // the clock is t

@@ -9,15 +9,6 @@
 #include "mintime/multiphase_problem.hpp"
 #include "mintime/verification.hpp"
 
-struct Push {  // ẍ = u in each phase; the bounds on u tell the phases apart
-  static constexpr int state_count = 2;
-  static constexpr int control_count = 1;
-  template <class S>
-  Eigen::Matrix<S, 2, 1> dynamics(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
-    return {x(1), u(0)};
-  }
-};
-
 struct Continuity {  // phase 2 starts where phase 1 ends
   static constexpr int linkage_count = 2;
   template <class S>
@@ -48,9 +39,10 @@ int main() {
   brake.controls = {Bound{-2.0, 0.0}};
   brake.initial = push.final;
   brake.final = {BoundaryCondition::fixed(0.75), BoundaryCondition::fixed(0.0)};
-  const mintime::MultiPhaseProblem two =
-      mintime::make_multiphase_problem("push-then-brake", Continuity{}, {Bound{0, 0}, Bound{0, 0}},
-                                       mintime::Phase<Push>{{}, push}, mintime::Phase<Push>{{}, brake});
+  // ẍ = u in each phase (the installed DoubleIntegratorModel); the bounds on u tell them apart.
+  using Push = mintime::Phase<mintime::DoubleIntegratorModel>;
+  const mintime::MultiPhaseProblem two = mintime::make_multiphase_problem(
+      "push-then-brake", Continuity{}, {Bound{0, 0}, Bound{0, 0}}, Push{{}, push}, Push{{}, brake});
   const auto s =
       mintime::solve_with_ipopt(mintime::Transcription(two.problem, {mintime::CollocationMethod::Trapezoidal, 20, {}}));
   std::printf("%s %.8f\n", s.solver_status.c_str(), s.objective);

@@ -8,31 +8,22 @@
 
 #include <cmath>
 
+#include "invalid_field.hpp"
+#include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
 
 namespace mintime {
 namespace {
 
-struct DoubleIntegrator {
-  static constexpr int state_count = 2;
-  static constexpr int control_count = 1;
-  template <class S>
-  Eigen::Matrix<S, 2, 1> dynamics(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
-    return {x(1), u(0)};
-  }
-};
-
 struct NoLinkage {};
 
+// The shipped double integrator's bounds from (π, 0) to rest, |u| ≤ 1, tf guessed at 3.
 ProblemBounds from_pi_to_rest() {
-  ProblemBounds b;
-  b.states = {Bound{}, Bound{}};
-  b.controls = {Bound{-1.0, 1.0}};
-  b.initial = {BoundaryCondition::fixed(std::acos(-1.0)), BoundaryCondition::fixed(0.0)};
-  b.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  b.final_time_guess = 3.0;
-  return b;
+  DoubleIntegratorProblemOptions o;
+  o.start = {std::acos(-1.0), 0.0};
+  o.final_time_guess = 3.0;
+  return double_integrator_problem(o).bounds;
 }
 
 TEST(MultiPhaseProblem, OnePhaseIsTheSingleProblem) {
@@ -40,13 +31,13 @@ TEST(MultiPhaseProblem, OnePhaseIsTheSingleProblem) {
   // dx/dt = f with tf = d: the same defects, so the same optimum (2√π at the NLP's tolerance
   // from the discrete optimum, which both share), to a few times the tolerance 1e-8.
   const MultiPhaseProblem one =
-      make_multiphase_problem("one", NoLinkage{}, {}, Phase<DoubleIntegrator>{{}, from_pi_to_rest()});
+      make_multiphase_problem("one", NoLinkage{}, {}, Phase<DoubleIntegratorModel>{{}, from_pi_to_rest()});
   EXPECT_EQ(one.problem.parameter_count(), 1);
   EXPECT_FALSE(one.problem.time_dependent());
   const MeshOptions mesh{CollocationMethod::Trapezoidal, 40, {}};
   const SolveResult phased = solve_with_ipopt(Transcription(one.problem, mesh));
   const SolveResult plain =
-      solve_with_ipopt(Transcription(make_problem("plain", DoubleIntegrator{}, from_pi_to_rest()), mesh));
+      solve_with_ipopt(Transcription(make_problem("plain", DoubleIntegratorModel{}, from_pi_to_rest()), mesh));
   ASSERT_TRUE(phased.converged()) << phased.solver_status;
   ASSERT_TRUE(plain.converged()) << plain.solver_status;
   EXPECT_NEAR(phased.parameters(0), plain.final_time, 1e-8 * plain.final_time);
@@ -125,14 +116,7 @@ TEST(MultiPhaseProblem, ValidationNamesThePhaseAndTheLinkage) {
   first.final = {BoundaryCondition::fixed(1.0)};
   ProblemBounds bad = first;
   bad.controls = {Bound{1.0, -1.0}};
-  const auto field_of = [](auto make) -> std::string {
-    try {
-      make();
-    } catch (const InvalidInput& e) {
-      return e.field();
-    }
-    return "";
-  };
+  const auto field_of = [](auto make) { return testing::invalid_field(make); };
   EXPECT_EQ(field_of([&] {
               make_multiphase_problem("x", Continuity{}, {Bound{0, 0}}, Phase<Drive>{{}, first}, Phase<Drive>{{}, bad});
             }),
@@ -160,8 +144,9 @@ TEST(MultiPhaseProblem, ValidationNamesThePhaseAndTheLinkage) {
             }),
             "");
   // A solution of another problem does not split.
-  const SolveResult other = solve_with_ipopt(Transcription(make_problem("plain", DoubleIntegrator{}, from_pi_to_rest()),
-                                                           MeshOptions{CollocationMethod::Trapezoidal, 10, {}}));
+  const SolveResult other =
+      solve_with_ipopt(Transcription(make_problem("plain", DoubleIntegratorModel{}, from_pi_to_rest()),
+                                     MeshOptions{CollocationMethod::Trapezoidal, 10, {}}));
   EXPECT_THROW((void)clock_problem().phase_trajectories(other), InvalidInput);
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "invalid_field.hpp"
 #include "mintime/arc_integrator.hpp"
 #include "mintime/autodiff_point_functions.hpp"
 #include "mintime/collocation_trajectory.hpp"
@@ -114,13 +115,8 @@ TEST_P(ParametersAndTime, AGuessCarriesTheParameters) {
   const SolveResult r = solve_with_ipopt(t, IpoptOptions{}, g);
   ASSERT_TRUE(r.converged()) << r.solver_status;
   EXPECT_NEAR(r.parameters(0), 2.0, 1e-7);
-  const auto field_of = [&](const TrajectoryGuess& bad) -> std::string {
-    try {
-      (void)t.guess_from(bad);
-    } catch (const InvalidInput& e) {
-      return e.field();
-    }
-    return "";
+  const auto field_of = [&](const TrajectoryGuess& bad) {
+    return testing::invalid_field([&] { (void)t.guess_from(bad); });
   };
   g.parameters = Eigen::VectorXd::Constant(2, 1.0);
   EXPECT_EQ(field_of(g), "guess.parameters.size()");
@@ -151,14 +147,7 @@ TEST(ParametersAndTime, TheLayoutPutsTheParametersBeforeTf) {
 }
 
 TEST(ParametersAndTime, ValidationNamesTheField) {
-  const auto field_of = [](const Problem& p) -> std::string {
-    try {
-      validate(p);
-    } catch (const InvalidInput& e) {
-      return e.field();
-    }
-    return "";
-  };
+  const auto field_of = [](const Problem& p) { return testing::invalid_field([&] { validate(p); }); };
   const Problem p = actuator_price_problem();
   EXPECT_EQ(field_of(p), "");
   Problem q = p;
@@ -192,12 +181,8 @@ TEST(ParametersAndTime, WhatAssumesFOfXAndUAloneRefusesThem) {
   EXPECT_EQ(not_minimum_time(free_price), "1 static parameter(s)");
   EXPECT_EQ(not_minimum_time(growing_gain_problem()), "the dynamics, path or running cost depend on t");
   const Problem timed = growing_gain_problem();
-  try {
-    const ArcIntegrator arcs(*timed.functions);
-    FAIL() << "an arc integrator of f(x, u) accepted f(t, x, u)";
-  } catch (const InvalidInput& e) {
-    EXPECT_EQ(e.field(), "functions");
-  }
+  EXPECT_EQ(testing::invalid_field([&] { const ArcIntegrator arcs(*timed.functions); }), "functions")
+      << "an arc integrator of f(x, u) must refuse f(t, x, u)";
   const Transcription t(timed, MeshOptions{CollocationMethod::Trapezoidal, 20, {}});
   const SolveResult r = solve_with_ipopt(t);
   ASSERT_TRUE(r.converged());

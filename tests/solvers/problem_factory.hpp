@@ -153,6 +153,30 @@ inline Problem triple_integrator_problem(double final_time_guess = 1.0) {
   return make_problem("triple-integrator", TripleIntegratorModel{}, b);
 }
 
+/// ẍ = t·u, |u| ≤ 1, with the clock t as a third state, ẋ₃ = 1, x₃(0) = 0, x₃(tf) free.
+struct ClockGainModel {
+  static constexpr int state_count = 3;
+  static constexpr int control_count = 1;
+  template <class S>
+  Eigen::Matrix<S, 3, 1> dynamics(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
+    return {x(1), x(2) * u(0), S(1.0)};
+  }
+};
+
+/// From rest at 0 to rest at 1, the clock's final value free and unbounded, tf guessed at 1.5:
+/// a clock guessed as 0 makes ∂f/∂u vanish at every point. Optimum tf = (6 + 3√2)^(1/3)
+/// (Transcription.DefaultGuessFollowsTheDynamicsOfAFreeFinalState derives it); also solved by
+/// bench/solve_benchmark.cpp's Guess/… rows.
+inline Problem clock_gain_problem() {
+  ProblemBounds b;
+  b.states = {Bound{}, Bound{}, Bound{}};
+  b.controls = {Bound{-1.0, 1.0}};
+  b.initial = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
+  b.final = {BoundaryCondition::fixed(1.0), BoundaryCondition::fixed(0.0), BoundaryCondition::free()};
+  b.final_time_guess = 1.5;
+  return make_problem("clock-gain", ClockGainModel{}, b);
+}
+
 /// The names below, each a problem that every transcription check runs on.
 inline std::vector<std::string> factory_problem_names() {
   return {"double-integrator", "double-integrator-asymmetric", "nonlinear-test",

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "invalid_field.hpp"
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/random.hpp"
@@ -267,14 +268,7 @@ TEST(Transcription, DefaultGuessAtAFinalTimeDiffersFromTheBoundsGuessOnlyInTf) {
 
 TEST(Transcription, BadMeshNamesTheField) {
   const Problem p = testing::factory_problem("double-integrator");
-  const auto field_of = [&](MeshOptions mesh) -> std::string {
-    try {
-      Transcription t(p, mesh);
-    } catch (const InvalidInput& e) {
-      return e.field();
-    }
-    return "";
-  };
+  const auto field_of = [&](MeshOptions mesh) { return testing::invalid_field([&] { Transcription t(p, mesh); }); };
   EXPECT_EQ(field_of({CollocationMethod::Trapezoidal, 0, {}}), "intervals");
   EXPECT_EQ(field_of({CollocationMethod::Trapezoidal, 2, {0.5}}), "fractions.size()");
   EXPECT_EQ(field_of({CollocationMethod::Trapezoidal, 2, {0.5, -0.5}}), "fractions[1]");
@@ -282,14 +276,7 @@ TEST(Transcription, BadMeshNamesTheField) {
 }
 
 TEST(Problem, ValidationNamesTheField) {
-  const auto field_of = [](Problem p) -> std::string {
-    try {
-      validate(p);
-    } catch (const InvalidInput& e) {
-      return e.field();
-    }
-    return "";
-  };
+  const auto field_of = [](const Problem& p) { return testing::invalid_field([&] { validate(p); }); };
   Problem p = testing::factory_problem("double-integrator");
   EXPECT_EQ(field_of(p), "");
   Problem q = p;
@@ -392,30 +379,13 @@ TEST(Transcription, AMayerCostOfTfAloneIsTheMinimumTimeProblem) {
   EXPECT_NEAR(a.final_time, 2.0 * std::sqrt(std::acos(-1.0)), 1e-4);  // Hermite–Simpson at N = 30, switch off the nodes
 }
 
-// ẍ = t·u, |u| ≤ 1, with the clock t as a third state, ẋ₃ = 1, x₃(0) = 0, x₃(tf) free.
-struct ClockGainModel {
-  static constexpr int state_count = 3;
-  static constexpr int control_count = 1;
-  template <class S>
-  Eigen::Matrix<S, 3, 1> dynamics(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
-    return {x(1), x(2) * u(0), S(1.0)};
-  }
-};
-
 TEST(Transcription, DefaultGuessFollowsTheDynamicsOfAFreeFinalState) {
   // The clock's final value is free and unbounded: guessed as 0 throughout, ∂f/∂u = x₃ vanished
   // at every point (trapezoidal N = 100 then took 159 iterations and fell back to MUMPS). Rolled
   // out, it is t itself (classical Runge–Kutta is exact on ẋ₃ = 1), while the fixed components
   // keep their linear interpolation. From rest to x = 1 at rest: u = +1 then −1, x₂(tf) = 0 puts
   // the switch at tf/√2 and x₁(tf) = tf³(√2 − 1)/(3√2) = 1 gives tf = (6 + 3√2)^(1/3).
-  ProblemBounds b;
-  b.states = {Bound{}, Bound{}, Bound{}};
-  b.controls = {Bound{-1.0, 1.0}};
-  b.initial = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  b.final = {BoundaryCondition::fixed(1.0), BoundaryCondition::fixed(0.0), BoundaryCondition::free()};
-  b.final_time_guess = 1.5;
-  const Transcription t(make_problem("clock-gain", ClockGainModel{}, b),
-                        MeshOptions{CollocationMethod::Trapezoidal, 100, {}});
+  const Transcription t(testing::clock_gain_problem(), MeshOptions{CollocationMethod::Trapezoidal, 100, {}});
   const std::vector<double> z = t.default_guess();
   for (int p = 0; p < t.point_count(); ++p) {
     const double s = t.point_fraction(p);
