@@ -5,6 +5,7 @@ project(mintime VERSION 0.1.0 LANGUAGES CXX
 option(MINTIME_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MINTIME_BUILD_BENCHMARKS "Build the Google Benchmark suites" OFF)
 option(MINTIME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MINTIME_BUILD_PYTHON "Build the Python package (pybind11, NumPy; python/)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,6 +19,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Warnings for the project's own targets only (system headers stay quiet).
 add_library(mintime_warnings INTERFACE)
 target_compile_options(mintime_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(MINTIME_BUILD_PYTHON)
+  # The static libraries go into the Python extension, a shared object. No semantic
+  # interposition: their calls to one another stay direct and inlinable, as in the executables.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 if(MINTIME_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -36,6 +43,9 @@ include(cmake/mintime_add_library.cmake)
 add_subdirectory(lib)
 add_subdirectory(solvers)
 add_subdirectory(verify)
+if(MINTIME_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(MINTIME_BUILD_TESTS)
   enable_testing()

@@ -15,3 +15,12 @@ target_compile_definitions(bench_report PRIVATE
   MINTIME_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE}")
 add_executable(mintime_verify_benchmark verify_benchmark.cpp)
 target_link_libraries(mintime_verify_benchmark PRIVATE mintime::verify benchmark::benchmark mintime_warnings)
+# A law in Python (MINTIME_BUILD_PYTHON): the interpreter embedded, the Python module's adapter.
+if(MINTIME_BUILD_PYTHON)
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Embed)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
+  add_executable(mintime_python_benchmark python_law_benchmark.cpp ${PROJECT_SOURCE_DIR}/python/src/python_law.cpp)
+  target_link_libraries(mintime_python_benchmark PRIVATE mintime::verify pybind11::embed benchmark::benchmark
+                                                         mintime_warnings)
+  target_include_directories(mintime_python_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/python/src)
+endif()

@@ -22,8 +22,8 @@ nlohmann::json read_benchmark_json(std::istream& in) {
 }
 
 int main(int argc, char** argv) {
-  if (argc < 3 || argc > 5) {
-    std::cerr << "usage: bench_report SOLVE.json COMMAND [CONTROLLER.json [VERIFY.json]]\n";
+  if (argc < 3 || argc > 6) {
+    std::cerr << "usage: bench_report SOLVE.json COMMAND [CONTROLLER.json [VERIFY.json [PYTHON.json]]]\n";
     return 2;
   }
   std::ifstream in(argv[1]);
@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
     std::printf("\nWhy the misses, and what each change to the kernels measured: [design.md](design.md),\n"
                 "\"Benchmarks\". At this scale the machine's figures move by 10-30%% between runs.\n");
   }
-  if (argc == 5) {
+  if (argc >= 5) {
     std::ifstream vin(argv[4]);
     if (!vin) {
       std::cerr << "bench_report: cannot read " << argv[4] << "\n";
@@ -233,6 +233,39 @@ int main(int argc, char** argv) {
       if (b.value("aggregate_name", "") != "median") continue;
       const double rate = b.value("items_per_second", 0.0);
       std::printf("| %s | %.1f | %.1f |\n", b["run_name"].get<std::string>().c_str(), 1e3 / rate, rate);
+    }
+  }
+  if (argc == 6) {
+    std::ifstream pin(argv[5]);
+    if (!pin) {
+      std::cerr << "bench_report: cannot read " << argv[5] << "\n";
+      return 2;
+    }
+    const nlohmann::json python = read_benchmark_json(pin);
+    // Per benchmark (without its _cpp or _python) the median time per item in each language.
+    std::map<std::string, std::map<std::string, double>> per_item;
+    for (const auto& b : python["benchmarks"]) {
+      if (b.value("aggregate_name", "") != "median") continue;
+      const std::string name = b["run_name"].get<std::string>();
+      const std::size_t split = name.rfind('_');
+      per_item[name.substr(0, split)][name.substr(split + 1)] = 1.0 / b.value("items_per_second", 0.0);
+    }
+    std::printf("\n## Python laws (median of 3 repetitions)\n\n");
+    std::printf(
+        "The paper's law written in Python (tests/python/test_verify.py's `switching_curve`), called\n"
+        "through the Python module's adapter with the GIL taken for each call, beside the same law in\n"
+        "C++, in one run: `BM_LawCall` one evaluation, `BM_VerifyProblem` a whole `verify(problem=\n"
+        "\"double-integrator\")`, `BM_VerifyPaper` the paper's case with the Python tests' lighter\n"
+        "options. [python.md](python.md), \"Cost of a Python law\".\n\n");
+    std::printf("| benchmark | C++ law | Python law | Python / C++ |\n|---|---|---|---|\n");
+    for (const auto& [name, times] : per_item) {
+      const double cpp = times.count("cpp") ? times.at("cpp") : 0.0;
+      const double py = times.count("python") ? times.at("python") : 0.0;
+      const bool call = name == "BM_LawCall";
+      const double scale = call ? 1e9 : 1e3;
+      const char* unit = call ? "ns" : "ms";
+      std::printf("| %s | %.1f %s | %.1f %s | %.1f |\n", name.c_str(), cpp * scale, unit, py * scale, unit,
+                  cpp > 0.0 ? py / cpp : 0.0);
     }
   }
   return 0;

@@ -79,4 +79,18 @@ gtest_discover_tests(mintime_verify_tests DISCOVERY_TIMEOUT 60)
 # The installed package works from another project (find_package(mintime), link, run).
 add_test(NAME Install.ConsumerFindsLinksAndRuns
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/install
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-check
+          "-DPYTHON=$<$<BOOL:${MINTIME_BUILD_PYTHON}>:${Python3_EXECUTABLE}>" -DPYTHON_SITE_DIR=${MINTIME_PYTHON_SITE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+
+# The Python package (python/), by pytest through CTest: one test per file, the package from the
+# build tree, the command line beside it to compare with (tests/python/conftest.py).
+if(MINTIME_BUILD_PYTHON)
+  foreach(suite solve verify reproduce)
+    add_test(NAME Python.${suite}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)
+    set_tests_properties(Python.${suite} PROPERTIES ENVIRONMENT
+                         "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MINTIME_CLI=$<TARGET_FILE:mintime>")
+  endforeach()
+endif()

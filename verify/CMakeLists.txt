@@ -38,8 +38,15 @@ target_link_libraries(mintime_verify
   PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(mintime_verify PRIVATE MINTIME_VERSION="${PROJECT_VERSION}")
 
-add_executable(mintime app/main.cpp app/arm_options.cpp app/progress_bar.cpp app/sweep_output.cpp app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp app/verification_laws.cpp app/flag_names.cpp app/verify_problem_command.cpp)
-target_link_libraries(mintime PRIVATE mintime::verify CLI11::CLI11 mintime_warnings)
+# The command line's commands, a library of their own so that the terminal (app/main.cpp) and the
+# Python module (python/) run the same parsing and the same commands. Not installed.
+add_library(mintime_command_line STATIC app/command_line.cpp app/arm_options.cpp app/progress_bar.cpp
+  app/sweep_output.cpp app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp
+  app/verification_laws.cpp app/flag_names.cpp app/verify_problem_command.cpp)
+target_link_libraries(mintime_command_line PUBLIC mintime::verify CLI11::CLI11 PRIVATE mintime_warnings)
 # The command line's helpers (angle parsing, files, worker processes, gnuplot, the version) are
 # verify/'s private headers, in src/: not installed, not part of the API.
-target_include_directories(mintime PRIVATE src)
+target_include_directories(mintime_command_line PUBLIC app src)
+
+add_executable(mintime app/main.cpp)
+target_link_libraries(mintime PRIVATE mintime_command_line mintime_warnings)

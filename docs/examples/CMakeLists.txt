@@ -41,3 +41,15 @@ if(MINTIME_BUILD_TESTS)
   set_tests_properties(example_07_two_phases PROPERTIES PASS_REGULAR_EXPRESSION
                        "T1 = (1\\.000000|0\\.999999).*T2 = (0\\.500000|0\\.499999).*tf = (1\\.500000|1\\.499999).*x = (0\\.500000|0\\.499999)[0-9]* with speed (1\\.000000|0\\.999999)")
 endif()
+if(MINTIME_BUILD_TESTS AND MINTIME_BUILD_PYTHON)
+  # The Python notebook (docs/examples/08_python_notebook.py) without a display: the refined tf is
+  # 2√π = 3.544907701811 to 1e-12, the paper's law passes and its negation fails, the arm arrives
+  # at the paper's 3.23 and 3.55 s (±0.01 s, as the paper prints them), and both figures are written.
+  add_test(NAME example_08_python_notebook
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/08_python_notebook.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/python-notebook)
+  set_tests_properties(example_08_python_notebook PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/mpl"
+    PASS_REGULAR_EXPRESSION
+    "refined tf = 3\\.54490770181[0-9].*paper law: verdict: pass.*sign error: verdict: fail.*joint arrival 3\\.2[234] s.*joint arrival 3\\.5[456] s.*figures written: arm\\.png, double_integrator\\.png")
+endif()

@@ -1,8 +1,10 @@
 # Installs the build into WORK/prefix, configures and builds tests/install against it, runs it;
 # then the model-only consumer (tests/install/core) where pkg-config finds no Ipopt and NLopt may
 # not be looked up: COMPONENTS core must configure, build and run, COMPONENTS solvers must fail
-# naming Ipopt.
-# Usage: cmake -DBUILD=<build dir> -DSOURCE=<tests/install> -DWORK=<scratch dir> -P check_install.cmake
+# naming Ipopt. With PYTHON (the interpreter the package was built for), the installed Python
+# package is imported from the prefix's PYTHON_SITE_DIR and solves.
+# Usage: cmake -DBUILD=<build dir> -DSOURCE=<tests/install> -DWORK=<scratch dir>
+#              [-DPYTHON=<python3> -DPYTHON_SITE_DIR=<lib/pythonX.Y/site-packages>] -P check_install.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}/no-pkgconfig")
 set(without_solver_dependencies
@@ -31,4 +33,15 @@ foreach(header angle_parse process_pool atomic_file gnuplot version)  # the comm
     message(FATAL_ERROR "the private header ${header}.hpp was installed")
   endif()
 endforeach()
+if(PYTHON)
+  # From an empty working directory, so that nothing but the prefix can provide the package.
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${WORK}/prefix/${PYTHON_SITE_DIR}" ${PYTHON} -c
+                          "import mintime; r = mintime.solve(intervals=20); print(mintime.__file__, r.status)"
+                  WORKING_DIRECTORY ${WORK}/no-pkgconfig
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0 OR NOT out MATCHES "^${WORK}/prefix/.*converged")
+    message(FATAL_ERROR "the installed Python package: ${status}\n${out}\n${err}")
+  endif()
+  message(STATUS "the installed Python package imported from the prefix and solved: ${out}")
+endif()
 message(STATUS "installed package found, linked and ran; COMPONENTS core needs neither Ipopt nor NLopt")

@@ -1,9 +1,20 @@
 #pragma once
 // Subcommands of the `mintime` command line. Each adds itself to the app and sets `run`, which
-// main calls after parsing; run returns the exit status.
+// is called after parsing; run returns the exit status. The terminal (main.cpp) and the Python
+// module (python/) run the same commands: the context says where their output goes.
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mintime/control_law.hpp"
+#include "mintime/reproduction.hpp"
+#include "mintime/solve_report.hpp"
 
 namespace mintime::cli {
 
@@ -16,13 +27,45 @@ enum ExitStatus : int {
   exit_io_error = 4,
 };
 
+/// Where a command's text goes and what a front end other than the terminal gets back from it:
+/// the JSON that --json prints, whether or not --json was given, and the reports behind it.
+class CommandContext {
+ public:
+  /// print = false: nothing on stdout or stderr (a front end that reads the reports instead).
+  explicit CommandContext(bool print = true);
+  /// std::cout, or a stream that drops everything.
+  [[nodiscard]] std::ostream& out();
+  /// std::cerr, or a stream that keeps the text for errors().
+  [[nodiscard]] std::ostream& err();
+  /// What went to err() when the context does not print.
+  [[nodiscard]] std::string errors() const { return errors_.str(); }
+  [[nodiscard]] bool prints() const { return print_; }
+
+  /// verify: the law under test in place of --law (a Python callable); n and m must fit.
+  std::optional<LawUnderTest> law;
+  nlohmann::json json;                             ///< what --json prints; null for --list-checks
+  std::optional<SolveReport> solve;                ///< solve's report
+  std::optional<ReproductionReport> reproduction;  ///< reproduce's report, without --runs
+
+ private:
+  bool print_;
+  std::ostringstream errors_;
+};
+
 /// Adds `mintime reproduce`; `run` is set when it is the chosen subcommand.
-void add_reproduce_command(CLI::App& app, std::function<int()>& run);
+void add_reproduce_command(CLI::App& app, std::function<int()>& run, CommandContext& context);
 /// Adds `mintime verify`.
-void add_verify_command(CLI::App& app, std::function<int()>& run);
+void add_verify_command(CLI::App& app, std::function<int()>& run, CommandContext& context);
 /// Adds `mintime merge`.
-void add_merge_command(CLI::App& app, std::function<int()>& run);
+void add_merge_command(CLI::App& app, std::function<int()>& run, CommandContext& context);
 /// Adds `mintime solve`.
-void add_solve_command(CLI::App& app, std::function<int()>& run);
+void add_solve_command(CLI::App& app, std::function<int()>& run, CommandContext& context);
+
+/// The whole `mintime` command line: parses `arguments` (the program's name first) and runs the
+/// chosen command under `context`, returning its exit status. A CLI11 parse error (help and
+/// --version included) is printed and mapped to 0 or exit_bad_input when the context prints,
+/// rethrown otherwise; every other exception (InvalidInput, OutputError, a failed computation)
+/// propagates, for the front end to map.
+int run_command_line(const std::vector<std::string>& arguments, CommandContext& context);
 
 }  // namespace mintime::cli

@@ -20,7 +20,7 @@ struct MergeArguments {
   bool json = false;
 };
 
-int run_merge(const MergeArguments& a) {
+int run_merge(const MergeArguments& a, CommandContext& context) {
   std::vector<std::string> contents;
   for (const std::string& input : a.inputs) {
     std::ifstream in(input);
@@ -29,12 +29,12 @@ int run_merge(const MergeArguments& a) {
     text << in.rdbuf();
     contents.push_back(text.str());
   }
-  return finish_sweep(merge_sweep_csv(contents), a.output, !a.no_plot, a.json, "merge");
+  return finish_sweep(merge_sweep_csv(contents), a.output, !a.no_plot, a.json, "merge", context);
 }
 
 }  // namespace
 
-void add_merge_command(CLI::App& app, std::function<int()>& run) {
+void add_merge_command(CLI::App& app, std::function<int()>& run, CommandContext& context) {
   auto arguments = std::make_shared<MergeArguments>();
   MergeArguments& a = *arguments;
   CLI::App* cmd = app.add_subcommand(
@@ -46,7 +46,8 @@ void add_merge_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_flag("--no-plot", a.no_plot, "do not draw the heat maps");
   cmd->add_flag("--json", a.json, "print the summary as JSON");
-  cmd->callback([&run, arguments] { run = [arguments] { return run_merge(*arguments); }; });
+  cmd->callback(
+      [&run, &context, arguments] { run = [&context, arguments] { return run_merge(*arguments, context); }; });
 }
 
 }  // namespace mintime::cli

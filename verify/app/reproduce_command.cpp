@@ -95,21 +95,23 @@ ReproductionRequest to_request(const ReproduceArguments& a) {
   return request;
 }
 
-int run_monte_carlo_runs(const ReproduceArguments& arguments, const ReproductionRequest& request) {
+int run_monte_carlo_runs(const ReproduceArguments& arguments, const ReproductionRequest& request,
+                         CommandContext& context) {
   MonteCarloRequest mc{request, arguments.runs, {request.law}, arguments.threads};
   if (request.law != JointLawKind::Ptos) mc.laws.push_back(JointLawKind::Ptos);  // the remedy beside the law asked for
-  const MonteCarloReport report = run_monte_carlo(mc, terminal_progress("runs"));
+  const MonteCarloReport report = run_monte_carlo(mc, terminal_progress("runs", context));
+  context.json = to_json(report);
   if (arguments.json) {
-    std::cout << to_json(report).dump(2) << "\n";
+    context.out() << context.json.dump(2) << "\n";
   } else {
-    std::cout << format_table(report);
+    context.out() << format_table(report);
   }
   return exit_ok;
 }
 
-int run_reproduce(const ReproduceArguments& arguments) {
+int run_reproduce(const ReproduceArguments& arguments, CommandContext& context) {
   const ReproductionRequest request = to_request(arguments);
-  if (arguments.runs > 0) return run_monte_carlo_runs(arguments, request);
+  if (arguments.runs > 0) return run_monte_carlo_runs(arguments, request, context);
   const ReproductionReport report = run_reproduction(request);
   // --csv and --plot appear together or not at all (a figure gnuplot cannot draw keeps keep.csv).
   OutputTransaction outputs;
@@ -117,21 +119,23 @@ int run_reproduce(const ReproduceArguments& arguments) {
   std::vector<std::filesystem::path> figures;
   if (!arguments.plot.empty()) figures = write_paper_figures(report, arguments.plot, outputs);
   outputs.commit();
+  context.json = to_json(report);
   if (arguments.json) {
-    std::cout << to_json(report).dump(2) << "\n";
+    context.out() << context.json.dump(2) << "\n";
   } else {
-    std::cout << format_table(report);
-    if (!arguments.csv.empty()) std::cout << "trajectory written to " << arguments.csv << "\n";
+    context.out() << format_table(report);
+    if (!arguments.csv.empty()) context.out() << "trajectory written to " << arguments.csv << "\n";
     if (!figures.empty())
-      std::cout << figures.size() << " files written to " << arguments.plot
-                << " (trajectory.csv, Figs. 2-6 as PNG and SVG)\n";
+      context.out() << figures.size() << " files written to " << arguments.plot
+                    << " (trajectory.csv, Figs. 2-6 as PNG and SVG)\n";
   }
+  context.reproduction = report;
   return exit_ok;
 }
 
 }  // namespace
 
-void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
+void add_reproduce_command(CLI::App& app, std::function<int()>& run, CommandContext& context) {
   auto arguments = std::make_shared<ReproduceArguments>();
   ReproduceArguments& a = *arguments;
   CLI::App* cmd = app.add_subcommand(
@@ -219,7 +223,8 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
                   "write the paper's Figs. 2-6 (PNG and SVG, via gnuplot) and their CSV into "
                   "this directory")
       ->excludes(cmd->get_option("--runs"));
-  cmd->callback([&run, arguments] { run = [arguments] { return run_reproduce(*arguments); }; });
+  cmd->callback(
+      [&run, &context, arguments] { run = [&context, arguments] { return run_reproduce(*arguments, context); }; });
 }
 
 }  // namespace mintime::cli

@@ -140,7 +140,7 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
   return report;
 }
 
-int run_solve(SolveArguments a) {
+int run_solve(SolveArguments a, CommandContext& context) {
   Problem problem;
   SolveReport report = validate_under_flags(solve_flags, [&] { return build(a, problem); });
   // The library validates every field (before any solve starts); the flags name them.
@@ -151,28 +151,31 @@ int run_solve(SolveArguments a) {
   const bool converged = report.run.best >= 0;
   if (a.refine) report.refinement = refine_switching_times(problem, report.run.result());
   if (!a.csv.empty() && converged) write_file_atomically(a.csv, solution_csv(report));
+  context.json = to_json(report);
   if (a.json) {
-    std::cout << to_json(report).dump(2) << "\n";
+    context.out() << context.json.dump(2) << "\n";
   } else {
-    std::cout << format_table(report);
+    context.out() << format_table(report);
   }
+  context.solve = report;
   if (!converged) {
     const std::string& status = report.run.result().solver_status;
-    std::cerr << "mintime: error: the solver did not converge (" << status
-              << (status == wall_time_exceeded_status ? ": past --max-seconds" : "") << "); the result is unverified"
-              << (a.csv.empty() ? "" : " and no CSV was written") << "\n";
+    context.err() << "mintime: error: the solver did not converge (" << status
+                  << (status == wall_time_exceeded_status ? ": past --max-seconds" : "")
+                  << "); the result is unverified" << (a.csv.empty() ? "" : " and no CSV was written") << "\n";
     return exit_solver_failed;
   }
   if (report.refinement && report.refinement->status != RefinementStatus::Refined) {
-    std::cerr << "mintime: error: the refinement " << (report.refinement->status == RefinementStatus::Failed ? "failed" : "does not apply")
-              << ": " << report.refinement->reason << "; the collocation result stands unrefined\n";
+    context.err() << "mintime: error: the refinement "
+                  << (report.refinement->status == RefinementStatus::Failed ? "failed" : "does not apply") << ": "
+                  << report.refinement->reason << "; the collocation result stands unrefined\n";
     return exit_solver_failed;
   }
   if (report.refinement && !report.refinement->certificate.passed()) {
     std::string failed;
     for (const CertificateCondition& c : report.refinement->certificate.conditions)
       if (!c.passed) failed += (failed.empty() ? "" : ", ") + c.name;
-    std::cerr << "mintime: the refined trajectory fails Pontryagin's conditions: " << failed << "\n";
+    context.err() << "mintime: the refined trajectory fails Pontryagin's conditions: " << failed << "\n";
     return exit_check_failed;
   }
   return exit_ok;
@@ -192,7 +195,7 @@ std::vector<double> parse_guesses(const std::string& text) {
 
 }  // namespace
 
-void add_solve_command(CLI::App& app, std::function<int()>& run) {
+void add_solve_command(CLI::App& app, std::function<int()>& run, CommandContext& context) {
   auto arguments = std::make_shared<SolveArguments>();
   auto guesses = std::make_shared<std::string>("1");
   SolveArguments& a = *arguments;
@@ -255,15 +258,15 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
                 "conditions on it; exit 1 when they fail, 3 when the refinement does not apply or fails");
   cmd->add_flag("--json", a.json, "print the results as JSON instead of a table");
   cmd->add_option("--csv", a.csv, "write the solution and costates here (only when converged)");
-  cmd->callback([&run, arguments, guesses, cmd] {
-    run = [arguments, guesses, cmd] {
+  cmd->callback([&run, &context, arguments, guesses, cmd] {
+    run = [&context, arguments, guesses, cmd] {
       refuse_other_problems_options(*arguments, *cmd);
       // A collocation optimum is local: where there is no closed form, several starts by default
       // (docs/solvers.md, "Command line").
       arguments->tf_guesses = cmd->count("--tf-guess") == 0 && arguments->problem != "double-integrator"
                                   ? std::vector<double>{1.0, 0.5, 0.25, 2.0}
                                   : parse_guesses(*guesses);
-      return run_solve(*arguments);
+      return run_solve(*arguments, context);
     };
   });
 }

@@ -12,8 +12,8 @@
 
 namespace mintime::cli {
 
-int finish_sweep(const std::string& csv, const std::string& directory, bool plot, bool json,
-                 const std::string& what) {
+int finish_sweep(const std::string& csv, const std::string& directory, bool plot, bool json, const std::string& what,
+                 CommandContext& context) {
   std::filesystem::create_directories(directory);
   const std::string path = (std::filesystem::path(directory) / "sweep.csv").string();
   // The CSV and its heat maps appear together or not at all: a figure gnuplot cannot draw
@@ -23,8 +23,7 @@ int finish_sweep(const std::string& csv, const std::string& directory, bool plot
   if (plot) write_sweep_heat_maps(csv, staged.string(), directory, outputs);
   outputs.commit();
   const SweepSummary s = summarize_sweep_csv(csv);
-  if (json) {
-    std::cout << nlohmann::json{{"command", what},
+  context.json = nlohmann::json{{"command", what},
                                 {"verdict", to_string(s.verdict)},
                                 {"csv", path},
                                 {"states", s.states},
@@ -35,37 +34,36 @@ int finish_sweep(const std::string& csv, const std::string& directory, bool plot
                                 {"failed_checks", s.failed_checks},
                                 {"worst_collocation_relative_gap", s.worst_collocation_gap},
                                 {"worst_closed_loop_relative_gap", s.worst_closed_loop_gap},
-                                {"parameters", csv.substr(2, csv.find('\n') - 2)}}
-                     .dump(2)
-              << "\n";
+                                {"parameters", csv.substr(2, csv.find('\n') - 2)}};
+  if (json) {
+    context.out() << context.json.dump(2) << "\n";
   } else {
-    std::cout << csv.substr(0, csv.find('\n')) << "\n";
+    context.out() << csv.substr(0, csv.find('\n')) << "\n";
     std::string line;
     line = printf_string(
         "%zu states: %zu pass, %zu fail, %zu unverified, %zu skipped (the target)\n"
         "worst relative gap to the optimum: collocation %.3g, closed loop %.3g\n",
         s.states, s.passed, s.failed, s.unverified, s.skipped, s.worst_collocation_gap, s.worst_closed_loop_gap);
-    std::cout << line;
+    context.out() << line;
     if (!s.failed_checks.empty()) {
-      std::cout << "failed somewhere:";
-      for (const std::string& name : s.failed_checks) std::cout << " " << name;
-      std::cout << "\n";
+      context.out() << "failed somewhere:";
+      for (const std::string& name : s.failed_checks) context.out() << " " << name;
+      context.out() << "\n";
     }
-    std::cout << "written: " << path
-              << (plot ? " and the heat maps collocation_gap, closed_loop_gap (.png, .svg)" : "")
-              << "\nverdict: " << to_string(s.verdict) << "\n";
+    context.out() << "written: " << path
+                  << (plot ? " and the heat maps collocation_gap, closed_loop_gap (.png, .svg)" : "")
+                  << "\nverdict: " << to_string(s.verdict) << "\n";
   }
   if (s.verdict == CheckStatus::Fail) {
-    std::cerr << "mintime: verification failed at " << s.failed << " of " << s.states
-              << " states\n";
+    context.err() << "mintime: verification failed at " << s.failed << " of " << s.states << " states\n";
     return exit_check_failed;
   }
   if (s.verdict == CheckStatus::Unverified) {
     if (s.passed + s.unverified == 0)
-      std::cerr << "mintime: unverified: no state was verified (a shard without states of its own?)\n";
+      context.err() << "mintime: unverified: no state was verified (a shard without states of its own?)\n";
     else
-      std::cerr << "mintime: unverified at " << s.unverified
-              << " states: a solver did not converge, or a state ran out of its time (--state-timeout)\n";
+      context.err() << "mintime: unverified at " << s.unverified
+                    << " states: a solver did not converge, or a state ran out of its time (--state-timeout)\n";
     return exit_solver_failed;
   }
   return exit_ok;

@@ -4,11 +4,14 @@
 
 #include <string>
 
+#include "commands.hpp"
+
 namespace mintime::cli {
 
 /// Writes `csv` to DIR/sweep.csv (atomically), the heat maps when `plot`, prints the summary
-/// (table, or JSON when `json`), and returns the exit status of the sweep's verdict.
-int finish_sweep(const std::string& csv, const std::string& directory, bool plot, bool json,
-                 const std::string& what);
+/// (table, or JSON when `json`) to the context, which keeps the JSON, and returns the exit
+/// status of the sweep's verdict.
+int finish_sweep(const std::string& csv, const std::string& directory, bool plot, bool json, const std::string& what,
+                 CommandContext& context);
 
 }  // namespace mintime::cli

@@ -17,4 +17,18 @@ LawUnderTest verification_law(const std::string& name, const ControlBounds& boun
   throw InvalidInput("--law", "'" + name + "'", "is not a known law");
 }
 
+void require_law_fits(const LawUnderTest& law, const Eigen::VectorXd& x0, int m, const std::string& field,
+                      const std::string& value) {
+  const int n = static_cast<int>(x0.size());
+  const std::unique_ptr<ControlLaw> probe = instantiate(law, n, m);
+  Eigen::VectorXd u(m);
+  try {
+    probe->evaluate(0.0, x0, u);
+  } catch (const LawFailure& e) {
+    throw InvalidInput(field, value,
+                       "fails at the initial state with n = " + std::to_string(n) + ", m = " + std::to_string(m) +
+                           " (sizes that do not fit?): " + e.what());
+  }
+}
+
 }  // namespace mintime::cli

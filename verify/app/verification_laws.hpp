@@ -17,4 +17,10 @@ std::vector<std::string> verification_law_names();
 /// 1.3, kp = 1, kd = 2); InvalidInput naming --law for any other name.
 LawUnderTest verification_law(const std::string& name, const ControlBounds& bounds);
 
+/// A law that cannot declare its sizes (the C ABI, a Python callable) must give a control at the
+/// first state it is given, x0: otherwise it does not fit the problem, which is bad input
+/// (InvalidInput naming `field` and `value`) rather than a failed check.
+void require_law_fits(const LawUnderTest& law, const Eigen::VectorXd& x0, int m, const std::string& field,
+                      const std::string& value);
+
 }  // namespace mintime::cli

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "arm_options.hpp"
+#include "commands.hpp"
 #include "mintime/problem_verification.hpp"
 #include "mintime/sweep.hpp"
 #include "mintime/verification.hpp"
@@ -51,7 +52,8 @@ std::vector<int> parse_meshes(const std::string& text);
 void add_problem_verify_options(CLI::App& command, VerifyArguments& arguments);
 
 /// `mintime verify --problem NAME` for NAME other than "paper": the general verifier.
-int run_problem_verify(const VerifyArguments& arguments, const CLI::App& command);
+/// The context's law, when it has one, replaces --law.
+int run_problem_verify(const VerifyArguments& arguments, const CLI::App& command, CommandContext& context);
 
 /// Throws InvalidInput naming the first option given that only --problem uses (the paper's case).
 void refuse_general_options(const CLI::App& command);

@@ -39,7 +39,7 @@ std::vector<int> parse_meshes(const std::string& text) {
 
 namespace {
 
-int run_sweep_command(const VerifyArguments& a) {
+int run_sweep_command(const VerifyArguments& a, CommandContext& context) {
   const SweepOptions s{a.options, a.grid, parse_shard(a.shard), a.workers, a.state_seconds};
   validate_under_flags({{"x1_min", "--x1-min"},
                         {"x1_max", "--x1-max"},
@@ -50,20 +50,24 @@ int run_sweep_command(const VerifyArguments& a) {
                         {"shard", "--shard"},
                         {"state_seconds", "--state-timeout"}},
                        [&] { validate(s); });
-  const SweepReport report = run_sweep(s, terminal_progress("sweep"));
+  const SweepReport report = run_sweep(s, terminal_progress("sweep", context));
   const bool whole = s.shard.count == 1;
-  const int status = finish_sweep(sweep_csv(report), a.output, whole && !a.no_plot, a.json, "verify --sweep");
+  const int status = finish_sweep(sweep_csv(report), a.output, whole && !a.no_plot, a.json, "verify --sweep", context);
   if (!whole && !a.json)
-    std::cout << "shard " << a.shard << ": join the shards' sweep.csv files with mintime merge\n";
+    context.out() << "shard " << a.shard << ": join the shards' sweep.csv files with mintime merge\n";
   return status;
 }
 
-int run_verify(VerifyArguments a, const CLI::App& cmd) {
+int run_verify(VerifyArguments a, const CLI::App& cmd, CommandContext& context) {
   if (a.list_checks) {
-    std::cout << check_catalog_markdown();
+    context.out() << check_catalog_markdown();
     return exit_ok;
   }
-  if (a.problem != "paper") return run_problem_verify(a, cmd);
+  if (context.law && a.sweep)
+    throw InvalidInput("--law", "'" + context.law->name + "'",
+                       "is a law of this process, which a sweep's worker processes cannot call: sweep a built-in "
+                       "law or a --law-library");
+  if (a.problem != "paper") return run_problem_verify(a, cmd, context);
   refuse_general_options(cmd);
   const ArmCaseValues values = to_values(a.arm);
   VerificationOptions& o = a.options;
@@ -75,8 +79,11 @@ int run_verify(VerifyArguments a, const CLI::App& cmd) {
   o.trapezoidal_meshes = parse_meshes(a.meshes);
   o.torque_budget = !a.no_torque_budget;
   // The joint law: n = 2 (e, de/dt), m = 1 (v), each joint and run with a state of its own.
-  o.law = a.law_library.empty() ? verification_law(a.law, o.bounds)
-                                : LawLibrary::open(a.law_library, "--law-library")->law(2, 1);
+  if (context.law)
+    o.law = *context.law;
+  else
+    o.law = a.law_library.empty() ? verification_law(a.law, o.bounds)
+                                  : LawLibrary::open(a.law_library, "--law-library")->law(2, 1);
   // The library validates every field; the command line names its flag.
   validate_under_flags({{"trapezoidal_meshes", "--meshes"},
                         {"hermite_simpson_intervals", "--hs-intervals"},
@@ -87,26 +94,30 @@ int run_verify(VerifyArguments a, const CLI::App& cmd) {
                         {"arm_case.start[0]", "--theta1-start"},
                         {"arm_case.start[1]", "--theta2-start"}},
                        [&] { validate(o); });
-  if (a.sweep) return run_sweep_command(a);
+  if (context.law)
+    require_law_fits(o.law, Eigen::Vector2d(o.arm_case.start(0) - o.arm_case.target(0), 0.0), 1, "--law",
+                     "'" + o.law.name + "'");
+  if (a.sweep) return run_sweep_command(a, context);
   const VerificationReport report = verify(o);
   if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report));
+  context.json = to_json(report);
   if (a.json) {
-    std::cout << to_json(report).dump(2) << "\n";
+    context.out() << context.json.dump(2) << "\n";
   } else {
-    std::cout << format_table(report);
+    context.out() << format_table(report);
   }
   if (report.verdict == CheckStatus::Fail) {
-    std::cerr << "mintime: verification failed:";
+    context.err() << "mintime: verification failed:";
     for (const auto& j : report.joints)
       for (const Check& c : j.checks)
-        if (c.status == CheckStatus::Fail) std::cerr << " " << c.name << " (joint " << j.joint << ")";
+        if (c.status == CheckStatus::Fail) context.err() << " " << c.name << " (joint " << j.joint << ")";
     for (const Check& c : report.shared_checks)
-      if (c.status == CheckStatus::Fail) std::cerr << " " << c.name;
-    std::cerr << "\n";
+      if (c.status == CheckStatus::Fail) context.err() << " " << c.name;
+    context.err() << "\n";
     return exit_check_failed;
   }
   if (report.verdict == CheckStatus::Unverified) {
-    std::cerr << "mintime: unverified: a solver did not converge or a check could not be made\n";
+    context.err() << "mintime: unverified: a solver did not converge or a check could not be made\n";
     return exit_solver_failed;
   }
   return exit_ok;
@@ -114,7 +125,7 @@ int run_verify(VerifyArguments a, const CLI::App& cmd) {
 
 }  // namespace
 
-void add_verify_command(CLI::App& app, std::function<int()>& run) {
+void add_verify_command(CLI::App& app, std::function<int()>& run, CommandContext& context) {
   auto arguments = std::make_shared<VerifyArguments>();
   VerifyArguments& a = *arguments;
   CLI::App* cmd = app.add_subcommand(
@@ -175,7 +186,9 @@ void add_verify_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag("--list-checks", a.list_checks,
                 "print every check of both verifiers (name, scope, tolerance rule, what it measures) as a "
                 "Markdown table, and exit");
-  cmd->callback([&run, arguments, cmd] { run = [arguments, cmd] { return run_verify(*arguments, *cmd); }; });
+  cmd->callback([&run, &context, arguments, cmd] {
+    run = [&context, arguments, cmd] { return run_verify(*arguments, *cmd, context); };
+  });
 }
 
 }  // namespace mintime::cli

@@ -56,7 +56,7 @@ struct Case {
   std::string law_note;  ///< how a built-in law was fitted to the problem
 };
 
-Case double_integrator_case(const VerifyArguments& a) {
+Case double_integrator_case(const VerifyArguments& a, const CommandContext& context) {
   DoubleIntegratorProblemOptions po;
   po.start = {parse_angle("--x1", a.x1), a.x2};
   require_finite("--x2", a.x2);
@@ -65,12 +65,15 @@ Case double_integrator_case(const VerifyArguments& a) {
   po.final_time_guess = std::max(1e-3, time_to_go(po.start, po.bounds));
   if (po.start.isZero(0.0)) throw InvalidInput("--x1", a.x1, "and --x2 = 0 are the target: nothing to verify");
   Case c{double_integrator_problem(po), {}, Eigen::Vector2d(-4.0, -3.0), Eigen::Vector2d(4.0, 3.0), ""};
-  c.law = a.law_library.empty() ? verification_law(a.law, po.bounds)
-                                : LawLibrary::open(a.law_library, "--law-library")->law(2, 1);
+  if (context.law)
+    c.law = *context.law;
+  else
+    c.law = a.law_library.empty() ? verification_law(a.law, po.bounds)
+                                  : LawLibrary::open(a.law_library, "--law-library")->law(2, 1);
   return c;
 }
 
-Case arm_torque_case(const VerifyArguments& a) {
+Case arm_torque_case(const VerifyArguments& a, const CommandContext& context) {
   const ArmCaseValues values = to_values(a.arm);
   ArmCase arm;
   arm.arm = values.arm;
@@ -87,6 +90,10 @@ Case arm_torque_case(const VerifyArguments& a) {
   Case c{arm_torque_problem(arm, limit), {}, Eigen::VectorXd(4), Eigen::VectorXd(4), ""};
   c.sample_lower << arm.target - Eigen::Vector2d::Constant(0.5), -0.5, -0.5;
   c.sample_upper << arm.target + Eigen::Vector2d::Constant(0.5), 0.5, 0.5;
+  if (context.law) {
+    c.law = *context.law;
+    return c;
+  }
   if (!a.law_library.empty()) {
     c.law = LawLibrary::open(a.law_library, "--law-library")->law(4, 2);
     return c;
@@ -155,7 +162,7 @@ void refuse_general_options(const CLI::App& cmd) {
     if (cmd.count(general) > 0) throw InvalidInput(general, "given", "applies only with --problem other than paper");
 }
 
-int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd) {
+int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd, CommandContext& context) {
   for (const char* paper_only : {"--no-torque-budget", "--closed-loop-step", "--arm-sample-period", "--hjb-grid",
                                  "--v-min", "--v-max", "--x1-min", "--x1-max", "--x1-points", "--x2-min", "--x2-max",
                                  "--x2-points"}) {
@@ -171,7 +178,7 @@ int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd) {
   for (const char* integrator_only : {"--x1", "--x2"})
     if (cmd.count(integrator_only) > 0 && a.problem != "double-integrator")
       throw InvalidInput(integrator_only, "given", "does not apply to --problem " + a.problem);
-  const Case c = a.problem == "double-integrator" ? double_integrator_case(a) : arm_torque_case(a);
+  const Case c = a.problem == "double-integrator" ? double_integrator_case(a, context) : arm_torque_case(a, context);
   ProblemVerificationOptions o = a.general;
   o.seed = a.options.seed;
   if (cmd.count("--meshes") > 0) o.optimum.trapezoidal_meshes = parse_meshes(a.meshes);
@@ -182,53 +189,44 @@ int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd) {
   o.sample_upper = a.sample_upper.empty() ? c.sample_upper : parse_numbers("--sample-upper", a.sample_upper);
   validate_under_flags(general_flags, [&] { validate(o, n); });
 
-  if (!a.law_library.empty()) {
-    // The C ABI cannot declare its sizes: a law that refuses the very first state it is given
-    // does not fit the problem, which is bad input rather than a failed check.
-    const std::unique_ptr<ControlLaw> probe = instantiate(c.law, n, c.problem.control_count());
-    Eigen::VectorXd x0(n), u(c.problem.control_count());
-    for (int i = 0; i < n; ++i) x0(i) = c.problem.bounds.initial[static_cast<std::size_t>(i)].lower;
-    try {
-      probe->evaluate(0.0, x0, u);
-    } catch (const LawFailure& e) {
-      throw InvalidInput("--law-library", a.law_library,
-                         "fails at the initial state with n = " + std::to_string(n) + ", m = " +
-                             std::to_string(c.problem.control_count()) + " (sizes that do not fit?): " + e.what());
-    }
-  }
+  Eigen::VectorXd x0(n);
+  for (int i = 0; i < n; ++i) x0(i) = c.problem.bounds.initial[static_cast<std::size_t>(i)].lower;
+  if (context.law) require_law_fits(c.law, x0, c.problem.control_count(), "--law", "'" + c.law.name + "'");
+  if (!a.law_library.empty()) require_law_fits(c.law, x0, c.problem.control_count(), "--law-library", a.law_library);
   if (a.sweep) {
     // The box is --sample-lower/--sample-upper; each state's checks are those from x0 alone.
     ProblemSweepOptions sw{o, a.sweep_points, a.sweep_samples, parse_shard(a.shard), a.workers, a.state_seconds};
     if (cmd.count("--sweep-points") == 0 && sw.samples == 0 && n > 2) sw.samples = 64;  // 11^n is too many
     validate_under_flags(general_flags, [&] { validate(sw, n); });
-    const ProblemSweepReport report = run_problem_sweep(c.problem, c.law, sw, terminal_progress("sweep"));
+    const ProblemSweepReport report = run_problem_sweep(c.problem, c.law, sw, terminal_progress("sweep", context));
     const bool whole = sw.shard.count == 1;
     // Heat maps over (x1, x2) only where they are the whole state on a grid.
     const bool plot = whole && !a.no_plot && n == 2 && sw.samples == 0;
-    const int status = finish_sweep(problem_sweep_csv(report), a.output, plot, a.json, "verify --sweep");
-    if (!whole && !a.json) std::cout << "shard " << a.shard << ": join the shards' sweep.csv files with mintime merge\n";
+    const int status = finish_sweep(problem_sweep_csv(report), a.output, plot, a.json, "verify --sweep", context);
+    if (!whole && !a.json)
+      context.out() << "shard " << a.shard << ": join the shards' sweep.csv files with mintime merge\n";
     return status;
   }
   const ProblemVerification report = verify_problem(c.problem, c.law, o);
   if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report, c.law_note));
+  context.json = to_json(report);
+  context.json["law_note"] = c.law_note;
   if (a.json) {
-    nlohmann::json j = to_json(report);
-    j["law_note"] = c.law_note;
-    std::cout << j.dump(2) << "\n";
+    context.out() << context.json.dump(2) << "\n";
   } else {
-    if (!c.law_note.empty()) std::cout << "law: " << c.law_note << "\n";
-    std::cout << format_table(report);
+    if (!c.law_note.empty()) context.out() << "law: " << c.law_note << "\n";
+    context.out() << format_table(report);
   }
   if (report.verdict == CheckStatus::Fail) {
-    std::cerr << "mintime: verification failed:";
+    context.err() << "mintime: verification failed:";
     for (const Check& k : report.checks)
-      if (k.status == CheckStatus::Fail) std::cerr << " " << k.name;
-    std::cerr << "\n";
+      if (k.status == CheckStatus::Fail) context.err() << " " << k.name;
+    context.err() << "\n";
     return exit_check_failed;
   }
   if (report.verdict == CheckStatus::Unverified) {
-    std::cerr << "mintime: unverified: the optimum was not found and certified by both methods, or a check could "
-                 "not be made\n";
+    context.err() << "mintime: unverified: the optimum was not found and certified by both methods, or a check could "
+                     "not be made\n";
     return exit_solver_failed;
   }
   return exit_ok;

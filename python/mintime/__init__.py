@@ -1,0 +1,348 @@
+"""mintime: numerical verification of minimum-time control laws, from Python.
+
+The functions run the commands of the ``mintime`` command line in this process, with the same
+parsing, defaults, validation and results: a keyword argument is the command's option with its
+dashes as underscores (``--tf-guess`` is ``tf_guess``), and each result's ``json`` is exactly what
+``mintime COMMAND --json`` prints for the same arguments. Trajectories come as NumPy arrays.
+
+    import mintime
+    result = mintime.solve("double-integrator", intervals=200)
+    result.final_time, result.states[:, 0]
+    report = mintime.verify(lambda t, x: -1.0 if x[0] + 0.5 * x[1] * abs(x[1]) > 0 else 1.0)
+    report.verdict
+
+Errors are exceptions: ``InvalidArgument`` (a ``ValueError``) names the parameter, ``SolverError``
+carries the solver's status, ``OSError`` an output that could not be written. The GIL is released
+while mintime computes; a Python law is called with it held. docs/python.md has the details.
+"""
+
+import json as _json
+import re as _re
+import numbers as _numbers
+
+import numpy as _np
+
+from . import _mintime
+
+__all__ = [
+    "solve", "verify", "reproduce", "laws", "InvalidArgument", "SolverError", "SolveResult",
+    "VerificationReport", "Check", "SweepReport", "Reproduction", "MonteCarlo",
+]
+
+
+class InvalidArgument(ValueError):
+    """A bad argument: ``parameter`` is its name, ``value`` its value as text, ``requirement`` the rule."""
+
+    def __init__(self, parameter, value, requirement):
+        self.parameter, self.value, self.requirement = parameter, value, requirement
+        super().__init__(f"{parameter} = {value}: {requirement}" if parameter else requirement)
+
+
+class SolverError(RuntimeError):
+    """A solve or computation that did not succeed: ``solver_status`` is Ipopt's status where there
+    was a solve (else None), ``result`` the unconverged ``SolveResult`` where there is one."""
+
+    def __init__(self, message, solver_status=None, result=None):
+        self.solver_status, self.result = solver_status, result
+        super().__init__(message)
+
+
+def _python_name(flag):
+    """``--tf-guess`` as the keyword ``tf_guess``."""
+    return flag[2:].replace("-", "_") if flag.startswith("--") else flag
+
+
+def _python_text(text):
+    """A command-line message with its flags as keywords."""
+    return _re.sub(r"--([a-z][a-z0-9-]*)", lambda m: m.group(1).replace("-", "_"), text)
+
+
+def _options(command):
+    """{keyword: (flag, is a flag, default, description)} of a command."""
+    return {_python_name(name): (name, is_flag, default, description)
+            for name, is_flag, default, description in _mintime.options(command)}
+
+
+# Keywords a command line has but a function does not: the result is always there as objects.
+_NOT_KEYWORDS = {"help", "json", "version", "law_library", "list_checks"}
+_OPTIONS = {command: {k: v for k, v in _options(command).items() if k not in _NOT_KEYWORDS}
+            for command in ("solve", "verify", "reproduce")}
+
+
+def _text(keyword, value):
+    """A value as the command line's text; InvalidArgument for a type no option takes."""
+    if isinstance(value, (bool, _np.bool_)):
+        raise InvalidArgument(keyword, repr(value), "must be a number or text, not True or False")
+    if isinstance(value, str):
+        return value
+    if isinstance(value, _numbers.Integral):
+        return str(int(value))
+    if isinstance(value, _numbers.Real):
+        return repr(float(value))  # round-trips: the command line reads the same double
+    if isinstance(value, (list, tuple, _np.ndarray)):
+        return ",".join(_text(keyword, item) for item in _np.asarray(value).ravel().tolist())
+    raise InvalidArgument(keyword, repr(value), "must be a number, text or a sequence of numbers")
+
+
+def _arguments(command, keywords):
+    """The command line of ``command`` with these keywords (None: the default)."""
+    options = _OPTIONS[command]
+    arguments = [command]
+    for keyword, value in keywords.items():
+        if value is None:
+            continue
+        if keyword not in options:
+            raise InvalidArgument(keyword, repr(value), f"is not a parameter of mintime.{command} "
+                                  f"(help(mintime.{command}) lists them)")
+        flag, is_flag, _, _ = options[keyword]
+        if is_flag:
+            if not isinstance(value, (bool, _np.bool_)):
+                raise InvalidArgument(keyword, repr(value), "must be True or False")
+            if value:
+                arguments.append(flag)
+        else:
+            arguments.append(flag + "=" + _text(keyword, value))  # '=': a value may start with '-'
+    return arguments
+
+
+def _run(arguments, keywords, law=None, law_name="python", n=0, m=0, time_to_go=None):
+    """_mintime.run with its errors as this package's exceptions, naming the keywords given."""
+
+    def shown(parameter, value):
+        # The command line says "given" for an option that does not apply: the value is better.
+        return repr(keywords[parameter]) if parameter in keywords and value in ("", "given") else value
+
+    try:
+        return _mintime.run(arguments, law, law_name, n, m, time_to_go)
+    except _mintime.InvalidInput as error:
+        field, value, requirement = error.args
+        parameter = _python_name(field)
+        raise InvalidArgument(parameter, shown(parameter, value), _python_text(requirement)) from None
+    except _mintime.ParseError as error:
+        # CLI11's "--name: requirement", or a message naming the option somewhere.
+        text = str(error)
+        named = _re.match(r"--([a-z][a-z0-9-]*):\s*(.*)", text, _re.S)
+        flag = named or _re.search(r"--([a-z][a-z0-9-]*)", text)
+        parameter = _python_name("--" + flag.group(1)) if flag else None
+        requirement = _python_text(named.group(2) if named else text)
+        raise InvalidArgument(parameter, shown(parameter, ""), requirement) from None
+    except _mintime.OutputError as error:
+        raise OSError(str(error)) from None
+    except _mintime.ComputationError as error:
+        raise SolverError(str(error)) from None
+
+
+class _Fields:
+    """Every top-level field of the command's JSON as an attribute, and the JSON as ``json``."""
+
+    def __init__(self, report):
+        self.json = report
+        for key, value in report.items():
+            setattr(self, key, value)
+
+    def __repr__(self):
+        shown = {k: v for k, v in self.json.items() if not isinstance(v, (dict, list))}
+        return f"{type(self).__name__}({', '.join(f'{k}={v!r}' for k, v in shown.items())})"
+
+
+class SolveResult(_Fields):
+    """What ``mintime solve --json`` prints, as attributes (``status``, ``solver_status``,
+    ``final_time``, ``iterations``, ``solve_seconds``, ``max_violation``, ``switch_times``,
+    ``attempts``, ``parameters``, ``refinement``, ...) and as the dict ``json``; and the kept
+    solution as NumPy arrays: ``times`` (every collocation point), ``states``, ``controls`` and
+    ``path_values`` (a row per point), ``is_node`` (False at Hermite–Simpson midpoints),
+    ``costate_times`` and ``costates`` (a row per interval), ``static_parameters``."""
+
+    def __init__(self, report, arrays):
+        super().__init__(report)
+        empty = _np.zeros((0, 0))
+        self.times = arrays.get("times", _np.zeros(0))
+        self.states = arrays.get("states", empty)
+        self.controls = arrays.get("controls", empty)
+        self.path_values = arrays.get("path_values", empty)
+        self.is_node = arrays.get("is_node", _np.zeros(0, dtype=bool))
+        self.costate_times = arrays.get("costate_times", _np.zeros(0))
+        self.costates = arrays.get("costates", empty)
+        self.static_parameters = arrays.get("parameters", _np.zeros(0))
+
+
+class Check:
+    """One optimality condition's verdict: ``name``, ``status`` ("pass", "fail", "unverified"),
+    ``value``, ``tolerance``, ``joint`` (the paper's case: 1 or 2, None for a shared check), and
+    the check's whole JSON as ``json``."""
+
+    def __init__(self, check, joint=None):
+        self.json = check
+        self.name, self.status = check["name"], check["status"]
+        self.value, self.tolerance = check.get("value"), check.get("tolerance")
+        self.joint = joint
+
+    def __repr__(self):
+        where = f", joint={self.joint}" if self.joint is not None else ""
+        return f"Check({self.name!r}, {self.status!r}, value={self.value!r}, tolerance={self.tolerance!r}{where})"
+
+
+class VerificationReport(_Fields):
+    """What ``mintime verify --json`` prints, as attributes and as ``json``; ``verdict`` ("pass",
+    "fail" or "unverified"), ``checks`` (every Check, in the report's order), ``failed`` (the
+    names of the failed checks, sorted)."""
+
+    def __init__(self, report):
+        super().__init__(report)
+        self.checks = [Check(c, c.get("joint")) for c in report["checks"]]
+        self.failed = sorted({c.name for c in self.checks if c.status == "fail"})
+
+
+class SweepReport(_Fields):
+    """What ``mintime verify --sweep --json`` prints: ``verdict``, ``csv`` (the path of the
+    sweep's table, one row per state), ``states``, ``passed``, ``failed``, ``unverified``,
+    ``failed_checks``, ...; ``table()`` reads the CSV as a NumPy structured array."""
+
+    def table(self):
+        """The sweep's CSV (its first line holds the parameters) as a NumPy structured array."""
+        return _np.genfromtxt(self.csv, delimiter=",", names=True, dtype=None, encoding="utf-8", skip_header=1)
+
+
+class Reproduction(_Fields):
+    """What ``mintime reproduce --json`` prints (``joints``: per joint the switch and arrival
+    times beside the closed form's and the paper's; ``parameters``), and the run as NumPy
+    arrays, a row per sample: ``t``, ``theta``, ``theta_dot``, ``v``, ``tau``, ``measured_theta``,
+    ``estimated_theta``, ``estimated_theta_dot`` (two columns each: the joints)."""
+
+    def __init__(self, report, arrays):
+        super().__init__(report)
+        for key, value in arrays.items():
+            setattr(self, key, value)
+
+
+class MonteCarlo(_Fields):
+    """What ``mintime reproduce --runs N --json`` prints: per law and joint the statistics."""
+
+
+def solve(problem="double-integrator", **options):
+    """Solves a built-in minimum-time problem by direct collocation with Ipopt (``mintime solve``).
+
+    ``problem`` is one of "double-integrator", "arm-acceleration", "arm-torque", "dubins-car";
+    every other keyword is an option of ``mintime solve`` (below), None meaning its default.
+    Returns a SolveResult; raises InvalidArgument naming a bad parameter, and SolverError (with
+    ``solver_status`` and the unconverged ``result``) when the solver does not converge or the
+    refinement asked for by ``refine=True`` fails. A refined trajectory that fails Pontryagin's
+    conditions is a result (``result.refinement``), not an error.
+    """
+    keywords = dict(problem=problem, **options)
+    run = _run(_arguments("solve", keywords), keywords)
+    result = SolveResult(_json.loads(run["json"]), run.get("solution", {}))
+    if run["status"] == 3:
+        raise SolverError(run["errors"].strip().removeprefix("mintime: error: "),
+                          result.json.get("solver_status"), result)
+    return result
+
+
+_LAW_SIZES = {"paper": (2, 1), "double-integrator": (2, 1), "arm-torque": (4, 2)}
+
+
+def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
+    """Verifies a feedback law against the numerical optimum, a verdict per optimality condition
+    (``mintime verify``).
+
+    ``law`` is the law under test:
+      - a built-in law's name ("switching-curve", the paper's; "scaled-curve", "sign-error",
+        "saturated-pd", wrong ones that must fail), fitted to the problem's bounds;
+      - a built-in law object from ``mintime.laws``;
+      - a Python callable ``u = law(t, x)``, x a NumPy array of the problem's n states, u a number
+        or a sequence of its m controls; with a ``reset()`` method, it is called before every
+        closed-loop run. A class instead of an instance: a fresh instance per run and joint.
+    ``problem``: "paper" (each joint of the paper's arm a double integrator with x = (e, de/dt),
+    n = 2, m = 1), "double-integrator" (the general verifier, n = 2, m = 1) or "arm-torque" (the
+    general verifier on the arm with torque bounds, x = (θ1, θ2, θ̇1, θ̇2), n = 4, m = 2).
+    ``time_to_go``: the time-to-go V the law claims, ``time_to_go(x)`` returning (V, ∇V) or None
+    where V is undefined, for the general verifier's HJB checks.
+    Every other keyword is an option of ``mintime verify`` (below). Returns a VerificationReport
+    (``sweep=True``: a SweepReport); its ``verdict`` is "fail" or "unverified" rather than an
+    exception. Raises InvalidArgument naming a bad parameter (a law that fails at the first
+    state it is given does not fit: ``law``).
+    """
+    keywords = dict(problem=problem, **options)
+    python_law, name, n, m = None, "python", 0, 0
+    if isinstance(law, str):
+        keywords["law"] = law
+    elif isinstance(law, _mintime.JointLaw):
+        python_law = law
+    elif callable(law):
+        if problem not in _LAW_SIZES:
+            raise InvalidArgument("problem", repr(problem), "must be one of " + ", ".join(_LAW_SIZES))
+        python_law = law
+        n, m = _LAW_SIZES[problem]
+        name = "python:" + getattr(law, "__qualname__", type(law).__qualname__)
+    else:
+        raise InvalidArgument("law", repr(law), "must be a built-in law's name, a mintime.laws object or a callable")
+    if time_to_go is not None:
+        if not callable(time_to_go):
+            raise InvalidArgument("time_to_go", repr(time_to_go), "must be callable")
+        if n == 0:
+            raise InvalidArgument("time_to_go", repr(time_to_go), "goes with a Python law, not a built-in one")
+    run = _run(_arguments("verify", keywords), keywords, python_law, name, n, m, time_to_go)
+    report = _json.loads(run["json"])
+    return SweepReport(report) if keywords.get("sweep") else VerificationReport(report)
+
+
+def reproduce(**options):
+    """Simulates the paper's case on the full nonlinear arm (``mintime reproduce``): feedback
+    linearization, a joint law per joint, optionally noisy measurements and observers.
+
+    Every keyword is an option of ``mintime reproduce`` (below): ``noise=True`` for the paper's
+    uniform ±0.03 rad noise and an observer, ``runs=N`` for a Monte Carlo study, ``plot=DIR`` for
+    the paper's figures. Returns a Reproduction (``runs``: a MonteCarlo); raises InvalidArgument
+    naming a bad parameter.
+    """
+    run = _run(_arguments("reproduce", options), options)
+    report = _json.loads(run["json"])
+    return MonteCarlo(report) if options.get("runs") else Reproduction(report, run.get("trajectory", {}))
+
+
+class laws:
+    """mintime's built-in joint laws v = law(t, (e, de/dt)) as objects, for given bounds on v:
+    pass one to ``verify(law=...)`` or call it."""
+
+    @staticmethod
+    def switching_curve(v_min=-1.0, v_max=1.0):
+        """The paper's law (22): bang-bang on the switching curve, the minimum-time law."""
+        return _law("switching-curve", v_min, v_max)
+
+    @staticmethod
+    def scaled_curve(v_min=-1.0, v_max=1.0):
+        """A wrong law: -sgn(e + 1.3 de/dt|de/dt|/(2U)), switching early; must fail."""
+        return _law("scaled-curve", v_min, v_max)
+
+    @staticmethod
+    def sign_error(v_min=-1.0, v_max=1.0):
+        """A wrong law: +sgn of the switching function, which drives the state away; must fail."""
+        return _law("sign-error", v_min, v_max)
+
+    @staticmethod
+    def saturated_pd(v_min=-1.0, v_max=1.0):
+        """A wrong law: sat(-e - 2 de/dt), stable but not time-optimal; must fail."""
+        return _law("saturated-pd", v_min, v_max)
+
+
+def _law(name, v_min, v_max):
+    try:
+        return _mintime.JointLaw(name, float(v_min), float(v_max))
+    except _mintime.InvalidInput as error:
+        field, value, requirement = error.args
+        keyword = {"lower": "v_min", "upper": "v_max"}.get(field, field)
+        raise InvalidArgument(keyword, value, _python_text(requirement).replace("upper", "v_max")
+                              .replace("lower", "v_min")) from None
+
+
+def _options_doc(command):
+    lines = [f"\n    Options of mintime {command} (keyword, default: description):"]
+    for keyword, (_, is_flag, default, description) in _OPTIONS[command].items():
+        shown = "False" if is_flag else (default or "None")
+        lines.append(f"      {keyword} ({shown}): {_python_text(description)}")
+    return "\n".join(lines) + "\n"
+
+
+solve.__doc__ += _options_doc("solve")
+verify.__doc__ += _options_doc("verify")
+reproduce.__doc__ += _options_doc("reproduce")

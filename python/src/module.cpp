@@ -1,0 +1,184 @@
+// mintime._mintime: the command line's commands run in-process for the Python package
+// (python/mintime/__init__.py), with their reports as Python objects and NumPy arrays.
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "mintime/error.hpp"
+#include "mintime/joint_laws.hpp"
+#include "python_law.hpp"
+#include "verification_laws.hpp"
+
+namespace py = pybind11;
+using namespace mintime;
+
+namespace {
+
+// The kept solution's arrays (solve_result.hpp names them).
+py::dict solution_arrays(const SolveReport& report) {
+  py::dict d;
+  if (report.run.best < 0) return d;
+  const SolveResult& r = report.run.result();
+  d["times"] = r.times;
+  d["states"] = r.states;
+  d["controls"] = r.controls;
+  d["path_values"] = r.path_values;
+  py::array_t<bool> is_node(static_cast<py::ssize_t>(r.is_node.size()));
+  for (std::size_t k = 0; k < r.is_node.size(); ++k) is_node.mutable_at(static_cast<py::ssize_t>(k)) = r.is_node[k];
+  d["is_node"] = is_node;
+  d["costate_times"] = r.costate_times;
+  d["costates"] = r.costates;
+  d["parameters"] = r.parameters;
+  return d;
+}
+
+// Every sample of the run, one row each (arm_simulation.hpp's ArmSample).
+py::dict trajectory_arrays(const ReproductionReport& report) {
+  const std::vector<ArmSample>& samples = report.simulation.samples;
+  const auto rows = static_cast<Eigen::Index>(samples.size());
+  Eigen::VectorXd t(rows);
+  Eigen::MatrixXd theta(rows, 2), theta_dot(rows, 2), v(rows, 2), tau(rows, 2), measured(rows, 2), estimated(rows, 2),
+      estimated_dot(rows, 2);
+  for (Eigen::Index k = 0; k < rows; ++k) {
+    const ArmSample& s = samples[static_cast<std::size_t>(k)];
+    t(k) = s.t;
+    theta.row(k) = s.theta.transpose();
+    theta_dot.row(k) = s.theta_dot.transpose();
+    v.row(k) = s.v.transpose();
+    tau.row(k) = s.tau.transpose();
+    measured.row(k) = s.measured_theta.transpose();
+    estimated.row(k) = s.estimated_theta.transpose();
+    estimated_dot.row(k) = s.estimated_theta_dot.transpose();
+  }
+  py::dict d;
+  d["t"] = t;
+  d["theta"] = theta;
+  d["theta_dot"] = theta_dot;
+  d["v"] = v;
+  d["tau"] = tau;
+  d["measured_theta"] = measured;
+  d["estimated_theta"] = estimated;
+  d["estimated_theta_dot"] = estimated_dot;
+  return d;
+}
+
+// One built-in joint law v = law(e, ė) for the bounds, callable from Python.
+struct BuiltInJointLaw {
+  std::string name;
+  ControlBounds bounds;
+  LawUnderTest law;
+  std::shared_ptr<ControlLaw> instance;  // for calls from Python: the built-in laws are stateless
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_mintime, m) {
+  m.doc() = "mintime's commands in-process; use the mintime package, which documents them.";
+  static py::exception<InvalidInput> invalid_input(m, "InvalidInput", PyExc_ValueError);
+  static py::exception<OutputError> output_error(m, "OutputError", PyExc_OSError);
+  static py::exception<CLI::ParseError> parse_error(m, "ParseError", PyExc_ValueError);
+  static py::exception<std::runtime_error> computation_error(m, "ComputationError", PyExc_RuntimeError);
+  // The fields of InvalidInput go along, so that the package can name the parameter.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InvalidInput& e) {
+      PyErr_SetObject(invalid_input.ptr(), py::make_tuple(e.field(), e.value(), e.requirement()).ptr());
+    } catch (const CLI::ParseError& e) {
+      parse_error(e.what());
+    } catch (const OutputError& e) {
+      output_error(e.what());
+    } catch (const std::filesystem::filesystem_error& e) {
+      output_error(e.what());
+    } catch (const std::exception& e) {
+      // A computation that could not be completed (the command line's exit status 3).
+      computation_error(e.what());
+    }
+  });
+
+  m.def(
+      "run",
+      [](const std::vector<std::string>& arguments, py::object law, const std::string& law_name, int n, int controls,
+         py::object time_to_go) {
+        cli::CommandContext context(false);
+        if (!law.is_none()) {
+          if (py::isinstance<BuiltInJointLaw>(law)) {
+            const auto& joint = law.cast<const BuiltInJointLaw&>();
+            context.law = joint.law;
+          } else {
+            context.law = python::python_law_under_test(law_name, law, n, controls, time_to_go);
+          }
+        }
+        std::vector<std::string> argv = {"mintime"};
+        argv.insert(argv.end(), arguments.begin(), arguments.end());
+        int status = 0;
+        {
+          py::gil_scoped_release release;  // a Python law takes it back for each call
+          status = cli::run_command_line(argv, context);
+        }
+        py::dict result;
+        result["status"] = status;
+        result["json"] = context.json.is_null() ? std::string() : context.json.dump();
+        result["errors"] = context.errors();
+        if (context.solve) result["solution"] = solution_arrays(*context.solve);
+        if (context.reproduction) result["trajectory"] = trajectory_arrays(*context.reproduction);
+        return result;
+      },
+      py::arg("arguments"), py::arg("law") = py::none(), py::arg("law_name") = "python", py::arg("n") = 0,
+      py::arg("m") = 0, py::arg("time_to_go") = py::none(),
+      "Runs `mintime ARGUMENTS...` in-process, quietly; returns status, json, errors and arrays.");
+
+  m.def(
+      "options",
+      [](const std::string& command) {
+        CLI::App app;
+        std::function<int()> run;
+        cli::CommandContext context(false);
+        if (command == "solve")
+          cli::add_solve_command(app, run, context);
+        else if (command == "verify")
+          cli::add_verify_command(app, run, context);
+        else if (command == "reproduce")
+          cli::add_reproduce_command(app, run, context);
+        else
+          throw InvalidInput("command", command, "is not solve, verify or reproduce");
+        py::list options;
+        for (const CLI::Option* o : app.get_subcommand(command)->get_options()) {
+          if (o->get_lnames().empty()) continue;  // --help's short form only, positional
+          options.append(py::make_tuple("--" + o->get_lnames().front(), o->get_expected_max() == 0,
+                                        o->get_default_str(), o->get_description()));
+        }
+        return options;
+      },
+      py::arg("command"), "Each option of the command: (long name, is a flag, default, description).");
+
+  py::class_<BuiltInJointLaw>(m, "JointLaw", "A built-in joint law v = law(t, (e, de/dt)) of mintime's C++ library.")
+      .def(py::init([](const std::string& name, double v_min, double v_max) {
+             const ControlBounds bounds{v_min, v_max};
+             validate(bounds);                                        // InvalidInput naming lower or upper
+             LawUnderTest law = cli::verification_law(name, bounds);  // InvalidInput naming --law
+             std::shared_ptr<ControlLaw> instance = instantiate(law, 2, 1);
+             return BuiltInJointLaw{name, bounds, std::move(law), std::move(instance)};
+           }),
+           py::arg("name"), py::arg("v_min") = -1.0, py::arg("v_max") = 1.0)
+      .def_readonly("name", &BuiltInJointLaw::name)
+      .def_property_readonly("v_min", [](const BuiltInJointLaw& l) { return l.bounds.lower; })
+      .def_property_readonly("v_max", [](const BuiltInJointLaw& l) { return l.bounds.upper; })
+      .def(
+          "__call__",
+          [](const BuiltInJointLaw& l, double t, const Eigen::Vector2d& x) {
+            return evaluate_scalar(*l.instance, t, x);
+          },
+          py::arg("t"), py::arg("x"), "v at time t and error state x = (e, de/dt).")
+      .def("__repr__", [](const BuiltInJointLaw& l) {
+        return "mintime.laws." + l.name + "(v_min=" + format_value(l.bounds.lower) +
+               ", v_max=" + format_value(l.bounds.upper) + ")";
+      });
+}

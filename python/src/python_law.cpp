@@ -1,0 +1,99 @@
+#include "python_law.hpp"
+
+#include <pybind11/numpy.h>
+
+#include <cmath>
+
+#include "mintime/error.hpp"
+
+namespace py = pybind11;
+
+namespace mintime::python {
+namespace {
+
+// A NumPy copy of x (the law may keep it).
+py::array_t<double> to_array(Eigen::Ref<const Eigen::VectorXd> x) {
+  py::array_t<double> a(x.size());
+  std::copy(x.data(), x.data() + x.size(), a.mutable_data());
+  return a;
+}
+
+// The class's fresh instance, or the callable itself; with the GIL held.
+py::object instance_of(py::handle law) {
+  return PyType_Check(law.ptr()) ? law() : py::reinterpret_borrow<py::object>(law);
+}
+
+}  // namespace
+
+PythonLaw::PythonLaw(py::handle law, int n, int m) : n_(n), m_(m) {
+  py::gil_scoped_acquire gil;
+  py::object instance = instance_of(law);
+  law_ = instance.release();  // owned from here on: released in the destructor, with the GIL
+  if (py::hasattr(law_, "reset")) reset_ = law_.attr("reset");
+}
+
+PythonLaw::~PythonLaw() {
+  py::gil_scoped_acquire gil;
+  reset_ = py::object();
+  law_.dec_ref();
+}
+
+void PythonLaw::reset() {
+  if (!reset_) return;
+  py::gil_scoped_acquire gil;
+  try {
+    reset_();
+  } catch (py::error_already_set& e) {
+    throw LawFailure(std::string("the Python law's reset() raised ") + e.what());
+  }
+}
+
+void PythonLaw::evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> u) {
+  py::gil_scoped_acquire gil;
+  try {
+    const py::object result = law_(t, to_array(x));
+    if (m_ == 1 && PyNumber_Check(result.ptr()) && !py::isinstance<py::sequence>(result)) {
+      u(0) = result.cast<double>();
+    } else {
+      const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(result);
+      if (!values || values.size() != m_)
+        throw LawFailure("the Python law returned " + std::string(py::repr(result)) + " at t = " + format_value(t) +
+                         ", not " + std::to_string(m_) + " number" + (m_ == 1 ? "" : "s"));
+      std::copy(values.data(), values.data() + m_, u.data());
+    }
+  } catch (py::error_already_set& e) {
+    throw LawFailure("the Python law raised at t = " + format_value(t) + ": " + e.what());
+  } catch (const py::cast_error& e) {
+    throw LawFailure("the Python law's value at t = " + format_value(t) + " is not a number: " + e.what());
+  }
+  for (int j = 0; j < m_; ++j)
+    if (!std::isfinite(u(j)))
+      throw LawFailure("the Python law returned " + format_value(u(j)) + " at t = " + format_value(t));
+}
+
+LawUnderTest python_law_under_test(const std::string& name, py::handle law, int n, int m, py::handle time_to_go) {
+  LawUnderTest result{name, [law, n, m] { return std::make_unique<PythonLaw>(law, n, m); }, {}};
+  if (time_to_go.is_none()) return result;
+  result.time_to_go = [time_to_go, n](const Eigen::VectorXd& x, Eigen::VectorXd& gradient) -> std::optional<double> {
+    py::gil_scoped_acquire gil;
+    try {
+      const py::object value = time_to_go(to_array(x));
+      if (value.is_none()) return std::nullopt;
+      const py::tuple pair = value.cast<py::tuple>();
+      if (pair.size() != 2) throw py::cast_error("not a pair");
+      const auto g = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(pair[1]);
+      if (!g || g.size() != n) throw py::cast_error("the gradient has not " + std::to_string(n) + " values");
+      std::copy(g.data(), g.data() + n, gradient.data());
+      return pair[0].cast<double>();
+    } catch (py::error_already_set& e) {
+      throw InvalidInput("--time-to-go", "the Python function", std::string("raised ") + e.what());
+    } catch (const py::cast_error& e) {
+      throw InvalidInput(
+          "--time-to-go", "the Python function",
+          std::string("must return (V, gradient of ") + std::to_string(n) + " values) or None: " + e.what());
+    }
+  };
+  return result;
+}
+
+}  // namespace mintime::python

@@ -1,0 +1,70 @@
+"""mintime.reproduce: the paper's run on the nonlinear arm, its JSON and its arrays."""
+
+import math
+
+import numpy as np
+import pytest
+
+import mintime
+from conftest import without_timings
+
+
+def test_json_equals_the_command_lines_and_the_paper_is_reproduced(cli):
+    status, expected = cli("reproduce")
+    run = mintime.reproduce()
+    assert status == 0
+    assert without_timings(run.json) == without_timings(expected)
+    # The closed form (docs/math.md): 2√(5π/6) and 2√π; the paper prints 3.23 and 3.55 s, to ±0.01 s.
+    first, second = run.joints
+    assert first["closed_form_arrival_time"] == pytest.approx(2.0 * math.sqrt(5.0 * math.pi / 6.0), abs=1e-12)
+    assert second["closed_form_arrival_time"] == pytest.approx(2.0 * math.sqrt(math.pi), abs=1e-12)
+    assert first["arrival_time"] == pytest.approx(3.23, abs=0.01)
+    assert second["arrival_time"] == pytest.approx(3.55, abs=0.01)
+
+
+def test_arrays_are_the_runs_samples():
+    run = mintime.reproduce(sample_period=1e-3)
+    n = len(run.t)
+    for name in ("theta", "theta_dot", "v", "tau", "measured_theta", "estimated_theta", "estimated_theta_dot"):
+        assert getattr(run, name).shape == (n, 2), name
+    np.testing.assert_allclose(run.theta[0], [-math.pi / 3.0, math.pi / 2.0], atol=1e-15)
+    np.testing.assert_allclose(run.theta[-1], [math.pi / 2.0, -math.pi / 2.0], atol=1e-2)
+    assert np.all(np.abs(run.v) <= 1.0)  # the law's bounds
+    # Without noise the controller sees the true state.
+    np.testing.assert_array_equal(run.measured_theta, run.theta)
+    # The first switch of joint 1 in the JSON is a sample where v changes sign in the arrays.
+    switch = run.joints[0]["switch_times"][0]
+    k = int(np.searchsorted(run.t, switch))
+    assert run.t[k] == pytest.approx(switch, abs=1e-12)
+    assert np.sign(run.v[k, 0]) != np.sign(run.v[k - 1, 0])
+
+
+def test_noisy_run_and_monte_carlo_equal_the_command_lines(cli):
+    status, expected = cli("reproduce", "--noise", "--seed", "7")
+    run = mintime.reproduce(noise=True, seed=7)
+    assert status == 0 and without_timings(run.json) == without_timings(expected)
+    assert not np.array_equal(run.measured_theta, run.theta)
+    assert np.max(np.abs(run.measured_theta - run.theta)) <= 0.03  # the paper's uniform ±0.03 rad
+    status, expected = cli("reproduce", "--noise", "--runs", "4", "--threads", "2")
+    study = mintime.reproduce(noise=True, runs=4, threads=2)
+    assert status == 0 and isinstance(study, mintime.MonteCarlo)
+    assert without_timings(study.json) == without_timings(expected)
+
+
+@pytest.mark.parametrize(
+    "keywords, parameter",
+    [
+        (dict(m1=0.0), "m1"),
+        (dict(m1=float("nan")), "m1"),
+        (dict(sample_period=-1e-3), "sample_period"),
+        (dict(theta1_start="pi/x"), "theta1_start"),
+        (dict(law="bang"), "law"),
+        (dict(runs=3), "runs"),  # needs noise=True
+        (dict(noise=True, noise_bound=0.0), "noise_bound"),
+        (dict(noise=1), "noise"),
+    ],
+)
+def test_bad_arguments_raise_value_error_naming_the_parameter(keywords, parameter):
+    with pytest.raises(mintime.InvalidArgument) as raised:
+        mintime.reproduce(**keywords)
+    assert raised.value.parameter == parameter, str(raised.value)

@@ -1,0 +1,119 @@
+"""mintime.solve: the command line's solve in-process, its JSON and its arrays."""
+
+import math
+import threading
+
+import numpy as np
+import pytest
+
+import mintime
+from conftest import without_timings
+
+
+def test_json_equals_the_command_lines(cli):
+    # Same arguments, same process-independent results: every field but the timings.
+    status, expected = cli("solve", "--problem", "double-integrator", "--intervals", "60", "--x2", "0.5")
+    result = mintime.solve("double-integrator", intervals=60, x2=0.5)
+    assert status == 0
+    assert without_timings(result.json) == without_timings(expected)
+    assert result.final_time == expected["final_time"]
+    assert result.iterations == expected["iterations"]
+
+
+def test_arm_and_hermite_simpson_json_equal_the_command_lines(cli):
+    status, expected = cli("solve", "--problem", "arm-torque", "--method", "hermite-simpson", "--intervals", "20",
+                           "--tau1-max", "20")
+    result = mintime.solve("arm-torque", method="hermite-simpson", intervals=20, tau1_max=20)
+    assert status == 0
+    assert without_timings(result.json) == without_timings(expected)
+    assert result.states.shape == (len(result.times), 4)
+    assert result.controls.shape == (len(result.times), 2)
+    assert not result.is_node.all()  # Hermite–Simpson's midpoints
+
+
+def test_arrays_are_the_double_integrators_optimum():
+    # From (π, 0) with |u| <= 1: tf = 2√π, one switch at √π; trapezoidal at N = 100 overestimates
+    # tf by about T/N², twice that is the bound (tests/solvers/double_integrator_solve_test.cpp).
+    n = 100
+    result = mintime.solve("double-integrator", intervals=n, x1=math.pi)
+    exact = 2.0 * math.sqrt(math.pi)
+    assert result.final_time == pytest.approx(exact, abs=2.0 * exact / n**2)
+    assert result.times[0] == 0.0 and result.times[-1] == pytest.approx(result.final_time, rel=1e-12)
+    assert result.states.shape == (n + 1, 2) and result.controls.shape == (n + 1, 1)
+    np.testing.assert_allclose(result.states[0], [math.pi, 0.0], atol=1e-8)  # Ipopt's constraint tolerance
+    np.testing.assert_allclose(result.states[-1], [0.0, 0.0], atol=1e-8)
+    # The costates, a row per interval: λ1 is constant (ẋ1 = x2 has no x1 in it).
+    assert result.costates.shape == (n, 2)
+    assert np.ptp(result.costates[:, 0]) < 1e-3 * abs(result.costates[0, 0])
+    assert len(result.switch_times["u"]) == 1
+    assert result.switch_times["u"][0] == pytest.approx(math.sqrt(math.pi), abs=result.final_time / n)
+
+
+def test_refine_gives_the_switch_to_rounding():
+    result = mintime.solve("double-integrator", intervals=50, refine=True)
+    assert result.refinement["status"] == "refined"
+    assert result.refinement["final_time"] == pytest.approx(2.0 * math.sqrt(math.pi), abs=1e-12)
+
+
+@pytest.mark.parametrize(
+    "keywords, parameter",
+    [
+        (dict(intervals=0), "intervals"),
+        (dict(intervals=1.5), "intervals"),
+        (dict(x1=float("nan")), "x1"),
+        (dict(v_max=float("inf")), "v_max"),
+        (dict(v_min=1.0), "v_min"),
+        (dict(problem="no-such-problem"), "problem"),
+        (dict(method="euler"), "method"),
+        (dict(tau1_max=10.0), "tau1_max"),  # not a double integrator's option
+        (dict(tf_guess=[1.0, -1.0]), "tf_guess"),
+        (dict(refine="yes"), "refine"),
+        (dict(no_such_option=1), "no_such_option"),
+        (dict(csv=""), "csv"),
+    ],
+)
+def test_bad_arguments_raise_value_error_naming_the_parameter(keywords, parameter):
+    with pytest.raises(ValueError) as raised:
+        mintime.solve(**keywords)
+    assert isinstance(raised.value, mintime.InvalidArgument)
+    assert raised.value.parameter == parameter
+    assert parameter in str(raised.value)
+    assert "--" not in str(raised.value)  # keywords, not the command line's flags
+
+
+def test_unconverged_solve_raises_solver_error_with_ipopts_status(cli):
+    status, expected = cli("solve", "--intervals", "50", "--max-iterations", "2")
+    with pytest.raises(mintime.SolverError) as raised:
+        mintime.solve(intervals=50, max_iterations=2)
+    assert status == 3
+    assert raised.value.solver_status == expected["solver_status"] == "Maximum_Iterations_Exceeded"
+    assert raised.value.result.status == expected["status"]
+    assert "did not converge" in str(raised.value)
+
+
+def test_csv_is_the_command_lines(tmp_path, cli):
+    # The same file, byte for byte: it holds no timings.
+    status, _ = cli("solve", "--intervals", "30", "--csv", str(tmp_path / "cli.csv"))
+    result = mintime.solve(intervals=30, csv=str(tmp_path / "python.csv"))
+    assert status == 0 and result.status == "converged"
+    assert (tmp_path / "python.csv").read_text() == (tmp_path / "cli.csv").read_text()
+
+
+def test_the_gil_is_released_during_a_solve():
+    # A Python thread counts while the solve runs: with the GIL held throughout, it could not.
+    counts, stop = [0], threading.Event()
+
+    def count():
+        while not stop.is_set():
+            counts[0] += 1
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    try:
+        before = counts[0]
+        mintime.solve("arm-torque", intervals=40)
+        during = counts[0] - before
+    finally:
+        stop.set()
+        thread.join()
+    assert during > 1000

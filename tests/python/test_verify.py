@@ -1,0 +1,180 @@
+"""mintime.verify: the verifiers with the law under test in Python, against the same laws in C++."""
+
+import math
+
+import numpy as np
+import pytest
+
+import mintime
+from conftest import without_timings
+
+# The paper's case, lighter than its defaults so that a Python law (called at every sample of
+# every closed-loop run) stays a few seconds: the same options go to the command line.
+LIGHT = dict(closed_loop_step=1e-4, coverage_samples=8, meshes="50,100,200",
+             no_torque_budget=True)
+LIGHT_FLAGS = ["--closed-loop-step", "1e-4", "--coverage-samples", "8",
+               "--meshes", "50,100,200", "--no-torque-budget"]
+
+
+def sign(value):
+    return 1.0 if value > 0 else (-1.0 if value < 0 else 0.0)
+
+
+# Python implementations of the built-in joint laws for |v| <= 1 (lib/src/joint_laws.cpp).
+def switching_curve(t, x):
+    """The paper's law (22): v = -sgn(e + de/dt |de/dt| / 2)."""
+    return -sign(x[0] + x[1] * abs(x[1]) / 2.0)
+
+
+def scaled_curve(t, x):
+    return -sign(x[0] + 1.3 * x[1] * abs(x[1]) / 2.0)
+
+
+def sign_error(t, x):
+    return sign(x[0] + x[1] * abs(x[1]) / 2.0)
+
+
+def saturated_pd(t, x):
+    return min(1.0, max(-1.0, -1.0 * x[0] - 2.0 * x[1]))
+
+
+def statuses(report):
+    return {(c.name, c.joint): c.status for c in report.checks}
+
+
+def test_builtin_law_json_equals_the_command_lines(cli):
+    status, expected = cli("verify", "--law", "sign-error", *LIGHT_FLAGS)
+    report = mintime.verify("sign-error", **LIGHT)
+    assert status == 1
+    assert without_timings(report.json) == without_timings(expected)
+    assert report.verdict == "fail"
+
+
+def test_a_python_implementation_of_the_papers_law_passes(cli):
+    status, expected = cli("verify", *LIGHT_FLAGS)
+    report = mintime.verify(switching_curve, **LIGHT)
+    assert status == 0 and expected["verdict"] == "pass"
+    assert report.verdict == "pass", [c for c in report.checks if c.status != "pass"]
+    # Every check of the C++ law, with the same status.
+    cpp = mintime.VerificationReport(expected)
+    assert statuses(report) == statuses(cpp)
+
+
+@pytest.mark.parametrize("name, law", [("scaled-curve", scaled_curve), ("sign-error", sign_error),
+                                       ("saturated-pd", saturated_pd)])
+def test_each_wrong_law_fails_by_the_same_named_checks_as_in_cpp(cli, name, law):
+    status, expected = cli("verify", "--law", name, *LIGHT_FLAGS)
+    report = mintime.verify(law, **LIGHT)
+    cpp = mintime.VerificationReport(expected)
+    assert status == 1 and cpp.failed
+    assert report.verdict == "fail"
+    assert report.failed == cpp.failed
+    assert statuses(report) == statuses(cpp)
+
+
+def test_a_builtin_law_object_is_the_law_of_that_name(cli):
+    by_name = mintime.verify("scaled-curve", **LIGHT)
+    by_object = mintime.verify(mintime.laws.scaled_curve(), **LIGHT)
+    assert without_timings(by_object.json) == without_timings(by_name.json)
+    law = mintime.laws.switching_curve(-1.0, 1.0)
+    assert law(0.0, [1.0, 0.0]) == -1.0 and law(0.0, [-1.0, 0.0]) == 1.0
+
+
+def test_general_verifier_with_a_python_law_and_its_time_to_go(cli):
+    # The double integrator from (-5π/6, 0): the paper's law with its time-to-go, the closed form
+    # T(x) of docs/math.md for |u| <= 1 (σ = x1 + x2|x2|/2; on σ > 0, T = x2 + 2√(x1 + x2²/2)):
+    # 0 at the target, not differentiable elsewhere on the switching curve.
+    def time_to_go(x):
+        x1, x2 = x
+        s = x1 + x2 * abs(x2) / 2.0
+        if x1 == 0.0 and x2 == 0.0:
+            return 0.0, np.zeros(2)
+        if s == 0.0:
+            return None
+        if s > 0:
+            r = math.sqrt(x1 + x2 * x2 / 2.0)
+            return x2 + 2.0 * r, np.array([1.0 / r, 1.0 + x2 / r])
+        r = math.sqrt(-x1 + x2 * x2 / 2.0)
+        return -x2 + 2.0 * r, np.array([-1.0 / r, -1.0 + x2 / r])
+
+    options = dict(problem="double-integrator", coverage_samples=4, hjb_samples=16)
+    status, expected = cli("verify", "--problem", "double-integrator", "--coverage-samples", "4",
+                           "--hjb-samples", "16")
+    report = mintime.verify(switching_curve, time_to_go=time_to_go, **options)
+    assert status == 0
+    assert report.verdict == "pass", [c for c in report.checks if c.status != "pass"]
+    hjb = [c for c in report.checks if c.name.startswith("hjb")]
+    assert hjb and all(c.status == "pass" for c in hjb)
+    # A wrong claimed time-to-go (twice the true one) fails the HJB checks; the law still passes.
+    doubled = mintime.verify(switching_curve, time_to_go=lambda x: tuple(2 * v for v in time_to_go(x)), **options)
+    assert doubled.verdict == "fail"
+    assert all(name.startswith("hjb") for name in doubled.failed)
+
+
+def test_a_law_class_gets_a_fresh_instance_per_run():
+    class Remembering:
+        """The paper's law, counting its calls since reset()."""
+
+        instances = 0
+
+        def __init__(self):
+            Remembering.instances += 1
+            self.calls = 0
+
+        def reset(self):
+            self.calls = 0
+
+        def __call__(self, t, x):
+            self.calls += 1
+            return switching_curve(t, x)
+
+    report = mintime.verify(Remembering, **LIGHT)
+    assert report.verdict == "pass"
+    assert Remembering.instances > 2  # both joints and every coverage run
+
+
+@pytest.mark.parametrize(
+    "law, keywords, parameter",
+    [
+        (lambda t, x: 1 / 0, {}, "law"),             # raises at the first state
+        (lambda t, x: [1.0, 2.0], {}, "law"),        # two controls for a joint
+        (lambda t, x: "up", {}, "law"),
+        (lambda t, x: float("nan"), {}, "law"),
+        (42, {}, "law"),
+        ("no-such-law", {}, "law"),
+        (switching_curve, dict(problem="dubins-car"), "problem"),
+        (switching_curve, dict(meshes="50,99"), "meshes"),
+        (switching_curve, dict(seed=-1), "seed"),
+        (switching_curve, dict(sweep=True), "law"),  # worker processes cannot call this process's law
+        (switching_curve, dict(time_to_go=3.0), "time_to_go"),
+        ("switching-curve", dict(time_to_go=lambda x: None), "time_to_go"),
+    ],
+)
+def test_bad_arguments_raise_value_error_naming_the_parameter(law, keywords, parameter):
+    with pytest.raises(ValueError) as raised:
+        mintime.verify(law, **keywords)
+    assert isinstance(raised.value, mintime.InvalidArgument)
+    assert raised.value.parameter == parameter, str(raised.value)
+
+
+def test_a_law_that_fails_mid_run_is_a_failed_check():
+    # Good at the start, raising later: a failed check (as a C++ LawFailure), not an exception.
+    def breaks_late(t, x):
+        if t > 1.0:
+            raise RuntimeError("broke")
+        return switching_curve(t, x)
+
+    report = mintime.verify(breaks_late, **LIGHT)
+    assert report.verdict == "fail"
+    assert any("broke" in str(c.json) for c in report.checks if c.status == "fail")
+
+
+def test_sweep_of_a_builtin_law(tmp_path, cli):
+    grid = dict(x1_points=3, x2_points=3, no_plot=True, workers=2)
+    flags = ["--x1-points", "3", "--x2-points", "3", "--no-plot", "--workers", "2"]
+    status, expected = cli("verify", "--sweep", "--output", str(tmp_path / "cli"), *flags)
+    report = mintime.verify(sweep=True, output=str(tmp_path / "python"), **grid)
+    assert status == 0 and report.verdict == expected["verdict"] == "pass"
+    assert report.states == expected["states"] == 9
+    assert (tmp_path / "python" / "sweep.csv").read_text() == (tmp_path / "cli" / "sweep.csv").read_text()
+    assert len(report.table()) == 9

@@ -1,0 +1,93 @@
+// The `mintime` command line as one call: its subcommands, the checks every option shares, parsing.
+
+#include <cmath>
+#include <cstdlib>
+#include <streambuf>
+
+#include "commands.hpp"
+#include "version.hpp"
+
+namespace mintime::cli {
+namespace {
+
+// A stream buffer that accepts everything and keeps nothing.
+class NullBuffer : public std::streambuf {
+ protected:
+  int overflow(int c) override { return c; }
+  std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
+
+std::ostream& null_stream() {
+  static NullBuffer buffer;
+  static std::ostream stream(&buffer);
+  return stream;
+}
+
+// Checks every option of every subcommand shares.
+void add_shared_checks(CLI::App& app) {
+  // An empty value is never meaningful, and CLI11 would read '' as 0 for a number.
+  const CLI::Validator non_empty(
+      [](std::string& value) { return value.empty() ? std::string("must not be empty") : std::string(); }, "");
+  // NaN and infinities are no value for a number option (a range check lets NaN through).
+  const CLI::Validator finite(
+      [](std::string& value) {
+        char* end = nullptr;
+        const double v = std::strtod(value.c_str(), &end);
+        return end != value.c_str() && *end == '\0' && !std::isfinite(v) ? std::string("must be finite")
+                                                                         : std::string();
+      },
+      "");
+  for (CLI::App* command : app.get_subcommands({}))
+    for (CLI::Option* option : command->get_options()) {
+      if (option->get_type_size_max() > 0) option->check(non_empty);
+      if (option->get_type_name().rfind("FLOAT", 0) == 0) option->check(finite);
+    }
+}
+
+}  // namespace
+
+CommandContext::CommandContext(bool print) : print_(print) {}
+
+std::ostream& CommandContext::out() { return print_ ? std::cout : null_stream(); }
+
+std::ostream& CommandContext::err() { return print_ ? std::cerr : errors_; }
+
+int run_command_line(const std::vector<std::string>& arguments, CommandContext& context) {
+  CLI::App app{
+      "mintime: numerical verification of minimum-time control laws.\n"
+      "Exit status: 0 ok, 1 a check failed, 2 bad input, 3 a solver failed, "
+      "4 output could not be written.",
+      "mintime"};
+  app.set_version_flag("--version", mintime_version());
+  app.require_subcommand(1);
+  std::function<int()> run;
+  add_verify_command(app, run, context);
+  add_reproduce_command(app, run, context);
+  add_solve_command(app, run, context);
+  add_merge_command(app, run, context);
+  add_shared_checks(app);
+  // `--name=` with nothing after it would make CLI11 take the next argument as the value (a
+  // `--csv= --intervals=1.5` wrote a file named "--intervals=1.5"): refused by the option's name.
+  for (std::size_t k = 1; k < arguments.size(); ++k) {
+    const std::string& argument = arguments[k];
+    if (argument.size() > 3 && argument.rfind("--", 0) == 0 && argument.back() == '=' &&
+        argument.find('=') == argument.size() - 1) {
+      const std::string name = argument.substr(0, argument.size() - 1);
+      if (!context.prints()) throw CLI::ValidationError(name, "must not be empty");
+      std::cerr << name << ": must not be empty\nRun with --help for more information.\n";
+      return exit_bad_input;
+    }
+  }
+  std::vector<const char*> argv;
+  for (const std::string& argument : arguments) argv.push_back(argument.c_str());
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::ParseError& error) {
+    if (!context.prints()) throw;
+    const int status = app.exit(error);  // prints help, version, or the error
+    return status == 0 ? exit_ok : exit_bad_input;
+  }
+  return run();
+}
+
+}  // namespace mintime::cli
