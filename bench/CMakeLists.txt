@@ -23,4 +23,6 @@ if(MINTIME_BUILD_PYTHON)
   target_link_libraries(mintime_python_benchmark PRIVATE mintime::verify pybind11::embed benchmark::benchmark
                                                          mintime_warnings)
   target_include_directories(mintime_python_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/python/src)
+  # pybind11's types are hidden, so the adapter holding them must be too (as in the module).
+  set_target_properties(mintime_python_benchmark PROPERTIES CXX_VISIBILITY_PRESET hidden)
 endif()

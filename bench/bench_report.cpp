@@ -3,6 +3,7 @@
 // the same solves through MUMPS beside them.
 // Usage: bench_report RESULTS.json COMMAND > docs/benchmarks.md
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -244,28 +245,47 @@ int main(int argc, char** argv) {
     const nlohmann::json python = read_benchmark_json(pin);
     // Per benchmark (without its _cpp or _python) the median time per item in each language.
     std::map<std::string, std::map<std::string, double>> per_item;
+    std::map<std::string, double> law_calls;  // per verification, counted in an untimed run
+    std::map<std::string, double> parts;      // BM_PythonCallPart_*: ns
     for (const auto& b : python["benchmarks"]) {
       if (b.value("aggregate_name", "") != "median") continue;
       const std::string name = b["run_name"].get<std::string>();
       const std::size_t split = name.rfind('_');
-      per_item[name.substr(0, split)][name.substr(split + 1)] = 1.0 / b.value("items_per_second", 0.0);
+      const double seconds = 1.0 / b.value("items_per_second", 0.0);
+      if (name.rfind("BM_PythonCallPart_", 0) == 0)
+        parts[name.substr(split + 1)] = seconds * 1e9;
+      else
+        per_item[name.substr(0, split)][name.substr(split + 1)] = seconds;
+      if (b.contains("law_calls")) law_calls[name.substr(0, split)] = b["law_calls"].get<double>();
     }
     std::printf("\n## Python laws (median of 3 repetitions)\n\n");
     std::printf(
         "The paper's law written in Python (tests/python/test_verify.py's `switching_curve`), called\n"
         "through the Python module's adapter with the GIL taken for each call, beside the same law in\n"
         "C++, in one run: `BM_LawCall` one evaluation, `BM_VerifyProblem` a whole `verify(problem=\n"
-        "\"double-integrator\")`, `BM_VerifyPaper` the paper's case with the Python tests' lighter\n"
-        "options. [python.md](python.md), \"Cost of a Python law\".\n\n");
-    std::printf("| benchmark | C++ law | Python law | Python / C++ |\n|---|---|---|---|\n");
+        "\"double-integrator\")`, `BM_VerifyPaperDefaults` the paper's case with the defaults\n"
+        "(`mintime.verify(law)`), `BM_VerifyPaper` with the Python tests' lighter options; the law's\n"
+        "calls per verification counted in a run of its own. [python.md](python.md), \"Cost of a\n"
+        "Python law\".\n\n");
+    std::printf("| benchmark | law calls | C++ law | Python law | Python / C++ |\n|---|---|---|---|---|\n");
     for (const auto& [name, times] : per_item) {
       const double cpp = times.count("cpp") ? times.at("cpp") : 0.0;
       const double py = times.count("python") ? times.at("python") : 0.0;
       const bool call = name == "BM_LawCall";
       const double scale = call ? 1e9 : 1e3;
       const char* unit = call ? "ns" : "ms";
-      std::printf("| %s | %.1f %s | %.1f %s | %.1f |\n", name.c_str(), cpp * scale, unit, py * scale, unit,
-                  cpp > 0.0 ? py / cpp : 0.0);
+      const std::string calls = call                    ? "1"
+                                : law_calls.count(name) ? std::to_string(std::lround(law_calls.at(name)))
+                                                        : "—";
+      std::printf("| %s | %s | %.1f %s | %.1f %s | %.1f |\n", name.c_str(), calls.c_str(), cpp * scale, unit,
+                  py * scale, unit, cpp > 0.0 ? py / cpp : 0.0);
+    }
+    if (!parts.empty()) {
+      std::printf(
+          "\nWhere one Python call's time goes, each part measured alone (`BM_PythonCallPart_*`): the\n"
+          "GIL taken and given back, the NumPy array of x made, the function called and its float\n"
+          "converted.\n\n| part | ns |\n|---|---|\n");
+      for (const auto& [part, ns] : parts) std::printf("| %s | %.1f |\n", part.c_str(), ns);
     }
   }
   return 0;

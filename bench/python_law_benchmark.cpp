@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 #include <pybind11/embed.h>
+#include <pybind11/numpy.h>
 
 #include <cmath>
 #include <memory>
@@ -68,8 +69,100 @@ void BM_LawCall_python(benchmark::State& state) { law_call(state, python_law());
 BENCHMARK(BM_LawCall_cpp);
 BENCHMARK(BM_LawCall_python);
 
+// The parts of one Python call, each alone: taking and giving back the GIL (from a thread that
+// released it, as the verifier's), making the NumPy array of x, and calling the function with it
+// and converting its float (both with the GIL held).
+void BM_PythonCallPart_gil(benchmark::State& state) {
+  interpreter();
+  for (auto _ : state) {
+    py::gil_scoped_acquire gil;
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+void BM_PythonCallPart_array(benchmark::State& state) {
+  interpreter();
+  py::gil_scoped_acquire gil;
+  for (auto _ : state) {
+    py::array_t<double> a(2);
+    a.mutable_data()[0] = 1.0;
+    a.mutable_data()[1] = 0.5;
+    benchmark::DoNotOptimize(a.ptr());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+void BM_PythonCallPart_call(benchmark::State& state) {
+  interpreter();
+  py::gil_scoped_acquire gil;
+  py::array_t<double> x(2);
+  x.mutable_data()[0] = 1.0;
+  x.mutable_data()[1] = 0.5;
+  const py::object law = interpreter().law;
+  for (auto _ : state) benchmark::DoNotOptimize(law(0.0, x).cast<double>());
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PythonCallPart_gil);
+BENCHMARK(BM_PythonCallPart_array);
+BENCHMARK(BM_PythonCallPart_call);
+
+// A law that counts its evaluations: how many calls a verification makes.
+class CountingLaw final : public ControlLaw {
+ public:
+  CountingLaw(std::unique_ptr<ControlLaw> law, long& calls) : law_(std::move(law)), calls_(calls) {}
+  [[nodiscard]] int state_count() const override { return law_->state_count(); }
+  [[nodiscard]] int control_count() const override { return law_->control_count(); }
+  void reset() override { law_->reset(); }
+  void evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> u) override {
+    ++calls_;
+    law_->evaluate(t, x, u);
+  }
+
+ private:
+  std::unique_ptr<ControlLaw> law_;
+  long& calls_;
+};
+
+// `law` with every evaluation counted in `calls`.
+LawUnderTest counting(const LawUnderTest& law, long& calls) {
+  return {law.name, [&law, &calls] { return std::make_unique<CountingLaw>(law.make(), calls); }, law.time_to_go};
+}
+
+// The paper's case: with the defaults (`mintime.verify(law)`), and with tests/python/
+// test_verify.py's lighter options (the double integrator's closed loops at 1e-4 s instead of
+// 1e-5 s, 8 coverage states instead of 64, meshes 50, 100, 200, no torque budget).
+// The C++ rows count the law's calls in one more verification, outside the timed loop (the count
+// is the same for any law that makes the same decisions; the wrapper would add to the timing).
+void verify_paper(benchmark::State& state, const LawUnderTest& law, bool light, bool count) {
+  VerificationOptions o;
+  if (light) {
+    o.closed_loop_step = 1e-4;
+    o.coverage_samples = 8;
+    o.trapezoidal_meshes = {50, 100, 200};
+    o.torque_budget = false;
+  }
+  o.law = law;
+  for (auto _ : state) {
+    const VerificationReport r = verify(o);
+    if (r.verdict != CheckStatus::Pass) state.SkipWithError("the law did not pass");
+  }
+  state.SetItemsProcessed(state.iterations());
+  if (!count) return;
+  long calls = 0;
+  o.law = counting(law, calls);
+  verify(o);
+  state.counters["law_calls"] = static_cast<double>(calls);
+}
+void BM_VerifyPaper_cpp(benchmark::State& state) { verify_paper(state, cpp_law(), true, true); }
+void BM_VerifyPaper_python(benchmark::State& state) { verify_paper(state, python_law(), true, false); }
+void BM_VerifyPaperDefaults_cpp(benchmark::State& state) { verify_paper(state, cpp_law(), false, true); }
+void BM_VerifyPaperDefaults_python(benchmark::State& state) { verify_paper(state, python_law(), false, false); }
+BENCHMARK(BM_VerifyPaper_cpp)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VerifyPaper_python)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VerifyPaperDefaults_cpp)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VerifyPaperDefaults_python)->Unit(benchmark::kMillisecond);
+
 // `mintime.verify(law, problem="double-integrator")` with the defaults, as the command line runs it.
-void verify_double_integrator(benchmark::State& state, const LawUnderTest& law) {
+void verify_double_integrator(benchmark::State& state, const LawUnderTest& law, bool count) {
   DoubleIntegratorProblemOptions po;
   po.start = {-5.0 * M_PI / 6.0, 0.0};
   po.final_time_guess = time_to_go(po.start, po.bounds);
@@ -82,32 +175,15 @@ void verify_double_integrator(benchmark::State& state, const LawUnderTest& law) 
     if (r.verdict != CheckStatus::Pass) state.SkipWithError("the law did not pass");
   }
   state.SetItemsProcessed(state.iterations());
+  if (!count) return;
+  long calls = 0;
+  verify_problem(problem, counting(law, calls), o);
+  state.counters["law_calls"] = static_cast<double>(calls);
 }
-void BM_VerifyProblem_cpp(benchmark::State& state) { verify_double_integrator(state, cpp_law()); }
-void BM_VerifyProblem_python(benchmark::State& state) { verify_double_integrator(state, python_law()); }
+void BM_VerifyProblem_cpp(benchmark::State& state) { verify_double_integrator(state, cpp_law(), true); }
+void BM_VerifyProblem_python(benchmark::State& state) { verify_double_integrator(state, python_law(), false); }
 BENCHMARK(BM_VerifyProblem_cpp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VerifyProblem_python)->Unit(benchmark::kMillisecond);
-
-// The paper's case with tests/python/test_verify.py's lighter options (closed loops at 1e-4 s,
-// 8 coverage states, meshes 50, 100, 200, no torque budget).
-void verify_paper(benchmark::State& state, const LawUnderTest& law) {
-  VerificationOptions o;
-  o.closed_loop_step = 1e-4;
-  o.arm_sample_period = 1e-4;
-  o.coverage_samples = 8;
-  o.trapezoidal_meshes = {50, 100, 200};
-  o.torque_budget = false;
-  o.law = law;
-  for (auto _ : state) {
-    const VerificationReport r = verify(o);
-    if (r.verdict != CheckStatus::Pass) state.SkipWithError("the law did not pass");
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-void BM_VerifyPaper_cpp(benchmark::State& state) { verify_paper(state, cpp_law()); }
-void BM_VerifyPaper_python(benchmark::State& state) { verify_paper(state, python_law()); }
-BENCHMARK(BM_VerifyPaper_cpp)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_VerifyPaper_python)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -52,7 +52,9 @@ void PythonLaw::evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::R
   py::gil_scoped_acquire gil;
   try {
     const py::object result = law_(t, to_array(x));
-    if (m_ == 1 && PyNumber_Check(result.ptr()) && !py::isinstance<py::sequence>(result)) {
+    if (m_ == 1 && PyFloat_Check(result.ptr())) {
+      u(0) = PyFloat_AS_DOUBLE(result.ptr());  // the common case, without the checks below
+    } else if (m_ == 1 && PyNumber_Check(result.ptr()) && !py::isinstance<py::sequence>(result)) {
       u(0) = result.cast<double>();
     } else {
       const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(result);

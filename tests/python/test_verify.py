@@ -178,3 +178,17 @@ def test_sweep_of_a_builtin_law(tmp_path, cli):
     assert report.states == expected["states"] == 9
     assert (tmp_path / "python" / "sweep.csv").read_text() == (tmp_path / "cli" / "sweep.csv").read_text()
     assert len(report.table()) == 9
+
+
+def test_a_python_law_on_the_arm_sees_four_states_and_gives_two_torques():
+    # Zero torque leaves the arm to gravity: it never arrives, a failed check, not an error.
+    seen = []
+
+    def no_torque(t, x):
+        seen.append(x.shape)
+        return [0.0, 0.0]
+
+    report = mintime.verify(no_torque, problem="arm-torque", coverage_samples=0)
+    assert set(seen) == {(4,)}
+    assert report.verdict == "fail"
+    assert "closed_loop.arrives" in report.failed
