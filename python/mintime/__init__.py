@@ -326,6 +326,10 @@ class laws:
 
 
 def _law(name, v_min, v_max):
+    """The built-in joint law of that name for v_min <= v <= v_max; InvalidArgument naming a bad bound."""
+    for keyword, value in (("v_min", v_min), ("v_max", v_max)):
+        if isinstance(value, (bool, _np.bool_)) or not isinstance(value, _numbers.Real):
+            raise InvalidArgument(keyword, repr(value), "must be a number")
     try:
         return _mintime.JointLaw(name, float(v_min), float(v_max))
     except _mintime.InvalidInput as error:

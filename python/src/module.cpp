@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -178,7 +179,9 @@ PYBIND11_MODULE(_mintime, m) {
           },
           py::arg("t"), py::arg("x"), "v at time t and error state x = (e, de/dt).")
       .def("__repr__", [](const BuiltInJointLaw& l) {
-        return "mintime.laws." + l.name + "(v_min=" + format_value(l.bounds.lower) +
+        std::string function = l.name;  // the package's function: "sign-error" is laws.sign_error
+        std::replace(function.begin(), function.end(), '-', '_');
+        return "mintime.laws." + function + "(v_min=" + format_value(l.bounds.lower) +
                ", v_max=" + format_value(l.bounds.upper) + ")";
       });
 }

@@ -80,6 +80,15 @@ def test_a_builtin_law_object_is_the_law_of_that_name(cli):
     assert law(0.0, [1.0, 0.0]) == -1.0 and law(0.0, [-1.0, 0.0]) == 1.0
 
 
+@pytest.mark.parametrize("keywords, parameter", [(dict(v_min=1.0), "v_min"), (dict(v_max=float("nan")), "v_max"),
+                                                 (dict(v_min="-1"), "v_min"), (dict(v_max=True), "v_max")])
+def test_a_builtin_law_with_bad_bounds_raises_value_error_naming_them(keywords, parameter):
+    with pytest.raises(mintime.InvalidArgument) as raised:
+        mintime.laws.sign_error(**keywords)
+    assert raised.value.parameter == parameter, str(raised.value)
+    assert repr(mintime.laws.sign_error(-2.0, 1.0)) == "mintime.laws.sign_error(v_min=-2, v_max=1)"
+
+
 def test_general_verifier_with_a_python_law_and_its_time_to_go(cli):
     # The double integrator from (-5π/6, 0): the paper's law with its time-to-go, the closed form
     # T(x) of docs/math.md for |u| <= 1 (σ = x1 + x2|x2|/2; on σ > 0, T = x2 + 2√(x1 + x2²/2)):
