@@ -90,6 +90,8 @@ PYBIND11_MODULE(_mintime, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (py::error_already_set& e) {
+      e.restore();  // a KeyboardInterrupt or SystemExit inside a Python law: raised as it was
     } catch (const InvalidInput& e) {
       PyErr_SetObject(invalid_input.ptr(), py::make_tuple(e.field(), e.value(), e.requirement()).ptr());
     } catch (const CLI::ParseError& e) {

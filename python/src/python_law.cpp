@@ -23,6 +23,12 @@ py::object instance_of(py::handle law) {
   return PyType_Check(law.ptr()) ? law() : py::reinterpret_borrow<py::object>(law);
 }
 
+// KeyboardInterrupt and SystemExit stop the whole command, as in any Python code; every other
+// exception of the law is the law's failure. With the GIL held.
+bool stops_the_command(const py::error_already_set& e) {
+  return e.matches(PyExc_KeyboardInterrupt) || e.matches(PyExc_SystemExit);
+}
+
 }  // namespace
 
 PythonLaw::PythonLaw(py::handle law, int n, int m) : n_(n), m_(m) {
@@ -44,6 +50,7 @@ void PythonLaw::reset() {
   try {
     reset_();
   } catch (py::error_already_set& e) {
+    if (stops_the_command(e)) throw;
     throw LawFailure(std::string("the Python law's reset() raised ") + e.what());
   }
 }
@@ -64,6 +71,7 @@ void PythonLaw::evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::R
       std::copy(values.data(), values.data() + m_, u.data());
     }
   } catch (py::error_already_set& e) {
+    if (stops_the_command(e)) throw;
     throw LawFailure("the Python law raised at t = " + format_value(t) + ": " + e.what());
   } catch (const py::cast_error& e) {
     throw LawFailure("the Python law's value at t = " + format_value(t) + " is not a number: " + e.what());
@@ -88,6 +96,7 @@ LawUnderTest python_law_under_test(const std::string& name, py::handle law, int 
       std::copy(g.data(), g.data() + n, gradient.data());
       return pair[0].cast<double>();
     } catch (py::error_already_set& e) {
+      if (stops_the_command(e)) throw;
       throw InvalidInput("--time-to-go", "the Python function", std::string("raised ") + e.what());
     } catch (const py::cast_error& e) {
       throw InvalidInput(

@@ -15,7 +15,8 @@ namespace mintime::python {
 /// u = law(t, x) called with the GIL held (the verifier runs with it released), x a NumPy array of
 /// n values, u a sequence of m numbers (or a number when m = 1). Before every run, reset() of the
 /// object when it has one. A Python exception, a result of the wrong size or a non-finite value is
-/// a LawFailure carrying Python's message: a failed check, as for any law.
+/// a LawFailure carrying Python's message: a failed check, as for any law; but KeyboardInterrupt
+/// and SystemExit propagate (as pybind11::error_already_set), so that Ctrl-C stops the command.
 class PythonLaw final : public ControlLaw {
  public:
   /// `law` is called as is; it must outlive this object (the module's call holds it).

@@ -117,3 +117,21 @@ def test_the_gil_is_released_during_a_solve():
         stop.set()
         thread.join()
     assert during > 1000
+
+
+def test_solves_on_several_threads_at_once_equal_the_same_solves_one_after_the_other():
+    # The GIL released, two commands run in one process at once (the solvers' caches are per thread).
+    arguments = [dict(problem="arm-torque", intervals=30), dict(problem="double-integrator", intervals=80, x2=0.3),
+                 dict(problem="arm-acceleration", intervals=30), dict(problem="dubins-car", intervals=40)]
+    alone = [without_timings(mintime.solve(**a).json) for a in arguments]
+    together = [None] * len(arguments)
+
+    def solve(k):
+        together[k] = without_timings(mintime.solve(**arguments[k]).json)
+
+    threads = [threading.Thread(target=solve, args=(k,)) for k in range(len(arguments))]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert together == alone

@@ -201,3 +201,14 @@ def test_a_python_law_on_the_arm_sees_four_states_and_gives_two_torques():
     assert set(seen) == {(4,)}
     assert report.verdict == "fail"
     assert "closed_loop.arrives" in report.failed
+
+
+def test_keyboard_interrupt_inside_a_law_stops_the_verification():
+    # Ctrl-C while the law runs is not the law's failure: it stops the command, as in Python.
+    def interrupted(t, x):
+        if t > 0.5:
+            raise KeyboardInterrupt
+        return switching_curve(t, x)
+
+    with pytest.raises(KeyboardInterrupt):
+        mintime.verify(interrupted, **LIGHT)

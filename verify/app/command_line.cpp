@@ -17,9 +17,10 @@ class NullBuffer : public std::streambuf {
   std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
 };
 
+// One per thread: commands may run at once on several threads (the Python module's callers).
 std::ostream& null_stream() {
-  static NullBuffer buffer;
-  static std::ostream stream(&buffer);
+  thread_local NullBuffer buffer;
+  thread_local std::ostream stream(&buffer);
   return stream;
 }
 
