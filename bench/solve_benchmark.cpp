@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "hessian_experiment/reverse_over_forward.hpp"
 #include "mintime/arm_dynamics.hpp"
 #include "mintime/arm_problems.hpp"
 #include "mintime/autodiff_point_functions.hpp"
@@ -226,6 +227,45 @@ void control_affine_point_hessian(benchmark::State& state) {
   state.counters["max_difference"] = difference + 1e-300;
 }
 
+// The torque-limited arm's point Hessian by second-order adjoints (hessian_experiment/
+// reverse_over_forward.hpp): one recorded first-order pass, one reverse sweep. Its largest
+// difference from AutoDiffPointFunctions' (SecondOrderDual) at the benchmark's point is a counter.
+void reverse_over_forward_point_hessian(benchmark::State& state) {
+  using R = experiment::Recorded<6>;
+  const ArmModel model{ArmCase{}.arm, ArmCase{}.coriolis};
+  const Problem p = make("arm-torque");
+  constexpr int nz = 6;
+  std::vector<double> z(nz, 0.3), wf(4, 0.5), h(nz * (nz + 1) / 2), jf(4 * nz), h_ad(h.size()), jf_ad(jf.size()), g(nz),
+      gradient(nz);
+  for (int i = 0; i < nz; ++i) z[static_cast<std::size_t>(i)] += 0.1 * i;
+  const auto evaluate = [&] {
+    experiment::tape<nz>().clear();
+    Eigen::Matrix<R, 4, 1> x;
+    for (int i = 0; i < 4; ++i) x(i) = R::variable(z[static_cast<std::size_t>(i)], i);
+    Eigen::Matrix<R, 2, 1> u;
+    for (int j = 0; j < 2; ++j) u(j) = R::variable(z[static_cast<std::size_t>(4 + j)], 4 + j);
+    const Eigen::Matrix<R, 4, 1> f = model.dynamics<R>(x, u);
+    experiment::second_order_adjoints<nz, 4>(f, wf.data(), gradient.data(), h.data());
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < nz; ++j) jf[static_cast<std::size_t>(i * nz + j)] = f(i).tangent().d(j);
+  };
+  evaluate();
+  p.functions->weighted_hessian(z.data(), wf.data(), nullptr, 0.0, h_ad.data(), jf_ad.data(), g.data());
+  double difference = 0.0;
+  for (std::size_t k = 0; k < h.size(); ++k) difference = std::max(difference, std::abs(h[k] - h_ad[k]));
+  for (std::size_t k = 0; k < jf.size(); ++k) difference = std::max(difference, std::abs(jf[k] - jf_ad[k]));
+  for (auto _ : state) {
+    z[0] += 1e-12;  // a new point each call
+    evaluate();
+    benchmark::DoNotOptimize(h.data());
+    benchmark::DoNotOptimize(jf.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["max_difference"] = difference + 1e-300;
+  state.counters["tape_nodes"] = static_cast<double>(experiment::tape<nz>().nodes.size());
+}
+
 // The tests' clock-gain problem (problem_factory.hpp: a zero clock makes ∂f/∂u vanish at every
 // point), solved from the default guess (the clock rolled out along the dynamics), from a plain
 // user guess (x linear, the clock t, u = 0), and from the zero clock the default guess used to give.
@@ -289,6 +329,8 @@ void register_all() {
         ->UseRealTime();
   }
   benchmark::RegisterBenchmark("Point/arm-torque/weighted-hessian-control-affine", control_affine_point_hessian);
+  benchmark::RegisterBenchmark("Point/arm-torque/weighted-hessian-reverse-over-forward",
+                               reverse_over_forward_point_hessian);
   for (const char* problem : {"double-integrator", "arm-acceleration", "arm-torque"})
     for (const bool hessian : {false, true}) {
       const std::string name =
