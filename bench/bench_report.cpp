@@ -161,8 +161,11 @@ int main(int argc, char** argv) {
                 b.value("final_time", 0.0));
   });
   std::printf("\n### One collocation point's derivatives (median of the repetitions)\n\n");
-  std::printf("What the transcription evaluates at every point and iteration: the model's Jacobian (Eigen's\n"
-              "AutoDiff, n + m directions) and the weighted Hessian of its outputs (SecondOrderDual).\n\n");
+  std::printf(
+      "What the transcription evaluates at every point and iteration: the model's Jacobian (Eigen's\n"
+      "AutoDiff, n + m directions) and the weighted Hessian of its outputs (second-order adjoints,\n"
+      "taped_dual.hpp); beside them, measured in the same run, the arm's Hessian by one SecondOrderDual\n"
+      "pass (the method before) and by a control-affine split (an experiment; docs/solvers.md).\n\n");
   std::printf("| problem | derivatives | ns per point |\n|---|---|---|\n");
   for_each_median("Point/", [](const nlohmann::json& b, const std::string& rest) {  // problem/what
     std::printf("| %s | %s | %.0f |\n", rest.substr(0, rest.find('/')).c_str(), rest.substr(rest.find('/') + 1).c_str(),

@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "hessian_experiment/reverse_over_forward.hpp"
 #include "mintime/arm_dynamics.hpp"
 #include "mintime/arm_problems.hpp"
 #include "mintime/autodiff_point_functions.hpp"
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/ipopt_solver.hpp"
+#include "mintime/second_order_dual.hpp"
 #include "mintime/switching_time_refinement.hpp"
 #include "problem_factory.hpp"  // tests/solvers: the problems the tests state the optima of
 
@@ -143,7 +143,7 @@ void refine(benchmark::State& state, const std::string& problem, CollocationMeth
 }
 
 // One collocation point's derivatives, as the transcription asks for them at every point: the
-// model's Jacobian (Eigen AutoDiff) and the weighted Hessian (SecondOrderDual).
+// model's Jacobian (Eigen AutoDiff) and the weighted Hessian (second-order adjoints, taped_dual.hpp).
 void point_derivatives(benchmark::State& state, const std::string& problem, bool hessian) {
   const Problem p = make(problem);
   const PointFunctions& f = *p.functions;
@@ -204,7 +204,7 @@ void control_affine_hessian(const M& model, const double* z, const double* wf, d
 }
 
 // The torque-limited arm's point Hessian by control_affine_hessian; its largest difference from
-// AutoDiffPointFunctions' (SecondOrderDual over all of z) at the benchmark's point is a counter.
+// AutoDiffPointFunctions' (second-order adjoints over all of z) at the benchmark's point is a counter.
 void control_affine_point_hessian(benchmark::State& state) {
   const ArmModel model{ArmCase{}.arm, ArmCase{}.coriolis};
   const Problem p = make("arm-torque");
@@ -227,27 +227,27 @@ void control_affine_point_hessian(benchmark::State& state) {
   state.counters["max_difference"] = difference + 1e-300;
 }
 
-// The torque-limited arm's point Hessian by second-order adjoints (hessian_experiment/
-// reverse_over_forward.hpp): one recorded first-order pass, one reverse sweep. Its largest
-// difference from AutoDiffPointFunctions' (SecondOrderDual) at the benchmark's point is a counter.
-void reverse_over_forward_point_hessian(benchmark::State& state) {
-  using R = experiment::Recorded<6>;
+// The torque-limited arm's point Hessian by one SecondOrderDual pass over all of z, the method
+// AutoDiffPointFunctions used before second-order adjoints (taped_dual.hpp): measured beside the
+// shipped pass; its largest difference from it at the benchmark's point is a counter.
+void second_order_dual_point_hessian(benchmark::State& state) {
+  constexpr int nz = 6;
+  using Dual = SecondOrderDual<nz>;
   const ArmModel model{ArmCase{}.arm, ArmCase{}.coriolis};
   const Problem p = make("arm-torque");
-  constexpr int nz = 6;
-  std::vector<double> z(nz, 0.3), wf(4, 0.5), h(nz * (nz + 1) / 2), jf(4 * nz), h_ad(h.size()), jf_ad(jf.size()), g(nz),
-      gradient(nz);
+  std::vector<double> z(nz, 0.3), wf(4, 0.5), h(nz * (nz + 1) / 2), jf(4 * nz), h_ad(h.size()), jf_ad(jf.size()), g(nz);
   for (int i = 0; i < nz; ++i) z[static_cast<std::size_t>(i)] += 0.1 * i;
   const auto evaluate = [&] {
-    experiment::tape<nz>().clear();
-    Eigen::Matrix<R, 4, 1> x;
-    for (int i = 0; i < 4; ++i) x(i) = R::variable(z[static_cast<std::size_t>(i)], i);
-    Eigen::Matrix<R, 2, 1> u;
-    for (int j = 0; j < 2; ++j) u(j) = R::variable(z[static_cast<std::size_t>(4 + j)], 4 + j);
-    const Eigen::Matrix<R, 4, 1> f = model.dynamics<R>(x, u);
-    experiment::second_order_adjoints<nz, 4>(f, wf.data(), gradient.data(), h.data());
+    Eigen::Matrix<Dual, 4, 1> x;
+    for (int i = 0; i < 4; ++i) x(i) = Dual::variable(z[static_cast<std::size_t>(i)], i);
+    Eigen::Matrix<Dual, 2, 1> u;
+    for (int j = 0; j < 2; ++j) u(j) = Dual::variable(z[static_cast<std::size_t>(4 + j)], 4 + j);
+    const Eigen::Matrix<Dual, 4, 1> f = model.dynamics<Dual>(x, u);
+    Dual sum = f(0) * wf[0];
+    for (int i = 1; i < 4; ++i) sum += f(i) * wf[static_cast<std::size_t>(i)];
+    for (int k = 0; k < Dual::packed_size; ++k) h[static_cast<std::size_t>(k)] = sum.packed_hessian()(k);
     for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < nz; ++j) jf[static_cast<std::size_t>(i * nz + j)] = f(i).tangent().d(j);
+      for (int j = 0; j < nz; ++j) jf[static_cast<std::size_t>(i * nz + j)] = f(i).gradient()(j);
   };
   evaluate();
   p.functions->weighted_hessian(z.data(), wf.data(), nullptr, 0.0, h_ad.data(), jf_ad.data(), g.data());
@@ -263,7 +263,6 @@ void reverse_over_forward_point_hessian(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["max_difference"] = difference + 1e-300;
-  state.counters["tape_nodes"] = static_cast<double>(experiment::tape<nz>().nodes.size());
 }
 
 // The tests' clock-gain problem (problem_factory.hpp: a zero clock makes ∂f/∂u vanish at every
@@ -329,8 +328,7 @@ void register_all() {
         ->UseRealTime();
   }
   benchmark::RegisterBenchmark("Point/arm-torque/weighted-hessian-control-affine", control_affine_point_hessian);
-  benchmark::RegisterBenchmark("Point/arm-torque/weighted-hessian-reverse-over-forward",
-                               reverse_over_forward_point_hessian);
+  benchmark::RegisterBenchmark("Point/arm-torque/weighted-hessian-second-order-dual", second_order_dual_point_hessian);
   for (const char* problem : {"double-integrator", "arm-acceleration", "arm-torque"})
     for (const bool hessian : {false, true}) {
       const std::string name =

@@ -22,6 +22,7 @@ add_executable(mintime_solvers_tests
   solvers/switching_time_solver_test.cpp
   solvers/switch_aligned_mesh_test.cpp
   solvers/second_order_dual_test.cpp
+  solvers/taped_dual_test.cpp
   solvers/multifrontal_ldlt_test.cpp
   solvers/multifrontal_analysis_test.cpp
   solvers/collocation_trajectory_test.cpp

@@ -15,57 +15,15 @@
 
 #include "mintime/autodiff_point_functions.hpp"
 #include "mintime/random.hpp"
+#include "scalar_functions.hpp"
 
 namespace mintime {
 namespace {
 
-constexpr int N = 3;
+using testing::functions;
+using testing::N;
+using testing::Nested;
 using Dual = SecondOrderDual<N>;
-using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
-using Nested = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, N, 1>>;
-
-// One test function per operator or function, written once for both scalar types. The
-// arguments are shifted into each function's domain (a in (0.2, 0.8) for asin and acos, b and c
-// positive for sqrt, log and pow).
-// Nested AutoDiff has no pow of its own scalar; the reference uses exp(p log x) instead.
-Dual power(const Dual& x, double p) { return pow(x, p); }
-Nested power(const Nested& x, double p) {
-  using std::exp, std::log;
-  return Nested(exp(Nested(log(x) * p)));
-}
-
-template <class S>
-std::vector<std::pair<std::string, S>> functions(const S& a, const S& b, const S& c) {
-  using std::acos, std::asin, std::atan2, std::cos, std::cosh, std::exp, std::log, std::sin, std::sinh, std::sqrt,
-      std::tan, std::tanh;
-  S compound = c;  // the compound assignments
-  compound *= 2.0;
-  compound -= a;
-  compound /= 3.0;
-  compound += b;
-  // S(…) turns AutoDiff's expression types into the scalar.
-  return {
-      {"sum and difference", S(a + b - c + 2.0 - a * 0.5)},
-      {"product", S(a * b * c)},
-      {"quotient", S(a / (b + 0.5) + 3.0 / c - b / 4.0)},
-      {"negation", S(-(a * b) + c)},
-      {"compound assignment", compound},
-      {"sqrt", S(sqrt(b * c + 1.0))},
-      {"exp", S(exp(a * b))},
-      {"log", S(log(b + c))},
-      {"pow", power(S(b * c + 0.5), 2.7)},
-      {"sin", S(sin(a * b + c))},
-      {"cos", S(cos(a - b * c))},
-      {"tan", S(tan(a * b * 0.3))},
-      {"asin", S(asin(a * 0.9))},
-      {"acos", S(acos(a * 0.9))},
-      {"sinh", S(sinh(a + b))},
-      {"cosh", S(cosh(a - c))},
-      {"tanh", S(tanh(a * c))},
-      {"atan2", S(atan2(S(a * b - 0.3), S(c - 0.6)))},
-      {"abs2", S(abs2(S(a - b)))},
-  };
-}
 
 TEST(SecondOrderDual, MatchesNestedAutoDiffForEveryOperation) {
   RandomEngine rng(20261214);  // seeded: the same 200 points every run
@@ -75,9 +33,7 @@ TEST(SecondOrderDual, MatchesNestedAutoDiffForEveryOperation) {
     Nested e[N];
     for (int i = 0; i < N; ++i) {
       d[i] = Dual::variable(z[i], i);
-      e[i] = Nested{Inner(z[i], N, i)};
-      e[i].derivatives() = Eigen::Matrix<Inner, N, 1>::Constant(Inner(0.0, Eigen::Matrix<double, N, 1>::Zero()));
-      e[i].derivatives()(i) = Inner(1.0, Eigen::Matrix<double, N, 1>::Zero());
+      e[i] = testing::nested_variable(z[i], i);
     }
     const auto ours = functions<Dual>(d[0], d[1], d[2]);
     const auto theirs = functions<Nested>(e[0], e[1], e[2]);

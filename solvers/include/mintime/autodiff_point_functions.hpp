@@ -1,7 +1,8 @@
 #pragma once
 // PointFunctions for a user's model, with derivatives by forward-mode automatic differentiation:
 // first derivatives from one pass of Eigen's AutoDiff with nz directions, the weighted Hessian
-// from one pass of SecondOrderDual (value, gradient and Hessian together). No finite differences.
+// from second-order adjoints (taped_dual.hpp: one recorded pass, one reverse sweep). No finite
+// differences.
 //
 // A model is a struct with
 //   static constexpr int state_count, control_count;
@@ -18,8 +19,9 @@
 // Eigen::Matrix<S, parameter_count, 1>: dynamics(x, u, p). Time: any of them may take the time t
 // (an S) first: dynamics(t, x, u) or dynamics(t, x, u, p); t runs from 0 to tf. Each function
 // takes the arguments it needs, independently of the others.
-// S is double, Eigen::AutoDiffScalar or mintime::SecondOrderDual; the functions both provide are
-// listed in second_order_dual.hpp. Call them unqualified after `using std::sin;` and the like
+// S is double, Eigen::AutoDiffScalar or mintime::TapedDual (the endpoint functions: SecondOrderDual);
+// the functions they provide are listed in second_order_dual.hpp and taped_dual.hpp. Call them unqualified after `using
+// std::sin;` and the like
 // (`using std::pow; pow(x(0), 3)`): argument-dependent lookup then finds the AD scalars' own,
 // while `std::pow(x(0), 3)` names only the arithmetic types' overloads and does not compile.
 
@@ -31,6 +33,7 @@
 #include "mintime/autodiff_endpoint_functions.hpp"
 #include "mintime/problem.hpp"
 #include "mintime/second_order_dual.hpp"
+#include "mintime/taped_dual.hpp"
 
 namespace mintime {
 
@@ -183,17 +186,24 @@ class AutoDiffPointFunctions final : public PointFunctions {
     for (int j = 0; j < nz; ++j) gcost[j] = detail::derivative(out.cost, j);
   }
 
+  // Second-order adjoints (taped_dual.hpp): one recorded first-order pass and one reverse sweep of
+  // the weighted sum's adjoints.
   void weighted_hessian(const double* z, const double* wf, const double* wc, double wcost,
                         double* hessian, double* jf, double* gcost) const override {
-    using Dual = SecondOrderDual<nz>;
+    using Dual = TapedDual<nz>;
+    Tape<nz>& tape = Tape<nz>::current();
+    tape.clear();
     Eigen::Matrix<Dual, nz, 1> zz;
     for (int i = 0; i < nz; ++i) zz(i) = Dual::variable(z[i], i);
     const auto out = evaluate<Dual>(zz);
-    Dual sum = out.cost * wcost;
-    for (int i = 0; i < n; ++i) sum += out.f(i) * wf[i];
-    for (int i = 0; i < nc; ++i) sum += out.c(i) * wc[i];
-    const auto& packed = sum.packed_hessian();  // the lower triangle row by row, as PointFunctions wants
-    for (int k = 0; k < Dual::packed_size; ++k) hessian[k] = packed(k);
+    tape.begin_sweep();
+    tape.seed(out.cost.index(), wcost);
+    for (int i = 0; i < n; ++i) tape.seed(out.f(i).index(), wf[i]);
+    for (int i = 0; i < nc; ++i) tape.seed(out.c(i).index(), wc[i]);
+    tape.sweep();
+    int k = 0;  // the lower triangle row by row, as PointFunctions wants
+    for (int r = 0; r < nz; ++r)
+      for (int c = 0; c <= r; ++c) hessian[k++] = tape.hessian(r, c);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < nz; ++j) jf[i * nz + j] = out.f(i).gradient()(j);
     for (int j = 0; j < nz; ++j) gcost[j] = out.cost.gradient()(j);
