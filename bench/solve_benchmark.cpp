@@ -166,6 +166,18 @@ void point_derivatives(benchmark::State& state, const std::string& problem, bool
   state.SetItemsProcessed(state.iterations());
 }
 
+// The largest difference of a point's weighted Hessian h and Jacobian jf (computed another way)
+// from the shipped AutoDiffPointFunctions' at the same z and weights wf (dynamics only).
+double largest_difference_from_shipped(const Problem& p, const std::vector<double>& z, const std::vector<double>& wf,
+                                       const std::vector<double>& h, const std::vector<double>& jf) {
+  std::vector<double> h_ad(h.size()), jf_ad(jf.size()), g(z.size());
+  p.functions->weighted_hessian(z.data(), wf.data(), nullptr, 0.0, h_ad.data(), jf_ad.data(), g.data());
+  double difference = 0.0;
+  for (std::size_t k = 0; k < h.size(); ++k) difference = std::max(difference, std::abs(h[k] - h_ad[k]));
+  for (std::size_t k = 0; k < jf.size(); ++k) difference = std::max(difference, std::abs(jf[k] - jf_ad[k]));
+  return difference;
+}
+
 // An experiment toward a cheaper per-point Hessian (docs/solvers.md, "Performance"): the weighted
 // Hessian Σ w_i ∇²f_i of a model affine in u, f = a(x) + B(x)u, from one SecondOrderDual pass over
 // x alone (u constant) for the x × x block, one first-order AutoDiff pass over x per control at
@@ -209,13 +221,10 @@ void control_affine_point_hessian(benchmark::State& state) {
   const ArmModel model{ArmCase{}.arm, ArmCase{}.coriolis};
   const Problem p = make("arm-torque");
   constexpr int nz = 6;
-  std::vector<double> z(nz, 0.3), wf(4, 0.5), h(nz * (nz + 1) / 2), jf(4 * nz), h_ad(h.size()), jf_ad(jf.size()), g(nz);
+  std::vector<double> z(nz, 0.3), wf(4, 0.5), h(nz * (nz + 1) / 2), jf(4 * nz);
   for (int i = 0; i < nz; ++i) z[static_cast<std::size_t>(i)] += 0.1 * i;
   control_affine_hessian(model, z.data(), wf.data(), h.data(), jf.data());
-  p.functions->weighted_hessian(z.data(), wf.data(), nullptr, 0.0, h_ad.data(), jf_ad.data(), g.data());
-  double difference = 0.0;
-  for (std::size_t k = 0; k < h.size(); ++k) difference = std::max(difference, std::abs(h[k] - h_ad[k]));
-  for (std::size_t k = 0; k < jf.size(); ++k) difference = std::max(difference, std::abs(jf[k] - jf_ad[k]));
+  const double difference = largest_difference_from_shipped(p, z, wf, h, jf);
   for (auto _ : state) {
     z[0] += 1e-12;  // a new point each call
     control_affine_hessian(model, z.data(), wf.data(), h.data(), jf.data());
@@ -235,7 +244,7 @@ void second_order_dual_point_hessian(benchmark::State& state) {
   using Dual = SecondOrderDual<nz>;
   const ArmModel model{ArmCase{}.arm, ArmCase{}.coriolis};
   const Problem p = make("arm-torque");
-  std::vector<double> z(nz, 0.3), wf(4, 0.5), h(nz * (nz + 1) / 2), jf(4 * nz), h_ad(h.size()), jf_ad(jf.size()), g(nz);
+  std::vector<double> z(nz, 0.3), wf(4, 0.5), h(nz * (nz + 1) / 2), jf(4 * nz);
   for (int i = 0; i < nz; ++i) z[static_cast<std::size_t>(i)] += 0.1 * i;
   const auto evaluate = [&] {
     Eigen::Matrix<Dual, 4, 1> x;
@@ -250,10 +259,7 @@ void second_order_dual_point_hessian(benchmark::State& state) {
       for (int j = 0; j < nz; ++j) jf[static_cast<std::size_t>(i * nz + j)] = f(i).gradient()(j);
   };
   evaluate();
-  p.functions->weighted_hessian(z.data(), wf.data(), nullptr, 0.0, h_ad.data(), jf_ad.data(), g.data());
-  double difference = 0.0;
-  for (std::size_t k = 0; k < h.size(); ++k) difference = std::max(difference, std::abs(h[k] - h_ad[k]));
-  for (std::size_t k = 0; k < jf.size(); ++k) difference = std::max(difference, std::abs(jf[k] - jf_ad[k]));
+  const double difference = largest_difference_from_shipped(p, z, wf, h, jf);
   for (auto _ : state) {
     z[0] += 1e-12;  // a new point each call
     evaluate();

@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "mintime/elementary_derivatives.hpp"
+
 namespace mintime {
 
 /// Value, gradient and Hessian (lower triangle, row by row) of a function of N variables.
@@ -111,64 +113,21 @@ class SecondOrderDual {
 
   friend SecondOrderDual abs(const SecondOrderDual& x) { return x.value_ < 0 ? -x : x; }
   friend SecondOrderDual abs2(const SecondOrderDual& x) { return x * x; }
-  friend SecondOrderDual sqrt(const SecondOrderDual& x) {
-    const double s = std::sqrt(x.value_);
-    return chain(x, s, 0.5 / s, -0.25 / (s * x.value_));
-  }
-  friend SecondOrderDual exp(const SecondOrderDual& x) {
-    const double e = std::exp(x.value_);
-    return chain(x, e, e, e);
-  }
-  friend SecondOrderDual log(const SecondOrderDual& x) {
-    const double i = 1.0 / x.value_;
-    return chain(x, std::log(x.value_), i, -i * i);
-  }
-  friend SecondOrderDual pow(const SecondOrderDual& x, double p) {
-    // Three calls, not x^(p−2) times powers of x: at x = 0 that product is 0·∞.
-    return chain(x, std::pow(x.value_, p), p * std::pow(x.value_, p - 1.0), p * (p - 1.0) * std::pow(x.value_, p - 2.0));
-  }
-  friend SecondOrderDual sin(const SecondOrderDual& x) {
-    const double s = std::sin(x.value_), c = std::cos(x.value_);
-    return chain(x, s, c, -s);
-  }
-  friend SecondOrderDual cos(const SecondOrderDual& x) {
-    const double s = std::sin(x.value_), c = std::cos(x.value_);
-    return chain(x, c, -s, -c);
-  }
-  friend SecondOrderDual tan(const SecondOrderDual& x) {
-    const double t = std::tan(x.value_), d = 1.0 + t * t;
-    return chain(x, t, d, 2.0 * t * d);
-  }
-  friend SecondOrderDual asin(const SecondOrderDual& x) {
-    const double r = 1.0 / std::sqrt(1.0 - x.value_ * x.value_);
-    return chain(x, std::asin(x.value_), r, x.value_ * r * r * r);
-  }
-  friend SecondOrderDual acos(const SecondOrderDual& x) {
-    const double r = 1.0 / std::sqrt(1.0 - x.value_ * x.value_);
-    return chain(x, std::acos(x.value_), -r, -x.value_ * r * r * r);
-  }
-  friend SecondOrderDual atan(const SecondOrderDual& x) {
-    const double d = 1.0 / (1.0 + x.value_ * x.value_);
-    return chain(x, std::atan(x.value_), d, -2.0 * x.value_ * d * d);
-  }
-  friend SecondOrderDual sinh(const SecondOrderDual& x) {
-    const double s = std::sinh(x.value_), c = std::cosh(x.value_);
-    return chain(x, s, c, s);
-  }
-  friend SecondOrderDual cosh(const SecondOrderDual& x) {
-    const double s = std::sinh(x.value_), c = std::cosh(x.value_);
-    return chain(x, c, s, c);
-  }
-  friend SecondOrderDual tanh(const SecondOrderDual& x) {
-    const double t = std::tanh(x.value_), d = 1.0 - t * t;
-    return chain(x, t, d, -2.0 * t * d);
-  }
-  /// The angle of (x, y): θ_y = x/r², θ_x = −y/r², θ_yy = −θ_xx = −2xy/r⁴, θ_xy = (y² − x²)/r⁴.
+  friend SecondOrderDual sqrt(const SecondOrderDual& x) { return chain(x, elementary::sqrt(x.value_)); }
+  friend SecondOrderDual exp(const SecondOrderDual& x) { return chain(x, elementary::exp(x.value_)); }
+  friend SecondOrderDual log(const SecondOrderDual& x) { return chain(x, elementary::log(x.value_)); }
+  friend SecondOrderDual pow(const SecondOrderDual& x, double p) { return chain(x, elementary::pow(x.value_, p)); }
+  friend SecondOrderDual sin(const SecondOrderDual& x) { return chain(x, elementary::sin(x.value_)); }
+  friend SecondOrderDual cos(const SecondOrderDual& x) { return chain(x, elementary::cos(x.value_)); }
+  friend SecondOrderDual tan(const SecondOrderDual& x) { return chain(x, elementary::tan(x.value_)); }
+  friend SecondOrderDual asin(const SecondOrderDual& x) { return chain(x, elementary::asin(x.value_)); }
+  friend SecondOrderDual acos(const SecondOrderDual& x) { return chain(x, elementary::acos(x.value_)); }
+  friend SecondOrderDual atan(const SecondOrderDual& x) { return chain(x, elementary::atan(x.value_)); }
+  friend SecondOrderDual sinh(const SecondOrderDual& x) { return chain(x, elementary::sinh(x.value_)); }
+  friend SecondOrderDual cosh(const SecondOrderDual& x) { return chain(x, elementary::cosh(x.value_)); }
+  friend SecondOrderDual tanh(const SecondOrderDual& x) { return chain(x, elementary::tanh(x.value_)); }
   friend SecondOrderDual atan2(const SecondOrderDual& y, const SecondOrderDual& x) {
-    const double r2 = x.value_ * x.value_ + y.value_ * y.value_, r4 = r2 * r2;
-    const double xy = x.value_ * y.value_;
-    return chain2(y, x, std::atan2(y.value_, x.value_), x.value_ / r2, -y.value_ / r2, -2.0 * xy / r4, 2.0 * xy / r4,
-                  (y.value_ * y.value_ - x.value_ * x.value_) / r4);
+    return chain2(y, x, elementary::atan2(y.value_, x.value_));
   }
   friend SecondOrderDual min(const SecondOrderDual& a, const SecondOrderDual& b) { return b < a ? b : a; }
   friend SecondOrderDual max(const SecondOrderDual& a, const SecondOrderDual& b) { return a < b ? b : a; }
@@ -195,9 +154,12 @@ class SecondOrderDual {
     return r;
   }
 
-  static SecondOrderDual reciprocal(const SecondOrderDual& x) {
-    const double i = 1.0 / x.value_;
-    return chain(x, i, -i * i, 2.0 * i * i * i);
+  static SecondOrderDual reciprocal(const SecondOrderDual& x) { return chain(x, elementary::reciprocal(x.value_)); }
+  static SecondOrderDual chain(const SecondOrderDual& x, const elementary::Derivatives& d) {
+    return chain(x, d.f0, d.f1, d.f2);
+  }
+  static SecondOrderDual chain2(const SecondOrderDual& a, const SecondOrderDual& b, const elementary::Derivatives2& d) {
+    return chain2(a, b, d.f0, d.fa, d.fb, d.faa, d.fbb, d.fab);
   }
 
   // φ(a, b) from φ and its first and second partial derivatives at (a₀, b₀).

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <vector>
 
+#include "mintime/elementary_derivatives.hpp"
+
 namespace mintime {
 
 /// A value and its N directional derivatives: a first-order dual.
@@ -149,64 +151,21 @@ class TapedDual {
 
   friend TapedDual abs(const TapedDual& x) { return x.t_.v < 0 ? -x : x; }
   friend TapedDual abs2(const TapedDual& x) { return x * x; }
-  friend TapedDual sqrt(const TapedDual& x) {
-    const double s = std::sqrt(x.t_.v);
-    return chain(x, s, 0.5 / s, -0.25 / (s * x.t_.v));
-  }
-  friend TapedDual exp(const TapedDual& x) {
-    const double e = std::exp(x.t_.v);
-    return chain(x, e, e, e);
-  }
-  friend TapedDual log(const TapedDual& x) {
-    const double i = 1.0 / x.t_.v;
-    return chain(x, std::log(x.t_.v), i, -i * i);
-  }
-  friend TapedDual pow(const TapedDual& x, double p) {
-    // Three calls, not x^(p−2) times powers of x: at x = 0 that product is 0·∞.
-    return chain(x, std::pow(x.t_.v, p), p * std::pow(x.t_.v, p - 1.0), p * (p - 1.0) * std::pow(x.t_.v, p - 2.0));
-  }
-  friend TapedDual sin(const TapedDual& x) {
-    const double s = std::sin(x.t_.v), c = std::cos(x.t_.v);
-    return chain(x, s, c, -s);
-  }
-  friend TapedDual cos(const TapedDual& x) {
-    const double s = std::sin(x.t_.v), c = std::cos(x.t_.v);
-    return chain(x, c, -s, -c);
-  }
-  friend TapedDual tan(const TapedDual& x) {
-    const double t = std::tan(x.t_.v), d = 1.0 + t * t;
-    return chain(x, t, d, 2.0 * t * d);
-  }
-  friend TapedDual asin(const TapedDual& x) {
-    const double r = 1.0 / std::sqrt(1.0 - x.t_.v * x.t_.v);
-    return chain(x, std::asin(x.t_.v), r, x.t_.v * r * r * r);
-  }
-  friend TapedDual acos(const TapedDual& x) {
-    const double r = 1.0 / std::sqrt(1.0 - x.t_.v * x.t_.v);
-    return chain(x, std::acos(x.t_.v), -r, -x.t_.v * r * r * r);
-  }
-  friend TapedDual atan(const TapedDual& x) {
-    const double d = 1.0 / (1.0 + x.t_.v * x.t_.v);
-    return chain(x, std::atan(x.t_.v), d, -2.0 * x.t_.v * d * d);
-  }
-  friend TapedDual sinh(const TapedDual& x) {
-    const double s = std::sinh(x.t_.v), c = std::cosh(x.t_.v);
-    return chain(x, s, c, s);
-  }
-  friend TapedDual cosh(const TapedDual& x) {
-    const double s = std::sinh(x.t_.v), c = std::cosh(x.t_.v);
-    return chain(x, c, s, c);
-  }
-  friend TapedDual tanh(const TapedDual& x) {
-    const double t = std::tanh(x.t_.v), d = 1.0 - t * t;
-    return chain(x, t, d, -2.0 * t * d);
-  }
-  /// The angle of (x, y): θ_y = x/r², θ_x = −y/r², θ_yy = −θ_xx = −2xy/r⁴, θ_xy = (y² − x²)/r⁴.
+  friend TapedDual sqrt(const TapedDual& x) { return chain(x, elementary::sqrt(x.t_.v)); }
+  friend TapedDual exp(const TapedDual& x) { return chain(x, elementary::exp(x.t_.v)); }
+  friend TapedDual log(const TapedDual& x) { return chain(x, elementary::log(x.t_.v)); }
+  friend TapedDual pow(const TapedDual& x, double p) { return chain(x, elementary::pow(x.t_.v, p)); }
+  friend TapedDual sin(const TapedDual& x) { return chain(x, elementary::sin(x.t_.v)); }
+  friend TapedDual cos(const TapedDual& x) { return chain(x, elementary::cos(x.t_.v)); }
+  friend TapedDual tan(const TapedDual& x) { return chain(x, elementary::tan(x.t_.v)); }
+  friend TapedDual asin(const TapedDual& x) { return chain(x, elementary::asin(x.t_.v)); }
+  friend TapedDual acos(const TapedDual& x) { return chain(x, elementary::acos(x.t_.v)); }
+  friend TapedDual atan(const TapedDual& x) { return chain(x, elementary::atan(x.t_.v)); }
+  friend TapedDual sinh(const TapedDual& x) { return chain(x, elementary::sinh(x.t_.v)); }
+  friend TapedDual cosh(const TapedDual& x) { return chain(x, elementary::cosh(x.t_.v)); }
+  friend TapedDual tanh(const TapedDual& x) { return chain(x, elementary::tanh(x.t_.v)); }
   friend TapedDual atan2(const TapedDual& y, const TapedDual& x) {
-    const double r2 = x.t_.v * x.t_.v + y.t_.v * y.t_.v, r4 = r2 * r2;
-    const double xy = x.t_.v * y.t_.v;
-    return chain2(y, x, std::atan2(y.t_.v, x.t_.v), x.t_.v / r2, -y.t_.v / r2, -2.0 * xy / r4, 2.0 * xy / r4,
-                  (y.t_.v * y.t_.v - x.t_.v * x.t_.v) / r4);
+    return chain2(y, x, elementary::atan2(y.t_.v, x.t_.v));
   }
   friend TapedDual min(const TapedDual& a, const TapedDual& b) { return b < a ? b : a; }
   friend TapedDual max(const TapedDual& a, const TapedDual& b) { return a < b ? b : a; }
@@ -230,9 +189,10 @@ class TapedDual {
     r.index_ = tape.push({{x.index_, -1}, at, {0.0, 0.0}});
     return r;
   }
-  static TapedDual reciprocal(const TapedDual& x) {
-    const double i = 1.0 / x.t_.v;
-    return chain(x, i, -i * i, 2.0 * i * i * i);
+  static TapedDual reciprocal(const TapedDual& x) { return chain(x, elementary::reciprocal(x.t_.v)); }
+  static TapedDual chain(const TapedDual& x, const elementary::Derivatives& d) { return chain(x, d.f0, d.f1, d.f2); }
+  static TapedDual chain2(const TapedDual& a, const TapedDual& b, const elementary::Derivatives2& d) {
+    return chain2(a, b, d.f0, d.fa, d.fb, d.faa, d.fbb, d.fab);
   }
   // φ(a, b) from φ and its first and second partial derivatives at (a₀, b₀): partial φ_a with
   // tangent φ_aa a' + φ_ab b', partial φ_b with tangent φ_ab a' + φ_bb b'.
