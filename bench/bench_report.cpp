@@ -167,10 +167,22 @@ int main(int argc, char** argv) {
       "taped_dual.hpp); beside them, measured in the same run, the arm's Hessian by one SecondOrderDual\n"
       "pass (the method before) and by a control-affine split (an experiment; docs/solvers.md).\n\n");
   std::printf("| problem | derivatives | ns per point |\n|---|---|---|\n");
-  for_each_median("Point/", [](const nlohmann::json& b, const std::string& rest) {  // problem/what
+  double arm_hessian_ns = 0.0;  // the shipped pass on the torque-limited arm
+  for_each_median("Point/", [&](const nlohmann::json& b, const std::string& rest) {  // problem/what
+    const double ns = 1e9 / b.value("items_per_second", 1.0);
+    if (rest == "arm-torque/weighted-hessian") arm_hessian_ns = ns;
     std::printf("| %s | %s | %.0f |\n", rest.substr(0, rest.find('/')).c_str(), rest.substr(rest.find('/') + 1).c_str(),
-                1e9 / b.value("items_per_second", 1.0));
+                ns);
   });
+  // The performance goal for the arm's per-point Hessian (docs/solvers.md, "Performance").
+  constexpr double arm_hessian_goal_ns = 300.0;
+  if (arm_hessian_ns > 0.0)
+    std::printf(
+        "\nGoal: the arm's weighted Hessian in at most %.0f ns per point; measured %.0f ns: %s.\n", arm_hessian_goal_ns,
+        arm_hessian_ns,
+        arm_hessian_ns <= arm_hessian_goal_ns
+            ? "met"
+            : ("not met, " + std::to_string(arm_hessian_ns / arm_hessian_goal_ns).substr(0, 4) + "x the goal").c_str());
   if (argc >= 4) {
     std::ifstream cin_(argv[3]);
     if (!cin_) {

@@ -39,6 +39,7 @@ class CommandContext {
   [[nodiscard]] std::ostream& err();
   /// What went to err() when the context does not print.
   [[nodiscard]] std::string errors() const { return errors_.str(); }
+  /// Whether out() and err() are the terminal's streams.
   [[nodiscard]] bool prints() const { return print_; }
 
   /// verify: the law under test in place of --law (a Python callable); n and m must fit.

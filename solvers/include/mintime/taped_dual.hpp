@@ -46,12 +46,15 @@ class Tape {
     nodes_.clear();
     partials_.clear();
   }
+  /// The nodes recorded so far.
   [[nodiscard]] int size() const { return static_cast<int>(nodes_.size()); }
 
+  /// Records a node; its index.
   int push(const Node& node) {
     nodes_.push_back(node);
     return static_cast<int>(nodes_.size()) - 1;
   }
+  /// Records a general operation's two dual partials; the index of the first.
   int push_partials(const Tangent<N>& a, const Tangent<N>& b) {
     partials_.push_back(a);
     partials_.push_back(b);
@@ -83,7 +86,9 @@ class Tape {
       }
     }
   }
+  /// After sweep(): ∂s/∂z_i.
   [[nodiscard]] double gradient(int i) const { return adjoints_[static_cast<std::size_t>(i)].v; }
+  /// After sweep(): ∂²s/∂z_i∂z_j (symmetric to rounding).
   [[nodiscard]] double hessian(int i, int j) const { return adjoints_[static_cast<std::size_t>(i)].d(j); }
 
  private:
