@@ -2,8 +2,9 @@
 // A scalar carrying a value with its gradient and Hessian in N variables: forward-mode automatic
 // differentiation to second order in one pass, gradients and Hessians propagated by the chain
 // rule through every operation (Griewank and Walther, "Evaluating Derivatives", 2nd ed., 2008,
-// on higher-order forward mode). It serves the weighted Hessian of the collocation points, where Eigen's AutoDiff
-// nested in itself spent 4.8 µs per arm point against 1.5 µs for this type (docs/solvers.md).
+// on higher-order forward mode). It serves the endpoint functions' Hessians, evaluated once per
+// solve; the points' weighted Hessians, evaluated at every point, use second-order adjoints
+// (taped_dual.hpp), less work per point for more than a few variables (docs/solvers.md, "Performance").
 //
 // A model's templated dynamics that compile with Eigen's AutoDiffScalar compile with this: it
 // provides the same operators and functions (abs, abs2, sqrt, exp, log, pow with a double
