@@ -24,6 +24,8 @@ import numpy as _np
 
 from . import _mintime
 
+__version__ = _mintime.version  # the command line's --version
+
 __all__ = [
     "solve", "verify", "reproduce", "laws", "InvalidArgument", "SolverError", "SolveResult",
     "VerificationReport", "Check", "SweepReport", "Reproduction", "MonteCarlo",

@@ -16,6 +16,7 @@
 #include "mintime/joint_laws.hpp"
 #include "python_law.hpp"
 #include "verification_laws.hpp"
+#include "version.hpp"
 
 namespace py = pybind11;
 using namespace mintime;
@@ -82,6 +83,7 @@ struct BuiltInJointLaw {
 
 PYBIND11_MODULE(_mintime, m) {
   m.doc() = "mintime's commands in-process; use the mintime package, which documents them.";
+  m.attr("version") = mintime_version();
   static py::exception<InvalidInput> invalid_input(m, "InvalidInput", PyExc_ValueError);
   static py::exception<OutputError> output_error(m, "OutputError", PyExc_OSError);
   static py::exception<CLI::ParseError> parse_error(m, "ParseError", PyExc_ValueError);

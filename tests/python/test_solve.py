@@ -1,13 +1,19 @@
 """mintime.solve: the command line's solve in-process, its JSON and its arrays."""
 
 import math
+import subprocess
 import threading
 
 import numpy as np
 import pytest
 
 import mintime
-from conftest import without_timings
+from conftest import CLI, without_timings
+
+
+def test_the_version_is_the_command_lines():
+    done = subprocess.run([CLI, "--version"], capture_output=True, text=True, check=True)
+    assert mintime.__version__ == done.stdout.strip()
 
 
 def test_json_equals_the_command_lines(cli):
