@@ -112,7 +112,8 @@ int run_monte_carlo_runs(const ReproduceArguments& arguments, const Reproduction
 int run_reproduce(const ReproduceArguments& arguments, CommandContext& context) {
   const ReproductionRequest request = to_request(arguments);
   if (arguments.runs > 0) return run_monte_carlo_runs(arguments, request, context);
-  const ReproductionReport report = run_reproduction(request);
+  // Kept in the context for a front end that reads reports (no copy: every sample is in it).
+  const ReproductionReport& report = context.reproduction.emplace(run_reproduction(request));
   // --csv and --plot appear together or not at all (a figure gnuplot cannot draw keeps keep.csv).
   OutputTransaction outputs;
   if (!arguments.csv.empty()) outputs.stage(arguments.csv, trajectory_csv(report));
@@ -129,7 +130,6 @@ int run_reproduce(const ReproduceArguments& arguments, CommandContext& context) 
       context.out() << figures.size() << " files written to " << arguments.plot
                     << " (trajectory.csv, Figs. 2-6 as PNG and SVG)\n";
   }
-  context.reproduction = report;
   return exit_ok;
 }
 

@@ -142,7 +142,8 @@ SolveReport build(const SolveArguments& a, Problem& problem) {
 
 int run_solve(SolveArguments a, CommandContext& context) {
   Problem problem;
-  SolveReport report = validate_under_flags(solve_flags, [&] { return build(a, problem); });
+  // Built in the context, which keeps it for a front end that reads reports (no copy).
+  SolveReport& report = context.solve.emplace(validate_under_flags(solve_flags, [&] { return build(a, problem); }));
   // The library validates every field (before any solve starts); the flags name them.
   const Transcription transcription =
       validate_under_flags(solve_flags, [&] { return Transcription(problem, report.mesh); });
@@ -157,7 +158,6 @@ int run_solve(SolveArguments a, CommandContext& context) {
   } else {
     context.out() << format_table(report);
   }
-  context.solve = report;
   if (!converged) {
     const std::string& status = report.run.result().solver_status;
     context.err() << "mintime: error: the solver did not converge (" << status

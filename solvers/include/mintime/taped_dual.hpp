@@ -46,9 +46,6 @@ class Tape {
     nodes_.clear();
     partials_.clear();
   }
-  /// The nodes recorded so far.
-  [[nodiscard]] int size() const { return static_cast<int>(nodes_.size()); }
-
   /// Records a node; its index.
   int push(const Node& node) {
     nodes_.push_back(node);
