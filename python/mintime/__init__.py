@@ -107,7 +107,7 @@ def _arguments(command, keywords):
     return arguments
 
 
-def _run(arguments, keywords, law=None, law_name="python", n=0, m=0, time_to_go=None):
+def _run(arguments, keywords, law=None, law_name="python", time_to_go=None):
     """_mintime.run with its errors as this package's exceptions, naming the keywords given."""
 
     def shown(parameter, value):
@@ -115,7 +115,7 @@ def _run(arguments, keywords, law=None, law_name="python", n=0, m=0, time_to_go=
         return repr(keywords[parameter]) if parameter in keywords and value in ("", "given") else value
 
     try:
-        return _mintime.run(arguments, law, law_name, n, m, time_to_go)
+        return _mintime.run(arguments, law, law_name, time_to_go)
     except _mintime.InvalidInput as error:
         field, value, requirement = error.args
         parameter = _python_name(field)
@@ -240,9 +240,6 @@ def solve(problem="double-integrator", **options):
     return result
 
 
-_LAW_SIZES = {"paper": (2, 1), "double-integrator": (2, 1), "arm-torque": (4, 2)}
-
-
 def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
     """Verifies a feedback law against the numerical optimum, a verdict per optimality condition
     (``mintime verify``).
@@ -265,25 +262,23 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
     state it is given does not fit: ``law``).
     """
     keywords = dict(problem=problem, **options)
-    python_law, name, n, m = None, "python", 0, 0
+    python_law, name = None, "python"
     if isinstance(law, str):
         keywords["law"] = law
     elif isinstance(law, _mintime.JointLaw):
         python_law = law
     elif callable(law):
-        if problem not in _LAW_SIZES:
-            raise InvalidArgument("problem", repr(problem), "must be one of " + ", ".join(_LAW_SIZES))
+        # Its n and m are the problem's, which the command knows.
         python_law = law
-        n, m = _LAW_SIZES[problem]
         name = "python:" + getattr(law, "__qualname__", type(law).__qualname__)
     else:
         raise InvalidArgument("law", repr(law), "must be a built-in law's name, a mintime.laws object or a callable")
     if time_to_go is not None:
         if not callable(time_to_go):
             raise InvalidArgument("time_to_go", repr(time_to_go), "must be callable")
-        if n == 0:
+        if python_law is None or isinstance(law, _mintime.JointLaw):
             raise InvalidArgument("time_to_go", repr(time_to_go), "goes with a Python law, not a built-in one")
-    run = _run(_arguments("verify", keywords), keywords, python_law, name, n, m, time_to_go)
+    run = _run(_arguments("verify", keywords), keywords, python_law, name, time_to_go)
     report = _json.loads(run["json"])
     return SweepReport(report) if keywords.get("sweep") else VerificationReport(report)
 

@@ -110,16 +110,18 @@ PYBIND11_MODULE(_mintime, m) {
 
   m.def(
       "run",
-      [](const std::vector<std::string>& arguments, py::object law, const std::string& law_name, int n, int controls,
+      [](const std::vector<std::string>& arguments, py::object law, const std::string& law_name,
          py::object time_to_go) {
         cli::CommandContext context(false);
-        if (!law.is_none()) {
-          if (py::isinstance<BuiltInJointLaw>(law)) {
-            const auto& joint = law.cast<const BuiltInJointLaw&>();
-            context.law = joint.law;
-          } else {
-            context.law = python::python_law_under_test(law_name, law, n, controls, time_to_go);
-          }
+        if (!law.is_none() && py::isinstance<BuiltInJointLaw>(law)) {
+          const LawUnderTest joint = law.cast<const BuiltInJointLaw&>().law;  // its sizes checked where it is used
+          context.law = cli::FrontEndLaw{joint.name, [joint](int, int) { return joint; }};
+        } else if (!law.is_none()) {
+          // Handles, not objects: the verifier copies the factory without the GIL; the call holds both.
+          const py::handle callable = law, claimed = time_to_go;
+          context.law = cli::FrontEndLaw{law_name, [law_name, callable, claimed](int n, int m) {
+                                           return python::python_law_under_test(law_name, callable, n, m, claimed);
+                                         }};
         }
         std::vector<std::string> argv = {"mintime"};
         argv.insert(argv.end(), arguments.begin(), arguments.end());
@@ -136,8 +138,8 @@ PYBIND11_MODULE(_mintime, m) {
         if (context.reproduction) result["trajectory"] = trajectory_arrays(*context.reproduction);
         return result;
       },
-      py::arg("arguments"), py::arg("law") = py::none(), py::arg("law_name") = "python", py::arg("n") = 0,
-      py::arg("m") = 0, py::arg("time_to_go") = py::none(),
+      py::arg("arguments"), py::arg("law") = py::none(), py::arg("law_name") = "python",
+      py::arg("time_to_go") = py::none(),
       "Runs `mintime ARGUMENTS...` in-process, quietly; returns status, json, errors and arrays.");
 
   m.def(

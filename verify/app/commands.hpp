@@ -27,6 +27,13 @@ enum ExitStatus : int {
   exit_io_error = 4,
 };
 
+/// A law a front end hands to `verify` in place of --law (a Python callable): its name, and the
+/// law made for the problem's n states and m controls, which the command knows.
+struct FrontEndLaw {
+  std::string name;
+  std::function<LawUnderTest(int n, int m)> make;
+};
+
 /// Where a command's text goes and what a front end other than the terminal gets back from it:
 /// the JSON that --json prints, whether or not --json was given, and the reports behind it.
 class CommandContext {
@@ -42,8 +49,8 @@ class CommandContext {
   /// Whether out() and err() are the terminal's streams.
   [[nodiscard]] bool prints() const { return print_; }
 
-  /// verify: the law under test in place of --law (a Python callable); n and m must fit.
-  std::optional<LawUnderTest> law;
+  /// verify: the law under test in place of --law.
+  std::optional<FrontEndLaw> law;
   nlohmann::json json;                             ///< what --json prints; null for --list-checks
   std::optional<SolveReport> solve;                ///< solve's report
   std::optional<ReproductionReport> reproduction;  ///< reproduce's report, without --runs

@@ -80,7 +80,7 @@ int run_verify(VerifyArguments a, const CLI::App& cmd, CommandContext& context) 
   o.torque_budget = !a.no_torque_budget;
   // The joint law: n = 2 (e, de/dt), m = 1 (v), each joint and run with a state of its own.
   if (context.law)
-    o.law = *context.law;
+    o.law = context.law->make(2, 1);  // a joint's (e, de/dt) and v
   else
     o.law = a.law_library.empty() ? verification_law(a.law, o.bounds)
                                   : LawLibrary::open(a.law_library, "--law-library")->law(2, 1);

@@ -66,7 +66,7 @@ Case double_integrator_case(const VerifyArguments& a, const CommandContext& cont
   if (po.start.isZero(0.0)) throw InvalidInput("--x1", a.x1, "and --x2 = 0 are the target: nothing to verify");
   Case c{double_integrator_problem(po), {}, Eigen::Vector2d(-4.0, -3.0), Eigen::Vector2d(4.0, 3.0), ""};
   if (context.law)
-    c.law = *context.law;
+    c.law = context.law->make(c.problem.state_count(), c.problem.control_count());
   else
     c.law = a.law_library.empty() ? verification_law(a.law, po.bounds)
                                   : LawLibrary::open(a.law_library, "--law-library")->law(2, 1);
@@ -91,7 +91,7 @@ Case arm_torque_case(const VerifyArguments& a, const CommandContext& context) {
   c.sample_lower << arm.target - Eigen::Vector2d::Constant(0.5), -0.5, -0.5;
   c.sample_upper << arm.target + Eigen::Vector2d::Constant(0.5), 0.5, 0.5;
   if (context.law) {
-    c.law = *context.law;
+    c.law = context.law->make(c.problem.state_count(), c.problem.control_count());
     return c;
   }
   if (!a.law_library.empty()) {
