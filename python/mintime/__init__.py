@@ -107,6 +107,13 @@ def _arguments(command, keywords):
     return arguments
 
 
+def _invalid_argument(error, shown=lambda parameter, value: value):
+    """The C++ InvalidInput (field, value, requirement), its flags as keywords."""
+    field, value, requirement = error.args
+    parameter = _python_name(field)
+    return InvalidArgument(parameter, shown(parameter, value), _python_text(requirement))
+
+
 def _run(arguments, keywords, law=None, law_name="python", time_to_go=None):
     """_mintime.run with its errors as this package's exceptions, naming the keywords given."""
 
@@ -117,9 +124,7 @@ def _run(arguments, keywords, law=None, law_name="python", time_to_go=None):
     try:
         return _mintime.run(arguments, law, law_name, time_to_go)
     except _mintime.InvalidInput as error:
-        field, value, requirement = error.args
-        parameter = _python_name(field)
-        raise InvalidArgument(parameter, shown(parameter, value), _python_text(requirement)) from None
+        raise _invalid_argument(error, shown) from None
     except _mintime.ParseError as error:
         # CLI11's "--name: requirement", or a message naming the option somewhere.
         text = str(error)
@@ -330,10 +335,7 @@ def _law(name, v_min, v_max):
     try:
         return _mintime.JointLaw(name, float(v_min), float(v_max))
     except _mintime.InvalidInput as error:
-        field, value, requirement = error.args
-        keyword = {"lower": "v_min", "upper": "v_max"}.get(field, field)
-        raise InvalidArgument(keyword, value, _python_text(requirement).replace("upper", "v_max")
-                              .replace("lower", "v_min")) from None
+        raise _invalid_argument(error) from None
 
 
 def _options_doc(command):

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "arm_options.hpp"
 #include "commands.hpp"
 #include "mintime/error.hpp"
 #include "mintime/joint_laws.hpp"
@@ -168,8 +169,7 @@ PYBIND11_MODULE(_mintime, m) {
 
   py::class_<BuiltInJointLaw>(m, "JointLaw", "A built-in joint law v = law(t, (e, de/dt)) of mintime's C++ library.")
       .def(py::init([](const std::string& name, double v_min, double v_max) {
-             const ControlBounds bounds{v_min, v_max};
-             validate(bounds);                                        // InvalidInput naming lower or upper
+             const ControlBounds bounds = cli::checked_bounds(v_min, v_max);  // InvalidInput naming --v-min or --v-max
              LawUnderTest law = cli::verification_law(name, bounds);  // InvalidInput naming --law
              std::shared_ptr<ControlLaw> instance = instantiate(law, 2, 1);
              return BuiltInJointLaw{name, bounds, std::move(law), std::move(instance)};
