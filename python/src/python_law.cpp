@@ -33,15 +33,14 @@ bool stops_the_command(const py::error_already_set& e) {
 
 PythonLaw::PythonLaw(py::handle law, int n, int m) : n_(n), m_(m) {
   py::gil_scoped_acquire gil;
-  py::object instance = instance_of(law);
-  law_ = instance.release();  // owned from here on: released in the destructor, with the GIL
+  law_ = instance_of(law);
   if (py::hasattr(law_, "reset")) reset_ = law_.attr("reset");
 }
 
 PythonLaw::~PythonLaw() {
-  py::gil_scoped_acquire gil;
+  py::gil_scoped_acquire gil;  // the references are given back with it
   reset_ = py::object();
-  law_.dec_ref();
+  law_ = py::object();
 }
 
 void PythonLaw::reset() {

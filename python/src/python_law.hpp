@@ -30,7 +30,7 @@ class PythonLaw final : public ControlLaw {
   void evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> u) override;
 
  private:
-  pybind11::handle law_;  // owned (the class's instance, or the callable): released with the GIL held
+  pybind11::object law_;  // the class's instance, or the callable: released with the GIL held
   pybind11::object reset_;
   int n_, m_;
 };
