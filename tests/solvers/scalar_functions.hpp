@@ -66,6 +66,12 @@ std::vector<std::pair<std::string, S>> functions(const S& a, const S& b, const S
       {"tanh", S(tanh(a * c))},
       {"atan2", S(atan2(S(a * b - 0.3), S(c - 0.6)))},
       {"abs2", S(abs2(S(a - b)))},
+      // TapedDual keeps k·y and y + k on y's node with a scale: products, quotients and sums of
+      // scaled operands, operations with one constant operand, and one node on both sides.
+      {"scaled operands", S((a * 2.0) * (b * -3.0) + (a * 4.0) / (b * 0.5) - (c + 1.0) * 2.0 + sin(S(-a * 0.5)))},
+      {"one constant operand",
+       S(atan2(S(0.7), S(c * 2.0)) + atan2(S(b), S(-0.4)) + S(2.0) * S(b) + S(a) / S(4.0) + S(1.5) / S(c * 3.0))},
+      {"one variable twice", S((a * 2.0) * (a * 3.0) + (b + 1.0) / (b * 2.0) + (c - a) - (c * 0.5))},
   };
 }
 

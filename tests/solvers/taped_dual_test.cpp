@@ -43,7 +43,7 @@ TEST(TapedDual, MatchesNestedAutoDiffForEveryOperation) {
     for (std::size_t f = 0; f < ours.size(); ++f) {
       // One sweep per function, seeded with its adjoint 1: its gradient and Hessian.
       tape.begin_sweep();
-      tape.seed(ours[f].second.index(), 1.0);
+      tape.seed(ours[f].second, 1.0);
       tape.sweep();
       const Nested& y = theirs[f].second;
       const double scale = 1.0 + std::abs(y.value().value());
@@ -75,9 +75,9 @@ TEST(TapedDual, KnownDerivativesWeightedSumsAndConstants) {
   EXPECT_EQ(constant.index(), -1);
   EXPECT_DOUBLE_EQ(constant.value(), 9.0);
   tape.begin_sweep();
-  tape.seed(f.index(), 2.0);
-  tape.seed(g.index(), 3.0);
-  tape.seed(constant.index(), 100.0);  // ignored
+  tape.seed(f, 2.0);
+  tape.seed(g, 3.0);
+  tape.seed(constant, 100.0);  // ignored
   tape.sweep();
   EXPECT_DOUBLE_EQ(tape.gradient(0), 24.0);
   EXPECT_DOUBLE_EQ(tape.gradient(1), 33.0);
@@ -87,7 +87,7 @@ TEST(TapedDual, KnownDerivativesWeightedSumsAndConstants) {
   EXPECT_DOUBLE_EQ(tape.hessian(1, 1), 0.0);
   // A variable seeded directly (an output that is an input, as ẋ1 = x2).
   tape.begin_sweep();
-  tape.seed(v(1).index(), 1.0);
+  tape.seed(v(1), 1.0);
   tape.sweep();
   EXPECT_DOUBLE_EQ(tape.gradient(1), 1.0);
   EXPECT_DOUBLE_EQ(tape.hessian(1, 1), 0.0);

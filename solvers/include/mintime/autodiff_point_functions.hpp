@@ -197,9 +197,9 @@ class AutoDiffPointFunctions final : public PointFunctions {
     for (int i = 0; i < nz; ++i) zz(i) = Dual::variable(z[i], i);
     const auto out = evaluate<Dual>(zz);
     tape.begin_sweep();
-    tape.seed(out.cost.index(), wcost);
-    for (int i = 0; i < n; ++i) tape.seed(out.f(i).index(), wf[i]);
-    for (int i = 0; i < nc; ++i) tape.seed(out.c(i).index(), wc[i]);
+    tape.seed(out.cost, wcost);
+    for (int i = 0; i < n; ++i) tape.seed(out.f(i), wf[i]);
+    for (int i = 0; i < nc; ++i) tape.seed(out.c(i), wc[i]);
     tape.sweep();
     int k = 0;  // the lower triangle row by row, as PointFunctions wants
     for (int r = 0; r < nz; ++r)

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "mintime/fast_sincos.hpp"
+
 namespace mintime::elementary {
 
 /// φ(x), φ'(x), φ''(x).
@@ -29,12 +31,12 @@ inline Derivatives pow(double x, double p) {
   return {std::pow(x, p), p * std::pow(x, p - 1.0), p * (p - 1.0) * std::pow(x, p - 2.0)};
 }
 inline Derivatives sin(double x) {
-  const double s = std::sin(x), c = std::cos(x);
-  return {s, c, -s};
+  const SinCos t = fast_sincos(x);
+  return {t.sin, t.cos, -t.sin};
 }
 inline Derivatives cos(double x) {
-  const double s = std::sin(x), c = std::cos(x);
-  return {c, -s, -c};
+  const SinCos t = fast_sincos(x);
+  return {t.cos, -t.sin, -t.cos};
 }
 inline Derivatives tan(double x) {
   const double t = std::tan(x), d = 1.0 + t * t;
@@ -73,6 +75,13 @@ inline Derivatives reciprocal(double x) {
 struct Derivatives2 {
   double f0, fa, fb, faa, fbb, fab;
 };
+
+/// q = a/b: q_a = 1/b, q_b = −q/b, q_aa = 0, q_bb = 2q/b², q_ab = −1/b² (q itself the division,
+/// as double arithmetic gives it).
+inline Derivatives2 quotient(double a, double b) {
+  const double i = 1.0 / b, q = a / b;
+  return {q, i, -q * i, 0.0, 2.0 * q * i * i, -i * i};
+}
 
 /// The angle of (x, y), a = y, b = x: θ_y = x/r², θ_x = −y/r², θ_yy = −θ_xx = −2xy/r⁴, θ_xy = (y² − x²)/r⁴.
 inline Derivatives2 atan2(double y, double x) {

@@ -1,11 +1,11 @@
 #pragma once
 // Second-order adjoints, "reverse over forward" (Griewank and Walther, "Evaluating Derivatives",
 // 2nd ed., 2008, ch. 5): a function of N variables runs once in TapedDual<N>, a first-order dual
-// (value and N tangents) whose every operation records its partials, themselves duals, on this
-// thread's tape; one reverse sweep of the adjoints of s = Σ wᵢ yᵢ over the tape, each adjoint a
-// dual too, leaves at variable i both ∂s/∂zᵢ and ∂²s/∂zᵢ∂z_j. It gives the weighted Hessian of
-// the collocation points in O(N) passes' work where SecondOrderDual needs O(N²) (measured in
-// docs/solvers.md, "Performance", "Second-order adjoints").
+// (value and N tangents) whose every operation that mixes recorded values or is nonlinear records
+// its partials, themselves duals, on this thread's tape; one reverse sweep of the adjoints of
+// s = Σ wᵢ yᵢ over the tape, each adjoint a dual too, leaves at variable i both ∂s/∂zᵢ and
+// ∂²s/∂zᵢ∂z_j. It gives the weighted Hessian of the collocation points in O(N) passes' work where
+// SecondOrderDual needs O(N²) (measured in docs/solvers.md, "Performance", "Second-order adjoints").
 //
 // A model's templated dynamics that compile with SecondOrderDual compile with this: the same
 // operators and functions, found by argument-dependent lookup after `using std::sin;` and the like.
@@ -25,14 +25,18 @@ struct Tangent {
   Eigen::Matrix<double, N, 1> d = Eigen::Matrix<double, N, 1>::Zero();
 };
 
+template <int N>
+class TapedDual;
+
 /// The operations of one evaluation, in order: variables first, then per operation its inputs
-/// and partials, constants (sums, scalings) in the node, duals in `partials`.
+/// and partials, a sum's coefficients in the node, a nonlinear operation's dual partials in
+/// `partials`.
 template <int N>
 class Tape {
  public:
   struct Node {
     int in[2];
-    int partials;  ///< −1: the constants c; else the index of this node's two dual partials
+    int partials;  ///< −1: a sum with coefficients c; else the index of this node's two dual partials
     double c[2];
   };
 
@@ -60,25 +64,29 @@ class Tape {
 
   /// Starts the reverse sweep: every adjoint zero.
   void begin_sweep() { adjoints_.assign(nodes_.size(), Tangent<N>{}); }
-  /// Adds w to the adjoint of the recorded value at `index` (none for −1, a constant).
-  void seed(int index, double w) {
-    if (index >= 0) adjoints_[static_cast<std::size_t>(index)].v += w;
-  }
+  /// Adds w ∂y/∂(y's node) to the adjoint of the node `y` is recorded at (none for a constant).
+  void seed(const TapedDual<N>& y, double w);
   /// The sweep; then ∂s/∂z_i is gradient(i) and ∂²s/∂z_i∂z_j is hessian(i, j), for the N variables.
+  /// Every recorded operation's first input is a node; its second may be none (−1).
   void sweep() {
-    for (std::size_t k = nodes_.size(); k-- > static_cast<std::size_t>(N);) {
-      const Node& node = nodes_[k];
-      const Tangent<N>& a = adjoints_[k];
-      for (int j = 0; j < 2; ++j) {
-        if (node.in[j] < 0) continue;
-        Tangent<N>& target = adjoints_[static_cast<std::size_t>(node.in[j])];
-        if (node.partials < 0) {
+    Tangent<N>* adjoint = adjoints_.data();
+    const Node* nodes = nodes_.data();
+    const Tangent<N>* partials = partials_.data();
+    for (int k = static_cast<int>(nodes_.size()) - 1; k >= N; --k) {
+      const Node& node = nodes[k];
+      const Tangent<N> a = adjoint[k];  // a copy: the targets come before k
+      if (node.partials < 0) {
+        for (int j = 0; j < 2 && node.in[j] >= 0; ++j) {
+          Tangent<N>& target = adjoint[node.in[j]];
           target.v += node.c[j] * a.v;
           target.d += node.c[j] * a.d;
-        } else {
-          const Tangent<N>& p = partials_[static_cast<std::size_t>(node.partials + j)];
-          target.v += a.v * p.v;
-          target.d += a.v * p.d + p.v * a.d;
+        }
+      } else {
+        const Tangent<N>* p = partials + node.partials;
+        for (int j = 0; j < 2 && node.in[j] >= 0; ++j) {
+          Tangent<N>& target = adjoint[node.in[j]];
+          target.v += a.v * p[j].v;
+          target.d += a.v * p[j].d + p[j].v * a.d;
         }
       }
     }
@@ -94,8 +102,11 @@ class Tape {
   std::vector<Tangent<N>> adjoints_;
 };
 
-/// A scalar whose operations are recorded on this thread's Tape<N>: value and N tangents, and
-/// the index of its node (−1 for a constant, which is not recorded).
+/// A scalar whose operations are recorded on this thread's Tape<N>: value and N tangents, the
+/// index of a node (−1 for a constant, which is not recorded) and the scale s with dy = s d(node).
+/// Sums with constants and products with them change the value, the tangents and s, and record
+/// nothing: y + k and k y have the node of y (the same partials up to s), which keeps the tape to
+/// the operations that mix variables or are nonlinear (docs/solvers.md, "Second-order adjoints").
 template <int N>
 class TapedDual {
  public:
@@ -114,35 +125,59 @@ class TapedDual {
   [[nodiscard]] const Eigen::Matrix<double, N, 1>& gradient() const { return t_.d; }
   /// The node, −1 for a constant.
   [[nodiscard]] int index() const { return index_; }
+  /// s in dy = s d(node): what a seed of y's adjoint is multiplied by.
+  [[nodiscard]] double scale() const { return scale_; }
 
   TapedDual& operator+=(const TapedDual& b) { return *this = *this + b; }
   TapedDual& operator-=(const TapedDual& b) { return *this = *this - b; }
   TapedDual& operator*=(const TapedDual& b) { return *this = *this * b; }
   TapedDual& operator/=(const TapedDual& b) { return *this = *this / b; }
 
-  friend TapedDual operator+(const TapedDual& a, const TapedDual& b) {
-    return linear({a.t_.v + b.t_.v, a.t_.d + b.t_.d}, a, 1.0, b.index_, 1.0);
-  }
-  friend TapedDual operator-(const TapedDual& a, const TapedDual& b) {
-    return linear({a.t_.v - b.t_.v, a.t_.d - b.t_.d}, a, 1.0, b.index_, -1.0);
-  }
+  friend TapedDual operator+(const TapedDual& a, const TapedDual& b) { return sum(a, b, 1.0); }
+  friend TapedDual operator-(const TapedDual& a, const TapedDual& b) { return sum(a, b, -1.0); }
   friend TapedDual operator+(const TapedDual& a) { return a; }
-  friend TapedDual operator-(const TapedDual& a) { return linear({-a.t_.v, -a.t_.d}, a, -1.0, -1, 0.0); }
-  friend TapedDual operator*(const TapedDual& a, double k) { return linear({a.t_.v * k, a.t_.d * k}, a, k, -1, 0.0); }
+  friend TapedDual operator-(const TapedDual& a) { return a * -1.0; }
+  friend TapedDual operator*(const TapedDual& a, double k) {
+    TapedDual r = a;
+    r.t_.v *= k;
+    r.t_.d *= k;
+    r.scale_ *= k;
+    return r;
+  }
   friend TapedDual operator*(double k, const TapedDual& a) { return a * k; }
-  friend TapedDual operator+(const TapedDual& a, double k) { return linear({a.t_.v + k, a.t_.d}, a, 1.0, -1, 0.0); }
+  friend TapedDual operator+(const TapedDual& a, double k) {
+    TapedDual r = a;
+    r.t_.v += k;
+    return r;
+  }
   friend TapedDual operator+(double k, const TapedDual& a) { return a + k; }
   friend TapedDual operator-(const TapedDual& a, double k) { return a + (-k); }
   friend TapedDual operator-(double k, const TapedDual& a) { return -a + k; }
-  friend TapedDual operator/(const TapedDual& a, double k) { return a * (1.0 / k); }
+  friend TapedDual operator/(const TapedDual& a, double k) {
+    TapedDual r = a;
+    r.t_.v /= k;
+    r.t_.d /= k;
+    r.scale_ /= k;
+    return r;
+  }
   /// (ab)' = a'b + ab'; the partials b and a carry their tangents.
   friend TapedDual operator*(const TapedDual& a, const TapedDual& b) {
     if (a.index_ < 0) return b * a.t_.v;  // a constant's tangent is zero
     if (b.index_ < 0) return a * b.t_.v;
-    return chain2(a, b, a.t_.v * b.t_.v, b.t_.v, a.t_.v, 0.0, 0.0, 1.0);
+    TapedDual r;
+    r.t_.v = a.t_.v * b.t_.v;
+    r.t_.d = b.t_.v * a.t_.d + a.t_.v * b.t_.d;
+    Tape<N>& tape = Tape<N>::current();
+    const int at = tape.push_partials({b.t_.v * a.scale_, a.scale_ * b.t_.d}, {a.t_.v * b.scale_, b.scale_ * a.t_.d});
+    r.index_ = tape.push({{a.index_, b.index_}, at, {0.0, 0.0}});
+    return r;
   }
-  friend TapedDual operator/(const TapedDual& a, const TapedDual& b) { return a * reciprocal(b); }
-  friend TapedDual operator/(double k, const TapedDual& b) { return reciprocal(b) * k; }
+  /// One node for a/b (not a · (1/b)); by a constant b, none.
+  friend TapedDual operator/(const TapedDual& a, const TapedDual& b) {
+    if (b.index_ < 0) return a / b.t_.v;
+    return chain2(a, b, elementary::quotient(a.t_.v, b.t_.v));
+  }
+  friend TapedDual operator/(double k, const TapedDual& b) { return TapedDual(k) / b; }
 
   friend bool operator==(const TapedDual& a, const TapedDual& b) { return a.t_.v == b.t_.v; }
   friend bool operator!=(const TapedDual& a, const TapedDual& b) { return a.t_.v != b.t_.v; }
@@ -173,46 +208,64 @@ class TapedDual {
   friend TapedDual max(const TapedDual& a, const TapedDual& b) { return a < b ? b : a; }
 
  private:
-  // k_a a + k_b b (b the node `b`, −1: none or a constant): constant partials.
-  static TapedDual linear(const Tangent<N>& t, const TapedDual& a, double ka, int b, double kb) {
+  // a ± b: a node when both are recorded, else the recorded one's node (a constant's part is
+  // only the value).
+  static TapedDual sum(const TapedDual& a, const TapedDual& b, double sign) {
     TapedDual r;
-    r.t_ = t;
-    if (a.index_ >= 0 || b >= 0) r.index_ = Tape<N>::current().push({{a.index_, b}, -1, {ka, kb}});
+    r.t_.v = a.t_.v + sign * b.t_.v;
+    r.t_.d = a.t_.d + sign * b.t_.d;
+    if (a.index_ >= 0 && b.index_ >= 0) {
+      r.index_ = Tape<N>::current().push({{a.index_, b.index_}, -1, {a.scale_, sign * b.scale_}});
+    } else if (a.index_ >= 0) {
+      r.index_ = a.index_;
+      r.scale_ = a.scale_;
+    } else if (b.index_ >= 0) {
+      r.index_ = b.index_;
+      r.scale_ = sign * b.scale_;
+    }
     return r;
   }
-  // φ(x) from φ(x₀), φ'(x₀), φ''(x₀): tangent φ'x', partial φ' with tangent φ''x'.
+  // φ(x) from φ(x₀), φ'(x₀), φ''(x₀): tangent φ'x', partial φ' s with tangent φ''x' s (s: x's scale).
   static TapedDual chain(const TapedDual& x, double f0, double f1, double f2) {
     TapedDual r;
     r.t_.v = f0;
     r.t_.d = f1 * x.t_.d;
     if (x.index_ < 0) return r;
     Tape<N>& tape = Tape<N>::current();
-    const int at = tape.push_partials({f1, f2 * x.t_.d}, {});
+    const int at = tape.push_partials({f1 * x.scale_, (f2 * x.scale_) * x.t_.d}, {});
     r.index_ = tape.push({{x.index_, -1}, at, {0.0, 0.0}});
     return r;
   }
-  static TapedDual reciprocal(const TapedDual& x) { return chain(x, elementary::reciprocal(x.t_.v)); }
   static TapedDual chain(const TapedDual& x, const elementary::Derivatives& d) { return chain(x, d.f0, d.f1, d.f2); }
   static TapedDual chain2(const TapedDual& a, const TapedDual& b, const elementary::Derivatives2& d) {
     return chain2(a, b, d.f0, d.fa, d.fb, d.faa, d.fbb, d.fab);
   }
-  // φ(a, b) from φ and its first and second partial derivatives at (a₀, b₀): partial φ_a with
-  // tangent φ_aa a' + φ_ab b', partial φ_b with tangent φ_ab a' + φ_bb b'.
+  // φ(a, b) from φ and its first and second partial derivatives at (a₀, b₀): partial φ_a s_a with
+  // tangent (φ_aa a' + φ_ab b') s_a, partial φ_b s_b with tangent (φ_ab a' + φ_bb b') s_b; with one
+  // of them a constant, φ of the other alone.
   static TapedDual chain2(const TapedDual& a, const TapedDual& b, double f0, double fa, double fb, double faa,
                           double fbb, double fab) {
+    if (b.index_ < 0) return chain(a, f0, fa, faa);
+    if (a.index_ < 0) return chain(b, f0, fb, fbb);
     TapedDual r;
     r.t_.v = f0;
     r.t_.d = fa * a.t_.d + fb * b.t_.d;
-    if (a.index_ < 0 && b.index_ < 0) return r;
     Tape<N>& tape = Tape<N>::current();
-    const int at = tape.push_partials({fa, faa * a.t_.d + fab * b.t_.d}, {fb, fab * a.t_.d + fbb * b.t_.d});
+    const int at = tape.push_partials({fa * a.scale_, a.scale_ * (faa * a.t_.d + fab * b.t_.d)},
+                                      {fb * b.scale_, b.scale_ * (fab * a.t_.d + fbb * b.t_.d)});
     r.index_ = tape.push({{a.index_, b.index_}, at, {0.0, 0.0}});
     return r;
   }
 
   Tangent<N> t_;
   int index_ = -1;
+  double scale_ = 1.0;
 };
+
+template <int N>
+void Tape<N>::seed(const TapedDual<N>& y, double w) {
+  if (y.index() >= 0) adjoints_[static_cast<std::size_t>(y.index())].v += w * y.scale();
+}
 
 }  // namespace mintime
 
