@@ -1,6 +1,6 @@
 // Renders Google Benchmark JSON from the solve suite as the Markdown table in docs/benchmarks.md,
-// with the CasADi anchors and the targets (half of the anchors) for the rows that have an anchor, and
-// the same solves through MUMPS beside them.
+// with the CasADi anchors and the goal (10× faster than the anchor) for the rows that have an
+// anchor, the same solves through MUMPS beside them, and what Ipopt's timers cost per solve.
 // Usage: bench_report RESULTS.json COMMAND > docs/benchmarks.md
 
 #include <cmath>
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   }
   const nlohmann::json results = read_benchmark_json(in);
   // CasADi Opti (SX, expanded) on the same Ipopt and MUMPS, N = 200, measured on this machine
-  // (the anchors of docs/benchmarks.md); the performance goal is half.
+  // (the anchors of docs/benchmarks.md); the performance goal is a tenth (docs/solvers.md, "Performance").
   const std::map<std::string, double> anchors = {
       {"double-integrator/trapezoidal", 35.0}, {"double-integrator/hermite-simpson", 67.0},
       {"arm-acceleration/trapezoidal", 112.0}, {"arm-torque/trapezoidal", 203.0}};
@@ -51,11 +51,14 @@ int main(int argc, char** argv) {
   std::printf("## Collocation solves (Ipopt 3.11 with mintime's multifrontal LDLᵀ, reference BLAS)\n\n");
   std::printf(
       "Anchor: the same transcription in CasADi's Opti (SX, expanded) on the same Ipopt with MUMPS,\n"
-      "measured on this machine at N = 200; target: half of it. The last column is the\n"
-      "same solve through MUMPS (`IpoptOptions::linear.solver`), measured in the same run.\n\n");
+      "measured on this machine at N = 200 for four rows (no other CasADi figure was recorded, and\n"
+      "CasADi cannot be installed here to measure more: docs/solvers.md, \"Performance\"); the goal:\n"
+      "10 times faster than the anchor. The last column is the same solve through MUMPS\n"
+      "(`IpoptOptions::linear.solver`), measured in the same run.\n\n");
   std::printf("What was measured and tried: [solvers.md](solvers.md), \"Performance\".\n\n");
-  std::printf("| problem / method | N | solve, ms | Ipopt iterations | tf, s | anchor, ms | target, ms | meets "
-              "| through MUMPS: ms, iterations |\n");
+  std::printf(
+      "| problem / method | N | solve, ms | Ipopt iterations | tf, s | anchor, ms | anchor / solve | goal: 10× "
+      "| through MUMPS: ms, iterations |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   // The medians of the benchmarks named `prefix`…, each with the rest of its name.
   const auto for_each_median = [&](const std::string& prefix, const auto& row) {
@@ -65,6 +68,7 @@ int main(int argc, char** argv) {
       if (name.rfind(prefix, 0) == 0) row(b, name.substr(prefix.size()));
     }
   };
+  int anchored_rows = 0, rows_meeting = 0;
   std::map<std::string, std::string> through_mumps;  // problem/method/N:200 → "ms, iterations"
   for_each_median("Mumps/", [&](const nlohmann::json& b, const std::string& rest) {
     char text[64];
@@ -77,38 +81,57 @@ int main(int argc, char** argv) {
     const double ms = b["real_time"].get<double>();
     const auto mumps = through_mumps.find(key + "/N:" + std::to_string(n));
     const auto anchor = anchors.find(key);
-    std::string anchor_text = "—", target_text = "—", meets = "—";
+    std::string anchor_text = "—", ratio_text = "—", meets = "—";
     if (anchor != anchors.end() && n == 200) {
       char text[64];
       std::snprintf(text, sizeof text, "%.0f", anchor->second);
       anchor_text = text;
-      std::snprintf(text, sizeof text, "%.1f", anchor->second / 2);
-      target_text = text;
-      std::snprintf(text, sizeof text, "no: %.2f× the target", ms / (anchor->second / 2));
-      meets = ms <= anchor->second / 2 ? "yes" : text;
+      const double ratio = anchor->second / ms;
+      std::snprintf(text, sizeof text, "%.1f", ratio);
+      ratio_text = text;
+      std::snprintf(text, sizeof text, "no: %.2f× the goal's time", ms / (anchor->second / 10));
+      meets = ratio >= 10.0 ? "yes" : text;
+      ++anchored_rows;
+      if (ratio >= 10.0) ++rows_meeting;
     }
     // A solve the multifrontal solver handed to MUMPS (IpoptOptions::max_factor_growth) is marked.
     const char* fallback = b.value("linear_solver", 1.0) == 3.0 ? " (redone with MUMPS)" : "";
     std::printf("| %s | %d | %.1f%s | %.0f | %.6f | %s | %s | %s | %s |\n", key.c_str(), n, ms, fallback,
-                b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(),
-                target_text.c_str(), meets.c_str(), mumps == through_mumps.end() ? "—" : mumps->second.c_str());
+                b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), anchor_text.c_str(), ratio_text.c_str(),
+                meets.c_str(), mumps == through_mumps.end() ? "—" : mumps->second.c_str());
   });
-  std::printf("\n### Symbolic analyses and factorizations per solve (multifrontal rows above)\n\n");
+  std::printf(
+      "\nGoal: every row at least 10 times faster than CasADi's; of the %d rows with an anchor, %d %s. Where\n"
+      "a solve's time goes: Ipopt's timers below, the rest in docs/solvers.md, \"Where a solve's time is now\".\n",
+      anchored_rows, rows_meeting, rows_meeting == 1 ? "meets it" : "meet it");
+  double getrusage_ns = 0.0;  // one call, `Overhead/getrusage`
+  for_each_median("Overhead/getrusage", [&](const nlohmann::json& b, const std::string&) {
+    getrusage_ns = 1e9 / b.value("items_per_second", 1.0);
+  });
+  std::printf("\n### Counts per solve: analyses, factorizations, Ipopt's timer calls (multifrontal rows above)\n\n");
   std::printf(
       "Counted in the last solve of each benchmark (`SolveResult::analyses`, `reused_analyses`,\n"
       "`factorizations`): the KKT pattern is analysed once per pattern on a thread and copied for\n"
       "every later solve of it (the same transcription again, the next start, mesh or state of the\n"
       "same size); a factorization is Ipopt's, one per iteration and more where it corrects the\n"
-      "inertia.\n\n");
+      "inertia. The getrusage calls of Ipopt 3.11's always-on timers are counted in one more solve\n"
+      "by the benchmark's own getrusage; their share of the solve is those calls at the\n"
+      "`Overhead/getrusage` time of this run, %.2f µs a call, over the row's solve time\n"
+      "(docs/solvers.md, \"Ipopt's timers\").\n\n",
+      getrusage_ns / 1e3);
   std::printf(
       "| problem / method | N | Ipopt iterations | analyses | of them copies | factorizations "
-      "| factorizations per iteration |\n|---|---|---|---|---|---|---|\n");
+      "| factorizations per iteration | getrusage calls | their share of the solve |\n"
+      "|---|---|---|---|---|---|---|---|---|\n");
   for_each_median("Solve/", [&](const nlohmann::json& b, const std::string& rest) {
     const double iterations = b.value("ipopt_iterations", 0.0);
     const double factorizations = b.value("factorizations", 0.0);
-    std::printf("| %s | %d | %.0f | %.0f | %.0f | %.0f | %.2f |\n", rest.substr(0, rest.find("/N:")).c_str(),
-                std::stoi(rest.substr(rest.find("/N:") + 3)), iterations, b.value("analyses", 0.0),
-                b.value("reused_analyses", 0.0), factorizations, iterations > 0 ? factorizations / iterations : 0.0);
+    const double calls = b.value("getrusage_calls", 0.0);
+    const double share = calls * getrusage_ns * 1e-6 / b["real_time"].get<double>();  // ns against ms
+    std::printf("| %s | %d | %.0f | %.0f | %.0f | %.0f | %.2f | %.0f | %.0f %% |\n",
+                rest.substr(0, rest.find("/N:")).c_str(), std::stoi(rest.substr(rest.find("/N:") + 3)), iterations,
+                b.value("analyses", 0.0), b.value("reused_analyses", 0.0), factorizations,
+                iterations > 0 ? factorizations / iterations : 0.0, calls, 100.0 * share);
   });
   std::printf("\n### Switching-time refinement of the solves above (`solve --refine`)\n\n");
   std::printf("`refine_switching_times` on the converged solve of the row above with the same problem,\n"

@@ -9,8 +9,11 @@
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -23,6 +26,18 @@
 #include "mintime/second_order_dual.hpp"
 #include "mintime/switching_time_refinement.hpp"
 #include "problem_factory.hpp"  // tests/solvers: the problems the tests state the optima of
+
+namespace {
+std::atomic<long> getrusage_calls{0};
+}  // namespace
+
+// This executable's getrusage, which Ipopt's calls resolve to: counts them and makes the same
+// system call as glibc's, so that the timers' calls per solve are measured in the run that times
+// the solves (a benchmark's instrument only; docs/solvers.md, "Ipopt's timers").
+extern "C" int getrusage(__rusage_who_t who, struct rusage* usage) noexcept {
+  getrusage_calls.fetch_add(1, std::memory_order_relaxed);
+  return static_cast<int>(syscall(SYS_getrusage, who, usage));
+}
 
 namespace {
 
@@ -105,6 +120,11 @@ void solve(benchmark::State& state, const std::string& problem, CollocationMetho
   IpoptOptions options;
   options.linear.solver = linear_solver;
   const SolveResult r = timed_solves(state, t, options, {});
+  // One more solve, untimed, alone between two readings of the count.
+  const long calls_before = getrusage_calls.load();
+  const SolveResult counted = solve_with_ipopt(t, options, std::vector<double>{});
+  state.counters["getrusage_calls"] = static_cast<double>(getrusage_calls.load() - calls_before);
+  benchmark::DoNotOptimize(counted.iterations);
   state.counters["ipopt_iterations"] = r.iterations;
   // The last solve's: its analyses are copies of an earlier solve's when the pattern repeats.
   state.counters["analyses"] = r.analyses;
@@ -290,7 +310,8 @@ void clock_gain(benchmark::State& state, CollocationMethod method, ClockGuess ki
 }
 
 // One getrusage(RUSAGE_SELF), the system call Ipopt 3.11's CpuTime() and SysTime() make at every
-// start and end of its always-on timers (docs/solvers.md, "Performance").
+// start and end of its always-on timers (docs/solvers.md, "Ipopt's timers"), through the counting
+// getrusage above as Ipopt's calls go.
 void getrusage_call(benchmark::State& state) {
   rusage usage{};
   for (auto _ : state) {
