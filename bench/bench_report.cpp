@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
       "`factorizations`): the KKT pattern is analysed once per pattern on a thread and copied for\n"
       "every later solve of it (the same transcription again, the next start, mesh or state of the\n"
       "same size); a factorization is Ipopt's, one per iteration and more where it corrects the\n"
-      "inertia. The getrusage calls of Ipopt 3.11's always-on timers are counted in one more solve\n"
+      "inertia. The getrusage calls of Ipopt 3.11's always-on timers are counted per timed solve\n"
       "by the benchmark's own getrusage; their share of the solve is those calls at the\n"
       "`Overhead/getrusage` time of this run, %.2f µs a call, over the row's solve time\n"
       "(docs/solvers.md, \"Ipopt's timers\").\n\n",

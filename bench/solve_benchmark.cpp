@@ -119,12 +119,11 @@ void solve(benchmark::State& state, const std::string& problem, CollocationMetho
   const Transcription t(make(problem), MeshOptions{method, static_cast<int>(state.range(0)), {}});
   IpoptOptions options;
   options.linear.solver = linear_solver;
-  const SolveResult r = timed_solves(state, t, options, {});
-  // One more solve, untimed, alone between two readings of the count.
   const long calls_before = getrusage_calls.load();
-  const SolveResult counted = solve_with_ipopt(t, options, std::vector<double>{});
-  state.counters["getrusage_calls"] = static_cast<double>(getrusage_calls.load() - calls_before);
-  benchmark::DoNotOptimize(counted.iterations);
+  const SolveResult r = timed_solves(state, t, options, {});
+  // Per solve, over the timed ones: the same count at every solve of one transcription.
+  state.counters["getrusage_calls"] =
+      static_cast<double>(getrusage_calls.load() - calls_before) / static_cast<double>(state.iterations());
   state.counters["ipopt_iterations"] = r.iterations;
   // The last solve's: its analyses are copies of an earlier solve's when the pattern repeats.
   state.counters["analyses"] = r.analyses;
