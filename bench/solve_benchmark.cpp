@@ -73,7 +73,8 @@ Problem arm_inverse_dynamics_problem() {
   ProblemBounds b = shipped.bounds;
   b.controls = {Bound{}, Bound{}, Bound{-1.0, 1.0}, Bound{-1.0, 1.0}};
   b.path = {Bound{0.0, 0.0}, Bound{0.0, 0.0}};
-  Problem p = make_problem("arm-acceleration-inverse-dynamics", ArmInverseDynamicsModel{c.arm, c.coriolis}, b);
+  Problem p = make_problem("arm-acceleration-inverse-dynamics", ArmInverseDynamicsModel{c.arm, c.coriolis}, b,
+                           shipped.initial_guess);
   p.guess = [guess = shipped.guess](double tf) {  // the shipped guess, with θ̈ = 0
     TrajectoryGuess g = guess(tf);
     Eigen::MatrixXd u = Eigen::MatrixXd::Zero(g.controls.rows(), 4);

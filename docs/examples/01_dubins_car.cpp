@@ -37,8 +37,7 @@ int main() {
   bounds.controls = {Bound{-1.0, 1.0}};
   bounds.initial = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
   bounds.final = {BoundaryCondition::fixed(2.0), BoundaryCondition::fixed(2.0), BoundaryCondition::free()};
-  bounds.final_time_guess = 4.0;
-  const Problem problem = make_problem("dubins-car", DubinsCar{}, bounds);
+  const Problem problem = make_problem("dubins-car", DubinsCar{}, bounds, InitialGuess{.final_time = 4.0});
 
   const Transcription transcription(problem, MeshOptions{CollocationMethod::HermiteSimpson, 40, {}});
   const SolveResult result = solve_with_ipopt(transcription);

@@ -28,8 +28,7 @@ int main() {
   bounds.controls = {Bound{-1.0, 1.0}};
   bounds.initial = {BoundaryCondition::fixed(2.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
   bounds.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  bounds.final_time_guess = 2.0;
-  const Transcription transcription(make_problem("triple-integrator", TripleIntegrator{}, bounds),
+  const Transcription transcription(make_problem("triple-integrator", TripleIntegrator{}, bounds, {.final_time = 2.0}),
                                     MeshOptions{CollocationMethod::HermiteSimpson, 40, {}});
   const SolveResult result = solve_with_ipopt(transcription);
   if (!result.converged()) {

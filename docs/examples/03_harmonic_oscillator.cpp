@@ -53,8 +53,7 @@ int main() {
   bounds.controls = {Bound{-1.0, 1.0}};
   bounds.initial = {BoundaryCondition::fixed(-1.0), BoundaryCondition::fixed(std::sqrt(5.0))};
   bounds.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  bounds.final_time_guess = 4.0;
-  const Problem problem = make_problem("harmonic-oscillator", HarmonicOscillator{}, bounds);
+  const Problem problem = make_problem("harmonic-oscillator", HarmonicOscillator{}, bounds, {.final_time = 4.0});
 
   const LawUnderTest law{"semicircle-switching-curve", [] { return std::make_unique<OscillatorLaw>(); }, {}};
   ProblemVerificationOptions options;  // Ts = 1 ms, 8 coverage states from seed 1

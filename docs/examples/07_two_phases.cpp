@@ -51,7 +51,7 @@ int main() {
   motor.controls = {Bound{-1.0, 1.0}};
   motor.initial = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
   motor.final = {BoundaryCondition::free(), BoundaryCondition::free()};
-  motor.final_time_max = 10.0;  // bounds on the phase's duration; its guess is final_time_guess = 1
+  motor.final_time_max = 10.0;  // bounds on the phase's duration; Phase::initial_guess starts it at 1
   ProblemBounds brake = motor;
   brake.controls = {Bound{0.0, 2.0}};
   brake.initial = {BoundaryCondition::free(), BoundaryCondition::free()};

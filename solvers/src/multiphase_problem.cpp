@@ -10,6 +10,7 @@ MultiPhaseBounds combine_phase_bounds(const std::vector<Problem>& phases, int li
                                       const std::vector<Bound>& linkage_bounds) {
   MultiPhaseBounds out;
   ProblemBounds& b = out.bounds;
+  InitialGuess& guess = out.initial_guess;
   const auto count = static_cast<int>(phases.size());
   if (linkage_bounds.size() != static_cast<std::size_t>(linkage_count))
     throw InvalidInput("linkage_bounds.size()", std::to_string(linkage_bounds.size()),
@@ -44,15 +45,15 @@ MultiPhaseBounds combine_phase_bounds(const std::vector<Problem>& phases, int li
   // The durations, then each phase's own parameters; each started at its phase's guess.
   for (const Problem& phase : phases) {
     b.parameters.push_back(Bound{phase.bounds.final_time_min, phase.bounds.final_time_max});
-    b.parameter_guess.push_back(phase.bounds.final_time_guess);
+    guess.parameters.push_back(phase.initial_guess.final_time);
   }
   for (const Problem& phase : phases)
     for (int k = 0; k < phase.parameter_count(); ++k) {
       b.parameters.push_back(phase.bounds.parameters[static_cast<std::size_t>(k)]);
-      b.parameter_guess.push_back(parameter_guess(phase.bounds, k));
+      guess.parameters.push_back(parameter_guess(phase, k));
     }
   // s runs over [0, 1]; the objective is the phases' (durations and Φ in the Mayer term).
-  b.final_time_min = b.final_time_max = b.final_time_guess = 1.0;
+  b.final_time_min = b.final_time_max = guess.final_time = 1.0;
   b.final_time_weight = 0.0;
   b.running_cost_weight = 1.0;
   return out;

@@ -68,12 +68,13 @@ void validate(const Problem& problem) {
                        "must equal the model's " + std::to_string(problem.parameter_count()));
   for (std::size_t i = 0; i < b.parameters.size(); ++i)
     require_interval(indexed("parameters", i), b.parameters[i].lower, b.parameters[i].upper);
-  if (!b.parameter_guess.empty()) {
-    require_count("parameter_guess", b.parameter_guess.size(), problem.parameter_count());
-    for (std::size_t i = 0; i < b.parameter_guess.size(); ++i) {
-      require_finite(indexed("parameter_guess", i), b.parameter_guess[i]);
-      if (b.parameter_guess[i] < b.parameters[i].lower || b.parameter_guess[i] > b.parameters[i].upper)
-        throw InvalidInput(indexed("parameter_guess", i), format_value(b.parameter_guess[i]),
+  const std::vector<double>& guess = problem.initial_guess.parameters;
+  if (!guess.empty()) {
+    require_count("initial_guess.parameters", guess.size(), problem.parameter_count());
+    for (std::size_t i = 0; i < guess.size(); ++i) {
+      require_finite(indexed("initial_guess.parameters", i), guess[i]);
+      if (guess[i] < b.parameters[i].lower || guess[i] > b.parameters[i].upper)
+        throw InvalidInput(indexed("initial_guess.parameters", i), format_value(guess[i]),
                            "lies outside the bounds of parameters[" + std::to_string(i) + "]");
     }
   }
@@ -82,7 +83,7 @@ void validate(const Problem& problem) {
   if (std::isnan(b.final_time_max) || b.final_time_max < b.final_time_min || !(b.final_time_max > 0.0))
     throw InvalidInput("final_time_max", format_value(b.final_time_max),
                        "must be positive and at least final_time_min = " + format_value(b.final_time_min));
-  validate_final_time_guess("final_time_guess", b.final_time_guess, b);
+  validate_final_time_guess("initial_guess.final_time", problem.initial_guess.final_time, b);
   require_non_negative("final_time_weight", b.final_time_weight);
   require_non_negative("running_cost_weight", b.running_cost_weight);
   if (b.final_time_weight == 0.0 && !problem.has_running_cost() && !problem.has_mayer_cost())
@@ -111,9 +112,10 @@ double bound_middle(const Bound& b) {
   return 0.0;
 }
 
-double parameter_guess(const ProblemBounds& b, int k) {
+double parameter_guess(const Problem& p, int k) {
   const auto i = static_cast<std::size_t>(k);
-  return b.parameter_guess.empty() ? bound_middle(b.parameters[i]) : b.parameter_guess[i];
+  const std::vector<double>& guess = p.initial_guess.parameters;
+  return guess.empty() ? bound_middle(p.bounds.parameters[i]) : guess[i];
 }
 
 void validate_bound(const std::string& field, const Bound& bound) { require_interval(field, bound.lower, bound.upper); }

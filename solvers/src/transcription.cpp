@@ -456,7 +456,7 @@ std::vector<double> Transcription::default_guess(double final_time) const {
       z[static_cast<std::size_t>(control_index(p, j))] = bound_middle(c);
     }
   }
-  for (int k = 0; k < np_; ++k) z[static_cast<std::size_t>(parameter_index(k))] = parameter_guess(b, k);
+  for (int k = 0; k < np_; ++k) z[static_cast<std::size_t>(parameter_index(k))] = parameter_guess(problem_, k);
   z.back() = final_time;
   roll_out_free_states(z);
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
@@ -520,7 +520,7 @@ std::vector<double> Transcription::guess_from(const TrajectoryGuess& g) const {
   if (!g.controls.allFinite()) throw InvalidInput("guess.controls", "non-finite", "must be finite");
   if (g.parameters.size() != 0 && g.parameters.size() != np_)
     throw InvalidInput("guess.parameters.size()", std::to_string(g.parameters.size()),
-                       "must be 0 (ProblemBounds::parameter_guess) or the problem's " + std::to_string(np_));
+                       "must be 0 (InitialGuess::parameters) or the problem's " + std::to_string(np_));
   if (!g.parameters.allFinite()) throw InvalidInput("guess.parameters", "non-finite", "must be finite");
   std::vector<double> z(static_cast<std::size_t>(variable_count()));
   std::vector<double> lower(z.size()), upper(z.size());
@@ -537,7 +537,7 @@ std::vector<double> Transcription::guess_from(const TrajectoryGuess& g) const {
   }
   for (int k = 0; k < np_; ++k)
     z[static_cast<std::size_t>(parameter_index(k))] =
-        g.parameters.size() != 0 ? g.parameters(k) : parameter_guess(problem_.bounds, k);
+        g.parameters.size() != 0 ? g.parameters(k) : parameter_guess(problem_, k);
   z.back() = g.final_time;
   for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
   return z;

@@ -108,7 +108,7 @@ TEST(ArcStructure, DoubleIntegratorFromPiSwitchesOnceNearRootPi) {
 TEST(ArcStructure, TorqueLimitedArmSwitchesTau1OnceAndTau2Twice) {
   // The structure docs/solvers.md records for |τ| ≤ 30 N·m: τ1 = +30 then −30; τ2 = −30, +30, −30.
   Problem p = arm_torque_problem(ArmCase{}, Eigen::Vector2d(30.0, 30.0));
-  p.bounds.final_time_guess = 0.5;
+  p.initial_guess.final_time = 0.5;
   const SolveResult r = solve_with_ipopt(Transcription(p, MeshOptions{CollocationMethod::Trapezoidal, 100, {}}));
   ASSERT_TRUE(r.converged());
   const ArcStructure s = detect_arc_structure(p, r);

@@ -18,26 +18,34 @@ namespace {
 
 struct NoLinkage {};
 
-// The shipped double integrator's bounds from (π, 0) to rest, |u| ≤ 1, tf guessed at 3.
-ProblemBounds from_pi_to_rest() {
+// The shipped double integrator from (π, 0) to rest, |u| ≤ 1, tf guessed at 3.
+Problem from_pi_to_rest() {
   DoubleIntegratorProblemOptions o;
   o.start = {std::acos(-1.0), 0.0};
   o.final_time_guess = 3.0;
-  return double_integrator_problem(o).bounds;
+  return double_integrator_problem(o);
+}
+
+// The same problem as a plain single-phase Problem of the model, its bounds and its guess.
+Problem plain_from_pi_to_rest() {
+  const Problem p = from_pi_to_rest();
+  return make_problem("plain", DoubleIntegratorModel{}, p.bounds, p.initial_guess);
 }
 
 TEST(MultiPhaseProblem, OnePhaseIsTheSingleProblem) {
   // With one phase, dx/ds = d f on s ∈ [0, 1] with d a parameter is the transcription of
   // dx/dt = f with tf = d: the same defects, so the same optimum (2√π at the NLP's tolerance
   // from the discrete optimum, which both share), to a few times the tolerance 1e-8.
+  const Problem di = from_pi_to_rest();
   const MultiPhaseProblem one =
-      make_multiphase_problem("one", NoLinkage{}, {}, Phase<DoubleIntegratorModel>{{}, from_pi_to_rest()});
+      make_multiphase_problem("one", NoLinkage{}, {}, Phase<DoubleIntegratorModel>{{}, di.bounds, di.initial_guess});
+  // The phase's duration starts at its guess, as tf does in the single problem.
+  EXPECT_EQ(one.problem.initial_guess.parameters, std::vector<double>{3.0});
   EXPECT_EQ(one.problem.parameter_count(), 1);
   EXPECT_FALSE(one.problem.time_dependent());
   const MeshOptions mesh{CollocationMethod::Trapezoidal, 40, {}};
   const SolveResult phased = solve_with_ipopt(Transcription(one.problem, mesh));
-  const SolveResult plain =
-      solve_with_ipopt(Transcription(make_problem("plain", DoubleIntegratorModel{}, from_pi_to_rest()), mesh));
+  const SolveResult plain = solve_with_ipopt(Transcription(plain_from_pi_to_rest(), mesh));
   ASSERT_TRUE(phased.converged()) << phased.solver_status;
   ASSERT_TRUE(plain.converged()) << plain.solver_status;
   EXPECT_NEAR(phased.parameters(0), plain.final_time, 1e-8 * plain.final_time);
@@ -128,6 +136,11 @@ TEST(MultiPhaseProblem, ValidationNamesThePhaseAndTheLinkage) {
             }),
             "phases[0].final_time_max");
   EXPECT_EQ(field_of([&] {
+              make_multiphase_problem("x", Continuity{}, {Bound{0, 0}}, Phase<Drive>{{}, first},
+                                      Phase<Drive>{{}, first, InitialGuess{.final_time = 200.0}});
+            }),
+            "phases[1].initial_guess.final_time");  // above the duration's bound 100
+  EXPECT_EQ(field_of([&] {
               make_multiphase_problem("x", Continuity{}, {}, Phase<Drive>{{}, first}, Phase<Drive>{{}, first});
             }),
             "linkage_bounds.size()");
@@ -145,8 +158,7 @@ TEST(MultiPhaseProblem, ValidationNamesThePhaseAndTheLinkage) {
             "");
   // A solution of another problem does not split.
   const SolveResult other =
-      solve_with_ipopt(Transcription(make_problem("plain", DoubleIntegratorModel{}, from_pi_to_rest()),
-                                     MeshOptions{CollocationMethod::Trapezoidal, 10, {}}));
+      solve_with_ipopt(Transcription(plain_from_pi_to_rest(), MeshOptions{CollocationMethod::Trapezoidal, 10, {}}));
   EXPECT_THROW((void)clock_problem().phase_trajectories(other), InvalidInput);
 }
 

@@ -104,7 +104,7 @@ TEST_P(ParametersAndTime, AGuessCarriesTheParameters) {
   // The default guess: the middle of the parameter's bounds, or the problem's own guess.
   EXPECT_DOUBLE_EQ(t.default_guess(1.0)[static_cast<std::size_t>(t.parameter_index(0))], 5.05);
   Problem guessed = actuator_price_problem();
-  guessed.bounds.parameter_guess = {1.5};
+  guessed.initial_guess.parameters = {1.5};
   const Transcription u(guessed, MeshOptions{GetParam(), 10, {}});
   EXPECT_DOUBLE_EQ(u.default_guess(1.0)[static_cast<std::size_t>(u.parameter_index(0))], 1.5);
   TrajectoryGuess g{1.0, Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(1.0, 1.0),
@@ -160,14 +160,14 @@ TEST(ParametersAndTime, ValidationNamesTheField) {
   q.bounds.parameters[0].lower = NAN;
   EXPECT_EQ(field_of(q), "parameters[0].lower");
   q = p;
-  q.bounds.parameter_guess = {20.0};  // outside [0.1, 10]
-  EXPECT_EQ(field_of(q), "parameter_guess[0]");
+  q.initial_guess.parameters = {20.0};  // outside [0.1, 10]
+  EXPECT_EQ(field_of(q), "initial_guess.parameters[0]");
   q = p;
-  q.bounds.parameter_guess = {1.0, 2.0};
-  EXPECT_EQ(field_of(q), "parameter_guess.size()");
+  q.initial_guess.parameters = {1.0, 2.0};
+  EXPECT_EQ(field_of(q), "initial_guess.parameters.size()");
   q = p;
-  q.bounds.parameter_guess = {INFINITY};
-  EXPECT_EQ(field_of(q), "parameter_guess[0]");
+  q.initial_guess.parameters = {INFINITY};
+  EXPECT_EQ(field_of(q), "initial_guess.parameters[0]");
   q = testing::factory_problem("double-integrator");
   q.bounds.parameters = {Bound{}};  // the model has none
   EXPECT_EQ(field_of(q), "parameters.size()");

@@ -134,7 +134,7 @@ TEST(SwitchingTimeRefinement, ALocalMinimumPassesTheCertificateToo) {
   // guess of 0.5 ends near 0.8714 with the global optimum's switching pattern, and its refinement
   // is a certified extremal 1 % slower. Telling the two apart takes several starts.
   Problem p = arm_torque_problem(ArmCase{}, Eigen::Vector2d(30.0, 30.0));
-  p.bounds.final_time_guess = 0.5;
+  p.initial_guess.final_time = 0.5;
   const SolveResult s = collocate(p, CollocationMethod::HermiteSimpson, 50);
   ASSERT_TRUE(s.converged());
   ASSERT_NEAR(s.final_time, 0.8715, 1e-3);
@@ -169,7 +169,7 @@ TEST(SwitchingTimeRefinement, AnActiveFinalInequalityIsMetExactly) {
   o.start = {pi, 0.0};
   Problem p = double_integrator_problem(o);
   p.bounds.final = {BoundaryCondition::free(-infinity, 0.0), BoundaryCondition::free()};
-  p.bounds.final_time_guess = 2.0;
+  p.initial_guess.final_time = 2.0;
   const SolveResult s = collocate(p, CollocationMethod::HermiteSimpson, 30);
   ASSERT_TRUE(s.converged());
   const RefinementResult r = refine_switching_times(p, s);
@@ -243,7 +243,7 @@ TEST(SwitchingTimeRefinement, DeclinesWhatSwitchingTimesDoNotDescribe) {
 
   // A fixed final time (4 s, above the minimum 2√π from (π, 0)): not minimum time.
   Problem fixed = testing::factory_problem("double-integrator");
-  fixed.bounds.final_time_min = fixed.bounds.final_time_max = fixed.bounds.final_time_guess = 4.0;
+  fixed.bounds.final_time_min = fixed.bounds.final_time_max = fixed.initial_guess.final_time = 4.0;
   const SolveResult f = collocate(fixed, CollocationMethod::Trapezoidal, 30);
   ASSERT_TRUE(f.converged()) << f.solver_status;
   r = refine_switching_times(fixed, f);

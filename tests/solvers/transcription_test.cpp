@@ -250,7 +250,7 @@ TEST(Transcription, DefaultGuessAtAFinalTimeDiffersFromTheBoundsGuessOnlyInTf) {
   const Problem p = testing::factory_problem("double-integrator");
   const Transcription t(p, MeshOptions{CollocationMethod::HermiteSimpson, 10, {}});
   const std::vector<double> at_bounds = t.default_guess(), at_two = t.default_guess(2.0);
-  EXPECT_EQ(at_bounds, t.default_guess(p.bounds.final_time_guess));
+  EXPECT_EQ(at_bounds, t.default_guess(p.initial_guess.final_time));
   ASSERT_EQ(at_two.size(), at_bounds.size());
   EXPECT_EQ(at_two.back(), 2.0);
   EXPECT_TRUE(std::equal(at_two.begin(), at_two.end() - 1, at_bounds.begin()));
@@ -295,17 +295,17 @@ TEST(Problem, ValidationNamesTheField) {
   q.bounds.states[0] = Bound{-1.0, 1.0};  // the start π lies outside
   EXPECT_EQ(field_of(q), "initial[0]");
   q = p;
-  q.bounds.final_time_guess = 200.0;
-  EXPECT_EQ(field_of(q), "final_time_guess");
+  q.initial_guess.final_time = 200.0;
+  EXPECT_EQ(field_of(q), "initial_guess.final_time");
   q = p;
   q.bounds.final_time_max = 0.5;  // the guess 1 now lies above it
-  EXPECT_EQ(field_of(q), "final_time_guess");
+  EXPECT_EQ(field_of(q), "initial_guess.final_time");
   q = p;
   q.bounds.final_time_min = 2.0;
   q.bounds.final_time_max = 1.5;
   EXPECT_EQ(field_of(q), "final_time_max");
   q = p;
-  q.bounds.final_time_min = q.bounds.final_time_max = q.bounds.final_time_guess = 5.0;  // a fixed tf is valid
+  q.bounds.final_time_min = q.bounds.final_time_max = q.initial_guess.final_time = 5.0;  // a fixed tf is valid
   EXPECT_EQ(field_of(q), "");
   q = p;
   q.bounds.final_time_weight = -1.0;
@@ -336,7 +336,7 @@ TEST(Problem, NotMinimumTimeSaysWhy) {
   Problem p = testing::factory_problem("double-integrator");
   EXPECT_EQ(not_minimum_time(p), "");
   Problem q = p;
-  q.bounds.final_time_min = q.bounds.final_time_max = q.bounds.final_time_guess = 5.0;
+  q.bounds.final_time_min = q.bounds.final_time_max = q.initial_guess.final_time = 5.0;
   EXPECT_EQ(not_minimum_time(q), "the final time is fixed");
   q = p;
   q.bounds.final_time_weight = 2.0;
@@ -406,11 +406,11 @@ TEST(Transcription, AFixedFinalTimeBelowTheMinimumIsInfeasible) {
   // From (π, 0) the minimum time is 2√π = 3.545: tf fixed at 3 cannot reach the target, and a
   // solve must say so rather than return a trajectory.
   Problem p = testing::factory_problem("double-integrator");
-  p.bounds.final_time_min = p.bounds.final_time_max = p.bounds.final_time_guess = 3.0;
+  p.bounds.final_time_min = p.bounds.final_time_max = p.initial_guess.final_time = 3.0;
   const SolveResult r = solve_with_ipopt(Transcription(p, MeshOptions{CollocationMethod::Trapezoidal, 30, {}}));
   EXPECT_FALSE(r.converged()) << r.solver_status;
   // Fixed above the minimum, it is feasible and tf stays where it is fixed.
-  p.bounds.final_time_min = p.bounds.final_time_max = p.bounds.final_time_guess = 4.0;
+  p.bounds.final_time_min = p.bounds.final_time_max = p.initial_guess.final_time = 4.0;
   const SolveResult s = solve_with_ipopt(Transcription(p, MeshOptions{CollocationMethod::Trapezoidal, 30, {}}));
   ASSERT_TRUE(s.converged()) << s.solver_status;
   EXPECT_EQ(s.final_time, 4.0);

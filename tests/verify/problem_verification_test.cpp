@@ -223,7 +223,7 @@ TEST(ProblemVerification, RefusesBadInputByName) {
   EXPECT_EQ(field_of(double_integrator_from(paper_joint1), law, o), "optimum.trapezoidal_meshes[1]");
   // The checks are minimum time's: a fixed final time or another objective is refused.
   Problem fixed = double_integrator_from(paper_joint1);
-  fixed.bounds.final_time_min = fixed.bounds.final_time_max = fixed.bounds.final_time_guess = 5.0;
+  fixed.bounds.final_time_min = fixed.bounds.final_time_max = fixed.initial_guess.final_time = 5.0;
   EXPECT_EQ(field_of(fixed, law, {}), "problem");
   Problem weighted = double_integrator_from(paper_joint1);
   weighted.bounds.final_time_weight = 2.0;

@@ -60,10 +60,10 @@ void refuse_other_problems_options(const SolveArguments& a, const CLI::App& cmd)
   if (a.problem == "dubins-car" || a.problem == "arm-torque") refuse_options(cmd, {"--v-min", "--v-max"}, what);
 }
 
-// The fields of the transcription, the problem's bounds, IpoptOptions and solve_multistart as flags.
+// The fields of the transcription, the problem's bounds and initial guess, IpoptOptions and solve_multistart as flags.
 const FlagNames solve_flags = {{"intervals", "--intervals"},
                                {"final_time_guesses", "--tf-guess"},
-                               {"final_time_guess", "--tf-guess"},
+                               {"initial_guess.final_time", "--tf-guess"},
                                {"final_time_max", "--tf-max"},
                                {"tolerance", "--tolerance"},
                                {"max_iterations", "--max-iterations"},

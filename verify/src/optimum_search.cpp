@@ -52,7 +52,7 @@ namespace {
 std::vector<double> guesses(const Problem& p, const std::vector<double>& factors) {
   std::vector<double> g;
   for (const double f : factors)
-    g.push_back(std::clamp(f * p.bounds.final_time_guess, p.bounds.final_time_min, p.bounds.final_time_max));
+    g.push_back(std::clamp(f * p.initial_guess.final_time, p.bounds.final_time_min, p.bounds.final_time_max));
   return g;
 }
 

@@ -246,11 +246,18 @@ class AutoDiffPointFunctions final : public PointFunctions {
   M model_;
 };
 
-/// Wraps a model and its bounds into a Problem with exact derivatives (its endpoint functions
-/// too, when it defines endpoint constraints or a Mayer cost: autodiff_endpoint_functions.hpp).
+/// Wraps a model, its bounds and where to start into a Problem with exact derivatives (its
+/// endpoint functions too, when it defines endpoint constraints or a Mayer cost:
+/// autodiff_endpoint_functions.hpp).
 template <DynamicsModel M>
-Problem make_problem(std::string name, M model, ProblemBounds bounds) {
-  Problem p{std::move(name), std::make_shared<AutoDiffPointFunctions<M>>(model), std::move(bounds), {}, false, {}};
+Problem make_problem(std::string name, M model, ProblemBounds bounds, InitialGuess initial_guess = {}) {
+  Problem p{std::move(name),
+            std::make_shared<AutoDiffPointFunctions<M>>(model),
+            std::move(bounds),
+            std::move(initial_guess),
+            {},
+            false,
+            {}};
   if constexpr (detail::has_endpoint_functions<M>) p.endpoints = std::make_shared<AutoDiffEndpointFunctions<M>>(model);
   return p;
 }

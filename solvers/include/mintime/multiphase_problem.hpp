@@ -4,7 +4,7 @@
 // into one Problem on a normalized time s ∈ [0, 1] with the phases side by side:
 //   dx_i/ds = d_i f_i(x_i, u_i, p_i, t_i),   t_i = d_1 + … + d_{i−1} + s d_i,
 // the durations d_i static parameters bounded by each phase's [final_time_min, final_time_max]
-// (started at its final_time_guess), the objective Σ_i (w_t,i d_i + w_L,i d_i ∫₀¹ L_i ds + Φ_i)
+// (started at its initial_guess.final_time), the objective Σ_i (w_t,i d_i + w_L,i d_i ∫₀¹ L_i ds + Φ_i)
 // with each phase's weights, and ℓ_lo ≤ ℓ(x(0), x(1), d) ≤ ℓ_hi the linkage (continuity of
 // states, a state jump, a waypoint shared by two phases), besides each phase's own ψ_i.
 // Scaling each free-duration phase onto [0, 1] and posing the phases side by side makes one mesh
@@ -34,12 +34,14 @@
 
 namespace mintime {
 
-/// One phase: a model (autodiff_point_functions.hpp) and its bounds; final_time_min/max/guess
-/// bound and start its duration, final_time_weight and running_cost_weight weigh its objective.
+/// One phase: a model (autodiff_point_functions.hpp), its bounds and where it starts;
+/// final_time_min/max bound its duration and initial_guess.final_time starts it,
+/// final_time_weight and running_cost_weight weigh its objective.
 template <class M>
 struct Phase {
   M model;
   ProblemBounds bounds;
+  InitialGuess initial_guess = {};
 };
 
 /// Where phase i's pieces sit in the combined problem.
@@ -255,9 +257,10 @@ struct MultiPhaseModel {
   }
 };
 
-/// The combined bounds and layout of `phases` (their own bounds, in order) and the linkage's.
+/// The combined bounds, start and layout of `phases` (their own, in order) and the linkage's.
 struct MultiPhaseBounds {
   ProblemBounds bounds;
+  InitialGuess initial_guess;
   std::vector<PhaseLayout> layout;
 };
 
@@ -274,7 +277,7 @@ template <class Linkage, class... M>
 MultiPhaseProblem make_multiphase_problem(std::string name, Linkage linkage, std::vector<Bound> linkage_bounds,
                                           Phase<M>... phases) {
   static_assert(sizeof...(M) >= 1, "a multi-phase problem has at least one phase");
-  const std::vector<Problem> each{make_problem(name, phases.model, phases.bounds)...};
+  const std::vector<Problem> each{make_problem(name, phases.model, phases.bounds, phases.initial_guess)...};
   detail::MultiPhaseBounds combined =
       detail::combine_phase_bounds(each, detail::linkage_count_of<Linkage>(), linkage_bounds);
   using Model = detail::MultiPhaseModel<Linkage, M...>;
@@ -282,7 +285,9 @@ MultiPhaseProblem make_multiphase_problem(std::string name, Linkage linkage, std
               std::move(linkage),
               {phases.bounds.final_time_weight...},
               {phases.bounds.running_cost_weight...}};
-  return {make_problem(std::move(name), std::move(model), std::move(combined.bounds)), std::move(combined.layout)};
+  return {
+      make_problem(std::move(name), std::move(model), std::move(combined.bounds), std::move(combined.initial_guess)),
+      std::move(combined.layout)};
 }
 
 }  // namespace mintime

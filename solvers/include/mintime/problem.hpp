@@ -42,7 +42,8 @@ struct BoundaryCondition {
   [[nodiscard]] bool is_fixed() const { return lower == upper; }
 };
 
-/// Everything but the dynamics: bounds, boundary conditions, the final time and the objective's weights.
+/// Everything but the dynamics and the start: bounds, boundary conditions, the final time's
+/// bounds and the objective's weights.
 struct ProblemBounds {
   std::vector<Bound> states;            ///< n: box bounds on x(t)
   std::vector<Bound> controls;          ///< m: box bounds on u(t)
@@ -51,12 +52,18 @@ struct ProblemBounds {
   std::vector<BoundaryCondition> final;    ///< n: x(tf)
   std::vector<Bound> endpoint;             ///< one per endpoint constraint: ψ_lo ≤ ψ(x(0), x(tf), tf, p) ≤ ψ_hi
   std::vector<Bound> parameters;           ///< one per static parameter: p_lo ≤ p ≤ p_hi
-  std::vector<double> parameter_guess;     ///< the default guess's p (empty: the middle of their bounds)
   double final_time_min = 0.0;
-  double final_time_max = 100.0;  ///< equal to final_time_min: the final time is fixed
-  double final_time_guess = 1.0;
+  double final_time_max = 100.0;     ///< equal to final_time_min: the final time is fixed
   double final_time_weight = 1.0;    ///< w_t, multiplies tf in the objective (0: no time term)
   double running_cost_weight = 1.0;  ///< w_L, multiplies ∫ L dt when the model has a running cost
+};
+
+/// Where the default guess starts (Transcription::default_guess): a start, not a bound, so it
+/// stands beside a problem's ProblemBounds; a multi-start passes its own final times instead.
+struct InitialGuess {
+  double final_time = 1.0;  ///< within [final_time_min, final_time_max]
+  /// One per static parameter, within its bounds (empty: the bound_middle of each).
+  std::vector<double> parameters = {};
 };
 
 /// Pointwise functions of z = (x, u, p, t) and their exact derivatives: what a transcription
@@ -97,14 +104,15 @@ struct TrajectoryGuess {
   Eigen::VectorXd times;            ///< increasing, from 0 to final_time
   Eigen::MatrixXd states;           ///< one row per time
   Eigen::MatrixXd controls;         ///< one row per time
-  Eigen::VectorXd parameters = {};  ///< np values; empty: the default guess's (ProblemBounds::parameter_guess)
+  Eigen::VectorXd parameters = {};  ///< np values; empty: the default guess's (InitialGuess::parameters)
 };
 
-/// A problem ready to transcribe: the pointwise functions, the bounds and a name.
+/// A problem ready to transcribe: the pointwise functions, the bounds, where to start and a name.
 struct Problem {
   std::string name;
   std::shared_ptr<const PointFunctions> functions;
   ProblemBounds bounds;
+  InitialGuess initial_guess;
   /// Optional: the problem's own starting trajectory for a given tf, used by the default guess
   /// instead of plain linear interpolation (e.g. the arm's torques from inverse dynamics).
   std::function<TrajectoryGuess(double final_time)> guess;
@@ -131,7 +139,7 @@ struct Problem {
 };
 
 /// Throws InvalidInput naming the first inconsistent field: sizes that disagree with the model,
-/// NaN, lower above upper, tf_min < 0, tf_max < tf_min, a guess outside [tf_min, tf_max], a
+/// NaN, lower above upper, tf_min < 0, tf_max < tf_min, an initial guess outside its bounds, a
 /// negative or non-finite weight, an objective with nothing in it.
 void validate(const Problem& problem);
 
@@ -145,9 +153,9 @@ std::string not_minimum_time(const Problem& problem);
 /// side's value nearest 0 (0 itself when inside), else 0.
 double bound_middle(const Bound& bound);
 
-/// Where a default guess starts parameter k: ProblemBounds::parameter_guess[k], or without one
-/// the bound_middle of parameters[k].
-double parameter_guess(const ProblemBounds& bounds, int k);
+/// Where a default guess starts parameter k: initial_guess.parameters[k], or without them the
+/// bound_middle of bounds.parameters[k].
+double parameter_guess(const Problem& problem, int k);
 
 /// Throws InvalidInput naming `field` (`field.lower` or `field.upper` for a NaN side) unless
 /// lower ≤ upper: the rule every Bound of a problem follows.
@@ -158,8 +166,8 @@ void validate_bound(const std::string& field, const Bound& bound);
 void require_autonomous(const PointFunctions& functions, const std::string& field);
 
 /// Throws InvalidInput naming `field` unless `guess` is a positive final time within the bounds'
-/// [final_time_min, final_time_max]: the rule for ProblemBounds::final_time_guess and for every
-/// guess of a multi-start.
+/// [final_time_min, final_time_max]: the rule for InitialGuess::final_time and for every guess
+/// of a multi-start.
 void validate_final_time_guess(const std::string& field, double guess, const ProblemBounds& bounds);
 
 }  // namespace mintime

@@ -109,12 +109,12 @@ class Transcription {
   /// between the boundary conditions (free ones: the middle of their bounds, or of the state
   /// bounds, or 0), except components whose final condition is free and unbounded, which follow
   /// the dynamics from x(0) under those controls (where a constant 0 can make a control's
-  /// Jacobian column vanish); parameters at ProblemBounds::parameter_guess, or the middle of
+  /// Jacobian column vanish); parameters at InitialGuess::parameters, or the middle of
   /// their bounds; tf = final_time; clipped
   /// into the bounds. A multi-start calls it once per guess on one transcription.
   [[nodiscard]] std::vector<double> default_guess(double final_time) const;
-  /// default_guess at the problem's ProblemBounds::final_time_guess.
-  [[nodiscard]] std::vector<double> default_guess() const { return default_guess(problem_.bounds.final_time_guess); }
+  /// default_guess at the problem's InitialGuess::final_time.
+  [[nodiscard]] std::vector<double> default_guess() const { return default_guess(problem_.initial_guess.final_time); }
   /// A caller's trajectory on the points, clipped into the bounds.
   [[nodiscard]] std::vector<double> guess_from(const TrajectoryGuess& trajectory) const;
 
