@@ -11,6 +11,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 // Google Benchmark's JSON, read whole: it writes a counter's undefined aggregate (the coefficient
 // of variation of a counter that is 0 in every repetition) as the bare literal NaN, which JSON has
@@ -268,10 +269,42 @@ int main(int argc, char** argv) {
                 "in one run on this noisy machine: [verification.md](verification.md), \"Sweep throughput\"\n"
                 "(4.7x). The others: one whole `verify --problem` run each.\n\n");
     std::printf("| benchmark | ms per item | items per second per core |\n|---|---|---|\n");
+    std::vector<nlohmann::json> starts;  // BM_SweepStart/start:K, tabled apart below
     for (const auto& b : verifier["benchmarks"]) {
       if (b.value("aggregate_name", "") != "median") continue;
+      if (b["run_name"].get<std::string>().rfind("BM_SweepStart/", 0) == 0) {
+        starts.push_back(b);
+        continue;
+      }
       const double rate = b.value("items_per_second", 0.0);
       std::printf("| %s | %.1f | %.1f |\n", b["run_name"].get<std::string>().c_str(), 1e3 / rate, rate);
+    }
+    if (!starts.empty()) {
+      // The order of SweepStart in bench/verify_benchmark.cpp.
+      const char* names[] = {"its own arcs and Pontryagin costates (verify_state's start)",
+                             "the neighbour's optimum with its multipliers",
+                             "the same, then primal only where it fails (verify_state's fallback)",
+                             "the neighbour's optimum, primal only", "the default guess at the neighbour's tf"};
+      std::printf(
+          "\n### Where a sweep state's first mesh starts (`BM_SweepStart`)\n\n"
+          "The goal's neighbour warm start, measured against the start the sweep uses: each of %.0f states of\n"
+          "the default grid (those with a left neighbour, both with one switch inside (0, T)) solved on its\n"
+          "first mesh (trapezoidal N = 50, a node on its switch) from each start; tf compared with the solve\n"
+          "from its own start. %.0f%% of the states have a neighbour whose arcs switch the same way (the others\n"
+          "lie across the switching curve from it). [verification.md](verification.md), \"Neighbour starts\".\n\n"
+          "| start | ms per state | Ipopt iterations per state | converged | of those whose neighbour switches the "
+          "same "
+          "way | largest \\|tf − own start's tf\\| |\n"
+          "|---|---|---|---|---|---|\n",
+          starts.front().value("states", 0.0), 100.0 * starts.front().value("same_sequence", 0.0));
+      for (const nlohmann::json& b : starts) {
+        const std::string run = b["run_name"].get<std::string>();
+        const auto k = static_cast<std::size_t>(std::stoi(run.substr(run.find("start:") + 6)));
+        std::printf("| %s | %.2f | %.2f | %.1f%% | %.1f%% | %.1e |\n", k < 5 ? names[k] : run.c_str(),
+                    1e3 / b.value("items_per_second", 0.0), b.value("iterations", 0.0),
+                    100.0 * b.value("converged", 0.0), 100.0 * b.value("converged_same_sequence", 0.0),
+                    b.value("worst_tf_difference", 0.0));
+      }
     }
   }
   if (argc == 6) {
