@@ -4,6 +4,7 @@
 #include "mintime/ipopt_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "ipopt_attempt.hpp"
@@ -101,21 +102,28 @@ SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, cons
 
 namespace {
 
-// One solve per start, in order, keeping the converged one with the least objective.
+// One solve per start, in order, keeping kept_attempt's.
 MultiStartResult solve_each(const Transcription& t, std::vector<std::vector<double>> starts,
                             std::vector<double> final_time_guesses, const IpoptOptions& options) {
   MultiStartResult out;
   out.final_time_guesses = std::move(final_time_guesses);
-  for (std::vector<double>& start : starts) {
-    out.attempts.push_back(solve_with_ipopt(t, options, std::move(start)));
-    const SolveResult& r = out.attempts.back();
-    if (r.converged() && (out.best < 0 || r.objective < out.attempts[static_cast<std::size_t>(out.best)].objective))
-      out.best = static_cast<int>(out.attempts.size()) - 1;
-  }
+  for (std::vector<double>& start : starts) out.attempts.push_back(solve_with_ipopt(t, options, std::move(start)));
+  out.best = kept_attempt(out.attempts);
   return out;
 }
 
 }  // namespace
+
+int kept_attempt(const std::vector<SolveResult>& attempts) {
+  int best = -1;
+  for (std::size_t k = 0; k < attempts.size(); ++k) {
+    if (!attempts[k].converged()) continue;
+    const double kept = best < 0 ? 0.0 : attempts[static_cast<std::size_t>(best)].objective;
+    if (best < 0 || attempts[k].objective < kept - multistart_tie * std::max(1.0, std::abs(kept)))
+      best = static_cast<int>(k);
+  }
+  return best;
+}
 
 MultiStartResult solve_multistart(const Transcription& t, std::span<const TrajectoryGuess> trajectories,
                                   const IpoptOptions& options) {

@@ -165,6 +165,28 @@ TEST(DoubleIntegratorSolve, NonUniformMeshAndSuppliedGuess) {
 namespace mintime {
 namespace {
 
+TEST(MultiStart, TheFirstOfAttemptsEqualToRoundingIsKept) {
+  // Objectives within multistart_tie (1e-13) relative are one optimum: the earlier attempt keeps
+  // it; a later one lower by more replaces it; unconverged attempts never count, however low.
+  const auto attempt = [](double objective, SolveStatus status = SolveStatus::Converged) {
+    SolveResult r;
+    r.objective = objective;
+    r.status = status;
+    return r;
+  };
+  const double t = 3.5471253487486476;
+  EXPECT_EQ(kept_attempt({}), -1);
+  EXPECT_EQ(kept_attempt({attempt(1.0, SolveStatus::Failed)}), -1);
+  EXPECT_EQ(kept_attempt({attempt(t), attempt(std::nextafter(t, 0.0))}), 0);  // an ulp lower: a tie
+  EXPECT_EQ(kept_attempt({attempt(t), attempt(t * (1.0 - 0.5e-13))}), 0);
+  EXPECT_EQ(kept_attempt({attempt(t), attempt(t * (1.0 - 1e-11))}), 1);  // the acceleration arm's closest pair
+  EXPECT_EQ(kept_attempt({attempt(t + 1.0), attempt(0.5, SolveStatus::Acceptable), attempt(t)}), 2);
+  EXPECT_EQ(kept_attempt({attempt(0.5, SolveStatus::IterationLimit), attempt(t)}), 1);
+  // Near zero the tie is absolute, 1e-13.
+  EXPECT_EQ(kept_attempt({attempt(0.0), attempt(-0.5e-13)}), 0);
+  EXPECT_EQ(kept_attempt({attempt(0.0), attempt(-2e-13)}), 1);
+}
+
 TEST(DoubleIntegratorSolve, LinearDynamicsCanTakeACappedMehrotraAttemptFirst) {
   // The double integrator is flagged linear, so with mehrotra_iterations > 0 the default start
   // tries Mehrotra's predictor–corrector first: 7 iterations from (π, 0) at N = 100 and 200 (both

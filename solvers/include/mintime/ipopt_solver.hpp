@@ -172,11 +172,22 @@ SolveResult solve_with_ipopt(const Transcription& transcription, const IpoptOpti
 SolveResult solve_with_ipopt(const Transcription& transcription, const IpoptOptions& options,
                              const PrimalDualPoint& start, const WarmStartOptions& warm = {});
 
+/// Relative difference below which two converged attempts' objectives are one optimum reached
+/// twice: rounding leaves such pairs a few ulps apart (2e-16 to 4e-16 on the built-in problems),
+/// distinct optima are 1e-11 apart or more (docs/solvers.md, "Multi-start"). The earlier start
+/// keeps it, so that the kept attempt does not flip with the last bit of an evaluation.
+inline constexpr double multistart_tie = 1e-13;
+
+/// The index of the first converged attempt that no later one undercuts by more than
+/// multistart_tie relative; −1 when none converged.
+int kept_attempt(const std::vector<SolveResult>& attempts);
+
 /// Every attempt of a multi-start solve, and which one is kept.
 struct MultiStartResult {
   std::vector<double> final_time_guesses;
   std::vector<SolveResult> attempts;  ///< one per guess, in order
-  int best = -1;                      ///< the converged attempt with the least objective; −1: none
+  /// The first converged attempt with the least objective, to rounding (multistart_tie); −1: none.
+  int best = -1;
   /// The kept attempt, or the first one when none converged (whose status says so).
   [[nodiscard]] const SolveResult& result() const { return attempts[best < 0 ? 0 : static_cast<std::size_t>(best)]; }
 };
