@@ -172,10 +172,9 @@ SolveResult solve_with_ipopt(const Transcription& transcription, const IpoptOpti
 SolveResult solve_with_ipopt(const Transcription& transcription, const IpoptOptions& options,
                              const PrimalDualPoint& start, const WarmStartOptions& warm = {});
 
-/// Relative difference below which two converged attempts' objectives are one optimum reached
-/// twice: rounding leaves such pairs a few ulps apart (2e-16 to 4e-16 on the built-in problems),
-/// distinct optima are 1e-11 apart or more (docs/solvers.md, "Multi-start"). The earlier start
-/// keeps it, so that the kept attempt does not flip with the last bit of an evaluation.
+/// Relative difference below which two converged attempts' objectives count as one optimum
+/// reached twice, which the earlier start keeps: so that the kept attempt does not flip with the
+/// last bits of an evaluation (the gaps measured: docs/solvers.md, "Multi-start: which attempt is kept").
 inline constexpr double multistart_tie = 1e-13;
 
 /// The index of the first converged attempt that no later one undercuts by more than
