@@ -116,7 +116,8 @@ class TapedDual {
   static TapedDual variable(double value, int i) {
     TapedDual r(value);
     r.t_.d(i) = 1.0;
-    r.index_ = Tape<N>::current().push({{-1, -1}, -1, {0.0, 0.0}});
+    r.tape_ = &Tape<N>::current();
+    r.index_ = r.tape_->push({{-1, -1}, -1, {0.0, 0.0}});
     return r;
   }
   /// The value.
@@ -167,7 +168,8 @@ class TapedDual {
     TapedDual r;
     r.t_.v = a.t_.v * b.t_.v;
     r.t_.d = b.t_.v * a.t_.d + a.t_.v * b.t_.d;
-    Tape<N>& tape = Tape<N>::current();
+    Tape<N>& tape = *a.tape_;
+    r.tape_ = a.tape_;
     const int at = tape.push_partials({b.t_.v * a.scale_, a.scale_ * b.t_.d}, {a.t_.v * b.scale_, b.scale_ * a.t_.d});
     r.index_ = tape.push({{a.index_, b.index_}, at, {0.0, 0.0}});
     return r;
@@ -215,11 +217,14 @@ class TapedDual {
     r.t_.v = a.t_.v + sign * b.t_.v;
     r.t_.d = a.t_.d + sign * b.t_.d;
     if (a.index_ >= 0 && b.index_ >= 0) {
-      r.index_ = Tape<N>::current().push({{a.index_, b.index_}, -1, {a.scale_, sign * b.scale_}});
+      r.tape_ = a.tape_;
+      r.index_ = r.tape_->push({{a.index_, b.index_}, -1, {a.scale_, sign * b.scale_}});
     } else if (a.index_ >= 0) {
+      r.tape_ = a.tape_;
       r.index_ = a.index_;
       r.scale_ = a.scale_;
     } else if (b.index_ >= 0) {
+      r.tape_ = b.tape_;
       r.index_ = b.index_;
       r.scale_ = sign * b.scale_;
     }
@@ -231,7 +236,8 @@ class TapedDual {
     r.t_.v = f0;
     r.t_.d = f1 * x.t_.d;
     if (x.index_ < 0) return r;
-    Tape<N>& tape = Tape<N>::current();
+    Tape<N>& tape = *x.tape_;
+    r.tape_ = x.tape_;
     const int at = tape.push_partials({f1 * x.scale_, (f2 * x.scale_) * x.t_.d}, {});
     r.index_ = tape.push({{x.index_, -1}, at, {0.0, 0.0}});
     return r;
@@ -250,7 +256,8 @@ class TapedDual {
     TapedDual r;
     r.t_.v = f0;
     r.t_.d = fa * a.t_.d + fb * b.t_.d;
-    Tape<N>& tape = Tape<N>::current();
+    Tape<N>& tape = *a.tape_;
+    r.tape_ = a.tape_;
     const int at = tape.push_partials({fa * a.scale_, a.scale_ * (faa * a.t_.d + fab * b.t_.d)},
                                       {fb * b.scale_, b.scale_ * (fab * a.t_.d + fbb * b.t_.d)});
     r.index_ = tape.push({{a.index_, b.index_}, at, {0.0, 0.0}});
@@ -260,6 +267,7 @@ class TapedDual {
   Tangent<N> t_;
   int index_ = -1;
   double scale_ = 1.0;
+  Tape<N>* tape_ = nullptr;  ///< the tape of the node, set with index_ ≥ 0 (thread-local storage looked up once)
 };
 
 template <int N>
