@@ -58,7 +58,7 @@ Problem arm_acceleration_problem(const ArmCase& c, const ControlBounds& accelera
   ArmAccelerationModel model;
   model.arm = c.arm;
   model.coriolis = c.coriolis;
-  Problem p = make_problem("arm-acceleration", model, std::move(b), {c.final_time_guess, {}});
+  Problem p = make_problem("arm-acceleration", model, std::move(b), {.final_time = c.final_time_guess});
   p.guess = [c](double tf) { return straight_line_guess(c, tf); };
   validate(p);
   return p;
@@ -70,7 +70,7 @@ Problem arm_torque_problem(const ArmCase& c, const Eigen::Vector2d& torque_limit
   require_positive("torque_limit[1]", torque_limit(1));
   ProblemBounds b = rest_to_rest(c, true, true);
   b.controls = {Bound{-torque_limit(0), torque_limit(0)}, Bound{-torque_limit(1), torque_limit(1)}};
-  Problem p = make_problem("arm-torque", ArmModel{c.arm, c.coriolis}, std::move(b), {c.final_time_guess, {}});
+  Problem p = make_problem("arm-torque", ArmModel{c.arm, c.coriolis}, std::move(b), {.final_time = c.final_time_guess});
   p.guess = [c](double tf) { return straight_line_guess(c, tf); };
   validate(p);
   return p;

@@ -16,7 +16,8 @@ Problem double_integrator_problem(const DoubleIntegratorProblemOptions& o) {
   b.initial = {BoundaryCondition::fixed(o.start(0)), BoundaryCondition::fixed(o.start(1))};
   b.final = {BoundaryCondition::fixed(o.target(0)), BoundaryCondition::fixed(o.target(1))};
   b.final_time_max = o.final_time_max;
-  Problem p = make_problem("double-integrator", DoubleIntegratorModel{}, std::move(b), {o.final_time_guess, {}});
+  Problem p =
+      make_problem("double-integrator", DoubleIntegratorModel{}, std::move(b), {.final_time = o.final_time_guess});
   p.linear_dynamics = true;  // ẋ = (x2, u)
   validate(p);
   return p;

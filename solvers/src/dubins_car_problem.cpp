@@ -14,7 +14,7 @@ Problem dubins_car_problem(const DubinsCarProblemOptions& o) {
   b.initial = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
   b.final = {BoundaryCondition::fixed(o.target(0)), BoundaryCondition::fixed(o.target(1)), BoundaryCondition::free()};
   b.final_time_max = o.final_time_max;
-  Problem p = make_problem("dubins-car", DubinsCarModel{}, std::move(b), {o.final_time_guess, {}});
+  Problem p = make_problem("dubins-car", DubinsCarModel{}, std::move(b), {.final_time = o.final_time_guess});
   validate(p);
   return p;
 }

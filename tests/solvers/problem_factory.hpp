@@ -149,7 +149,7 @@ inline Problem triple_integrator_problem(double final_time_guess = 1.0) {
   b.controls = {Bound{-1.0, 1.0}};
   b.initial = {BoundaryCondition::fixed(2.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
   b.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  return make_problem("triple-integrator", TripleIntegratorModel{}, b, {final_time_guess, {}});
+  return make_problem("triple-integrator", TripleIntegratorModel{}, b, {.final_time = final_time_guess});
 }
 
 /// ẍ = t·u, |u| ≤ 1, with the clock t as a third state, ẋ₃ = 1, x₃(0) = 0, x₃(tf) free.
@@ -172,7 +172,7 @@ inline Problem clock_gain_problem() {
   b.controls = {Bound{-1.0, 1.0}};
   b.initial = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
   b.final = {BoundaryCondition::fixed(1.0), BoundaryCondition::fixed(0.0), BoundaryCondition::free()};
-  return make_problem("clock-gain", ClockGainModel{}, b, {1.5, {}});
+  return make_problem("clock-gain", ClockGainModel{}, b, {.final_time = 1.5});
 }
 
 /// The names below, each a problem that every transcription check runs on.
