@@ -43,7 +43,7 @@ int main() {
   bounds.initial = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
   bounds.final = {BoundaryCondition::fixed(1.0), BoundaryCondition::fixed(0.0)};
   bounds.final_time_min = bounds.final_time_max = 1.0;  // tf fixed at T = 1 (the initial guess's tf is 1 too)
-  bounds.final_time_weight = 0.0;                                                 // J = ∫ u² dt + c p
+  bounds.final_time_weight = 0.0;  // J = ∫ u² dt + c p
   const Transcription transcription(make_problem("actuator-gain", ActuatorGain{}, bounds),
                                     MeshOptions{CollocationMethod::HermiteSimpson, 20, {}});
   const SolveResult result = solve_with_ipopt(transcription);
