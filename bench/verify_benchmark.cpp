@@ -52,6 +52,7 @@ struct SweepStartCase {
   std::unique_ptr<Transcription> mesh;
   PrimalDualPoint own;
   SolveResult neighbour;
+  TrajectoryGuess neighbour_trajectory;  ///< the same optimum as a primal start, made once
   double own_final_time = 0.0;
   bool same_sequence = false;  ///< the neighbour's arcs have the same controls in the same order
 };
@@ -112,7 +113,9 @@ const std::vector<SweepStartCase>& sweep_start_cases() {
         if (!one_switch(x) || !one_switch(left)) continue;
         const std::unique_ptr<Transcription> left_mesh = mesh_for(left);
         SweepStartCase c{
-            mesh_for(x), {}, solve_with_ipopt(*left_mesh, {}, own_arcs_start(*left_mesh, left, o.bounds)), 0.0};
+            mesh_for(x), {}, solve_with_ipopt(*left_mesh, {}, own_arcs_start(*left_mesh, left, o.bounds)), {}};
+        const SolveResult& n = c.neighbour;
+        c.neighbour_trajectory = {n.final_time, n.times, n.states, n.controls, n.parameters};
         c.own = own_arcs_start(*c.mesh, x, o.bounds);
         const SolveResult own = solve_with_ipopt(*c.mesh, {}, c.own);
         if (!own.converged() || !c.neighbour.converged()) continue;
@@ -142,7 +145,6 @@ void BM_SweepStart(benchmark::State& state) {
     for (const SweepStartCase& c : cases) {
       const Transcription& t = *c.mesh;
       const SolveResult& n = c.neighbour;
-      const TrajectoryGuess neighbour{n.final_time, n.times, n.states, n.controls, n.parameters};
       SolveResult r;
       int spent = 0;
       switch (start) {
@@ -156,11 +158,11 @@ void BM_SweepStart(benchmark::State& state) {
           r = solve_with_ipopt(t, {}, warm_start_point(t, n));
           if (!r.converged()) {
             spent = r.iterations;
-            r = solve_with_ipopt(t, {}, neighbour);
+            r = solve_with_ipopt(t, {}, c.neighbour_trajectory);
           }
           break;
         case SweepStart::NeighbourPrimal:
-          r = solve_with_ipopt(t, {}, neighbour);
+          r = solve_with_ipopt(t, {}, c.neighbour_trajectory);
           break;
         case SweepStart::NeighbourTimeOnly:
           r = solve_with_ipopt(t, {}, t.default_guess(n.final_time));
