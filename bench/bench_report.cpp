@@ -201,12 +201,13 @@ int main(int argc, char** argv) {
   // The performance goal for the arm's per-point Hessian (docs/solvers.md, "Performance").
   constexpr double arm_hessian_goal_ns = 300.0;
   if (arm_hessian_ns > 0.0)
-    std::printf(
-        "\nGoal: the arm's weighted Hessian in at most %.0f ns per point; measured %.0f ns: %s.\n", arm_hessian_goal_ns,
-        arm_hessian_ns,
-        arm_hessian_ns <= arm_hessian_goal_ns
-            ? "met"
-            : ("not met, " + std::to_string(arm_hessian_ns / arm_hessian_goal_ns).substr(0, 4) + "x the goal").c_str());
+    std::printf("\nGoal: the arm's weighted Hessian in at most %.0f ns per point; measured %.0f ns: %s.\n",
+                arm_hessian_goal_ns, arm_hessian_ns,
+                arm_hessian_ns <= arm_hessian_goal_ns
+                    ? "met"
+                    : ("not met, " + std::to_string(arm_hessian_ns / arm_hessian_goal_ns).substr(0, 4) +
+                       "x the goal (the alternatives measured, and what each costs: docs/solvers.md, \"Performance\")")
+                          .c_str());
   if (argc >= 4) {
     std::ifstream cin_(argv[3]);
     if (!cin_) {
