@@ -1,6 +1,7 @@
 // Renders Google Benchmark JSON from the solve suite as the Markdown table in docs/benchmarks.md,
 // with the CasADi anchors and the goal (10× faster than the anchor) for the rows that have an
-// anchor, the same solves through MUMPS beside them, and what Ipopt's timers cost per solve.
+// anchor, the same solves through MUMPS beside them, and what Ipopt's timers cost per solve (the
+// anchored rows again with that cost taken off).
 // Usage: bench_report RESULTS.json COMMAND > docs/benchmarks.md
 
 #include <cmath>
@@ -69,7 +70,17 @@ int main(int argc, char** argv) {
       if (name.rfind(prefix, 0) == 0) row(b, name.substr(prefix.size()));
     }
   };
+  double getrusage_ns = 0.0;  // one call, `Overhead/getrusage`
+  for_each_median("Overhead/getrusage", [&](const nlohmann::json& b, const std::string&) {
+    getrusage_ns = 1e9 / b.value("items_per_second", 1.0);
+  });
   int anchored_rows = 0, rows_meeting = 0;
+  // The anchored rows again, with the row's getrusage calls at this run's cost of one taken off.
+  struct WithoutTimers {
+    std::string key;
+    double ms, timers_ms, anchor_ms;
+  };
+  std::vector<WithoutTimers> without_timers;
   std::map<std::string, std::string> through_mumps;  // problem/method/N:200 → "ms, iterations"
   for_each_median("Mumps/", [&](const nlohmann::json& b, const std::string& rest) {
     char text[64];
@@ -94,6 +105,7 @@ int main(int argc, char** argv) {
       meets = ratio >= 10.0 ? "yes" : text;
       ++anchored_rows;
       if (ratio >= 10.0) ++rows_meeting;
+      without_timers.push_back({key, ms, b.value("getrusage_calls", 0.0) * getrusage_ns * 1e-6, anchor->second});
     }
     // A solve the multifrontal solver handed to MUMPS (IpoptOptions::max_factor_growth) is marked.
     const char* fallback = b.value("linear_solver", 1.0) == 3.0 ? " (redone with MUMPS)" : "";
@@ -105,10 +117,24 @@ int main(int argc, char** argv) {
       "\nGoal: every row at least 10 times faster than CasADi's; of the %d rows with an anchor, %d %s. Where\n"
       "a solve's time goes: Ipopt's timers below, the rest in docs/solvers.md, \"Where a solve's time is now\".\n",
       anchored_rows, rows_meeting, rows_meeting == 1 ? "meets it" : "meet it");
-  double getrusage_ns = 0.0;  // one call, `Overhead/getrusage`
-  for_each_median("Overhead/getrusage", [&](const nlohmann::json& b, const std::string&) {
-    getrusage_ns = 1e9 / b.value("items_per_second", 1.0);
-  });
+  if (!without_timers.empty() && getrusage_ns > 0.0) {
+    std::printf(
+        "\nThe same rows without Ipopt's timers: each row's getrusage calls (the counts table below) at\n"
+        "this run's `Overhead/getrusage` time taken off its solve: about what a getrusage answered\n"
+        "without a system call (tens of ns) would leave (not done: docs/solvers.md, \"Ipopt's timers\").\n\n"
+        "| problem / method | N | solve, ms | of it the timers, ms | without them, ms | anchor / that | goal: 10× |\n"
+        "|---|---|---|---|---|---|---|\n");
+    int meeting = 0;
+    for (const WithoutTimers& w : without_timers) {
+      const double rest = w.ms - w.timers_ms, ratio = w.anchor_ms / rest;
+      if (ratio >= 10.0) ++meeting;
+      char meets[64];
+      std::snprintf(meets, sizeof meets, "no: %.2f× the goal's time", rest / (w.anchor_ms / 10));
+      std::printf("| %s | 200 | %.1f | %.1f | %.1f | %.1f | %s |\n", w.key.c_str(), w.ms, w.timers_ms, rest, ratio,
+                  ratio >= 10.0 ? "yes" : meets);
+    }
+    std::printf("\nWithout the timers %d of the %zu would meet the goal.\n", meeting, without_timers.size());
+  }
   std::printf("\n### Counts per solve: analyses, factorizations, Ipopt's timer calls (multifrontal rows above)\n\n");
   std::printf(
       "Counted in the last solve of each benchmark (`SolveResult::analyses`, `reused_analyses`,\n"
