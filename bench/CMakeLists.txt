@@ -1,7 +1,7 @@
 # Google Benchmark suites (MINTIME_BUILD_BENCHMARKS=ON); bench/run builds and records them.
 find_package(benchmark REQUIRED)
 add_executable(mintime_solve_benchmark solve_benchmark.cpp)
-target_link_libraries(mintime_solve_benchmark PRIVATE mintime::solvers benchmark::benchmark mintime_warnings)
+target_link_libraries(mintime_solve_benchmark PRIVATE mintime::solvers benchmark::benchmark ${CMAKE_DL_LIBS} mintime_warnings)
 target_include_directories(mintime_solve_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests/solvers)  # problem_factory.hpp
 add_executable(mintime_controller_benchmark controller_benchmark.cpp)
 # SLEEF (libsleef-dev, found by pkg-config) is measured beside fast_sincos, not used by mintime.

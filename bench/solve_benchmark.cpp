@@ -8,9 +8,8 @@
 // Guess/… solves a problem whose zero guess degenerates from three guesses (clock_gain below).
 
 #include <benchmark/benchmark.h>
+#include <dlfcn.h>
 #include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -29,14 +28,24 @@
 
 namespace {
 std::atomic<long> getrusage_calls{0};
+
+using GetrusageFunction = int (*)(__rusage_who_t, struct rusage*);
+
+// The getrusage after this executable's in the lookup order: glibc's, or the one
+// bench/getrusage_experiment/run preloads (an executable's definition comes before every
+// LD_PRELOAD library's, so a preloaded getrusage is only reached through this one). Looked up once.
+GetrusageFunction next_getrusage() {
+  static const auto next = reinterpret_cast<GetrusageFunction>(dlsym(RTLD_NEXT, "getrusage"));
+  return next;
+}
 }  // namespace
 
-// This executable's getrusage, which Ipopt's calls resolve to: counts them and makes the same
-// system call as glibc's, so that the timers' calls per solve are measured in the run that times
-// the solves (a benchmark's instrument only; docs/solvers.md, "Ipopt's timers").
+// This executable's getrusage, which Ipopt's calls resolve to: counts them and calls the next
+// definition, so that the timers' calls per solve are measured in the run that times the solves
+// (a benchmark's instrument only; docs/solvers.md, "Ipopt's timers").
 extern "C" int getrusage(__rusage_who_t who, struct rusage* usage) noexcept {
   getrusage_calls.fetch_add(1, std::memory_order_relaxed);
-  return static_cast<int>(syscall(SYS_getrusage, who, usage));
+  return next_getrusage()(who, usage);
 }
 
 namespace {
