@@ -40,6 +40,14 @@ int main(int argc, char** argv) {
   const std::map<std::string, double> anchors = {
       {"double-integrator/trapezoidal", 35.0}, {"double-integrator/hermite-simpson", 67.0},
       {"arm-acceleration/trapezoidal", 112.0}, {"arm-torque/trapezoidal", 203.0}};
+  constexpr double goal_factor = 10.0;  // the goal: that many times faster than the anchor
+  // "yes", or by how much a solve of `ms` misses the goal against an anchor of `anchor_ms`.
+  const auto goal_verdict = [&](double ms, double anchor_ms) -> std::string {
+    if (anchor_ms / ms >= goal_factor) return "yes";
+    char text[64];
+    std::snprintf(text, sizeof text, "no: %.2f× the goal's time", ms / (anchor_ms / goal_factor));
+    return text;
+  };
   const auto& context = results["context"];
   std::printf("# Benchmarks\n\n");
   std::printf("Recorded by `%s` on %s.\n\n", argv[2], context.value("date", "?").c_str());
@@ -101,10 +109,9 @@ int main(int argc, char** argv) {
       const double ratio = anchor->second / ms;
       std::snprintf(text, sizeof text, "%.1f", ratio);
       ratio_text = text;
-      std::snprintf(text, sizeof text, "no: %.2f× the goal's time", ms / (anchor->second / 10));
-      meets = ratio >= 10.0 ? "yes" : text;
+      meets = goal_verdict(ms, anchor->second);
       ++anchored_rows;
-      if (ratio >= 10.0) ++rows_meeting;
+      if (ratio >= goal_factor) ++rows_meeting;
       without_timers.push_back({key, ms, b.value("getrusage_calls", 0.0) * getrusage_ns * 1e-6, anchor->second});
     }
     // A solve the multifrontal solver handed to MUMPS (IpoptOptions::max_factor_growth) is marked.
@@ -127,11 +134,9 @@ int main(int argc, char** argv) {
     int meeting = 0;
     for (const WithoutTimers& w : without_timers) {
       const double rest = w.ms - w.timers_ms, ratio = w.anchor_ms / rest;
-      if (ratio >= 10.0) ++meeting;
-      char meets[64];
-      std::snprintf(meets, sizeof meets, "no: %.2f× the goal's time", rest / (w.anchor_ms / 10));
+      if (ratio >= goal_factor) ++meeting;
       std::printf("| %s | 200 | %.1f | %.1f | %.1f | %.1f | %s |\n", w.key.c_str(), w.ms, w.timers_ms, rest, ratio,
-                  ratio >= 10.0 ? "yes" : meets);
+                  goal_verdict(rest, w.anchor_ms).c_str());
     }
     std::printf("\nWithout the timers %d of the %zu would meet the goal.\n", meeting, without_timers.size());
   }
