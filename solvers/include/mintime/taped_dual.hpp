@@ -36,7 +36,7 @@ class Tape {
  public:
   struct Node {
     int in[2];
-    int partials;  ///< −1: a sum with coefficients c; else the index of this node's two dual partials
+    int partials;  ///< −1: a sum with coefficients c; else the index of its dual partials (one per input)
     double c[2];
   };
 
@@ -54,6 +54,12 @@ class Tape {
   int push(const Node& node) {
     nodes_.push_back(node);
     return static_cast<int>(nodes_.size()) - 1;
+  }
+  /// Records a one-input operation's dual partial (the sweep reads one for a node whose second
+  /// input is none); its index.
+  int push_partial(const Tangent<N>& a) {
+    partials_.push_back(a);
+    return static_cast<int>(partials_.size()) - 1;
   }
   /// Records a general operation's two dual partials; the index of the first.
   int push_partials(const Tangent<N>& a, const Tangent<N>& b) {
@@ -238,7 +244,7 @@ class TapedDual {
     if (x.index_ < 0) return r;
     Tape<N>& tape = *x.tape_;
     r.tape_ = x.tape_;
-    const int at = tape.push_partials({f1 * x.scale_, (f2 * x.scale_) * x.t_.d}, {});
+    const int at = tape.push_partial({f1 * x.scale_, (f2 * x.scale_) * x.t_.d});
     r.index_ = tape.push({{x.index_, -1}, at, {0.0, 0.0}});
     return r;
   }
