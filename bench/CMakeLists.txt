@@ -14,7 +14,7 @@ target_link_libraries(bench_report PRIVATE nlohmann_json::nlohmann_json mintime_
 target_compile_definitions(bench_report PRIVATE
   MINTIME_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE}")
 add_executable(mintime_verify_benchmark verify_benchmark.cpp)
-target_link_libraries(mintime_verify_benchmark PRIVATE mintime::verify benchmark::benchmark mintime_warnings)
+target_link_libraries(mintime_verify_benchmark PRIVATE mintime::verify benchmark::benchmark ${CMAKE_DL_LIBS} mintime_warnings)
 # A law in Python (MINTIME_BUILD_PYTHON): the interpreter embedded, the Python module's adapter.
 if(MINTIME_BUILD_PYTHON)
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Embed)

@@ -1,7 +1,7 @@
 // Renders Google Benchmark JSON from the solve suite as the Markdown table in docs/benchmarks.md,
 // with the CasADi anchors and the goal (10× faster than the anchor) for the rows that have an
-// anchor, the same solves through MUMPS beside them, and what Ipopt's timers cost per solve (the
-// anchored rows again with that cost taken off).
+// anchor, the same solves through MUMPS beside them, and as the `mintime` command line makes them
+// (its own getrusage answering Ipopt's timers), with what those timers cost per solve.
 // Usage: bench_report RESULTS.json COMMAND > docs/benchmarks.md
 
 #include <cmath>
@@ -78,17 +78,11 @@ int main(int argc, char** argv) {
       if (name.rfind(prefix, 0) == 0) row(b, name.substr(prefix.size()));
     }
   };
-  double getrusage_ns = 0.0;  // one call, `Overhead/getrusage`
-  for_each_median("Overhead/getrusage", [&](const nlohmann::json& b, const std::string&) {
-    getrusage_ns = 1e9 / b.value("items_per_second", 1.0);
+  double getrusage_ns = 0.0, command_line_getrusage_ns = 0.0;  // one call: Overhead/getrusage[-command-line]
+  for_each_median("Overhead/getrusage", [&](const nlohmann::json& b, const std::string& rest) {
+    (rest.empty() ? getrusage_ns : command_line_getrusage_ns) = 1e9 / b.value("items_per_second", 1.0);
   });
   int anchored_rows = 0, rows_meeting = 0;
-  // The anchored rows again, with the row's getrusage calls at this run's cost of one taken off.
-  struct WithoutTimers {
-    std::string key;
-    double ms, timers_ms, anchor_ms;
-  };
-  std::vector<WithoutTimers> without_timers;
   std::map<std::string, std::string> through_mumps;  // problem/method/N:200 → "ms, iterations"
   for_each_median("Mumps/", [&](const nlohmann::json& b, const std::string& rest) {
     char text[64];
@@ -112,7 +106,6 @@ int main(int argc, char** argv) {
       meets = goal_verdict(ms, anchor->second);
       ++anchored_rows;
       if (ratio >= goal_factor) ++rows_meeting;
-      without_timers.push_back({key, ms, b.value("getrusage_calls", 0.0) * getrusage_ns * 1e-6, anchor->second});
     }
     // A solve the multifrontal solver handed to MUMPS (IpoptOptions::max_factor_growth) is marked.
     const char* fallback = b.value("linear_solver", 1.0) == 3.0 ? " (redone with MUMPS)" : "";
@@ -124,22 +117,62 @@ int main(int argc, char** argv) {
       "\nGoal: every row at least 10 times faster than CasADi's; of the %d rows with an anchor, %d %s. Where\n"
       "a solve's time goes: Ipopt's timers below, the rest in docs/solvers.md, \"Where a solve's time is now\".\n",
       anchored_rows, rows_meeting, rows_meeting == 1 ? "meets it" : "meet it");
-  if (!without_timers.empty() && getrusage_ns > 0.0) {
-    std::printf(
-        "\nThe same rows without Ipopt's timers: each row's getrusage calls (the counts table below) at\n"
-        "this run's `Overhead/getrusage` time taken off its solve: about what a getrusage answered\n"
-        "without a system call (tens of ns) would leave (not done: docs/solvers.md, \"Ipopt's timers\").\n\n"
-        "| problem / method | N | solve, ms | of it the timers, ms | without them, ms | anchor / that | goal: 10× |\n"
-        "|---|---|---|---|---|---|---|\n");
-    int meeting = 0;
-    for (const WithoutTimers& w : without_timers) {
-      const double rest = w.ms - w.timers_ms, ratio = w.anchor_ms / rest;
-      if (ratio >= goal_factor) ++meeting;
-      std::printf("| %s | 200 | %.1f | %.1f | %.1f | %.1f | %s |\n", w.key.c_str(), w.ms, w.timers_ms, rest, ratio,
-                  goal_verdict(rest, w.anchor_ms).c_str());
+  // The same solves as the `mintime` executable makes them, its getrusage answering Ipopt's timers.
+  struct LibrarySolve {
+    double ms, iterations, final_time;
+  };
+  std::map<std::string, LibrarySolve> library;  // problem/method/N:200 → the Solve/… row
+  for_each_median("Solve/", [&](const nlohmann::json& b, const std::string& rest) {
+    library[rest.substr(0, rest.find('/', rest.find("/N:") + 1))] = {
+        b["real_time"].get<double>(), b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0)};
+  });
+  bool printed_header = false;
+  int command_line_anchored = 0, command_line_meeting = 0;
+  for_each_median("CommandLine/", [&](const nlohmann::json& b, const std::string& rest) {
+    if (!printed_header) {
+      std::printf(
+          "\nThe same solves as the `mintime` command line makes them, in the same run: its getrusage\n"
+          "(mintime/cached_getrusage.hpp; the libraries and the Python module keep glibc's) answers\n"
+          "Ipopt 3.11's always-on timers with at most one system call per millisecond, %.0f ns a call\n"
+          "against %.0f (`Overhead/getrusage-command-line`, `Overhead/getrusage`; docs/solvers.md,\n"
+          "\"Ipopt's timers\").\n\n"
+          "| problem / method | N | library, ms | command line, ms | library / command line "
+          "| Ipopt iterations, library / command line | tf, s, command line | getrusage calls "
+          "| of them system calls | anchor / command line | goal: 10× |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n",
+          command_line_getrusage_ns, getrusage_ns);
+      printed_header = true;
     }
-    std::printf("\nWithout the timers %d of the %zu would meet the goal.\n", meeting, without_timers.size());
-  }
+    const std::string key = rest.substr(0, rest.find("/N:"));
+    const int n = std::stoi(rest.substr(rest.find("/N:") + 3));
+    const double ms = b["real_time"].get<double>();
+    const auto same = library.find(key + "/N:" + std::to_string(n));
+    const auto anchor = anchors.find(key);
+    std::string library_ms = "—", ratio = "—", iterations = "—", anchor_ratio = "—", meets = "—";
+    char text[64];
+    if (same != library.end()) {
+      std::snprintf(text, sizeof text, "%.1f", same->second.ms);
+      library_ms = text;
+      std::snprintf(text, sizeof text, "%.2f", same->second.ms / ms);
+      ratio = text;
+      std::snprintf(text, sizeof text, "%.0f / %.0f", same->second.iterations, b.value("ipopt_iterations", 0.0));
+      iterations = text;
+    }
+    if (anchor != anchors.end() && n == 200) {
+      std::snprintf(text, sizeof text, "%.1f", anchor->second / ms);
+      anchor_ratio = text;
+      meets = goal_verdict(ms, anchor->second);
+      ++command_line_anchored;
+      if (anchor->second / ms >= goal_factor) ++command_line_meeting;
+    }
+    std::printf("| %s | %d | %s | %.1f | %s | %s | %.6f | %.0f | %.0f | %s | %s |\n", key.c_str(), n,
+                library_ms.c_str(), ms, ratio.c_str(), iterations.c_str(), b.value("final_time", 0.0),
+                b.value("getrusage_calls", 0.0), b.value("getrusage_system_calls", 0.0), anchor_ratio.c_str(),
+                meets.c_str());
+  });
+  if (command_line_anchored > 0)
+    std::printf("\nAs the command line solves them, %d of the %d anchored rows %s the goal.\n", command_line_meeting,
+                command_line_anchored, command_line_meeting == 1 ? "meets" : "meet");
   std::printf("\n### Counts per solve: analyses, factorizations, Ipopt's timer calls (multifrontal rows above)\n\n");
   std::printf(
       "Counted in the last solve of each benchmark (`SolveResult::analyses`, `reused_analyses`,\n"
@@ -295,11 +328,14 @@ int main(int argc, char** argv) {
     }
     const nlohmann::json verifier = read_benchmark_json(vin);
     std::printf("\n## Verification (median of 3 repetitions)\n\n");
-    std::printf("`BM_VerifyState`: the paper-case checks of one initial state, cycling through the default\n"
-                "sweep's 440 states; its rate is `verify --sweep`'s states per second per core. The goal, 4x\n"
-                "the sweep's rate before the warm starts, is a ratio, measured with both binaries alternating\n"
-                "in one run on this noisy machine: [verification.md](verification.md), \"Sweep throughput\"\n"
-                "(4.7x). The others: one whole `verify --problem` run each.\n\n");
+    std::printf(
+        "`BM_VerifyState`: the paper-case checks of one initial state, cycling through the default\n"
+        "sweep's 440 states, through the libraries; `BM_VerifyStateAsCommandLine` the same with the\n"
+        "`mintime` executable's getrusage answering Ipopt's timers, so its rate is `verify --sweep`'s\n"
+        "states per second per core (docs/solvers.md, \"Ipopt's timers\"). The goal, 4x\n"
+        "the sweep's rate before the warm starts, is a ratio, measured with both binaries alternating\n"
+        "in one run on this noisy machine: [verification.md](verification.md), \"Sweep throughput\"\n"
+        "(4.7x). The others: one whole `verify --problem` run each.\n\n");
     std::printf("| benchmark | ms per item | items per second per core |\n|---|---|---|\n");
     std::vector<nlohmann::json> starts;  // BM_SweepStart/start:K, tabled apart below
     for (const auto& b : verifier["benchmarks"]) {

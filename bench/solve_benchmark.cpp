@@ -2,21 +2,21 @@
 // both transcriptions. Each iteration of the benchmark loop is one full solve from the default
 // guess; a solve that does not converge stops the benchmark with an error instead of a time.
 // Also the same solves through MUMPS at N = 200 and 800 (Mumps/…), the cost of one collocation
-// point's derivatives (Point/…), which every solve evaluates at each point and iteration, and a
+// point's derivatives (Point/…), which every solve evaluates at each point and iteration, the same
+// solves with Ipopt's timers answered as the `mintime` executable answers them (CommandLine/…), and a
 // formulation experiment (Variant/…, below). Refine/… times the switching-time refinement of a
 // converged collocation solve (solved once, outside the loop), beside the solve it refines.
 // Guess/… solves a problem whose zero guess degenerates from three guesses (clock_gain below).
 
 #include <benchmark/benchmark.h>
-#include <dlfcn.h>
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "benchmark_getrusage.hpp"  // this executable's getrusage: counted, glibc's or the command line's
 #include "mintime/arm_dynamics.hpp"
 #include "mintime/arm_problems.hpp"
 #include "mintime/autodiff_point_functions.hpp"
@@ -25,28 +25,6 @@
 #include "mintime/second_order_dual.hpp"
 #include "mintime/switching_time_refinement.hpp"
 #include "problem_factory.hpp"  // tests/solvers: the problems the tests state the optima of
-
-namespace {
-std::atomic<long> getrusage_calls{0};
-
-using GetrusageFunction = int (*)(__rusage_who_t, struct rusage*);
-
-// The getrusage after this executable's in the lookup order: glibc's, or the one
-// bench/getrusage_experiment/run preloads (an executable's definition comes before every
-// LD_PRELOAD library's, so a preloaded getrusage is only reached through this one). Looked up once.
-GetrusageFunction next_getrusage() {
-  static const auto next = reinterpret_cast<GetrusageFunction>(dlsym(RTLD_NEXT, "getrusage"));
-  return next;
-}
-}  // namespace
-
-// This executable's getrusage, which Ipopt's calls resolve to: counts them and calls the next
-// definition, so that the timers' calls per solve are measured in the run that times the solves
-// (a benchmark's instrument only; docs/solvers.md, "Ipopt's timers").
-extern "C" int getrusage(__rusage_who_t who, struct rusage* usage) noexcept {
-  getrusage_calls.fetch_add(1, std::memory_order_relaxed);
-  return next_getrusage()(who, usage);
-}
 
 namespace {
 
@@ -124,16 +102,31 @@ SolveResult timed_solves(benchmark::State& state, const Transcription& t, const 
   return r;
 }
 
+// Where Ipopt's timer calls go: glibc's system call, as in the libraries and the Python module,
+// or the cached answer of the `mintime` executable (mintime/cached_getrusage.hpp).
+enum class Timers { SystemCall, CommandLine };
+
 void solve(benchmark::State& state, const std::string& problem, CollocationMethod method,
-           LinearSolver linear_solver = LinearSolver::Multifrontal) {
+           LinearSolver linear_solver = LinearSolver::Multifrontal, Timers timers = Timers::SystemCall) {
   const Transcription t(make(problem), MeshOptions{method, static_cast<int>(state.range(0)), {}});
   IpoptOptions options;
   options.linear.solver = linear_solver;
-  const long calls_before = getrusage_calls.load();
-  const SolveResult r = timed_solves(state, t, options, {});
+  const long calls_before = benchmark_getrusage::calls.load(), system_calls_before = cached_getrusage_system_calls();
+  SolveResult r;
+  {
+    const benchmark_getrusage::AsCommandLine scope(timers == Timers::CommandLine);
+    r = timed_solves(state, t, options, {});
+  }
   // Per solve, over the timed ones: the same count at every solve of one transcription.
-  state.counters["getrusage_calls"] =
-      static_cast<double>(getrusage_calls.load() - calls_before) / static_cast<double>(state.iterations());
+  const auto per_solve = [&](long count) {
+    return static_cast<double>(count) / static_cast<double>(state.iterations());
+  };
+  state.counters["getrusage_calls"] = per_solve(benchmark_getrusage::calls.load() - calls_before);
+  // Of them, the system calls the cached answer made (at most one per millisecond; + 1e-300: an
+  // all-zero counter's CV is written as NaN).
+  if (timers == Timers::CommandLine)
+    state.counters["getrusage_system_calls"] =
+        per_solve(cached_getrusage_system_calls() - system_calls_before) + 1e-300;
   state.counters["ipopt_iterations"] = r.iterations;
   // The last solve's: its analyses are copies of an earlier solve's when the pattern repeats.
   state.counters["analyses"] = r.analyses;
@@ -321,8 +314,9 @@ void clock_gain(benchmark::State& state, CollocationMethod method, ClockGuess ki
 // One getrusage(RUSAGE_SELF), the system call Ipopt 3.11's CpuTime() and SysTime() make at every
 // start and end of its always-on timers (docs/solvers.md, "Ipopt's timers"), through the counting
 // getrusage above as Ipopt's calls go.
-void getrusage_call(benchmark::State& state) {
+void getrusage_call(benchmark::State& state, Timers timers) {
   rusage usage{};
+  const benchmark_getrusage::AsCommandLine scope(timers == Timers::CommandLine);
   for (auto _ : state) {
     getrusage(RUSAGE_SELF, &usage);
     benchmark::DoNotOptimize(usage.ru_utime.tv_usec);
@@ -331,7 +325,10 @@ void getrusage_call(benchmark::State& state) {
 }
 
 void register_all() {
-  benchmark::RegisterBenchmark("Overhead/getrusage", getrusage_call);
+  benchmark::RegisterBenchmark("Overhead/getrusage",
+                               [](benchmark::State& s) { getrusage_call(s, Timers::SystemCall); });
+  benchmark::RegisterBenchmark("Overhead/getrusage-command-line",
+                               [](benchmark::State& s) { getrusage_call(s, Timers::CommandLine); });
   for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson})
     for (const auto& [kind, label] : {std::pair{ClockGuess::Default, "default"}, std::pair{ClockGuess::User, "user"},
                                       std::pair{ClockGuess::ZeroClock, "zero-clock"}}) {
@@ -379,6 +376,17 @@ void register_all() {
       benchmark::RegisterBenchmark(name.c_str(), [problem, method](benchmark::State& s) { solve(s, problem, method); })
           ->ArgName("N")
           ->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+      // The same solves with Ipopt's timers answered as in the `mintime` executable, in the same run.
+      const std::string command_line = std::string("CommandLine/") + problem + "/" + std::string(to_string(method));
+      benchmark::RegisterBenchmark(command_line.c_str(),
+                                   [problem, method](benchmark::State& s) {
+                                     solve(s, problem, method, LinearSolver::Multifrontal, Timers::CommandLine);
+                                   })
+          ->ArgName("N")
+          ->Arg(200)
+          ->Arg(800)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
       // The same solves through MUMPS, in the same run, for the ratio.

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "benchmark_getrusage.hpp"  // this executable's getrusage: glibc's or the command line's
 #include "mintime/double_integrator.hpp"
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/ipopt_solver.hpp"
@@ -26,20 +27,25 @@ namespace {
 
 using namespace mintime;
 
-// The default sweep's 21 × 21 states but the target, in index order: one per iteration.
-void BM_VerifyState(benchmark::State& state) {
+// The default sweep's 21 × 21 states but the target, in index order: one per iteration; with
+// Ipopt's timers answered as in the libraries (glibc's getrusage) or as in `mintime verify --sweep`.
+void verify_states(benchmark::State& state, bool as_command_line) {
   std::vector<Eigen::Vector2d> states;
   for (const Eigen::Vector2d& x : sweep_states(SweepGrid{}))
     if (!x.isZero(0.0)) states.push_back(x);
   const VerificationOptions options;
   std::size_t k = 0;
+  const benchmark_getrusage::AsCommandLine scope(as_command_line);
   for (auto _ : state) {
     benchmark::DoNotOptimize(verify_state(states[k], options));
     k = (k + 1) % states.size();
   }
   state.SetItemsProcessed(state.iterations());
 }
+void BM_VerifyState(benchmark::State& state) { verify_states(state, false); }
 BENCHMARK(BM_VerifyState)->Unit(benchmark::kMillisecond)->MinTime(5.0);
+void BM_VerifyStateAsCommandLine(benchmark::State& state) { verify_states(state, true); }
+BENCHMARK(BM_VerifyStateAsCommandLine)->Unit(benchmark::kMillisecond)->MinTime(5.0);
 
 // Where a sweep state's first collocation mesh could start (BM_SweepStart).
 enum class SweepStart { OwnArcs, NeighbourPrimalDual, NeighbourWithFallback, NeighbourPrimal, NeighbourTimeOnly };

@@ -48,5 +48,6 @@ target_link_libraries(mintime_command_line PUBLIC mintime::verify CLI11::CLI11 P
 # verify/'s private headers, in src/: not installed, not part of the API.
 target_include_directories(mintime_command_line PUBLIC app src)
 
-add_executable(mintime app/main.cpp)
+# app/getrusage_override.cpp: this executable's getrusage (mintime/cached_getrusage.hpp).
+add_executable(mintime app/main.cpp app/getrusage_override.cpp)
 target_link_libraries(mintime PRIVATE mintime_command_line mintime_warnings)

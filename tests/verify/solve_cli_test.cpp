@@ -200,3 +200,20 @@ TEST(SolveCli, EitherLinearSolverGivesTheSameFinalTime) {
 }
 
 }  // namespace
+
+namespace {
+
+// Ipopt's timer calls resolve to the executable's own getrusage (mintime/cached_getrusage.hpp)
+// only if the executable exports a definition of it: without one they reach glibc's system call.
+TEST(SolveCli, TheExecutableDefinesTheGetrusageIpoptsTimersCall) {
+  const auto listing = mintime::testing::scratch_dir() / "dynamic-symbols";
+  const std::string command =
+      std::string("nm -D --defined-only '") + MINTIME_CLI + "' >'" + listing.string() + "' 2>/dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::istringstream symbols(mintime::testing::read_file(listing));
+  bool defined = false;
+  for (std::string address, kind, name; symbols >> address >> kind >> name;) defined |= name == "getrusage";
+  EXPECT_TRUE(defined) << "no getrusage among the executable's exported definitions";
+}
+
+}  // namespace
