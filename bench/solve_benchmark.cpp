@@ -311,9 +311,9 @@ void clock_gain(benchmark::State& state, CollocationMethod method, ClockGuess ki
   state.counters["linear_solver"] = r.linear_solver_fallback ? 3.0 : 1.0;  // as solve()'s
 }
 
-// One getrusage(RUSAGE_SELF), the system call Ipopt 3.11's CpuTime() and SysTime() make at every
-// start and end of its always-on timers (docs/solvers.md, "Ipopt's timers"), through the counting
-// getrusage above as Ipopt's calls go.
+// One getrusage(RUSAGE_SELF), the call Ipopt 3.11's CpuTime() and SysTime() make at every start
+// and end of its always-on timers (docs/solvers.md, "Ipopt's timers"), through this executable's
+// getrusage (benchmark_getrusage.hpp) as Ipopt's calls go: glibc's system call or the command line's.
 void getrusage_call(benchmark::State& state, Timers timers) {
   rusage usage{};
   const benchmark_getrusage::AsCommandLine scope(timers == Timers::CommandLine);
