@@ -78,6 +78,11 @@ int main(int argc, char** argv) {
       if (name.rfind(prefix, 0) == 0) row(b, name.substr(prefix.size()));
     }
   };
+  // A solve row's name after its prefix, "problem/method/N:200/real_time": its problem/method,
+  // its N, and "problem/method/N:200", the key that pairs rows of the same solve.
+  const auto row_problem = [](const std::string& rest) { return rest.substr(0, rest.find("/N:")); };
+  const auto row_n = [](const std::string& rest) { return std::stoi(rest.substr(rest.find("/N:") + 3)); };
+  const auto row_key = [](const std::string& rest) { return rest.substr(0, rest.find('/', rest.find("/N:") + 1)); };
   double getrusage_ns = 0.0, command_line_getrusage_ns = 0.0;  // one call: Overhead/getrusage[-command-line]
   for_each_median("Overhead/getrusage", [&](const nlohmann::json& b, const std::string& rest) {
     (rest.empty() ? getrusage_ns : command_line_getrusage_ns) = 1e9 / b.value("items_per_second", 1.0);
@@ -87,13 +92,21 @@ int main(int argc, char** argv) {
   for_each_median("Mumps/", [&](const nlohmann::json& b, const std::string& rest) {
     char text[64];
     std::snprintf(text, sizeof text, "%.1f, %.0f", b["real_time"].get<double>(), b.value("ipopt_iterations", 0.0));
-    through_mumps[rest.substr(0, rest.find('/', rest.find("/N:") + 1))] = text;
+    through_mumps[row_key(rest)] = text;
+  });
+  struct LibrarySolve {
+    double ms, iterations, final_time;
+  };
+  std::map<std::string, LibrarySolve> library;  // problem/method/N:200 → the Solve/… row
+  for_each_median("Solve/", [&](const nlohmann::json& b, const std::string& rest) {
+    library[row_key(rest)] = {b["real_time"].get<double>(), b.value("ipopt_iterations", 0.0),
+                              b.value("final_time", 0.0)};
   });
   for_each_median("Solve/", [&](const nlohmann::json& b, const std::string& rest) {  // problem/method/N:200/…
-    const std::string key = rest.substr(0, rest.find("/N:"));
-    const int n = std::stoi(rest.substr(rest.find("/N:") + 3));
+    const std::string key = row_problem(rest);
+    const int n = row_n(rest);
     const double ms = b["real_time"].get<double>();
-    const auto mumps = through_mumps.find(key + "/N:" + std::to_string(n));
+    const auto mumps = through_mumps.find(row_key(rest));
     const auto anchor = anchors.find(key);
     std::string anchor_text = "—", ratio_text = "—", meets = "—";
     if (anchor != anchors.end() && n == 200) {
@@ -118,14 +131,6 @@ int main(int argc, char** argv) {
       "a solve's time goes: Ipopt's timers below, the rest in docs/solvers.md, \"Where a solve's time is now\".\n",
       anchored_rows, rows_meeting, rows_meeting == 1 ? "meets it" : "meet it");
   // The same solves as the `mintime` executable makes them, its getrusage answering Ipopt's timers.
-  struct LibrarySolve {
-    double ms, iterations, final_time;
-  };
-  std::map<std::string, LibrarySolve> library;  // problem/method/N:200 → the Solve/… row
-  for_each_median("Solve/", [&](const nlohmann::json& b, const std::string& rest) {
-    library[rest.substr(0, rest.find('/', rest.find("/N:") + 1))] = {
-        b["real_time"].get<double>(), b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0)};
-  });
   bool printed_header = false;
   int command_line_anchored = 0, command_line_meeting = 0;
   for_each_median("CommandLine/", [&](const nlohmann::json& b, const std::string& rest) {
@@ -143,10 +148,10 @@ int main(int argc, char** argv) {
           command_line_getrusage_ns, getrusage_ns);
       printed_header = true;
     }
-    const std::string key = rest.substr(0, rest.find("/N:"));
-    const int n = std::stoi(rest.substr(rest.find("/N:") + 3));
+    const std::string key = row_problem(rest);
+    const int n = row_n(rest);
     const double ms = b["real_time"].get<double>();
-    const auto same = library.find(key + "/N:" + std::to_string(n));
+    const auto same = library.find(row_key(rest));
     const auto anchor = anchors.find(key);
     std::string library_ms = "—", ratio = "—", iterations = "—", anchor_ratio = "—", meets = "—";
     char text[64];
@@ -193,9 +198,8 @@ int main(int argc, char** argv) {
     const double factorizations = b.value("factorizations", 0.0);
     const double calls = b.value("getrusage_calls", 0.0);
     const double share = calls * getrusage_ns * 1e-6 / b["real_time"].get<double>();  // ns against ms
-    std::printf("| %s | %d | %.0f | %.0f | %.0f | %.0f | %.2f | %.0f | %.0f %% |\n",
-                rest.substr(0, rest.find("/N:")).c_str(), std::stoi(rest.substr(rest.find("/N:") + 3)), iterations,
-                b.value("analyses", 0.0), b.value("reused_analyses", 0.0), factorizations,
+    std::printf("| %s | %d | %.0f | %.0f | %.0f | %.0f | %.2f | %.0f | %.0f %% |\n", row_problem(rest).c_str(),
+                row_n(rest), iterations, b.value("analyses", 0.0), b.value("reused_analyses", 0.0), factorizations,
                 iterations > 0 ? factorizations / iterations : 0.0, calls, 100.0 * share);
   });
   std::printf("\n### Switching-time refinement of the solves above (`solve --refine`)\n\n");
@@ -203,32 +207,26 @@ int main(int argc, char** argv) {
               "method and N: structure, arc NLP, integrator check and certificate (docs/solvers.md,\n"
               "\"Switching-time refinement\"). Its budget: at most 20 ms added to the torque-limited arm's\n"
               "solve.\n\n");
-  std::printf("| problem / method | N | collocation solve, ms | refinement, ms | Ipopt iterations | refined tf, s "
-              "| tf change | tf error estimate |\n|---|---|---|---|---|---|---|---|\n");
-  std::map<std::string, double> solve_ms;  // problem/method/N:200 → ms
-  for_each_median("Solve/", [&](const nlohmann::json& b, const std::string& rest) {
-    solve_ms[rest.substr(0, rest.find('/', rest.find("/N:") + 1))] = b["real_time"].get<double>();
-  });
+  std::printf(
+      "| problem / method | N | collocation solve, ms | refinement, ms | Ipopt iterations | refined tf, s "
+      "| tf change | tf error estimate |\n|---|---|---|---|---|---|---|---|\n");
   for_each_median("Refine/", [&](const nlohmann::json& b, const std::string& rest) {
-    const std::string key = rest.substr(0, rest.find('/', rest.find("/N:") + 1));
-    const auto solve = solve_ms.find(key);
+    const auto solve = library.find(row_key(rest));
     char solve_text[32] = "—";
-    if (solve != solve_ms.end()) std::snprintf(solve_text, sizeof solve_text, "%.1f", solve->second);
-    std::printf("| %s | %d | %s | %.1f | %.0f | %.12f | %.1e | %.0e |\n", rest.substr(0, rest.find("/N:")).c_str(),
-                std::stoi(rest.substr(rest.find("/N:") + 3)), solve_text, b["real_time"].get<double>(),
-                b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0), b.value("final_time_change", 0.0),
-                b.value("final_time_error", 0.0));
+    if (solve != library.end()) std::snprintf(solve_text, sizeof solve_text, "%.1f", solve->second.ms);
+    std::printf("| %s | %d | %s | %.1f | %.0f | %.12f | %.1e | %.0e |\n", row_problem(rest).c_str(), row_n(rest),
+                solve_text, b["real_time"].get<double>(), b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0),
+                b.value("final_time_change", 0.0), b.value("final_time_error", 0.0));
   });
   std::printf("\n### A formulation experiment (not shipped)\n\n");
   std::printf("The acceleration-bounded arm with θ̈ as controls (bounded) and the inverse dynamics\n"
               "M(θ)θ̈ + C + G − τ = 0 as path equalities, instead of the shipped θ̈ = M⁻¹(τ − C − G) as a\n"
               "bounded path constraint; same optimum, same default guess (docs/solvers.md).\n\n");
   std::printf("| method | N | solve, ms | Ipopt iterations | tf, s |\n|---|---|---|---|---|\n");
-  for_each_median("Variant/", [](const nlohmann::json& b, const std::string& name) {  // problem/method/N:200/…
+  for_each_median("Variant/", [&](const nlohmann::json& b, const std::string& name) {  // problem/method/N:200/…
     const std::string rest = name.substr(name.find('/') + 1);
-    std::printf("| %s | %d | %.1f | %.0f | %.6f |\n", rest.substr(0, rest.find("/N:")).c_str(),
-                std::stoi(rest.substr(rest.find("/N:") + 3)), b["real_time"].get<double>(),
-                b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0));
+    std::printf("| %s | %d | %.1f | %.0f | %.6f |\n", row_problem(rest).c_str(), row_n(rest),
+                b["real_time"].get<double>(), b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0));
   });
   std::printf("\n### A free final state's default guess (`Guess/clock-gain/…`)\n\n");
   std::printf(
@@ -239,12 +237,11 @@ int main(int argc, char** argv) {
   std::printf(
       "| method | N | guess | solve, ms | Ipopt iterations | regularized | linear solver | tf, s |\n"
       "|---|---|---|---|---|---|---|---|\n");
-  for_each_median("Guess/clock-gain/", [](const nlohmann::json& b, const std::string& rest) {  // method/guess/N:400
+  for_each_median("Guess/clock-gain/", [&](const nlohmann::json& b, const std::string& rest) {  // method/guess/N:400
     const std::string method = rest.substr(0, rest.find('/'));
     const std::string guess = rest.substr(rest.find('/') + 1, rest.find("/N:") - rest.find('/') - 1);
-    std::printf("| %s | %d | %s | %.1f | %.0f | %.0f | %s | %.6f |\n", method.c_str(),
-                std::stoi(rest.substr(rest.find("/N:") + 3)), guess.c_str(), b["real_time"].get<double>(),
-                b.value("ipopt_iterations", 0.0), b.value("regularized_iterations", 0.0),
+    std::printf("| %s | %d | %s | %.1f | %.0f | %.0f | %s | %.6f |\n", method.c_str(), row_n(rest), guess.c_str(),
+                b["real_time"].get<double>(), b.value("ipopt_iterations", 0.0), b.value("regularized_iterations", 0.0),
                 b.value("linear_solver", 1.0) == 3.0 ? "redone with MUMPS" : "multifrontal",
                 b.value("final_time", 0.0));
   });

@@ -55,10 +55,10 @@ void register_fork_handlers() {
 
 int cached_getrusage(int who, struct rusage* usage) noexcept {
   if (who != RUSAGE_SELF) return system_getrusage(who, usage);
-  register_fork_handlers();
   const long long now = monotonic_ns();
   pthread_mutex_lock(&cache.lock);
   if (cache.last_system_ns < 0 || now - cache.last_system_ns >= refresh_ns) {
+    if (cache.last_system_ns < 0) register_fork_handlers();  // before the cache holds anything to reset
     struct rusage fresh {};
     if (const int status = system_getrusage(who, &fresh); status != 0) {
       pthread_mutex_unlock(&cache.lock);

@@ -118,9 +118,11 @@ int kept_attempt(const std::vector<SolveResult>& attempts) {
   int best = -1;
   for (std::size_t k = 0; k < attempts.size(); ++k) {
     if (!attempts[k].converged()) continue;
-    const double kept = best < 0 ? 0.0 : attempts[static_cast<std::size_t>(best)].objective;
-    if (best < 0 || attempts[k].objective < kept - multistart_tie * std::max(1.0, std::abs(kept)))
-      best = static_cast<int>(k);
+    if (best >= 0) {
+      const double kept = attempts[static_cast<std::size_t>(best)].objective;
+      if (!(attempts[k].objective < kept - multistart_tie * std::max(1.0, std::abs(kept)))) continue;
+    }
+    best = static_cast<int>(k);
   }
   return best;
 }
