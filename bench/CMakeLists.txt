@@ -1,7 +1,9 @@
 # Google Benchmark suites (MINTIME_BUILD_BENCHMARKS=ON); bench/run builds and records them.
 find_package(benchmark REQUIRED)
-add_executable(mintime_solve_benchmark solve_benchmark.cpp)
-target_link_libraries(mintime_solve_benchmark PRIVATE mintime::solvers benchmark::benchmark ${CMAKE_DL_LIBS} mintime_warnings)
+# benchmark_getrusage.cpp: the executable's getrusage, counted (glibc's or the command line's answer).
+add_executable(mintime_solve_benchmark solve_benchmark.cpp benchmark_getrusage.cpp)
+target_link_libraries(mintime_solve_benchmark PRIVATE mintime::solvers mintime_cached_getrusage benchmark::benchmark
+                                                      ${CMAKE_DL_LIBS} mintime_warnings)
 target_include_directories(mintime_solve_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests/solvers)  # problem_factory.hpp
 add_executable(mintime_controller_benchmark controller_benchmark.cpp)
 # SLEEF (libsleef-dev, found by pkg-config) is measured beside fast_sincos, not used by mintime.
@@ -13,8 +15,9 @@ add_executable(bench_report bench_report.cpp)
 target_link_libraries(bench_report PRIVATE nlohmann_json::nlohmann_json mintime_warnings)
 target_compile_definitions(bench_report PRIVATE
   MINTIME_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE}")
-add_executable(mintime_verify_benchmark verify_benchmark.cpp)
-target_link_libraries(mintime_verify_benchmark PRIVATE mintime::verify benchmark::benchmark ${CMAKE_DL_LIBS} mintime_warnings)
+add_executable(mintime_verify_benchmark verify_benchmark.cpp benchmark_getrusage.cpp)
+target_link_libraries(mintime_verify_benchmark PRIVATE mintime::verify mintime_cached_getrusage benchmark::benchmark
+                                                       ${CMAKE_DL_LIBS} mintime_warnings)
 # A law in Python (MINTIME_BUILD_PYTHON): the interpreter embedded, the Python module's adapter.
 if(MINTIME_BUILD_PYTHON)
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Embed)

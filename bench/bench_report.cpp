@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     if (!printed_header) {
       std::printf(
           "\nThe same solves as the `mintime` command line makes them, in the same run: its getrusage\n"
-          "(mintime/cached_getrusage.hpp; the libraries and the Python module keep glibc's) answers\n"
+          "(verify/app/cached_getrusage.hpp; the libraries and the Python module keep glibc's) answers\n"
           "Ipopt 3.11's always-on timers with at most one system call per millisecond, %.0f ns a call\n"
           "against %.0f (`Overhead/getrusage-command-line`, `Overhead/getrusage`; docs/solvers.md,\n"
           "\"Ipopt's timers\").\n\n"

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "benchmark_getrusage.hpp"  // this executable's getrusage: counted, glibc's or the command line's
+#include "cached_getrusage.hpp"      // verify/app: the command line's getrusage
 #include "mintime/arm_dynamics.hpp"
 #include "mintime/arm_problems.hpp"
 #include "mintime/autodiff_point_functions.hpp"
@@ -103,7 +104,7 @@ SolveResult timed_solves(benchmark::State& state, const Transcription& t, const 
 }
 
 // Where Ipopt's timer calls go: glibc's system call, as in the libraries and the Python module,
-// or the cached answer of the `mintime` executable (mintime/cached_getrusage.hpp).
+// or the cached answer of the `mintime` executable (verify/app/cached_getrusage.hpp).
 enum class Timers { SystemCall, CommandLine };
 
 void solve(benchmark::State& state, const std::string& problem, CollocationMethod method,

@@ -27,7 +27,6 @@ mintime_add_library(mintime_solvers solvers
   src/multifrontal_analysis.cpp
   src/ma27_bridge.cpp
   src/ipopt_status.cpp
-  src/cached_getrusage.cpp
   src/arc_integrator.cpp
   src/arc_structure.cpp
   src/bang_bang_trajectory.cpp

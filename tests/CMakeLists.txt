@@ -31,8 +31,7 @@ add_executable(mintime_solvers_tests
   solvers/pontryagin_certificate_test.cpp
   solvers/switching_time_refinement_test.cpp
   solvers/parameters_and_time_test.cpp
-  solvers/multiphase_problem_test.cpp
-  solvers/cached_getrusage_test.cpp)
+  solvers/multiphase_problem_test.cpp)
 target_link_libraries(mintime_solvers_tests PRIVATE mintime::solvers GTest::gtest_main mintime_warnings)
 gtest_discover_tests(mintime_solvers_tests DISCOVERY_TIMEOUT 60)
 
@@ -56,8 +55,11 @@ add_executable(mintime_verify_tests
   verify/problem_sweep_test.cpp
   verify/check_catalog_test.cpp
   verify/exit_status_cli_test.cpp
-  verify/bad_input_fuzz_test.cpp)
-target_link_libraries(mintime_verify_tests PRIVATE mintime::verify GTest::gtest_main mintime_warnings)
+  verify/bad_input_fuzz_test.cpp
+  verify/cached_getrusage_test.cpp
+  verify/report_exception_test.cpp)
+target_link_libraries(mintime_verify_tests PRIVATE mintime::verify mintime_command_line mintime_cached_getrusage
+                                                   GTest::gtest_main mintime_warnings)
 target_include_directories(mintime_verify_tests PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)  # its private helpers
 target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>"
                            MINTIME_TEST_LAWS="${PROJECT_BINARY_DIR}/test-laws"

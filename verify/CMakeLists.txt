@@ -48,6 +48,13 @@ target_link_libraries(mintime_command_line PUBLIC mintime::verify CLI11::CLI11 P
 # verify/'s private headers, in src/: not installed, not part of the API.
 target_include_directories(mintime_command_line PUBLIC app src)
 
-# app/getrusage_override.cpp: this executable's getrusage (mintime/cached_getrusage.hpp).
+# The getrusage the `mintime` executable answers Ipopt's timers with (app/cached_getrusage.hpp):
+# the executable's private business, linked by it, its test and the benchmarks that measure it;
+# no library of mintime's uses it and it is not installed.
+add_library(mintime_cached_getrusage STATIC app/cached_getrusage.cpp)
+target_include_directories(mintime_cached_getrusage PUBLIC app)
+target_link_libraries(mintime_cached_getrusage PRIVATE Threads::Threads mintime_warnings)
+
+# app/getrusage_override.cpp: this executable's getrusage, the cached one.
 add_executable(mintime app/main.cpp app/getrusage_override.cpp)
-target_link_libraries(mintime PRIVATE mintime_command_line mintime_warnings)
+target_link_libraries(mintime PRIVATE mintime_command_line mintime_cached_getrusage mintime_warnings)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mintime/arm_dynamics.hpp"
+#include "mintime/control_law.hpp"
 #include "mintime/error.hpp"
 #include "mintime/feedback_linearization.hpp"
 
@@ -173,8 +174,8 @@ ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const std::array
       }
       const double raw = held ? -(w * w * e(0) + 2.0 * w * e(1)) : laws[static_cast<std::size_t>(i)](t, e);
       if (!std::isfinite(raw))
-        throw std::runtime_error("the law returned " + format_value(raw) + " for joint " +
-                                 std::to_string(i + 1) + " at t = " + format_value(t));
+        throw LawFailure("the law returned " + format_value(raw) + " for joint " + std::to_string(i + 1) +
+                         " at t = " + format_value(t));
       v(i) = std::clamp(raw, o.bounds.lower, o.bounds.upper);
       const int s = sign_of(v(i));
       int& last = last_sign[static_cast<std::size_t>(i)];

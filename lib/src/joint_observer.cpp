@@ -69,9 +69,9 @@ KalmanDesign kalman_design(double ts, double r, double q) {
   }
   const double residual = riccati_residual(p, ts, r, q).cwiseAbs().maxCoeff() / p.cwiseAbs().maxCoeff();
   if (!(residual <= 1e-10))
-    throw std::runtime_error("the Riccati recursion of the Kalman design did not converge (relative residual " +
-                             format_value(residual) + ") for acceleration_intensity = " + format_value(q) +
-                             ", measurement_variance = " + format_value(r) + ", sample_period = " + format_value(ts));
+    throw NumericalFailure("the Riccati recursion of the Kalman design did not converge (relative residual " +
+                           format_value(residual) + ") for acceleration_intensity = " + format_value(q) +
+                           ", measurement_variance = " + format_value(r) + ", sample_period = " + format_value(ts));
   const double s = p(0, 0) + r;
   const ObserverGain l = p.col(0) / s;
   const Eigen::Matrix2d posterior = (Eigen::Matrix2d::Identity() - l * c) * p;

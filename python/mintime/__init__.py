@@ -12,7 +12,8 @@ dashes as underscores (``--tf-guess`` is ``tf_guess``), and each result's ``json
     report.verdict
 
 Errors are exceptions: ``InvalidArgument`` (a ``ValueError``) names the parameter, ``SolverError``
-carries the solver's status, ``OSError`` an output that could not be written. The GIL is released
+carries the solver's status, ``OSError`` an output that could not be written, ``InternalError`` a
+bug in mintime. The GIL is released
 while mintime computes; a Python law is called with it held. docs/python.md has the details.
 """
 
@@ -27,7 +28,7 @@ from . import _mintime
 __version__ = _mintime.version  # the command line's --version
 
 __all__ = [
-    "solve", "verify", "reproduce", "laws", "InvalidArgument", "SolverError", "SolveResult",
+    "solve", "verify", "reproduce", "laws", "InvalidArgument", "SolverError", "InternalError", "SolveResult",
     "VerificationReport", "Check", "SweepReport", "Reproduction", "MonteCarlo",
 ]
 
@@ -47,6 +48,11 @@ class SolverError(RuntimeError):
     def __init__(self, message, solver_status=None, result=None):
         self.solver_status, self.result = solver_status, result
         super().__init__(message)
+
+
+class InternalError(RuntimeError):
+    """A bug in mintime (the command line's exit status 70): a broken invariant or an unexpected
+    exception in its C++ code. The message says what; please report it with the call that led to it."""
 
 
 def _python_name(flag):
@@ -137,6 +143,8 @@ def _run(arguments, keywords, law=None, law_name="python", time_to_go=None):
         raise OSError(str(error)) from None
     except _mintime.ComputationError as error:
         raise SolverError(str(error)) from None
+    except _mintime.InternalError as error:
+        raise InternalError(f"{error} (a bug in mintime {__version__}; please report it)") from None
 
 
 class _Fields:

@@ -88,7 +88,8 @@ PYBIND11_MODULE(_mintime, m) {
   static py::exception<InvalidInput> invalid_input(m, "InvalidInput", PyExc_ValueError);
   static py::exception<OutputError> output_error(m, "OutputError", PyExc_OSError);
   static py::exception<CLI::ParseError> parse_error(m, "ParseError", PyExc_ValueError);
-  static py::exception<std::runtime_error> computation_error(m, "ComputationError", PyExc_RuntimeError);
+  static py::exception<NumericalFailure> computation_error(m, "ComputationError", PyExc_RuntimeError);
+  static py::exception<std::logic_error> internal_error(m, "InternalError", PyExc_RuntimeError);
   // The fields of InvalidInput go along, so that the package can name the parameter.
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -103,9 +104,12 @@ PYBIND11_MODULE(_mintime, m) {
       output_error(e.what());
     } catch (const std::filesystem::filesystem_error& e) {
       output_error(e.what());
-    } catch (const std::exception& e) {
+    } catch (const NumericalFailure& e) {
       // A computation that could not be completed (the command line's exit status 3).
       computation_error(e.what());
+    } catch (const std::exception& e) {
+      // A bug in mintime: a broken invariant or the unexpected (the command line's exit status 70).
+      internal_error(e.what());
     }
   });
 

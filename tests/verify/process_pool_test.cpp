@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "mintime/error.hpp"
+
 namespace mintime {
 namespace {
 
@@ -50,6 +52,44 @@ TEST(ProcessPool, AJobsExceptionIsRethrownWithItsMessage) {
       FAIL() << workers;
     } catch (const std::exception& e) {
       EXPECT_NE(std::string(e.what()).find("state 3 is bad"), std::string::npos) << workers;
+    }
+  }
+}
+
+// The class of a job's exception decides the command line's exit status (bad input 2, a numerical
+// failure 3, a bug apart), so it must come back through a worker process as it left the job.
+TEST(ProcessPool, AJobsExceptionKeepsItsClassAcrossTheProcessBoundary) {
+  for (const unsigned workers : {1u, 2u}) {
+    const auto bad_input = [](std::size_t i) -> std::string {
+      if (i == 1) throw InvalidInput("--x1-min", "-1e308", "must be finite");
+      return "ok";
+    };
+    try {
+      run_in_processes(4, workers, bad_input);
+      ADD_FAILURE() << workers;
+    } catch (const InvalidInput& e) {
+      EXPECT_EQ(e.field(), "--x1-min");
+      EXPECT_EQ(e.value(), "-1e308");
+      EXPECT_EQ(e.requirement(), "must be finite");
+    }
+    const auto numerical = [](std::size_t i) -> std::string {
+      if (i == 2) throw NumericalFailure("did not converge");
+      return "ok";
+    };
+    EXPECT_THROW(run_in_processes(4, workers, numerical), NumericalFailure) << workers;
+    const auto bug = [](std::size_t i) -> std::string {
+      if (i == 0) throw std::logic_error("a bug");
+      return "ok";
+    };
+    try {
+      run_in_processes(4, workers, bug);
+      ADD_FAILURE() << workers;
+    } catch (const NumericalFailure&) {
+      ADD_FAILURE() << "a bug reported as a numerical failure, " << workers << " workers";
+    } catch (const InvalidInput&) {
+      ADD_FAILURE() << "a bug reported as bad input, " << workers << " workers";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("a bug"), std::string::npos);
     }
   }
 }

@@ -203,7 +203,7 @@ TEST(SolveCli, EitherLinearSolverGivesTheSameFinalTime) {
 
 namespace {
 
-// Ipopt's timer calls resolve to the executable's own getrusage (mintime/cached_getrusage.hpp)
+// Ipopt's timer calls resolve to the executable's own getrusage (verify/app/cached_getrusage.hpp)
 // only if the executable exports a definition of it: without one they reach glibc's system call.
 TEST(SolveCli, TheExecutableDefinesTheGetrusageIpoptsTimersCall) {
   const auto listing = mintime::testing::scratch_dir() / "dynamic-symbols";

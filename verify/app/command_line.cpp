@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <streambuf>
 
 #include "commands.hpp"
+#include "mintime/error.hpp"
 #include "version.hpp"
 
 namespace mintime::cli {
@@ -57,8 +59,8 @@ std::ostream& CommandContext::err() { return print_ ? std::cerr : errors_; }
 int run_command_line(const std::vector<std::string>& arguments, CommandContext& context) {
   CLI::App app{
       "mintime: numerical verification of minimum-time control laws.\n"
-      "Exit status: 0 ok, 1 a check failed, 2 bad input, 3 a solver failed, "
-      "4 output could not be written.",
+      "Exit status: 0 ok, 1 a check failed, 2 bad input, 3 a solver or computation failed (unverified), "
+      "4 output could not be written, 70 an internal error (a bug in mintime).",
       "mintime"};
   app.set_version_flag("--version", mintime_version());
   app.require_subcommand(1);
@@ -90,6 +92,33 @@ int run_command_line(const std::vector<std::string>& arguments, CommandContext& 
     return status == 0 ? exit_ok : exit_bad_input;
   }
   return run();
+}
+
+int report_exception(const std::exception_ptr& exception, std::ostream& err) {
+  try {
+    std::rethrow_exception(exception);
+  } catch (const InvalidInput& error) {
+    err << "mintime: error: " << error.what() << "\n";
+    return exit_bad_input;
+  } catch (const OutputError& error) {
+    err << "mintime: error: " << error.what() << "\n";
+    return exit_io_error;
+  } catch (const std::filesystem::filesystem_error& error) {  // a directory that cannot be made
+    err << "mintime: error: " << error.what() << "\n";
+    return exit_io_error;
+  } catch (const NumericalFailure& error) {
+    // A computation that could not be completed: a recursion that did not converge, a law that
+    // returned NaN, a worker process that died.
+    err << "mintime: failed: " << error.what() << "\n";
+    return exit_solver_failed;
+  } catch (const std::exception& error) {
+    // Everything else is a bug: a broken invariant (std::logic_error) or the unexpected.
+    err << "mintime: internal error: " << error.what() << " (a bug in mintime " << mintime_version()
+        << "; please report it with the command that led to it)\n";
+  } catch (...) {
+    err << "mintime: internal error: an exception of unknown type (a bug in mintime " << mintime_version() << ")\n";
+  }
+  return exit_internal_error;
 }
 
 }  // namespace mintime::cli

@@ -4,6 +4,7 @@
 // module (python/) run the same commands: the context says where their output goes.
 
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -18,13 +19,14 @@
 
 namespace mintime::cli {
 
-/// Exit statuses shared by every subcommand.
+/// Exit statuses shared by every subcommand: one per class of outcome.
 enum ExitStatus : int {
   exit_ok = 0,
-  exit_check_failed = 1,
-  exit_bad_input = 2,
-  exit_solver_failed = 3,
-  exit_io_error = 4,
+  exit_check_failed = 1,     ///< a check failed
+  exit_bad_input = 2,        ///< InvalidInput, a parse error
+  exit_solver_failed = 3,    ///< NumericalFailure, or a solve that did not converge: unverified
+  exit_io_error = 4,         ///< OutputError
+  exit_internal_error = 70,  ///< a bug in mintime (std::logic_error, anything unexpected): sysexits' EX_SOFTWARE
 };
 
 /// A law a front end hands to `verify` in place of --law (a Python callable): its name, and the
@@ -75,5 +77,10 @@ void add_solve_command(CLI::App& app, std::function<int()>& run, CommandContext&
 /// rethrown otherwise; every other exception (InvalidInput, OutputError, a failed computation)
 /// propagates, for the front end to map.
 int run_command_line(const std::vector<std::string>& arguments, CommandContext& context);
+
+/// What an exception a command let through means, written to `err` as one line, and its exit
+/// status: InvalidInput exit_bad_input, OutputError or a filesystem error exit_io_error,
+/// NumericalFailure exit_solver_failed, anything else (a bug) exit_internal_error.
+int report_exception(const std::exception_ptr& exception, std::ostream& err);
 
 }  // namespace mintime::cli

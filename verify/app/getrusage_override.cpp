@@ -5,7 +5,7 @@
 
 #include <sys/resource.h>
 
-#include "mintime/cached_getrusage.hpp"
+#include "cached_getrusage.hpp"
 
 extern "C" int getrusage(__rusage_who_t who, struct rusage* usage) noexcept {
   return mintime::cached_getrusage(who, usage);

@@ -13,11 +13,15 @@
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
+#include <system_error>
+
+#include "mintime/error.hpp"
 
 namespace mintime {
 namespace {
 
-// Records on a worker's pipe: "R <index> <size>\n<payload>" or "E <index> <size>\n<message>".
+// Records on a worker's pipe: "R <index> <size>\n<payload>", or for a job that threw "I", "N" or
+// "X" in place of "R" and the exception as the payload (JobError below).
 bool write_all(int fd, const std::string& data) {
   std::size_t done = 0;
   while (done < data.size()) {
@@ -36,25 +40,50 @@ bool write_all(int fd, const std::string& data) {
     std::string payload;
     try {
       payload = job(i);
+    } catch (const InvalidInput& e) {
+      kind = 'I';
+      payload = e.field() + '\0' + e.value() + '\0' + e.requirement();
+    } catch (const NumericalFailure& e) {
+      kind = 'N';
+      payload = e.what();
     } catch (const std::exception& e) {
-      kind = 'E';
+      kind = 'X';
       payload = e.what();
     } catch (...) {
-      kind = 'E';
+      kind = 'X';
       payload = "unknown exception";
     }
     const std::string head = std::string(1, kind) + " " + std::to_string(i) + " " +
                              std::to_string(payload.size()) + "\n";
     if (!write_all(fd, head + payload)) ::_exit(3);
-    if (kind == 'E') ::_exit(2);
+    if (kind != 'R') ::_exit(2);
   }
   ::_exit(0);
+}
+
+// A job's exception as a worker recorded it: its class ('I' InvalidInput, 'N' NumericalFailure,
+// 'X' anything else) and its message (an InvalidInput's field, value and requirement, NUL-separated).
+struct JobError {
+  char kind = 0;
+  std::string payload;
+};
+
+// Throws the job's exception again, of its class.
+[[noreturn]] void rethrow(const JobError& e) {
+  if (e.kind == 'I') {
+    const std::size_t first = e.payload.find('\0'), second = e.payload.find('\0', first + 1);
+    if (second != std::string::npos)
+      throw InvalidInput(e.payload.substr(0, first), e.payload.substr(first + 1, second - first - 1),
+                         e.payload.substr(second + 1));
+  }
+  if (e.kind == 'N') throw NumericalFailure(e.payload);
+  throw std::runtime_error(e.payload);
 }
 
 // Takes every complete record off the front of `buffer`.
 // `last` is set to the index of the last record taken.
 void parse_records(std::string& buffer, std::vector<std::string>& results, std::vector<bool>& have,
-                   std::string& error, std::size_t& done, std::size_t count,
+                   JobError& error, std::size_t& done, std::size_t count,
                    const ProgressCallback& progress, std::size_t& last) {
   for (;;) {
     const std::size_t newline = buffer.find('\n');
@@ -62,13 +91,13 @@ void parse_records(std::string& buffer, std::vector<std::string>& results, std::
     char kind = 0;
     std::size_t index = 0, size = 0;
     if (std::sscanf(buffer.c_str(), "%c %zu %zu", &kind, &index, &size) != 3 || index >= count)
-      throw std::runtime_error("a worker wrote a malformed record");
+      throw NumericalFailure("a worker wrote a malformed record");
     if (buffer.size() < newline + 1 + size) return;
     std::string payload = buffer.substr(newline + 1, size);
     buffer.erase(0, newline + 1 + size);
     last = index;
-    if (kind == 'E') {
-      if (error.empty()) error = payload;
+    if (kind != 'R') {
+      if (error.kind == 0) error = {kind, std::move(payload)};
       continue;
     }
     results[index] = std::move(payload);
@@ -112,9 +141,9 @@ std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
   // A worker doing jobs first, first + n, …
   auto start = [&](std::size_t first) -> Worker {
     int fds[2];
-    if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    if (::pipe(fds) != 0) throw std::system_error(errno, std::generic_category(), "pipe");
     const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
     if (pid == 0) {
       ::close(fds[0]);
       for (const Worker& other : pool)
@@ -127,7 +156,8 @@ std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
   for (unsigned w = 0; w < n; ++w) pool.push_back(start(w));
   std::vector<bool> have(count, false);
   std::size_t done = 0;
-  std::string error, died;
+  JobError error;
+  std::string died;
   auto reap = [&](const Worker& w) {
     int status = 0;
     ::waitpid(w.pid, &status, 0);
@@ -152,7 +182,7 @@ std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
     }
     if (::poll(polled.data(), polled.size(), wait_ms) < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+      throw std::system_error(errno, std::generic_category(), "poll");
     }
     for (Worker& w : pool) {
       if (!w.open) continue;
@@ -193,10 +223,10 @@ std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
       if (w.next + n < count) w = start(w.next + n);
     }
   }
-  if (!error.empty()) throw std::runtime_error(error);
-  if (!died.empty()) throw std::runtime_error(died);
+  if (error.kind != 0) rethrow(error);
+  if (!died.empty()) throw NumericalFailure(died);
   if (done != count)
-    throw std::runtime_error("worker processes returned " + std::to_string(done) + " of " +
+    throw NumericalFailure("worker processes returned " + std::to_string(done) + " of " +
                              std::to_string(count) + " results");
   return results;
 }

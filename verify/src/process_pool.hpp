@@ -23,8 +23,9 @@ struct JobBudget {
 /// Runs job(i) for i in [0, count) in thread_count(workers, count) processes, worker w taking
 /// i ≡ w (mod workers), and returns the strings by index, so the result does not depend on the
 /// number of workers. With one worker and no budget the jobs run in this process (with a budget,
-/// in one worker process, which the watchdog can stop). An exception in a job is rethrown here as
-/// std::runtime_error with its message; a worker that dies is reported too.
+/// in one worker process, which the watchdog can stop). An exception in a job is rethrown here:
+/// an InvalidInput or a NumericalFailure as itself, anything else as std::runtime_error with its
+/// message; a worker that dies, or writes what is not a record, is a NumericalFailure.
 std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
                                           const std::function<std::string(std::size_t)>& job,
                                           const ProgressCallback& progress = {}, const JobBudget& budget = {});

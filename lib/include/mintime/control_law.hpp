@@ -13,15 +13,16 @@
 #include <string>
 #include <type_traits>
 
+#include "mintime/error.hpp"
 #include "mintime/joint_laws.hpp"
 
 namespace mintime {
 
 /// A law that could not give a control (its own error, or a non-finite value): a failed check
-/// where it happens during a run.
-class LawFailure : public std::runtime_error {
+/// where it happens during a run, a NumericalFailure where it escapes one.
+class LawFailure : public NumericalFailure {
  public:
-  using std::runtime_error::runtime_error;
+  using NumericalFailure::NumericalFailure;
 };
 
 /// u = law(t, x) for a problem with n states and m controls.

@@ -24,6 +24,15 @@ class InvalidInput : public std::invalid_argument {
   std::string field_, value_, requirement_;
 };
 
+/// A computation that could not be completed -- a solver that did not converge where a result
+/// is required, a recursion that did not converge, a law that gave no control, a worker process
+/// that died: the command line's exit status 3, Python's mintime.SolverError. Apart from bad
+/// input (InvalidInput), output (OutputError) and a bug (std::logic_error and anything else).
+class NumericalFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// An output that could not be written (a file, a directory, a figure): the command line's
 /// exit status 4, apart from bad input (2) and a solver or numerical failure (3).
 class OutputError : public std::runtime_error {

@@ -1,4 +1,4 @@
-#include "mintime/cached_getrusage.hpp"
+#include "cached_getrusage.hpp"
 
 #include <pthread.h>
 #include <sys/syscall.h>

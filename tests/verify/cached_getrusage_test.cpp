@@ -1,7 +1,7 @@
 // cached_getrusage against the system call it stands in for: the contract's 1 ms bound, at most
 // one system call per millisecond, never a smaller answer, and a forked child's own times.
 
-#include "mintime/cached_getrusage.hpp"
+#include "cached_getrusage.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/syscall.h>
