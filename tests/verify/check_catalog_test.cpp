@@ -6,11 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mintime/double_integrator_problem.hpp"
@@ -30,13 +33,28 @@ std::vector<std::string> first_appearances(const std::vector<Check>& checks) {
   return names;
 }
 
-// Each check states its catalog row's tolerance rule as its tolerance_source.
+// Each check states its catalog row's tolerance rule as its tolerance_source, and where the row
+// fixes the tolerance, carries exactly that number.
 void expect_catalog_sources(Verifier verifier, const std::vector<Check>& checks) {
+  int fixed = 0;
   for (const Check& c : checks) {
     const CheckDefinition* d = find_check_definition(verifier, c.name);
     ASSERT_NE(d, nullptr) << c.name << " is not in the catalog";
     EXPECT_EQ(c.tolerance_source, d->tolerance) << c.name;
+    if (std::isnan(d->tolerance_value)) continue;
+    EXPECT_EQ(c.tolerance, d->tolerance_value) << c.name;
+    ++fixed;
   }
+  EXPECT_GT(fixed, 0) << "no check with a fixed tolerance was reported";
+}
+
+// The number a rule's text starts with: "1e-8: ...", "1e-6, as ...", "1 + 1e-3: ...".
+double leading_number(std::string_view text) {
+  const std::string s(text);
+  char* end = nullptr;
+  double value = std::strtod(s.c_str(), &end);
+  if (std::string_view(end).rfind(" + ", 0) == 0) value += std::strtod(end + 3, nullptr);
+  return end == s.c_str() ? std::nan("") : value;
 }
 
 // Every name is defined for `verifier`, and the names follow the catalog's order.
@@ -87,6 +105,33 @@ TEST(CheckCatalog, TheGeneralReportIsDefinedInOrder) {
   const ProblemVerification r = verify_problem(double_integrator_problem(po), paper_law_claiming_its_time_to_go(), o);
   expect_defined_in_order(Verifier::General, first_appearances(r.checks));
   expect_catalog_sources(Verifier::General, r.checks);
+}
+
+// The number a fixed row holds is the one its rule states, so the text users read in --list-checks,
+// the reports and docs/verification.md cannot drift from the number the checks apply.
+TEST(CheckCatalog, AFixedToleranceIsTheNumberItsRuleStates) {
+  int fixed = 0;
+  for (const CheckDefinition& d : check_catalog()) {
+    if (std::isnan(d.tolerance_value)) continue;
+    EXPECT_EQ(leading_number(d.tolerance), d.tolerance_value) << d.name << ": " << d.tolerance;
+    ++fixed;
+  }
+  EXPECT_EQ(fixed, 17 + 4);  // the paper case's rows and the general verifier's
+}
+
+TEST(CheckCatalog, ACheckCannotDepartFromItsRowsFixedTolerance) {
+  EXPECT_EQ(catalog_tolerance(Verifier::PaperCase, "refined.time"), 1e-10);
+  EXPECT_EQ(catalog_tolerance(Verifier::PaperCase, "torque_budget"), 1.0 + 1e-3);
+  EXPECT_THROW(catalog_tolerance(Verifier::PaperCase, "time.closed_loop_arm"), std::logic_error);  // derived per case
+  EXPECT_THROW(catalog_tolerance(Verifier::General, "no.such_check"), std::logic_error);
+  EXPECT_THROW(judged_check(Verifier::PaperCase, "refined.time", true, 0.0, 1e-9), std::logic_error);
+  EXPECT_EQ(unverified_check(Verifier::PaperCase, "refined.time", std::nan(""), "why").tolerance, 1e-10);
+  // Derived rows take the tolerance the check computed.
+  EXPECT_EQ(judged_check(Verifier::PaperCase, "time.closed_loop_arm", true, 0.0, 0.25).tolerance, 0.25);
+  const Check c = fixed_tolerance_check(Verifier::PaperCase, "refined.time", -2e-10);
+  EXPECT_EQ(c.status, CheckStatus::Fail);
+  EXPECT_EQ(fixed_tolerance_check(Verifier::PaperCase, "refined.time", -1e-10).status, CheckStatus::Pass);
+  EXPECT_EQ(fixed_tolerance_check(Verifier::PaperCase, "refined.time", std::nan("")).status, CheckStatus::Fail);
 }
 
 TEST(CheckCatalog, ACheckTheCatalogDoesNotDefineCannotBeMade) {

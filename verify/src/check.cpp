@@ -20,12 +20,23 @@ Check catalog_check(Verifier verifier, std::string name, CheckStatus status, dou
   const CheckDefinition* definition = find_check_definition(verifier, name);
   if (definition == nullptr)
     throw std::logic_error("check " + name + " is not in the " + std::string(to_string(verifier)) + " catalog");
+  // A fixed tolerance is the catalog's: an unverified check that applied none states it too.
+  const double fixed = definition->tolerance_value;
+  if (!std::isnan(fixed) && std::isnan(tolerance)) tolerance = fixed;
+  if (!std::isnan(fixed) && tolerance != fixed)
+    throw std::logic_error("check " + name + " is made with tolerance " + format_value(tolerance) +
+                           " against its catalog row's " + format_value(fixed));
   return {std::move(name), status, value, tolerance, std::string(definition->tolerance), std::move(detail)};
 }
 
 Check judged_check(Verifier verifier, std::string name, bool ok, double value, double tolerance, std::string detail) {
   return catalog_check(verifier, std::move(name), ok ? CheckStatus::Pass : CheckStatus::Fail, value, tolerance,
                        std::move(detail));
+}
+
+Check fixed_tolerance_check(Verifier verifier, std::string name, double value, std::string detail) {
+  const double tolerance = catalog_tolerance(verifier, name);
+  return judged_check(verifier, std::move(name), std::abs(value) <= tolerance, value, tolerance, std::move(detail));
 }
 
 Check unverified_check(Verifier verifier, std::string name, double tolerance, std::string detail) {

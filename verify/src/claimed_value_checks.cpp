@@ -81,9 +81,9 @@ void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const O
     target(i) = c.is_fixed() ? c.lower : s.refined.status == RefinementStatus::Refined ? s.refined.final_state(i) : 0.0;
   }
   const std::optional<double> at_target = law.time_to_go(target, gradient);
-  checks.push_back(judged_check(Verifier::General, "hjb.claimed_value_at_target",
-                                at_target && std::abs(*at_target) <= 1e-9, at_target ? *at_target : nan, 1e-9,
-                                at_target ? "" : "the claimed V is not defined at the target"));
+  checks.push_back(fixed_tolerance_check(Verifier::General, "hjb.claimed_value_at_target",
+                                         at_target ? *at_target : nan,
+                                         at_target ? "" : "the claimed V is not defined at the target"));
   bool finite_box = true;
   for (const Bound& b : p.bounds.controls) finite_box = finite_box && std::isfinite(b.lower) && std::isfinite(b.upper);
   const char* names[] = {"hjb.claimed_value", "hjb.law_attains_claimed_minimum"};
@@ -134,13 +134,13 @@ void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const O
   if (points == 0) {
     for (const char* name : names)
       checks.push_back(
-          unverified_check(Verifier::General, name, 1e-9, "the claimed V is defined at none of the states"));
+          unverified_check(Verifier::General, name, nan, "the claimed V is defined at none of the states"));
   } else {
-    checks.push_back(judged_check(Verifier::General, names[0], worst_hjb <= 1e-9, worst_hjb, 1e-9, where));
-    checks.push_back(judged_check(Verifier::General, names[1], worst_law <= 1e-9, worst_law, 1e-9,
-                                  !failure.empty()   ? failure
-                                  : worst_at.empty() ? where
-                                                     : where + "; " + worst_at));
+    checks.push_back(fixed_tolerance_check(Verifier::General, names[0], worst_hjb, where));
+    checks.push_back(fixed_tolerance_check(Verifier::General, names[1], worst_law,
+                                           !failure.empty()   ? failure
+                                           : worst_at.empty() ? where
+                                                              : where + "; " + worst_at));
   }
   // V(x0) is the claimed minimum time from x0: against the optimum, within its own error.
   const std::optional<double> v0 = law.time_to_go(fixed_initial_state(p), gradient);

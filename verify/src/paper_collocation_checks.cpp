@@ -54,12 +54,12 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
   const Line l2 = fit_line(r.costate_times, r.costates.col(1));
   const double lambda1_spread = (r.costates.col(0).maxCoeff() - r.costates.col(0).minCoeff()) /
                                 std::max(1e-300, std::abs(r.costates.col(0).mean()));
-  checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.lambda1_constant", lambda1_spread <= 1e-6,
-                                lambda1_spread, 1e-6, printf_string("lambda1 = %.9f", r.costates.col(0).mean())));
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "pontryagin.lambda1_constant", lambda1_spread,
+                                         printf_string("lambda1 = %.9f", r.costates.col(0).mean())));
   const double lambda2_scale = std::max(1e-300, r.costates.col(1).cwiseAbs().maxCoeff());
-  checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.lambda2_affine",
-                                l2.max_residual / lambda2_scale <= 1e-6, l2.max_residual / lambda2_scale, 1e-6,
-                                printf_string("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "pontryagin.lambda2_affine",
+                                         l2.max_residual / lambda2_scale,
+                                         printf_string("lambda2 = %.6f %+.6f t", l2.a, l2.b)));
   const double root = -l2.a / l2.b;
   const double tol_root = 1e-6 * r.final_time;
   if (closed_switch) {
@@ -81,8 +81,8 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
     worst_u = std::max(worst_u, std::abs(r.controls(p, 0) - expected));
     ++tested;
   }
-  checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.minimum_condition", worst_u <= 1e-6, worst_u, 1e-6,
-                                std::to_string(tested) + " nodes checked"));
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "pontryagin.minimum_condition", worst_u,
+                                         std::to_string(tested) + " nodes checked"));
   // H = 1 + λ1x2 + λ2u at every point, λ from the fitted lines. At the switch node u is between
   // the bounds (the control jumps there), and the midpoints on either side interpolate it, so the
   // points within 3h/4 of the switch are left out.
@@ -93,8 +93,8 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
     worst_h_all = std::max(worst_h_all, value);
     if (std::abs(t - root) > 0.75 * h) worst_h = std::max(worst_h, value);
   }
-  checks.push_back(judged_check(Verifier::PaperCase, "pontryagin.hamiltonian_zero", worst_h <= 1e-6, worst_h, 1e-6,
-                                printf_string("%.2e including the switch's points", worst_h_all)));
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "pontryagin.hamiltonian_zero", worst_h,
+                                         printf_string("%.2e including the switch's points", worst_h_all)));
 }
 
 // The second method: the Hermite–Simpson optimum's switching times refined (solvers/
@@ -105,22 +105,21 @@ void add_refinement_checks(const Eigen::Vector2d& x0, const VerificationOptions&
   const RefinementResult r = refine_switching_times(state_problem(x0, o, std::max(1e-3, hs.final_time)), hs);
   if (r.status != RefinementStatus::Refined) {
     for (const char* name : {"refined.time", "refined.switch", "refined.hamiltonian_zero", "refined.minimum_condition"})
-      checks.push_back(unverified_check(Verifier::PaperCase, name, 1e-10, to_string(r.status) + ": " + r.reason));
+      checks.push_back(unverified_check(Verifier::PaperCase, name, nan, to_string(r.status) + ": " + r.reason));
     return;
   }
-  checks.push_back(judged_check(
-      Verifier::PaperCase, "refined.time", std::abs(r.final_time - closed_time) <= 1e-10, r.final_time - closed_time,
-      1e-10, printf_string("tf = %.15f from Hermite-Simpson's %.10f", r.final_time, r.collocation_final_time)));
+  checks.push_back(
+      fixed_tolerance_check(Verifier::PaperCase, "refined.time", r.final_time - closed_time,
+                            printf_string("tf = %.15f from Hermite-Simpson's %.10f", r.final_time, r.collocation_final_time)));
   const std::vector<double>& switches = r.switch_times[0];
   if (closed_switch) {
     const bool one = switches.size() == 1;
-    checks.push_back(judged_check(
-        Verifier::PaperCase, "refined.switch", one && std::abs(switches[0] - *closed_switch) <= 1e-10,
-        one ? switches[0] - *closed_switch : nan, 1e-10, std::to_string(switches.size()) + " refined switch(es)"));
-  } else {
+    checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "refined.switch", one ? switches[0] - *closed_switch : nan,
+                                           std::to_string(switches.size()) + " refined switch(es)"));
+  } else {  // the value is the number of refined switches, which must be 0
     checks.push_back(
-        judged_check(Verifier::PaperCase, "refined.switch", switches.empty(), static_cast<double>(switches.size()), 0.0,
-                     "the closed form has one arc: " + std::to_string(switches.size()) + " refined switch(es)"));
+        fixed_tolerance_check(Verifier::PaperCase, "refined.switch", static_cast<double>(switches.size()),
+                              "the closed form has one arc: " + std::to_string(switches.size()) + " refined switch(es)"));
   }
   for (const CertificateCondition& c : r.certificate.conditions)
     checks.push_back(catalog_check(Verifier::PaperCase, "refined." + c.name,
@@ -285,9 +284,9 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
       checks.push_back(unverified_check(Verifier::PaperCase, names[c], nan, hs.solver_status));
     return;
   }
-  checks.push_back(judged_check(Verifier::PaperCase, "time.collocation_hermite_simpson",
-                                std::abs(hs.final_time - closed_time) <= 1e-5, hs.final_time - closed_time, 1e-5,
-                                printf_string("tf = %.10f at N = %d", hs.final_time, n)));
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "time.collocation_hermite_simpson",
+                                         hs.final_time - closed_time,
+                                         printf_string("tf = %.10f at N = %d", hs.final_time, n)));
   const auto switches = control_switch_times(hs, 0, 1e-6);
   const double interval = widest_interval(hs);
   if (closed_switch) {

@@ -61,13 +61,15 @@ void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
   const double t0 = time_to_go(Eigen::Vector2d(0.0, 0.0), o.bounds);
   const std::string where = printf_string("%d states: the %d x %d grid", points, o.hjb_grid, o.hjb_grid) +
                             printf_string(", %d seeded states and 80 beside the switching curve", o.coverage_samples);
-  checks.push_back(judged_check(Verifier::PaperCase, "hjb.closed_form", worst_closed <= 1e-9 && t0 == 0.0, worst_closed,
-                                1e-9, where + " (off the curve); T(0) = " + format_value(t0)));
-  checks.push_back(judged_check(Verifier::PaperCase, "hjb.law_attains_minimum", worst_law <= 1e-9, worst_law, 1e-9,
-                                !failure.empty() ? failure
-                                : worst_law > 1e-9
-                                    ? where + printf_string("; worst at (%.6g, %.6g)", worst_state(0), worst_state(1))
-                                    : where));
+  const double tol_closed = catalog_tolerance(Verifier::PaperCase, "hjb.closed_form");
+  checks.push_back(judged_check(Verifier::PaperCase, "hjb.closed_form", worst_closed <= tol_closed && t0 == 0.0,
+                                worst_closed, tol_closed, where + " (off the curve); T(0) = " + format_value(t0)));
+  const double tol_law = catalog_tolerance(Verifier::PaperCase, "hjb.law_attains_minimum");
+  checks.push_back(fixed_tolerance_check(
+      Verifier::PaperCase, "hjb.law_attains_minimum", worst_law,
+      !failure.empty()        ? failure
+      : worst_law > tol_law ? where + printf_string("; worst at (%.6g, %.6g)", worst_state(0), worst_state(1))
+                              : where));
 }
 
 // The time-to-go the law claims, when it claims one, on the HJB checks' states: it vanishes at
@@ -80,9 +82,8 @@ void add_claimed_value_checks(const VerificationOptions& o, std::vector<Check>& 
   const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
   Eigen::VectorXd gradient(2);
   const std::optional<double> at_target = o.law.time_to_go(Eigen::Vector2d::Zero(), gradient);
-  checks.push_back(judged_check(Verifier::PaperCase, names[0], at_target && std::abs(*at_target) <= 1e-9,
-                                at_target ? *at_target : nan, 1e-9,
-                                at_target ? "" : "the claimed V is not defined at the target"));
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, names[0], at_target ? *at_target : nan,
+                                         at_target ? "" : "the claimed V is not defined at the target"));
   double worst_hjb = 0.0, worst_law = 0.0, worst_value = 0.0;
   int points = 0, undefined = 0;
   std::string failure;
@@ -105,13 +106,12 @@ void add_claimed_value_checks(const VerificationOptions& o, std::vector<Check>& 
   if (points == 0) {
     for (std::size_t k = 1; k < std::size(names); ++k)
       checks.push_back(
-          unverified_check(Verifier::PaperCase, names[k], 1e-9, "the claimed V is defined at none of the HJB states"));
+          unverified_check(Verifier::PaperCase, names[k], nan, "the claimed V is defined at none of the HJB states"));
     return;
   }
-  checks.push_back(judged_check(Verifier::PaperCase, names[1], worst_hjb <= 1e-9, worst_hjb, 1e-9, where));
-  checks.push_back(judged_check(Verifier::PaperCase, names[2], worst_law <= 1e-9, worst_law, 1e-9,
-                                failure.empty() ? where : failure));
-  checks.push_back(judged_check(Verifier::PaperCase, names[3], worst_value <= 1e-9, worst_value, 1e-9, where));
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, names[1], worst_hjb, where));
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, names[2], worst_law, failure.empty() ? where : failure));
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, names[3], worst_value, where));
 }
 
 }  // namespace mintime::paper_case

@@ -64,17 +64,20 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
   SwitchingTimeOptions shooting;
   shooting.steps_per_arc = 1;
   const SwitchingTimeResult st = solve_switching_times(state_problem(x0, o), shooting);
+  const double tol_nlopt = catalog_tolerance(Verifier::PaperCase, "independent.nlopt_time");
   if (!st.converged) {
-    checks.push_back(unverified_check(Verifier::PaperCase, "independent.nlopt_time", 1e-8, st.status));
-    checks.push_back(unverified_check(Verifier::PaperCase, "independent.nlopt_switch", 1e-8, st.status));
+    checks.push_back(unverified_check(Verifier::PaperCase, "independent.nlopt_time", nan, st.status));
+    checks.push_back(unverified_check(Verifier::PaperCase, "independent.nlopt_switch", nan, st.status));
   } else {
-    checks.push_back(judged_check(Verifier::PaperCase, "independent.nlopt_time", std::abs(st.final_time - T) <= 1e-8,
-                                  st.final_time - T, 1e-8,
+    checks.push_back(judged_check(Verifier::PaperCase, "independent.nlopt_time",
+                                  std::abs(st.final_time - T) <= tol_nlopt, st.final_time - T, tol_nlopt,
                                   printf_string("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
     // With one arc the parameterization's switch sits at either end of [0, tf].
     const double s = st.switch_times[0];
     const double off = closed_switch ? s - ts : std::min(std::abs(s), std::abs(s - st.final_time));
-    checks.push_back(judged_check(Verifier::PaperCase, "independent.nlopt_switch", std::abs(off) <= 1e-8, off, 1e-8,
+    const double tol_switch = catalog_tolerance(Verifier::PaperCase, "independent.nlopt_switch");
+    checks.push_back(judged_check(Verifier::PaperCase, "independent.nlopt_switch", std::abs(off) <= tol_switch, off,
+                                  tol_switch,
                                   printf_string("switch at %.12f", s) + (closed_switch ? "" : " (one arc: 0 or tf)")));
   }
 
@@ -186,11 +189,13 @@ VerificationReport verify(const VerificationOptions& o) {
     const Problem arm_problem = arm_acceleration_problem(o.arm_case, o.bounds, i == 0 ? ArmJoints::Joint1 : ArmJoints::Joint2);
     const SolveResult ar = solve_with_ipopt(Transcription(
         arm_problem, aligned_mesh(CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, state.switch_fraction)));
+    const double tol_collocation = catalog_tolerance(Verifier::PaperCase, "arm.collocation");
     if (ar.converged()) {
-      checks.push_back(judged_check(Verifier::PaperCase, "arm.collocation", std::abs(ar.final_time - T) <= 1e-5,
-                                    ar.final_time - T, 1e-5, printf_string("tf = %.10f", ar.final_time)));
+      checks.push_back(judged_check(Verifier::PaperCase, "arm.collocation",
+                                    std::abs(ar.final_time - T) <= tol_collocation, ar.final_time - T, tol_collocation,
+                                    printf_string("tf = %.10f", ar.final_time)));
     } else {
-      checks.push_back(unverified_check(Verifier::PaperCase, "arm.collocation", 1e-5, ar.solver_status));
+      checks.push_back(unverified_check(Verifier::PaperCase, "arm.collocation", nan, ar.solver_status));
     }
     report.joints.push_back(std::move(jv));
   }
@@ -207,7 +212,7 @@ VerificationReport verify(const VerificationOptions& o) {
     const auto& j2 = arm.joints[1];
     if (!j1.arrival_time || !j2.arrival_time) {
       report.shared_checks.push_back(
-          unverified_check(Verifier::PaperCase, "torque_budget", 1.0, "the law does not bring both joints to rest"));
+          unverified_check(Verifier::PaperCase, "torque_budget", nan, "the law does not bring both joints to rest"));
     } else {
       Eigen::Vector2d peak = Eigen::Vector2d::Zero();
       for (const ArmSample& s : arm.samples) peak = peak.cwiseMax(s.tau.cwiseAbs());
@@ -218,11 +223,12 @@ VerificationReport verify(const VerificationOptions& o) {
       const MultiStartResult m = solve_multistart(t, {0.25 * law_time, 0.5 * law_time, law_time});
       if (m.best < 0) {
         report.shared_checks.push_back(
-            unverified_check(Verifier::PaperCase, "torque_budget", 1.0, m.result().solver_status));
+            unverified_check(Verifier::PaperCase, "torque_budget", nan, m.result().solver_status));
       } else {
         const double ratio_t = m.result().final_time / law_time;
+        const double tol_ratio = catalog_tolerance(Verifier::PaperCase, "torque_budget");
         report.shared_checks.push_back(
-            judged_check(Verifier::PaperCase, "torque_budget", ratio_t <= 1.0 + 1e-3, ratio_t, 1.0 + 1e-3,
+            judged_check(Verifier::PaperCase, "torque_budget", ratio_t <= tol_ratio, ratio_t, tol_ratio,
                          printf_string("peak |tau| = (%.3f, %.3f) N*m; minimum time with them %.6f s", peak(0), peak(1),
                                        m.result().final_time) +
                              printf_string(" against the law's %.6f s", law_time)));

@@ -38,13 +38,18 @@ struct Check {
 
 /// A check with `status` whose tolerance_source is the catalog's tolerance rule for `name`, so
 /// that reports, sweeps and docs state one text; std::logic_error when the catalog does not
-/// define `name` for `verifier` (every check is defined there first).
+/// define `name` for `verifier` (every check is defined there first), or when it fixes the
+/// tolerance and `tolerance` is another number (NaN: the catalog's).
 Check catalog_check(Verifier verifier, std::string name, CheckStatus status, double value, double tolerance,
                     std::string detail);
 
 /// catalog_check, Pass when `ok`, else Fail.
 Check judged_check(Verifier verifier, std::string name, bool ok, double value, double tolerance,
                    std::string detail = "");
+
+/// catalog_check of a check whose catalog row fixes its tolerance (catalog_tolerance): Pass when
+/// |value| is within it, else Fail (a NaN value too).
+Check fixed_tolerance_check(Verifier verifier, std::string name, double value, std::string detail = "");
 
 /// catalog_check, Unverified with no value: why it could not be made goes in `detail`.
 Check unverified_check(Verifier verifier, std::string name, double tolerance, std::string detail);
