@@ -11,6 +11,9 @@ mintime_add_library(mintime_verify verify
   src/sweep.cpp
   src/sweep_budget.cpp
   src/sweep_parameter_line.cpp
+  src/sweep_state_result.cpp
+  src/sweep_table.cpp
+  src/sweep_heat_maps.cpp
   src/version.cpp
   src/reproduction.cpp
   src/solve_report.cpp

@@ -13,6 +13,7 @@
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/joint_laws.hpp"
+#include "mintime/sweep_table.hpp"
 
 namespace mintime {
 namespace {
@@ -67,7 +68,7 @@ TEST(ProblemSweep, PapersLawPassesEverywhereAndWorkersDoNotChangeTheCsv) {
     // Against the closed form the refined optimum is exact to its 1e-10.
     EXPECT_NEAR(r.optimum_time, time_to_go(Eigen::Vector2d(r.x0), ControlBounds{}), 1e-10) << r.index;
   }
-  EXPECT_EQ(problem_sweep_csv(one), problem_sweep_csv(two));
+  EXPECT_EQ(write_sweep_csv(sweep_table(one)), write_sweep_csv(sweep_table(two)));
 }
 
 TEST(ProblemSweep, AWrongLawFailsAndNothingVerifiedIsNotAPass) {
@@ -105,7 +106,7 @@ TEST(ProblemSweep, AStateWhoseWorkerStopsIsUnverifiedAndTheOthersPass) {
     ASSERT_EQ(row.checks.size(), sweep_check_names(Verifier::General).size());
     EXPECT_NE(row.checks[0].detail.find("no result within 15 s"), std::string::npos) << row.checks[0].detail;
   }
-  EXPECT_NE(problem_sweep_csv(r).find("unverified"), std::string::npos);
+  EXPECT_NE(write_sweep_csv(sweep_table(r)).find("unverified"), std::string::npos);
 }
 
 TEST(ProblemSweep, RefusesBadOptionsByName) {

@@ -9,6 +9,7 @@
 
 #include "mintime/error.hpp"
 #include "mintime/random.hpp"
+#include "mintime/sweep_table.hpp"
 
 namespace mintime {
 namespace {
@@ -74,23 +75,77 @@ SweepOptions small_sweep(const LawUnderTest& law, Shard shard, unsigned workers)
 }
 
 TEST(Sweep, ShardsMergeIntoTheWholeSweepWhateverTheWorkers) {
-  const std::string whole = sweep_csv(run_sweep(small_sweep(paper_law(), {1, 1}, 2)));
-  const std::string first = sweep_csv(run_sweep(small_sweep(paper_law(), {1, 2}, 1)));
-  const std::string second = sweep_csv(run_sweep(small_sweep(paper_law(), {2, 2}, 2)));
-  EXPECT_NE(first, whole);
-  EXPECT_EQ(merge_sweep_csv({second, first}), whole);
-  const SweepSummary s = summarize_sweep_csv(whole);
+  const SweepTable whole = sweep_table(run_sweep(small_sweep(paper_law(), {1, 1}, 2)));
+  const SweepTable first = sweep_table(run_sweep(small_sweep(paper_law(), {1, 2}, 1)));
+  const SweepTable second = sweep_table(run_sweep(small_sweep(paper_law(), {2, 2}, 2)));
+  EXPECT_NE(write_sweep_csv(first), write_sweep_csv(whole));
+  EXPECT_EQ(write_sweep_csv(merge_sweep_tables({second, first})), write_sweep_csv(whole));
+  const SweepSummary s = summarize(whole);
   EXPECT_EQ(s.states, 6u);
   EXPECT_EQ(s.passed, 6u);
   EXPECT_EQ(s.verdict, CheckStatus::Pass);
   EXPECT_LT(s.worst_collocation_gap, 1e-6);  // Hermite–Simpson with a node on the switch
 
   // A shard left out, a shard given twice, or a shard of another sweep is an error.
-  EXPECT_THROW(merge_sweep_csv({first}), InvalidInput);
-  EXPECT_THROW(merge_sweep_csv({first, first, second}), InvalidInput);
-  const std::string other = sweep_csv(run_sweep(small_sweep(sign_error_law(), {2, 2}, 2)));
-  EXPECT_THROW(merge_sweep_csv({first, other}), InvalidInput);
-  EXPECT_EQ(summarize_sweep_csv(other).verdict, CheckStatus::Fail);
+  EXPECT_THROW(merge_sweep_tables({first}), InvalidInput);
+  EXPECT_THROW(merge_sweep_tables({first, first, second}), InvalidInput);
+  const SweepTable other = sweep_table(run_sweep(small_sweep(sign_error_law(), {2, 2}, 2)));
+  EXPECT_THROW(merge_sweep_tables({first, other}), InvalidInput);
+  EXPECT_EQ(summarize(other).verdict, CheckStatus::Fail);
+  EXPECT_EQ(summarize(other).failed, 3u);  // every state of the shard: the sign error never arrives
+}
+
+// The CSV is the table's one text form: read back, it is the same table, and written again the
+// same bytes -- what `mintime merge` relies on to join shards without re-running them.
+TEST(Sweep, ATableReadBackFromItsCsvIsTheSameTable) {
+  const SweepTable table = sweep_table(run_sweep(small_sweep(sign_error_law(), {1, 1}, 2)));
+  const std::string csv = write_sweep_csv(table);
+  const SweepTable back = parse_sweep_csv(csv, "input 1");
+  EXPECT_EQ(write_sweep_csv(back), csv);
+  ASSERT_EQ(back.rows.size(), table.rows.size());
+  for (std::size_t k = 0; k < table.rows.size(); ++k) {
+    const SweepTableRow &a = table.rows[k], &b = back.rows[k];
+    EXPECT_EQ(a.index, b.index);
+    EXPECT_EQ(a.verdict, b.verdict);
+    EXPECT_EQ(a.failed_checks, b.failed_checks);
+    ASSERT_EQ(a.figures.size(), b.figures.size());
+    for (std::size_t f = 0; f < a.figures.size(); ++f)
+      EXPECT_TRUE(a.figures[f] == b.figures[f] || (std::isnan(a.figures[f]) && std::isnan(b.figures[f])));
+    ASSERT_EQ(a.checks.size(), b.checks.size());
+    for (std::size_t c = 0; c < a.checks.size(); ++c) {
+      ASSERT_EQ(a.checks[c].has_value(), b.checks[c].has_value());
+      if (!a.checks[c]) continue;
+      EXPECT_EQ(a.checks[c]->status, b.checks[c]->status);
+      EXPECT_TRUE(a.checks[c]->value == b.checks[c]->value || (std::isnan(a.checks[c]->value) && std::isnan(b.checks[c]->value)));
+    }
+  }
+  // The summary of the table and of the table read back: one verdict, whichever.
+  EXPECT_EQ(summarize(back).verdict, CheckStatus::Fail);
+  EXPECT_EQ(summarize(back).failed_checks, summarize(table).failed_checks);
+}
+
+TEST(Sweep, ACsvFieldThatIsNotANumberIsRefusedWithItsLine) {
+  const std::string csv = write_sweep_csv(sweep_table(run_sweep(small_sweep(paper_law(), {1, 1}, 2))));
+  // The closed-form time of the first row (its sixth field) as the text "nan", which no sweep writes.
+  const std::size_t row = csv.find('\n', csv.find('\n') + 1) + 1;
+  std::size_t field = row;
+  for (int k = 0; k < 5; ++k) field = csv.find(',', field) + 1;
+  std::string edited = csv;
+  edited.replace(field, csv.find(',', field) - field, "nan");
+  try {
+    parse_sweep_csv(edited, "input 2");
+    ADD_FAILURE() << "a nan was read as a number";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("input 2 line 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("closed_form_time"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Sweep, TheVerdictOverStatesTreatsNothingVerifiedAsUnverified) {
+  EXPECT_EQ(sweep_verdict(5, 0, 0), CheckStatus::Pass);
+  EXPECT_EQ(sweep_verdict(5, 1, 2), CheckStatus::Fail);
+  EXPECT_EQ(sweep_verdict(5, 0, 1), CheckStatus::Unverified);
+  EXPECT_EQ(sweep_verdict(0, 0, 0), CheckStatus::Unverified);  // no state, or only the target
 }
 
 TEST(Sweep, BadOptionsNameTheField) {

@@ -7,7 +7,7 @@
 
 #include "commands.hpp"
 #include "mintime/error.hpp"
-#include "mintime/sweep.hpp"
+#include "mintime/sweep_table.hpp"
 #include "sweep_output.hpp"
 
 namespace mintime::cli {
@@ -21,15 +21,15 @@ struct MergeArguments {
 };
 
 int run_merge(const MergeArguments& a, CommandContext& context) {
-  std::vector<std::string> contents;
-  for (const std::string& input : a.inputs) {
-    std::ifstream in(input);
-    if (!in) throw InvalidInput("inputs", "'" + input + "'", "cannot be read");
+  std::vector<SweepTable> shards;
+  for (std::size_t k = 0; k < a.inputs.size(); ++k) {
+    std::ifstream in(a.inputs[k]);
+    if (!in) throw InvalidInput("inputs", "'" + a.inputs[k] + "'", "cannot be read");
     std::stringstream text;
     text << in.rdbuf();
-    contents.push_back(text.str());
+    shards.push_back(parse_sweep_csv(text.str(), "input " + std::to_string(k + 1)));
   }
-  return finish_sweep(merge_sweep_csv(contents), a.output, !a.no_plot, a.json, "merge", context);
+  return finish_sweep(merge_sweep_tables(shards), a.output, !a.no_plot, a.json, "merge", context);
 }
 
 }  // namespace

@@ -8,21 +8,22 @@
 #include "commands.hpp"
 #include "mintime/output_transaction.hpp"
 #include "mintime/printf_string.hpp"
-#include "mintime/sweep.hpp"
+#include "mintime/sweep_table.hpp"
 
 namespace mintime::cli {
 
-int finish_sweep(const std::string& csv, const std::string& directory, bool plot, bool json, const std::string& what,
+int finish_sweep(const SweepTable& table, const std::string& directory, bool plot, bool json, const std::string& what,
                  CommandContext& context) {
   std::filesystem::create_directories(directory);
   const std::string path = (std::filesystem::path(directory) / "sweep.csv").string();
+  const std::string csv = write_sweep_csv(table);
   // The CSV and its heat maps appear together or not at all: a figure gnuplot cannot draw
   // leaves an earlier sweep's CSV and figures as they were.
   OutputTransaction outputs;
   const std::filesystem::path staged = outputs.stage(path, csv);
-  if (plot) write_sweep_heat_maps(csv, staged.string(), directory, outputs);
+  if (plot) write_sweep_heat_maps(table, staged.string(), directory, outputs);
   outputs.commit();
-  const SweepSummary s = summarize_sweep_csv(csv);
+  const SweepSummary s = summarize(table);
   context.json = nlohmann::json{{"command", what},
                                 {"verdict", to_string(s.verdict)},
                                 {"csv", path},

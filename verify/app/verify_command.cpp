@@ -52,7 +52,7 @@ int run_sweep_command(const VerifyArguments& a, CommandContext& context) {
                        [&] { validate(s); });
   const SweepReport report = run_sweep(s, terminal_progress("sweep", context));
   const bool whole = s.shard.count == 1;
-  const int status = finish_sweep(sweep_csv(report), a.output, whole && !a.no_plot, a.json, "verify --sweep", context);
+  const int status = finish_sweep(sweep_table(report), a.output, whole && !a.no_plot, a.json, "verify --sweep", context);
   if (!whole && !a.json)
     context.out() << "shard " << a.shard << ": join the shards' sweep.csv files with mintime merge\n";
   return status;

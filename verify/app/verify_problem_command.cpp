@@ -202,7 +202,7 @@ int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd, CommandCon
     const bool whole = sw.shard.count == 1;
     // Heat maps over (x1, x2) only where they are the whole state on a grid.
     const bool plot = whole && !a.no_plot && n == 2 && sw.samples == 0;
-    const int status = finish_sweep(problem_sweep_csv(report), a.output, plot, a.json, "verify --sweep", context);
+    const int status = finish_sweep(sweep_table(report), a.output, plot, a.json, "verify --sweep", context);
     if (!whole && !a.json)
       context.out() << "shard " << a.shard << ": join the shards' sweep.csv files with mintime merge\n";
     return status;

@@ -64,11 +64,6 @@ ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest&
 /// The names of the checks a problem sweep reports per state, in CSV column order.
 const std::vector<std::string>& problem_sweep_check_names();
 
-/// The CSV: "# mintime sweep: problem …; law …; box …; grid or sample …; states N; …", a header
-/// (index, x1 … xn, optimum_time, law_arrival, gap, gap_tolerance, relative_gap (Hermite–Simpson
-/// against the optimum), closed_loop_relative_gap (the law's arrival against the optimum's),
-/// verdict, failed_checks, then status and value of each check), one row per state. Shards of one
-/// sweep have the same first line; merge_sweep_csv joins them.
-std::string problem_sweep_csv(const ProblemSweepReport& report);
+// The report as a table, its CSV, merge, summary and heat maps: sweep_table.hpp.
 
 }  // namespace mintime

@@ -1,7 +1,7 @@
 #pragma once
 // `mintime verify --sweep`: the double-integrator checks (minimum time, switches, Pontryagin's
 // conditions, the independent method) repeated over a grid of initial states, in worker
-// processes, sliceable into shards that `mintime merge` joins.
+// processes, sliceable into shards that `mintime merge` joins (sweep_table.hpp).
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -11,8 +11,6 @@
 
 #include "mintime/parallel_for.hpp"
 #include "mintime/verification.hpp"
-
-#include "mintime/output_transaction.hpp"
 
 namespace mintime {
 
@@ -74,34 +72,6 @@ SweepReport run_sweep(const SweepOptions& options, const ProgressCallback& progr
 /// The names of the checks a sweep reports per state, in CSV column order.
 const std::vector<std::string>& sweep_check_names();
 
-/// The CSV: a first line "# mintime sweep: …" with every parameter but the shard, a header, then
-/// one row per state (index, i, j, x1, x2, closed-form T, Hermite–Simpson tf, their relative gap,
-/// the law's closed-loop arrival and its relative gap, verdict, failed checks, then status and
-/// value of each check). Shards of one sweep have the same first line.
-std::string sweep_csv(const SweepReport& report);
-
-/// Joins the CSVs of the shards of one sweep into the CSV of the whole sweep, rows by index.
-/// Throws InvalidInput (field `inputs`) when they are of different sweeps, overlap, or leave
-/// states out.
-std::string merge_sweep_csv(const std::vector<std::string>& shards);
-
-/// Summary of a sweep's CSV: states, verdict counts and the worst relative gaps.
-struct SweepSummary {
-  std::size_t states = 0, passed = 0, failed = 0, unverified = 0, skipped = 0;
-  double worst_collocation_gap = 0.0;      ///< max |tf_HS − T| / T
-  double worst_closed_loop_gap = 0.0;      ///< max |arrival − T| / T over states that arrived
-  std::vector<std::string> failed_checks;  ///< names that failed somewhere, sorted
-  CheckStatus verdict = CheckStatus::Pass;
-};
-
-/// Reads the summary back from a sweep CSV (what merge prints).
-SweepSummary summarize_sweep_csv(const std::string& csv);
-
-/// Writes heat maps of log10 of the relative gaps (collocation vs the optimum, and the law's
-/// closed-loop arrival vs the optimum's: the closed form on the paper's sweep) over the grid, failed states marked, as
-/// DIR/collocation_gap.{png,svg} and DIR/closed_loop_gap.{png,svg}, staged in `outputs`: `csv` is
-/// the sweep CSV, and `csv_path` a file holding it, which gnuplot reads (its staged copy).
-void write_sweep_heat_maps(const std::string& csv, const std::string& csv_path, const std::string& directory,
-                           OutputTransaction& outputs);
+// The report as a table, its CSV, merge, summary and heat maps: sweep_table.hpp.
 
 }  // namespace mintime

@@ -1,6 +1,6 @@
 #pragma once
-// The first line of a sweep CSV, "# mintime sweep: …", as a typed record: what sweep_csv and
-// problem_sweep_csv write and what merge reads back, so that the text is written and parsed by
+// The first line of a sweep CSV, "# mintime sweep: …", as a typed record: what write_sweep_csv
+// (sweep_table.hpp) writes and parse_sweep_csv reads back, so that the text is written and parsed by
 // one pair of functions whose round trip is tested (tests/verify/sweep_parameter_line_test.cpp).
 
 #include <Eigen/Core>

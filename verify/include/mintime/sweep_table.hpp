@@ -1,0 +1,96 @@
+#pragma once
+// A sweep's result as one typed table, whichever sweep made it (the paper's, `run_sweep`, or a
+// problem's, `run_problem_sweep`): its parameters, and a row per state with the state's figures,
+// verdict, failed checks and each swept check's status and value. A sweep builds it once from its
+// rows; the CSV is its one text form (write_sweep_csv, read back by parse_sweep_csv, which merge
+// uses); the summary, the verdict and the heat maps read the table, never the text.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mintime/check.hpp"
+#include "mintime/output_transaction.hpp"
+#include "mintime/problem_sweep.hpp"
+#include "mintime/sweep.hpp"
+#include "mintime/sweep_parameter_line.hpp"
+
+namespace mintime {
+
+/// One swept check's status and value in a row.
+struct SweepCell {
+  CheckStatus status = CheckStatus::Unverified;
+  double value = 0.0;  ///< NaN where it could not be measured
+};
+
+/// One state's row.
+struct SweepTableRow {
+  std::size_t index = 0;                          ///< the state's index in the whole sweep
+  std::vector<double> figures;                    ///< one per sweep_figure_columns; NaN: none
+  bool skipped = false;                           ///< the target itself: nothing checked
+  CheckStatus verdict = CheckStatus::Pass;        ///< over all of the state's checks
+  std::vector<std::string> failed_checks;         ///< the names that failed, in report order
+  std::vector<std::optional<SweepCell>> checks;   ///< one per sweep_check_columns; nullopt: not reported
+};
+
+/// A sweep, or a shard of one: its rows in index order.
+struct SweepTable {
+  SweepParameters parameters;
+  std::vector<SweepTableRow> rows;
+};
+
+/// The figure columns between "index" and "verdict": for the paper's sweep i, j, x1, x2,
+/// closed_form_time, hermite_simpson_time, relative_gap, closed_loop_time,
+/// closed_loop_relative_gap; for a problem's x1 … xn, optimum_time, law_arrival, gap,
+/// gap_tolerance, relative_gap, closed_loop_relative_gap.
+std::vector<std::string> sweep_figure_columns(const SweepParameters& parameters);
+
+/// The checks the sweep reports per state, in column order (the catalog's in_sweep rows).
+std::vector<std::string> sweep_check_columns(const SweepParameters& parameters);
+
+/// The paper's sweep (or its shard) as a table.
+SweepTable sweep_table(const SweepReport& report);
+
+/// A problem's sweep (or its shard) as a table.
+SweepTable sweep_table(const ProblemSweepReport& report);
+
+/// The verdict over a sweep's states: fail where one failed, else unverified where one was or
+/// none was verified (no state, or only the target), else pass.
+CheckStatus sweep_verdict(std::size_t passed, std::size_t failed, std::size_t unverified);
+
+/// The CSV: the parameter line, the header (index, the figures, verdict, failed_checks, then
+/// NAME.status and NAME.value per check column), one line per row; a NaN figure or value is an
+/// empty field, a check not reported "-" with an empty value.
+std::string write_sweep_csv(const SweepTable& table);
+
+/// The table write_sweep_csv wrote. Throws InvalidInput (field `inputs`, value `where` and the
+/// line) at the first thing that is not: another header, a field count, a number that is not one
+/// or not finite where a figure must be, a status, a verdict or failed checks that disagree with
+/// the statuses, a state off the grid its index gives.
+SweepTable parse_sweep_csv(const std::string& csv, const std::string& where);
+
+/// The shards of one sweep joined, rows by index. Throws InvalidInput (field `inputs`) when they
+/// are of different sweeps, overlap, or leave states out.
+SweepTable merge_sweep_tables(const std::vector<SweepTable>& shards);
+
+/// What a sweep found: states, verdict counts, the worst relative gaps and the verdict.
+struct SweepSummary {
+  std::size_t states = 0, passed = 0, failed = 0, unverified = 0, skipped = 0;
+  double worst_collocation_gap = 0.0;      ///< max |relative_gap|: collocation against the optimum
+  double worst_closed_loop_gap = 0.0;      ///< max |closed_loop_relative_gap| over states that arrived
+  std::vector<std::string> failed_checks;  ///< names that failed somewhere, sorted
+  CheckStatus verdict = CheckStatus::Pass;
+};
+
+/// The summary of a table.
+SweepSummary summarize(const SweepTable& table);
+
+/// Writes heat maps of log10 of the relative gaps (collocation vs the optimum, and the law's
+/// closed-loop arrival vs the optimum's) over the x1-x2 grid, failed states marked, as
+/// DIR/collocation_gap.{png,svg} and DIR/closed_loop_gap.{png,svg}, staged in `outputs`;
+/// `csv_path` is a file holding write_sweep_csv(table), which gnuplot reads.
+void write_sweep_heat_maps(const SweepTable& table, const std::string& csv_path, const std::string& directory,
+                           OutputTransaction& outputs);
+
+}  // namespace mintime
