@@ -62,10 +62,10 @@ int main(int argc, char** argv) {
   std::printf(
       "Anchor: the same transcription in CasADi's Opti (SX, expanded) on the same Ipopt with MUMPS,\n"
       "measured on this machine at N = 200 for four rows (no other CasADi figure was recorded, and\n"
-      "CasADi cannot be installed here to measure more: docs/solvers.md, \"Performance\"); the goal:\n"
+      "CasADi cannot be installed here to measure more); the goal:\n"
       "10 times faster than the anchor. The last column is the same solve through MUMPS\n"
       "(`IpoptOptions::linear.solver`), measured in the same run.\n\n");
-  std::printf("What was measured and tried: [solvers.md](solvers.md), \"Performance\".\n\n");
+  std::printf("How the solves are made fast: [solvers.md](solvers.md), \"Performance\".\n\n");
   std::printf(
       "| problem / method | N | solve, ms | Ipopt iterations | tf, s | anchor, ms | anchor / solve | goal: 10× "
       "| through MUMPS: ms, iterations |\n");
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
   });
   std::printf(
       "\nGoal: every row at least 10 times faster than CasADi's; of the %d rows with an anchor, %d %s. Where\n"
-      "a solve's time goes: Ipopt's timers below, the rest in docs/solvers.md, \"Where a solve's time is now\".\n",
+      "a solve's time goes: Ipopt's timers below, the rest in docs/solvers.md, \"Performance\".\n",
       anchored_rows, rows_meeting, rows_meeting == 1 ? "meets it" : "meet it");
   // The same solves as the `mintime` executable makes them, its getrusage answering Ipopt's timers.
   bool printed_header = false;
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
           "(verify/app/cached_getrusage.hpp; the libraries and the Python module keep glibc's) answers\n"
           "Ipopt 3.11's always-on timers with at most one system call per millisecond, %.0f ns a call\n"
           "against %.0f (`Overhead/getrusage-command-line`, `Overhead/getrusage`; docs/solvers.md,\n"
-          "\"Ipopt's timers\").\n\n"
+          "\"Ipopt's timers, and the command line's getrusage\").\n\n"
           "| problem / method | N | library, ms | command line, ms | library / command line "
           "| Ipopt iterations, library / command line | tf, s, command line | getrusage calls "
           "| of them system calls | anchor / command line | goal: 10× |\n"
@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
       "inertia. The getrusage calls of Ipopt 3.11's always-on timers are counted per timed solve\n"
       "by the benchmark's own getrusage; their share of the solve is those calls at the\n"
       "`Overhead/getrusage` time of this run, %.2f µs a call, over the row's solve time\n"
-      "(docs/solvers.md, \"Ipopt's timers\").\n\n",
+      "(docs/solvers.md, \"Ipopt's timers, and the command line's getrusage\").\n\n",
       getrusage_ns / 1e3);
   std::printf(
       "| problem / method | N | Ipopt iterations | analyses | of them copies | factorizations "
@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
                 solve_text, b["real_time"].get<double>(), b.value("ipopt_iterations", 0.0), b.value("final_time", 0.0),
                 b.value("final_time_change", 0.0), b.value("final_time_error", 0.0));
   });
-  std::printf("\n### A formulation experiment (not shipped)\n\n");
+  std::printf("\n### Another formulation, measured beside the shipped one\n\n");
   std::printf("The acceleration-bounded arm with θ̈ as controls (bounded) and the inverse dynamics\n"
               "M(θ)θ̈ + C + G − τ = 0 as path equalities, instead of the shipped θ̈ = M⁻¹(τ − C − G) as a\n"
               "bounded path constraint; same optimum, same default guess (docs/solvers.md).\n\n");
@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
     std::printf("| %s | %s | %.0f |\n", rest.substr(0, rest.find('/')).c_str(), rest.substr(rest.find('/') + 1).c_str(),
                 ns);
   });
-  // The performance goal for the arm's per-point Hessian (docs/solvers.md, "Performance").
+  // The performance goal for the arm's per-point Hessian.
   constexpr double arm_hessian_goal_ns = 300.0;
   if (arm_hessian_ns > 0.0)
     std::printf("\nGoal: the arm's weighted Hessian in at most %.0f ns per point; measured %.0f ns: %s.\n",
@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
                 arm_hessian_ns <= arm_hessian_goal_ns
                     ? "met"
                     : ("not met, " + std::to_string(arm_hessian_ns / arm_hessian_goal_ns).substr(0, 4) +
-                       "x the goal (the alternatives measured, and what each costs: docs/solvers.md, \"Performance\")")
+                       "x the goal")
                           .c_str());
   if (argc >= 4) {
     std::ifstream cin_(argv[3]);
@@ -329,7 +329,7 @@ int main(int argc, char** argv) {
         "`BM_VerifyState`: the paper-case checks of one initial state, cycling through the default\n"
         "sweep's 440 states, through the libraries; `BM_VerifyStateAsCommandLine` the same with the\n"
         "`mintime` executable's getrusage answering Ipopt's timers, so its rate is `verify --sweep`'s\n"
-        "states per second per core (docs/solvers.md, \"Ipopt's timers\"). The goal, 4x\n"
+        "states per second per core (docs/solvers.md, \"Ipopt's timers, and the command line's getrusage\"). The goal, 4x\n"
         "the sweep's rate before the warm starts, is a ratio, measured with both binaries alternating\n"
         "in one run on this noisy machine: [verification.md](verification.md), \"Sweep throughput\"\n"
         "(4.7x). The others: one whole `verify --problem` run each.\n\n");
@@ -356,7 +356,7 @@ int main(int argc, char** argv) {
           "the default grid (those with a left neighbour, both with one switch inside (0, T)) solved on its\n"
           "first mesh (trapezoidal N = 50, a node on its switch) from each start; tf compared with the solve\n"
           "from its own start. %.0f%% of the states have a neighbour whose arcs switch the same way (the others\n"
-          "lie across the switching curve from it). [verification.md](verification.md), \"Neighbour starts\".\n\n"
+          "lie across the switching curve from it). [verification.md](verification.md), \"Sweep throughput\".\n\n"
           "| start | ms per state | Ipopt iterations per state | converged | of those whose neighbour switches the "
           "same "
           "way | largest \\|tf − own start's tf\\| |\n"

@@ -313,7 +313,7 @@ void clock_gain(benchmark::State& state, CollocationMethod method, ClockGuess ki
 }
 
 // One getrusage(RUSAGE_SELF), the call Ipopt 3.11's CpuTime() and SysTime() make at every start
-// and end of its always-on timers (docs/solvers.md, "Ipopt's timers"), through this executable's
+// and end of its always-on timers (docs/solvers.md, "Ipopt's timers, and the command line's getrusage"), through this executable's
 // getrusage (benchmark_getrusage.hpp) as Ipopt's calls go: glibc's system call or the command line's.
 void getrusage_call(benchmark::State& state, Timers timers) {
   rusage usage{};

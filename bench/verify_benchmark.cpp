@@ -135,7 +135,7 @@ const std::vector<SweepStartCase>& sweep_start_cases() {
 }
 
 // One sweep state's first mesh (trapezoidal N = 50, a node on the switch) solved from each start
-// a sweep could give it (docs/verification.md, "Neighbour starts"): 0 its own arcs with
+// a sweep could give it (docs/verification.md, "Sweep throughput"): 0 its own arcs with
 // Pontryagin's costates (what verify_state does), 1 its grid neighbour's optimum with
 // multipliers (warm_start_point of that solution), 2 the same, then without multipliers where
 // that does not converge (the fallback verify_state uses), 3 the neighbour's optimum without

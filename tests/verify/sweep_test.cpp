@@ -15,8 +15,8 @@ namespace mintime {
 namespace {
 
 TEST(Sweep, EveryCheckPassesAtRandomStatesForTheRightLaw) {
-  // The blocker of the first session: with a uniform mesh the switch falls inside an interval and
-  // the node-on-switch tolerances failed at 26 to 30 of 30 random states. Seed 11, printed here.
+  // With a uniform mesh the switch falls inside an interval and the node-on-switch tolerances fail
+  // at 26 to 30 of 30 random states; the aligned mesh must pass them all. Seed 11, printed here.
   RandomEngine engine(11);
   const VerificationOptions o;
   for (int k = 0; k < 12; ++k) {

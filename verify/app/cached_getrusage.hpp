@@ -1,7 +1,7 @@
 #pragma once
 // getrusage(2) for RUSAGE_SELF answered with at most one system call per millisecond, for a
 // program to define as its getrusage: Ipopt 3.11's always-on timers call it 90-330 times per
-// iteration, a third of a solve on this machine (docs/solvers.md, "Ipopt's timers").
+// iteration, a third of a solve on this machine (docs/solvers.md, "Ipopt's timers, and the command line's getrusage").
 
 #include <sys/resource.h>
 

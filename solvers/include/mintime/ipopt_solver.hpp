@@ -33,7 +33,7 @@ constexpr std::array<EnumName<MumpsOrdering>, 7> enum_names(MumpsOrdering) {
 /// The sparse symmetric indefinite solver of Ipopt's KKT systems. Multifrontal, the default:
 /// mintime's MultifrontalLdlt, which Ipopt calls through its MA27 interface (linear_solver ma27,
 /// no linear-system scaling), because MUMPS spends most of these small solves in per-call
-/// overhead (docs/solvers.md, "A linear solver of our own"). Mumps: Debian's MUMPS 5.5
+/// overhead (docs/solvers.md, "Performance"). Mumps: Debian's MUMPS 5.5
 /// (linear_solver mumps).
 enum class LinearSolver { Mumps, Multifrontal };
 
@@ -52,8 +52,7 @@ constexpr std::array<EnumName<MuStrategy>, 2> enum_names(MuStrategy) {
 
 /// How adaptive mu picks the next barrier parameter (mu_oracle). Automatic: Probing for problems
 /// flagged linear_dynamics, QualityFunction (Ipopt's default) otherwise, because Mehrotra's probe
-/// saves iterations on linear dynamics and costs them on the arm (docs/solvers.md, "The mu oracle,
-/// iterative refinement and the Hessian pass").
+/// saves iterations on linear dynamics and costs them on the arm (docs/solvers.md, "Performance").
 enum class MuOracle { Automatic, QualityFunction, Probing, Loqo };
 
 /// The names of MuOracle (enum_names.hpp), the default first; the others are also Ipopt's.
@@ -96,7 +95,7 @@ struct LinearSolverOptions {
   /// With LinearSolver::Multifrontal: when delayed pivots would grow a factorization past this
   /// multiple of its analysed size, the solve is redone with Mumps (SolveResult::
   /// linear_solver_fallback; 0: never), because a chain of delays can make the root front dense
-  /// (docs/solvers.md, "A linear solver of our own").
+  /// (docs/solvers.md, "Performance").
   double max_factor_growth = 4.0;
 };
 
@@ -129,8 +128,7 @@ struct IpoptOptions {
   MuOracle mu_oracle = MuOracle::Automatic;  ///< mu_oracle (used with Adaptive)
   /// Iterative refinement of each KKT solve: min_refinement_steps and residual_ratio_max. Ipopt's
   /// defaults (1 and 1e-10) refine every solve at least once; the first solve of these systems
-  /// already meets 1e-6, so refining it changes no iterate (docs/solvers.md, "The mu oracle,
-  /// iterative refinement and the Hessian pass").
+  /// already meets 1e-6, so refining it changes no iterate (docs/solvers.md, "Performance").
   int min_refinement_steps = 0;
   double residual_ratio_max = 1e-6;  ///< see min_refinement_steps
   /// bound_relax_factor: Ipopt relaxes every bound by this factor (relative) before it starts, so

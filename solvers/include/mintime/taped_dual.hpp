@@ -5,7 +5,7 @@
 // its partials, themselves duals, on this thread's tape; one reverse sweep of the adjoints of
 // s = Σ wᵢ yᵢ over the tape, each adjoint a dual too, leaves at variable i both ∂s/∂zᵢ and
 // ∂²s/∂zᵢ∂z_j. It gives the weighted Hessian of the collocation points in O(N) passes' work where
-// SecondOrderDual needs O(N²) (measured in docs/solvers.md, "Performance", "Second-order adjoints").
+// SecondOrderDual needs O(N²) (docs/solvers.md, "Performance", "Derivatives").
 //
 // A model's templated dynamics that compile with SecondOrderDual compile with this: the same
 // operators and functions, found by argument-dependent lookup after `using std::sin;` and the like.
@@ -112,7 +112,7 @@ class Tape {
 /// index of a node (−1 for a constant, which is not recorded) and the scale s with dy = s d(node).
 /// Sums with constants and products with them change the value, the tangents and s, and record
 /// nothing: y + k and k y have the node of y (the same partials up to s), which keeps the tape to
-/// the operations that mix variables or are nonlinear (docs/solvers.md, "Second-order adjoints").
+/// the operations that mix variables or are nonlinear (docs/solvers.md, "Performance", "Derivatives").
 template <int N>
 class TapedDual {
  public:
