@@ -14,6 +14,9 @@ mintime_add_library(mintime_verify verify
   src/sweep_state_result.cpp
   src/sweep_table.cpp
   src/sweep_heat_maps.cpp
+  src/flag_names.cpp
+  src/request_options.cpp
+  src/solve_request.cpp
   src/version.cpp
   src/reproduction.cpp
   src/solve_report.cpp
@@ -45,7 +48,7 @@ target_compile_definitions(mintime_verify PRIVATE MINTIME_VERSION="${PROJECT_VER
 # Python module (python/) run the same parsing and the same commands. Not installed.
 add_library(mintime_command_line STATIC app/command_line.cpp app/arm_options.cpp app/progress_bar.cpp
   app/sweep_output.cpp app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp
-  app/verification_laws.cpp app/flag_names.cpp app/verify_problem_command.cpp)
+  app/verification_laws.cpp app/verify_problem_command.cpp)
 target_link_libraries(mintime_command_line PUBLIC mintime::verify CLI11::CLI11 PRIVATE mintime_warnings)
 # The command line's helpers (angle parsing, files, worker processes, gnuplot, the version) are
 # verify/'s private headers, in src/: not installed, not part of the API.

@@ -39,4 +39,11 @@ void require_non_negative(const std::string& field, double value) {
     throw InvalidInput(field, format_value(value), "must be finite and non-negative");
 }
 
+void require_between(const std::string& field, double value, double low, double high, const std::string& unit) {
+  require_finite(field, value);
+  if (!(value >= low && value <= high))
+    throw InvalidInput(field, format_value(value),
+                       "must be between " + format_value(low) + " and " + format_value(high) + " " + unit);
+}
+
 }  // namespace mintime

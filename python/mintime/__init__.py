@@ -74,7 +74,7 @@ def _options(command):
 # Keywords a command line has but a function does not: the result is always there as objects.
 _NOT_KEYWORDS = {"help", "json", "version", "law_library", "list_checks"}
 _OPTIONS = {command: {k: v for k, v in _options(command).items() if k not in _NOT_KEYWORDS}
-            for command in ("solve", "verify", "reproduce")}
+            for command in ("verify", "reproduce")}
 
 
 def _text(keyword, value):
@@ -234,22 +234,54 @@ class MonteCarlo(_Fields):
     """What ``mintime reproduce --runs N --json`` prints: per law and joint the statistics."""
 
 
+# The options of mintime.solve, from the library's table: {name: (kind, default, doc, choices)}.
+_SOLVE_OPTIONS = {name: (kind, default, doc, choices)
+                  for name, kind, default, doc, choices in _mintime.solve_options()}
+
+
 def solve(problem="double-integrator", **options):
     """Solves a built-in minimum-time problem by direct collocation with Ipopt (``mintime solve``).
 
     ``problem`` is one of "double-integrator", "arm-acceleration", "arm-torque", "dubins-car";
-    every other keyword is an option of ``mintime solve`` (below), None meaning its default.
+    every other keyword is an option of the solve (below), None meaning its default, and ``csv``
+    a file to write the solution and costates to (only when the solve converged).
     Returns a SolveResult; raises InvalidArgument naming a bad parameter, and SolverError (with
     ``solver_status`` and the unconverged ``result``) when the solver does not converge or the
     refinement asked for by ``refine=True`` fails. A refined trajectory that fails Pontryagin's
     conditions is a result (``result.refinement``), not an error.
     """
     keywords = dict(problem=problem, **options)
-    run = _run(_arguments("solve", keywords), keywords)
-    result = SolveResult(_json.loads(run["json"]), run.get("solution", {}))
-    if run["status"] == 3:
-        raise SolverError(run["errors"].strip().removeprefix("mintime: error: "),
-                          result.json.get("solver_status"), result)
+    csv = keywords.pop("csv", None)
+    for keyword, value in keywords.items():
+        if keyword not in _SOLVE_OPTIONS:
+            raise InvalidArgument(keyword, repr(value), "is not a parameter of mintime.solve "
+                                  "(help(mintime.solve) lists them)")
+    if csv is not None and (not isinstance(csv, str) or not csv):
+        raise InvalidArgument("csv", repr(csv), "must be the path of a file to write")
+    try:
+        run = _mintime.solve(keywords, csv or "")
+    except _mintime.InvalidInput as error:
+        parameter, value, requirement = error.args
+        if value == "given" and parameter in keywords:  # an option that does not apply: its value is clearer
+            value = repr(keywords[parameter])
+        raise InvalidArgument(parameter, value, requirement) from None
+    except _mintime.OutputError as error:
+        raise OSError(str(error)) from None
+    except _mintime.ComputationError as error:
+        raise SolverError(str(error)) from None
+    except _mintime.InternalError as error:
+        raise InternalError(f"{error} (a bug in mintime {__version__}; please report it)") from None
+    result = SolveResult(run["json"], run["solution"])
+    status = result.json.get("solver_status")
+    if not run["converged"]:
+        past = ": past max_seconds" if status == "Maximum_WallTime_Exceeded" else ""
+        raise SolverError(f"the solver did not converge ({status}{past}); the result is unverified"
+                          + (" and no CSV was written" if csv else ""), status, result)
+    refinement = result.json.get("refinement")
+    if refinement is not None and refinement["status"] != "refined":
+        what = "failed" if refinement["status"] == "failed" else "does not apply"
+        raise SolverError(f"the refinement {what}: {refinement['reason']}; the collocation result stands "
+                          "unrefined", status, result)
     return result
 
 
@@ -354,6 +386,18 @@ def _options_doc(command):
     return "\n".join(lines) + "\n"
 
 
-solve.__doc__ += _options_doc("solve")
+def _solve_signature():
+    """solve's real signature: every option a keyword with its default (None: the request's own)."""
+    import inspect
+    parameters = [inspect.Parameter("problem", inspect.Parameter.POSITIONAL_OR_KEYWORD, default="double-integrator")]
+    parameters += [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=None)
+                   for name in _SOLVE_OPTIONS if name != "problem"]
+    parameters.append(inspect.Parameter("csv", inspect.Parameter.KEYWORD_ONLY, default=None))
+    return inspect.Signature(parameters)
+
+
+solve.__signature__ = _solve_signature()
+solve.__doc__ += "\n    Options of mintime.solve (keyword, default: description):\n" + "\n".join(
+    f"      {name} ({default or 'None'}): {doc}" for name, (kind, default, doc, _) in _SOLVE_OPTIONS.items()) + "\n"
 verify.__doc__ += _options_doc("verify")
 reproduce.__doc__ += _options_doc("reproduce")

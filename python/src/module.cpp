@@ -7,13 +7,16 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "arm_options.hpp"
 #include "commands.hpp"
+#include "atomic_file.hpp"
 #include "mintime/error.hpp"
+#include "mintime/solve_request.hpp"
 #include "mintime/joint_laws.hpp"
 #include "python_law.hpp"
 #include "verification_laws.hpp"
@@ -72,6 +75,92 @@ py::dict trajectory_arrays(const ReproductionReport& report) {
   return d;
 }
 
+// A JSON value as the Python object json.loads would make of its text: a NaN or an infinity, which
+// JSON cannot hold and nlohmann writes as null, is None.
+py::object to_python(const nlohmann::json& j) {
+  switch (j.type()) {
+    case nlohmann::json::value_t::null:
+      return py::none();
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(j.get<long long>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(j.get<unsigned long long>());
+    case nlohmann::json::value_t::number_float: {
+      const double v = j.get<double>();
+      return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none());
+    }
+    case nlohmann::json::value_t::string:
+      return py::str(j.get<std::string>());
+    case nlohmann::json::value_t::array: {
+      py::list list;
+      for (const nlohmann::json& item : j) list.append(to_python(item));
+      return std::move(list);
+    }
+    default: {
+      py::dict dict;
+      for (const auto& [key, item] : j.items()) dict[py::str(key)] = to_python(item);
+      return std::move(dict);
+    }
+  }
+}
+
+// A keyword's value as an option's value: True/False, an int, a float, text, or numbers.
+OptionValue option_value_of(const std::string& name, const py::handle& value) {
+  if (py::isinstance<py::bool_>(value) || py::isinstance(value, py::module_::import("numpy").attr("bool_")))
+    return value.cast<bool>();
+  if (py::isinstance<py::int_>(value) || py::isinstance(value, py::module_::import("numpy").attr("integer")))
+    return value.cast<long long>();
+  if (py::isinstance<py::float_>(value) || py::isinstance(value, py::module_::import("numpy").attr("floating")))
+    return value.cast<double>();
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::sequence>(value) || py::isinstance<py::array>(value)) {
+    std::vector<double> numbers;
+    for (const py::handle item : py::iter(value)) {
+      if (py::isinstance<py::bool_>(item) || !(py::isinstance<py::int_>(item) || py::isinstance<py::float_>(item)))
+        throw InvalidInput(name, std::string(py::repr(value)), "must be a number, text or a sequence of numbers");
+      numbers.push_back(item.cast<double>());
+    }
+    return numbers;
+  }
+  throw InvalidInput(name, std::string(py::repr(value)), "must be a number, text or a sequence of numbers");
+}
+
+// mintime.solve: the keywords set the request's options (None: the default); the report as the
+// JSON of `mintime solve --json` (as Python objects) and the kept solution's arrays.
+py::dict solve_from_python(const py::dict& keywords, const std::string& csv) {
+  SolveRequest request;
+  SolveReport report;
+  try {
+    for (const auto& [key, value] : keywords) {
+      if (value.is_none()) continue;
+      const std::string name = key.cast<std::string>();
+      set_solve_option(request, name, option_value_of(name, value));
+    }
+    py::gil_scoped_release release;
+    report = run_solve(request);
+  } catch (const InvalidInput& e) {
+    throw rendered(e, false);  // keywords, not flags
+  }
+  const bool converged = report.run.best >= 0;
+  if (!csv.empty() && converged) write_file_atomically(csv, solution_csv(report));
+  py::dict result;
+  result["json"] = to_python(to_json(report));
+  result["converged"] = converged;
+  result["solution"] = solution_arrays(report);
+  return result;
+}
+
+// Each option of a solve: (name, kind, default as text, doc, choices).
+py::list solve_option_table() {
+  static const char* const kinds[] = {"number", "integer", "flag", "text", "file", "angle", "numbers", "choice"};
+  py::list table;
+  for (const RequestOption<SolveRequest>& o : solve_options())
+    table.append(py::make_tuple(o.name, kinds[static_cast<int>(o.kind)], o.default_text, o.doc, o.choices));
+  return table;
+}
+
 // One built-in joint law v = law(e, ė) for the bounds, callable from Python.
 struct BuiltInJointLaw {
   std::string name;
@@ -112,6 +201,11 @@ PYBIND11_MODULE(_mintime, m) {
       internal_error(e.what());
     }
   });
+
+  m.def("solve", &solve_from_python, py::arg("keywords"), py::arg("csv") = "",
+        "Solves a built-in problem: the keywords are the options of solve_options(); returns json, converged, "
+        "solution.");
+  m.def("solve_options", &solve_option_table, "Each option of solve: (name, kind, default, doc, choices).");
 
   m.def(
       "run",

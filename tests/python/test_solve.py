@@ -1,5 +1,6 @@
 """mintime.solve: the command line's solve in-process, its JSON and its arrays."""
 
+import inspect
 import math
 import subprocess
 import threading
@@ -14,6 +15,15 @@ from conftest import CLI, without_timings
 def test_the_version_is_the_command_lines():
     done = subprocess.run([CLI, "--version"], capture_output=True, text=True, check=True)
     assert mintime.__version__ == done.stdout.strip()
+
+
+def test_solve_has_a_real_signature_with_every_option():
+    parameters = inspect.signature(mintime.solve).parameters
+    assert list(parameters)[0] == "problem" and parameters["problem"].default == "double-integrator"
+    for name in ("method", "intervals", "x1", "tf_guess", "tau1_max", "mu_oracle", "refine", "csv"):
+        assert parameters[name].default is None, name  # None: the request's own default
+    assert "json" not in parameters  # a result is always an object
+    assert "tf_guess" in mintime.solve.__doc__
 
 
 def test_json_equals_the_command_lines(cli):

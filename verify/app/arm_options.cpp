@@ -19,10 +19,7 @@ void add_arm_options(CLI::App& cmd, ArmArguments& a) {
 }
 
 void require_scale(const char* flag, double value, double low, double high, const char* unit) {
-  require_finite(flag, value);
-  if (!(value >= low && value <= high))
-    throw InvalidInput(flag, format_value(value),
-                       "must be between " + format_value(low) + " and " + format_value(high) + " " + unit);
+  require_between(flag, value, low, high, unit);
 }
 
 ArmCaseValues to_values(const ArmArguments& a) {

@@ -7,6 +7,7 @@
 #include <streambuf>
 
 #include "commands.hpp"
+#include "request_options_cli.hpp"
 #include "mintime/error.hpp"
 #include "version.hpp"
 
@@ -92,6 +93,17 @@ int run_command_line(const std::vector<std::string>& arguments, CommandContext& 
     return status == 0 ? exit_ok : exit_bad_input;
   }
   return run();
+}
+
+const char* cli_type_name(OptionKind kind) {
+  switch (kind) {
+    case OptionKind::Number:
+      return "FLOAT";
+    case OptionKind::Integer:
+      return "INT";
+    default:
+      return "TEXT";
+  }
 }
 
 int report_exception(const std::exception_ptr& exception, std::ostream& err) {

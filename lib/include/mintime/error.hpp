@@ -51,5 +51,7 @@ void require_positive(const std::string& field, double value);
 void require_negative(const std::string& field, double value);
 /// Throws InvalidInput unless value is finite and not negative.
 void require_non_negative(const std::string& field, double value);
+/// Throws InvalidInput unless value is finite and within [low, high] (a physical scale, in `unit`).
+void require_between(const std::string& field, double value, double low, double high, const std::string& unit);
 
 }  // namespace mintime

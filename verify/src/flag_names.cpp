@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace mintime::cli {
+namespace mintime {
 namespace {
 
 // '-' counts, so that a field inside a flag already substituted ("samples" in "--coverage-samples")
@@ -66,4 +66,4 @@ InvalidInput under_flag_names(const InvalidInput& error, const FlagNames& flags)
   return {field, error.value(), with_flags(error.requirement(), flags)};
 }
 
-}  // namespace mintime::cli
+}  // namespace mintime

@@ -8,7 +8,7 @@
 
 #include "mintime/error.hpp"
 
-namespace mintime::cli {
+namespace mintime {
 
 /// Pairs (library field, flag) of one command, e.g. {"trapezoidal_meshes", "--meshes"}.
 using FlagNames = std::vector<std::pair<std::string, std::string>>;
@@ -29,4 +29,4 @@ decltype(auto) validate_under_flags(const FlagNames& flags, Check&& check) {
   }
 }
 
-}  // namespace mintime::cli
+}  // namespace mintime

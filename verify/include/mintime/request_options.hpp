@@ -1,0 +1,94 @@
+#pragma once
+// A command's options as one table over its typed request: each option's name, kind, default and
+// one-line doc, and how a value sets its field. The command line's flags and --help and Python's
+// keywords and signatures are generated from the table; the request's run validates the values,
+// once, under the options' names. A name is snake_case: it is the Python keyword, and with
+// dashes and a "--" prefix the flag ("tf_guess", "--tf-guess"). A requirement that mentions
+// another option writes it as "{name}", which each front end renders as its own spelling.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "mintime/enum_names.hpp"
+#include "mintime/error.hpp"
+
+namespace mintime {
+
+/// What an option takes.
+enum class OptionKind {
+  Number,      ///< a finite real
+  Integer,     ///< a whole number
+  Flag,        ///< true or false; on the command line, given or not
+  Text,        ///< any text
+  File,        ///< the path of a file that exists
+  Angle,       ///< radians: a number, or text such as "-pi/3"
+  NumberList,  ///< finite reals; on the command line comma-separated
+  Choice,      ///< one of the option's choices
+};
+
+/// A value as a front end hands it over: the command line's text, or a Python value.
+using OptionValue = std::variant<bool, long long, double, std::string, std::vector<double>>;
+
+/// One option of a request type R.
+template <class R>
+struct RequestOption {
+  std::string name;                  ///< snake_case
+  OptionKind kind;
+  std::string doc;                   ///< one line, with its unit
+  std::vector<std::string> choices;  ///< a Choice's names
+  std::string default_text;          ///< the default as --help shows it; empty: none to show
+  std::function<void(R&, const OptionValue&)> set;  ///< InvalidInput naming the option for a bad value
+};
+
+/// "--tf-guess" for "tf_guess".
+std::string option_flag(std::string_view name);
+
+/// How a requirement names another option: "{tf_guess}".
+std::string option_reference(std::string_view name);
+
+/// `text` with every "{name}" as the command line's flag (`as_flags`) or as the bare name.
+std::string rendered(std::string_view text, bool as_flags);
+
+/// `error` with its field and requirement rendered (a field "{name}" or "name" alike).
+InvalidInput rendered(const InvalidInput& error, bool as_flags);
+
+/// Conversions of a value to an option's field type; each throws InvalidInput naming `name`.
+namespace option_value {
+/// A finite number (a number, or text that is one).
+double number(const std::string& name, const OptionValue& value);
+/// A whole number (an integer, an integral double, or text of digits).
+long long integer(const std::string& name, const OptionValue& value);
+/// true or false.
+bool flag(const std::string& name, const OptionValue& value);
+/// Text (not a number or a list).
+std::string text(const std::string& name, const OptionValue& value);
+/// Radians: a finite number, or text parse_angle reads.
+double angle(const std::string& name, const OptionValue& value);
+/// Finite numbers: a list, one number, or text "1,0.5,2".
+std::vector<double> numbers(const std::string& name, const OptionValue& value);
+
+/// One of E's names.
+template <NamedEnum E>
+E choice(const std::string& name, const OptionValue& value) {
+  const std::string given = text(name, value);
+  if (const std::optional<E> e = parse_enum<E>(given)) return *e;
+  std::string names;
+  for (const std::string& n : enum_name_list<E>()) names += (names.empty() ? "" : ", ") + n;
+  throw InvalidInput(name, "'" + given + "'", "must be one of " + names);
+}
+}  // namespace option_value
+
+/// The option named `name` of `table`; InvalidInput naming it when there is none.
+template <class R>
+const RequestOption<R>& find_option(const std::vector<RequestOption<R>>& table, const std::string& name,
+                                    const std::string& command) {
+  for (const RequestOption<R>& o : table)
+    if (o.name == name) return o;
+  throw InvalidInput(name, "given", "is not an option of " + command);
+}
+
+}  // namespace mintime

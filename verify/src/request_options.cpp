@@ -1,0 +1,132 @@
+#include "mintime/request_options.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "angle_parse.hpp"
+
+namespace mintime {
+
+std::string option_flag(std::string_view name) {
+  std::string flag = "--";
+  for (const char c : name) flag += c == '_' ? '-' : c;
+  return flag;
+}
+
+std::string option_reference(std::string_view name) {
+  std::string reference = "{";
+  reference += name;
+  reference += '}';
+  return reference;
+}
+
+std::string rendered(std::string_view text, bool as_flags) {
+  std::string out;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const std::size_t close = text[k] == '{' ? text.find('}', k) : std::string_view::npos;
+    const std::string_view name = close == std::string_view::npos ? std::string_view() : text.substr(k + 1, close - k - 1);
+    const bool is_name = !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string_view::npos;
+    if (!is_name) {
+      out += text[k];
+      continue;
+    }
+    out += as_flags ? option_flag(name) : std::string(name);
+    k = close;
+  }
+  return out;
+}
+
+InvalidInput rendered(const InvalidInput& error, bool as_flags) {
+  const std::string& field = error.field();
+  const bool braced = field.size() > 2 && field.front() == '{' && field.back() == '}';
+  const std::string name = braced ? field.substr(1, field.size() - 2) : field;
+  const bool is_option = !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos;
+  return {is_option && as_flags ? option_flag(name) : name, error.value(), rendered(error.requirement(), as_flags)};
+}
+
+namespace option_value {
+namespace {
+
+// The text form of a value, for messages.
+std::string shown(const OptionValue& value) {
+  if (const auto* b = std::get_if<bool>(&value)) return *b ? "True" : "False";
+  if (const auto* i = std::get_if<long long>(&value)) return std::to_string(*i);
+  if (const auto* d = std::get_if<double>(&value)) return format_value(*d);
+  if (const auto* s = std::get_if<std::string>(&value)) return "'" + *s + "'";
+  std::string list = "[";
+  for (const double v : std::get<std::vector<double>>(value)) list += (list.size() > 1 ? ", " : "") + format_value(v);
+  return list + "]";
+}
+
+// A whole text as a double; nullopt for anything else.
+std::optional<double> parsed(const std::string& text) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+double finite(const std::string& name, double v, const OptionValue& value) {
+  if (!std::isfinite(v)) throw InvalidInput(name, shown(value), "must be finite");
+  return v;
+}
+
+}  // namespace
+
+double number(const std::string& name, const OptionValue& value) {
+  if (const auto* d = std::get_if<double>(&value)) return finite(name, *d, value);
+  if (const auto* i = std::get_if<long long>(&value)) return static_cast<double>(*i);
+  if (const auto* s = std::get_if<std::string>(&value))
+    if (const std::optional<double> v = parsed(*s)) return finite(name, *v, value);
+  throw InvalidInput(name, shown(value), "must be a number");
+}
+
+long long integer(const std::string& name, const OptionValue& value) {
+  if (const auto* i = std::get_if<long long>(&value)) return *i;
+  if (const auto* d = std::get_if<double>(&value))
+    if (std::isfinite(*d) && std::trunc(*d) == *d && std::abs(*d) < 9e15) return static_cast<long long>(*d);
+  if (const auto* s = std::get_if<std::string>(&value)) {
+    long long v = 0;
+    const auto [ptr, ec] = std::from_chars(s->data(), s->data() + s->size(), v);
+    if (!s->empty() && ec == std::errc() && ptr == s->data() + s->size()) return v;
+  }
+  throw InvalidInput(name, shown(value), "must be a whole number");
+}
+
+bool flag(const std::string& name, const OptionValue& value) {
+  if (const auto* b = std::get_if<bool>(&value)) return *b;
+  throw InvalidInput(name, shown(value), "must be True or False");
+}
+
+std::string text(const std::string& name, const OptionValue& value) {
+  if (const auto* s = std::get_if<std::string>(&value)) return *s;
+  throw InvalidInput(name, shown(value), "must be text");
+}
+
+double angle(const std::string& name, const OptionValue& value) {
+  if (const auto* s = std::get_if<std::string>(&value)) return parse_angle(name, *s);
+  if (std::holds_alternative<bool>(value)) throw InvalidInput(name, shown(value), "must be a number or text");
+  return number(name, value);
+}
+
+std::vector<double> numbers(const std::string& name, const OptionValue& value) {
+  if (const auto* list = std::get_if<std::vector<double>>(&value)) {
+    for (const double v : *list) finite(name, v, value);
+    return *list;
+  }
+  const auto* s = std::get_if<std::string>(&value);
+  if (s == nullptr) return {number(name, value)};
+  std::vector<double> values;
+  std::size_t start = 0;
+  for (;;) {  // single commas, no spaces, no empty item
+    const std::size_t comma = s->find(',', start);
+    const std::optional<double> v = parsed(s->substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (!v) throw InvalidInput(name, shown(value), "must be numbers separated by single commas, without spaces");
+    values.push_back(finite(name, *v, value));
+    if (comma == std::string::npos) return values;
+    start = comma + 1;
+  }
+}
+
+}  // namespace option_value
+}  // namespace mintime

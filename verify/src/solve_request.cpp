@@ -1,0 +1,316 @@
+#include "mintime/solve_request.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+
+#include "flag_names.hpp"
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/dubins_car_problem.hpp"
+#include "mintime/error.hpp"
+
+namespace mintime {
+namespace {
+
+using Option = RequestOption<SolveRequest>;
+namespace value = option_value;
+
+// The request with every default: what --help shows.
+const SolveRequest& defaults() {
+  static const SolveRequest request;
+  return request;
+}
+
+// An option whose field `field(request)` takes a number.
+template <class Field>
+Option number(std::string name, std::string doc, Field field) {
+  Option o{name, OptionKind::Number, std::move(doc), {}, format_value(field(defaults())), {}};
+  o.set = [name, field](SolveRequest& r, const OptionValue& v) { field(r) = value::number(name, v); };
+  return o;
+}
+
+template <class Field>
+Option integer(std::string name, std::string doc, Field field) {
+  Option o{name, OptionKind::Integer, std::move(doc), {}, std::to_string(field(defaults())), {}};
+  o.set = [name, field](SolveRequest& r, const OptionValue& v) {
+    using Integer = std::decay_t<decltype(field(r))>;
+    const long long given = value::integer(name, v);
+    if (given < std::numeric_limits<Integer>::min() || given > std::numeric_limits<Integer>::max())
+      throw InvalidInput(name, std::to_string(given), "must be between " +
+                                                          std::to_string(std::numeric_limits<Integer>::min()) + " and " +
+                                                          std::to_string(std::numeric_limits<Integer>::max()));
+    field(r) = static_cast<Integer>(given);
+  };
+  return o;
+}
+
+template <class Field>
+Option angle(std::string name, std::string doc, std::string default_text, Field field) {
+  Option o{name, OptionKind::Angle, std::move(doc), {}, std::move(default_text), {}};
+  o.set = [name, field](SolveRequest& r, const OptionValue& v) { field(r) = value::angle(name, v); };
+  return o;
+}
+
+template <NamedEnum E, class Field>
+Option choice(std::string name, std::string doc, Field field) {
+  Option o{name, OptionKind::Choice, std::move(doc), enum_name_list<E>(),
+           std::string(enum_name(field(defaults()))), {}};
+  o.set = [name, field](SolveRequest& r, const OptionValue& v) { field(r) = value::choice<E>(name, v); };
+  return o;
+}
+
+const char* const angle_doc = "rad, a number or a multiple of pi such as -pi/3";
+
+// The problem, its transcription and each problem's own options.
+std::vector<Option> problem_options() {
+  Option problem{"problem", OptionKind::Choice, "the problem",
+                 {"double-integrator", "arm-acceleration", "arm-torque", "dubins-car"}, "double-integrator", {}};
+  problem.set = [choices = problem.choices](SolveRequest& r, const OptionValue& v) {
+    const std::string given = value::text("problem", v);
+    if (std::find(choices.begin(), choices.end(), given) == choices.end())
+      throw InvalidInput("problem", "'" + given + "'",
+                         "must be one of double-integrator, arm-acceleration, arm-torque, dubins-car");
+    r.problem = given;
+  };
+  return {
+      problem,
+      choice<CollocationMethod>("method", "the transcription", [](auto& r) -> auto& { return r.method; }),
+      integer("intervals", "mesh intervals N", [](auto& r) -> auto& { return r.intervals; }),
+      angle("x1", "double integrator: initial position (pi forms accepted); target 0", "pi",
+            [](auto& r) -> auto& { return r.x1; }),
+      number("x2", "double integrator: initial velocity", [](auto& r) -> auto& { return r.x2; }),
+      number("v_min", "lower bound on u (double integrator) or on each joint acceleration",
+             [](auto& r) -> auto& { return r.v_min; }),
+      number("v_max", "upper bound on u or on each joint acceleration", [](auto& r) -> auto& { return r.v_max; }),
+      number("m1", "mass at the elbow, kg", [](auto& r) -> auto& { return r.arm.m1; }),
+      number("m2", "mass at the end effector, kg", [](auto& r) -> auto& { return r.arm.m2; }),
+      number("l1", "length of link 1, m", [](auto& r) -> auto& { return r.arm.l1; }),
+      number("l2", "length of link 2, m", [](auto& r) -> auto& { return r.arm.l2; }),
+      number("g", "gravity, m/s^2 (0: horizontal arm)", [](auto& r) -> auto& { return r.arm.g; }),
+      angle("theta1_start", angle_doc, "-pi/3", [](auto& r) -> auto& { return r.start(0); }),
+      angle("theta2_start", angle_doc, "pi/2", [](auto& r) -> auto& { return r.start(1); }),
+      angle("theta1_target", angle_doc, "pi/2", [](auto& r) -> auto& { return r.target(0); }),
+      angle("theta2_target", angle_doc, "-pi/2", [](auto& r) -> auto& { return r.target(1); }),
+      choice<CoriolisModel>("coriolis", "arm: the Coriolis vector of the model",
+                            [](auto& r) -> auto& { return r.coriolis; }),
+      choice<ArmJoints>("joints", "arm-acceleration: which joints must reach their targets",
+                        [](auto& r) -> auto& { return r.joints; }),
+      number("tau1_max", "arm-torque: |tau1| bound, N*m", [](auto& r) -> auto& { return r.tau1_max; }),
+      number("tau2_max", "arm-torque: |tau2| bound, N*m", [](auto& r) -> auto& { return r.tau2_max; }),
+      number("target_x", "dubins-car: the point to reach, x", [](auto& r) -> auto& { return r.target_x; }),
+      number("target_y", "dubins-car: the point to reach, y", [](auto& r) -> auto& { return r.target_y; }),
+      number("turning_rate_max", "dubins-car: |omega| bound, rad/s",
+             [](auto& r) -> auto& { return r.turning_rate_max; }),
+  };
+}
+
+// The final-time guesses, Ipopt's options and the refinement.
+std::vector<Option> solver_options() {
+  Option guesses{"tf_guess", OptionKind::NumberList,
+                 "final-time guesses, comma-separated: one solve each, the best converged kept (default 1 for "
+                 "the double integrator, whose optimum is unique; 1,0.5,0.25,2 for the others, whose collocation "
+                 "optima are local)",
+                 {}, "", {}};
+  guesses.set = [](SolveRequest& r, const OptionValue& v) { r.tf_guess = value::numbers("tf_guess", v); };
+  Option options_file{"ipopt_options", OptionKind::File,
+                      "an Ipopt options file (name value per line) read after mintime's options, so its values "
+                      "win; none by default, not even ./ipopt.opt",
+                      {}, "", {}};
+  options_file.set = [](SolveRequest& r, const OptionValue& v) {
+    const std::string path = value::text("ipopt_options", v);
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error))
+      throw InvalidInput("ipopt_options", "'" + path + "'", "is not a file that exists");
+    r.ipopt.options_file = path;
+  };
+  Option refine{"refine", OptionKind::Flag,
+                "refine the switching times of a bang-bang optimum to near rounding and check Pontryagin's "
+                "conditions on it; exit 1 when they fail, 3 when the refinement does not apply or fails",
+                {}, "", {}};
+  refine.set = [](SolveRequest& r, const OptionValue& v) { r.refine = value::flag("refine", v); };
+  return {
+      guesses,
+      number("tf_max", "upper bound on the final time, s", [](auto& r) -> auto& { return r.tf_max; }),
+      number("tolerance", "Ipopt tol", [](auto& r) -> auto& { return r.ipopt.tolerance; }),
+      integer("max_iterations", "Ipopt max_iter", [](auto& r) -> auto& { return r.ipopt.max_iterations; }),
+      number("max_seconds",
+             "wall-clock budget of each final-time guess's solve, s (0: none); past it the solve is unconverged",
+             [](auto& r) -> auto& { return r.ipopt.max_wall_seconds; }),
+      integer("ipopt_print_level", "Ipopt print_level (0 to 12)", [](auto& r) -> auto& { return r.ipopt.print_level; }),
+      choice<LinearSolver>("linear_solver",
+                           "sparse LDL^T of the KKT systems: mintime's multifrontal solver (through Ipopt's MA27 "
+                           "interface) or Debian's MUMPS",
+                           [](auto& r) -> auto& { return r.ipopt.linear.solver; }),
+      choice<MumpsOrdering>("mumps_ordering", "MUMPS ordering (amd is reproducible), with --linear-solver mumps",
+                            [](auto& r) -> auto& { return r.ipopt.linear.mumps_ordering; }),
+      choice<MuStrategy>("mu_strategy", "Ipopt mu_strategy", [](auto& r) -> auto& { return r.ipopt.mu_strategy; }),
+      choice<MuOracle>("mu_oracle",
+                       "Ipopt mu_oracle for adaptive mu; automatic: probing for linear dynamics (the double "
+                       "integrator), quality-function otherwise",
+                       [](auto& r) -> auto& { return r.ipopt.mu_oracle; }),
+      options_file,
+      choice<StartStrategy>("start",
+                            "direct, feasible-first (fixed-tf feasibility, tf grown until feasible), or direct then "
+                            "feasible-first on failure",
+                            [](auto& r) -> auto& { return r.ipopt.start.strategy; }),
+      number("bound_relax_factor",
+             "Ipopt bound_relax_factor: bounds relaxed by this factor before the solve (Ipopt's own default 1e-8 "
+             "shortens a bang-bang tf by about as much)",
+             [](auto& r) -> auto& { return r.ipopt.bound_relax_factor; }),
+      refine,
+  };
+}
+
+}  // namespace
+
+const std::vector<RequestOption<SolveRequest>>& solve_options() {
+  static const std::vector<Option> table = [] {
+    std::vector<Option> all = problem_options();
+    for (Option& o : solver_options()) all.push_back(std::move(o));
+    return all;
+  }();
+  return table;
+}
+
+void set_solve_option(SolveRequest& request, const std::string& name, const OptionValue& value) {
+  find_option(solve_options(), name, "solve").set(request, value);
+  request.given.push_back(name);
+}
+
+std::vector<double> final_time_guesses(const SolveRequest& r) {
+  if (!r.tf_guess.empty()) return r.tf_guess;
+  // A collocation optimum is local: where there is no closed form, several starts (docs/solvers.md).
+  return r.problem == "double-integrator" ? std::vector<double>{1.0} : std::vector<double>{1.0, 0.5, 0.25, 2.0};
+}
+
+namespace {
+
+// Options of another problem are refused by name rather than ignored.
+void refuse_other_problems_options(const SolveRequest& r) {
+  const std::string what = "does not apply to " + option_reference("problem") + " " + r.problem;
+  const auto refuse = [&](std::initializer_list<const char*> names) {
+    for (const char* name : names)
+      if (std::find(r.given.begin(), r.given.end(), name) != r.given.end()) throw InvalidInput(name, "given", what);
+  };
+  const bool arm = r.problem == "arm-acceleration" || r.problem == "arm-torque";
+  if (r.problem != "double-integrator") refuse({"x1", "x2"});
+  if (r.problem != "dubins-car") refuse({"target_x", "target_y", "turning_rate_max"});
+  if (r.problem != "arm-torque") refuse({"tau1_max", "tau2_max"});
+  if (r.problem != "arm-acceleration") refuse({"joints"});
+  if (!arm)
+    refuse({"m1", "m2", "l1", "l2", "g", "theta1_start", "theta2_start", "theta1_target", "theta2_target", "coriolis"});
+  if (r.problem == "dubins-car" || r.problem == "arm-torque") refuse({"v_min", "v_max"});
+}
+
+// The fields of the transcription, the problems' guesses, IpoptOptions and solve_multistart as options.
+const FlagNames solver_fields = {{"intervals", "intervals"},
+                                 {"final_time_guesses", "tf_guess"},
+                                 {"initial_guess.final_time", "tf_guess"},
+                                 {"final_time_max", "tf_max"},
+                                 {"tolerance", "tolerance"},
+                                 {"max_iterations", "max_iterations"},
+                                 {"max_wall_seconds", "max_seconds"},
+                                 {"print_level", "ipopt_print_level"},
+                                 {"bound_relax_factor", "bound_relax_factor"},
+                                 {"options_file", "ipopt_options"}};
+
+// Each built-in problem's fields as options (its builder validates them).
+const FlagNames double_integrator_fields = {
+    {"start[0]", "x1"}, {"start[1]", "x2"}, {"bounds.lower", "v_min"}, {"bounds.upper", "v_max"}};
+const FlagNames dubins_car_fields = {
+    {"target[0]", "target_x"}, {"target[1]", "target_y"}, {"turning_rate_max", "turning_rate_max"}};
+const FlagNames arm_acceleration_fields = {{"acceleration.lower", "v_min"}, {"acceleration.upper", "v_max"}};
+const FlagNames arm_torque_fields = {{"torque_limit[0]", "tau1_max"}, {"torque_limit[1]", "tau2_max"}};
+
+// The arm's case, its physical scales checked (outside them the solves lose all precision or
+// never end: masses of 1e-30 kg ran the collocation for ever).
+ArmCase arm_case(const SolveRequest& r, double tf_guess) {
+  require_between("m1", r.arm.m1, 1e-3, 1e3, "kg");
+  require_between("m2", r.arm.m2, 1e-3, 1e3, "kg");
+  require_between("l1", r.arm.l1, 1e-3, 1e3, "m");
+  require_between("l2", r.arm.l2, 1e-3, 1e3, "m");
+  require_between("g", r.arm.g, 0.0, 1e3, "m/s^2");
+  const char* names[] = {"theta1_start", "theta2_start", "theta1_target", "theta2_target"};
+  const double angles[] = {r.start(0), r.start(1), r.target(0), r.target(1)};
+  for (std::size_t k = 0; k < 4; ++k) require_between(names[k], angles[k], -1e3, 1e3, "rad");
+  return {r.arm, r.coriolis, r.start, r.target, tf_guess, r.tf_max};
+}
+
+// An arm problem and what its report names.
+Problem build_arm(const SolveRequest& r, double tf_guess, SolveReport& report) {
+  const ArmCase c = arm_case(r, tf_guess);
+  report.parameters = {{"m1", c.arm.m1},
+                       {"m2", c.arm.m2},
+                       {"l1", c.arm.l1},
+                       {"l2", c.arm.l2},
+                       {"g", c.arm.g},
+                       {"coriolis", to_string(r.coriolis)},
+                       {"start", {c.start(0), c.start(1)}},
+                       {"target", {c.target(0), c.target(1)}}};
+  report.state_names = {"theta1", "theta2", "theta1_dot", "theta2_dot"};
+  report.control_names = {"tau1", "tau2"};
+  if (r.problem == "arm-acceleration") {
+    const ControlBounds bounds{r.v_min, r.v_max};  // validated by the problem
+    report.parameters["joints"] = enum_name(r.joints);
+    report.parameters["v_min"] = bounds.lower;
+    report.parameters["v_max"] = bounds.upper;
+    report.path_names = {"theta1_ddot", "theta2_ddot"};
+    report.signals = {{"theta1_ddot", true, 0}, {"theta2_ddot", true, 1}};
+    return validate_under_flags(arm_acceleration_fields, [&] { return arm_acceleration_problem(c, bounds, r.joints); });
+  }
+  require_between("tau1_max", r.tau1_max, 1e-3, 1e5, "N*m");
+  require_between("tau2_max", r.tau2_max, 1e-3, 1e5, "N*m");
+  report.parameters["tau_max"] = {r.tau1_max, r.tau2_max};
+  report.signals = {{"tau1", false, 0}, {"tau2", false, 1}};
+  return validate_under_flags(arm_torque_fields,
+                              [&] { return arm_torque_problem(c, Eigen::Vector2d(r.tau1_max, r.tau2_max)); });
+}
+
+// The request's problem, and the report's names for it.
+Problem build(const SolveRequest& r, double tf_guess, SolveReport& report) {
+  if (r.problem == "double-integrator") {
+    DoubleIntegratorProblemOptions o;
+    o.start = {r.x1, r.x2};
+    o.bounds = {r.v_min, r.v_max};
+    o.final_time_guess = tf_guess;
+    o.final_time_max = r.tf_max;
+    report.parameters = {{"start", {o.start(0), o.start(1)}}, {"v_min", r.v_min}, {"v_max", r.v_max}};
+    report.state_names = {"x1", "x2"};
+    report.control_names = {"u"};
+    report.signals = {{"u", false, 0}};
+    return validate_under_flags(double_integrator_fields, [&] { return double_integrator_problem(o); });
+  }
+  if (r.problem == "dubins-car") {
+    DubinsCarProblemOptions o;
+    o.target = {r.target_x, r.target_y};
+    o.turning_rate_max = r.turning_rate_max;
+    o.final_time_guess = tf_guess;
+    o.final_time_max = r.tf_max;
+    report.parameters = {{"target", {r.target_x, r.target_y}}, {"turning_rate_max", r.turning_rate_max}};
+    report.state_names = {"x", "y", "psi"};
+    report.control_names = {"omega"};
+    report.signals = {{"omega", false, 0}};
+    return validate_under_flags(dubins_car_fields, [&] { return dubins_car_problem(o); });
+  }
+  return build_arm(r, tf_guess, report);
+}
+
+}  // namespace
+
+SolveReport run_solve(const SolveRequest& r) {
+  refuse_other_problems_options(r);
+  if (r.intervals < std::numeric_limits<int>::min() || r.intervals > std::numeric_limits<int>::max())
+    throw InvalidInput("intervals", std::to_string(r.intervals), "must be between 1 and 1000000");
+  const std::vector<double> guesses = final_time_guesses(r);
+  SolveReport report;
+  report.problem = r.problem;
+  report.mesh = {r.method, static_cast<int>(r.intervals), {}};
+  const Problem problem = validate_under_flags(solver_fields, [&] { return build(r, guesses.front(), report); });
+  // The library validates every field (before any solve starts); the names are the options'.
+  const Transcription transcription = validate_under_flags(solver_fields, [&] { return Transcription(problem, report.mesh); });
+  report.run = validate_under_flags(solver_fields, [&] { return solve_multistart(transcription, guesses, r.ipopt); });
+  if (r.refine) report.refinement = refine_switching_times(problem, report.run.result());
+  return report;
+}
+
+}  // namespace mintime
