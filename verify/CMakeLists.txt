@@ -17,6 +17,7 @@ mintime_add_library(mintime_verify verify
   src/flag_names.cpp
   src/request_options.cpp
   src/solve_request.cpp
+  src/reproduce_request.cpp
   src/version.cpp
   src/reproduction.cpp
   src/solve_report.cpp

@@ -74,7 +74,7 @@ def _options(command):
 # Keywords a command line has but a function does not: the result is always there as objects.
 _NOT_KEYWORDS = {"help", "json", "version", "law_library", "list_checks"}
 _OPTIONS = {command: {k: v for k, v in _options(command).items() if k not in _NOT_KEYWORDS}
-            for command in ("verify", "reproduce")}
+            for command in ("verify",)}
 
 
 def _text(keyword, value):
@@ -261,10 +261,7 @@ def solve(problem="double-integrator", **options):
     try:
         run = _mintime.solve(keywords, csv or "")
     except _mintime.InvalidInput as error:
-        parameter, value, requirement = error.args
-        if value == "given" and parameter in keywords:  # an option that does not apply: its value is clearer
-            value = repr(keywords[parameter])
-        raise InvalidArgument(parameter, value, requirement) from None
+        raise _request_error(error, keywords) from None
     except _mintime.OutputError as error:
         raise OSError(str(error)) from None
     except _mintime.ComputationError as error:
@@ -328,18 +325,75 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
     return SweepReport(report) if keywords.get("sweep") else VerificationReport(report)
 
 
+# The options of mintime.reproduce, from the library's table: {name: (kind, default, doc, choices)}.
+_REPRODUCE_OPTIONS = {name: (kind, default, doc, choices)
+                      for name, kind, default, doc, choices in _mintime.reproduce_options()}
+
+
+def _request_error(error, keywords):
+    """The C++ InvalidInput (option, value, requirement) as InvalidArgument; for an option that
+    does not apply ("given"), the keyword's value is clearer."""
+    parameter, value, requirement = error.args
+    if value == "given" and parameter in keywords:
+        value = repr(keywords[parameter])
+    return InvalidArgument(parameter, value, requirement)
+
+
+def _output_path(keyword, value):
+    """A file or directory to write, or None; InvalidArgument for anything else."""
+    if value is not None and (not isinstance(value, str) or not value or "\0" in value):
+        raise InvalidArgument(keyword, repr(value), "must be the path of a file or directory to write")
+    return value or ""
+
+
 def reproduce(**options):
     """Simulates the paper's case on the full nonlinear arm (``mintime reproduce``): feedback
     linearization, a joint law per joint, optionally noisy measurements and observers.
 
-    Every keyword is an option of ``mintime reproduce`` (below): ``noise=True`` for the paper's
+    Every keyword is an option (below), None meaning its default: ``noise=True`` for the paper's
     uniform ±0.03 rad noise and an observer, ``runs=N`` for a Monte Carlo study, ``plot=DIR`` for
-    the paper's figures. Returns a Reproduction (``runs``: a MonteCarlo); raises InvalidArgument
-    naming a bad parameter.
+    the paper's figures, ``csv=FILE`` for the trajectory. Returns a Reproduction (``runs``: a
+    MonteCarlo); raises InvalidArgument naming a bad parameter.
     """
-    run = _run(_arguments("reproduce", options), options)
-    report = _json.loads(run["json"])
-    return MonteCarlo(report) if options.get("runs") else Reproduction(report, run.get("trajectory", {}))
+    keywords = dict(options)
+    csv, plot = _output_path("csv", keywords.pop("csv", None)), _output_path("plot", keywords.pop("plot", None))
+    for keyword, value in keywords.items():
+        if keyword not in _REPRODUCE_OPTIONS:
+            raise InvalidArgument(keyword, repr(value), "is not a parameter of mintime.reproduce "
+                                  "(help(mintime.reproduce) lists them)")
+    if plot and keywords.get("runs") is not None:
+        raise InvalidArgument("plot", repr(plot), "excludes runs: the figures are of one run")
+    try:
+        run = _mintime.reproduce(keywords, csv, plot)
+    except _mintime.InvalidInput as error:
+        raise _request_error(error, keywords) from None
+    except _mintime.OutputError as error:
+        raise OSError(str(error)) from None
+    except _mintime.ComputationError as error:
+        raise SolverError(str(error)) from None
+    except _mintime.InternalError as error:
+        raise InternalError(f"{error} (a bug in mintime {__version__}; please report it)") from None
+    return MonteCarlo(run["json"]) if "trajectory" not in run else Reproduction(run["json"], run["trajectory"])
+
+
+def _signature(options, first=()):
+    """A function's real signature: `first` (name, default) positional, then every option and the
+    outputs csv and plot as keywords defaulting to None (the request's own default)."""
+    import inspect
+    parameters = [inspect.Parameter(name, inspect.Parameter.POSITIONAL_OR_KEYWORD, default=default)
+                  for name, default in first]
+    names = [name for name, _ in first]
+    parameters += [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=None)
+                   for name in options if name not in names]
+    return inspect.Signature(parameters)
+
+
+def _table_doc(command, options, outputs):
+    """The options of a command as its docstring lists them."""
+    lines = [f"\n    Options of mintime.{command} (keyword, default: description):"]
+    lines += [f"      {name} ({default or 'None'}): {doc}" for name, (_, default, doc, _) in options.items()]
+    lines += [f"      {name} (None): {doc}" for name, doc in outputs]
+    return "\n".join(lines) + "\n"
 
 
 class laws:
@@ -386,18 +440,10 @@ def _options_doc(command):
     return "\n".join(lines) + "\n"
 
 
-def _solve_signature():
-    """solve's real signature: every option a keyword with its default (None: the request's own)."""
-    import inspect
-    parameters = [inspect.Parameter("problem", inspect.Parameter.POSITIONAL_OR_KEYWORD, default="double-integrator")]
-    parameters += [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=None)
-                   for name in _SOLVE_OPTIONS if name != "problem"]
-    parameters.append(inspect.Parameter("csv", inspect.Parameter.KEYWORD_ONLY, default=None))
-    return inspect.Signature(parameters)
-
-
-solve.__signature__ = _solve_signature()
-solve.__doc__ += "\n    Options of mintime.solve (keyword, default: description):\n" + "\n".join(
-    f"      {name} ({default or 'None'}): {doc}" for name, (kind, default, doc, _) in _SOLVE_OPTIONS.items()) + "\n"
+solve.__signature__ = _signature(list(_SOLVE_OPTIONS) + ["csv"], first=[("problem", "double-integrator")])
+solve.__doc__ += _table_doc("solve", _SOLVE_OPTIONS, [("csv", "write the solution and costates here (only when converged)")])
+reproduce.__signature__ = _signature(list(_REPRODUCE_OPTIONS) + ["csv", "plot"])
+reproduce.__doc__ += _table_doc("reproduce", _REPRODUCE_OPTIONS, [
+    ("csv", "write the trajectory (true, measured and estimated state, v, tau) here"),
+    ("plot", "write the paper's Figs. 2-6 (PNG and SVG, via gnuplot) and their CSV into this directory")])
 verify.__doc__ += _options_doc("verify")
-reproduce.__doc__ += _options_doc("reproduce")

@@ -16,6 +16,10 @@
 #include "commands.hpp"
 #include "atomic_file.hpp"
 #include "mintime/error.hpp"
+#include "mintime/monte_carlo.hpp"
+#include "mintime/output_transaction.hpp"
+#include "mintime/paper_figures.hpp"
+#include "mintime/reproduce_request.hpp"
 #include "mintime/solve_request.hpp"
 #include "mintime/joint_laws.hpp"
 #include "python_law.hpp"
@@ -152,14 +156,58 @@ py::dict solve_from_python(const py::dict& keywords, const std::string& csv) {
   return result;
 }
 
-// Each option of a solve: (name, kind, default as text, doc, choices).
-py::list solve_option_table() {
+// mintime.reproduce: the keywords set the request's options (None: the default); one run's JSON
+// and trajectory, or with `runs` the Monte Carlo study's JSON. `csv` and `plot` as the command's.
+py::dict reproduce_from_python(const py::dict& keywords, const std::string& csv, const std::string& plot) {
+  ReproduceRequest request;
+  py::dict result;
+  try {
+    for (const auto& [key, value] : keywords) {
+      if (value.is_none()) continue;
+      const std::string name = key.cast<std::string>();
+      set_reproduce_option(request, name, option_value_of(name, value));
+    }
+    if (std::find(request.given.begin(), request.given.end(), "runs") != request.given.end()) {
+      const MonteCarloRequest mc = monte_carlo_request(request);
+      MonteCarloReport report;
+      {
+        py::gil_scoped_release release;
+        report = run_monte_carlo(mc);
+      }
+      result["json"] = to_python(to_json(report));
+      return result;
+    }
+    const ReproductionRequest run = reproduction_request(request);
+    ReproductionReport report;
+    {
+      py::gil_scoped_release release;
+      report = run_reproduction(run);
+    }
+    // The trajectory CSV and the figures appear together or not at all.
+    OutputTransaction outputs;
+    if (!csv.empty()) outputs.stage(csv, trajectory_csv(report));
+    if (!plot.empty()) write_paper_figures(report, plot, outputs);
+    outputs.commit();
+    result["json"] = to_python(to_json(report));
+    result["trajectory"] = trajectory_arrays(report);
+  } catch (const InvalidInput& e) {
+    throw rendered(e, false);  // keywords, not flags
+  }
+  return result;
+}
+
+// Each option of a request's table: (name, kind, default as text, doc, choices).
+template <class R>
+py::list option_table(const std::vector<RequestOption<R>>& options) {
   static const char* const kinds[] = {"number", "integer", "flag", "text", "file", "angle", "numbers", "choice"};
   py::list table;
-  for (const RequestOption<SolveRequest>& o : solve_options())
+  for (const RequestOption<R>& o : options)
     table.append(py::make_tuple(o.name, kinds[static_cast<int>(o.kind)], o.default_text, o.doc, o.choices));
   return table;
 }
+
+// Each option of a solve: (name, kind, default as text, doc, choices).
+py::list solve_option_table() { return option_table(solve_options()); }
 
 // One built-in joint law v = law(e, ė) for the bounds, callable from Python.
 struct BuiltInJointLaw {
@@ -206,6 +254,12 @@ PYBIND11_MODULE(_mintime, m) {
         "Solves a built-in problem: the keywords are the options of solve_options(); returns json, converged, "
         "solution.");
   m.def("solve_options", &solve_option_table, "Each option of solve: (name, kind, default, doc, choices).");
+  m.def("reproduce", &reproduce_from_python, py::arg("keywords"), py::arg("csv") = "", py::arg("plot") = "",
+        "Reproduces the paper's case: the keywords are the options of reproduce_options(); returns json and, "
+        "without runs, trajectory.");
+  m.def(
+      "reproduce_options", [] { return option_table(reproduce_options()); },
+      "Each option of reproduce: (name, kind, default, doc, choices).");
 
   m.def(
       "run",

@@ -68,3 +68,19 @@ def test_bad_arguments_raise_value_error_naming_the_parameter(keywords, paramete
     with pytest.raises(mintime.InvalidArgument) as raised:
         mintime.reproduce(**keywords)
     assert raised.value.parameter == parameter, str(raised.value)
+
+
+def test_reproduce_has_a_real_signature_with_every_option():
+    import inspect
+    parameters = inspect.signature(mintime.reproduce).parameters
+    for name in ("m1", "theta1_start", "law", "sample_period", "noise", "seed", "runs", "csv", "plot"):
+        assert parameters[name].default is None, name
+    assert "json" not in parameters
+
+
+def test_plot_with_runs_is_refused(tmp_path):
+    with pytest.raises(mintime.InvalidArgument) as raised:
+        mintime.reproduce(noise=True, runs=2, plot=str(tmp_path / "figures"))
+    assert raised.value.parameter == "plot"
+    assert not (tmp_path / "figures").exists()
+

@@ -25,7 +25,9 @@ void add_request_options(CLI::App& command, const std::vector<RequestOption<R>>&
   for (const RequestOption<R>& o : table) {
     const std::string flag = option_flag(o.name), name = o.name;
     if (o.kind == OptionKind::Flag) {
-      command.add_flag_callback(flag, [&given, name] { given.emplace_back(name, OptionValue(true)); }, o.doc);
+      CLI::Option* option =
+          command.add_flag_callback(flag, [&given, name] { given.emplace_back(name, OptionValue(true)); }, o.doc);
+      if (!o.group.empty()) option->group(o.group);
       continue;
     }
     CLI::Option* option = command.add_option_function<std::string>(
@@ -34,6 +36,7 @@ void add_request_options(CLI::App& command, const std::vector<RequestOption<R>>&
     if (!o.default_text.empty()) option->default_str(o.default_text);
     if (o.kind == OptionKind::Choice) option->check(CLI::IsMember(o.choices));
     if (o.kind == OptionKind::File) option->check(CLI::ExistingFile);
+    if (!o.group.empty()) option->group(o.group);
   }
 }
 

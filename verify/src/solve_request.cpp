@@ -15,48 +15,24 @@ namespace {
 using Option = RequestOption<SolveRequest>;
 namespace value = option_value;
 
-// The request with every default: what --help shows.
-const SolveRequest& defaults() {
-  static const SolveRequest request;
-  return request;
-}
-
-// An option whose field `field(request)` takes a number.
 template <class Field>
 Option number(std::string name, std::string doc, Field field) {
-  Option o{name, OptionKind::Number, std::move(doc), {}, format_value(field(defaults())), {}};
-  o.set = [name, field](SolveRequest& r, const OptionValue& v) { field(r) = value::number(name, v); };
-  return o;
+  return options::number<SolveRequest>(std::move(name), std::move(doc), field);
 }
 
 template <class Field>
 Option integer(std::string name, std::string doc, Field field) {
-  Option o{name, OptionKind::Integer, std::move(doc), {}, std::to_string(field(defaults())), {}};
-  o.set = [name, field](SolveRequest& r, const OptionValue& v) {
-    using Integer = std::decay_t<decltype(field(r))>;
-    const long long given = value::integer(name, v);
-    if (given < std::numeric_limits<Integer>::min() || given > std::numeric_limits<Integer>::max())
-      throw InvalidInput(name, std::to_string(given), "must be between " +
-                                                          std::to_string(std::numeric_limits<Integer>::min()) + " and " +
-                                                          std::to_string(std::numeric_limits<Integer>::max()));
-    field(r) = static_cast<Integer>(given);
-  };
-  return o;
+  return options::integer<SolveRequest>(std::move(name), std::move(doc), field);
 }
 
 template <class Field>
 Option angle(std::string name, std::string doc, std::string default_text, Field field) {
-  Option o{name, OptionKind::Angle, std::move(doc), {}, std::move(default_text), {}};
-  o.set = [name, field](SolveRequest& r, const OptionValue& v) { field(r) = value::angle(name, v); };
-  return o;
+  return options::angle<SolveRequest>(std::move(name), std::move(doc), std::move(default_text), field);
 }
 
 template <NamedEnum E, class Field>
 Option choice(std::string name, std::string doc, Field field) {
-  Option o{name, OptionKind::Choice, std::move(doc), enum_name_list<E>(),
-           std::string(enum_name(field(defaults()))), {}};
-  o.set = [name, field](SolveRequest& r, const OptionValue& v) { field(r) = value::choice<E>(name, v); };
-  return o;
+  return options::choice<SolveRequest, E>(std::move(name), std::move(doc), field);
 }
 
 const char* const angle_doc = "rad, a number or a multiple of pi such as -pi/3";
@@ -64,7 +40,7 @@ const char* const angle_doc = "rad, a number or a multiple of pi such as -pi/3";
 // The problem, its transcription and each problem's own options.
 std::vector<Option> problem_options() {
   Option problem{"problem", OptionKind::Choice, "the problem",
-                 {"double-integrator", "arm-acceleration", "arm-torque", "dubins-car"}, "double-integrator", {}};
+                 {"double-integrator", "arm-acceleration", "arm-torque", "dubins-car"}, "double-integrator", {}, {}};
   problem.set = [choices = problem.choices](SolveRequest& r, const OptionValue& v) {
     const std::string given = value::text("problem", v);
     if (std::find(choices.begin(), choices.end(), given) == choices.end())
@@ -110,12 +86,12 @@ std::vector<Option> solver_options() {
                  "final-time guesses, comma-separated: one solve each, the best converged kept (default 1 for "
                  "the double integrator, whose optimum is unique; 1,0.5,0.25,2 for the others, whose collocation "
                  "optima are local)",
-                 {}, "", {}};
+                 {}, "", {}, {}};
   guesses.set = [](SolveRequest& r, const OptionValue& v) { r.tf_guess = value::numbers("tf_guess", v); };
   Option options_file{"ipopt_options", OptionKind::File,
                       "an Ipopt options file (name value per line) read after mintime's options, so its values "
                       "win; none by default, not even ./ipopt.opt",
-                      {}, "", {}};
+                      {}, "", {}, {}};
   options_file.set = [](SolveRequest& r, const OptionValue& v) {
     const std::string path = value::text("ipopt_options", v);
     std::error_code error;
@@ -123,11 +99,11 @@ std::vector<Option> solver_options() {
       throw InvalidInput("ipopt_options", "'" + path + "'", "is not a file that exists");
     r.ipopt.options_file = path;
   };
-  Option refine{"refine", OptionKind::Flag,
-                "refine the switching times of a bang-bang optimum to near rounding and check Pontryagin's "
-                "conditions on it; exit 1 when they fail, 3 when the refinement does not apply or fails",
-                {}, "", {}};
-  refine.set = [](SolveRequest& r, const OptionValue& v) { r.refine = value::flag("refine", v); };
+  const Option refine = options::flag<SolveRequest>(
+      "refine",
+      "refine the switching times of a bang-bang optimum to near rounding and check Pontryagin's conditions on "
+      "it; exit 1 when they fail, 3 when the refinement does not apply or fails",
+      [](auto& r) -> auto& { return r.refine; });
   return {
       guesses,
       number("tf_max", "upper bound on the final time, s", [](auto& r) -> auto& { return r.tf_max; }),

@@ -7,6 +7,8 @@
 // another option writes it as "{name}", which each front end renders as its own spelling.
 
 #include <functional>
+#include <limits>
+#include <type_traits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -42,6 +44,7 @@ struct RequestOption {
   std::vector<std::string> choices;  ///< a Choice's names
   std::string default_text;          ///< the default as --help shows it; empty: none to show
   std::function<void(R&, const OptionValue&)> set;  ///< InvalidInput naming the option for a bad value
+  std::string group;                 ///< --help's section; empty: the command's options
 };
 
 /// "--tf-guess" for "tf_guess".
@@ -81,6 +84,70 @@ E choice(const std::string& name, const OptionValue& value) {
   throw InvalidInput(name, "'" + given + "'", "must be one of " + names);
 }
 }  // namespace option_value
+
+/// Builders of table entries: `field` is a generic accessor, [](auto& r) -> auto& { return r.x; },
+/// and the default shown is the field's in a default-constructed R unless given.
+namespace options {
+template <class R>
+const R& defaults() {
+  static const R request{};
+  return request;
+}
+
+/// A finite number.
+template <class R, class Field>
+RequestOption<R> number(std::string name, std::string doc, Field field, std::string default_text = "") {
+  if (default_text.empty()) default_text = format_value(field(defaults<R>()));
+  RequestOption<R> o{name, OptionKind::Number, std::move(doc), {}, std::move(default_text), {}, {}};
+  o.set = [name, field](R& r, const OptionValue& v) { field(r) = option_value::number(name, v); };
+  return o;
+}
+
+/// A whole number within its field's type.
+template <class R, class Field>
+RequestOption<R> integer(std::string name, std::string doc, Field field) {
+  RequestOption<R> o{name, OptionKind::Integer, std::move(doc), {}, std::to_string(field(defaults<R>())), {}, {}};
+  o.set = [name, field](R& r, const OptionValue& v) {
+    using Integer = std::decay_t<decltype(field(r))>;
+    const long long given = option_value::integer(name, v);
+    const bool fits = std::is_signed_v<Integer> ? given >= static_cast<long long>(std::numeric_limits<Integer>::min()) &&
+                                                      given <= static_cast<long long>(std::numeric_limits<Integer>::max())
+                                                : given >= 0 && static_cast<unsigned long long>(given) <=
+                                                                    std::numeric_limits<Integer>::max();
+    if (!fits)
+      throw InvalidInput(name, std::to_string(given),
+                         "must be between " + std::to_string(std::numeric_limits<Integer>::min()) + " and " +
+                             std::to_string(std::numeric_limits<Integer>::max()));
+    field(r) = static_cast<Integer>(given);
+  };
+  return o;
+}
+
+/// Radians, a number or a multiple of pi.
+template <class R, class Field>
+RequestOption<R> angle(std::string name, std::string doc, std::string default_text, Field field) {
+  RequestOption<R> o{name, OptionKind::Angle, std::move(doc), {}, std::move(default_text), {}, {}};
+  o.set = [name, field](R& r, const OptionValue& v) { field(r) = option_value::angle(name, v); };
+  return o;
+}
+
+/// One of E's names.
+template <class R, NamedEnum E, class Field>
+RequestOption<R> choice(std::string name, std::string doc, Field field) {
+  RequestOption<R> o{name, OptionKind::Choice, std::move(doc), enum_name_list<E>(),
+                     std::string(enum_name(field(defaults<R>()))), {}, {}};
+  o.set = [name, field](R& r, const OptionValue& v) { field(r) = option_value::choice<E>(name, v); };
+  return o;
+}
+
+/// True or false.
+template <class R, class Field>
+RequestOption<R> flag(std::string name, std::string doc, Field field) {
+  RequestOption<R> o{name, OptionKind::Flag, std::move(doc), {}, "", {}, {}};
+  o.set = [name, field](R& r, const OptionValue& v) { field(r) = option_value::flag(name, v); };
+  return o;
+}
+}  // namespace options
 
 /// The option named `name` of `table`; InvalidInput naming it when there is none.
 template <class R>

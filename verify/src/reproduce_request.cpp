@@ -1,0 +1,234 @@
+#include "mintime/reproduce_request.hpp"
+
+#include <algorithm>
+#include <charconv>
+
+#include "flag_names.hpp"
+#include "mintime/error.hpp"
+
+namespace mintime {
+namespace {
+
+using R = ReproduceRequest;
+using Option = RequestOption<R>;
+namespace value = option_value;
+
+const char* const noise_group = "Noisy measurements and observers";
+const char* const angle_doc = "rad, a number or a multiple of pi such as -pi/3";
+
+// Under noise the true state fluctuates by a few mrad and tens of mrad/s after arrival
+// (docs/math.md), so the noise-free band would never be "stayed in"; these are the defaults then.
+constexpr double noisy_position_tolerance = 0.01;  // rad
+constexpr double noisy_velocity_tolerance = 0.05;  // rad/s
+
+bool given(const R& r, const char* name) { return std::find(r.given.begin(), r.given.end(), name) != r.given.end(); }
+
+// The arm, its start and target, the controller's model and the law.
+std::vector<Option> arm_options() {
+  const std::string model_doc = "the controller model's value, for mismatch studies (default: the plant's)";
+  return {
+      options::number<R>("m1", "mass at the elbow, kg", [](auto& r) -> auto& { return r.simulation.plant.m1; }),
+      options::number<R>("m2", "mass at the end effector, kg", [](auto& r) -> auto& { return r.simulation.plant.m2; }),
+      options::number<R>("l1", "length of link 1, m", [](auto& r) -> auto& { return r.simulation.plant.l1; }),
+      options::number<R>("l2", "length of link 2, m", [](auto& r) -> auto& { return r.simulation.plant.l2; }),
+      options::number<R>("g", "gravity, m/s^2 (0: horizontal arm)", [](auto& r) -> auto& { return r.simulation.plant.g; }),
+      options::angle<R>("theta1_start", angle_doc, "-pi/3", [](auto& r) -> auto& { return r.simulation.start(0); }),
+      options::angle<R>("theta2_start", angle_doc, "pi/2", [](auto& r) -> auto& { return r.simulation.start(1); }),
+      options::angle<R>("theta1_target", angle_doc, "pi/2", [](auto& r) -> auto& { return r.simulation.target(0); }),
+      options::angle<R>("theta2_target", angle_doc, "-pi/2", [](auto& r) -> auto& { return r.simulation.target(1); }),
+      options::number<R>("controller_m1", model_doc, [](auto& r) -> auto& { return r.controller_m1; }, "-"),
+      options::number<R>("controller_m2", model_doc, [](auto& r) -> auto& { return r.controller_m2; }, "-"),
+      options::number<R>("controller_l1", model_doc, [](auto& r) -> auto& { return r.controller_l1; }, "-"),
+      options::number<R>("controller_l2", model_doc, [](auto& r) -> auto& { return r.controller_l2; }, "-"),
+      options::number<R>("v_min", "lower bound on each v_i, rad/s^2",
+                         [](auto& r) -> auto& { return r.simulation.bounds.lower; }),
+      options::number<R>("v_max", "upper bound on each v_i, rad/s^2",
+                         [](auto& r) -> auto& { return r.simulation.bounds.upper; }),
+      options::choice<R, JointLawKind>("law", "the law on each joint", [](auto& r) -> auto& { return r.law; }),
+      options::choice<R, CoriolisModel>("plant_coriolis", "the plant's Coriolis vector",
+                                        [](auto& r) -> auto& { return r.simulation.plant_coriolis; }),
+      options::choice<R, CoriolisModel>("controller_coriolis", "the Coriolis vector in the feedback linearization",
+                                        [](auto& r) -> auto& { return r.simulation.controller_coriolis; }),
+      options::choice<R, TorqueEvaluation>(
+          "torque_at",
+          "where the held torque (4) is evaluated: the predicted mid-sample state, or the sampled state",
+          [](auto& r) -> auto& { return r.simulation.torque_evaluation; }),
+  };
+}
+
+// The digital controller, the arrival band, the hold and PTOS's tuning.
+std::vector<Option> controller_options() {
+  return {
+      options::number<R>("sample_period", "controller sample period Ts, s",
+                         [](auto& r) -> auto& { return r.simulation.sample_period; }),
+      options::integer<R>("substeps", "RK4 steps of the plant per sample period",
+                          [](auto& r) -> auto& { return r.simulation.substeps; }),
+      options::number<R>("duration", "simulated horizon, s (0: the slower joint's closed-form time + 1 s)",
+                         [](auto& r) -> auto& { return r.simulation.duration; }),
+      options::number<R>("position_tolerance", "arrival band on |e|, rad (with --noise the default is 0.01)",
+                         [](auto& r) -> auto& { return r.simulation.tolerance.position; }),
+      options::number<R>("velocity_tolerance", "arrival band on |de/dt|, rad/s (with --noise the default is 0.05)",
+                         [](auto& r) -> auto& { return r.simulation.tolerance.velocity; }),
+      options::number<R>("hold_bandwidth", "bandwidth of the linear hold once a joint has arrived, rad/s",
+                         [](auto& r) -> auto& { return r.simulation.hold.bandwidth; }),
+      options::flag<R>("no_hold", "keep running the law after arrival instead of holding",
+                       [](auto& r) -> auto& { return r.no_hold; }),
+      options::number<R>("ptos_bandwidth", "--law ptos: sqrt(k1) of the linear zone, rad/s",
+                         [](auto& r) -> auto& { return r.ptos.bandwidth; }),
+      options::number<R>("ptos_alpha", "--law ptos: fraction of the bound used for braking, in (0, 1]",
+                         [](auto& r) -> auto& { return r.ptos.acceleration_fraction; }),
+  };
+}
+
+// The seed: a whole number from 0 to 2^64 - 1 (digits only on the command line).
+Option seed_option() {
+  Option o{"seed", OptionKind::Integer, "seed of the noise (with --runs: of the first run)", {}, "1", {}, noise_group};
+  o.set = [](R& r, const OptionValue& v) {
+    if (const auto* text = std::get_if<std::string>(&v)) {
+      std::uint64_t seed = 0;
+      const auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), seed);
+      if (text->empty() || ec != std::errc() || ptr != text->data() + text->size())
+        throw InvalidInput("seed", "'" + *text + "'", "must be a whole number from 0 to 18446744073709551615");
+      r.seed = seed;
+      return;
+    }
+    const long long seed = value::integer("seed", v);
+    if (seed < 0) throw InvalidInput("seed", std::to_string(seed), "must be a whole number from 0 to 18446744073709551615");
+    r.seed = static_cast<std::uint64_t>(seed);
+  };
+  return o;
+}
+
+// Measurement noise, the observers and the Monte Carlo study: they need `noise`.
+std::vector<Option> noise_options() {
+  std::vector<Option> group = {
+      options::flag<R>("noise",
+                       "measure the angles with noise and run an observer per joint; the law and the torque (4) use "
+                       "the estimates",
+                       [](auto& r) -> auto& { return r.noise; }),
+      options::choice<R, NoiseDistribution>("noise_distribution", "noise on each angle",
+                                            [](auto& r) -> auto& { return r.simulation.estimation.noise.distribution; }),
+      options::number<R>("noise_bound", "half-width of the uniform noise, rad",
+                         [](auto& r) -> auto& { return r.simulation.estimation.noise.half_width; }),
+      options::number<R>("noise_sigma", "standard deviation of the Gaussian noise, rad",
+                         [](auto& r) -> auto& { return r.simulation.estimation.noise.standard_deviation; }),
+      seed_option(),
+      options::choice<R, ObserverKind>("observer", "the observer on each joint",
+                                       [](auto& r) -> auto& { return r.simulation.estimation.observer.kind; }),
+      options::number<R>("acceleration_intensity", "q of the Kalman design (white acceleration noise), rad^2/s^3",
+                         [](auto& r) -> auto& { return r.simulation.estimation.observer.acceleration_intensity; }),
+      options::number<R>("observer_bandwidth", "bandwidth of the Luenberger observer (double pole), rad/s",
+                         [](auto& r) -> auto& { return r.simulation.estimation.observer.bandwidth; }),
+      options::integer<R>("runs",
+                          "Monte Carlo: run this many seeds (seed, seed+1, ...) for the law and for ptos, in "
+                          "parallel, and print statistics",
+                          [](auto& r) -> auto& { return r.runs; }),
+      options::integer<R>("threads", "threads for --runs (0: every core)", [](auto& r) -> auto& { return r.threads; }),
+  };
+  group[8].default_text.clear();  // runs: none unless given
+  for (Option& o : group) o.group = noise_group;
+  return group;
+}
+
+}  // namespace
+
+const std::vector<RequestOption<ReproduceRequest>>& reproduce_options() {
+  static const std::vector<Option> table = [] {
+    std::vector<Option> all = arm_options();
+    for (std::vector<Option> part : {controller_options(), noise_options()})
+      for (Option& o : part) all.push_back(std::move(o));
+    for (Option& o : all)
+      if (o.default_text == "-") o.default_text.clear();  // the controller's model: the plant's unless given
+    return all;
+  }();
+  return table;
+}
+
+void set_reproduce_option(ReproduceRequest& request, const std::string& name, const OptionValue& value) {
+  find_option(reproduce_options(), name, "reproduce").set(request, value);
+  request.given.push_back(name);
+}
+
+namespace {
+
+// ArmSimulationOptions' fields (validate in arm_simulation.hpp) that an option sets.
+const FlagNames simulation_fields = {{"controller_model.m1", "controller_m1"},
+                                     {"controller_model.m2", "controller_m2"},
+                                     {"controller_model.l1", "controller_l1"},
+                                     {"controller_model.l2", "controller_l2"},
+                                     {"sample_period", "sample_period"},
+                                     {"substeps", "substeps"},
+                                     {"duration", "duration"},
+                                     {"tolerance.position", "position_tolerance"},
+                                     {"tolerance.velocity", "velocity_tolerance"},
+                                     {"hold.bandwidth", "hold_bandwidth"},
+                                     {"estimation.observer.bandwidth", "observer_bandwidth"},
+                                     {"estimation.noise.distribution", "noise_distribution"}};
+
+// An option of the noise group given without `noise` is refused by name rather than ignored.
+void refuse_noise_options_without_noise(const R& r) {
+  if (r.noise) return;
+  for (const Option& o : reproduce_options())
+    if (o.group == noise_group && o.name != "noise" && given(r, o.name.c_str()))
+      throw InvalidInput(o.name, "given", "needs " + option_reference("noise"));
+}
+
+// The plant's physical scales (outside them the simulation loses its precision) and its angles.
+void check_arm(const ArmSimulationOptions& o) {
+  require_between("m1", o.plant.m1, 1e-3, 1e3, "kg");
+  require_between("m2", o.plant.m2, 1e-3, 1e3, "kg");
+  require_between("l1", o.plant.l1, 1e-3, 1e3, "m");
+  require_between("l2", o.plant.l2, 1e-3, 1e3, "m");
+  require_between("g", o.plant.g, 0.0, 1e3, "m/s^2");
+  const char* names[] = {"theta1_start", "theta2_start", "theta1_target", "theta2_target"};
+  const double angles[] = {o.start(0), o.start(1), o.target(0), o.target(1)};
+  for (std::size_t k = 0; k < 4; ++k) require_between(names[k], angles[k], -1e3, 1e3, "rad");
+}
+
+// The noise and the observers, checked where the library leaves them open.
+void set_estimation(const R& r, ArmSimulationOptions& o) {
+  EstimationOptions& e = o.estimation;
+  e.enabled = r.noise;
+  if (!r.noise) return;
+  e.noise.seed = r.seed;
+  require_positive("noise_bound", e.noise.half_width);
+  require_positive("noise_sigma", e.noise.standard_deviation);
+  // Beyond these the Kalman design's Riccati recursion loses its precision (1e-20 did not converge).
+  require_between("acceleration_intensity", e.observer.acceleration_intensity, 1e-12, 1e12, "rad^2/s^3");
+  if (!given(r, "position_tolerance")) o.tolerance.position = noisy_position_tolerance;
+  if (!given(r, "velocity_tolerance")) o.tolerance.velocity = noisy_velocity_tolerance;
+}
+
+}  // namespace
+
+ReproductionRequest reproduction_request(const ReproduceRequest& r) {
+  refuse_noise_options_without_noise(r);
+  if (given(r, "runs") && (r.runs < 1 || r.runs > 1000000))
+    throw InvalidInput("runs", std::to_string(r.runs), "must be between 1 and 1000000");
+  ReproductionRequest request{r.simulation, r.law, r.ptos};
+  ArmSimulationOptions& o = request.simulation;
+  check_arm(o);
+  // The controller's model is the plant unless a controller_* option says otherwise.
+  o.controller_model = o.plant;
+  if (given(r, "controller_m1")) o.controller_model.m1 = r.controller_m1;
+  if (given(r, "controller_m2")) o.controller_model.m2 = r.controller_m2;
+  if (given(r, "controller_l1")) o.controller_model.l1 = r.controller_l1;
+  if (given(r, "controller_l2")) o.controller_model.l2 = r.controller_l2;
+  validate_under_flags({{"lower", "v_min"}, {"upper", "v_max"}}, [&] { validate(o.bounds); });
+  o.hold.enabled = !r.no_hold;
+  // PTOS's tuning is checked whatever the law, so that a bad value given is never ignored.
+  validate_under_flags({{"ptos.bandwidth", "ptos_bandwidth"}, {"ptos.acceleration_fraction", "ptos_alpha"}},
+                       [&] { validate(r.ptos, "ptos."); });
+  set_estimation(r, o);
+  validate_under_flags(simulation_fields, [&] { validate(o); });
+  return request;
+}
+
+MonteCarloRequest monte_carlo_request(const ReproduceRequest& r) {
+  const ReproductionRequest base = reproduction_request(r);
+  MonteCarloRequest mc{base, static_cast<std::size_t>(r.runs), {base.law}, r.threads};
+  if (base.law != JointLawKind::Ptos) mc.laws.push_back(JointLawKind::Ptos);  // the remedy beside the law asked for
+  return mc;
+}
+
+}  // namespace mintime
