@@ -1,9 +1,11 @@
 """mintime: numerical verification of minimum-time control laws, from Python.
 
-The functions run the commands of the ``mintime`` command line in this process, with the same
-parsing, defaults, validation and results: a keyword argument is the command's option with its
-dashes as underscores (``--tf-guess`` is ``tf_guess``), and each result's ``json`` is exactly what
-``mintime COMMAND --json`` prints for the same arguments. Trajectories come as NumPy arrays.
+The functions run mintime's commands in this process, with the same options, defaults,
+validation and results as the ``mintime`` command line: a keyword argument is the command's option
+with its dashes as underscores (``--tf-guess`` is ``tf_guess``), and each result's ``json`` is
+exactly what ``mintime COMMAND --json`` prints for the same arguments. ``solve`` and
+``reproduce`` are the library's typed requests, their keywords generated from its option tables;
+``verify`` runs the command line's parser. Trajectories come as NumPy arrays.
 
     import mintime
     result = mintime.solve("double-integrator", intervals=200)
@@ -13,11 +15,10 @@ dashes as underscores (``--tf-guess`` is ``tf_guess``), and each result's ``json
 
 Errors are exceptions: ``InvalidArgument`` (a ``ValueError``) names the parameter, ``SolverError``
 carries the solver's status, ``OSError`` an output that could not be written, ``InternalError`` a
-bug in mintime. The GIL is released
-while mintime computes; a Python law is called with it held. docs/python.md has the details.
+bug in mintime. The GIL is released while mintime computes; a Python law is called with it held.
+docs/python.md has the details.
 """
 
-import json as _json
 import re as _re
 import numbers as _numbers
 
@@ -66,9 +67,10 @@ def _python_text(text):
 
 
 def _options(command):
-    """{keyword: (flag, is a flag, default, description)} of a command."""
+    """{keyword: (flag, is a flag, default, description)} of mintime verify."""
+    assert command == "verify"
     return {_python_name(name): (name, is_flag, default, description)
-            for name, is_flag, default, description in _mintime.options(command)}
+            for name, is_flag, default, description in _mintime.verify_options()}
 
 
 # Keywords a command line has but a function does not: the result is always there as objects.
@@ -121,14 +123,15 @@ def _invalid_argument(error, shown=lambda parameter, value: value):
 
 
 def _run(arguments, keywords, law=None, law_name="python", time_to_go=None):
-    """_mintime.run with its errors as this package's exceptions, naming the keywords given."""
+    """_mintime.verify (`mintime verify ARGUMENTS...` in-process) with its errors as this package's
+    exceptions, naming the keywords given."""
 
     def shown(parameter, value):
         # The command line says "given" for an option that does not apply: the value is better.
         return repr(keywords[parameter]) if parameter in keywords and value in ("", "given") else value
 
     try:
-        return _mintime.run(arguments, law, law_name, time_to_go)
+        return _mintime.verify(arguments[1:], law, law_name, time_to_go)
     except _mintime.InvalidInput as error:
         raise _invalid_argument(error, shown) from None
     except _mintime.ParseError as error:
@@ -321,7 +324,7 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
         if python_law is None or isinstance(law, _mintime.JointLaw):
             raise InvalidArgument("time_to_go", repr(time_to_go), "goes with a Python law, not a built-in one")
     run = _run(_arguments("verify", keywords), keywords, python_law, name, time_to_go)
-    report = _json.loads(run["json"])
+    report = run["json"]
     return SweepReport(report) if keywords.get("sweep") else VerificationReport(report)
 
 

@@ -206,8 +206,6 @@ py::list option_table(const std::vector<RequestOption<R>>& options) {
   return table;
 }
 
-// Each option of a solve: (name, kind, default as text, doc, choices).
-py::list solve_option_table() { return option_table(solve_options()); }
 
 // One built-in joint law v = law(e, ė) for the bounds, callable from Python.
 struct BuiltInJointLaw {
@@ -217,17 +215,13 @@ struct BuiltInJointLaw {
   std::shared_ptr<ControlLaw> instance;  // for calls from Python: the built-in laws are stateless
 };
 
-}  // namespace
-
-PYBIND11_MODULE(_mintime, m) {
-  m.doc() = "mintime's commands in-process; use the mintime package, which documents them.";
-  m.attr("version") = mintime_version();
+// The C++ exceptions as the module's: InvalidInput keeps its fields, so that the package can name the keyword.
+void register_exceptions(py::module_& m) {
   static py::exception<InvalidInput> invalid_input(m, "InvalidInput", PyExc_ValueError);
   static py::exception<OutputError> output_error(m, "OutputError", PyExc_OSError);
   static py::exception<CLI::ParseError> parse_error(m, "ParseError", PyExc_ValueError);
   static py::exception<NumericalFailure> computation_error(m, "ComputationError", PyExc_RuntimeError);
   static py::exception<std::logic_error> internal_error(m, "InternalError", PyExc_RuntimeError);
-  // The fields of InvalidInput go along, so that the package can name the parameter.
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -249,76 +243,69 @@ PYBIND11_MODULE(_mintime, m) {
       internal_error(e.what());
     }
   });
+}
 
+// solve and reproduce over their typed requests.
+void bind_requests(py::module_& m) {
   m.def("solve", &solve_from_python, py::arg("keywords"), py::arg("csv") = "",
         "Solves a built-in problem: the keywords are the options of solve_options(); returns json, converged, "
         "solution.");
-  m.def("solve_options", &solve_option_table, "Each option of solve: (name, kind, default, doc, choices).");
+  m.def(
+      "solve_options", [] { return option_table(solve_options()); },
+      "Each option of solve: (name, kind, default, doc, choices).");
   m.def("reproduce", &reproduce_from_python, py::arg("keywords"), py::arg("csv") = "", py::arg("plot") = "",
         "Reproduces the paper's case: the keywords are the options of reproduce_options(); returns json and, "
         "without runs, trajectory.");
   m.def(
       "reproduce_options", [] { return option_table(reproduce_options()); },
       "Each option of reproduce: (name, kind, default, doc, choices).");
+}
 
-  m.def(
-      "run",
-      [](const std::vector<std::string>& arguments, py::object law, const std::string& law_name,
-         py::object time_to_go) {
-        cli::CommandContext context(false);
-        if (!law.is_none() && py::isinstance<BuiltInJointLaw>(law)) {
-          const LawUnderTest joint = law.cast<const BuiltInJointLaw&>().law;  // its sizes checked where it is used
-          context.law = cli::FrontEndLaw{joint.name, [joint](int, int) { return joint; }};
-        } else if (!law.is_none()) {
-          // Handles, not objects: the verifier copies the factory without the GIL; the call holds both.
-          const py::handle callable = law, claimed = time_to_go;
-          context.law = cli::FrontEndLaw{law_name, [law_name, callable, claimed](int n, int m) {
-                                           return python::python_law_under_test(law_name, callable, n, m, claimed);
-                                         }};
-        }
-        std::vector<std::string> argv = {"mintime"};
-        argv.insert(argv.end(), arguments.begin(), arguments.end());
-        int status = 0;
-        {
-          py::gil_scoped_release release;  // a Python law takes it back for each call
-          status = cli::run_command_line(argv, context);
-        }
-        py::dict result;
-        result["status"] = status;
-        result["json"] = context.json.is_null() ? std::string() : context.json.dump();
-        result["errors"] = context.errors();
-        if (context.solve) result["solution"] = solution_arrays(*context.solve);
-        if (context.reproduction) result["trajectory"] = trajectory_arrays(*context.reproduction);
-        return result;
-      },
-      py::arg("arguments"), py::arg("law") = py::none(), py::arg("law_name") = "python",
-      py::arg("time_to_go") = py::none(),
-      "Runs `mintime ARGUMENTS...` in-process, quietly; returns status, json, errors and arrays.");
+// `mintime verify ARGUMENTS...` in-process with a law of the caller's, quietly.
+py::dict run_verify_command(const std::vector<std::string>& arguments, py::object law, const std::string& law_name,
+                            py::object time_to_go) {
+  cli::CommandContext context(false);
+  if (!law.is_none() && py::isinstance<BuiltInJointLaw>(law)) {
+    const LawUnderTest joint = law.cast<const BuiltInJointLaw&>().law;  // its sizes checked where it is used
+    context.law = cli::FrontEndLaw{joint.name, [joint](int, int) { return joint; }};
+  } else if (!law.is_none()) {
+    // Handles, not objects: the verifier copies the factory without the GIL; the call holds both.
+    const py::handle callable = law, claimed = time_to_go;
+    context.law = cli::FrontEndLaw{law_name, [law_name, callable, claimed](int n, int m) {
+                                     return python::python_law_under_test(law_name, callable, n, m, claimed);
+                                   }};
+  }
+  std::vector<std::string> argv = {"mintime", "verify"};
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  int status = 0;
+  {
+    py::gil_scoped_release release;  // a Python law takes it back for each call
+    status = cli::run_command_line(argv, context);
+  }
+  py::dict result;
+  result["status"] = status;
+  result["json"] = to_python(context.json);
+  result["errors"] = context.errors();
+  return result;
+}
 
-  m.def(
-      "options",
-      [](const std::string& command) {
-        CLI::App app;
-        std::function<int()> run;
-        cli::CommandContext context(false);
-        if (command == "solve")
-          cli::add_solve_command(app, run, context);
-        else if (command == "verify")
-          cli::add_verify_command(app, run, context);
-        else if (command == "reproduce")
-          cli::add_reproduce_command(app, run, context);
-        else
-          throw InvalidInput("command", command, "is not solve, verify or reproduce");
-        py::list options;
-        for (const CLI::Option* o : app.get_subcommand(command)->get_options()) {
-          if (o->get_lnames().empty()) continue;  // --help's short form only, positional
-          options.append(py::make_tuple("--" + o->get_lnames().front(), o->get_expected_max() == 0,
-                                        o->get_default_str(), o->get_description()));
-        }
-        return options;
-      },
-      py::arg("command"), "Each option of the command: (long name, is a flag, default, description).");
+// Each option of `mintime verify`: (long name, is a flag, default, description).
+py::list verify_command_options() {
+  CLI::App app;
+  std::function<int()> run;
+  cli::CommandContext context(false);
+  cli::add_verify_command(app, run, context);
+  py::list options;
+  for (const CLI::Option* o : app.get_subcommand("verify")->get_options()) {
+    if (o->get_lnames().empty()) continue;  // --help's short form only, positional
+    options.append(py::make_tuple("--" + o->get_lnames().front(), o->get_expected_max() == 0, o->get_default_str(),
+                                  o->get_description()));
+  }
+  return options;
+}
 
+// The built-in joint laws as callable objects.
+void bind_joint_law(py::module_& m) {
   py::class_<BuiltInJointLaw>(m, "JointLaw", "A built-in joint law v = law(t, (e, de/dt)) of mintime's C++ library.")
       .def(py::init([](const std::string& name, double v_min, double v_max) {
              const ControlBounds bounds = cli::checked_bounds(v_min, v_max);  // InvalidInput naming --v-min or --v-max
@@ -342,4 +329,19 @@ PYBIND11_MODULE(_mintime, m) {
         return "mintime.laws." + function + "(v_min=" + format_value(l.bounds.lower) +
                ", v_max=" + format_value(l.bounds.upper) + ")";
       });
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_mintime, m) {
+  m.doc() = "mintime's commands in-process; use the mintime package, which documents them.";
+  m.attr("version") = mintime_version();
+  register_exceptions(m);
+  bind_requests(m);
+  m.def("verify", &run_verify_command, py::arg("arguments"), py::arg("law") = py::none(),
+        py::arg("law_name") = "python", py::arg("time_to_go") = py::none(),
+        "Runs `mintime verify ARGUMENTS...` in-process, quietly; returns status, json and errors.");
+  m.def("verify_options", &verify_command_options,
+        "Each option of mintime verify: (long name, is a flag, default, description).");
+  bind_joint_law(m);
 }

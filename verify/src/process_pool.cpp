@@ -80,34 +80,172 @@ struct JobError {
   throw std::runtime_error(e.payload);
 }
 
-// Takes every complete record off the front of `buffer`.
-// `last` is set to the index of the last record taken.
-void parse_records(std::string& buffer, std::vector<std::string>& results, std::vector<bool>& have,
-                   JobError& error, std::size_t& done, std::size_t count,
-                   const ProgressCallback& progress, std::size_t& last) {
-  for (;;) {
-    const std::size_t newline = buffer.find('\n');
-    if (newline == std::string::npos) return;
-    char kind = 0;
-    std::size_t index = 0, size = 0;
-    if (std::sscanf(buffer.c_str(), "%c %zu %zu", &kind, &index, &size) != 3 || index >= count)
-      throw NumericalFailure("a worker wrote a malformed record");
-    if (buffer.size() < newline + 1 + size) return;
-    std::string payload = buffer.substr(newline + 1, size);
-    buffer.erase(0, newline + 1 + size);
-    last = index;
-    if (kind != 'R') {
-      if (error.kind == 0) error = {kind, std::move(payload)};
-      continue;
+using Clock = std::chrono::steady_clock;
+
+// One worker process: its pipe, what it has sent and not yet been read, the job it is on.
+struct Worker {
+  pid_t pid = -1;
+  int fd = -1;
+  std::string buffer;
+  bool open = false;
+  std::size_t next = 0;  // the job it is on: the first of its jobs not reported yet
+  Clock::time_point heard;  // when it started or last reported
+};
+
+// The jobs [0, count) on `stride` worker processes, worker w doing w, w + stride, …, with a
+// watchdog when the budget is positive; run() is its event loop.
+class ProcessPool {
+ public:
+  ProcessPool(std::size_t count, unsigned stride, const std::function<std::string(std::size_t)>& job,
+              const ProgressCallback& progress, const JobBudget& budget)
+      : count_(count), stride_(stride), job_(job), progress_(progress), budget_(budget), results_(count),
+        have_(count, false),
+        limit_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget.seconds))) {}
+
+  // Every job's result by index; a job's exception rethrown of its class, a dead worker a NumericalFailure.
+  std::vector<std::string> run() {
+    for (unsigned w = 0; w < stride_; ++w) pool_.push_back(start(w));
+    while (wait_for_workers())
+      for (Worker& w : pool_) serve(w);
+    if (error_.kind != 0) rethrow(error_);
+    if (!died_.empty()) throw NumericalFailure(died_);
+    if (done_ != count_)
+      throw NumericalFailure("worker processes returned " + std::to_string(done_) + " of " + std::to_string(count_) +
+                             " results");
+    return std::move(results_);
+  }
+
+ private:
+  [[nodiscard]] bool watched() const { return budget_.seconds > 0.0; }
+
+  // A worker doing jobs first, first + stride, …
+  Worker start(std::size_t first) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw std::system_error(errno, std::generic_category(), "pipe");
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
+    if (pid == 0) {
+      ::close(fds[0]);
+      for (const Worker& other : pool_)
+        if (other.open) ::close(other.fd);
+      run_worker(fds[1], count_, first, stride_, job_);
     }
-    results[index] = std::move(payload);
-    if (!have[index]) {
-      have[index] = true;
-      ++done;
-      if (progress) progress(done, count);
+    ::close(fds[1]);
+    return {pid, fds[0], {}, true, first, Clock::now()};
+  }
+
+  // Polls the open workers until one has something or a watchdog deadline passes; false when none is open.
+  bool wait_for_workers() {
+    polled_.clear();
+    Clock::time_point deadline = Clock::time_point::max();
+    for (const Worker& w : pool_) {
+      if (!w.open) continue;
+      polled_.push_back({w.fd, POLLIN, 0});
+      if (watched()) deadline = std::min(deadline, w.heard + limit_);
+    }
+    if (polled_.empty()) return false;
+    int wait_ms = -1;
+    if (watched()) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+      wait_ms = static_cast<int>(std::clamp<long long>(left + 1, 0, 60000));
+    }
+    if (::poll(polled_.data(), polled_.size(), wait_ms) < 0 && errno != EINTR)
+      throw std::system_error(errno, std::generic_category(), "poll");
+    return true;
+  }
+
+  // Reads what a ready worker sent, or times out one silent past its budget.
+  void serve(Worker& w) {
+    if (!w.open) return;
+    bool ready = false;
+    for (const pollfd& p : polled_) ready = ready || (p.fd == w.fd && p.revents != 0);
+    if (ready) {
+      read_from(w);
+    } else if (watched() && Clock::now() >= w.heard + limit_) {
+      time_out(w);
     }
   }
-}
+
+  void read_from(Worker& w) {
+    char chunk[65536];
+    const ssize_t got = ::read(w.fd, chunk, sizeof chunk);
+    if (got < 0 && (errno == EINTR || errno == EAGAIN)) return;
+    if (got <= 0) {
+      w.open = false;
+      ::close(w.fd);
+      reap(w);
+      return;
+    }
+    w.buffer.append(chunk, static_cast<std::size_t>(got));
+    std::size_t last = w.next;
+    const std::size_t before = done_;
+    take_records(w.buffer, last);
+    if (done_ != before) {
+      w.next = last + stride_;
+      w.heard = Clock::now();
+    }
+  }
+
+  // A worker silent past its budget: its job is timed out, and a fresh worker takes the jobs after it.
+  void time_out(Worker& w) {
+    ::kill(w.pid, SIGKILL);
+    ::waitpid(w.pid, nullptr, 0);
+    ::close(w.fd);
+    w.open = false;
+    if (w.next < count_ && !have_[w.next]) record(w.next, budget_.timed_out);
+    if (w.next + stride_ < count_) w = start(w.next + stride_);
+  }
+
+  void reap(const Worker& w) {
+    int status = 0;
+    ::waitpid(w.pid, &status, 0);
+    if (!WIFEXITED(status) && died_.empty())
+      died_ = "a worker process was killed by signal " + std::to_string(WTERMSIG(status));
+  }
+
+  void record(std::size_t index, std::string payload) {
+    results_[index] = std::move(payload);
+    if (have_[index]) return;
+    have_[index] = true;
+    ++done_;
+    if (progress_) progress_(done_, count_);
+  }
+
+  // Takes every complete record off the front of `buffer`; `last` is the index of the last one taken.
+  void take_records(std::string& buffer, std::size_t& last) {
+    for (;;) {
+      const std::size_t newline = buffer.find('\n');
+      if (newline == std::string::npos) return;
+      char kind = 0;
+      std::size_t index = 0, size = 0;
+      if (std::sscanf(buffer.c_str(), "%c %zu %zu", &kind, &index, &size) != 3 || index >= count_)
+        throw NumericalFailure("a worker wrote a malformed record");
+      if (buffer.size() < newline + 1 + size) return;
+      std::string payload = buffer.substr(newline + 1, size);
+      buffer.erase(0, newline + 1 + size);
+      last = index;
+      if (kind != 'R') {
+        if (error_.kind == 0) error_ = {kind, std::move(payload)};
+        continue;
+      }
+      record(index, std::move(payload));
+    }
+  }
+
+  std::size_t count_;
+  unsigned stride_;
+  const std::function<std::string(std::size_t)>& job_;
+  const ProgressCallback& progress_;
+  const JobBudget& budget_;
+  std::vector<std::string> results_;
+  std::vector<bool> have_;
+  Clock::duration limit_;
+  std::vector<Worker> pool_;
+  std::vector<pollfd> polled_;
+  std::size_t done_ = 0;
+  JobError error_;
+  std::string died_;
+};
 
 }  // namespace
 
@@ -116,10 +254,9 @@ std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
                                           const ProgressCallback& progress, const JobBudget& budget) {
   if (!(budget.seconds >= 0.0) || !std::isfinite(budget.seconds))
     throw std::invalid_argument("job budget: " + std::to_string(budget.seconds) + " s must be finite and >= 0");
-  std::vector<std::string> results(count);
   const unsigned n = thread_count(workers, count);
-  const bool watched = budget.seconds > 0.0;
-  if (n == 0 || (n == 1 && !watched)) {
+  if (n == 0 || (n == 1 && budget.seconds == 0.0)) {  // in this process
+    std::vector<std::string> results(count);
     for (std::size_t i = 0; i < count; ++i) {
       results[i] = job(i);
       if (progress) progress(i + 1, count);
@@ -128,107 +265,7 @@ std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
   }
   std::cout.flush();  // a child must not inherit unwritten output
   std::fflush(nullptr);
-  using Clock = std::chrono::steady_clock;
-  struct Worker {
-    pid_t pid;
-    int fd;
-    std::string buffer;
-    bool open;
-    std::size_t next;  // the job it is on: the first of its jobs not reported yet
-    Clock::time_point heard;  // when it started or last reported
-  };
-  std::vector<Worker> pool;
-  // A worker doing jobs first, first + n, …
-  auto start = [&](std::size_t first) -> Worker {
-    int fds[2];
-    if (::pipe(fds) != 0) throw std::system_error(errno, std::generic_category(), "pipe");
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
-    if (pid == 0) {
-      ::close(fds[0]);
-      for (const Worker& other : pool)
-        if (other.open) ::close(other.fd);
-      run_worker(fds[1], count, first, n, job);
-    }
-    ::close(fds[1]);
-    return {pid, fds[0], {}, true, first, Clock::now()};
-  };
-  for (unsigned w = 0; w < n; ++w) pool.push_back(start(w));
-  std::vector<bool> have(count, false);
-  std::size_t done = 0;
-  JobError error;
-  std::string died;
-  auto reap = [&](const Worker& w) {
-    int status = 0;
-    ::waitpid(w.pid, &status, 0);
-    if (!WIFEXITED(status) && died.empty())
-      died = "a worker process was killed by signal " + std::to_string(WTERMSIG(status));
-  };
-  const auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget.seconds));
-  std::vector<pollfd> polled;
-  for (;;) {
-    polled.clear();
-    Clock::time_point deadline = Clock::time_point::max();
-    for (const Worker& w : pool) {
-      if (!w.open) continue;
-      polled.push_back({w.fd, POLLIN, 0});
-      if (watched) deadline = std::min(deadline, w.heard + limit);
-    }
-    if (polled.empty()) break;
-    int wait_ms = -1;
-    if (watched) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
-      wait_ms = static_cast<int>(std::clamp<long long>(left + 1, 0, 60000));
-    }
-    if (::poll(polled.data(), polled.size(), wait_ms) < 0) {
-      if (errno == EINTR) continue;
-      throw std::system_error(errno, std::generic_category(), "poll");
-    }
-    for (Worker& w : pool) {
-      if (!w.open) continue;
-      bool ready = false;
-      for (const pollfd& p : polled) ready = ready || (p.fd == w.fd && p.revents != 0);
-      if (ready) {
-        char chunk[65536];
-        const ssize_t got = ::read(w.fd, chunk, sizeof chunk);
-        if (got < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-        if (got <= 0) {
-          w.open = false;
-          ::close(w.fd);
-          reap(w);
-          continue;
-        }
-        w.buffer.append(chunk, static_cast<std::size_t>(got));
-        std::size_t last = w.next;
-        const std::size_t before = done;
-        parse_records(w.buffer, results, have, error, done, count, progress, last);
-        if (done != before) {
-          w.next = last + n;
-          w.heard = Clock::now();
-        }
-        continue;
-      }
-      if (!watched || Clock::now() < w.heard + limit) continue;
-      // Silent past its budget: its job is timed out, and a fresh worker takes the jobs after it.
-      ::kill(w.pid, SIGKILL);
-      ::waitpid(w.pid, nullptr, 0);
-      ::close(w.fd);
-      w.open = false;
-      if (w.next < count && !have[w.next]) {
-        results[w.next] = budget.timed_out;
-        have[w.next] = true;
-        ++done;
-        if (progress) progress(done, count);
-      }
-      if (w.next + n < count) w = start(w.next + n);
-    }
-  }
-  if (error.kind != 0) rethrow(error);
-  if (!died.empty()) throw NumericalFailure(died);
-  if (done != count)
-    throw NumericalFailure("worker processes returned " + std::to_string(done) + " of " +
-                             std::to_string(count) + " results");
-  return results;
+  return ProcessPool(count, n, job, progress, budget).run();
 }
 
 }  // namespace mintime
