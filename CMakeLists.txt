@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(mintime VERSION 0.1.0 LANGUAGES CXX
+project(mintime VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Numerical verification of minimum-time control laws")
 
 option(MINTIME_BUILD_TESTS "Build the GoogleTest suite" ON)
