@@ -119,6 +119,98 @@ ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const JointLaw& 
   return simulate_arm(o, {timed, timed});
 }
 
+namespace {
+
+// What the controller sees at each sample: the true state, or the observers' estimates from
+// noisy angles.
+class ControllerView {
+ public:
+  explicit ControllerView(const ArmSimulationOptions& o) : o_(o) {
+    if (!o.estimation.enabled) return;
+    noise_.emplace(o.estimation.noise);
+    const ObserverGain gain = observer_gain(o.estimation.observer, o.sample_period, noise_variance(o.estimation.noise));
+    for (int i = 0; i < 2; ++i)
+      observers_.emplace_back(gain, o.sample_period, Eigen::Vector2d(o.start(i) - o.target(i), o.start_velocity(i)));
+  }
+
+  /// At sample k of the plant's state x, with v held over the sample before: the measured angles,
+  /// and the angles and velocities the controller uses.
+  void sense(std::size_t k, const PlantState& x, const Eigen::Vector2d& v, Eigen::Vector2d& measured,
+             Eigen::Vector2d& theta, Eigen::Vector2d& theta_dot) {
+    theta = x.head<2>();
+    theta_dot = x.tail<2>();
+    measured = theta;
+    if (!noise_) return;
+    measured += noise_->next();
+    // At k = 0 the estimate is the known start; afterwards predict with the v just held.
+    for (int i = 0; i < 2; ++i) {
+      auto& observer = observers_[static_cast<std::size_t>(i)];
+      const Eigen::Vector2d& e = k == 0 ? observer.estimate() : observer.update(measured(i) - o_.target(i), v(i));
+      theta(i) = o_.target(i) + e(0);
+      theta_dot(i) = e(1);
+    }
+  }
+
+ private:
+  const ArmSimulationOptions& o_;
+  std::optional<NoiseSource> noise_;
+  std::vector<JointObserver> observers_;
+};
+
+// One joint's controller: the law until the band is reached, the linear hold after it (when
+// enabled), the control saturated, its sign changes counted.
+struct JointController {
+  bool held = false;
+  int last_sign = 0;
+
+  double control(const ArmSimulationOptions& o, const TimedJointLaw& law, int i, double t, const Eigen::Vector2d& e,
+                 JointOutcome& joint) {
+    const double w = o.hold.bandwidth;
+    if (o.hold.enabled && !held && inside_band(e, o.tolerance)) {
+      held = true;
+      joint.hold_time = t;
+    }
+    const double raw = held ? -(w * w * e(0) + 2.0 * w * e(1)) : law(t, e);
+    if (!std::isfinite(raw))
+      throw LawFailure("the law returned " + format_value(raw) + " for joint " + std::to_string(i + 1) +
+                       " at t = " + format_value(t));
+    const double v = std::clamp(raw, o.bounds.lower, o.bounds.upper);
+    const int s = sign_of(v);
+    if (s == 0) return v;
+    if (last_sign != 0 && s != last_sign) {
+      ++joint.sign_changes;
+      if (held) {
+        ++joint.sign_changes_after_hold;
+      } else {
+        joint.switch_times.push_back(t);
+      }
+    }
+    last_sign = s;
+    return v;
+  }
+};
+
+// Joint i's figures over the run: peak torque, arrival, and after it the RMS error and sign changes.
+void summarize_joint(const ArmSimulationOptions& o, int i, ArmSimulationResult& result) {
+  JointOutcome& joint = result.joints[static_cast<std::size_t>(i)];
+  for (const ArmSample& s : result.samples) joint.peak_abs_torque = std::max(joint.peak_abs_torque, std::abs(s.tau(i)));
+  const auto first = first_index_staying_inside(result.samples, o.target, i, o.tolerance);
+  if (!first) return;
+  joint.arrival_time = result.samples[*first].t;
+  double sum_squares = 0.0;
+  int last = 0;
+  for (std::size_t k = *first; k < result.samples.size(); ++k) {
+    const double e = result.samples[k].theta(i) - o.target(i);
+    sum_squares += e * e;
+    const int s = sign_of(result.samples[k].v(i));
+    if (s != 0 && last != 0 && s != last) ++joint.sign_changes_after_arrival;
+    if (s != 0) last = s;
+  }
+  joint.rms_error_after_arrival = std::sqrt(sum_squares / static_cast<double>(result.samples.size() - *first));
+}
+
+}  // namespace
+
 ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const std::array<TimedJointLaw, 2>& laws) {
   validate(o);
   ArmSimulationResult result;
@@ -126,96 +218,27 @@ ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const std::array
   // The last sample lands on the horizon (the 1e-9 absorbs rounding of duration / Ts).
   const auto periods = static_cast<std::size_t>(std::ceil(result.duration / o.sample_period - 1e-9));
   result.samples.reserve(periods + 1);
-
   PlantState x;
   x << o.start, o.start_velocity;
-  std::array<bool, 2> holding{false, false};
-  std::array<int, 2> last_sign{0, 0};
-  const double w = o.hold.bandwidth;
   const double h = o.sample_period / o.substeps;
-
-  // The controller's view: the true state, or the observers' estimates from noisy angles.
-  const bool estimating = o.estimation.enabled;
-  std::optional<NoiseSource> noise;
-  std::vector<JointObserver> observers;
-  if (estimating) {
-    noise.emplace(o.estimation.noise);
-    const ObserverGain gain = observer_gain(o.estimation.observer, o.sample_period,
-                                            noise_variance(o.estimation.noise));
-    for (int i = 0; i < 2; ++i)
-      observers.emplace_back(gain, o.sample_period,
-                             Eigen::Vector2d(o.start(i) - o.target(i), o.start_velocity(i)));
-  }
+  ControllerView view(o);
+  std::array<JointController, 2> controllers;
   Eigen::Vector2d v = Eigen::Vector2d::Zero();  // the control held over the previous sample
-
   for (std::size_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * o.sample_period;
-    Eigen::Vector2d theta = x.head<2>();
-    Eigen::Vector2d theta_dot = x.tail<2>();
-    Eigen::Vector2d measured = theta;
-    if (estimating) {
-      measured += noise->next();
-      // At k = 0 the estimate is the known start; afterwards predict with the v just held.
-      for (int i = 0; i < 2; ++i) {
-        auto& observer = observers[static_cast<std::size_t>(i)];
-        const Eigen::Vector2d& e = k == 0 ? observer.estimate()
-                                          : observer.update(measured(i) - o.target(i), v(i));
-        theta(i) = o.target(i) + e(0);
-        theta_dot(i) = e(1);
-      }
-    }
+    Eigen::Vector2d measured, theta, theta_dot;
+    view.sense(k, x, v, measured, theta, theta_dot);
     for (int i = 0; i < 2; ++i) {
-      const Eigen::Vector2d e(theta(i) - o.target(i), theta_dot(i));
-      JointOutcome& joint = result.joints[static_cast<std::size_t>(i)];
-      bool& held = holding[static_cast<std::size_t>(i)];
-      if (o.hold.enabled && !held && inside_band(e, o.tolerance)) {
-        held = true;
-        joint.hold_time = t;
-      }
-      const double raw = held ? -(w * w * e(0) + 2.0 * w * e(1)) : laws[static_cast<std::size_t>(i)](t, e);
-      if (!std::isfinite(raw))
-        throw LawFailure("the law returned " + format_value(raw) + " for joint " + std::to_string(i + 1) +
-                         " at t = " + format_value(t));
-      v(i) = std::clamp(raw, o.bounds.lower, o.bounds.upper);
-      const int s = sign_of(v(i));
-      int& last = last_sign[static_cast<std::size_t>(i)];
-      if (s != 0) {
-        if (last != 0 && s != last) {
-          ++joint.sign_changes;
-          if (held) {
-            ++joint.sign_changes_after_hold;
-          } else {
-            joint.switch_times.push_back(t);
-          }
-        }
-        last = s;
-      }
+      const auto j = static_cast<std::size_t>(i);
+      v(i) = controllers[j].control(o, laws[j], i, t, Eigen::Vector2d(theta(i) - o.target(i), theta_dot(i)),
+                                    result.joints[j]);
     }
     const Eigen::Vector2d tau = held_torque(o, theta, theta_dot, v);
     result.samples.push_back({t, x.head<2>(), x.tail<2>(), v, tau, measured, theta, theta_dot});
     if (k == periods) break;
     for (int s = 0; s < o.substeps; ++s) x = rk4_step(o.plant, o.plant_coriolis, x, tau, h);
   }
-
-  for (int i = 0; i < 2; ++i) {
-    JointOutcome& joint = result.joints[static_cast<std::size_t>(i)];
-    for (const ArmSample& s : result.samples)
-      joint.peak_abs_torque = std::max(joint.peak_abs_torque, std::abs(s.tau(i)));
-    const auto first = first_index_staying_inside(result.samples, o.target, i, o.tolerance);
-    if (!first) continue;
-    joint.arrival_time = result.samples[*first].t;
-    double sum_squares = 0.0;
-    int last = 0;
-    for (std::size_t k = *first; k < result.samples.size(); ++k) {
-      const double e = result.samples[k].theta(i) - o.target(i);
-      sum_squares += e * e;
-      const int s = sign_of(result.samples[k].v(i));
-      if (s != 0 && last != 0 && s != last) ++joint.sign_changes_after_arrival;
-      if (s != 0) last = s;
-    }
-    joint.rms_error_after_arrival =
-        std::sqrt(sum_squares / static_cast<double>(result.samples.size() - *first));
-  }
+  for (int i = 0; i < 2; ++i) summarize_joint(o, i, result);
   return result;
 }
 

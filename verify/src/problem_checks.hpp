@@ -1,6 +1,6 @@
 #pragma once
-// The general verifier's checks, one kind per file: closed_loop_checks.cpp, optimum_checks.cpp,
-// gap_check.cpp, claimed_value_checks.cpp, coverage_checks.cpp. Private to verify/.
+// The general verifier's checks, one kind per file: closed_loop_checks.cpp, optimum_checks.cpp (the
+// optimum and the gap's judgement), claimed_value_checks.cpp, coverage_checks.cpp. Private to verify/.
 
 #include <Eigen/Core>
 #include <optional>

@@ -126,12 +126,19 @@ void validate(const VerificationOptions& o) {
   (void)instantiate(o.law, 2, 1);  // a law that does not fit is bad input before any run
 }
 
-VerificationReport verify(const VerificationOptions& o) {
-  validate(o);
+namespace {
 
-  VerificationReport report{o, {}, {}, CheckStatus::Pass};
-  // The full arm under the law, both joints at once, at a fine sample period.
-  ArmSimulationOptions sim;
+// The full arm under the law, both joints at once, at a fine sample period; a law that fails on
+// it is a failed check, not an error.
+struct ArmRun {
+  ArmSimulationOptions simulation;
+  ArmSimulationResult result;
+  std::string failure;
+};
+
+ArmRun closed_loop_arm(const VerificationOptions& o) {
+  ArmRun run;
+  ArmSimulationOptions& sim = run.simulation;
   sim.plant = sim.controller_model = o.arm_case.arm;
   sim.plant_coriolis = sim.controller_coriolis = o.arm_case.coriolis;
   sim.start = o.arm_case.start;
@@ -144,98 +151,109 @@ VerificationReport verify(const VerificationOptions& o) {
   const std::array<TimedJointLaw, 2> timed{
       [&](double t, const Eigen::Vector2d& e) { return evaluate_scalar(*joint_laws[0], t, e); },
       [&](double t, const Eigen::Vector2d& e) { return evaluate_scalar(*joint_laws[1], t, e); }};
-  std::string arm_failure;
-  ArmSimulationResult arm;
   try {
-    arm = simulate_arm(sim, timed);
+    run.result = simulate_arm(sim, timed);
   } catch (const LawFailure& e) {
-    arm_failure = std::string("the law failed in the closed-loop arm: ") + e.what();
+    run.failure = std::string("the law failed in the closed-loop arm: ") + e.what();
   }
+  return run;
+}
 
-  for (int i = 0; i < 2; ++i) {
-    JointVerification jv;
-    jv.joint = i + 1;
-    jv.initial_state = Eigen::Vector2d(o.arm_case.start(i) - o.arm_case.target(i), 0.0);
-    const BangBangPlan<double> plan = bang_bang_plan(jv.initial_state, o.bounds);
-    jv.closed_form_time = plan.total();
-    jv.closed_form_switch_time = plan.first_duration;
-    const double T = jv.closed_form_time, ts = jv.closed_form_switch_time;
-    auto& checks = jv.checks;
+// time.closed_loop_arm and switch.closed_loop_arm of joint i against its closed form.
+void add_closed_loop_arm_checks(const ArmRun& run, int i, const BangBangPlan<double>& plan,
+                                const VerificationOptions& o, std::vector<Check>& checks) {
+  const double T = plan.total(), ts = plan.first_duration;
+  const JointOutcome& joint = run.result.joints[static_cast<std::size_t>(i)];
+  // The band |ė| ≤ velocity tolerance is entered that tolerance / |u| early on the last arc,
+  // u the bound it brakes with (1 ms at |v| = 1; 2 ms braking at 0.5), plus a few samples.
+  const double tol_arm = run.simulation.tolerance.velocity / std::abs(plan.second_control) + 5.0 * o.arm_sample_period;
+  checks.push_back(judged_check(Verifier::PaperCase, "time.closed_loop_arm",
+                                joint.arrival_time && std::abs(*joint.arrival_time - T) <= tol_arm,
+                                joint.arrival_time ? *joint.arrival_time - T : nan, tol_arm,
+                                joint.arrival_time   ? printf_string("arrives at %.6f s", *joint.arrival_time)
+                                : run.failure.empty() ? "never arrives within the horizon"
+                                                      : run.failure));
+  const bool arm_one = joint.switch_times.size() == 1;
+  checks.push_back(judged_check(Verifier::PaperCase, "switch.closed_loop_arm",
+                                arm_one && std::abs(joint.switch_times[0] - ts) <= 2.0 * o.arm_sample_period,
+                                arm_one ? joint.switch_times[0] - ts : nan, 2.0 * o.arm_sample_period,
+                                std::to_string(joint.switch_times.size()) + " switch(es)"));
+}
 
-    const JointOutcome& joint = arm.joints[static_cast<std::size_t>(i)];
-    // The band |ė| ≤ velocity tolerance is entered that tolerance / |u| early on the last arc,
-    // u the bound it brakes with (1 ms at |v| = 1; 2 ms braking at 0.5), plus a few samples.
-    const double tol_arm = sim.tolerance.velocity / std::abs(plan.second_control) + 5.0 * o.arm_sample_period;
-    checks.push_back(judged_check(Verifier::PaperCase, "time.closed_loop_arm",
-                                  joint.arrival_time && std::abs(*joint.arrival_time - T) <= tol_arm,
-                                  joint.arrival_time ? *joint.arrival_time - T : nan, tol_arm,
-                                  joint.arrival_time    ? printf_string("arrives at %.6f s", *joint.arrival_time)
-                                  : arm_failure.empty() ? "never arrives within the horizon"
-                                                        : arm_failure));
-    const bool arm_one = joint.switch_times.size() == 1;
-    checks.push_back(judged_check(Verifier::PaperCase, "switch.closed_loop_arm",
-                                  arm_one && std::abs(joint.switch_times[0] - ts) <= 2.0 * o.arm_sample_period,
-                                  arm_one ? joint.switch_times[0] - ts : nan, 2.0 * o.arm_sample_period,
-                                  std::to_string(joint.switch_times.size()) + " switch(es)"));
-
-    // Closed loop on the double integrator, collocation, costates, the independent method.
-    const StateVerification state = verify_state_details(jv.initial_state, o);
-    checks.insert(checks.end(), state.checks.begin(), state.checks.end());
-
-    // 6. The full arm by collocation, this joint's problem.
-    // Its mesh has a node on the joint's switch as the independent method finds it on the double
-    // integrator (the arm's θ̈ᵢ is that double integrator's control), so odd N and asymmetric
-    // bounds keep the node-on-switch accuracy too.
-    const Problem arm_problem = arm_acceleration_problem(o.arm_case, o.bounds, i == 0 ? ArmJoints::Joint1 : ArmJoints::Joint2);
-    const SolveResult ar = solve_with_ipopt(Transcription(
-        arm_problem, aligned_mesh(CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, state.switch_fraction)));
-    const double tol_collocation = catalog_tolerance(Verifier::PaperCase, "arm.collocation");
-    if (ar.converged()) {
-      checks.push_back(judged_check(Verifier::PaperCase, "arm.collocation",
-                                    std::abs(ar.final_time - T) <= tol_collocation, ar.final_time - T, tol_collocation,
-                                    printf_string("tf = %.10f", ar.final_time)));
-    } else {
-      checks.push_back(unverified_check(Verifier::PaperCase, "arm.collocation", nan, ar.solver_status));
-    }
-    report.joints.push_back(std::move(jv));
+// arm.collocation: the full arm by collocation, joint i's problem. Its mesh has a node on the
+// joint's switch as the independent method finds it on the double integrator (the arm's θ̈ᵢ is
+// that double integrator's control), so odd N and asymmetric bounds keep the node-on-switch
+// accuracy too.
+void add_arm_collocation_check(const VerificationOptions& o, int i, double T, std::optional<double> switch_fraction,
+                               std::vector<Check>& checks) {
+  const ArmJoints joint = i == 0 ? ArmJoints::Joint1 : ArmJoints::Joint2;
+  const MeshOptions mesh = aligned_mesh(CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, switch_fraction);
+  const SolveResult ar = solve_with_ipopt(Transcription(arm_acceleration_problem(o.arm_case, o.bounds, joint), mesh));
+  if (!ar.converged()) {
+    checks.push_back(unverified_check(Verifier::PaperCase, "arm.collocation", nan, ar.solver_status));
+    return;
   }
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "arm.collocation", ar.final_time - T,
+                                         printf_string("tf = %.10f", ar.final_time)));
+}
 
-  // 4. HJB over a grid of the phase plane (the same double integrator for both joints), and the
-  // law in closed loop from a seeded sample of states beyond the paper's two.
+// Every check of joint i: the closed-loop arm, the double integrator's, the arm's collocation.
+JointVerification verify_joint(const VerificationOptions& o, int i, const ArmRun& run) {
+  JointVerification jv;
+  jv.joint = i + 1;
+  jv.initial_state = Eigen::Vector2d(o.arm_case.start(i) - o.arm_case.target(i), 0.0);
+  const BangBangPlan<double> plan = bang_bang_plan(jv.initial_state, o.bounds);
+  jv.closed_form_time = plan.total();
+  jv.closed_form_switch_time = plan.first_duration;
+  add_closed_loop_arm_checks(run, i, plan, o, jv.checks);
+  // Closed loop on the double integrator, collocation, costates, the independent method.
+  const StateVerification state = verify_state_details(jv.initial_state, o);
+  jv.checks.insert(jv.checks.end(), state.checks.begin(), state.checks.end());
+  add_arm_collocation_check(o, i, jv.closed_form_time, state.switch_fraction, jv.checks);
+  return jv;
+}
+
+// torque_budget: the law's peak torques as bounds of the true minimum-time problem.
+void add_torque_budget_check(const VerificationOptions& o, const ArmSimulationResult& arm, std::vector<Check>& checks) {
+  const auto& j1 = arm.joints[0];
+  const auto& j2 = arm.joints[1];
+  if (!j1.arrival_time || !j2.arrival_time) {
+    checks.push_back(
+        unverified_check(Verifier::PaperCase, "torque_budget", nan, "the law does not bring both joints to rest"));
+    return;
+  }
+  Eigen::Vector2d peak = Eigen::Vector2d::Zero();
+  for (const ArmSample& s : arm.samples) peak = peak.cwiseMax(s.tau.cwiseAbs());
+  const double law_time = std::max(*j1.arrival_time, *j2.arrival_time);
+  ArmCase c = o.arm_case;
+  c.final_time_guess = law_time;
+  const Transcription t(arm_torque_problem(c, peak), MeshOptions{CollocationMethod::Trapezoidal, 200, {}});
+  const MultiStartResult m = solve_multistart(t, {0.25 * law_time, 0.5 * law_time, law_time});
+  if (m.best < 0) {
+    checks.push_back(unverified_check(Verifier::PaperCase, "torque_budget", nan, m.result().solver_status));
+    return;
+  }
+  const double ratio_t = m.result().final_time / law_time;
+  checks.push_back(fixed_tolerance_check(
+      Verifier::PaperCase, "torque_budget", ratio_t,
+      printf_string("peak |tau| = (%.3f, %.3f) N*m; minimum time with them %.6f s", peak(0), peak(1),
+                    m.result().final_time) +
+          printf_string(" against the law's %.6f s", law_time)));
+}
+
+}  // namespace
+
+VerificationReport verify(const VerificationOptions& o) {
+  validate(o);
+  VerificationReport report{o, {}, {}, CheckStatus::Pass};
+  const ArmRun arm = closed_loop_arm(o);
+  for (int i = 0; i < 2; ++i) report.joints.push_back(verify_joint(o, i, arm));
+  // HJB over a grid of the phase plane (the same double integrator for both joints), and the law
+  // in closed loop from a seeded sample of states beyond the paper's two.
   add_hjb_checks(o, report.shared_checks);
   add_claimed_value_checks(o, report.shared_checks);
   add_coverage_checks(o, report.shared_checks);
-
-  // 7. Torque budget: the law's peak torques as bounds of the true minimum-time problem.
-  if (o.torque_budget) {
-    const auto& j1 = arm.joints[0];
-    const auto& j2 = arm.joints[1];
-    if (!j1.arrival_time || !j2.arrival_time) {
-      report.shared_checks.push_back(
-          unverified_check(Verifier::PaperCase, "torque_budget", nan, "the law does not bring both joints to rest"));
-    } else {
-      Eigen::Vector2d peak = Eigen::Vector2d::Zero();
-      for (const ArmSample& s : arm.samples) peak = peak.cwiseMax(s.tau.cwiseAbs());
-      const double law_time = std::max(*j1.arrival_time, *j2.arrival_time);
-      ArmCase c = o.arm_case;
-      c.final_time_guess = law_time;
-      const Transcription t(arm_torque_problem(c, peak), MeshOptions{CollocationMethod::Trapezoidal, 200, {}});
-      const MultiStartResult m = solve_multistart(t, {0.25 * law_time, 0.5 * law_time, law_time});
-      if (m.best < 0) {
-        report.shared_checks.push_back(
-            unverified_check(Verifier::PaperCase, "torque_budget", nan, m.result().solver_status));
-      } else {
-        const double ratio_t = m.result().final_time / law_time;
-        const double tol_ratio = catalog_tolerance(Verifier::PaperCase, "torque_budget");
-        report.shared_checks.push_back(
-            judged_check(Verifier::PaperCase, "torque_budget", ratio_t <= tol_ratio, ratio_t, tol_ratio,
-                         printf_string("peak |tau| = (%.3f, %.3f) N*m; minimum time with them %.6f s", peak(0), peak(1),
-                                       m.result().final_time) +
-                             printf_string(" against the law's %.6f s", law_time)));
-      }
-    }
-  }
-
+  if (o.torque_budget) add_torque_budget_check(o, arm.result, report.shared_checks);
   std::vector<Check> all = report.shared_checks;
   for (const auto& j : report.joints) all.insert(all.end(), j.checks.begin(), j.checks.end());
   report.verdict = verdict_of(all);
