@@ -70,11 +70,13 @@ std::vector<Eigen::VectorXd> hjb_states(const Problem& p, const OptimumSearch& s
 
 }  // namespace
 
-void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const OptimumSearch& s,
-                              const OptimumEstimate& optimum, const ProblemVerificationOptions& o,
-                              std::vector<Check>& checks) {
-  if (!law.time_to_go) return;
-  const int n = p.state_count(), m = p.control_count();
+namespace {
+
+// hjb.claimed_value_at_target: the claimed V vanishes at the target (the refined optimum's final
+// state where the final condition is free).
+void add_value_at_target_check(const Problem& p, const LawUnderTest& law, const OptimumSearch& s,
+                               std::vector<Check>& checks) {
+  const int n = p.state_count();
   Eigen::VectorXd target(n), gradient(n);
   for (int i = 0; i < n; ++i) {
     const BoundaryCondition& c = p.bounds.final[static_cast<std::size_t>(i)];
@@ -84,81 +86,106 @@ void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const O
   checks.push_back(fixed_tolerance_check(Verifier::General, "hjb.claimed_value_at_target",
                                          at_target ? *at_target : nan,
                                          at_target ? "" : "the claimed V is not defined at the target"));
-  bool finite_box = true;
-  for (const Bound& b : p.bounds.controls) finite_box = finite_box && std::isfinite(b.lower) && std::isfinite(b.upper);
-  const char* names[] = {"hjb.claimed_value", "hjb.law_attains_claimed_minimum"};
-  if (!finite_box) {
-    for (const char* name : names)
-      checks.push_back(unverified_check(Verifier::General, name, nan, "the control box is not bounded"));
-    return;
-  }
-  DynamicsRate f(p);
-  const std::vector<Eigen::VectorXd> box = box_points(p);
-  const std::unique_ptr<ControlLaw> instance = instantiate(law, n, m);
-  Eigen::VectorXd u(m);
-  // Relative to 1 + |∇V|·max|f|: V's gradient grows without bound near a switching surface, and
-  // the rounding of ∇V·f with it.
+}
+
+// The worst HJB residuals of the claimed V over the states, relative to 1 + |∇V|·max|f|: V's
+// gradient grows without bound near a switching surface, and the rounding of ∇V·f with it.
+struct HjbResiduals {
   double worst_hjb = 0.0, worst_law = 0.0;
   int points = 0, undefined = 0;
   std::string failure, worst_at;
-  for (const Eigen::VectorXd& x : hjb_states(p, s, o)) {
+};
+
+HjbResiduals hjb_residuals(const Problem& p, const LawUnderTest& law, const std::vector<Eigen::VectorXd>& states) {
+  const int n = p.state_count(), m = p.control_count();
+  DynamicsRate f(p);
+  const std::vector<Eigen::VectorXd> box = box_points(p);
+  const std::unique_ptr<ControlLaw> instance = instantiate(law, n, m);
+  Eigen::VectorXd u(m), gradient(n);
+  HjbResiduals r;
+  for (const Eigen::VectorXd& x : states) {
     const std::optional<double> v = law.time_to_go(x, gradient);
     if (!v || !std::isfinite(*v) || !gradient.allFinite()) {
-      ++undefined;
+      ++r.undefined;
       continue;
     }
-    ++points;
+    ++r.points;
     double lowest = std::numeric_limits<double>::infinity(), scale = 1.0;
     for (const Eigen::VectorXd& w : box) {
       const Eigen::VectorXd fx = f(x, w);
       lowest = std::min(lowest, gradient.dot(fx));
       scale = std::max(scale, gradient.norm() * fx.norm());
     }
-    worst_hjb = std::max(worst_hjb, std::abs(1.0 + lowest) / scale);
+    r.worst_hjb = std::max(r.worst_hjb, std::abs(1.0 + lowest) / scale);
     instance->reset();
     try {
       instance->evaluate(0.0, x, u);
-      const double r = std::abs(1.0 + gradient.dot(f(x, u))) / scale;
-      if (r > worst_law) {
-        worst_law = r;
-        worst_at = "worst at x = " + format_state(x);
+      const double residual = std::abs(1.0 + gradient.dot(f(x, u))) / scale;
+      if (residual > r.worst_law) {
+        r.worst_law = residual;
+        r.worst_at = "worst at x = " + format_state(x);
       }
     } catch (const LawFailure& e) {
-      if (failure.empty()) failure = e.what();
-      worst_law = std::numeric_limits<double>::infinity();
+      if (r.failure.empty()) r.failure = e.what();
+      r.worst_law = std::numeric_limits<double>::infinity();
     }
   }
-  const std::string where =
-      std::to_string(points) + " states where V is defined (" + std::to_string(undefined) +
-      " where it is not): seeded in the box, along the optimum's first arc and beside its switches";
-  if (points == 0) {
-    for (const char* name : names)
-      checks.push_back(
-          unverified_check(Verifier::General, name, nan, "the claimed V is defined at none of the states"));
-  } else {
-    checks.push_back(fixed_tolerance_check(Verifier::General, names[0], worst_hjb, where));
-    checks.push_back(fixed_tolerance_check(Verifier::General, names[1], worst_law,
-                                           !failure.empty()   ? failure
-                                           : worst_at.empty() ? where
-                                                              : where + "; " + worst_at));
-  }
-  // V(x0) is the claimed minimum time from x0: against the optimum, within its own error.
+  return r;
+}
+
+// hjb.claimed_value_is_time_to_go: V(x0) is the claimed minimum time from x0, against the optimum,
+// within its own error.
+void add_value_is_time_to_go_check(const Problem& p, const LawUnderTest& law, const OptimumEstimate& optimum,
+                                   std::vector<Check>& checks) {
+  Eigen::VectorXd gradient(p.state_count());
   const std::optional<double> v0 = law.time_to_go(fixed_initial_state(p), gradient);
   if (!v0 || !std::isfinite(optimum.time)) {
     checks.push_back(unverified_check(Verifier::General, "hjb.claimed_value_is_time_to_go", nan,
                                       !v0 ? "the claimed V is not defined at x0" : "no optimum to compare with"));
-  } else {
-    // A V above the optimum found claims more time than a motion already found needs: wrong
-    // whatever the true optimum is. Below it, wrong only if that optimum is trusted.
-    const double d = *v0 - optimum.time, tol = optimum.error + 1e-9;
-    const CheckStatus status = d > tol                           ? CheckStatus::Fail
-                               : !optimum.trusted                ? CheckStatus::Unverified
-                               : d < -tol                        ? CheckStatus::Fail
-                                                                 : CheckStatus::Pass;
-    checks.push_back(
-        catalog_check(Verifier::General, "hjb.claimed_value_is_time_to_go", status, d, tol,
-                      printf_string("V(x0) = %.12f s, T*(x0) = %.12f s (", *v0, optimum.time) + optimum.source + ")"));
+    return;
   }
+  // A V above the optimum found claims more time than a motion already found needs: wrong
+  // whatever the true optimum is. Below it, wrong only if that optimum is trusted.
+  const double d = *v0 - optimum.time, tol = optimum.error + 1e-9;
+  const CheckStatus status = d > tol            ? CheckStatus::Fail
+                             : !optimum.trusted ? CheckStatus::Unverified
+                             : d < -tol         ? CheckStatus::Fail
+                                                : CheckStatus::Pass;
+  checks.push_back(
+      catalog_check(Verifier::General, "hjb.claimed_value_is_time_to_go", status, d, tol,
+                    printf_string("V(x0) = %.12f s, T*(x0) = %.12f s (", *v0, optimum.time) + optimum.source + ")"));
+}
+
+}  // namespace
+
+void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const OptimumSearch& s,
+                              const OptimumEstimate& optimum, const ProblemVerificationOptions& o,
+                              std::vector<Check>& checks) {
+  if (!law.time_to_go) return;
+  add_value_at_target_check(p, law, s, checks);
+  bool finite_box = true;
+  for (const Bound& b : p.bounds.controls) finite_box = finite_box && std::isfinite(b.lower) && std::isfinite(b.upper);
+  const char* names[] = {"hjb.claimed_value", "hjb.law_attains_claimed_minimum"};
+  if (!finite_box) {  // no minimum over u to take: the HJB checks and V(x0) are not made
+    for (const char* name : names)
+      checks.push_back(unverified_check(Verifier::General, name, nan, "the control box is not bounded"));
+    return;
+  }
+  const HjbResiduals r = hjb_residuals(p, law, hjb_states(p, s, o));
+  const std::string where =
+      std::to_string(r.points) + " states where V is defined (" + std::to_string(r.undefined) +
+      " where it is not): seeded in the box, along the optimum's first arc and beside its switches";
+  if (r.points == 0) {
+    for (const char* name : names)
+      checks.push_back(unverified_check(Verifier::General, name, nan, "the claimed V is defined at none of the states"));
+  } else {
+    checks.push_back(fixed_tolerance_check(Verifier::General, names[0], r.worst_hjb, where));
+    checks.push_back(fixed_tolerance_check(Verifier::General, names[1], r.worst_law,
+                                           !r.failure.empty()   ? r.failure
+                                           : r.worst_at.empty() ? where
+                                                                : where + "; " + r.worst_at));
+  }
+  add_value_is_time_to_go_check(p, law, optimum, checks);
 }
 
 }  // namespace mintime::detail

@@ -209,81 +209,74 @@ std::optional<double> mesh_switch_fraction(const SwitchingTimeResult& independen
   return f;
 }
 
-void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, double closed_time,
-                            std::optional<double> closed_switch, const SwitchingTimeResult& independent,
-                            std::vector<Check>& checks) {
-  // The mesh puts a node on the switch the independent method found (not the closed form's), and
-  // starts from its tf. Without it the mesh cannot be aligned and the tolerances below, derived for
-  // a node on the switch, do not apply.
-  const char* names[] = {"time.collocation_trapezoidal", "time.collocation_hermite_simpson", "switch.collocation",
-                         "switch.costate_root",          "pontryagin.lambda1_constant",      "pontryagin.lambda2_affine",
-                         "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero",  "refined.time",
-                         "refined.switch",               "refined.hamiltonian_zero",         "refined.minimum_condition"};
-  auto all_unverified = [&](const std::string& why) {
-    for (const char* name : names) checks.push_back(unverified_check(Verifier::PaperCase, name, nan, why));
-  };
-  if (!independent.converged) {
-    all_unverified("no switch from the independent method to put a mesh node on (" + independent.status + ")");
-    return;
-  }
-  const std::optional<double> switch_fraction = mesh_switch_fraction(independent);
-  // The coarsest mesh starts from the independent method's bang-bang trajectory sampled onto it,
-  // with Pontryagin's costates of its arcs; every later mesh from the one before it, multipliers
-  // included (warm_start.hpp): the same optimum to 1e-9 in a third of the iterations of a primal
-  // start (docs/verification.md, "Sweep throughput"). If that does not converge, from the
-  // bang-bang trajectory alone, then from the default guess with tf above the optimum
-  // (feasible-side: from (0, 0.4) at N = 400, 1.0·T ended at Ipopt's "acceptable level", 1.5·T
-  // solved in 31 iterations), then the other guesses.
-  const TrajectoryGuess warm = bang_bang_guess(x0, independent, o.bounds);
-  const std::optional<Eigen::MatrixXd> warm_costates = bang_bang_costates(x0, independent, warm.times);
-  std::optional<SolveResult> previous;
-  auto solve = [&](const MeshOptions& mesh) {
-    const Transcription start(state_problem(x0, o, std::max(1e-3, independent.final_time)), mesh);
+namespace {
+
+// One state's collocation solves, each next to its optimum. The coarsest mesh starts from the
+// independent method's bang-bang trajectory sampled onto it, with Pontryagin's costates of its
+// arcs; every later mesh from the one before it, multipliers included (warm_start.hpp): the same
+// optimum to 1e-9 in a third of the iterations of a primal start (docs/verification.md, "Sweep
+// throughput"). If that does not converge, from the bang-bang trajectory alone, then from the
+// default guess with tf above the optimum (feasible-side: from (0, 0.4) at N = 400, 1.0·T ended at
+// Ipopt's "acceptable level", 1.5·T solved in 31 iterations), then the other guesses.
+class WarmStartedSolves {
+ public:
+  WarmStartedSolves(const Eigen::Vector2d& x0, const VerificationOptions& o, const SwitchingTimeResult& independent)
+      : x0_(x0), o_(o), final_time_(std::max(1e-3, independent.final_time)),
+        warm_(bang_bang_guess(x0, independent, o.bounds)),
+        warm_costates_(bang_bang_costates(x0, independent, warm_.times)) {}
+
+  SolveResult solve(const MeshOptions& mesh) {
+    const Transcription start(state_problem(x0_, o_, final_time_), mesh);
     SolveResult r;
-    if (previous) r = solve_with_ipopt(start, {}, warm_start_point(start, *previous));
-    else if (warm_costates)
-      r = solve_with_ipopt(start, {}, warm_start_point(start, warm, warm.times, *warm_costates));
-    if (!r.converged() && warm.times.size() >= 2) r = solve_with_ipopt(start, {}, start.guess_from(warm));
+    if (previous_)
+      r = solve_with_ipopt(start, {}, warm_start_point(start, *previous_));
+    else if (warm_costates_)
+      r = solve_with_ipopt(start, {}, warm_start_point(start, warm_, warm_.times, *warm_costates_));
+    if (!r.converged() && warm_.times.size() >= 2) r = solve_with_ipopt(start, {}, start.guess_from(warm_));
     for (const double factor : {1.5, 3.0, 1.0}) {
       if (r.converged()) break;
-      r = solve_with_ipopt(Transcription(state_problem(x0, o, factor * std::max(1e-3, independent.final_time)), mesh));
+      r = solve_with_ipopt(Transcription(state_problem(x0_, o_, factor * final_time_), mesh));
     }
-    if (r.converged()) previous = r;
+    if (r.converged()) previous_ = r;
     return r;
-  };
+  }
 
-  // Minimum time by trapezoidal collocation over a mesh sequence, Richardson-extrapolated.
+ private:
+  const Eigen::Vector2d& x0_;
+  const VerificationOptions& o_;
+  double final_time_;
+  TrajectoryGuess warm_;
+  std::optional<Eigen::MatrixXd> warm_costates_;
+  std::optional<SolveResult> previous_;
+};
+
+// time.collocation_trapezoidal: minimum time by trapezoidal collocation over the mesh sequence,
+// Richardson-extrapolated.
+void add_trapezoidal_check(WarmStartedSolves& solves, const VerificationOptions& o,
+                           std::optional<double> switch_fraction, double closed_time, std::vector<Check>& checks) {
   std::vector<double> tf;
   for (const int n : o.trapezoidal_meshes) {
-    const SolveResult r = solve(aligned_mesh(CollocationMethod::Trapezoidal, n, switch_fraction));
+    const SolveResult r = solves.solve(aligned_mesh(CollocationMethod::Trapezoidal, n, switch_fraction));
     if (!r.converged()) {
       checks.push_back(unverified_check(Verifier::PaperCase, "time.collocation_trapezoidal", nan,
                                         "trapezoidal N = " + std::to_string(n) + ": " + r.solver_status));
-      tf.clear();
-      break;
+      return;
     }
     tf.push_back(r.final_time);
   }
-  if (!tf.empty()) {
-    const RichardsonEstimate richardson = richardson_extrapolation(tf);
-    const double extrapolated = richardson.final_time, order = richardson.order;
-    const double finest_error = std::abs(tf.back() - closed_time);
-    const double tolerance = std::max(1e-7, 0.1 * finest_error);
-    checks.push_back(judged_check(Verifier::PaperCase, "time.collocation_trapezoidal",
-                                  std::abs(extrapolated - closed_time) <= tolerance, extrapolated - closed_time,
-                                  tolerance,
-                                  printf_string("Richardson tf = %.10f from N up to %d, observed order %.3f",
-                                                extrapolated, o.trapezoidal_meshes.back(), order)));
-  }
+  const RichardsonEstimate richardson = richardson_extrapolation(tf);
+  const double extrapolated = richardson.final_time, order = richardson.order;
+  const double finest_error = std::abs(tf.back() - closed_time);
+  const double tolerance = std::max(1e-7, 0.1 * finest_error);
+  checks.push_back(judged_check(Verifier::PaperCase, "time.collocation_trapezoidal",
+                                std::abs(extrapolated - closed_time) <= tolerance, extrapolated - closed_time, tolerance,
+                                printf_string("Richardson tf = %.10f from N up to %d, observed order %.3f",
+                                              extrapolated, o.trapezoidal_meshes.back(), order)));
+}
 
-  // Hermite–Simpson at one mesh: tf, the switch of u, and Pontryagin's conditions.
-  const int n = o.hermite_simpson_intervals;
-  const SolveResult hs = solve(aligned_mesh(CollocationMethod::HermiteSimpson, n, switch_fraction));
-  if (!hs.converged()) {
-    for (std::size_t c = 1; c < std::size(names); ++c)
-      checks.push_back(unverified_check(Verifier::PaperCase, names[c], nan, hs.solver_status));
-    return;
-  }
+// time.collocation_hermite_simpson and switch.collocation of a converged Hermite–Simpson solve.
+void add_hermite_simpson_checks(const SolveResult& hs, int n, double closed_time, std::optional<double> closed_switch,
+                                std::vector<Check>& checks) {
   checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "time.collocation_hermite_simpson",
                                          hs.final_time - closed_time,
                                          printf_string("tf = %.10f at N = %d", hs.final_time, n)));
@@ -299,6 +292,39 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
         judged_check(Verifier::PaperCase, "switch.collocation", switches.empty(), static_cast<double>(switches.size()),
                      0.0, "the closed form has one arc: " + std::to_string(switches.size()) + " switch(es) of u"));
   }
+}
+
+}  // namespace
+
+void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, double closed_time,
+                            std::optional<double> closed_switch, const SwitchingTimeResult& independent,
+                            std::vector<Check>& checks) {
+  // The mesh puts a node on the switch the independent method found (not the closed form's), and
+  // starts from its tf. Without it the mesh cannot be aligned and the tolerances below, derived for
+  // a node on the switch, do not apply.
+  const char* names[] = {"time.collocation_trapezoidal", "time.collocation_hermite_simpson", "switch.collocation",
+                         "switch.costate_root",          "pontryagin.lambda1_constant",      "pontryagin.lambda2_affine",
+                         "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero",  "refined.time",
+                         "refined.switch",               "refined.hamiltonian_zero",         "refined.minimum_condition"};
+  if (!independent.converged) {
+    for (const char* name : names)
+      checks.push_back(unverified_check(
+          Verifier::PaperCase, name, nan,
+          "no switch from the independent method to put a mesh node on (" + independent.status + ")"));
+    return;
+  }
+  const std::optional<double> switch_fraction = mesh_switch_fraction(independent);
+  WarmStartedSolves solves(x0, o, independent);
+  add_trapezoidal_check(solves, o, switch_fraction, closed_time, checks);
+  // Hermite–Simpson at one mesh: tf, the switch of u, and Pontryagin's conditions.
+  const int n = o.hermite_simpson_intervals;
+  const SolveResult hs = solves.solve(aligned_mesh(CollocationMethod::HermiteSimpson, n, switch_fraction));
+  if (!hs.converged()) {
+    for (std::size_t c = 1; c < std::size(names); ++c)
+      checks.push_back(unverified_check(Verifier::PaperCase, names[c], nan, hs.solver_status));
+    return;
+  }
+  add_hermite_simpson_checks(hs, n, closed_time, closed_switch, checks);
   add_pontryagin_checks(hs, o, closed_switch, checks);
   add_refinement_checks(x0, o, hs, closed_time, closed_switch, checks);
 }
