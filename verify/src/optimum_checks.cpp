@@ -8,38 +8,82 @@
 namespace mintime::detail {
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-}
+}  // namespace
 
 double collocation_time_tolerance(double final_time, int switches, int intervals) {
   return (switches + 1) * final_time / (static_cast<double>(intervals) * intervals);
 }
 
-OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& problem, const Eigen::VectorXd& band,
-                                   double Ts, std::vector<Check>& checks) {
+namespace {
+
+// The Hermite–Simpson mesh's intervals, and how reports name it.
+int hermite_simpson_intervals(const SolveResult& hs) {
+  return static_cast<int>(std::count(hs.is_node.begin(), hs.is_node.end(), true)) - 1;
+}
+
+// The optimum the checks use: the refined one where there is one, else Hermite–Simpson's.
+OptimumEstimate optimum_estimate(const OptimumSearch& s, const Problem& problem, const Eigen::VectorXd& band,
+                                 double Ts, double refined_tolerance) {
   OptimumEstimate e;
   const SolveResult& hs = s.hermite_simpson;
-  const bool hs_converged = s.hermite_simpson_converged > 0;
-  const int n_hs = static_cast<int>(std::count(hs.is_node.begin(), hs.is_node.end(), true)) - 1;
-  const std::string hs_name = "Hermite-Simpson N = " + std::to_string(n_hs);
   const RefinementResult& r = s.refined;
-  // The refinement's tf: the arc NLP meets x(tf) to 1e-13, which moves tf by |ν|·1e-13, plus
-  // the integrator's own error as its first-order effect on tf.
-  const double refined_tolerance = 1e-10 + r.final_time_error;
+  const int n_hs = hermite_simpson_intervals(hs);
   if (r.status == RefinementStatus::Refined) {
     e.time = r.final_time;
     e.error = refined_tolerance;
     e.source = "refined";
     for (const auto& sw : r.switch_times) e.switches += static_cast<int>(sw.size());
     e.arrival = band_entry_time(problem, r.trajectory, band, Ts);
-  } else if (hs_converged) {
-    for (int j = 0; j < problem.control_count(); ++j) e.switches += static_cast<int>(control_switch_times(hs, j, 1e-6).size());
+  } else if (s.hermite_simpson_converged > 0) {
+    for (int j = 0; j < problem.control_count(); ++j)
+      e.switches += static_cast<int>(control_switch_times(hs, j, 1e-6).size());
     e.time = hs.final_time;
     e.error = collocation_time_tolerance(hs.final_time, e.switches, n_hs);
-    e.source = hs_name;
+    e.source = "Hermite-Simpson N = " + std::to_string(n_hs);
     e.arrival = band_entry_time(problem, hs, band, Ts);
   } else {
     e.time = nan;
   }
+  return e;
+}
+
+// optimum.trapezoidal_agrees: the finest mesh's tf against the reference, within the sequence's
+// last change: for any convergence of order p ≥ 1 the finest error is |tf_N − tf_N/2|/(2^p − 1), at
+// most that change. (Richardson's extrapolation is reported, not trusted: with switches inside
+// intervals the error is not smooth in h, and on the oscillator of docs/examples/03 the
+// extrapolated tf was further from the optimum than its own estimate.) Whether it agrees.
+bool add_trapezoidal_agreement(const OptimumSearch& s, const OptimumEstimate& e, std::vector<Check>& checks) {
+  if (s.trapezoidal_times.size() != s.trapezoidal_meshes.size()) {
+    checks.push_back(unverified_check(Verifier::General, "optimum.trapezoidal_agrees", nan, s.trapezoidal_failure));
+    return false;
+  }
+  if (!std::isfinite(e.time)) return true;
+  const std::size_t k = s.trapezoidal_times.size() - 1;
+  const int n = s.trapezoidal_meshes.back();
+  const double finest = s.trapezoidal_times[k];
+  const double tol = std::abs(finest - s.trapezoidal_times[k - 1]) + e.error + 1e-8;
+  const double d = finest - e.time;
+  const bool ok = std::abs(d) <= tol;
+  checks.push_back(catalog_check(
+      Verifier::General, "optimum.trapezoidal_agrees", ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
+      printf_string("tf = %.10f s at N = %d (Richardson %.10f s", finest, n, s.trapezoidal.final_time) +
+          printf_string(", observed order %.3f); against ", s.trapezoidal.order) + e.source));
+  return ok;
+}
+
+}  // namespace
+
+OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& problem, const Eigen::VectorXd& band,
+                                   double Ts, std::vector<Check>& checks) {
+  const SolveResult& hs = s.hermite_simpson;
+  const bool hs_converged = s.hermite_simpson_converged > 0;
+  const int n_hs = hermite_simpson_intervals(hs);
+  const std::string hs_name = "Hermite-Simpson N = " + std::to_string(n_hs);
+  const RefinementResult& r = s.refined;
+  // The refinement's tf: the arc NLP meets x(tf) to 1e-13, which moves tf by |ν|·1e-13, plus
+  // the integrator's own error as its first-order effect on tf.
+  const double refined_tolerance = 1e-10 + r.final_time_error;
+  OptimumEstimate e = optimum_estimate(s, problem, band, Ts, refined_tolerance);
   checks.push_back(r.certified()
                        ? judged_check(Verifier::General, "optimum.refined", true, r.final_time, refined_tolerance,
                                       printf_string("tf = %.15f s from ", r.final_time) + hs_name +
@@ -66,29 +110,7 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
                                    printf_string("tf = %.10f s, best of %d converged starts of %d", hs.final_time,
                                                  s.hermite_simpson_converged, s.hermite_simpson_starts)));
   }
-  if (!s.trapezoidal_meshes.empty()) {
-    if (s.trapezoidal_times.size() != s.trapezoidal_meshes.size()) {
-      agree = false;
-      checks.push_back(unverified_check(Verifier::General, "optimum.trapezoidal_agrees", nan, s.trapezoidal_failure));
-    } else if (std::isfinite(e.time)) {
-      // The finest mesh's tf against the reference, within the sequence's last change: for any
-      // convergence of order p ≥ 1 the finest error is |tf_N − tf_N/2|/(2^p − 1), at most that
-      // change. (Richardson's extrapolation is reported, not trusted: with switches inside
-      // intervals the error is not smooth in h, and on the oscillator of docs/examples/03 the
-      // extrapolated tf was further from the optimum than its own estimate.)
-      const std::size_t k = s.trapezoidal_times.size() - 1;
-      const int n = s.trapezoidal_meshes.back();
-      const double finest = s.trapezoidal_times[k];
-      const double tol = std::abs(finest - s.trapezoidal_times[k - 1]) + e.error + 1e-8;
-      const double d = finest - e.time;
-      const bool ok = std::abs(d) <= tol;
-      agree = agree && ok;
-      checks.push_back(catalog_check(
-          Verifier::General, "optimum.trapezoidal_agrees", ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
-          printf_string("tf = %.10f s at N = %d (Richardson %.10f s", finest, n, s.trapezoidal.final_time) +
-              printf_string(", observed order %.3f); against ", s.trapezoidal.order) + e.source));
-    }
-  }
+  if (!s.trapezoidal_meshes.empty()) agree = add_trapezoidal_agreement(s, e, checks) && agree;
   e.trusted = agree;
   return e;
 }
