@@ -58,17 +58,8 @@ int run_sweep_command(const VerifyArguments& a, CommandContext& context) {
   return status;
 }
 
-int run_verify(VerifyArguments a, const CLI::App& cmd, CommandContext& context) {
-  if (a.list_checks) {
-    context.out() << check_catalog_markdown();
-    return exit_ok;
-  }
-  if (context.law && a.sweep)
-    throw InvalidInput("--law", "'" + context.law->name + "'",
-                       "is a law of this process, which a sweep's worker processes cannot call: sweep a built-in "
-                       "law or a --law-library");
-  if (a.problem != "paper") return run_problem_verify(a, cmd, context);
-  refuse_general_options(cmd);
+// The paper's case's options, validated under their flags, with the law under test.
+VerificationOptions paper_options(VerifyArguments& a, const CommandContext& context) {
   const ArmCaseValues values = to_values(a.arm);
   VerificationOptions& o = a.options;
   o.arm_case.arm = values.arm;
@@ -97,8 +88,11 @@ int run_verify(VerifyArguments a, const CLI::App& cmd, CommandContext& context) 
   if (context.law)
     require_law_fits(o.law, Eigen::Vector2d(o.arm_case.start(0) - o.arm_case.target(0), 0.0), 1, "--law",
                      "'" + o.law.name + "'");
-  if (a.sweep) return run_sweep_command(a, context);
-  const VerificationReport report = verify(o);
+  return o;
+}
+
+// The report printed (and written), and its verdict as the exit status.
+int report_verification(const VerificationReport& report, const VerifyArguments& a, CommandContext& context) {
   if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report));
   context.json = to_json(report);
   if (a.json) {
@@ -121,6 +115,48 @@ int run_verify(VerifyArguments a, const CLI::App& cmd, CommandContext& context) 
     return exit_solver_failed;
   }
   return exit_ok;
+}
+
+int run_verify(VerifyArguments a, const CLI::App& cmd, CommandContext& context) {
+  if (a.list_checks) {
+    context.out() << check_catalog_markdown();
+    return exit_ok;
+  }
+  if (context.law && a.sweep)
+    throw InvalidInput("--law", "'" + context.law->name + "'",
+                       "is a law of this process, which a sweep's worker processes cannot call: sweep a built-in "
+                       "law or a --law-library");
+  if (a.problem != "paper") return run_problem_verify(a, cmd, context);
+  refuse_general_options(cmd);
+  const VerificationOptions o = paper_options(a, context);
+  if (a.sweep) return run_sweep_command(a, context);
+  return report_verification(verify(o), a, context);
+}
+
+// --sweep and the options only a sweep takes.
+void add_sweep_options(CLI::App& command, VerifyArguments& a) {
+  CLI::App* cmd = &command;
+  const std::string sweep_group = "Sweeps over the phase plane";
+  CLI::Option* sweep =
+      cmd->add_flag("--sweep", a.sweep,
+                    "repeat the double-integrator checks (time, switches, Pontryagin, NLopt) over a "
+                    "grid of initial states (e, de/dt); writes DIR/sweep.csv and heat maps")
+          ->group(sweep_group)
+          ->excludes(cmd->get_option("--report"));
+  auto swept = [&](CLI::Option* option) { option->needs(sweep)->group(sweep_group)->capture_default_str(); };
+  swept(cmd->add_option("--x1-min", a.grid.x1_min, "box: lowest e, rad"));
+  swept(cmd->add_option("--x1-max", a.grid.x1_max, "box: highest e, rad"));
+  swept(cmd->add_option("--x1-points", a.grid.x1_points, "grid points along e"));
+  swept(cmd->add_option("--x2-min", a.grid.x2_min, "box: lowest de/dt, rad/s"));
+  swept(cmd->add_option("--x2-max", a.grid.x2_max, "box: highest de/dt, rad/s"));
+  swept(cmd->add_option("--x2-points", a.grid.x2_points, "grid points along de/dt"));
+  swept(cmd->add_option("--shard", a.shard, "run slice K of N (states i with i mod N = K-1); join with mintime merge"));
+  swept(cmd->add_option("--output", a.output, "directory for sweep.csv and the heat maps"));
+  swept(cmd->add_option("--workers", a.workers, "worker processes (0: one per core)"));
+  swept(cmd->add_option("--state-timeout", a.state_seconds,
+                        "seconds a state may take before its worker is killed and the state reported unverified "
+                        "(0: no watchdog)"));
+  cmd->add_flag("--no-plot", a.no_plot, "with --sweep: do not draw the heat maps")->needs(sweep)->group(sweep_group);
 }
 
 }  // namespace
@@ -161,27 +197,7 @@ void add_verify_command(CLI::App& app, std::function<int()>& run, CommandContext
   cmd->add_flag("--no-torque-budget", a.no_torque_budget, "skip the torque-budget solve");
   cmd->add_flag("--json", a.json, "print verdict and checks as JSON");
   cmd->add_option("--report", a.report, "also write a Markdown report here");
-  const std::string sweep_group = "Sweeps over the phase plane";
-  CLI::Option* sweep =
-      cmd->add_flag("--sweep", a.sweep,
-                    "repeat the double-integrator checks (time, switches, Pontryagin, NLopt) over a "
-                    "grid of initial states (e, de/dt); writes DIR/sweep.csv and heat maps")
-          ->group(sweep_group)
-          ->excludes(cmd->get_option("--report"));
-  auto swept = [&](CLI::Option* option) { option->needs(sweep)->group(sweep_group)->capture_default_str(); };
-  swept(cmd->add_option("--x1-min", a.grid.x1_min, "box: lowest e, rad"));
-  swept(cmd->add_option("--x1-max", a.grid.x1_max, "box: highest e, rad"));
-  swept(cmd->add_option("--x1-points", a.grid.x1_points, "grid points along e"));
-  swept(cmd->add_option("--x2-min", a.grid.x2_min, "box: lowest de/dt, rad/s"));
-  swept(cmd->add_option("--x2-max", a.grid.x2_max, "box: highest de/dt, rad/s"));
-  swept(cmd->add_option("--x2-points", a.grid.x2_points, "grid points along de/dt"));
-  swept(cmd->add_option("--shard", a.shard, "run slice K of N (states i with i mod N = K-1); join with mintime merge"));
-  swept(cmd->add_option("--output", a.output, "directory for sweep.csv and the heat maps"));
-  swept(cmd->add_option("--workers", a.workers, "worker processes (0: one per core)"));
-  swept(cmd->add_option("--state-timeout", a.state_seconds,
-                        "seconds a state may take before its worker is killed and the state reported unverified "
-                        "(0: no watchdog)"));
-  cmd->add_flag("--no-plot", a.no_plot, "with --sweep: do not draw the heat maps")->needs(sweep)->group(sweep_group);
+  add_sweep_options(*cmd, a);
   add_problem_verify_options(*cmd, a);
   cmd->add_flag("--list-checks", a.list_checks,
                 "print every check of both verifiers (name, scope, tolerance rule, what it measures) as a "

@@ -162,7 +162,11 @@ void refuse_general_options(const CLI::App& cmd) {
     if (cmd.count(general) > 0) throw InvalidInput(general, "given", "applies only with --problem other than paper");
 }
 
-int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd, CommandContext& context) {
+namespace {
+
+// Options of the paper's case, of a sweep or of another problem, given for this one: refused by
+// name rather than ignored.
+void refuse_options_not_of(const VerifyArguments& a, const CLI::App& cmd) {
   for (const char* paper_only : {"--no-torque-budget", "--closed-loop-step", "--arm-sample-period", "--hjb-grid",
                                  "--v-min", "--v-max", "--x1-min", "--x1-max", "--x1-points", "--x2-min", "--x2-max",
                                  "--x2-points"}) {
@@ -178,36 +182,41 @@ int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd, CommandCon
   for (const char* integrator_only : {"--x1", "--x2"})
     if (cmd.count(integrator_only) > 0 && a.problem != "double-integrator")
       throw InvalidInput(integrator_only, "given", "does not apply to --problem " + a.problem);
-  const Case c = a.problem == "double-integrator" ? double_integrator_case(a, context) : arm_torque_case(a, context);
+}
+
+// The general verifier's options: the command's own, and those the paper's case shares when given.
+ProblemVerificationOptions general_options(const VerifyArguments& a, const CLI::App& cmd, const Case& c) {
   ProblemVerificationOptions o = a.general;
   o.seed = a.options.seed;
   if (cmd.count("--meshes") > 0) o.optimum.trapezoidal_meshes = parse_meshes(a.meshes);
   if (cmd.count("--hs-intervals") > 0) o.optimum.hermite_simpson_intervals = a.options.hermite_simpson_intervals;
   if (cmd.count("--coverage-samples") > 0) o.coverage_samples = a.options.coverage_samples;
-  const int n = c.problem.state_count();
   o.sample_lower = a.sample_lower.empty() ? c.sample_lower : parse_numbers("--sample-lower", a.sample_lower);
   o.sample_upper = a.sample_upper.empty() ? c.sample_upper : parse_numbers("--sample-upper", a.sample_upper);
-  validate_under_flags(general_flags, [&] { validate(o, n); });
+  validate_under_flags(general_flags, [&] { validate(o, c.problem.state_count()); });
+  return o;
+}
 
-  Eigen::VectorXd x0(n);
-  for (int i = 0; i < n; ++i) x0(i) = c.problem.bounds.initial[static_cast<std::size_t>(i)].lower;
-  if (context.law) require_law_fits(c.law, x0, c.problem.control_count(), "--law", "'" + c.law.name + "'");
-  if (!a.law_library.empty()) require_law_fits(c.law, x0, c.problem.control_count(), "--law-library", a.law_library);
-  if (a.sweep) {
-    // The box is --sample-lower/--sample-upper; each state's checks are those from x0 alone.
-    ProblemSweepOptions sw{o, a.sweep_points, a.sweep_samples, parse_shard(a.shard), a.workers, a.state_seconds};
-    if (cmd.count("--sweep-points") == 0 && sw.samples == 0 && n > 2) sw.samples = 64;  // 11^n is too many
-    validate_under_flags(general_flags, [&] { validate(sw, n); });
-    const ProblemSweepReport report = run_problem_sweep(c.problem, c.law, sw, terminal_progress("sweep", context));
-    const bool whole = sw.shard.count == 1;
-    // Heat maps over (x1, x2) only where they are the whole state on a grid.
-    const bool plot = whole && !a.no_plot && n == 2 && sw.samples == 0;
-    const int status = finish_sweep(sweep_table(report), a.output, plot, a.json, "verify --sweep", context);
-    if (!whole && !a.json)
-      context.out() << "shard " << a.shard << ": join the shards' sweep.csv files with mintime merge\n";
-    return status;
-  }
-  const ProblemVerification report = verify_problem(c.problem, c.law, o);
+// The box is --sample-lower/--sample-upper; each state's checks are those from x0 alone.
+int run_problem_sweep_command(const VerifyArguments& a, const CLI::App& cmd, const Case& c,
+                              const ProblemVerificationOptions& o, CommandContext& context) {
+  const int n = c.problem.state_count();
+  ProblemSweepOptions sw{o, a.sweep_points, a.sweep_samples, parse_shard(a.shard), a.workers, a.state_seconds};
+  if (cmd.count("--sweep-points") == 0 && sw.samples == 0 && n > 2) sw.samples = 64;  // 11^n is too many
+  validate_under_flags(general_flags, [&] { validate(sw, n); });
+  const ProblemSweepReport report = run_problem_sweep(c.problem, c.law, sw, terminal_progress("sweep", context));
+  const bool whole = sw.shard.count == 1;
+  // Heat maps over (x1, x2) only where they are the whole state on a grid.
+  const bool plot = whole && !a.no_plot && n == 2 && sw.samples == 0;
+  const int status = finish_sweep(sweep_table(report), a.output, plot, a.json, "verify --sweep", context);
+  if (!whole && !a.json)
+    context.out() << "shard " << a.shard << ": join the shards' sweep.csv files with mintime merge\n";
+  return status;
+}
+
+// The report printed (and written), and its verdict as the exit status.
+int report_problem_verification(const ProblemVerification& report, const Case& c, const VerifyArguments& a,
+                                CommandContext& context) {
   if (!a.report.empty()) write_file_atomically(a.report, markdown_report(report, c.law_note));
   context.json = to_json(report);
   context.json["law_note"] = c.law_note;
@@ -230,6 +239,21 @@ int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd, CommandCon
     return exit_solver_failed;
   }
   return exit_ok;
+}
+
+}  // namespace
+
+int run_problem_verify(const VerifyArguments& a, const CLI::App& cmd, CommandContext& context) {
+  refuse_options_not_of(a, cmd);
+  const Case c = a.problem == "double-integrator" ? double_integrator_case(a, context) : arm_torque_case(a, context);
+  const ProblemVerificationOptions o = general_options(a, cmd, c);
+  const int n = c.problem.state_count();
+  Eigen::VectorXd x0(n);
+  for (int i = 0; i < n; ++i) x0(i) = c.problem.bounds.initial[static_cast<std::size_t>(i)].lower;
+  if (context.law) require_law_fits(c.law, x0, c.problem.control_count(), "--law", "'" + c.law.name + "'");
+  if (!a.law_library.empty()) require_law_fits(c.law, x0, c.problem.control_count(), "--law-library", a.law_library);
+  if (a.sweep) return run_problem_sweep_command(a, cmd, c, o, context);
+  return report_problem_verification(verify_problem(c.problem, c.law, o), c, a, context);
 }
 
 }  // namespace mintime::cli
