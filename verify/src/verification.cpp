@@ -24,23 +24,13 @@ struct StateVerification {
   std::optional<double> switch_fraction;
 };
 
-StateVerification verify_state_details(const Eigen::Vector2d& x0, const VerificationOptions& o) {
-  validate(o.bounds, "bounds.");
-  require_finite("x0[0]", x0(0));
-  require_finite("x0[1]", x0(1));
-  const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
-  if (x0.isZero(0.0)) throw InvalidInput("x0", "(0, 0)", "is the target: T = 0, nothing to verify");
-  const BangBangPlan<double> plan = bang_bang_plan(x0, o.bounds);
-  const double T = plan.total(), ts = plan.first_duration;
-  // On the switching curve the optimal control is one arc: no switch to check for.
-  std::optional<double> closed_switch;
-  if (plan.first_duration > 0.0 && plan.second_duration > 0.0) closed_switch = ts;
-  std::vector<Check> checks;
-
-  // 1. Minimum time, and 2. the switch, in closed loop on the double integrator.
+// time.closed_loop_double_integrator and switch.closed_loop_double_integrator: the law sampled
+// every h on the double integrator from x0, against the closed form's T and switch ts.
+void add_sampled_law_checks(ControlLaw& law, const Eigen::Vector2d& x0, const VerificationOptions& o, double T,
+                            std::optional<double> closed_switch, std::vector<Check>& checks) {
   const double h = o.closed_loop_step;
   const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
-  const SampledRun run = sampled_double_integrator(*law, x0, o.bounds, h, 3.0 * T + 1.0);
+  const SampledRun run = sampled_double_integrator(law, x0, o.bounds, h, 3.0 * T + 1.0);
   const double tol_di = (2.0 + ratio) * h;
   checks.push_back(judged_check(Verifier::PaperCase, "time.closed_loop_double_integrator",
                                 run.arrival && std::abs(*run.arrival - T) <= tol_di,
@@ -50,38 +40,56 @@ StateVerification verify_state_details(const Eigen::Vector2d& x0, const Verifica
                                                       : run.failure));
   // (From a state on the curve the sampled law crosses it back and forth while riding it, so its
   // switch count says nothing there; the arrival check above still applies.)
-  if (closed_switch) {
-    const bool one_switch = run.switches.size() == 1;
-    checks.push_back(judged_check(Verifier::PaperCase, "switch.closed_loop_double_integrator",
-                                  one_switch && std::abs(run.switches[0] - ts) <= 2.0 * h,
-                                  one_switch ? run.switches[0] - ts : nan, 2.0 * h,
-                                  std::to_string(run.switches.size()) + " switch(es) before arrival"));
-  }
+  if (!closed_switch) return;
+  const double ts = *closed_switch;
+  const bool one_switch = run.switches.size() == 1;
+  checks.push_back(judged_check(Verifier::PaperCase, "switch.closed_loop_double_integrator",
+                                one_switch && std::abs(run.switches[0] - ts) <= 2.0 * h,
+                                one_switch ? run.switches[0] - ts : nan, 2.0 * h,
+                                std::to_string(run.switches.size()) + " switch(es) before arrival"));
+}
 
-  // 5. The independent method: NLopt on switching times, shooting on the dynamics.
-  // One RK4 step per arc: exact on the double integrator's quadratic arcs (RK4 integrates
-  // polynomial states of degree ≤ 4 exactly), and 64 times cheaper than the general default.
+// independent.nlopt_time and independent.nlopt_switch: NLopt on switching times, shooting on the
+// dynamics, against the closed form. One RK4 step per arc: exact on the double integrator's
+// quadratic arcs (RK4 integrates polynomial states of degree ≤ 4 exactly), and 64 times cheaper
+// than the general default. The result, whose switch the collocation meshes align with.
+SwitchingTimeResult add_independent_checks(const Eigen::Vector2d& x0, const VerificationOptions& o, double T,
+                                           std::optional<double> closed_switch, std::vector<Check>& checks) {
   SwitchingTimeOptions shooting;
   shooting.steps_per_arc = 1;
   const SwitchingTimeResult st = solve_switching_times(state_problem(x0, o), shooting);
-  const double tol_nlopt = catalog_tolerance(Verifier::PaperCase, "independent.nlopt_time");
   if (!st.converged) {
     checks.push_back(unverified_check(Verifier::PaperCase, "independent.nlopt_time", nan, st.status));
     checks.push_back(unverified_check(Verifier::PaperCase, "independent.nlopt_switch", nan, st.status));
-  } else {
-    checks.push_back(judged_check(Verifier::PaperCase, "independent.nlopt_time",
-                                  std::abs(st.final_time - T) <= tol_nlopt, st.final_time - T, tol_nlopt,
-                                  printf_string("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
-    // With one arc the parameterization's switch sits at either end of [0, tf].
-    const double s = st.switch_times[0];
-    const double off = closed_switch ? s - ts : std::min(std::abs(s), std::abs(s - st.final_time));
-    const double tol_switch = catalog_tolerance(Verifier::PaperCase, "independent.nlopt_switch");
-    checks.push_back(judged_check(Verifier::PaperCase, "independent.nlopt_switch", std::abs(off) <= tol_switch, off,
-                                  tol_switch,
-                                  printf_string("switch at %.12f", s) + (closed_switch ? "" : " (one arc: 0 or tf)")));
+    return st;
   }
+  checks.push_back(
+      fixed_tolerance_check(Verifier::PaperCase, "independent.nlopt_time", st.final_time - T,
+                            printf_string("tf = %.12f, first arc u = %g", st.final_time, st.first_control)));
+  // With one arc the parameterization's switch sits at either end of [0, tf].
+  const double s = st.switch_times[0];
+  const double off = closed_switch ? s - *closed_switch : std::min(std::abs(s), std::abs(s - st.final_time));
+  checks.push_back(
+      fixed_tolerance_check(Verifier::PaperCase, "independent.nlopt_switch", off,
+                            printf_string("switch at %.12f", s) + (closed_switch ? "" : " (one arc: 0 or tf)")));
+  return st;
+}
 
-  // 1–3 by collocation: time, switch, costates and the Hamiltonian.
+StateVerification verify_state_details(const Eigen::Vector2d& x0, const VerificationOptions& o) {
+  validate(o.bounds, "bounds.");
+  require_finite("x0[0]", x0(0));
+  require_finite("x0[1]", x0(1));
+  const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
+  if (x0.isZero(0.0)) throw InvalidInput("x0", "(0, 0)", "is the target: T = 0, nothing to verify");
+  const BangBangPlan<double> plan = bang_bang_plan(x0, o.bounds);
+  const double T = plan.total();
+  // On the switching curve the optimal control is one arc: no switch to check for.
+  std::optional<double> closed_switch;
+  if (plan.first_duration > 0.0 && plan.second_duration > 0.0) closed_switch = plan.first_duration;
+  std::vector<Check> checks;
+  add_sampled_law_checks(*law, x0, o, T, closed_switch, checks);
+  const SwitchingTimeResult st = add_independent_checks(x0, o, T, closed_switch, checks);
+  // By collocation: time, switch, costates and the Hamiltonian.
   add_collocation_checks(x0, o, T, closed_switch, st, checks);
   return {std::move(checks), mesh_switch_fraction(st)};
 }
@@ -166,7 +174,8 @@ void add_closed_loop_arm_checks(const ArmRun& run, int i, const BangBangPlan<dou
   const JointOutcome& joint = run.result.joints[static_cast<std::size_t>(i)];
   // The band |ė| ≤ velocity tolerance is entered that tolerance / |u| early on the last arc,
   // u the bound it brakes with (1 ms at |v| = 1; 2 ms braking at 0.5), plus a few samples.
-  const double tol_arm = run.simulation.tolerance.velocity / std::abs(plan.second_control) + 5.0 * o.arm_sample_period;
+  const double tol_arm =
+      run.simulation.tolerance.velocity / std::abs(plan.second_control) + 5.0 * o.arm_sample_period;
   checks.push_back(judged_check(Verifier::PaperCase, "time.closed_loop_arm",
                                 joint.arrival_time && std::abs(*joint.arrival_time - T) <= tol_arm,
                                 joint.arrival_time ? *joint.arrival_time - T : nan, tol_arm,
