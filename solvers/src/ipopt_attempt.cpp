@@ -85,6 +85,64 @@ AttemptKind attempt_kind(const IpoptOptions& o, const PrimalDualPoint* dual_star
   return o.mu_strategy == MuStrategy::Monotone ? AttemptKind::DirectMonotone : AttemptKind::Direct;
 }
 
+// Ipopt's status in `result`, or the budget's when it was the budget that stopped the solve.
+void record_stop(const TranscriptionNlp& nlp, Ipopt::ApplicationReturnStatus s, SolveResult& result) {
+  if (nlp.out_of_time()) {
+    result.solver_status = wall_time_exceeded_status;
+    result.status = SolveStatus::IterationLimit;
+  } else {
+    result.solver_status = detail::ipopt_status_name(s);
+    result.status = classify(s);
+  }
+}
+
+// The application with mintime's options and the options file read; null (and the status in
+// `result`) when Ipopt will not start; InvalidInput naming options_file when Ipopt refuses it.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> initialized_application(const Transcription& t, const IpoptOptions& o,
+                                                                  bool warm_started, const WarmStartOptions& warm,
+                                                                  SolveResult& result) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o, t.problem().linear_dynamics);
+  if (warm_started) set_warm_start_options(*app->Options(), warm);
+  // An empty name reads no file: Ipopt's default would read ./ipopt.opt.
+  const Ipopt::ApplicationReturnStatus init = app->Initialize(o.options_file);
+  // The typed options are valid by construction, so a refusal is the options file's.
+  if (init != Ipopt::Solve_Succeeded && !o.options_file.empty())
+    throw InvalidInput("options_file", "'" + o.options_file + "'",
+                       "Ipopt refused it (" + detail::ipopt_status_name(init) + "; its message is above on stderr)");
+  if (init == Ipopt::Solve_Succeeded) return app;
+  result.solver_status = detail::ipopt_status_name(init);
+  return nullptr;
+}
+
+// Phase 1 of FeasibleFirst: a feasible trajectory at fixed tf, growing tf until one exists; its
+// solution becomes `guess`. False (the attempt's status in `result`) when none was found.
+bool feasibility_phase(Ipopt::IpoptApplication& app, const Transcription& t, const IpoptOptions& o,
+                       std::chrono::steady_clock::time_point deadline, std::vector<double>& guess,
+                       SolveResult& result) {
+  const auto tf = static_cast<std::size_t>(t.final_time_index());
+  const double tf_max = t.problem().bounds.final_time_max;
+  for (int step = 0;; ++step) {
+    Ipopt::SmartPtr<TranscriptionNlp> phase1 = new TranscriptionNlp(t, guess, NlpPhase::Feasibility, nullptr, deadline);
+    const Ipopt::ApplicationReturnStatus s1 = app.OptimizeTNLP(Ipopt::GetRawPtr(phase1));
+    result.feasibility_iterations += iteration_count(app);
+    result.regularized_iterations += phase1->regularized_iterations();
+    if (s1 == Ipopt::Solve_Succeeded) {
+      guess = phase1->solution();
+      result.feasible_final_time = guess[tf];
+      return true;
+    }
+    const bool grow =
+        s1 == Ipopt::Infeasible_Problem_Detected && step < o.start.final_time_growth_steps && guess[tf] < tf_max;
+    if (!grow) {
+      record_stop(*phase1, s1, result);
+      if (result.status == SolveStatus::Converged) result.status = SolveStatus::Failed;
+      result.iterations = result.feasibility_iterations;
+      return false;
+    }
+    guess[tf] = std::min(tf_max, guess[tf] * o.start.final_time_growth);
+  }
+}
+
 SolveResult unrecorded_attempt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess,
                                const PrimalDualPoint* dual_start, const WarmStartOptions& warm) {
   validate(o);
@@ -94,66 +152,23 @@ SolveResult unrecorded_attempt(const Transcription& t, const IpoptOptions& o, st
                        "must have one per NLP variable (" + std::to_string(t.variable_count()) + ")");
   SolveResult result;
   result.method = t.method();
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_application(o, t.problem().linear_dynamics);
-  if (dual_start != nullptr) set_warm_start_options(*app->Options(), warm);
-  // An empty name reads no file: Ipopt's default would read ./ipopt.opt.
-  const Ipopt::ApplicationReturnStatus init = app->Initialize(o.options_file);
-  // The typed options are valid by construction, so a refusal is the options file's.
-  if (init != Ipopt::Solve_Succeeded && !o.options_file.empty())
-    throw InvalidInput("options_file", "'" + o.options_file + "'",
-                       "Ipopt refused it (" + detail::ipopt_status_name(init) + "; its message is above on stderr)");
-  if (init != Ipopt::Solve_Succeeded) {
-    result.solver_status = detail::ipopt_status_name(init);
-    return result;
-  }
+  const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = initialized_application(t, o, dual_start != nullptr, warm, result);
+  if (!Ipopt::IsValid(app)) return result;
   const auto begin = std::chrono::steady_clock::now();
   const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(); };
-  const auto tf = static_cast<std::size_t>(t.final_time_index());
-  const double tf_max = t.problem().bounds.final_time_max;
   const auto deadline = o.max_wall_seconds > 0.0
                             ? begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                           std::chrono::duration<double>(o.max_wall_seconds))
                             : std::chrono::steady_clock::time_point::max();
-  // Ipopt's status, or the budget's when it was the budget that stopped the solve.
-  const auto stopped = [&](const TranscriptionNlp& nlp, Ipopt::ApplicationReturnStatus s) {
-    if (nlp.out_of_time()) {
-      result.solver_status = wall_time_exceeded_status;
-      result.status = SolveStatus::IterationLimit;
-    } else {
-      result.solver_status = detail::ipopt_status_name(s);
-      result.status = classify(s);
-    }
-  };
-  if (o.start.strategy == StartStrategy::FeasibleFirst) {
-    // Phase 1: a feasible trajectory at fixed tf, growing tf until one exists.
-    for (int step = 0;; ++step) {
-      Ipopt::SmartPtr<TranscriptionNlp> phase1 =
-          new TranscriptionNlp(t, guess, NlpPhase::Feasibility, nullptr, deadline);
-      const Ipopt::ApplicationReturnStatus s1 = app->OptimizeTNLP(Ipopt::GetRawPtr(phase1));
-      result.feasibility_iterations += iteration_count(*app);
-      result.regularized_iterations += phase1->regularized_iterations();
-      if (s1 == Ipopt::Solve_Succeeded) {
-        guess = phase1->solution();
-        result.feasible_final_time = guess[tf];
-        break;
-      }
-      const bool grow =
-          s1 == Ipopt::Infeasible_Problem_Detected && step < o.start.final_time_growth_steps && guess[tf] < tf_max;
-      if (!grow) {
-        stopped(*phase1, s1);
-        if (result.status == SolveStatus::Converged) result.status = SolveStatus::Failed;
-        result.iterations = result.feasibility_iterations;
-        result.solve_seconds = seconds();
-        return result;
-      }
-      guess[tf] = std::min(tf_max, guess[tf] * o.start.final_time_growth);
-    }
+  if (o.start.strategy == StartStrategy::FeasibleFirst && !feasibility_phase(*app, t, o, deadline, guess, result)) {
+    result.solve_seconds = seconds();
+    return result;
   }
   Ipopt::SmartPtr<TranscriptionNlp> nlp =
       new TranscriptionNlp(t, std::move(guess), NlpPhase::Minimize, dual_start, deadline);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   result.solve_seconds = seconds();
-  stopped(*nlp, status);
+  record_stop(*nlp, status, result);
   result.iterations = result.feasibility_iterations + iteration_count(*app);
   result.regularized_iterations += nlp->regularized_iterations();
   if (!nlp->solution().empty()) {
