@@ -15,67 +15,89 @@ namespace mintime {
 using detail::solve_attempt;
 using detail::with_linear_solver;
 
-SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess) {
-  if (o.start.strategy == StartStrategy::DirectThenFeasibleFirst) {
-    // The attempts in order, each only when none before it converged; iterations and seconds add
-    // up, and a failed plain direct attempt's status is kept in direct_attempt_status.
-    IpoptOptions direct = o;
-    direct.start.strategy = StartStrategy::Direct;
-    direct.max_restoration_iterations = 0;
-    std::vector<IpoptOptions> attempts;
-    if (t.problem().linear_dynamics && o.start.mehrotra_iterations > 0 && !o.mehrotra) {
-      IpoptOptions mehrotra = direct;
-      mehrotra.mehrotra = true;
-      mehrotra.max_iterations = std::min(o.max_iterations, o.start.mehrotra_iterations);
-      attempts.push_back(mehrotra);
-    }
-    const std::size_t plain_direct = attempts.size();
-    attempts.push_back(direct);
-    // Direct with the monotone barrier update before the feasibility phase: where the adaptive
-    // one stalls (Hermite–Simpson double integrator at N = 100 and 200: 61 and 65 iterations
-    // through the feasibility phase), monotone converges directly in 20.
-    if (o.mu_strategy == MuStrategy::Adaptive) {
-      IpoptOptions monotone = direct;
-      monotone.mu_strategy = MuStrategy::Monotone;
-      attempts.push_back(monotone);
-    }
-    IpoptOptions feasible = o;
-    feasible.start.strategy = StartStrategy::FeasibleFirst;
-    attempts.push_back(feasible);
-    int spent_iterations = 0, spent_analyses = 0, spent_reused = 0, spent_regularized = 0, spent_factorizations = 0;
-    double spent_seconds = 0.0;
-    bool fell_back = false;
-    std::string direct_status;
-    std::vector<SolveAttempt> spent_attempts;
-    for (std::size_t k = 0;; ++k) {
-      // The attempts share the solve's wall-clock budget.
-      if (o.max_wall_seconds > 0.0) attempts[k].max_wall_seconds = std::max(1e-3, o.max_wall_seconds - spent_seconds);
-      SolveResult r = solve_with_ipopt(t, attempts[k], guess);
-      r.iterations += spent_iterations;
-      r.solve_seconds += spent_seconds;
-      r.analyses += spent_analyses;
-      r.regularized_iterations += spent_regularized;
-      r.reused_analyses += spent_reused;
-      r.factorizations += spent_factorizations;
-      r.direct_attempt_status = direct_status;
-      r.linear_solver_fallback = r.linear_solver_fallback || fell_back;
-      r.attempts.insert(r.attempts.begin(), spent_attempts.begin(), spent_attempts.end());
-      if (r.converged() || k + 1 == attempts.size() || r.solver_status == wall_time_exceeded_status) return r;
-      if (r.linear_solver_fallback && !fell_back) {  // the later attempts go straight to MUMPS
-        fell_back = true;
-        for (IpoptOptions& a : attempts) a.linear.solver = LinearSolver::Mumps;
-      }
-      spent_iterations = r.iterations;
-      spent_seconds = r.solve_seconds;
-      spent_analyses = r.analyses;
-      spent_regularized = r.regularized_iterations;
-      spent_reused = r.reused_analyses;
-      spent_factorizations = r.factorizations;
-      spent_attempts = r.attempts;
-      if (k == plain_direct) direct_status = r.solver_status;
-    }
+namespace {
+
+// DirectThenFeasibleFirst's attempts in order: Mehrotra's (opt-in, linear dynamics), direct without
+// restoration, direct with the monotone barrier, the feasibility phase. `plain_direct` is the
+// index of the plain direct attempt, whose failed status a result keeps.
+std::vector<IpoptOptions> start_attempts(const Transcription& t, const IpoptOptions& o, std::size_t& plain_direct) {
+  IpoptOptions direct = o;
+  direct.start.strategy = StartStrategy::Direct;
+  direct.max_restoration_iterations = 0;
+  std::vector<IpoptOptions> attempts;
+  if (t.problem().linear_dynamics && o.start.mehrotra_iterations > 0 && !o.mehrotra) {
+    IpoptOptions mehrotra = direct;
+    mehrotra.mehrotra = true;
+    mehrotra.max_iterations = std::min(o.max_iterations, o.start.mehrotra_iterations);
+    attempts.push_back(mehrotra);
   }
-  return with_linear_solver(o, [&](const IpoptOptions& attempt) { return solve_attempt(t, attempt, guess); });
+  plain_direct = attempts.size();
+  attempts.push_back(direct);
+  // Direct with the monotone barrier update before the feasibility phase: where the adaptive
+  // one stalls (Hermite–Simpson double integrator at N = 100 and 200: 61 and 65 iterations
+  // through the feasibility phase), monotone converges directly in 20.
+  if (o.mu_strategy == MuStrategy::Adaptive) {
+    IpoptOptions monotone = direct;
+    monotone.mu_strategy = MuStrategy::Monotone;
+    attempts.push_back(monotone);
+  }
+  IpoptOptions feasible = o;
+  feasible.start.strategy = StartStrategy::FeasibleFirst;
+  attempts.push_back(feasible);
+  return attempts;
+}
+
+// What the attempts before one spent, which its result includes.
+struct Spent {
+  int iterations = 0, analyses = 0, regularized_iterations = 0, reused_analyses = 0, factorizations = 0;
+  double seconds = 0.0;
+  std::vector<SolveAttempt> attempts;
+  std::string direct_status;  ///< the failed plain direct attempt's
+  bool fell_back = false;     ///< an attempt was handed to MUMPS
+};
+
+// `r` with what the attempts before it spent added.
+void add_spent(const Spent& spent, SolveResult& r) {
+  r.iterations += spent.iterations;
+  r.solve_seconds += spent.seconds;
+  r.analyses += spent.analyses;
+  r.regularized_iterations += spent.regularized_iterations;
+  r.reused_analyses += spent.reused_analyses;
+  r.factorizations += spent.factorizations;
+  r.direct_attempt_status = spent.direct_status;
+  r.linear_solver_fallback = r.linear_solver_fallback || spent.fell_back;
+  r.attempts.insert(r.attempts.begin(), spent.attempts.begin(), spent.attempts.end());
+}
+
+}  // namespace
+
+SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, std::vector<double> guess) {
+  if (o.start.strategy != StartStrategy::DirectThenFeasibleFirst)
+    return with_linear_solver(o, [&](const IpoptOptions& attempt) { return solve_attempt(t, attempt, guess); });
+  // The attempts in order, each only when none before it converged; iterations and seconds add
+  // up, and a failed plain direct attempt's status is kept in direct_attempt_status.
+  std::size_t plain_direct = 0;
+  std::vector<IpoptOptions> attempts = start_attempts(t, o, plain_direct);
+  Spent spent;
+  for (std::size_t k = 0;; ++k) {
+    // The attempts share the solve's wall-clock budget.
+    if (o.max_wall_seconds > 0.0) attempts[k].max_wall_seconds = std::max(1e-3, o.max_wall_seconds - spent.seconds);
+    SolveResult r = solve_with_ipopt(t, attempts[k], guess);
+    add_spent(spent, r);
+    if (r.converged() || k + 1 == attempts.size() || r.solver_status == wall_time_exceeded_status) return r;
+    if (r.linear_solver_fallback && !spent.fell_back) {  // the later attempts go straight to MUMPS
+      spent.fell_back = true;
+      for (IpoptOptions& a : attempts) a.linear.solver = LinearSolver::Mumps;
+    }
+    spent.iterations = r.iterations;
+    spent.seconds = r.solve_seconds;
+    spent.analyses = r.analyses;
+    spent.regularized_iterations = r.regularized_iterations;
+    spent.reused_analyses = r.reused_analyses;
+    spent.factorizations = r.factorizations;
+    spent.attempts = std::move(r.attempts);
+    if (k == plain_direct) spent.direct_status = r.solver_status;
+  }
 }
 
 SolveResult solve_with_ipopt(const Transcription& t, const IpoptOptions& o, const PrimalDualPoint& start,
