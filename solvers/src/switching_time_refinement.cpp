@@ -189,87 +189,141 @@ double seconds_since(std::chrono::steady_clock::time_point begin) {
 
 }  // namespace
 
+namespace {
+
+// The refinement of one start: the arc NLP solved, arcs that shrink to nothing or are merely
+// short removed, and the integrator's steps settled at the solution, in rounds until nothing
+// changes.
+class ArcRefiner {
+ public:
+  ArcRefiner(const Problem& problem, const RefinementOptions& o)
+      : problem_(problem), o_(o), conditions_(final_conditions(problem)),
+        fixed_(static_cast<std::size_t>(std::count_if(conditions_.begin(), conditions_.end(),
+                                                      [](const FinalCondition& c) { return c.lower == c.upper; }))),
+        integrator_(*problem.functions), begin_(std::chrono::steady_clock::now()) {}
+
+  RefinementResult run(const BangBangTrajectory& start) {
+    if (start.arcs.empty()) return fail("the trajectory has no arc");
+    BangBangTrajectory t = start;
+    pad_arcs(problem_, t, fixed_);
+    // Before the solve, to an eighth of the tolerance: the durations still move by about the
+    // collocation's error, and an arc that then needs more steps costs a second solve.
+    if (!choose_steps(integrator_, t, o_.integration_tolerance / 8.0, o_)) return fail(steps_exceeded);
+    detail::ArcNlpSolution solution;
+    if (!solve(t, solution)) return fail(not_converged());
+    // Each round removes arcs or raises steps, both bounded, or ends the loop.
+    const int max_rounds = 2 * o_.max_removals + 2 + static_cast<int>(std::log2(static_cast<double>(o_.max_steps)));
+    for (int round = 0;; ++round) {
+      if (round > max_rounds) return fail("the arcs did not settle after " + std::to_string(round) + " rounds");
+      Outcome outcome = remove_shrunk_arcs(t, solution);
+      if (outcome == Outcome::Failed) return fail(failure_);
+      if (outcome == Outcome::Changed || drop_short_arcs(t, solution)) continue;
+      outcome = settle_steps(t, solution);
+      if (outcome == Outcome::Failed) return fail(failure_);
+      if (outcome == Outcome::Unchanged) break;
+    }
+    r_.solver_status = solution.status;  // not a rejected trial's
+    describe_solution(integrator_, t, conditions_, solution.multipliers, r_);
+    r_.certificate = certify_bang_bang(problem_, t, r_.terminal_multipliers, o_.certificate);
+    r_.status = RefinementStatus::Refined;
+    r_.seconds = seconds_since(begin_);
+    return r_;
+  }
+
+ private:
+  enum class Outcome { Unchanged, Changed, Failed };
+  static constexpr const char* steps_exceeded = "an arc needs more than max_steps integrator steps";
+
+  RefinementResult fail(std::string why) {
+    r_.status = RefinementStatus::Failed;
+    r_.reason = std::move(why);
+    r_.seconds = seconds_since(begin_);
+    return r_;
+  }
+
+  std::string not_converged() const { return "the arc NLP did not converge (" + r_.solver_status + ")"; }
+
+  // One solve of the arc NLP from `arcs`' durations, which it overwrites; false when it fails.
+  bool solve(BangBangTrajectory& arcs, detail::ArcNlpSolution& out) {
+    out = detail::solve_arc_nlp(problem_, arcs, conditions_, o_.tolerance, o_.constraint_tolerance, o_.max_iterations);
+    r_.iterations += out.iterations;
+    ++r_.solves;
+    r_.solver_status = out.status;
+    if (!out.converged || out.durations.size() != static_cast<Eigen::Index>(arcs.arcs.size())) return false;
+    for (std::size_t k = 0; k < arcs.arcs.size(); ++k)
+      arcs.arcs[k].duration = out.durations(static_cast<Eigen::Index>(k));
+    return true;
+  }
+
+  // Arcs that shrank to nothing go (or stay, empty, where fewer would not meet the final
+  // conditions), and the rest is solved again.
+  Outcome remove_shrunk_arcs(BangBangTrajectory& t, detail::ArcNlpSolution& solution) {
+    const int removed = remove_short_arcs(t, o_.shrink_fraction * t.final_time(), fixed_);
+    if (removed == 0) return Outcome::Unchanged;
+    r_.removed_arcs += removed;
+    if (r_.removed_arcs > o_.max_removals)
+      failure_ = "more than max_removals arcs shrank to zero";
+    else if (!choose_steps(integrator_, t, o_.integration_tolerance / 8.0, o_))
+      failure_ = steps_exceeded;
+    else if (!solve(t, solution))
+      failure_ = not_converged();
+    else
+      failure_.clear();
+    return failure_.empty() ? Outcome::Changed : Outcome::Failed;
+  }
+
+  // Arcs that are merely short: an interior-point method leaves an arc whose removal costs tf only
+  // to second order at about the square root of its barrier parameter (3e-7 s was seen). They are
+  // tried without, and stay out when the arc problem without them is as fast to removal_tolerance.
+  bool drop_short_arcs(BangBangTrajectory& t, detail::ArcNlpSolution& solution) {
+    BangBangTrajectory without = t;
+    const int short_arcs = empty_arcs_shorter_than(without, o_.short_arc_fraction * t.final_time());
+    without = without.without_empty_arcs();
+    if (short_arcs == 0 || without.arcs.empty() || without.arcs.size() < fixed_ ||
+        r_.removed_arcs + short_arcs > o_.max_removals ||
+        !choose_steps(integrator_, without, o_.integration_tolerance / 8.0, o_))
+      return false;
+    detail::ArcNlpSolution trial;
+    if (!solve(without, trial) ||
+        without.final_time() > t.final_time() + o_.removal_tolerance * std::max(1.0, t.final_time()))
+      return false;
+    t = without;
+    solution = trial;
+    r_.removed_arcs += short_arcs;
+    return true;
+  }
+
+  // The steps chosen before the solve must still meet the tolerance at its solution: raised where
+  // they do not, and solved again.
+  Outcome settle_steps(BangBangTrajectory& t, detail::ArcNlpSolution& solution) {
+    std::vector<int> before;
+    for (const BangBangArc& a : t.arcs) before.push_back(a.steps);
+    failure_ = steps_exceeded;
+    if (!choose_steps(integrator_, t, o_.integration_tolerance, o_)) return Outcome::Failed;
+    bool changed = false;
+    for (std::size_t k = 0; k < t.arcs.size(); ++k) changed = changed || t.arcs[k].steps != before[k];
+    if (!changed) return Outcome::Unchanged;
+    if (solve(t, solution)) return Outcome::Changed;
+    failure_ = not_converged();
+    return Outcome::Failed;
+  }
+
+  const Problem& problem_;
+  const RefinementOptions& o_;
+  std::vector<FinalCondition> conditions_;
+  std::size_t fixed_;
+  ArcIntegrator integrator_;
+  std::chrono::steady_clock::time_point begin_;
+  RefinementResult r_;
+  std::string failure_;
+};
+
+}  // namespace
+
 RefinementResult refine_arcs(const Problem& problem, const BangBangTrajectory& start, const RefinementOptions& o) {
   validate(o);
   validate(problem);
-  const auto begin = std::chrono::steady_clock::now();
-  RefinementResult r;
-  const auto fail = [&](std::string why) {
-    r.status = RefinementStatus::Failed;
-    r.reason = std::move(why);
-    r.seconds = seconds_since(begin);
-    return r;
-  };
-  const std::vector<FinalCondition> conditions = final_conditions(problem);
-  const auto fixed = static_cast<std::size_t>(std::count_if(
-      conditions.begin(), conditions.end(), [](const FinalCondition& c) { return c.lower == c.upper; }));
-  if (start.arcs.empty()) return fail("the trajectory has no arc");
-  const ArcIntegrator integrator(*problem.functions);
-  BangBangTrajectory t = start;
-  pad_arcs(problem, t, fixed);
-  // Before the solve, to an eighth of the tolerance: the durations still move by about the
-  // collocation's error, and an arc that then needs more steps costs a second solve.
-  if (!choose_steps(integrator, t, o.integration_tolerance / 8.0, o)) return fail("an arc needs more than max_steps integrator steps");
-  detail::ArcNlpSolution solution;
-  // One solve of the arc NLP from `arcs`' durations, which it overwrites; false when it fails.
-  const auto solve = [&](BangBangTrajectory& arcs, detail::ArcNlpSolution& out) {
-    out = detail::solve_arc_nlp(problem, arcs, conditions, o.tolerance, o.constraint_tolerance, o.max_iterations);
-    r.iterations += out.iterations;
-    ++r.solves;
-    r.solver_status = out.status;
-    if (!out.converged || out.durations.size() != static_cast<Eigen::Index>(arcs.arcs.size())) return false;
-    for (std::size_t k = 0; k < arcs.arcs.size(); ++k) arcs.arcs[k].duration = out.durations(static_cast<Eigen::Index>(k));
-    return true;
-  };
-  const auto steps_exceeded = [&] { return fail("an arc needs more than max_steps integrator steps"); };
-  const auto not_converged = [&] { return fail("the arc NLP did not converge (" + r.solver_status + ")"); };
-  if (!solve(t, solution)) return not_converged();
-  // Each round removes arcs or raises steps, both bounded, or ends the loop.
-  const int max_rounds = 2 * o.max_removals + 2 + static_cast<int>(std::log2(static_cast<double>(o.max_steps)));
-  for (int round = 0;; ++round) {
-    if (round > max_rounds) return fail("the arcs did not settle after " + std::to_string(round) + " rounds");
-    // Arcs that shrank to nothing go (or stay, empty, where fewer would not meet the final conditions).
-    if (const int removed = remove_short_arcs(t, o.shrink_fraction * t.final_time(), fixed); removed > 0) {
-      r.removed_arcs += removed;
-      if (r.removed_arcs > o.max_removals) return fail("more than max_removals arcs shrank to zero");
-      if (!choose_steps(integrator, t, o.integration_tolerance / 8.0, o)) return steps_exceeded();
-      if (!solve(t, solution)) return not_converged();
-      continue;
-    }
-    // Arcs that are merely short: an interior-point method leaves an arc whose removal costs tf
-    // only to second order at about the square root of its barrier parameter (3e-7 s was seen).
-    // They are tried without, and stay out when the arc problem without them is as fast to
-    // removal_tolerance.
-    BangBangTrajectory without = t;
-    const int short_arcs = empty_arcs_shorter_than(without, o.short_arc_fraction * t.final_time());
-    without = without.without_empty_arcs();
-    if (short_arcs > 0 && !without.arcs.empty() && without.arcs.size() >= fixed &&
-        r.removed_arcs + short_arcs <= o.max_removals && choose_steps(integrator, without, o.integration_tolerance / 8.0, o)) {
-      detail::ArcNlpSolution trial;
-      if (solve(without, trial) &&
-          without.final_time() <= t.final_time() + o.removal_tolerance * std::max(1.0, t.final_time())) {
-        t = without;
-        solution = trial;
-        r.removed_arcs += short_arcs;
-        continue;
-      }
-    }
-    // The steps chosen before the solve must still meet the tolerance at its solution.
-    std::vector<int> before;
-    for (const BangBangArc& a : t.arcs) before.push_back(a.steps);
-    if (!choose_steps(integrator, t, o.integration_tolerance, o)) return steps_exceeded();
-    bool changed = false;
-    for (std::size_t k = 0; k < t.arcs.size(); ++k) changed = changed || t.arcs[k].steps != before[k];
-    if (!changed) break;
-    if (!solve(t, solution)) return not_converged();
-  }
-
-  r.solver_status = solution.status;  // not a rejected trial's
-  describe_solution(integrator, t, conditions, solution.multipliers, r);
-  r.certificate = certify_bang_bang(problem, t, r.terminal_multipliers, o.certificate);
-  r.status = RefinementStatus::Refined;
-  r.seconds = seconds_since(begin);
-  return r;
+  return ArcRefiner(problem, o).run(start);
 }
 
 RefinementResult refine_switching_times(const Problem& problem, const SolveResult& collocation,
