@@ -153,7 +153,11 @@ Eigen::MatrixXd collocation_switching_functions(const Problem& problem, const So
   return sigma;
 }
 
-ArcStructure detect_arc_structure(const Problem& problem, const SolveResult& s, const ArcDetectionOptions& o) {
+namespace {
+
+// Throws InvalidInput naming the first thing about the solution or the options that the
+// detection cannot read; the mesh's node points otherwise.
+std::vector<Eigen::Index> checked_nodes(const Problem& problem, const SolveResult& s, const ArcDetectionOptions& o) {
   if (!s.converged())
     throw InvalidInput("solution.status", to_string(s.status), "must be converged to read its arcs");
   const int n = problem.state_count(), m = problem.control_count();
@@ -162,7 +166,7 @@ ArcStructure detect_arc_structure(const Problem& problem, const SolveResult& s, 
       s.is_node.size() != static_cast<std::size_t>(s.times.size()))
     throw InvalidInput("solution", "sizes", "do not fit the problem's " + std::to_string(n) + " states and " +
                                                 std::to_string(m) + " controls");
-  const std::vector<Eigen::Index> nodes = node_points(s);
+  std::vector<Eigen::Index> nodes = node_points(s);
   if (static_cast<Eigen::Index>(nodes.size()) - 1 != s.costates.rows())
     throw InvalidInput("solution.costates.rows()", std::to_string(s.costates.rows()),
                        "must equal the mesh's " + std::to_string(nodes.size() - 1) + " intervals");
@@ -173,48 +177,59 @@ ArcStructure detect_arc_structure(const Problem& problem, const SolveResult& s, 
                        "must lie in [0, 1)");
   if (o.interior_intervals < 1)
     throw InvalidInput("interior_intervals", std::to_string(o.interior_intervals), "must be positive");
+  return nodes;
+}
 
-  const Eigen::MatrixXd sigma = collocation_switching_functions(problem, s);
+// Control j's arcs: each point labelled by the bound it is near, the intervals where σⱼ vanishes
+// or no point is on a bound as interior runs, bang stretches between them.
+ControlStructure control_structure(const Problem& problem, const SolveResult& s, const ArcDetectionOptions& o,
+                                   const std::vector<Eigen::Index>& nodes, const Eigen::MatrixXd& sigma, int j) {
+  ControlStructure out;
   const double tf = s.times(s.times.size() - 1);
-  ArcStructure structure;
-  for (int j = 0; j < m; ++j) {
-    ControlStructure out;
-    const Bound& bound = problem.bounds.controls[static_cast<std::size_t>(j)];
-    out.switching_function_scale = sigma.col(j).cwiseAbs().maxCoeff();
-    if (!std::isfinite(bound.lower) || !std::isfinite(bound.upper)) {
-      out.arcs.push_back({ArcKind::Interior, 0.0, tf});
-      structure.controls.push_back(out);
-      continue;
-    }
-    const Eigen::VectorXd u = s.controls.col(j);
-    const double width = bound.upper - bound.lower, near = o.bound_tolerance * width;
-    std::vector<PointLabel> labels(static_cast<std::size_t>(u.size()));
-    for (Eigen::Index p = 0; p < u.size(); ++p)
-      labels[static_cast<std::size_t>(p)] = u(p) <= bound.lower + near   ? PointLabel::Lower
-                                             : u(p) >= bound.upper - near ? PointLabel::Upper
-                                                                          : PointLabel::Off;
-    // An interval is interior-like when σⱼ vanishes on it or none of its points is on a bound.
-    const double zero = o.switching_function_tolerance * out.switching_function_scale;
-    std::vector<bool> interior(nodes.size() - 1);
-    for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
-      bool off = true;
-      for (Eigen::Index p = nodes[k]; p <= nodes[k + 1]; ++p) off = off && labels[static_cast<std::size_t>(p)] == PointLabel::Off;
-      interior[k] = off || std::abs(sigma(static_cast<Eigen::Index>(k), j)) <= zero;
-    }
-    // Bang stretches between the interior runs; the runs themselves as interior arcs.
-    Eigen::Index first = 0;
-    double start = 0.0;
-    for (const IntervalRun& run : interior_runs(interior, o.interior_intervals)) {
-      const Eigen::Index a = nodes[run.first], b = nodes[run.last + 1];
-      if (a > first) add_bang_arcs(s, labels, u, bound.lower + 0.5 * width, sigma.col(j), first, a, start, s.times(a), out);
-      out.arcs.push_back({ArcKind::Interior, s.times(a), s.times(b)});
-      first = b;
-      start = s.times(b);
-    }
-    if (first < u.size() - 1)
-      add_bang_arcs(s, labels, u, bound.lower + 0.5 * width, sigma.col(j), first, u.size() - 1, start, tf, out);
-    structure.controls.push_back(out);
+  const Bound& bound = problem.bounds.controls[static_cast<std::size_t>(j)];
+  out.switching_function_scale = sigma.col(j).cwiseAbs().maxCoeff();
+  if (!std::isfinite(bound.lower) || !std::isfinite(bound.upper)) {
+    out.arcs.push_back({ArcKind::Interior, 0.0, tf});
+    return out;
   }
+  const Eigen::VectorXd u = s.controls.col(j);
+  const double width = bound.upper - bound.lower, near = o.bound_tolerance * width;
+  std::vector<PointLabel> labels(static_cast<std::size_t>(u.size()));
+  for (Eigen::Index p = 0; p < u.size(); ++p)
+    labels[static_cast<std::size_t>(p)] = u(p) <= bound.lower + near   ? PointLabel::Lower
+                                           : u(p) >= bound.upper - near ? PointLabel::Upper
+                                                                        : PointLabel::Off;
+  // An interval is interior-like when σⱼ vanishes on it or none of its points is on a bound.
+  const double zero = o.switching_function_tolerance * out.switching_function_scale;
+  std::vector<bool> interior(nodes.size() - 1);
+  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    bool off = true;
+    for (Eigen::Index p = nodes[k]; p <= nodes[k + 1]; ++p) off = off && labels[static_cast<std::size_t>(p)] == PointLabel::Off;
+    interior[k] = off || std::abs(sigma(static_cast<Eigen::Index>(k), j)) <= zero;
+  }
+  // Bang stretches between the interior runs; the runs themselves as interior arcs.
+  const double middle = bound.lower + 0.5 * width;
+  Eigen::Index first = 0;
+  double start = 0.0;
+  for (const IntervalRun& run : interior_runs(interior, o.interior_intervals)) {
+    const Eigen::Index a = nodes[run.first], b = nodes[run.last + 1];
+    if (a > first) add_bang_arcs(s, labels, u, middle, sigma.col(j), first, a, start, s.times(a), out);
+    out.arcs.push_back({ArcKind::Interior, s.times(a), s.times(b)});
+    first = b;
+    start = s.times(b);
+  }
+  if (first < u.size() - 1) add_bang_arcs(s, labels, u, middle, sigma.col(j), first, u.size() - 1, start, tf, out);
+  return out;
+}
+
+}  // namespace
+
+ArcStructure detect_arc_structure(const Problem& problem, const SolveResult& s, const ArcDetectionOptions& o) {
+  const std::vector<Eigen::Index> nodes = checked_nodes(problem, s, o);
+  const Eigen::MatrixXd sigma = collocation_switching_functions(problem, s);
+  ArcStructure structure;
+  for (int j = 0; j < problem.control_count(); ++j)
+    structure.controls.push_back(control_structure(problem, s, o, nodes, sigma, j));
   return structure;
 }
 
