@@ -350,6 +350,63 @@ void MultifrontalLdlt::push_contribution(int eliminated, int candidates) {
   }
 }
 
+namespace {
+
+// One front's part of L y = b and D z = y, on its gathered right-hand side x: the eliminated
+// columns of L (front_size rows each, column-major), each pivot's kind (1: a 1×1, 2: the first of
+// a 2×2 pair), and D⁻¹ in two slots per pivot (1/d for a 1×1; a pair's symmetric inverse a, b, c
+// in its four).
+void forward_front(int front_size, int eliminated, const double* l, const std::int8_t* kind, const double* inverse,
+                   double* x) {
+  for (int p = 0; p < eliminated; ++p) {
+    const double* lp = l + static_cast<std::size_t>(p) * front_size;
+    if (kind[p] == 1) {
+      const double xp = x[p];
+      if (xp != 0.0)
+        for (int i = p + 1; i < front_size; ++i) x[i] -= lp[i] * xp;
+    } else {
+      const double* lq = lp + front_size;
+      const double xp = x[p], xq = x[p + 1];
+      for (int i = p + 2; i < front_size; ++i) x[i] -= lp[i] * xp + lq[i] * xq;
+      ++p;
+    }
+  }
+  for (int p = 0; p < eliminated; ++p) {
+    if (kind[p] == 1) {
+      x[p] *= inverse[2 * p];
+    } else {
+      const double xp = x[p], xq = x[p + 1];
+      x[p] = inverse[2 * p] * xp + inverse[2 * p + 1] * xq;
+      x[p + 1] = inverse[2 * p + 1] * xp + inverse[2 * p + 2] * xq;
+      ++p;
+    }
+  }
+}
+
+// One front's part of Lᵀ x = z, its eliminated pivots last to first.
+void backward_front(int front_size, int eliminated, const double* l, const std::int8_t* kind, double* x) {
+  for (int p = eliminated - 1; p >= 0; --p) {
+    const double* lp = l + static_cast<std::size_t>(p) * front_size;
+    if (kind[p] == 1) {
+      double s = 0.0;
+      for (int i = p + 1; i < front_size; ++i) s += lp[i] * x[i];
+      x[p] -= s;
+    } else {  // the second of a pair; its first is p − 1
+      const double* lo = lp - front_size;
+      double s0 = 0.0, s1 = 0.0;
+      for (int i = p + 1; i < front_size; ++i) {
+        s0 += lo[i] * x[i];
+        s1 += lp[i] * x[i];
+      }
+      x[p - 1] -= s0;
+      x[p] -= s1;
+      --p;
+    }
+  }
+}
+
+}  // namespace
+
 void MultifrontalLdlt::solve(std::span<double> b) const {
   if (static_cast<int>(b.size()) != n_)
     throw std::invalid_argument("MultifrontalLdlt::solve: right-hand side of size " +
@@ -360,60 +417,17 @@ void MultifrontalLdlt::solve(std::span<double> b) const {
   // L y = b and D z = y, front by front in elimination order.
   for (const NodeFactor& nf : node_factors_) {
     const int* rows = factor_rows_.data() + nf.rows;
-    const double* l = factor_values_.data() + nf.values;
-    const std::int8_t* kind = pivot_kind_.data() + nf.pivots;
-    const double* inverse = pivot_inverse_.data() + 2 * nf.pivots;
     for (int r = 0; r < nf.front_size; ++r) x[r] = b[rows[r]];
-    for (int p = 0; p < nf.eliminated; ++p) {
-      const double* lp = l + static_cast<std::size_t>(p) * nf.front_size;
-      if (kind[p] == 1) {
-        const double xp = x[p];
-        if (xp != 0.0)
-          for (int i = p + 1; i < nf.front_size; ++i) x[i] -= lp[i] * xp;
-      } else {
-        const double* lq = lp + nf.front_size;
-        const double xp = x[p], xq = x[p + 1];
-        for (int i = p + 2; i < nf.front_size; ++i) x[i] -= lp[i] * xp + lq[i] * xq;
-        ++p;
-      }
-    }
-    for (int p = 0; p < nf.eliminated; ++p) {
-      if (kind[p] == 1) {
-        x[p] *= inverse[2 * p];
-      } else {
-        const double xp = x[p], xq = x[p + 1];
-        x[p] = inverse[2 * p] * xp + inverse[2 * p + 1] * xq;
-        x[p + 1] = inverse[2 * p + 1] * xp + inverse[2 * p + 2] * xq;
-        ++p;
-      }
-    }
+    forward_front(nf.front_size, nf.eliminated, factor_values_.data() + nf.values, pivot_kind_.data() + nf.pivots,
+                  pivot_inverse_.data() + 2 * nf.pivots, x);
     for (int r = 0; r < nf.front_size; ++r) b[rows[r]] = x[r];
   }
   // Lᵀ x = z, fronts in reverse.
   for (auto it = node_factors_.rbegin(); it != node_factors_.rend(); ++it) {
     const NodeFactor& nf = *it;
     const int* rows = factor_rows_.data() + nf.rows;
-    const double* l = factor_values_.data() + nf.values;
-    const std::int8_t* kind = pivot_kind_.data() + nf.pivots;
     for (int r = 0; r < nf.front_size; ++r) x[r] = b[rows[r]];
-    for (int p = nf.eliminated - 1; p >= 0; --p) {
-      const double* lp = l + static_cast<std::size_t>(p) * nf.front_size;
-      if (kind[p] == 1) {
-        double s = 0.0;
-        for (int i = p + 1; i < nf.front_size; ++i) s += lp[i] * x[i];
-        x[p] -= s;
-      } else {  // the second of a pair; its first is p − 1
-        const double* lo = lp - nf.front_size;
-        double s0 = 0.0, s1 = 0.0;
-        for (int i = p + 1; i < nf.front_size; ++i) {
-          s0 += lo[i] * x[i];
-          s1 += lp[i] * x[i];
-        }
-        x[p - 1] -= s0;
-        x[p] -= s1;
-        --p;
-      }
-    }
+    backward_front(nf.front_size, nf.eliminated, factor_values_.data() + nf.values, pivot_kind_.data() + nf.pivots, x);
     for (int r = 0; r < nf.eliminated; ++r) b[rows[r]] = x[r];
   }
 }
