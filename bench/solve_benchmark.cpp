@@ -325,7 +325,8 @@ void getrusage_call(benchmark::State& state, Timers timers) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void register_all() {
+// Overhead/…, Guess/…, Refine/… and Variant/…: the rows beside the solves.
+void register_overheads_guesses_refinements() {
   benchmark::RegisterBenchmark("Overhead/getrusage",
                                [](benchmark::State& s) { getrusage_call(s, Timers::SystemCall); });
   benchmark::RegisterBenchmark("Overhead/getrusage-command-line",
@@ -361,6 +362,10 @@ void register_all() {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
+}
+
+// Point/…: one collocation point's derivatives by each method.
+void register_points() {
   benchmark::RegisterBenchmark("Point/arm-torque/weighted-hessian-control-affine", control_affine_point_hessian);
   benchmark::RegisterBenchmark("Point/arm-torque/weighted-hessian-second-order-dual", second_order_dual_point_hessian);
   for (const char* problem : {"double-integrator", "arm-acceleration", "arm-torque"})
@@ -371,6 +376,10 @@ void register_all() {
         point_derivatives(s, problem, hessian);
       });
     }
+}
+
+// Solve/…, and beside each the same solves as the command line makes them and through MUMPS.
+void register_solves() {
   for (const char* problem : {"double-integrator", "arm-acceleration", "arm-torque"})
     for (const CollocationMethod method : {CollocationMethod::Trapezoidal, CollocationMethod::HermiteSimpson}) {
       const std::string name = std::string("Solve/") + problem + "/" + std::string(to_string(method));
@@ -400,6 +409,12 @@ void register_all() {
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }
+}
+
+void register_all() {
+  register_overheads_guesses_refinements();
+  register_points();
+  register_solves();
 }
 
 }  // namespace
