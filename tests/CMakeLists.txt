@@ -62,7 +62,7 @@ add_executable(mintime_verify_tests
   verify/reproduce_request_test.cpp)
 target_link_libraries(mintime_verify_tests PRIVATE mintime::verify mintime_command_line mintime_cached_getrusage
                                                    GTest::gtest_main mintime_warnings)
-target_include_directories(mintime_verify_tests PRIVATE ${PROJECT_SOURCE_DIR}/verify/src)  # its private helpers
+target_include_directories(mintime_verify_tests PRIVATE ${MINTIME_VERIFY_PRIVATE_DIRS})  # its private helpers
 target_compile_definitions(mintime_verify_tests PRIVATE MINTIME_CLI="$<TARGET_FILE:mintime>"
                            MINTIME_TEST_LAWS="${PROJECT_BINARY_DIR}/test-laws"
                            MINTIME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
