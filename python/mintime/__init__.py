@@ -261,16 +261,7 @@ def solve(problem="double-integrator", **options):
                                   "(help(mintime.solve) lists them)")
     if csv is not None and (not isinstance(csv, str) or not csv):
         raise InvalidArgument("csv", repr(csv), "must be the path of a file to write")
-    try:
-        run = _mintime.solve(keywords, csv or "")
-    except _mintime.InvalidInput as error:
-        raise _request_error(error, keywords) from None
-    except _mintime.OutputError as error:
-        raise OSError(str(error)) from None
-    except _mintime.ComputationError as error:
-        raise SolverError(str(error)) from None
-    except _mintime.InternalError as error:
-        raise InternalError(f"{error} (a bug in mintime {__version__}; please report it)") from None
+    run = _library_call(_mintime.solve, keywords, csv or "")
     result = SolveResult(run["json"], run["solution"])
     status = result.json.get("solver_status")
     if not run["converged"]:
@@ -342,6 +333,21 @@ def _request_error(error, keywords):
     return InvalidArgument(parameter, value, requirement)
 
 
+def _library_call(function, keywords, *outputs):
+    """function(keywords, *outputs), a typed request of the library, with its errors as this
+    package's exceptions, naming the keywords given."""
+    try:
+        return function(keywords, *outputs)
+    except _mintime.InvalidInput as error:
+        raise _request_error(error, keywords) from None
+    except _mintime.OutputError as error:
+        raise OSError(str(error)) from None
+    except _mintime.ComputationError as error:
+        raise SolverError(str(error)) from None
+    except _mintime.InternalError as error:
+        raise InternalError(f"{error} (a bug in mintime {__version__}; please report it)") from None
+
+
 def _output_path(keyword, value):
     """A file or directory to write, or None; InvalidArgument for anything else."""
     if value is not None and (not isinstance(value, str) or not value or "\0" in value):
@@ -366,16 +372,7 @@ def reproduce(**options):
                                   "(help(mintime.reproduce) lists them)")
     if plot and keywords.get("runs") is not None:
         raise InvalidArgument("plot", repr(plot), "excludes runs: the figures are of one run")
-    try:
-        run = _mintime.reproduce(keywords, csv, plot)
-    except _mintime.InvalidInput as error:
-        raise _request_error(error, keywords) from None
-    except _mintime.OutputError as error:
-        raise OSError(str(error)) from None
-    except _mintime.ComputationError as error:
-        raise SolverError(str(error)) from None
-    except _mintime.InternalError as error:
-        raise InternalError(f"{error} (a bug in mintime {__version__}; please report it)") from None
+    run = _library_call(_mintime.reproduce, keywords, csv, plot)
     return MonteCarlo(run["json"]) if "trajectory" not in run else Reproduction(run["json"], run["trajectory"])
 
 

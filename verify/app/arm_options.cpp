@@ -3,6 +3,8 @@
 #include "angle_parse.hpp"
 #include "flag_names.hpp"
 #include "mintime/error.hpp"
+#include "mintime/request_options.hpp"
+#include "request_options_cli.hpp"
 
 namespace mintime::cli {
 
@@ -23,20 +25,17 @@ void require_scale(const char* flag, double value, double low, double high, cons
 }
 
 ArmCaseValues to_values(const ArmArguments& a) {
-  require_scale("--m1", a.arm.m1, 1e-3, 1e3, "kg");
-  require_scale("--m2", a.arm.m2, 1e-3, 1e3, "kg");
-  require_scale("--l1", a.arm.l1, 1e-3, 1e3, "m");
-  require_scale("--l2", a.arm.l2, 1e-3, 1e3, "m");
-  require_scale("--g", a.arm.g, 0.0, 1e3, "m/s^2");
-  // Parsed one at a time: a throw inside an Eigen comma initializer trips its assertion.
+  // The masses and lengths first, as the library checks them; then the angles, parsed one at a
+  // time (a throw inside an Eigen comma initializer trips its assertion).
+  const Eigen::Vector2d paper_start = paper::start(), paper_target = paper::target();
+  under_flags([&] { require_arm_scales(a.arm, paper_start, paper_target); });
   const double theta1_start = parse_angle("--theta1-start", a.angles[0]);
   const double theta2_start = parse_angle("--theta2-start", a.angles[1]);
   const double theta1_target = parse_angle("--theta1-target", a.angles[2]);
   const double theta2_target = parse_angle("--theta2-target", a.angles[3]);
-  const char* names[] = {"--theta1-start", "--theta2-start", "--theta1-target", "--theta2-target"};
-  const double angles[] = {theta1_start, theta2_start, theta1_target, theta2_target};
-  for (std::size_t k = 0; k < 4; ++k) require_scale(names[k], angles[k], -1e3, 1e3, "rad");
-  return {a.arm, Eigen::Vector2d(theta1_start, theta2_start), Eigen::Vector2d(theta1_target, theta2_target)};
+  const Eigen::Vector2d start(theta1_start, theta2_start), target(theta1_target, theta2_target);
+  under_flags([&] { require_arm_scales(a.arm, start, target); });
+  return {a.arm, start, target};
 }
 
 ControlBounds checked_bounds(double v_min, double v_max) {

@@ -15,6 +15,9 @@
 #include <variant>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "mintime/arm_parameters.hpp"
 #include "mintime/enum_names.hpp"
 #include "mintime/error.hpp"
 
@@ -148,6 +151,11 @@ RequestOption<R> flag(std::string name, std::string doc, Field field) {
   return o;
 }
 }  // namespace options
+
+/// The arm's physical scales, under the options' names m1, m2, l1, l2, g and theta{1,2}_{start,
+/// target} (InvalidInput): outside them a simulation or a solve loses its precision or never ends
+/// (masses of 1e-30 kg ran the arm's collocation for ever).
+void require_arm_scales(const ArmParameters& arm, const Eigen::Vector2d& start, const Eigen::Vector2d& target);
 
 /// The option named `name` of `table`; InvalidInput naming it when there is none.
 template <class R>

@@ -59,6 +59,20 @@ SweepTable sweep_table(const ProblemSweepReport& report);
 /// none was verified (no state, or only the target), else pass.
 CheckStatus sweep_verdict(std::size_t passed, std::size_t failed, std::size_t unverified);
 
+/// The states' verdicts counted as sweep_verdict takes them (a skipped state counts in none).
+struct VerdictCounts {
+  std::size_t passed = 0, failed = 0, unverified = 0;
+  /// Counts one state's verdict.
+  void add(bool skipped, CheckStatus verdict) {
+    if (skipped) return;
+    passed += verdict == CheckStatus::Pass;
+    failed += verdict == CheckStatus::Fail;
+    unverified += verdict == CheckStatus::Unverified;
+  }
+  /// sweep_verdict of the counts.
+  [[nodiscard]] CheckStatus verdict() const { return sweep_verdict(passed, failed, unverified); }
+};
+
 /// The CSV: the parameter line, the header (index, the figures, verdict, failed_checks, then
 /// NAME.status and NAME.value per check column), one line per row; a NaN figure or value is an
 /// empty field, a check not reported "-" with an empty value.

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "check_text.hpp"
 #include "mintime/error.hpp"
 #include "mintime/printf_string.hpp"
 
@@ -59,29 +60,12 @@ CheckStatus verdict_of(const std::vector<Check>& checks) {
   return v;
 }
 
-namespace {
-
-nlohmann::json number_json(double v) {
-  if (std::isnan(v)) return nullptr;
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return v;
-}
-
-double json_number(const nlohmann::json& j) {
-  if (j.is_null()) return std::numeric_limits<double>::quiet_NaN();
-  if (j.is_number()) return j.get<double>();
-  if (j == "inf") return std::numeric_limits<double>::infinity();
-  if (j == "-inf") return -std::numeric_limits<double>::infinity();
-  throw InvalidInput("check", j.dump(), "is not a number, null, \"inf\" or \"-inf\"");
-}
-
-}  // namespace
 
 nlohmann::json to_json(const Check& c) {
   return {{"name", c.name},
           {"status", to_string(c.status)},
-          {"value", number_json(c.value)},
-          {"tolerance", number_json(c.tolerance)},
+          {"value", detail::exact_json(c.value)},
+          {"tolerance", detail::exact_json(c.tolerance)},
           {"tolerance_source", c.tolerance_source},
           {"detail", c.detail}};
 }
@@ -89,8 +73,8 @@ nlohmann::json to_json(const Check& c) {
 Check check_from_json(const nlohmann::json& j) {
   for (const char* key : {"name", "status", "value", "tolerance", "tolerance_source", "detail"})
     if (!j.is_object() || !j.contains(key)) throw InvalidInput("check", j.dump(), std::string("has no ") + key);
-  return {j["name"].get<std::string>(), parse_check_status(j["status"].get<std::string>()), json_number(j["value"]),
-          json_number(j["tolerance"]), j["tolerance_source"].get<std::string>(), j["detail"].get<std::string>()};
+  return {j["name"].get<std::string>(), parse_check_status(j["status"].get<std::string>()), detail::exact_number(j["value"], "check"),
+          detail::exact_number(j["tolerance"], "check"), j["tolerance_source"].get<std::string>(), j["detail"].get<std::string>()};
 }
 
 std::string markdown_table(const std::vector<Check>& checks) {

@@ -9,6 +9,20 @@
 
 namespace mintime::detail {
 
+nlohmann::json exact_json(double v) {
+  if (std::isnan(v)) return nullptr;
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+
+double exact_number(const nlohmann::json& j, const std::string& field) {
+  if (j.is_null()) return std::numeric_limits<double>::quiet_NaN();
+  if (j.is_number()) return j.get<double>();
+  if (j == "inf") return std::numeric_limits<double>::infinity();
+  if (j == "-inf") return -std::numeric_limits<double>::infinity();
+  throw InvalidInput(field, j.dump(), "is not a number, null, \"inf\" or \"-inf\"");
+}
+
 std::string csv_number(double value) { return std::isnan(value) ? "" : format_value(value); }
 
 std::optional<double> csv_field_number(const std::string& s) {

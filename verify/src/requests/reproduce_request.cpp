@@ -173,18 +173,6 @@ void refuse_noise_options_without_noise(const R& r) {
       throw InvalidInput(o.name, "given", "needs " + option_reference("noise"));
 }
 
-// The plant's physical scales (outside them the simulation loses its precision) and its angles.
-void check_arm(const ArmSimulationOptions& o) {
-  require_between("m1", o.plant.m1, 1e-3, 1e3, "kg");
-  require_between("m2", o.plant.m2, 1e-3, 1e3, "kg");
-  require_between("l1", o.plant.l1, 1e-3, 1e3, "m");
-  require_between("l2", o.plant.l2, 1e-3, 1e3, "m");
-  require_between("g", o.plant.g, 0.0, 1e3, "m/s^2");
-  const char* names[] = {"theta1_start", "theta2_start", "theta1_target", "theta2_target"};
-  const double angles[] = {o.start(0), o.start(1), o.target(0), o.target(1)};
-  for (std::size_t k = 0; k < 4; ++k) require_between(names[k], angles[k], -1e3, 1e3, "rad");
-}
-
 // The noise and the observers, checked where the library leaves them open.
 void set_estimation(const R& r, ArmSimulationOptions& o) {
   EstimationOptions& e = o.estimation;
@@ -207,7 +195,7 @@ ReproductionRequest reproduction_request(const ReproduceRequest& r) {
     throw InvalidInput("runs", std::to_string(r.runs), "must be between 1 and 1000000");
   ReproductionRequest request{r.simulation, r.law, r.ptos};
   ArmSimulationOptions& o = request.simulation;
-  check_arm(o);
+  require_arm_scales(o.plant, o.start, o.target);
   // The controller's model is the plant unless a controller_* option says otherwise.
   o.controller_model = o.plant;
   if (given(r, "controller_m1")) o.controller_model.m1 = r.controller_m1;

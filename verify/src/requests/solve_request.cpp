@@ -198,17 +198,9 @@ const FlagNames dubins_car_fields = {
 const FlagNames arm_acceleration_fields = {{"acceleration.lower", "v_min"}, {"acceleration.upper", "v_max"}};
 const FlagNames arm_torque_fields = {{"torque_limit[0]", "tau1_max"}, {"torque_limit[1]", "tau2_max"}};
 
-// The arm's case, its physical scales checked (outside them the solves lose all precision or
-// never end: masses of 1e-30 kg ran the collocation for ever).
+// The arm's case, its physical scales checked.
 ArmCase arm_case(const SolveRequest& r, double tf_guess) {
-  require_between("m1", r.arm.m1, 1e-3, 1e3, "kg");
-  require_between("m2", r.arm.m2, 1e-3, 1e3, "kg");
-  require_between("l1", r.arm.l1, 1e-3, 1e3, "m");
-  require_between("l2", r.arm.l2, 1e-3, 1e3, "m");
-  require_between("g", r.arm.g, 0.0, 1e3, "m/s^2");
-  const char* names[] = {"theta1_start", "theta2_start", "theta1_target", "theta2_target"};
-  const double angles[] = {r.start(0), r.start(1), r.target(0), r.target(1)};
-  for (std::size_t k = 0; k < 4; ++k) require_between(names[k], angles[k], -1e3, 1e3, "rad");
+  require_arm_scales(r.arm, r.start, r.target);
   return {r.arm, r.coriolis, r.start, r.target, tf_guess, r.tf_max};
 }
 

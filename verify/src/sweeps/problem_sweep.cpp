@@ -104,7 +104,7 @@ ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest&
       progress, JobBudget{o.state_seconds, detail::encode_state_result(timed_out)});
 
   ProblemSweepReport report{problem.name, law.name, o, states.size(), {}, CheckStatus::Pass};
-  std::size_t passed = 0, failed = 0, unverified = 0;
+  VerdictCounts counts;
   for (std::size_t m = 0; m < mine.size(); ++m) {
     detail::StateResult result = detail::decode_state_result(results[m]);
     ProblemSweepRow row;
@@ -119,14 +119,10 @@ ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest&
     const Check* hs = find_check(row.checks, "optimum.hermite_simpson_agrees");
     row.hermite_simpson_time = hs ? row.optimum_time + hs->value : nan;
     row.verdict = row.skipped ? CheckStatus::Pass : verdict_of(row.checks);
-    if (!row.skipped) {
-      passed += row.verdict == CheckStatus::Pass;
-      failed += row.verdict == CheckStatus::Fail;
-      unverified += row.verdict == CheckStatus::Unverified;
-    }
+    counts.add(row.skipped, row.verdict);
     report.rows.push_back(std::move(row));
   }
-  report.verdict = sweep_verdict(passed, failed, unverified);
+  report.verdict = counts.verdict();
   return report;
 }
 

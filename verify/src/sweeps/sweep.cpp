@@ -84,7 +84,7 @@ SweepReport run_sweep(const SweepOptions& o, const ProgressCallback& progress) {
       progress, JobBudget{o.state_seconds, detail::encode_state_result(timed_out)});
 
   SweepReport report{o, {}, CheckStatus::Pass};
-  std::size_t passed = 0, failed = 0, unverified = 0;
+  VerdictCounts counts;
   for (std::size_t m = 0; m < mine.size(); ++m) {
     const std::size_t k = mine[m];
     const auto n1 = static_cast<std::size_t>(o.grid.x1_points);
@@ -93,14 +93,10 @@ SweepReport run_sweep(const SweepOptions& o, const ProgressCallback& progress) {
                  time_to_go(states[k], o.verification.bounds), result.skipped, std::move(result.checks),
                  CheckStatus::Pass};
     row.verdict = verdict_of(row.checks);
-    if (!row.skipped) {
-      passed += row.verdict == CheckStatus::Pass;
-      failed += row.verdict == CheckStatus::Fail;
-      unverified += row.verdict == CheckStatus::Unverified;
-    }
+    counts.add(row.skipped, row.verdict);
     report.rows.push_back(std::move(row));
   }
-  report.verdict = sweep_verdict(passed, failed, unverified);
+  report.verdict = counts.verdict();
   return report;
 }
 

@@ -3,26 +3,15 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "check_text.hpp"
 #include "mintime/error.hpp"
 
 namespace mintime::detail {
 namespace {
 
-// A number exactly: NaN as null, an infinity as "inf" / "-inf" (JSON has neither).
-nlohmann::json number_json(double v) {
-  if (std::isnan(v)) return nullptr;
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return v;
-}
+double number_from(const nlohmann::json& j) { return exact_number(j, "a sweep worker's result"); }
 
-double number_from(const nlohmann::json& j) {
-  if (j.is_null()) return std::numeric_limits<double>::quiet_NaN();
-  if (j == "inf") return std::numeric_limits<double>::infinity();
-  if (j == "-inf") return -std::numeric_limits<double>::infinity();
-  return j.get<double>();
-}
-
-nlohmann::json optional_json(const std::optional<double>& v) { return v ? number_json(*v) : nlohmann::json(nullptr); }
+nlohmann::json optional_json(const std::optional<double>& v) { return v ? exact_json(*v) : nlohmann::json(nullptr); }
 
 std::optional<double> optional_from(const nlohmann::json& j) {
   return j.is_null() ? std::nullopt : std::optional<double>(number_from(j));
@@ -35,10 +24,10 @@ std::string encode_state_result(const StateResult& r) {
   for (const Check& c : r.checks) checks.push_back(to_json(c));
   return nlohmann::json{{"skipped", r.skipped},
                         {"checks", checks},
-                        {"optimum_time", number_json(r.optimum_time)},
+                        {"optimum_time", exact_json(r.optimum_time)},
                         {"law_arrival", optional_json(r.law_arrival)},
                         {"optimum_arrival", optional_json(r.optimum_arrival)},
-                        {"gap_tolerance", number_json(r.gap_tolerance)}}
+                        {"gap_tolerance", exact_json(r.gap_tolerance)}}
       .dump();
 }
 
