@@ -6,16 +6,15 @@
 // dashes and a "--" prefix the flag ("tf_guess", "--tf-guess"). A requirement that mentions
 // another option writes it as "{name}", which each front end renders as its own spelling.
 
+#include <Eigen/Core>
 #include <functional>
 #include <limits>
-#include <type_traits>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "mintime/arm_parameters.hpp"
 #include "mintime/enum_names.hpp"
