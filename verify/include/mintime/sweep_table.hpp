@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mintime/check.hpp"
@@ -45,6 +46,9 @@ struct SweepTable {
 /// closed_loop_relative_gap; for a problem's x1 … xn, optimum_time, law_arrival, gap,
 /// gap_tolerance, relative_gap, closed_loop_relative_gap.
 std::vector<std::string> sweep_figure_columns(const SweepParameters& parameters);
+
+/// Where figure column `name` is in sweep_figure_columns(parameters); nullopt where the sweep has none.
+std::optional<std::size_t> figure_index(const SweepParameters& parameters, std::string_view name);
 
 /// The checks the sweep reports per state, in column order (the catalog's in_sweep rows).
 std::vector<std::string> sweep_check_columns(const SweepParameters& parameters);

@@ -1,7 +1,6 @@
 // A sweep's heat maps: log10 of the relative gaps over the x1-x2 grid, drawn by gnuplot from the
 // sweep's CSV file, with the cell sizes and the title from its table.
 
-#include <algorithm>
 #include <set>
 #include <string>
 #include <variant>
@@ -15,11 +14,10 @@ namespace {
 
 // The values of one figure column over the rows, each once.
 std::set<double> distinct(const SweepTable& table, const char* column) {
-  const std::vector<std::string> figures = sweep_figure_columns(table.parameters);
-  const auto c = static_cast<std::size_t>(std::find(figures.begin(), figures.end(), column) - figures.begin());
+  const std::optional<std::size_t> c = figure_index(table.parameters, column);
   std::set<double> values;
-  if (c == figures.size()) return values;  // a problem of one state has no x2
-  for (const SweepTableRow& r : table.rows) values.insert(r.figures[c]);
+  if (!c) return values;  // a problem of one state has no x2
+  for (const SweepTableRow& r : table.rows) values.insert(r.figures[*c]);
   return values;
 }
 

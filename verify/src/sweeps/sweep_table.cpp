@@ -88,6 +88,12 @@ std::vector<std::string> sweep_figure_columns(const SweepParameters& parameters)
   return columns;
 }
 
+std::optional<std::size_t> figure_index(const SweepParameters& parameters, std::string_view name) {
+  const std::vector<std::string> figures = sweep_figure_columns(parameters);
+  const auto at = std::find(figures.begin(), figures.end(), name);
+  return at == figures.end() ? std::nullopt : std::optional<std::size_t>(static_cast<std::size_t>(at - figures.begin()));
+}
+
 std::vector<std::string> sweep_check_columns(const SweepParameters& parameters) {
   return sweep_check_names(std::holds_alternative<PaperSweepParameters>(parameters) ? Verifier::PaperCase
                                                                                    : Verifier::General);
@@ -256,26 +262,24 @@ namespace {
 class RowRules {
  public:
   RowRules(const SweepParameters& parameters)
-      : columns_(sweep_check_columns(parameters)), figures_(sweep_figure_columns(parameters)),
-        states_(sweep_state_count(parameters)) {
+      : columns_(sweep_check_columns(parameters)), states_(sweep_state_count(parameters)) {
     if (const auto* paper = std::get_if<PaperSweepParameters>(&parameters)) {
       const SweepGrid& g = paper->grid;
       bounds_ = paper->bounds;
       lower_ = Eigen::Vector2d(g.x1_min, g.x2_min);
       upper_ = Eigen::Vector2d(g.x1_max, g.x2_max);
       points_ = {static_cast<std::size_t>(g.x1_points), static_cast<std::size_t>(g.x2_points)};
-      paper_ = true;
-      return;
+      closed_form_column_ = figure_index(parameters, "closed_form_time");
+    } else {
+      const auto& problem = std::get<ProblemSweepParameters>(parameters);
+      if (problem.samples > 0) return;  // a seeded sample: its coordinates are not recomputed
+      lower_ = problem.lower;
+      upper_ = problem.upper;
+      points_.assign(static_cast<std::size_t>(problem.lower.size()), static_cast<std::size_t>(problem.points));
     }
-    const auto& problem = std::get<ProblemSweepParameters>(parameters);
-    if (problem.samples > 0) return;  // a seeded sample: its coordinates are not recomputed
-    lower_ = problem.lower;
-    upper_ = problem.upper;
-    points_.assign(static_cast<std::size_t>(problem.lower.size()), static_cast<std::size_t>(problem.points));
+    for (std::size_t i = 0; i < points_.size(); ++i)
+      coordinate_columns_.push_back(*figure_index(parameters, state_column(static_cast<int>(i) + 1)));
   }
-
-  /// The number of states of the whole sweep.
-  [[nodiscard]] std::size_t states() const { return states_; }
 
   /// Throws InvalidInput naming `where` for the first thing in `r` that disagrees.
   void check(const SweepTableRow& r, const std::string& where) const {
@@ -287,10 +291,6 @@ class RowRules {
   }
 
  private:
-  double figure(const SweepTableRow& r, const std::string& name) const {
-    return r.figures[static_cast<std::size_t>(std::find(figures_.begin(), figures_.end(), name) - figures_.begin())];
-  }
-
   void check_verdict(const SweepTableRow& r, const std::string& where) const {
     std::set<std::string> failing;
     bool unverified = false;
@@ -329,26 +329,28 @@ class RowRules {
       const auto e = static_cast<Eigen::Index>(i);
       const double x = lower_(e) + (upper_(e) - lower_(e)) * static_cast<double>(rest % points_[i]) /
                                        static_cast<double>(points_[i] - 1);
-      const std::string column = state_column(static_cast<int>(i) + 1);
-      const double written = figure(r, column);
+      const double written = r.figures[coordinate_columns_[i]];
       if (!(std::abs(written - x) <= 1e-12 * std::max(1.0, std::abs(x))))
-        throw InvalidInput("inputs", where, "has " + column + " = " + format_value(written) + " off the grid's " +
-                                                format_value(x) + " for index " + std::to_string(r.index));
+        throw InvalidInput("inputs", where, "has " + state_column(static_cast<int>(i) + 1) + " = " +
+                                                format_value(written) + " off the grid's " + format_value(x) +
+                                                " for index " + std::to_string(r.index));
     }
-    if (!paper_) return;
-    const double t = time_to_go(Eigen::Vector2d(figure(r, "x1"), figure(r, "x2")), bounds_);
-    const double written = figure(r, "closed_form_time");
+    if (!closed_form_column_) return;  // the paper's sweep: the closed form of its coordinates
+    const double t =
+        time_to_go(Eigen::Vector2d(r.figures[coordinate_columns_[0]], r.figures[coordinate_columns_[1]]), bounds_);
+    const double written = r.figures[*closed_form_column_];
     if (!(std::abs(written - t) <= 1e-12 * std::max(1.0, t)))
       throw InvalidInput("inputs", where, "has closed_form_time " + format_value(written) +
                                               " where the closed form gives " + format_value(t));
   }
 
-  std::vector<std::string> columns_, figures_;
+  std::vector<std::string> columns_;
   std::size_t states_ = 0;
-  bool paper_ = false;
   ControlBounds bounds_;
   Eigen::VectorXd lower_, upper_;
   std::vector<std::size_t> points_;
+  std::vector<std::size_t> coordinate_columns_;     // x1 … xn among the figures, for a grid
+  std::optional<std::size_t> closed_form_column_;   // the paper's sweep only
 };
 
 }  // namespace
@@ -402,28 +404,28 @@ SweepTable merge_sweep_tables(const std::vector<SweepTable>& shards) {
 
 SweepSummary summarize(const SweepTable& table) {
   SweepSummary s;
-  const std::vector<std::string> figures = sweep_figure_columns(table.parameters);
-  const auto column = [&](const char* name) {
-    return static_cast<std::size_t>(std::find(figures.begin(), figures.end(), name) - figures.begin());
-  };
-  const std::size_t gap = column("relative_gap"), loop = column("closed_loop_relative_gap");
+  // Both sweeps have these two columns.
+  const std::size_t gap = *figure_index(table.parameters, "relative_gap");
+  const std::size_t loop = *figure_index(table.parameters, "closed_loop_relative_gap");
+  VerdictCounts counts;
   std::set<std::string> names;
   for (const SweepTableRow& r : table.rows) {
     ++s.states;
+    counts.add(r.skipped, r.verdict);
     if (r.skipped) {
       ++s.skipped;
       continue;
     }
-    s.passed += r.verdict == CheckStatus::Pass;
-    s.failed += r.verdict == CheckStatus::Fail;
-    s.unverified += r.verdict == CheckStatus::Unverified;
     names.insert(r.failed_checks.begin(), r.failed_checks.end());
     if (std::isfinite(r.figures[gap])) s.worst_collocation_gap = std::max(s.worst_collocation_gap, std::abs(r.figures[gap]));
     if (std::isfinite(r.figures[loop]))
       s.worst_closed_loop_gap = std::max(s.worst_closed_loop_gap, std::abs(r.figures[loop]));
   }
   s.failed_checks.assign(names.begin(), names.end());
-  s.verdict = sweep_verdict(s.passed, s.failed, s.unverified);
+  s.passed = counts.passed;
+  s.failed = counts.failed;
+  s.unverified = counts.unverified;
+  s.verdict = counts.verdict();
   return s;
 }
 
