@@ -100,24 +100,22 @@ py::object to_python(const nlohmann::json& j) {
     case nlohmann::json::value_t::array: {
       py::list list;
       for (const nlohmann::json& item : j) list.append(to_python(item));
-      return std::move(list);
+      return list;
     }
     default: {
       py::dict dict;
       for (const auto& [key, item] : j.items()) dict[py::str(key)] = to_python(item);
-      return std::move(dict);
+      return dict;
     }
   }
 }
 
 // A keyword's value as an option's value: True/False, an int, a float, text, or numbers.
 OptionValue option_value_of(const std::string& name, const py::handle& value) {
-  if (py::isinstance<py::bool_>(value) || py::isinstance(value, py::module_::import("numpy").attr("bool_")))
-    return value.cast<bool>();
-  if (py::isinstance<py::int_>(value) || py::isinstance(value, py::module_::import("numpy").attr("integer")))
-    return value.cast<long long>();
-  if (py::isinstance<py::float_>(value) || py::isinstance(value, py::module_::import("numpy").attr("floating")))
-    return value.cast<double>();
+  const py::module_ numpy = py::module_::import("numpy");
+  if (py::isinstance<py::bool_>(value) || py::isinstance(value, numpy.attr("bool_"))) return value.cast<bool>();
+  if (py::isinstance<py::int_>(value) || py::isinstance(value, numpy.attr("integer"))) return value.cast<long long>();
+  if (py::isinstance<py::float_>(value) || py::isinstance(value, numpy.attr("floating"))) return value.cast<double>();
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   if (py::isinstance<py::sequence>(value) || py::isinstance<py::array>(value)) {
     std::vector<double> numbers;
@@ -131,17 +129,23 @@ OptionValue option_value_of(const std::string& name, const py::handle& value) {
   throw InvalidInput(name, std::string(py::repr(value)), "must be a number, text or a sequence of numbers");
 }
 
+// Each keyword that is not None sets the request's option of its name, through `set`.
+template <class R, class Set>
+void set_from_keywords(R& request, const py::dict& keywords, const Set& set) {
+  for (const auto& [key, value] : keywords) {
+    if (value.is_none()) continue;
+    const std::string name = py::cast<std::string>(key);
+    set(request, name, option_value_of(name, value));
+  }
+}
+
 // mintime.solve: the keywords set the request's options (None: the default); the report as the
 // JSON of `mintime solve --json` (as Python objects) and the kept solution's arrays.
 py::dict solve_from_python(const py::dict& keywords, const std::string& csv) {
   SolveRequest request;
   SolveReport report;
   try {
-    for (const auto& [key, value] : keywords) {
-      if (value.is_none()) continue;
-      const std::string name = key.cast<std::string>();
-      set_solve_option(request, name, option_value_of(name, value));
-    }
+    set_from_keywords(request, keywords, set_solve_option);
     py::gil_scoped_release release;
     report = run_solve(request);
   } catch (const InvalidInput& e) {
@@ -162,12 +166,8 @@ py::dict reproduce_from_python(const py::dict& keywords, const std::string& csv,
   ReproduceRequest request;
   py::dict result;
   try {
-    for (const auto& [key, value] : keywords) {
-      if (value.is_none()) continue;
-      const std::string name = key.cast<std::string>();
-      set_reproduce_option(request, name, option_value_of(name, value));
-    }
-    if (std::find(request.given.begin(), request.given.end(), "runs") != request.given.end()) {
+    set_from_keywords(request, keywords, set_reproduce_option);
+    if (is_monte_carlo(request)) {
       const MonteCarloRequest mc = monte_carlo_request(request);
       MonteCarloReport report;
       {
@@ -183,11 +183,7 @@ py::dict reproduce_from_python(const py::dict& keywords, const std::string& csv,
       py::gil_scoped_release release;
       report = run_reproduction(run);
     }
-    // The trajectory CSV and the figures appear together or not at all.
-    OutputTransaction outputs;
-    if (!csv.empty()) outputs.stage(csv, trajectory_csv(report));
-    if (!plot.empty()) write_paper_figures(report, plot, outputs);
-    outputs.commit();
+    write_reproduction_files(report, csv, plot);
     result["json"] = to_python(to_json(report));
     result["trajectory"] = trajectory_arrays(report);
   } catch (const InvalidInput& e) {
@@ -199,10 +195,9 @@ py::dict reproduce_from_python(const py::dict& keywords, const std::string& csv,
 // Each option of a request's table: (name, kind, default as text, doc, choices).
 template <class R>
 py::list option_table(const std::vector<RequestOption<R>>& options) {
-  static const char* const kinds[] = {"number", "integer", "flag", "text", "file", "angle", "numbers", "choice"};
   py::list table;
   for (const RequestOption<R>& o : options)
-    table.append(py::make_tuple(o.name, kinds[static_cast<int>(o.kind)], o.default_text, o.doc, o.choices));
+    table.append(py::make_tuple(o.name, std::string(enum_name(o.kind)), o.default_text, o.doc, o.choices));
   return table;
 }
 

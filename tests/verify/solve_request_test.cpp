@@ -34,7 +34,9 @@ TEST(SolveRequest, EveryOptionHasOneSnakeCaseNameAndADoc) {
     EXPECT_EQ(o.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_"), std::string::npos) << o.name;
     EXPECT_FALSE(o.doc.empty()) << o.name;
     EXPECT_TRUE(o.set) << o.name;
-    if (o.kind == OptionKind::Choice) EXPECT_FALSE(o.choices.empty()) << o.name;
+    if (o.kind == OptionKind::Choice) {
+      EXPECT_FALSE(o.choices.empty()) << o.name;
+    }
   }
   EXPECT_EQ(option_flag("tf_guess"), "--tf-guess");
   EXPECT_EQ(option_flag("theta1_start"), "--theta1-start");

@@ -42,17 +42,11 @@ int run_monte_carlo_runs(const ReproduceRequest& request, bool json, CommandCont
 int run_reproduce(const ReproduceArguments& a, CommandContext& context) {
   ReproduceRequest request;
   for (const auto& [name, value] : a.given) under_flags([&] { set_reproduce_option(request, name, value); });
-  if (request.runs > 0 || std::find(request.given.begin(), request.given.end(), "runs") != request.given.end())
-    return run_monte_carlo_runs(request, a.json, context);
+  if (is_monte_carlo(request)) return run_monte_carlo_runs(request, a.json, context);
   const ReproductionRequest run = under_flags([&] { return reproduction_request(request); });
   // Kept in the context for a front end that reads reports (no copy: every sample is in it).
   const ReproductionReport& report = context.reproduction.emplace(run_reproduction(run));
-  // --csv and --plot appear together or not at all (a figure gnuplot cannot draw keeps keep.csv).
-  OutputTransaction outputs;
-  if (!a.csv.empty()) outputs.stage(a.csv, trajectory_csv(report));
-  std::vector<std::filesystem::path> figures;
-  if (!a.plot.empty()) figures = write_paper_figures(report, a.plot, outputs);
-  outputs.commit();
+  const std::vector<std::filesystem::path> figures = write_reproduction_files(report, a.csv, a.plot);
   context.json = to_json(report);
   if (a.json) {
     context.out() << context.json.dump(2) << "\n";

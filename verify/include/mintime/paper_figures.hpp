@@ -19,4 +19,10 @@ std::vector<std::filesystem::path> write_paper_figures(const ReproductionReport&
                                                        const std::filesystem::path& directory,
                                                        OutputTransaction& outputs);
 
+/// `mintime reproduce`'s files, all or none (a figure gnuplot cannot draw leaves every earlier
+/// file as it was): the trajectory CSV at `csv` and the figures in `plot`, each where it is not
+/// empty. Returns the figures' files.
+std::vector<std::filesystem::path> write_reproduction_files(const ReproductionReport& report, const std::string& csv,
+                                                            const std::string& plot);
+
 }  // namespace mintime

@@ -35,6 +35,9 @@ const std::vector<RequestOption<ReproduceRequest>>& reproduce_options();
 /// Sets option `name` of `request` to `value` and records it as given; InvalidInput naming it.
 void set_reproduce_option(ReproduceRequest& request, const std::string& name, const OptionValue& value);
 
+/// Whether the request is a Monte Carlo study (runs given) rather than one run.
+bool is_monte_carlo(const ReproduceRequest& request);
+
 /// The validated run (InvalidInput naming the option): the controller's model the plant's unless
 /// given, the arrival band widened under noise unless given, PTOS's tuning checked whatever the law.
 ReproductionRequest reproduction_request(const ReproduceRequest& request);

@@ -7,6 +7,8 @@
 // another option writes it as "{name}", which each front end renders as its own spelling.
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <array>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -34,6 +36,18 @@ enum class OptionKind {
   Choice,      ///< one of the option's choices
 };
 
+/// The names of OptionKind (enum_names.hpp): how front ends describe an option's value.
+constexpr std::array<EnumName<OptionKind>, 8> enum_names(OptionKind) {
+  return {{{OptionKind::Number, "number"},
+           {OptionKind::Integer, "integer"},
+           {OptionKind::Flag, "flag"},
+           {OptionKind::Text, "text"},
+           {OptionKind::File, "file"},
+           {OptionKind::Angle, "angle"},
+           {OptionKind::NumberList, "numbers"},
+           {OptionKind::Choice, "choice"}}};
+}
+
 /// A value as a front end hands it over: the command line's text, or a Python value.
 using OptionValue = std::variant<bool, long long, double, std::string, std::vector<double>>;
 
@@ -58,7 +72,7 @@ std::string option_reference(std::string_view name);
 /// `text` with every "{name}" as the command line's flag (`as_flags`) or as the bare name.
 std::string rendered(std::string_view text, bool as_flags);
 
-/// `error` with its field and requirement rendered (a field "{name}" or "name" alike).
+/// `error` with its field (where it is an option's name) and its requirement rendered.
 InvalidInput rendered(const InvalidInput& error, bool as_flags);
 
 /// Conversions of a value to an option's field type; each throws InvalidInput naming `name`.
@@ -76,14 +90,13 @@ double angle(const std::string& name, const OptionValue& value);
 /// Finite numbers: a list, one number, or text "1,0.5,2".
 std::vector<double> numbers(const std::string& name, const OptionValue& value);
 
+/// Text that is one of `choices`.
+std::string one_of(const std::string& name, const OptionValue& value, const std::vector<std::string>& choices);
+
 /// One of E's names.
 template <NamedEnum E>
 E choice(const std::string& name, const OptionValue& value) {
-  const std::string given = text(name, value);
-  if (const std::optional<E> e = parse_enum<E>(given)) return *e;
-  std::string names;
-  for (const std::string& n : enum_name_list<E>()) names += (names.empty() ? "" : ", ") + n;
-  throw InvalidInput(name, "'" + given + "'", "must be one of " + names);
+  return *parse_enum<E>(one_of(name, value, enum_name_list<E>()));
 }
 }  // namespace option_value
 
@@ -98,9 +111,8 @@ const R& defaults() {
 
 /// A finite number.
 template <class R, class Field>
-RequestOption<R> number(std::string name, std::string doc, Field field, std::string default_text = "") {
-  if (default_text.empty()) default_text = format_value(field(defaults<R>()));
-  RequestOption<R> o{name, OptionKind::Number, std::move(doc), {}, std::move(default_text), {}, {}};
+RequestOption<R> number(std::string name, std::string doc, Field field) {
+  RequestOption<R> o{name, OptionKind::Number, std::move(doc), {}, format_value(field(defaults<R>())), {}, {}};
   o.set = [name, field](R& r, const OptionValue& v) { field(r) = option_value::number(name, v); };
   return o;
 }
@@ -142,6 +154,13 @@ RequestOption<R> choice(std::string name, std::string doc, Field field) {
   return o;
 }
 
+/// `option` with no default shown (one that, unless given, follows another option).
+template <class R>
+RequestOption<R> without_default(RequestOption<R> option) {
+  option.default_text.clear();
+  return option;
+}
+
 /// True or false.
 template <class R, class Field>
 RequestOption<R> flag(std::string name, std::string doc, Field field) {
@@ -163,6 +182,21 @@ const RequestOption<R>& find_option(const std::vector<RequestOption<R>>& table, 
   for (const RequestOption<R>& o : table)
     if (o.name == name) return o;
   throw InvalidInput(name, "given", "is not an option of " + command);
+}
+
+/// Sets option `name` of `request` (whose `given` lists the options set, in order) to `value`;
+/// InvalidInput naming the option (an unknown name, a value of the wrong kind).
+template <class R>
+void set_option(const std::vector<RequestOption<R>>& table, R& request, const std::string& name,
+                const OptionValue& value, const std::string& command) {
+  find_option(table, name, command).set(request, value);
+  request.given.push_back(name);
+}
+
+/// Whether a front end set option `name` of `request`.
+template <class R>
+bool is_given(const R& request, std::string_view name) {
+  return std::find(request.given.begin(), request.given.end(), name) != request.given.end();
 }
 
 }  // namespace mintime

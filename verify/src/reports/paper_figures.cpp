@@ -113,4 +113,14 @@ std::vector<std::filesystem::path> write_paper_figures(const ReproductionReport&
   return files;
 }
 
+std::vector<std::filesystem::path> write_reproduction_files(const ReproductionReport& report, const std::string& csv,
+                                                            const std::string& plot) {
+  OutputTransaction outputs;
+  if (!csv.empty()) outputs.stage(csv, trajectory_csv(report));
+  std::vector<std::filesystem::path> figures;
+  if (!plot.empty()) figures = write_paper_figures(report, plot, outputs);
+  outputs.commit();
+  return figures;
+}
+
 }  // namespace mintime

@@ -21,8 +21,6 @@ const char* const angle_doc = "rad, a number or a multiple of pi such as -pi/3";
 constexpr double noisy_position_tolerance = 0.01;  // rad
 constexpr double noisy_velocity_tolerance = 0.05;  // rad/s
 
-bool given(const R& r, const char* name) { return std::find(r.given.begin(), r.given.end(), name) != r.given.end(); }
-
 // The arm, its start and target, the controller's model and the law.
 std::vector<Option> arm_options() {
   const std::string model_doc = "the controller model's value, for mismatch studies (default: the plant's)";
@@ -36,10 +34,14 @@ std::vector<Option> arm_options() {
       options::angle<R>("theta2_start", angle_doc, "pi/2", [](auto& r) -> auto& { return r.simulation.start(1); }),
       options::angle<R>("theta1_target", angle_doc, "pi/2", [](auto& r) -> auto& { return r.simulation.target(0); }),
       options::angle<R>("theta2_target", angle_doc, "-pi/2", [](auto& r) -> auto& { return r.simulation.target(1); }),
-      options::number<R>("controller_m1", model_doc, [](auto& r) -> auto& { return r.controller_m1; }, "-"),
-      options::number<R>("controller_m2", model_doc, [](auto& r) -> auto& { return r.controller_m2; }, "-"),
-      options::number<R>("controller_l1", model_doc, [](auto& r) -> auto& { return r.controller_l1; }, "-"),
-      options::number<R>("controller_l2", model_doc, [](auto& r) -> auto& { return r.controller_l2; }, "-"),
+      options::without_default(
+          options::number<R>("controller_m1", model_doc, [](auto& r) -> auto& { return r.controller_m1; })),
+      options::without_default(
+          options::number<R>("controller_m2", model_doc, [](auto& r) -> auto& { return r.controller_m2; })),
+      options::without_default(
+          options::number<R>("controller_l1", model_doc, [](auto& r) -> auto& { return r.controller_l1; })),
+      options::without_default(
+          options::number<R>("controller_l2", model_doc, [](auto& r) -> auto& { return r.controller_l2; })),
       options::number<R>("v_min", "lower bound on each v_i, rad/s^2",
                          [](auto& r) -> auto& { return r.simulation.bounds.lower; }),
       options::number<R>("v_max", "upper bound on each v_i, rad/s^2",
@@ -84,16 +86,17 @@ std::vector<Option> controller_options() {
 Option seed_option() {
   Option o{"seed", OptionKind::Integer, "seed of the noise (with --runs: of the first run)", {}, "1", {}, noise_group};
   o.set = [](R& r, const OptionValue& v) {
-    if (const auto* text = std::get_if<std::string>(&v)) {
+    const char* const requirement = "must be a whole number from 0 to 18446744073709551615";
+    if (const auto* text = std::get_if<std::string>(&v)) {  // digits up to 2^64 - 1, past long long's
       std::uint64_t seed = 0;
       const auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), seed);
       if (text->empty() || ec != std::errc() || ptr != text->data() + text->size())
-        throw InvalidInput("seed", "'" + *text + "'", "must be a whole number from 0 to 18446744073709551615");
+        throw InvalidInput("seed", "'" + *text + "'", requirement);
       r.seed = seed;
       return;
     }
     const long long seed = value::integer("seed", v);
-    if (seed < 0) throw InvalidInput("seed", std::to_string(seed), "must be a whole number from 0 to 18446744073709551615");
+    if (seed < 0) throw InvalidInput("seed", std::to_string(seed), requirement);
     r.seed = static_cast<std::uint64_t>(seed);
   };
   return o;
@@ -119,13 +122,13 @@ std::vector<Option> noise_options() {
                          [](auto& r) -> auto& { return r.simulation.estimation.observer.acceleration_intensity; }),
       options::number<R>("observer_bandwidth", "bandwidth of the Luenberger observer (double pole), rad/s",
                          [](auto& r) -> auto& { return r.simulation.estimation.observer.bandwidth; }),
-      options::integer<R>("runs",
-                          "Monte Carlo: run this many seeds (seed, seed+1, ...) for the law and for ptos, in "
-                          "parallel, and print statistics",
-                          [](auto& r) -> auto& { return r.runs; }),
+      options::without_default(options::integer<R>(  // none: one run unless given
+          "runs",
+          "Monte Carlo: run this many seeds (seed, seed+1, ...) for the law and for ptos, in parallel, and print "
+          "statistics",
+          [](auto& r) -> auto& { return r.runs; })),
       options::integer<R>("threads", "threads for --runs (0: every core)", [](auto& r) -> auto& { return r.threads; }),
   };
-  group[8].default_text.clear();  // runs: none unless given
   for (Option& o : group) o.group = noise_group;
   return group;
 }
@@ -137,17 +140,16 @@ const std::vector<RequestOption<ReproduceRequest>>& reproduce_options() {
     std::vector<Option> all = arm_options();
     for (std::vector<Option> part : {controller_options(), noise_options()})
       for (Option& o : part) all.push_back(std::move(o));
-    for (Option& o : all)
-      if (o.default_text == "-") o.default_text.clear();  // the controller's model: the plant's unless given
     return all;
   }();
   return table;
 }
 
 void set_reproduce_option(ReproduceRequest& request, const std::string& name, const OptionValue& value) {
-  find_option(reproduce_options(), name, "reproduce").set(request, value);
-  request.given.push_back(name);
+  set_option(reproduce_options(), request, name, value, "reproduce");
 }
+
+bool is_monte_carlo(const ReproduceRequest& request) { return is_given(request, "runs"); }
 
 namespace {
 
@@ -169,7 +171,7 @@ const FlagNames simulation_fields = {{"controller_model.m1", "controller_m1"},
 void refuse_noise_options_without_noise(const R& r) {
   if (r.noise) return;
   for (const Option& o : reproduce_options())
-    if (o.group == noise_group && o.name != "noise" && given(r, o.name.c_str()))
+    if (o.group == noise_group && o.name != "noise" && is_given(r, o.name.c_str()))
       throw InvalidInput(o.name, "given", "needs " + option_reference("noise"));
 }
 
@@ -183,25 +185,25 @@ void set_estimation(const R& r, ArmSimulationOptions& o) {
   require_positive("noise_sigma", e.noise.standard_deviation);
   // Beyond these the Kalman design's Riccati recursion loses its precision (1e-20 did not converge).
   require_between("acceleration_intensity", e.observer.acceleration_intensity, 1e-12, 1e12, "rad^2/s^3");
-  if (!given(r, "position_tolerance")) o.tolerance.position = noisy_position_tolerance;
-  if (!given(r, "velocity_tolerance")) o.tolerance.velocity = noisy_velocity_tolerance;
+  if (!is_given(r, "position_tolerance")) o.tolerance.position = noisy_position_tolerance;
+  if (!is_given(r, "velocity_tolerance")) o.tolerance.velocity = noisy_velocity_tolerance;
 }
 
 }  // namespace
 
 ReproductionRequest reproduction_request(const ReproduceRequest& r) {
   refuse_noise_options_without_noise(r);
-  if (given(r, "runs") && (r.runs < 1 || r.runs > 1000000))
+  if (is_monte_carlo(r) && (r.runs < 1 || r.runs > 1000000))
     throw InvalidInput("runs", std::to_string(r.runs), "must be between 1 and 1000000");
   ReproductionRequest request{r.simulation, r.law, r.ptos};
   ArmSimulationOptions& o = request.simulation;
   require_arm_scales(o.plant, o.start, o.target);
   // The controller's model is the plant unless a controller_* option says otherwise.
   o.controller_model = o.plant;
-  if (given(r, "controller_m1")) o.controller_model.m1 = r.controller_m1;
-  if (given(r, "controller_m2")) o.controller_model.m2 = r.controller_m2;
-  if (given(r, "controller_l1")) o.controller_model.l1 = r.controller_l1;
-  if (given(r, "controller_l2")) o.controller_model.l2 = r.controller_l2;
+  if (is_given(r, "controller_m1")) o.controller_model.m1 = r.controller_m1;
+  if (is_given(r, "controller_m2")) o.controller_model.m2 = r.controller_m2;
+  if (is_given(r, "controller_l1")) o.controller_model.l1 = r.controller_l1;
+  if (is_given(r, "controller_l2")) o.controller_model.l2 = r.controller_l2;
   validate_under_flags({{"lower", "v_min"}, {"upper", "v_max"}}, [&] { validate(o.bounds); });
   o.hold.enabled = !r.no_hold;
   // PTOS's tuning is checked whatever the law, so that a bad value given is never ignored.

@@ -1,5 +1,6 @@
 #include "mintime/request_options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -20,13 +21,21 @@ std::string option_reference(std::string_view name) {
   return reference;
 }
 
+namespace {
+
+// Whether `name` is spelled as an option's name is: snake_case.
+bool is_option_name(std::string_view name) {
+  return !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string_view::npos;
+}
+
+}  // namespace
+
 std::string rendered(std::string_view text, bool as_flags) {
   std::string out;
   for (std::size_t k = 0; k < text.size(); ++k) {
     const std::size_t close = text[k] == '{' ? text.find('}', k) : std::string_view::npos;
     const std::string_view name = close == std::string_view::npos ? std::string_view() : text.substr(k + 1, close - k - 1);
-    const bool is_name = !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string_view::npos;
-    if (!is_name) {
+    if (!is_option_name(name)) {
       out += text[k];
       continue;
     }
@@ -38,10 +47,8 @@ std::string rendered(std::string_view text, bool as_flags) {
 
 InvalidInput rendered(const InvalidInput& error, bool as_flags) {
   const std::string& field = error.field();
-  const bool braced = field.size() > 2 && field.front() == '{' && field.back() == '}';
-  const std::string name = braced ? field.substr(1, field.size() - 2) : field;
-  const bool is_option = !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos;
-  return {is_option && as_flags ? option_flag(name) : name, error.value(), rendered(error.requirement(), as_flags)};
+  return {as_flags && is_option_name(field) ? option_flag(field) : field, error.value(),
+          rendered(error.requirement(), as_flags)};
 }
 
 void require_arm_scales(const ArmParameters& arm, const Eigen::Vector2d& start, const Eigen::Vector2d& target) {
@@ -112,6 +119,14 @@ bool flag(const std::string& name, const OptionValue& value) {
 std::string text(const std::string& name, const OptionValue& value) {
   if (const auto* s = std::get_if<std::string>(&value)) return *s;
   throw InvalidInput(name, shown(value), "must be text");
+}
+
+std::string one_of(const std::string& name, const OptionValue& value, const std::vector<std::string>& choices) {
+  std::string given = text(name, value);
+  if (std::find(choices.begin(), choices.end(), given) != choices.end()) return given;
+  std::string names;
+  for (const std::string& n : choices) names += (names.empty() ? "" : ", ") + n;
+  throw InvalidInput(name, "'" + given + "'", "must be one of " + names);
 }
 
 double angle(const std::string& name, const OptionValue& value) {

@@ -12,28 +12,13 @@
 namespace mintime {
 namespace {
 
-using Option = RequestOption<SolveRequest>;
+using R = SolveRequest;
+using Option = RequestOption<R>;
 namespace value = option_value;
-
-template <class Field>
-Option number(std::string name, std::string doc, Field field) {
-  return options::number<SolveRequest>(std::move(name), std::move(doc), field);
-}
-
-template <class Field>
-Option integer(std::string name, std::string doc, Field field) {
-  return options::integer<SolveRequest>(std::move(name), std::move(doc), field);
-}
-
-template <class Field>
-Option angle(std::string name, std::string doc, std::string default_text, Field field) {
-  return options::angle<SolveRequest>(std::move(name), std::move(doc), std::move(default_text), field);
-}
-
-template <NamedEnum E, class Field>
-Option choice(std::string name, std::string doc, Field field) {
-  return options::choice<SolveRequest, E>(std::move(name), std::move(doc), field);
-}
+using options::angle;
+using options::choice;
+using options::integer;
+using options::number;
 
 const char* const angle_doc = "rad, a number or a multiple of pi such as -pi/3";
 
@@ -41,41 +26,37 @@ const char* const angle_doc = "rad, a number or a multiple of pi such as -pi/3";
 std::vector<Option> problem_options() {
   Option problem{"problem", OptionKind::Choice, "the problem",
                  {"double-integrator", "arm-acceleration", "arm-torque", "dubins-car"}, "double-integrator", {}, {}};
-  problem.set = [choices = problem.choices](SolveRequest& r, const OptionValue& v) {
-    const std::string given = value::text("problem", v);
-    if (std::find(choices.begin(), choices.end(), given) == choices.end())
-      throw InvalidInput("problem", "'" + given + "'",
-                         "must be one of double-integrator, arm-acceleration, arm-torque, dubins-car");
-    r.problem = given;
+  problem.set = [choices = problem.choices](R& r, const OptionValue& v) {
+    r.problem = value::one_of("problem", v, choices);
   };
   return {
       problem,
-      choice<CollocationMethod>("method", "the transcription", [](auto& r) -> auto& { return r.method; }),
-      integer("intervals", "mesh intervals N", [](auto& r) -> auto& { return r.intervals; }),
-      angle("x1", "double integrator: initial position (pi forms accepted); target 0", "pi",
+      choice<R, CollocationMethod>("method", "the transcription", [](auto& r) -> auto& { return r.method; }),
+      integer<R>("intervals", "mesh intervals N", [](auto& r) -> auto& { return r.intervals; }),
+      angle<R>("x1", "double integrator: initial position (pi forms accepted); target 0", "pi",
             [](auto& r) -> auto& { return r.x1; }),
-      number("x2", "double integrator: initial velocity", [](auto& r) -> auto& { return r.x2; }),
-      number("v_min", "lower bound on u (double integrator) or on each joint acceleration",
+      number<R>("x2", "double integrator: initial velocity", [](auto& r) -> auto& { return r.x2; }),
+      number<R>("v_min", "lower bound on u (double integrator) or on each joint acceleration",
              [](auto& r) -> auto& { return r.v_min; }),
-      number("v_max", "upper bound on u or on each joint acceleration", [](auto& r) -> auto& { return r.v_max; }),
-      number("m1", "mass at the elbow, kg", [](auto& r) -> auto& { return r.arm.m1; }),
-      number("m2", "mass at the end effector, kg", [](auto& r) -> auto& { return r.arm.m2; }),
-      number("l1", "length of link 1, m", [](auto& r) -> auto& { return r.arm.l1; }),
-      number("l2", "length of link 2, m", [](auto& r) -> auto& { return r.arm.l2; }),
-      number("g", "gravity, m/s^2 (0: horizontal arm)", [](auto& r) -> auto& { return r.arm.g; }),
-      angle("theta1_start", angle_doc, "-pi/3", [](auto& r) -> auto& { return r.start(0); }),
-      angle("theta2_start", angle_doc, "pi/2", [](auto& r) -> auto& { return r.start(1); }),
-      angle("theta1_target", angle_doc, "pi/2", [](auto& r) -> auto& { return r.target(0); }),
-      angle("theta2_target", angle_doc, "-pi/2", [](auto& r) -> auto& { return r.target(1); }),
-      choice<CoriolisModel>("coriolis", "arm: the Coriolis vector of the model",
+      number<R>("v_max", "upper bound on u or on each joint acceleration", [](auto& r) -> auto& { return r.v_max; }),
+      number<R>("m1", "mass at the elbow, kg", [](auto& r) -> auto& { return r.arm.m1; }),
+      number<R>("m2", "mass at the end effector, kg", [](auto& r) -> auto& { return r.arm.m2; }),
+      number<R>("l1", "length of link 1, m", [](auto& r) -> auto& { return r.arm.l1; }),
+      number<R>("l2", "length of link 2, m", [](auto& r) -> auto& { return r.arm.l2; }),
+      number<R>("g", "gravity, m/s^2 (0: horizontal arm)", [](auto& r) -> auto& { return r.arm.g; }),
+      angle<R>("theta1_start", angle_doc, "-pi/3", [](auto& r) -> auto& { return r.start(0); }),
+      angle<R>("theta2_start", angle_doc, "pi/2", [](auto& r) -> auto& { return r.start(1); }),
+      angle<R>("theta1_target", angle_doc, "pi/2", [](auto& r) -> auto& { return r.target(0); }),
+      angle<R>("theta2_target", angle_doc, "-pi/2", [](auto& r) -> auto& { return r.target(1); }),
+      choice<R, CoriolisModel>("coriolis", "arm: the Coriolis vector of the model",
                             [](auto& r) -> auto& { return r.coriolis; }),
-      choice<ArmJoints>("joints", "arm-acceleration: which joints must reach their targets",
+      choice<R, ArmJoints>("joints", "arm-acceleration: which joints must reach their targets",
                         [](auto& r) -> auto& { return r.joints; }),
-      number("tau1_max", "arm-torque: |tau1| bound, N*m", [](auto& r) -> auto& { return r.tau1_max; }),
-      number("tau2_max", "arm-torque: |tau2| bound, N*m", [](auto& r) -> auto& { return r.tau2_max; }),
-      number("target_x", "dubins-car: the point to reach, x", [](auto& r) -> auto& { return r.target_x; }),
-      number("target_y", "dubins-car: the point to reach, y", [](auto& r) -> auto& { return r.target_y; }),
-      number("turning_rate_max", "dubins-car: |omega| bound, rad/s",
+      number<R>("tau1_max", "arm-torque: |tau1| bound, N*m", [](auto& r) -> auto& { return r.tau1_max; }),
+      number<R>("tau2_max", "arm-torque: |tau2| bound, N*m", [](auto& r) -> auto& { return r.tau2_max; }),
+      number<R>("target_x", "dubins-car: the point to reach, x", [](auto& r) -> auto& { return r.target_x; }),
+      number<R>("target_y", "dubins-car: the point to reach, y", [](auto& r) -> auto& { return r.target_y; }),
+      number<R>("turning_rate_max", "dubins-car: |omega| bound, rad/s",
              [](auto& r) -> auto& { return r.turning_rate_max; }),
   };
 }
@@ -87,49 +68,49 @@ std::vector<Option> solver_options() {
                  "the double integrator, whose optimum is unique; 1,0.5,0.25,2 for the others, whose collocation "
                  "optima are local)",
                  {}, "", {}, {}};
-  guesses.set = [](SolveRequest& r, const OptionValue& v) { r.tf_guess = value::numbers("tf_guess", v); };
+  guesses.set = [](R& r, const OptionValue& v) { r.tf_guess = value::numbers("tf_guess", v); };
   Option options_file{"ipopt_options", OptionKind::File,
                       "an Ipopt options file (name value per line) read after mintime's options, so its values "
                       "win; none by default, not even ./ipopt.opt",
                       {}, "", {}, {}};
-  options_file.set = [](SolveRequest& r, const OptionValue& v) {
+  options_file.set = [](R& r, const OptionValue& v) {
     const std::string path = value::text("ipopt_options", v);
     std::error_code error;
     if (!std::filesystem::is_regular_file(path, error))
       throw InvalidInput("ipopt_options", "'" + path + "'", "is not a file that exists");
     r.ipopt.options_file = path;
   };
-  const Option refine = options::flag<SolveRequest>(
+  const Option refine = options::flag<R>(
       "refine",
       "refine the switching times of a bang-bang optimum to near rounding and check Pontryagin's conditions on "
       "it; exit 1 when they fail, 3 when the refinement does not apply or fails",
       [](auto& r) -> auto& { return r.refine; });
   return {
       guesses,
-      number("tf_max", "upper bound on the final time, s", [](auto& r) -> auto& { return r.tf_max; }),
-      number("tolerance", "Ipopt tol", [](auto& r) -> auto& { return r.ipopt.tolerance; }),
-      integer("max_iterations", "Ipopt max_iter", [](auto& r) -> auto& { return r.ipopt.max_iterations; }),
-      number("max_seconds",
+      number<R>("tf_max", "upper bound on the final time, s", [](auto& r) -> auto& { return r.tf_max; }),
+      number<R>("tolerance", "Ipopt tol", [](auto& r) -> auto& { return r.ipopt.tolerance; }),
+      integer<R>("max_iterations", "Ipopt max_iter", [](auto& r) -> auto& { return r.ipopt.max_iterations; }),
+      number<R>("max_seconds",
              "wall-clock budget of each final-time guess's solve, s (0: none); past it the solve is unconverged",
              [](auto& r) -> auto& { return r.ipopt.max_wall_seconds; }),
-      integer("ipopt_print_level", "Ipopt print_level (0 to 12)", [](auto& r) -> auto& { return r.ipopt.print_level; }),
-      choice<LinearSolver>("linear_solver",
+      integer<R>("ipopt_print_level", "Ipopt print_level (0 to 12)", [](auto& r) -> auto& { return r.ipopt.print_level; }),
+      choice<R, LinearSolver>("linear_solver",
                            "sparse LDL^T of the KKT systems: mintime's multifrontal solver (through Ipopt's MA27 "
                            "interface) or Debian's MUMPS",
                            [](auto& r) -> auto& { return r.ipopt.linear.solver; }),
-      choice<MumpsOrdering>("mumps_ordering", "MUMPS ordering (amd is reproducible), with --linear-solver mumps",
+      choice<R, MumpsOrdering>("mumps_ordering", "MUMPS ordering (amd is reproducible), with --linear-solver mumps",
                             [](auto& r) -> auto& { return r.ipopt.linear.mumps_ordering; }),
-      choice<MuStrategy>("mu_strategy", "Ipopt mu_strategy", [](auto& r) -> auto& { return r.ipopt.mu_strategy; }),
-      choice<MuOracle>("mu_oracle",
+      choice<R, MuStrategy>("mu_strategy", "Ipopt mu_strategy", [](auto& r) -> auto& { return r.ipopt.mu_strategy; }),
+      choice<R, MuOracle>("mu_oracle",
                        "Ipopt mu_oracle for adaptive mu; automatic: probing for linear dynamics (the double "
                        "integrator), quality-function otherwise",
                        [](auto& r) -> auto& { return r.ipopt.mu_oracle; }),
       options_file,
-      choice<StartStrategy>("start",
+      choice<R, StartStrategy>("start",
                             "direct, feasible-first (fixed-tf feasibility, tf grown until feasible), or direct then "
                             "feasible-first on failure",
                             [](auto& r) -> auto& { return r.ipopt.start.strategy; }),
-      number("bound_relax_factor",
+      number<R>("bound_relax_factor",
              "Ipopt bound_relax_factor: bounds relaxed by this factor before the solve (Ipopt's own default 1e-8 "
              "shortens a bang-bang tf by about as much)",
              [](auto& r) -> auto& { return r.ipopt.bound_relax_factor; }),
@@ -149,8 +130,7 @@ const std::vector<RequestOption<SolveRequest>>& solve_options() {
 }
 
 void set_solve_option(SolveRequest& request, const std::string& name, const OptionValue& value) {
-  find_option(solve_options(), name, "solve").set(request, value);
-  request.given.push_back(name);
+  set_option(solve_options(), request, name, value, "solve");
 }
 
 std::vector<double> final_time_guesses(const SolveRequest& r) {
@@ -166,7 +146,7 @@ void refuse_other_problems_options(const SolveRequest& r) {
   const std::string what = "does not apply to " + option_reference("problem") + " " + r.problem;
   const auto refuse = [&](std::initializer_list<const char*> names) {
     for (const char* name : names)
-      if (std::find(r.given.begin(), r.given.end(), name) != r.given.end()) throw InvalidInput(name, "given", what);
+      if (is_given(r, name)) throw InvalidInput(name, "given", what);
   };
   const bool arm = r.problem == "arm-acceleration" || r.problem == "arm-torque";
   if (r.problem != "double-integrator") refuse({"x1", "x2"});
