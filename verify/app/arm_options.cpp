@@ -20,21 +20,15 @@ void add_arm_options(CLI::App& cmd, ArmArguments& a) {
         ->capture_default_str();
 }
 
-void require_scale(const char* flag, double value, double low, double high, const char* unit) {
-  require_between(flag, value, low, high, unit);
-}
-
 ArmCaseValues to_values(const ArmArguments& a) {
-  // The masses and lengths first, as the library checks them; then the angles, parsed one at a
-  // time (a throw inside an Eigen comma initializer trips its assertion).
-  const Eigen::Vector2d paper_start = paper::start(), paper_target = paper::target();
-  under_flags([&] { require_arm_scales(a.arm, paper_start, paper_target); });
+  under_flags([&] { require_arm_scales(a.arm); });
+  // Parsed one at a time: a throw inside an Eigen comma initializer trips its assertion.
   const double theta1_start = parse_angle("--theta1-start", a.angles[0]);
   const double theta2_start = parse_angle("--theta2-start", a.angles[1]);
   const double theta1_target = parse_angle("--theta1-target", a.angles[2]);
   const double theta2_target = parse_angle("--theta2-target", a.angles[3]);
   const Eigen::Vector2d start(theta1_start, theta2_start), target(theta1_target, theta2_target);
-  under_flags([&] { require_arm_scales(a.arm, start, target); });
+  under_flags([&] { require_angle_scales(start, target); });
   return {a.arm, start, target};
 }
 
@@ -65,11 +59,6 @@ std::vector<std::string> list_items(const std::string& flag, const std::string& 
     if (comma == std::string::npos) return items;
     start = comma + 1;
   }
-}
-
-void refuse_options(const CLI::App& command, std::initializer_list<const char*> flags, const std::string& what) {
-  for (const char* flag : flags)
-    if (command.count(flag) > 0) throw InvalidInput(flag, "given", "does not apply to " + what);
 }
 
 }  // namespace mintime::cli

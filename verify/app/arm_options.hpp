@@ -29,20 +29,12 @@ struct ArmCaseValues {
 /// Adds --m1 --m2 --l1 --l2 --g and --theta{1,2}-{start,target}.
 void add_arm_options(CLI::App& command, ArmArguments& arguments);
 
-/// A physical scale within [low, high] (InvalidInput naming `flag` otherwise): outside it the
-/// solves lose all precision or never end (masses of 1e-30 kg ran the arm's collocation for ever,
-/// torque limits of 1e308 N*m crawled through 3 x 3000 iterations).
-void require_scale(const char* flag, double value, double low, double high, const char* unit);
-
 /// Checks each value under its flag's name (InvalidInput) and parses the angles.
 ArmCaseValues to_values(const ArmArguments& arguments);
 
 /// The items of a comma-separated list, each non-empty and without white space ("1,", " 1" and
 /// "" are refused); InvalidInput naming `flag` otherwise.
 std::vector<std::string> list_items(const std::string& flag, const std::string& text);
-
-/// Throws InvalidInput naming the first of `flags` given on `command`, as not applying to `what`.
-void refuse_options(const CLI::App& command, std::initializer_list<const char*> flags, const std::string& what);
 
 /// Accepts digits only: a seed (CLI11 would wrap "-1" to 2^64 - 1 for an unsigned option).
 CLI::Validator whole_number();

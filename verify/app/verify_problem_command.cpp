@@ -80,8 +80,8 @@ Case arm_torque_case(const VerifyArguments& a, const CommandContext& context) {
   arm.start = values.start;
   arm.target = values.target;
   arm.coriolis = a.coriolis;
-  require_scale("--tau1-max", a.tau1_max, 1e-3, 1e5, "N*m");
-  require_scale("--tau2-max", a.tau2_max, 1e-3, 1e5, "N*m");
+  require_between("--tau1-max", a.tau1_max, 1e-3, 1e5, "N*m");
+  require_between("--tau2-max", a.tau2_max, 1e-3, 1e5, "N*m");
   const Eigen::Vector2d limit(a.tau1_max, a.tau2_max);
   if ((arm.start - arm.target).isZero(0.0))
     throw InvalidInput("--theta1-start", "the start", "is the target: nothing to verify");

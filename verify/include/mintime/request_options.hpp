@@ -170,10 +170,14 @@ RequestOption<R> flag(std::string name, std::string doc, Field field) {
 }
 }  // namespace options
 
-/// The arm's physical scales, under the options' names m1, m2, l1, l2, g and theta{1,2}_{start,
-/// target} (InvalidInput): outside them a simulation or a solve loses its precision or never ends
-/// (masses of 1e-30 kg ran the arm's collocation for ever).
-void require_arm_scales(const ArmParameters& arm, const Eigen::Vector2d& start, const Eigen::Vector2d& target);
+/// The arm's physical scales, under the options' names m1, m2, l1, l2 and g (InvalidInput):
+/// outside them a simulation or a solve loses its precision or never ends (masses of 1e-30 kg ran
+/// the arm's collocation for ever).
+void require_arm_scales(const ArmParameters& arm);
+
+/// The joints' start and target angles within ±1e3 rad, under the options' names
+/// theta{1,2}_{start,target} (InvalidInput).
+void require_angle_scales(const Eigen::Vector2d& start, const Eigen::Vector2d& target);
 
 /// The option named `name` of `table`; InvalidInput naming it when there is none.
 template <class R>

@@ -197,7 +197,8 @@ ReproductionRequest reproduction_request(const ReproduceRequest& r) {
     throw InvalidInput("runs", std::to_string(r.runs), "must be between 1 and 1000000");
   ReproductionRequest request{r.simulation, r.law, r.ptos};
   ArmSimulationOptions& o = request.simulation;
-  require_arm_scales(o.plant, o.start, o.target);
+  require_arm_scales(o.plant);
+  require_angle_scales(o.start, o.target);
   // The controller's model is the plant unless a controller_* option says otherwise.
   o.controller_model = o.plant;
   if (is_given(r, "controller_m1")) o.controller_model.m1 = r.controller_m1;

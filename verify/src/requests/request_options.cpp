@@ -51,12 +51,15 @@ InvalidInput rendered(const InvalidInput& error, bool as_flags) {
           rendered(error.requirement(), as_flags)};
 }
 
-void require_arm_scales(const ArmParameters& arm, const Eigen::Vector2d& start, const Eigen::Vector2d& target) {
+void require_arm_scales(const ArmParameters& arm) {
   require_between("m1", arm.m1, 1e-3, 1e3, "kg");
   require_between("m2", arm.m2, 1e-3, 1e3, "kg");
   require_between("l1", arm.l1, 1e-3, 1e3, "m");
   require_between("l2", arm.l2, 1e-3, 1e3, "m");
   require_between("g", arm.g, 0.0, 1e3, "m/s^2");
+}
+
+void require_angle_scales(const Eigen::Vector2d& start, const Eigen::Vector2d& target) {
   const char* names[] = {"theta1_start", "theta2_start", "theta1_target", "theta2_target"};
   const double angles[] = {start(0), start(1), target(0), target(1)};
   for (std::size_t k = 0; k < 4; ++k) require_between(names[k], angles[k], -1e3, 1e3, "rad");

@@ -180,7 +180,8 @@ const FlagNames arm_torque_fields = {{"torque_limit[0]", "tau1_max"}, {"torque_l
 
 // The arm's case, its physical scales checked.
 ArmCase arm_case(const SolveRequest& r, double tf_guess) {
-  require_arm_scales(r.arm, r.start, r.target);
+  require_arm_scales(r.arm);
+  require_angle_scales(r.start, r.target);
   return {r.arm, r.coriolis, r.start, r.target, tf_guess, r.tf_max};
 }
 
