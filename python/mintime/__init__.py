@@ -66,17 +66,20 @@ def _python_text(text):
     return _re.sub(r"--([a-z][a-z0-9-]*)", lambda m: m.group(1).replace("-", "_"), text)
 
 
-def _options(command):
-    """{keyword: (flag, is a flag, default, description)} of mintime verify."""
-    assert command == "verify"
-    return {_python_name(name): (name, is_flag, default, description)
-            for name, is_flag, default, description in _mintime.verify_options()}
-
-
-# Keywords a command line has but a function does not: the result is always there as objects.
+# Keywords the command line's verify has but the function does not: the result is always there as objects.
 _NOT_KEYWORDS = {"help", "json", "version", "law_library", "list_checks"}
-_OPTIONS = {command: {k: v for k, v in _options(command).items() if k not in _NOT_KEYWORDS}
-            for command in ("verify",)}
+# The options of mintime verify, read from its command line: {keyword: (flag, is a flag, default, description)}.
+_VERIFY_OPTIONS = {_python_name(name): (name, is_flag, default, description)
+                   for name, is_flag, default, description in _mintime.verify_options()
+                   if _python_name(name) not in _NOT_KEYWORDS}
+
+
+def _refuse_unknown(function, keywords, options):
+    """InvalidArgument for the first keyword that is not among `options`."""
+    for keyword, value in keywords.items():
+        if keyword not in options:
+            raise InvalidArgument(keyword, repr(value), f"is not a parameter of mintime.{function} "
+                                  f"(help(mintime.{function}) lists them)")
 
 
 def _text(keyword, value):
@@ -94,17 +97,13 @@ def _text(keyword, value):
     raise InvalidArgument(keyword, repr(value), "must be a number, text or a sequence of numbers")
 
 
-def _arguments(command, keywords):
-    """The command line of ``command`` with these keywords (None: the default)."""
-    options = _OPTIONS[command]
-    arguments = [command]
-    for keyword, value in keywords.items():
-        if value is None:
-            continue
-        if keyword not in options:
-            raise InvalidArgument(keyword, repr(value), f"is not a parameter of mintime.{command} "
-                                  f"(help(mintime.{command}) lists them)")
-        flag, is_flag, _, _ = options[keyword]
+def _arguments(keywords):
+    """The arguments of ``mintime verify`` for these keywords (None: the default)."""
+    given = {keyword: value for keyword, value in keywords.items() if value is not None}
+    _refuse_unknown("verify", given, _VERIFY_OPTIONS)
+    arguments = []
+    for keyword, value in given.items():
+        flag, is_flag, _, _ = _VERIFY_OPTIONS[keyword]
         if is_flag:
             if not isinstance(value, (bool, _np.bool_)):
                 raise InvalidArgument(keyword, repr(value), "must be True or False")
@@ -131,7 +130,7 @@ def _run(arguments, keywords, law=None, law_name="python", time_to_go=None):
         return repr(keywords[parameter]) if parameter in keywords and value in ("", "given") else value
 
     try:
-        return _mintime.verify(arguments[1:], law, law_name, time_to_go)
+        return _mintime.verify(arguments, law, law_name, time_to_go)
     except _mintime.InvalidInput as error:
         raise _invalid_argument(error, shown) from None
     except _mintime.ParseError as error:
@@ -255,10 +254,7 @@ def solve(problem="double-integrator", **options):
     """
     keywords = dict(problem=problem, **options)
     csv = keywords.pop("csv", None)
-    for keyword, value in keywords.items():
-        if keyword not in _SOLVE_OPTIONS:
-            raise InvalidArgument(keyword, repr(value), "is not a parameter of mintime.solve "
-                                  "(help(mintime.solve) lists them)")
+    _refuse_unknown("solve", keywords, _SOLVE_OPTIONS)
     if csv is not None and (not isinstance(csv, str) or not csv):
         raise InvalidArgument("csv", repr(csv), "must be the path of a file to write")
     run = _library_call(_mintime.solve, keywords, csv or "")
@@ -314,7 +310,7 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
             raise InvalidArgument("time_to_go", repr(time_to_go), "must be callable")
         if python_law is None or isinstance(law, _mintime.JointLaw):
             raise InvalidArgument("time_to_go", repr(time_to_go), "goes with a Python law, not a built-in one")
-    run = _run(_arguments("verify", keywords), keywords, python_law, name, time_to_go)
+    run = _run(_arguments(keywords), keywords, python_law, name, time_to_go)
     report = run["json"]
     return SweepReport(report) if keywords.get("sweep") else VerificationReport(report)
 
@@ -366,10 +362,7 @@ def reproduce(**options):
     """
     keywords = dict(options)
     csv, plot = _output_path("csv", keywords.pop("csv", None)), _output_path("plot", keywords.pop("plot", None))
-    for keyword, value in keywords.items():
-        if keyword not in _REPRODUCE_OPTIONS:
-            raise InvalidArgument(keyword, repr(value), "is not a parameter of mintime.reproduce "
-                                  "(help(mintime.reproduce) lists them)")
+    _refuse_unknown("reproduce", keywords, _REPRODUCE_OPTIONS)
     if plot and keywords.get("runs") is not None:
         raise InvalidArgument("plot", repr(plot), "excludes runs: the figures are of one run")
     run = _library_call(_mintime.reproduce, keywords, csv, plot)
@@ -432,9 +425,9 @@ def _law(name, v_min, v_max):
         raise _invalid_argument(error) from None
 
 
-def _options_doc(command):
-    lines = [f"\n    Options of mintime {command} (keyword, default: description):"]
-    for keyword, (_, is_flag, default, description) in _OPTIONS[command].items():
+def _verify_options_doc():
+    lines = ["\n    Options of mintime verify (keyword, default: description):"]
+    for keyword, (_, is_flag, default, description) in _VERIFY_OPTIONS.items():
         shown = "False" if is_flag else (default or "None")
         lines.append(f"      {keyword} ({shown}): {_python_text(description)}")
     return "\n".join(lines) + "\n"
@@ -446,4 +439,4 @@ reproduce.__signature__ = _signature(list(_REPRODUCE_OPTIONS) + ["csv", "plot"])
 reproduce.__doc__ += _table_doc("reproduce", _REPRODUCE_OPTIONS, [
     ("csv", "write the trajectory (true, measured and estimated state, v, tau) here"),
     ("plot", "write the paper's Figs. 2-6 (PNG and SVG, via gnuplot) and their CSV into this directory")])
-verify.__doc__ += _options_doc("verify")
+verify.__doc__ += _verify_options_doc()
