@@ -6,8 +6,9 @@ find_package(pybind11 2.10 REQUIRED CONFIG)
 
 set(MINTIME_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/mintime)
 pybind11_add_module(mintime_python MODULE src/module.cpp src/python_law.cpp)
-target_link_libraries(mintime_python PRIVATE mintime_command_line mintime_warnings)
-target_include_directories(mintime_python PRIVATE src)
+target_link_libraries(mintime_python PRIVATE mintime::verify mintime_warnings)
+# verify/'s private helpers (files written atomically, the version, option names), not its API.
+target_include_directories(mintime_python PRIVATE src ${MINTIME_VERIFY_PRIVATE_DIRS})
 set_target_properties(mintime_python PROPERTIES OUTPUT_NAME _mintime LIBRARY_OUTPUT_DIRECTORY ${MINTIME_PYTHON_DIR})
 configure_file(mintime/__init__.py ${MINTIME_PYTHON_DIR}/__init__.py COPYONLY)
 

@@ -24,10 +24,14 @@ mintime_add_library(mintime_verify verify
   src/sweeps/sweep_state_result.cpp
   src/sweeps/sweep_table.cpp
   src/sweeps/sweep_heat_maps.cpp
+  src/sweeps/sweep_files.cpp
   src/requests/flag_names.cpp
   src/requests/request_options.cpp
   src/requests/solve_request.cpp
   src/requests/reproduce_request.cpp
+  src/requests/verification_laws.cpp
+  src/requests/verify_request.cpp
+  src/requests/verify_run.cpp
   src/reports/version.cpp
   src/paper/reproduction.cpp
   src/reports/solve_report.cpp
@@ -58,9 +62,8 @@ target_include_directories(mintime_verify PRIVATE ${MINTIME_VERIFY_PRIVATE_DIRS}
 
 # The command line's commands, a library of their own so that the terminal (app/main.cpp) and the
 # Python module (python/) run the same parsing and the same commands. Not installed.
-add_library(mintime_command_line STATIC app/command_line.cpp app/arm_options.cpp app/progress_bar.cpp
-  app/sweep_output.cpp app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp
-  app/verification_laws.cpp app/verify_problem_command.cpp)
+add_library(mintime_command_line STATIC app/command_line.cpp app/progress_bar.cpp app/sweep_output.cpp
+  app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp)
 target_link_libraries(mintime_command_line PUBLIC mintime::verify CLI11::CLI11 PRIVATE mintime_warnings)
 # The command line's helpers (angle parsing, files, worker processes, gnuplot, the version) are
 # verify/'s private headers, in src/'s folders: not installed, not part of the API.

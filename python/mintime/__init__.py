@@ -3,9 +3,9 @@
 The functions run mintime's commands in this process, with the same options, defaults,
 validation and results as the ``mintime`` command line: a keyword argument is the command's option
 with its dashes as underscores (``--tf-guess`` is ``tf_guess``), and each result's ``json`` is
-exactly what ``mintime COMMAND --json`` prints for the same arguments. ``solve`` and
-``reproduce`` are the library's typed requests, their keywords generated from its option tables;
-``verify`` runs the command line's parser. Trajectories come as NumPy arrays.
+exactly what ``mintime COMMAND --json`` prints for the same arguments. Each function is the
+library's typed request, its keywords generated from the request's option table, as the command
+line's flags are. Trajectories come as NumPy arrays.
 
     import mintime
     result = mintime.solve("double-integrator", intervals=200)
@@ -19,7 +19,6 @@ bug in mintime. The GIL is released while mintime computes; a Python law is call
 docs/python.md has the details.
 """
 
-import re as _re
 import numbers as _numbers
 
 import numpy as _np
@@ -56,97 +55,12 @@ class InternalError(RuntimeError):
     exception in its C++ code. The message says what; please report it with the call that led to it."""
 
 
-def _python_name(flag):
-    """``--tf-guess`` as the keyword ``tf_guess``."""
-    return flag[2:].replace("-", "_") if flag.startswith("--") else flag
-
-
-def _python_text(text):
-    """A command-line message with its flags as keywords."""
-    return _re.sub(r"--([a-z][a-z0-9-]*)", lambda m: m.group(1).replace("-", "_"), text)
-
-
-# Keywords the command line's verify has but the function does not: the result is always there as objects.
-_NOT_KEYWORDS = {"help", "json", "version", "law_library", "list_checks"}
-# The options of mintime verify, read from its command line: {keyword: (flag, is a flag, default, description)}.
-_VERIFY_OPTIONS = {_python_name(name): (name, is_flag, default, description)
-                   for name, is_flag, default, description in _mintime.verify_options()
-                   if _python_name(name) not in _NOT_KEYWORDS}
-
-
 def _refuse_unknown(function, keywords, options):
     """InvalidArgument for the first keyword that is not among `options`."""
     for keyword, value in keywords.items():
         if keyword not in options:
             raise InvalidArgument(keyword, repr(value), f"is not a parameter of mintime.{function} "
                                   f"(help(mintime.{function}) lists them)")
-
-
-def _text(keyword, value):
-    """A value as the command line's text; InvalidArgument for a type no option takes."""
-    if isinstance(value, (bool, _np.bool_)):
-        raise InvalidArgument(keyword, repr(value), "must be a number or text, not True or False")
-    if isinstance(value, str):
-        return value
-    if isinstance(value, _numbers.Integral):
-        return str(int(value))
-    if isinstance(value, _numbers.Real):
-        return repr(float(value))  # round-trips: the command line reads the same double
-    if isinstance(value, (list, tuple, _np.ndarray)):
-        return ",".join(_text(keyword, item) for item in _np.asarray(value).ravel().tolist())
-    raise InvalidArgument(keyword, repr(value), "must be a number, text or a sequence of numbers")
-
-
-def _arguments(keywords):
-    """The arguments of ``mintime verify`` for these keywords (None: the default)."""
-    given = {keyword: value for keyword, value in keywords.items() if value is not None}
-    _refuse_unknown("verify", given, _VERIFY_OPTIONS)
-    arguments = []
-    for keyword, value in given.items():
-        flag, is_flag, _, _ = _VERIFY_OPTIONS[keyword]
-        if is_flag:
-            if not isinstance(value, (bool, _np.bool_)):
-                raise InvalidArgument(keyword, repr(value), "must be True or False")
-            if value:
-                arguments.append(flag)
-        else:
-            arguments.append(flag + "=" + _text(keyword, value))  # '=': a value may start with '-'
-    return arguments
-
-
-def _invalid_argument(error, shown=lambda parameter, value: value):
-    """The C++ InvalidInput (field, value, requirement), its flags as keywords."""
-    field, value, requirement = error.args
-    parameter = _python_name(field)
-    return InvalidArgument(parameter, shown(parameter, value), _python_text(requirement))
-
-
-def _run(arguments, keywords, law=None, law_name="python", time_to_go=None):
-    """_mintime.verify (`mintime verify ARGUMENTS...` in-process) with its errors as this package's
-    exceptions, naming the keywords given."""
-
-    def shown(parameter, value):
-        # The command line says "given" for an option that does not apply: the value is better.
-        return repr(keywords[parameter]) if parameter in keywords and value in ("", "given") else value
-
-    try:
-        return _mintime.verify(arguments, law, law_name, time_to_go)
-    except _mintime.InvalidInput as error:
-        raise _invalid_argument(error, shown) from None
-    except _mintime.ParseError as error:
-        # CLI11's "--name: requirement", or a message naming the option somewhere.
-        text = str(error)
-        named = _re.match(r"--([a-z][a-z0-9-]*):\s*(.*)", text, _re.S)
-        flag = named or _re.search(r"--([a-z][a-z0-9-]*)", text)
-        parameter = _python_name("--" + flag.group(1)) if flag else None
-        requirement = _python_text(named.group(2) if named else text)
-        raise InvalidArgument(parameter, shown(parameter, ""), requirement) from None
-    except _mintime.OutputError as error:
-        raise OSError(str(error)) from None
-    except _mintime.ComputationError as error:
-        raise SolverError(str(error)) from None
-    except _mintime.InternalError as error:
-        raise InternalError(f"{error} (a bug in mintime {__version__}; please report it)") from None
 
 
 class _Fields:
@@ -236,6 +150,13 @@ class MonteCarlo(_Fields):
     """What ``mintime reproduce --runs N --json`` prints: per law and joint the statistics."""
 
 
+# The options of mintime.verify, from the library's table: {name: (kind, default, doc, choices)};
+# `law` is the function's first parameter, and a law library is the command line's.
+_VERIFY_OPTIONS = {name: (kind, default, doc, choices)
+                   for name, kind, default, doc, choices in _mintime.verify_options()
+                   if name not in ("law", "law_library")}
+
+
 # The options of mintime.solve, from the library's table: {name: (kind, default, doc, choices)}.
 _SOLVE_OPTIONS = {name: (kind, default, doc, choices)
                   for name, kind, default, doc, choices in _mintime.solve_options()}
@@ -288,19 +209,20 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
     general verifier on the arm with torque bounds, x = (θ1, θ2, θ̇1, θ̇2), n = 4, m = 2).
     ``time_to_go``: the time-to-go V the law claims, ``time_to_go(x)`` returning (V, ∇V) or None
     where V is undefined, for the general verifier's HJB checks.
-    Every other keyword is an option of ``mintime verify`` (below). Returns a VerificationReport
+    Every other keyword is an option of the verification (below), None meaning its default. Returns a VerificationReport
     (``sweep=True``: a SweepReport); its ``verdict`` is "fail" or "unverified" rather than an
     exception. Raises InvalidArgument naming a bad parameter (a law that fails at the first
     state it is given does not fit: ``law``).
     """
     keywords = dict(problem=problem, **options)
+    _refuse_unknown("verify", keywords, _VERIFY_OPTIONS)
     python_law, name = None, "python"
     if isinstance(law, str):
         keywords["law"] = law
     elif isinstance(law, _mintime.JointLaw):
         python_law = law
     elif callable(law):
-        # Its n and m are the problem's, which the command knows.
+        # Its n and m are the problem's, which the request knows.
         python_law = law
         name = "python:" + getattr(law, "__qualname__", type(law).__qualname__)
     else:
@@ -310,7 +232,7 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
             raise InvalidArgument("time_to_go", repr(time_to_go), "must be callable")
         if python_law is None or isinstance(law, _mintime.JointLaw):
             raise InvalidArgument("time_to_go", repr(time_to_go), "goes with a Python law, not a built-in one")
-    run = _run(_arguments(keywords), keywords, python_law, name, time_to_go)
+    run = _library_call(_mintime.verify, keywords, python_law, name, time_to_go)
     report = run["json"]
     return SweepReport(report) if keywords.get("sweep") else VerificationReport(report)
 
@@ -422,15 +344,7 @@ def _law(name, v_min, v_max):
     try:
         return _mintime.JointLaw(name, float(v_min), float(v_max))
     except _mintime.InvalidInput as error:
-        raise _invalid_argument(error) from None
-
-
-def _verify_options_doc():
-    lines = ["\n    Options of mintime verify (keyword, default: description):"]
-    for keyword, (_, is_flag, default, description) in _VERIFY_OPTIONS.items():
-        shown = "False" if is_flag else (default or "None")
-        lines.append(f"      {keyword} ({shown}): {_python_text(description)}")
-    return "\n".join(lines) + "\n"
+        raise _request_error(error, {}) from None
 
 
 solve.__signature__ = _signature(list(_SOLVE_OPTIONS) + ["csv"], first=[("problem", "double-integrator")])
@@ -439,4 +353,6 @@ reproduce.__signature__ = _signature(list(_REPRODUCE_OPTIONS) + ["csv", "plot"])
 reproduce.__doc__ += _table_doc("reproduce", _REPRODUCE_OPTIONS, [
     ("csv", "write the trajectory (true, measured and estimated state, v, tau) here"),
     ("plot", "write the paper's Figs. 2-6 (PNG and SVG, via gnuplot) and their CSV into this directory")])
-verify.__doc__ += _verify_options_doc()
+verify.__signature__ = _signature(list(_VERIFY_OPTIONS),
+                                  first=[("law", "switching-curve"), ("problem", "paper"), ("time_to_go", None)])
+verify.__doc__ += _table_doc("verify", _VERIFY_OPTIONS, [])

@@ -1,4 +1,4 @@
-// mintime._mintime: the command line's commands run in-process for the Python package
+// mintime._mintime: the library's typed requests (solve, reproduce, verify) for the Python package
 // (python/mintime/__init__.py), with their reports as Python objects and NumPy arrays.
 
 #include <pybind11/eigen.h>
@@ -12,9 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "arm_options.hpp"
-#include "commands.hpp"
 #include "atomic_file.hpp"
+#include "flag_names.hpp"
 #include "mintime/error.hpp"
 #include "mintime/monte_carlo.hpp"
 #include "mintime/output_transaction.hpp"
@@ -22,8 +21,9 @@
 #include "mintime/reproduce_request.hpp"
 #include "mintime/solve_request.hpp"
 #include "mintime/joint_laws.hpp"
+#include "mintime/verification_laws.hpp"
+#include "mintime/verify_request.hpp"
 #include "python_law.hpp"
-#include "verification_laws.hpp"
 #include "version.hpp"
 
 namespace py = pybind11;
@@ -192,16 +192,6 @@ py::dict reproduce_from_python(const py::dict& keywords, const std::string& csv,
   return result;
 }
 
-// Each option of a request's table: (name, kind, default as text, doc, choices).
-template <class R>
-py::list option_table(const std::vector<RequestOption<R>>& options) {
-  py::list table;
-  for (const RequestOption<R>& o : options)
-    table.append(py::make_tuple(o.name, std::string(enum_name(o.kind)), o.default_text, o.doc, o.choices));
-  return table;
-}
-
-
 // One built-in joint law v = law(e, ė) for the bounds, callable from Python.
 struct BuiltInJointLaw {
   std::string name;
@@ -210,11 +200,60 @@ struct BuiltInJointLaw {
   std::shared_ptr<ControlLaw> instance;  // for calls from Python: the built-in laws are stateless
 };
 
+// The law a Python caller hands over in place of the option `law`: a mintime.laws object, or a
+// callable with its claimed time-to-go; none for None.
+std::optional<FrontEndLaw> front_end_law(const py::object& law, const std::string& law_name,
+                                         const py::object& time_to_go) {
+  if (law.is_none()) return std::nullopt;
+  if (py::isinstance<BuiltInJointLaw>(law)) {
+    const LawUnderTest joint = law.cast<const BuiltInJointLaw&>().law;  // its sizes checked where it is used
+    return FrontEndLaw{joint.name, [joint](int, int) { return joint; }};
+  }
+  // Handles, not objects: the verifier copies the factory without the GIL; the call holds both.
+  const py::handle callable = law, claimed = time_to_go;
+  return FrontEndLaw{law_name, [law_name, callable, claimed](int n, int m) {
+                       return python::python_law_under_test(law_name, callable, n, m, claimed);
+                     }};
+}
+
+// mintime.verify: the keywords set the request's options (None: the default), `law` replaces the
+// option law; the JSON of `mintime verify --json` (as Python objects) and the verdict. The
+// request's files (the report, a sweep's CSV and heat maps) are written as the command's.
+py::dict verify_from_python(const py::dict& keywords, const py::object& law, const std::string& law_name,
+                            const py::object& time_to_go) {
+  VerifyRequest request;
+  VerifyOutcome outcome;
+  std::string csv;
+  try {
+    set_from_keywords(request, keywords, set_verify_option);
+    request.front_end_law = front_end_law(law, law_name, time_to_go);
+    py::gil_scoped_release release;  // a Python law takes it back for each call
+    outcome = run_verify(request);
+    csv = write_verify_files(outcome, request);
+  } catch (const InvalidInput& e) {
+    throw rendered(e, false);  // keywords, not flags
+  }
+  py::dict result;
+  result["json"] = to_python(to_json(outcome, csv));
+  result["verdict"] = to_string(verdict(outcome));
+  return result;
+}
+
+// Each option of a request's table: (name, kind, default as text, doc, choices).
+template <class R>
+py::list option_table(const std::vector<RequestOption<R>>& options) {
+  py::list table;
+  for (const RequestOption<R>& o : options)
+    table.append(
+        py::make_tuple(o.name, std::string(enum_name(o.kind)), o.default_text, rendered(o.doc, false), o.choices));
+  return table;
+}
+
+
 // The C++ exceptions as the module's: InvalidInput keeps its fields, so that the package can name the keyword.
 void register_exceptions(py::module_& m) {
   static py::exception<InvalidInput> invalid_input(m, "InvalidInput", PyExc_ValueError);
   static py::exception<OutputError> output_error(m, "OutputError", PyExc_OSError);
-  static py::exception<CLI::ParseError> parse_error(m, "ParseError", PyExc_ValueError);
   static py::exception<NumericalFailure> computation_error(m, "ComputationError", PyExc_RuntimeError);
   static py::exception<std::logic_error> internal_error(m, "InternalError", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {
@@ -224,8 +263,6 @@ void register_exceptions(py::module_& m) {
       e.restore();  // a KeyboardInterrupt or SystemExit inside a Python law: raised as it was
     } catch (const InvalidInput& e) {
       PyErr_SetObject(invalid_input.ptr(), py::make_tuple(e.field(), e.value(), e.requirement()).ptr());
-    } catch (const CLI::ParseError& e) {
-      parse_error(e.what());
     } catch (const OutputError& e) {
       output_error(e.what());
     } catch (const std::filesystem::filesystem_error& e) {
@@ -254,57 +291,22 @@ void bind_requests(py::module_& m) {
   m.def(
       "reproduce_options", [] { return option_table(reproduce_options()); },
       "Each option of reproduce: (name, kind, default, doc, choices).");
-}
-
-// `mintime verify ARGUMENTS...` in-process with a law of the caller's, quietly.
-py::dict run_verify_command(const std::vector<std::string>& arguments, py::object law, const std::string& law_name,
-                            py::object time_to_go) {
-  cli::CommandContext context(false);
-  if (!law.is_none() && py::isinstance<BuiltInJointLaw>(law)) {
-    const LawUnderTest joint = law.cast<const BuiltInJointLaw&>().law;  // its sizes checked where it is used
-    context.law = cli::FrontEndLaw{joint.name, [joint](int, int) { return joint; }};
-  } else if (!law.is_none()) {
-    // Handles, not objects: the verifier copies the factory without the GIL; the call holds both.
-    const py::handle callable = law, claimed = time_to_go;
-    context.law = cli::FrontEndLaw{law_name, [law_name, callable, claimed](int n, int m) {
-                                     return python::python_law_under_test(law_name, callable, n, m, claimed);
-                                   }};
-  }
-  std::vector<std::string> argv = {"mintime", "verify"};
-  argv.insert(argv.end(), arguments.begin(), arguments.end());
-  int status = 0;
-  {
-    py::gil_scoped_release release;  // a Python law takes it back for each call
-    status = cli::run_command_line(argv, context);
-  }
-  py::dict result;
-  result["status"] = status;
-  result["json"] = to_python(context.json);
-  result["errors"] = context.errors();
-  return result;
-}
-
-// Each option of `mintime verify`: (long name, is a flag, default, description).
-py::list verify_command_options() {
-  CLI::App app;
-  std::function<int()> run;
-  cli::CommandContext context(false);
-  cli::add_verify_command(app, run, context);
-  py::list options;
-  for (const CLI::Option* o : app.get_subcommand("verify")->get_options()) {
-    if (o->get_lnames().empty()) continue;  // --help's short form only, positional
-    options.append(py::make_tuple("--" + o->get_lnames().front(), o->get_expected_max() == 0, o->get_default_str(),
-                                  o->get_description()));
-  }
-  return options;
+  m.def("verify", &verify_from_python, py::arg("keywords"), py::arg("law") = py::none(), py::arg("law_name") = "python",
+        py::arg("time_to_go") = py::none(),
+        "Verifies a law: the keywords are the options of verify_options(), `law` a JointLaw or a callable in place "
+        "of the option law; returns json and verdict.");
+  m.def(
+      "verify_options", [] { return option_table(verify_options()); },
+      "Each option of verify: (name, kind, default, doc, choices).");
 }
 
 // The built-in joint laws as callable objects.
 void bind_joint_law(py::module_& m) {
   py::class_<BuiltInJointLaw>(m, "JointLaw", "A built-in joint law v = law(t, (e, de/dt)) of mintime's C++ library.")
       .def(py::init([](const std::string& name, double v_min, double v_max) {
-             const ControlBounds bounds = cli::checked_bounds(v_min, v_max);  // InvalidInput naming --v-min or --v-max
-             LawUnderTest law = cli::verification_law(name, bounds);  // InvalidInput naming --law
+             const ControlBounds bounds{v_min, v_max};
+             validate_under_options({{"lower", "v_min"}, {"upper", "v_max"}}, [&] { validate(bounds); });
+             LawUnderTest law = verification_law(name, bounds);  // InvalidInput naming law
              std::shared_ptr<ControlLaw> instance = instantiate(law, 2, 1);
              return BuiltInJointLaw{name, bounds, std::move(law), std::move(instance)};
            }),
@@ -333,10 +335,5 @@ PYBIND11_MODULE(_mintime, m) {
   m.attr("version") = mintime_version();
   register_exceptions(m);
   bind_requests(m);
-  m.def("verify", &run_verify_command, py::arg("arguments"), py::arg("law") = py::none(),
-        py::arg("law_name") = "python", py::arg("time_to_go") = py::none(),
-        "Runs `mintime verify ARGUMENTS...` in-process, quietly; returns status, json and errors.");
-  m.def("verify_options", &verify_command_options,
-        "Each option of mintime verify: (long name, is a flag, default, description).");
   bind_joint_law(m);
 }

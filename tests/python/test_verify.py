@@ -212,3 +212,22 @@ def test_keyboard_interrupt_inside_a_law_stops_the_verification():
 
     with pytest.raises(KeyboardInterrupt):
         mintime.verify(interrupted, **LIGHT)
+
+
+def test_verify_has_a_real_signature_with_every_option():
+    import inspect
+    parameters = inspect.signature(mintime.verify).parameters
+    assert list(parameters)[:3] == ["law", "problem", "time_to_go"]
+    assert parameters["law"].default == "switching-curve" and parameters["problem"].default == "paper"
+    for name in ("meshes", "coverage_samples", "seed", "sweep", "x1_points", "x1", "sample_lower", "report"):
+        assert parameters[name].default is None, name  # None: the request's own default
+    assert "json" not in parameters and "list_checks" not in parameters  # the command line's own
+    assert "with sweep: do not draw the heat maps" in mintime.verify.__doc__  # keywords, not flags
+
+
+def test_an_option_that_needs_sweep_is_refused_by_its_keyword():
+    with pytest.raises(mintime.InvalidArgument) as raised:
+        mintime.verify(x1_points=3)
+    assert raised.value.parameter == "x1_points"
+    assert raised.value.requirement == "needs sweep"
+    assert raised.value.value == "3"  # the keyword's value, not the library's "given"

@@ -122,7 +122,7 @@ TEST(VerifyProblemCli, BadInputExitsTwoNamingTheOption) {
                  {"--problem double-integrator --substeps 0", "--substeps = 0"},
                  {"--problem double-integrator --sweep --sweep-samples 2000000", "--sweep-samples = 2000000"},
                  {"--problem arm-torque --tau1-max 0", "--tau1-max"},
-                 {"--problem arm-torque --tau1-max 5", "torque_limit"},
+                 {"--problem arm-torque --tau1-max 5", "--tau1-max, --tau2-max"},
                  {"--problem nonsense", "--problem"}});
 }
 

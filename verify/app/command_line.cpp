@@ -4,7 +4,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <streambuf>
 
 #include "commands.hpp"
 #include "request_options_cli.hpp"
@@ -13,20 +12,6 @@
 
 namespace mintime::cli {
 namespace {
-
-// A stream buffer that accepts everything and keeps nothing.
-class NullBuffer : public std::streambuf {
- protected:
-  int overflow(int c) override { return c; }
-  std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
-};
-
-// One per thread: commands may run at once on several threads (the Python module's callers).
-std::ostream& null_stream() {
-  thread_local NullBuffer buffer;
-  thread_local std::ostream stream(&buffer);
-  return stream;
-}
 
 // Checks every option of every subcommand shares.
 void add_shared_checks(CLI::App& app) {
@@ -51,11 +36,9 @@ void add_shared_checks(CLI::App& app) {
 
 }  // namespace
 
-CommandContext::CommandContext(bool print) : print_(print) {}
+std::ostream& CommandContext::out() { return std::cout; }
 
-std::ostream& CommandContext::out() { return print_ ? std::cout : null_stream(); }
-
-std::ostream& CommandContext::err() { return print_ ? std::cerr : errors_; }
+std::ostream& CommandContext::err() { return std::cerr; }
 
 int run_command_line(const std::vector<std::string>& arguments, CommandContext& context) {
   CLI::App app{
@@ -78,7 +61,6 @@ int run_command_line(const std::vector<std::string>& arguments, CommandContext& 
     if (argument.size() > 3 && argument.rfind("--", 0) == 0 && argument.back() == '=' &&
         argument.find('=') == argument.size() - 1) {
       const std::string name = argument.substr(0, argument.size() - 1);
-      if (!context.prints()) throw CLI::ValidationError(name, "must not be empty");
       std::cerr << name << ": must not be empty\nRun with --help for more information.\n";
       return exit_bad_input;
     }
@@ -88,7 +70,6 @@ int run_command_line(const std::vector<std::string>& arguments, CommandContext& 
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::ParseError& error) {
-    if (!context.prints()) throw;
     const int status = app.exit(error);  // prints help, version, or the error
     return status == 0 ? exit_ok : exit_bad_input;
   }

@@ -29,7 +29,9 @@ int run_merge(const MergeArguments& a, CommandContext& context) {
     text << in.rdbuf();
     shards.push_back(parse_sweep_csv(text.str(), "input " + std::to_string(k + 1)));
   }
-  return finish_sweep(merge_sweep_tables(shards), a.output, !a.no_plot, a.json, "merge", context);
+  const SweepTable merged = merge_sweep_tables(shards);
+  const std::string path = write_sweep_files(merged, a.output, !a.no_plot);
+  return report_sweep(merged, path, !a.no_plot, a.json, "merge", context);
 }
 
 }  // namespace

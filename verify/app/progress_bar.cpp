@@ -6,8 +6,8 @@
 
 namespace mintime::cli {
 
-ProgressCallback terminal_progress(std::string label, const CommandContext& context) {
-  if (!context.prints() || ::isatty(STDERR_FILENO) == 0) return {};
+ProgressCallback terminal_progress(std::string label) {
+  if (::isatty(STDERR_FILENO) == 0) return {};
   return [label = std::move(label)](std::size_t done, std::size_t total) {
     constexpr int width = 40;
     const int filled = total == 0 ? width : static_cast<int>(width * done / total);

@@ -29,7 +29,7 @@ struct ReproduceArguments {
 
 int run_monte_carlo_runs(const ReproduceRequest& request, bool json, CommandContext& context) {
   const MonteCarloRequest mc = under_flags([&] { return monte_carlo_request(request); });
-  const MonteCarloReport report = run_monte_carlo(mc, terminal_progress("runs", context));
+  const MonteCarloReport report = run_monte_carlo(mc, terminal_progress("runs"));
   context.json = to_json(report);
   if (json) {
     context.out() << context.json.dump(2) << "\n";
@@ -44,8 +44,7 @@ int run_reproduce(const ReproduceArguments& a, CommandContext& context) {
   for (const auto& [name, value] : a.given) under_flags([&] { set_reproduce_option(request, name, value); });
   if (is_monte_carlo(request)) return run_monte_carlo_runs(request, a.json, context);
   const ReproductionRequest run = under_flags([&] { return reproduction_request(request); });
-  // Kept in the context for a front end that reads reports (no copy: every sample is in it).
-  const ReproductionReport& report = context.reproduction.emplace(run_reproduction(run));
+  const ReproductionReport report = run_reproduction(run);
   const std::vector<std::filesystem::path> figures = write_reproduction_files(report, a.csv, a.plot);
   context.json = to_json(report);
   if (a.json) {

@@ -26,12 +26,14 @@ void add_request_options(CLI::App& command, const std::vector<RequestOption<R>>&
     const std::string flag = option_flag(o.name), name = o.name;
     if (o.kind == OptionKind::Flag) {
       CLI::Option* option =
-          command.add_flag_callback(flag, [&given, name] { given.emplace_back(name, OptionValue(true)); }, o.doc);
+          command.add_flag_callback(flag, [&given, name] { given.emplace_back(name, OptionValue(true)); },
+                                    rendered(o.doc, true));
       if (!o.group.empty()) option->group(o.group);
       continue;
     }
     CLI::Option* option = command.add_option_function<std::string>(
-        flag, [&given, name](const std::string& text) { given.emplace_back(name, OptionValue(text)); }, o.doc);
+        flag, [&given, name](const std::string& text) { given.emplace_back(name, OptionValue(text)); },
+        rendered(o.doc, true));
     option->type_name(cli_type_name(o.kind));
     if (!o.default_text.empty()) option->default_str(o.default_text);
     if (o.kind == OptionKind::Choice) option->check(CLI::IsMember(o.choices));

@@ -51,7 +51,7 @@ int run_solve_command(const SolveArguments& a, CommandContext& context) {
   SolveRequest request;
   for (const auto& [name, value] : a.given) under_flags([&] { set_solve_option(request, name, value); });
   // Kept in the context for a front end that reads reports.
-  const SolveReport& report = context.solve.emplace(under_flags([&] { return run_solve(request); }));
+  const SolveReport report = under_flags([&] { return run_solve(request); });
   if (!a.csv.empty() && report.run.best >= 0) write_file_atomically(a.csv, solution_csv(report));
   context.json = to_json(report);
   if (a.json) {

@@ -1,6 +1,5 @@
 #pragma once
-// What `verify --sweep` and `merge` both do with a finished sweep: write its CSV, draw the heat
-// maps, print the summary, and turn the verdict into the exit status.
+// What `verify --sweep` and `merge` both print of a finished sweep, and its verdict as the exit status.
 
 #include <string>
 
@@ -9,10 +8,9 @@
 
 namespace mintime::cli {
 
-/// Writes the table's CSV to DIR/sweep.csv, the heat maps when `plot` (all or none, atomically),
-/// prints the summary (table, or JSON when `json`) to the context, which keeps the JSON, and
-/// returns the exit status of the sweep's verdict.
-int finish_sweep(const SweepTable& table, const std::string& directory, bool plot, bool json, const std::string& what,
-                 CommandContext& context);
+/// Prints the summary of a sweep whose files are written (`csv_path`; heat maps when `plot`) to
+/// the context as text, or as JSON when `json`, and returns the exit status of its verdict.
+int report_sweep(const SweepTable& table, const std::string& csv_path, bool plot, bool json,
+                 const std::string& command, CommandContext& context);
 
 }  // namespace mintime::cli

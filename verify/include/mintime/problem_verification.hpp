@@ -67,4 +67,7 @@ nlohmann::json to_json(const ProblemVerification& report);
 /// A readable table, one row per check.
 std::string format_table(const ProblemVerification& report);
 
+/// The Markdown report of `verify --report`, with the note of how a built-in law was fitted.
+std::string markdown_report(const ProblemVerification& report, const std::string& law_note);
+
 }  // namespace mintime

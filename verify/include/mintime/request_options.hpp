@@ -9,7 +9,9 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <string>
@@ -72,11 +74,13 @@ std::string option_reference(std::string_view name);
 /// `text` with every "{name}" as the command line's flag (`as_flags`) or as the bare name.
 std::string rendered(std::string_view text, bool as_flags);
 
-/// `error` with its field (where it is an option's name) and its requirement rendered.
+/// `error` with its field (an option's name, or text with references) and its requirement rendered.
 InvalidInput rendered(const InvalidInput& error, bool as_flags);
 
 /// Conversions of a value to an option's field type; each throws InvalidInput naming `name`.
 namespace option_value {
+/// A value as a message shows it: text quoted, a list in brackets.
+std::string shown(const OptionValue& value);
 /// A finite number (a number, or text that is one).
 double number(const std::string& name, const OptionValue& value);
 /// A whole number (an integer, an integral double, or text of digits).
@@ -89,6 +93,9 @@ std::string text(const std::string& name, const OptionValue& value);
 double angle(const std::string& name, const OptionValue& value);
 /// Finite numbers: a list, one number, or text "1,0.5,2".
 std::vector<double> numbers(const std::string& name, const OptionValue& value);
+
+/// A seed: a whole number from 0 to 2^64 - 1 (text of digits reaches past long long's).
+std::uint64_t seed(const std::string& name, const OptionValue& value);
 
 /// Text that is one of `choices`.
 std::string one_of(const std::string& name, const OptionValue& value, const std::vector<std::string>& choices);
@@ -137,6 +144,14 @@ RequestOption<R> integer(std::string name, std::string doc, Field field) {
   return o;
 }
 
+/// A seed of random draws, from 0 to 2^64 - 1.
+template <class R, class Field>
+RequestOption<R> seed(std::string name, std::string doc, Field field) {
+  RequestOption<R> o{name, OptionKind::Integer, std::move(doc), {}, std::to_string(field(defaults<R>())), {}, {}};
+  o.set = [name, field](R& r, const OptionValue& v) { field(r) = option_value::seed(name, v); };
+  return o;
+}
+
 /// Radians, a number or a multiple of pi.
 template <class R, class Field>
 RequestOption<R> angle(std::string name, std::string doc, std::string default_text, Field field) {
@@ -168,6 +183,24 @@ RequestOption<R> flag(std::string name, std::string doc, Field field) {
   o.set = [name, field](R& r, const OptionValue& v) { field(r) = option_value::flag(name, v); };
   return o;
 }
+
+/// m1, m2, l1, l2, g and theta{1,2}_{start,target} (the paper's by default): the arm and its start
+/// and target, where `arm`, `start` and `target` are accessors as a field is.
+template <class R, class Arm, class Start, class Target>
+std::vector<RequestOption<R>> arm_case(Arm arm, Start start, Target target) {
+  const char* const angle_doc = "rad, a number or a multiple of pi such as -pi/3";
+  return {
+      number<R>("m1", "mass at the elbow, kg", [arm](auto& r) -> auto& { return arm(r).m1; }),
+      number<R>("m2", "mass at the end effector, kg", [arm](auto& r) -> auto& { return arm(r).m2; }),
+      number<R>("l1", "length of link 1, m", [arm](auto& r) -> auto& { return arm(r).l1; }),
+      number<R>("l2", "length of link 2, m", [arm](auto& r) -> auto& { return arm(r).l2; }),
+      number<R>("g", "gravity, m/s^2 (0: horizontal arm)", [arm](auto& r) -> auto& { return arm(r).g; }),
+      angle<R>("theta1_start", angle_doc, "-pi/3", [start](auto& r) -> auto& { return start(r)(0); }),
+      angle<R>("theta2_start", angle_doc, "pi/2", [start](auto& r) -> auto& { return start(r)(1); }),
+      angle<R>("theta1_target", angle_doc, "pi/2", [target](auto& r) -> auto& { return target(r)(0); }),
+      angle<R>("theta2_target", angle_doc, "-pi/2", [target](auto& r) -> auto& { return target(r)(1); }),
+  };
+}
 }  // namespace options
 
 /// The arm's physical scales, under the options' names m1, m2, l1, l2 and g (InvalidInput):
@@ -178,6 +211,14 @@ void require_arm_scales(const ArmParameters& arm);
 /// The joints' start and target angles within ±1e3 rad, under the options' names
 /// theta{1,2}_{start,target} (InvalidInput).
 void require_angle_scales(const Eigen::Vector2d& start, const Eigen::Vector2d& target);
+
+/// The parts of a table as one, in order.
+template <class R>
+std::vector<RequestOption<R>> joined(std::initializer_list<std::vector<RequestOption<R>>> parts) {
+  std::vector<RequestOption<R>> table;
+  for (const std::vector<RequestOption<R>>& part : parts) table.insert(table.end(), part.begin(), part.end());
+  return table;
+}
 
 /// The option named `name` of `table`; InvalidInput naming it when there is none.
 template <class R>

@@ -6,6 +6,7 @@
 // uses); the summary, the verdict and the heat maps read the table, never the text.
 
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -110,5 +111,13 @@ SweepSummary summarize(const SweepTable& table);
 /// `csv_path` is a file holding write_sweep_csv(table), which gnuplot reads.
 void write_sweep_heat_maps(const SweepTable& table, const std::string& csv_path, const std::string& directory,
                            OutputTransaction& outputs);
+
+/// Writes DIRECTORY/sweep.csv and, with `heat_maps`, its heat maps as one transaction: they appear
+/// together or not at all, an earlier sweep's files left as they were. Returns the CSV's path.
+std::string write_sweep_files(const SweepTable& table, const std::string& directory, bool heat_maps);
+
+/// A sweep's summary as `verify --sweep --json` and `merge --json` print it: `command`, the
+/// verdict, the CSV's path, the counts, the failed checks, the worst gaps and the parameter line.
+nlohmann::json to_json(const SweepTable& table, const std::string& csv_path, const std::string& command);
 
 }  // namespace mintime

@@ -5,6 +5,7 @@
 #include "check_text.hpp"
 #include "mintime/error.hpp"
 #include "mintime/printf_string.hpp"
+#include "mintime/problem_verification.hpp"
 #include "mintime/verification.hpp"
 #include "version.hpp"
 
@@ -81,6 +82,17 @@ std::string markdown_report(const VerificationReport& r) {
               printf_string(", switch at %.6f s", j.closed_form_switch_time),
           j.checks);
   table("Shared", r.shared_checks);
+  return out.str();
+}
+
+std::string markdown_report(const ProblemVerification& r, const std::string& law_note) {
+  std::ostringstream out;
+  out << "# mintime verify: " << to_string(r.verdict) << "\n\nProblem `" << r.problem_name << "`, law under test `"
+      << r.law_name << "`" << (law_note.empty() ? "" : " (" + law_note + ")") << ". Random draws from seed "
+      << r.options.seed << ". mintime " << mintime_version() << ", Eigen " << eigen_version() << ", "
+      << compiler_version() << ".\n\n```\n"
+      << format_table(r) << "```\n\n## Checks\n\n"
+      << markdown_table(r.checks);
   return out.str();
 }
 

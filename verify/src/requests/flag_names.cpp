@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "mintime/request_options.hpp"
+
 namespace mintime {
 namespace {
 
@@ -64,6 +66,16 @@ InvalidInput under_flag_names(const InvalidInput& error, const FlagNames& flags)
     return {flag, error.value(), requirement};
   }
   return {field, error.value(), with_flags(error.requirement(), flags)};
+}
+
+InvalidInput under_option_names(const InvalidInput& error, const FlagNames& options) {
+  FlagNames references;
+  for (const auto& [field, name] : options) references.emplace_back(field, option_reference(name));
+  const InvalidInput named = under_flag_names(error, references);
+  std::string field = named.field();
+  if (const std::size_t close = field.find('}'); field.front() == '{' && close != std::string::npos)
+    field = field.substr(1, close - 1) + field.substr(close + 1);  // the option's bare name
+  return {field, named.value(), named.requirement()};
 }
 
 }  // namespace mintime

@@ -29,4 +29,18 @@ decltype(auto) validate_under_flags(const FlagNames& flags, Check&& check) {
   }
 }
 
+/// `error` under a request's option names (request_options.hpp): its field an option's name, and
+/// every listed field its requirement mentions as a reference "{name}", for a front end to render.
+InvalidInput under_option_names(const InvalidInput& error, const FlagNames& options);
+
+/// Runs `check` and returns its result; its InvalidInput is rethrown under the options' names.
+template <class Check>
+decltype(auto) validate_under_options(const FlagNames& options, Check&& check) {
+  try {
+    return std::forward<Check>(check)();
+  } catch (const InvalidInput& e) {
+    throw under_option_names(e, options);
+  }
+}
+
 }  // namespace mintime

@@ -1,7 +1,6 @@
 #include "mintime/reproduce_request.hpp"
 
 #include <algorithm>
-#include <charconv>
 
 #include "flag_names.hpp"
 #include "mintime/error.hpp"
@@ -11,10 +10,8 @@ namespace {
 
 using R = ReproduceRequest;
 using Option = RequestOption<R>;
-namespace value = option_value;
 
 const char* const noise_group = "Noisy measurements and observers";
-const char* const angle_doc = "rad, a number or a multiple of pi such as -pi/3";
 
 // Under noise the true state fluctuates by a few mrad and tens of mrad/s after arrival
 // (docs/math.md), so the noise-free band would never be "stayed in"; these are the defaults then.
@@ -24,16 +21,10 @@ constexpr double noisy_velocity_tolerance = 0.05;  // rad/s
 // The arm, its start and target, the controller's model and the law.
 std::vector<Option> arm_options() {
   const std::string model_doc = "the controller model's value, for mismatch studies (default: the plant's)";
-  return {
-      options::number<R>("m1", "mass at the elbow, kg", [](auto& r) -> auto& { return r.simulation.plant.m1; }),
-      options::number<R>("m2", "mass at the end effector, kg", [](auto& r) -> auto& { return r.simulation.plant.m2; }),
-      options::number<R>("l1", "length of link 1, m", [](auto& r) -> auto& { return r.simulation.plant.l1; }),
-      options::number<R>("l2", "length of link 2, m", [](auto& r) -> auto& { return r.simulation.plant.l2; }),
-      options::number<R>("g", "gravity, m/s^2 (0: horizontal arm)", [](auto& r) -> auto& { return r.simulation.plant.g; }),
-      options::angle<R>("theta1_start", angle_doc, "-pi/3", [](auto& r) -> auto& { return r.simulation.start(0); }),
-      options::angle<R>("theta2_start", angle_doc, "pi/2", [](auto& r) -> auto& { return r.simulation.start(1); }),
-      options::angle<R>("theta1_target", angle_doc, "pi/2", [](auto& r) -> auto& { return r.simulation.target(0); }),
-      options::angle<R>("theta2_target", angle_doc, "-pi/2", [](auto& r) -> auto& { return r.simulation.target(1); }),
+  const std::vector<Option> arm = options::arm_case<R>([](auto& r) -> auto& { return r.simulation.plant; },
+                                                       [](auto& r) -> auto& { return r.simulation.start; },
+                                                       [](auto& r) -> auto& { return r.simulation.target; });
+  return joined<R>({arm, {
       options::without_default(
           options::number<R>("controller_m1", model_doc, [](auto& r) -> auto& { return r.controller_m1; })),
       options::without_default(
@@ -55,7 +46,7 @@ std::vector<Option> arm_options() {
           "torque_at",
           "where the held torque (4) is evaluated: the predicted mid-sample state, or the sampled state",
           [](auto& r) -> auto& { return r.simulation.torque_evaluation; }),
-  };
+  }});
 }
 
 // The digital controller, the arrival band, the hold and PTOS's tuning.
@@ -82,26 +73,6 @@ std::vector<Option> controller_options() {
   };
 }
 
-// The seed: a whole number from 0 to 2^64 - 1 (digits only on the command line).
-Option seed_option() {
-  Option o{"seed", OptionKind::Integer, "seed of the noise (with --runs: of the first run)", {}, "1", {}, noise_group};
-  o.set = [](R& r, const OptionValue& v) {
-    const char* const requirement = "must be a whole number from 0 to 18446744073709551615";
-    if (const auto* text = std::get_if<std::string>(&v)) {  // digits up to 2^64 - 1, past long long's
-      std::uint64_t seed = 0;
-      const auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), seed);
-      if (text->empty() || ec != std::errc() || ptr != text->data() + text->size())
-        throw InvalidInput("seed", "'" + *text + "'", requirement);
-      r.seed = seed;
-      return;
-    }
-    const long long seed = value::integer("seed", v);
-    if (seed < 0) throw InvalidInput("seed", std::to_string(seed), requirement);
-    r.seed = static_cast<std::uint64_t>(seed);
-  };
-  return o;
-}
-
 // Measurement noise, the observers and the Monte Carlo study: they need `noise`.
 std::vector<Option> noise_options() {
   std::vector<Option> group = {
@@ -115,7 +86,8 @@ std::vector<Option> noise_options() {
                          [](auto& r) -> auto& { return r.simulation.estimation.noise.half_width; }),
       options::number<R>("noise_sigma", "standard deviation of the Gaussian noise, rad",
                          [](auto& r) -> auto& { return r.simulation.estimation.noise.standard_deviation; }),
-      seed_option(),
+      options::seed<R>("seed", "seed of the noise (with --runs: of the first run)",
+                       [](auto& r) -> auto& { return r.seed; }),
       options::choice<R, ObserverKind>("observer", "the observer on each joint",
                                        [](auto& r) -> auto& { return r.simulation.estimation.observer.kind; }),
       options::number<R>("acceleration_intensity", "q of the Kalman design (white acceleration noise), rad^2/s^3",
@@ -136,12 +108,7 @@ std::vector<Option> noise_options() {
 }  // namespace
 
 const std::vector<RequestOption<ReproduceRequest>>& reproduce_options() {
-  static const std::vector<Option> table = [] {
-    std::vector<Option> all = arm_options();
-    for (std::vector<Option> part : {controller_options(), noise_options()})
-      for (Option& o : part) all.push_back(std::move(o));
-    return all;
-  }();
+  static const std::vector<Option> table = joined<R>({arm_options(), controller_options(), noise_options()});
   return table;
 }
 
@@ -205,13 +172,13 @@ ReproductionRequest reproduction_request(const ReproduceRequest& r) {
   if (is_given(r, "controller_m2")) o.controller_model.m2 = r.controller_m2;
   if (is_given(r, "controller_l1")) o.controller_model.l1 = r.controller_l1;
   if (is_given(r, "controller_l2")) o.controller_model.l2 = r.controller_l2;
-  validate_under_flags({{"lower", "v_min"}, {"upper", "v_max"}}, [&] { validate(o.bounds); });
+  validate_under_options({{"lower", "v_min"}, {"upper", "v_max"}}, [&] { validate(o.bounds); });
   o.hold.enabled = !r.no_hold;
   // PTOS's tuning is checked whatever the law, so that a bad value given is never ignored.
-  validate_under_flags({{"ptos.bandwidth", "ptos_bandwidth"}, {"ptos.acceleration_fraction", "ptos_alpha"}},
+  validate_under_options({{"ptos.bandwidth", "ptos_bandwidth"}, {"ptos.acceleration_fraction", "ptos_alpha"}},
                        [&] { validate(r.ptos, "ptos."); });
   set_estimation(r, o);
-  validate_under_flags(simulation_fields, [&] { validate(o); });
+  validate_under_options(simulation_fields, [&] { validate(o); });
   return request;
 }
 

@@ -47,8 +47,8 @@ std::string rendered(std::string_view text, bool as_flags) {
 
 InvalidInput rendered(const InvalidInput& error, bool as_flags) {
   const std::string& field = error.field();
-  return {as_flags && is_option_name(field) ? option_flag(field) : field, error.value(),
-          rendered(error.requirement(), as_flags)};
+  const std::string named = !is_option_name(field) ? rendered(field, as_flags) : as_flags ? option_flag(field) : field;
+  return {named, error.value(), rendered(error.requirement(), as_flags)};
 }
 
 void require_arm_scales(const ArmParameters& arm) {
@@ -66,9 +66,7 @@ void require_angle_scales(const Eigen::Vector2d& start, const Eigen::Vector2d& t
 }
 
 namespace option_value {
-namespace {
 
-// The text form of a value, for messages.
 std::string shown(const OptionValue& value) {
   if (const auto* b = std::get_if<bool>(&value)) return *b ? "True" : "False";
   if (const auto* i = std::get_if<long long>(&value)) return std::to_string(*i);
@@ -78,6 +76,8 @@ std::string shown(const OptionValue& value) {
   for (const double v : std::get<std::vector<double>>(value)) list += (list.size() > 1 ? ", " : "") + format_value(v);
   return list + "]";
 }
+
+namespace {
 
 // A whole text as a double; nullopt for anything else.
 std::optional<double> parsed(const std::string& text) {
@@ -122,6 +122,20 @@ bool flag(const std::string& name, const OptionValue& value) {
 std::string text(const std::string& name, const OptionValue& value) {
   if (const auto* s = std::get_if<std::string>(&value)) return *s;
   throw InvalidInput(name, shown(value), "must be text");
+}
+
+std::uint64_t seed(const std::string& name, const OptionValue& value) {
+  const char* const requirement = "must be a whole number from 0 to 18446744073709551615";
+  if (const auto* text = std::get_if<std::string>(&value)) {
+    std::uint64_t seed = 0;
+    const auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), seed);
+    if (text->empty() || ec != std::errc() || ptr != text->data() + text->size())
+      throw InvalidInput(name, "'" + *text + "'", requirement);
+    return seed;
+  }
+  const long long given = integer(name, value);
+  if (given < 0) throw InvalidInput(name, std::to_string(given), requirement);
+  return static_cast<std::uint64_t>(given);
 }
 
 std::string one_of(const std::string& name, const OptionValue& value, const std::vector<std::string>& choices) {

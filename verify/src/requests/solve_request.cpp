@@ -20,8 +20,6 @@ using options::choice;
 using options::integer;
 using options::number;
 
-const char* const angle_doc = "rad, a number or a multiple of pi such as -pi/3";
-
 // The problem, its transcription and each problem's own options.
 std::vector<Option> problem_options() {
   Option problem{"problem", OptionKind::Choice, "the problem",
@@ -29,7 +27,7 @@ std::vector<Option> problem_options() {
   problem.set = [choices = problem.choices](R& r, const OptionValue& v) {
     r.problem = value::one_of("problem", v, choices);
   };
-  return {
+  const std::vector<Option> first = {
       problem,
       choice<R, CollocationMethod>("method", "the transcription", [](auto& r) -> auto& { return r.method; }),
       integer<R>("intervals", "mesh intervals N", [](auto& r) -> auto& { return r.intervals; }),
@@ -39,15 +37,11 @@ std::vector<Option> problem_options() {
       number<R>("v_min", "lower bound on u (double integrator) or on each joint acceleration",
              [](auto& r) -> auto& { return r.v_min; }),
       number<R>("v_max", "upper bound on u or on each joint acceleration", [](auto& r) -> auto& { return r.v_max; }),
-      number<R>("m1", "mass at the elbow, kg", [](auto& r) -> auto& { return r.arm.m1; }),
-      number<R>("m2", "mass at the end effector, kg", [](auto& r) -> auto& { return r.arm.m2; }),
-      number<R>("l1", "length of link 1, m", [](auto& r) -> auto& { return r.arm.l1; }),
-      number<R>("l2", "length of link 2, m", [](auto& r) -> auto& { return r.arm.l2; }),
-      number<R>("g", "gravity, m/s^2 (0: horizontal arm)", [](auto& r) -> auto& { return r.arm.g; }),
-      angle<R>("theta1_start", angle_doc, "-pi/3", [](auto& r) -> auto& { return r.start(0); }),
-      angle<R>("theta2_start", angle_doc, "pi/2", [](auto& r) -> auto& { return r.start(1); }),
-      angle<R>("theta1_target", angle_doc, "pi/2", [](auto& r) -> auto& { return r.target(0); }),
-      angle<R>("theta2_target", angle_doc, "-pi/2", [](auto& r) -> auto& { return r.target(1); }),
+  };
+  const std::vector<Option> arm = options::arm_case<R>([](auto& r) -> auto& { return r.arm; },
+                                                       [](auto& r) -> auto& { return r.start; },
+                                                       [](auto& r) -> auto& { return r.target; });
+  return joined<R>({first, arm, {
       choice<R, CoriolisModel>("coriolis", "arm: the Coriolis vector of the model",
                             [](auto& r) -> auto& { return r.coriolis; }),
       choice<R, ArmJoints>("joints", "arm-acceleration: which joints must reach their targets",
@@ -58,7 +52,7 @@ std::vector<Option> problem_options() {
       number<R>("target_y", "dubins-car: the point to reach, y", [](auto& r) -> auto& { return r.target_y; }),
       number<R>("turning_rate_max", "dubins-car: |omega| bound, rad/s",
              [](auto& r) -> auto& { return r.turning_rate_max; }),
-  };
+  }});
 }
 
 // The final-time guesses, Ipopt's options and the refinement.
@@ -121,11 +115,7 @@ std::vector<Option> solver_options() {
 }  // namespace
 
 const std::vector<RequestOption<SolveRequest>>& solve_options() {
-  static const std::vector<Option> table = [] {
-    std::vector<Option> all = problem_options();
-    for (Option& o : solver_options()) all.push_back(std::move(o));
-    return all;
-  }();
+  static const std::vector<Option> table = joined<R>({problem_options(), solver_options()});
   return table;
 }
 
@@ -205,13 +195,13 @@ Problem build_arm(const SolveRequest& r, double tf_guess, SolveReport& report) {
     report.parameters["v_max"] = bounds.upper;
     report.path_names = {"theta1_ddot", "theta2_ddot"};
     report.signals = {{"theta1_ddot", true, 0}, {"theta2_ddot", true, 1}};
-    return validate_under_flags(arm_acceleration_fields, [&] { return arm_acceleration_problem(c, bounds, r.joints); });
+    return validate_under_options(arm_acceleration_fields, [&] { return arm_acceleration_problem(c, bounds, r.joints); });
   }
   require_between("tau1_max", r.tau1_max, 1e-3, 1e5, "N*m");
   require_between("tau2_max", r.tau2_max, 1e-3, 1e5, "N*m");
   report.parameters["tau_max"] = {r.tau1_max, r.tau2_max};
   report.signals = {{"tau1", false, 0}, {"tau2", false, 1}};
-  return validate_under_flags(arm_torque_fields,
+  return validate_under_options(arm_torque_fields,
                               [&] { return arm_torque_problem(c, Eigen::Vector2d(r.tau1_max, r.tau2_max)); });
 }
 
@@ -227,7 +217,7 @@ Problem build(const SolveRequest& r, double tf_guess, SolveReport& report) {
     report.state_names = {"x1", "x2"};
     report.control_names = {"u"};
     report.signals = {{"u", false, 0}};
-    return validate_under_flags(double_integrator_fields, [&] { return double_integrator_problem(o); });
+    return validate_under_options(double_integrator_fields, [&] { return double_integrator_problem(o); });
   }
   if (r.problem == "dubins-car") {
     DubinsCarProblemOptions o;
@@ -239,7 +229,7 @@ Problem build(const SolveRequest& r, double tf_guess, SolveReport& report) {
     report.state_names = {"x", "y", "psi"};
     report.control_names = {"omega"};
     report.signals = {{"omega", false, 0}};
-    return validate_under_flags(dubins_car_fields, [&] { return dubins_car_problem(o); });
+    return validate_under_options(dubins_car_fields, [&] { return dubins_car_problem(o); });
   }
   return build_arm(r, tf_guess, report);
 }
@@ -254,10 +244,10 @@ SolveReport run_solve(const SolveRequest& r) {
   SolveReport report;
   report.problem = r.problem;
   report.mesh = {r.method, static_cast<int>(r.intervals), {}};
-  const Problem problem = validate_under_flags(solver_fields, [&] { return build(r, guesses.front(), report); });
+  const Problem problem = validate_under_options(solver_fields, [&] { return build(r, guesses.front(), report); });
   // The library validates every field (before any solve starts); the names are the options'.
-  const Transcription transcription = validate_under_flags(solver_fields, [&] { return Transcription(problem, report.mesh); });
-  report.run = validate_under_flags(solver_fields, [&] { return solve_multistart(transcription, guesses, r.ipopt); });
+  const Transcription transcription = validate_under_options(solver_fields, [&] { return Transcription(problem, report.mesh); });
+  report.run = validate_under_options(solver_fields, [&] { return solve_multistart(transcription, guesses, r.ipopt); });
   if (r.refine) report.refinement = refine_switching_times(problem, report.run.result());
   return report;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// The laws `mintime verify --law NAME` knows by name: the names live here, in the command line;
-// the library takes law objects.
+// The laws `verify` knows by name (its option `law`), and the check that a law handed over
+// without declared sizes (the C ABI, a front end's callable) fits the problem it is to control.
 
 #include <string>
 #include <vector>
@@ -8,13 +8,13 @@
 #include "mintime/control_law.hpp"
 #include "mintime/double_integrator.hpp"
 
-namespace mintime::cli {
+namespace mintime {
 
-/// The names --law accepts, the paper's law first.
+/// The names the option `law` accepts, the paper's law first.
 std::vector<std::string> verification_law_names();
 
 /// The built-in law of that name for these bounds (the wrong ones with fixed parameters: scale
-/// 1.3, kp = 1, kd = 2); InvalidInput naming --law for any other name.
+/// 1.3, kp = 1, kd = 2); InvalidInput naming the option `law` for any other name.
 LawUnderTest verification_law(const std::string& name, const ControlBounds& bounds);
 
 /// A law that cannot declare its sizes (the C ABI, a Python callable) must give a control at the
@@ -23,4 +23,4 @@ LawUnderTest verification_law(const std::string& name, const ControlBounds& boun
 void require_law_fits(const LawUnderTest& law, const Eigen::VectorXd& x0, int m, const std::string& field,
                       const std::string& value);
 
-}  // namespace mintime::cli
+}  // namespace mintime

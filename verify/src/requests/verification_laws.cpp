@@ -1,9 +1,9 @@
-#include "verification_laws.hpp"
+#include "mintime/verification_laws.hpp"
 
 #include "mintime/error.hpp"
 #include "mintime/joint_laws.hpp"
 
-namespace mintime::cli {
+namespace mintime {
 
 std::vector<std::string> verification_law_names() {
   return {"switching-curve", "scaled-curve", "sign-error", "saturated-pd"};
@@ -14,7 +14,7 @@ LawUnderTest verification_law(const std::string& name, const ControlBounds& boun
   if (name == "scaled-curve") return joint_law_under_test(name, make_scaled_curve_law(bounds, 1.3));
   if (name == "sign-error") return joint_law_under_test(name, make_sign_error_law(bounds));
   if (name == "saturated-pd") return joint_law_under_test(name, make_saturated_pd_law(bounds, 1.0, 2.0));
-  throw InvalidInput("--law", "'" + name + "'", "is not a known law");
+  throw InvalidInput("law", "'" + name + "'", "is not a known law");
 }
 
 void require_law_fits(const LawUnderTest& law, const Eigen::VectorXd& x0, int m, const std::string& field,
@@ -31,4 +31,4 @@ void require_law_fits(const LawUnderTest& law, const Eigen::VectorXd& x0, int m,
   }
 }
 
-}  // namespace mintime::cli
+}  // namespace mintime

@@ -1,0 +1,289 @@
+// A verify request validated and run: the paper's case, or another problem by the general
+// verifier, once or as a sweep; its files and its JSON.
+
+#include <algorithm>
+#include <cmath>
+
+#include "atomic_file.hpp"
+#include "flag_names.hpp"
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/error.hpp"
+#include "mintime/law_library.hpp"
+#include "mintime/printf_string.hpp"
+#include "mintime/problem_sweep.hpp"
+#include "mintime/torque_feasible_law.hpp"
+#include "mintime/verification_laws.hpp"
+#include "mintime/verify_request.hpp"
+
+namespace mintime {
+namespace {
+
+using R = VerifyRequest;
+
+// Options of one group given without what the group needs: refused by name rather than ignored.
+void refuse_conflicts(const R& r) {
+  if (is_given(r, "law") && is_given(r, "law_library"))
+    throw InvalidInput("law_library", "given", "excludes " + option_reference("law"));
+  if (r.sweep && !r.report.empty()) throw InvalidInput("report", "given", "excludes " + option_reference("sweep"));
+  for (const RequestOption<R>& o : verify_options())
+    if (o.group == "Sweeps over the phase plane" && o.name != "sweep" && !r.sweep && is_given(r, o.name))
+      throw InvalidInput(o.name, "given", "needs " + option_reference("sweep"));
+  if (r.front_end_law && r.sweep)
+    throw InvalidInput("law", "'" + r.front_end_law->name + "'",
+                       "is a law of this process, which a sweep's worker processes cannot call: sweep a built-in "
+                       "law or a " + option_reference("law_library"));
+}
+
+// The bounds on v, validated under the options' names.
+ControlBounds checked_bounds(const ControlBounds& bounds) {
+  validate_under_options({{"lower", "v_min"}, {"upper", "v_max"}}, [&] { validate(bounds); });
+  return bounds;
+}
+
+// The law under test for n states and m controls: the front end's, the library's or a built-in
+// one fitted to `bounds`.
+LawUnderTest law_under_test(const R& r, const ControlBounds& bounds, int n, int m) {
+  if (r.front_end_law) return r.front_end_law->make(n, m);
+  if (!r.law_library.empty()) return LawLibrary::open(r.law_library, "law_library")->law(n, m);
+  return verification_law(r.law, bounds);
+}
+
+// A law handed over without declared sizes gives a control at x0, or does not fit (InvalidInput).
+void require_handed_law_fits(const R& r, const LawUnderTest& law, const Eigen::VectorXd& x0, int m) {
+  if (r.front_end_law) require_law_fits(law, x0, m, "law", "'" + law.name + "'");
+  if (!r.law_library.empty()) require_law_fits(law, x0, m, "law_library", r.law_library);
+}
+
+// The paper's case, validated under the options' names, with the law under test.
+VerificationOptions paper_verification_options(const R& r) {
+  VerificationOptions o = r.paper;
+  require_arm_scales(o.arm_case.arm);
+  require_angle_scales(o.arm_case.start, o.arm_case.target);
+  o.bounds = checked_bounds(o.bounds);
+  o.torque_budget = !r.no_torque_budget;
+  // The joint law: n = 2 (e, de/dt), m = 1 (v), each joint and run with a state of its own.
+  o.law = law_under_test(r, o.bounds, 2, 1);
+  validate_under_options({{"trapezoidal_meshes", "meshes"},
+                          {"hermite_simpson_intervals", "hs_intervals"},
+                          {"closed_loop_step", "closed_loop_step"},
+                          {"arm_sample_period", "arm_sample_period"},
+                          {"hjb_grid", "hjb_grid"},
+                          {"coverage_samples", "coverage_samples"},
+                          {"arm_case.start[0]", "theta1_start"},
+                          {"arm_case.start[1]", "theta2_start"}},
+                         [&] { validate(o); });
+  if (r.front_end_law)
+    require_handed_law_fits(r, o.law, Eigen::Vector2d(o.arm_case.start(0) - o.arm_case.target(0), 0.0), 1);
+  return o;
+}
+
+// The paper's sweep over the grid of (e, de/dt), or its shard.
+VerifyOutcome paper_sweep(const R& r, const VerificationOptions& o, const ProgressCallback& progress) {
+  const SweepOptions s{o, r.grid, parse_shard(r.shard, "shard"), r.workers, r.state_timeout};
+  validate_under_options({{"x1_min", "x1_min"},
+                          {"x1_max", "x1_max"},
+                          {"x2_min", "x2_min"},
+                          {"x2_max", "x2_max"},
+                          {"x1_points", "x1_points"},
+                          {"x2_points", "x2_points"},
+                          {"state_seconds", "state_timeout"}},
+                         [&] { validate(s); });
+  VerifyOutcome outcome;
+  outcome.sweep = sweep_table(run_sweep(s, progress));
+  outcome.whole_sweep = s.shard.count == 1;
+  outcome.heat_maps = outcome.whole_sweep && !r.no_plot;
+  return outcome;
+}
+
+// Options of the general verifier given for the paper's case: refused by name rather than ignored.
+void refuse_general_options(const R& r) {
+  for (const char* general : {"x1", "x2", "tau1_max", "tau2_max", "sample_period", "substeps", "gap_tolerance",
+                              "sample_lower", "sample_upper", "hjb_samples", "sweep_points", "sweep_samples"})
+    if (is_given(r, general))
+      throw InvalidInput(general, "given", "applies only with " + option_reference("problem") + " other than paper");
+}
+
+// Options of the paper's case, of a sweep or of another problem, given for this one: refused by
+// name rather than ignored.
+void refuse_options_not_of(const R& r) {
+  const std::string what = "does not apply to " + option_reference("problem") + " " + r.problem;
+  for (const char* paper_only : {"no_torque_budget", "closed_loop_step", "arm_sample_period", "hjb_grid", "v_min",
+                                 "v_max", "x1_min", "x1_max", "x1_points", "x2_min", "x2_max", "x2_points"}) {
+    const bool allowed = r.problem == "double-integrator" && std::string(paper_only).rfind("v_", 0) == 0;
+    if (is_given(r, paper_only) && !allowed) throw InvalidInput(paper_only, "given", what);
+  }
+  for (const char* sweep_only : {"sweep_points", "sweep_samples"})
+    if (is_given(r, sweep_only) && !r.sweep)
+      throw InvalidInput(sweep_only, "given", "needs " + option_reference("sweep"));
+  for (const char* torque_only : {"tau1_max", "tau2_max"})
+    if (is_given(r, torque_only) && r.problem != "arm-torque") throw InvalidInput(torque_only, "given", what);
+  for (const char* integrator_only : {"x1", "x2"})
+    if (is_given(r, integrator_only) && r.problem != "double-integrator")
+      throw InvalidInput(integrator_only, "given", what);
+}
+
+// A problem other than the paper's case, its law under test and the default box of the coverage sample.
+struct GeneralCase {
+  Problem problem;
+  LawUnderTest law;
+  Eigen::VectorXd sample_lower, sample_upper;
+  std::string law_note;  ///< how a built-in law was fitted to the problem
+};
+
+GeneralCase double_integrator_case(const R& r) {
+  DoubleIntegratorProblemOptions po;
+  po.start = {r.x1, r.x2};
+  po.bounds = checked_bounds(r.paper.bounds);
+  // tf of the closed form's scale: the multi-start's guesses are multiples of it.
+  po.final_time_guess = std::max(1e-3, time_to_go(po.start, po.bounds));
+  if (po.start.isZero(0.0))
+    throw InvalidInput("x1", format_value(r.x1),
+                       "and " + option_reference("x2") + " = 0 are the target: nothing to verify");
+  GeneralCase c{double_integrator_problem(po), {}, Eigen::Vector2d(-4.0, -3.0), Eigen::Vector2d(4.0, 3.0), ""};
+  c.law = law_under_test(r, po.bounds, 2, 1);
+  return c;
+}
+
+// The arm's case of the paper's options (arm, start, target, Coriolis) with the torque limits.
+ArmCase torque_arm_case(const R& r) {
+  ArmCase arm = r.paper.arm_case;
+  require_arm_scales(arm.arm);
+  require_angle_scales(arm.start, arm.target);
+  require_between("tau1_max", r.tau1_max, 1e-3, 1e5, "N*m");
+  require_between("tau2_max", r.tau2_max, 1e-3, 1e5, "N*m");
+  if ((arm.start - arm.target).isZero(0.0))
+    throw InvalidInput("theta1_start", "the start", "is the target: nothing to verify");
+  // The multi-start's guesses are multiples of the double integrator's time at |v| <= 1.
+  arm.final_time_guess = 2.0 * std::sqrt((arm.start - arm.target).cwiseAbs().maxCoeff());
+  return arm;
+}
+
+// The built-in law fitted to the torque limits; InvalidInput naming both limits when none fits.
+TorqueFeasibleLaw fitted_law(const R& r, const ArmCase& arm, const Eigen::Vector2d& limit) {
+  try {
+    return torque_feasible_law(
+        arm, limit, [&](const ControlBounds& b) { return verification_law(r.law, b); },
+        r.general.closed_loop.sample_period);
+  } catch (const InvalidInput& e) {
+    if (e.field() != "torque_limit") throw;
+    throw InvalidInput(option_reference("tau1_max") + ", " + option_reference("tau2_max"), e.value(), e.requirement());
+  }
+}
+
+GeneralCase arm_torque_case(const R& r) {
+  const ArmCase arm = torque_arm_case(r);
+  const Eigen::Vector2d limit(r.tau1_max, r.tau2_max);
+  GeneralCase c{arm_torque_problem(arm, limit), {}, Eigen::VectorXd(4), Eigen::VectorXd(4), ""};
+  c.sample_lower << arm.target - Eigen::Vector2d::Constant(0.5), -0.5, -0.5;
+  c.sample_upper << arm.target + Eigen::Vector2d::Constant(0.5), 0.5, 0.5;
+  if (r.front_end_law || !r.law_library.empty()) {
+    c.law = law_under_test(r, {}, 4, 2);
+    return c;
+  }
+  // The joint law inside the feedback linearization, with the largest |v| bound U that keeps
+  // its own motion within the torque limits.
+  const TorqueFeasibleLaw fitted = fitted_law(r, arm, limit);
+  c.law = fitted.law;
+  c.law.name = "feedback-linearized " + r.law;
+  c.law_note = printf_string("|v| <= %.6f rad/s^2 keeps |tau| <= 0.99 tau_max (peak %.3f, %.3f N*m)",
+                             fitted.acceleration, fitted.peak_torque(0), fitted.peak_torque(1));
+  return c;
+}
+
+// The general verifier's and its sweep's fields (problem_verification.hpp, problem_sweep.hpp) as options.
+const FlagNames general_fields = {{"closed_loop.sample_period", "sample_period"},
+                                  {"closed_loop.substeps", "substeps"},
+                                  {"gap_tolerance", "gap_tolerance"},
+                                  {"sample_lower", "sample_lower"},
+                                  {"sample_upper", "sample_upper"},
+                                  {"coverage_samples", "coverage_samples"},
+                                  {"hjb_samples", "hjb_samples"},
+                                  {"optimum.trapezoidal_meshes", "meshes"},
+                                  {"optimum.hermite_simpson_intervals", "hs_intervals"},
+                                  {"points", "sweep_points"},
+                                  {"samples", "sweep_samples"},
+                                  {"state_seconds", "state_timeout"}};
+
+// The general verifier's options: its own, and those the paper's case shares when given.
+ProblemVerificationOptions general_options(const R& r, const GeneralCase& c) {
+  ProblemVerificationOptions o = r.general;
+  o.seed = r.paper.seed;
+  if (is_given(r, "meshes")) o.optimum.trapezoidal_meshes = r.paper.trapezoidal_meshes;
+  if (is_given(r, "hs_intervals")) o.optimum.hermite_simpson_intervals = r.paper.hermite_simpson_intervals;
+  if (is_given(r, "coverage_samples")) o.coverage_samples = r.paper.coverage_samples;
+  const auto vector = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  };
+  o.sample_lower = r.sample_lower.empty() ? c.sample_lower : Eigen::VectorXd(vector(r.sample_lower));
+  o.sample_upper = r.sample_upper.empty() ? c.sample_upper : Eigen::VectorXd(vector(r.sample_upper));
+  validate_under_options(general_fields, [&] { validate(o, c.problem.state_count()); });
+  return o;
+}
+
+// A problem's sweep over its sample box, each state's checks those from x0 alone.
+VerifyOutcome problem_sweep(const R& r, const GeneralCase& c, const ProblemVerificationOptions& o,
+                            const ProgressCallback& progress) {
+  const int n = c.problem.state_count();
+  ProblemSweepOptions sw{o, r.sweep_points, r.sweep_samples, parse_shard(r.shard, "shard"), r.workers, r.state_timeout};
+  if (!is_given(r, "sweep_points") && sw.samples == 0 && n > 2) sw.samples = 64;  // 11^n is too many
+  validate_under_options(general_fields, [&] { validate(sw, n); });
+  VerifyOutcome outcome;
+  outcome.sweep = sweep_table(run_problem_sweep(c.problem, c.law, sw, progress));
+  outcome.whole_sweep = sw.shard.count == 1;
+  // Heat maps over (x1, x2) only where they are the whole state on a grid.
+  outcome.heat_maps = outcome.whole_sweep && !r.no_plot && n == 2 && sw.samples == 0;
+  return outcome;
+}
+
+// The general verifier on a problem other than the paper's case.
+VerifyOutcome run_general(const R& r, const ProgressCallback& progress) {
+  refuse_options_not_of(r);
+  const GeneralCase c = r.problem == "double-integrator" ? double_integrator_case(r) : arm_torque_case(r);
+  const ProblemVerificationOptions o = general_options(r, c);
+  const int n = c.problem.state_count();
+  Eigen::VectorXd x0(n);
+  for (int i = 0; i < n; ++i) x0(i) = c.problem.bounds.initial[static_cast<std::size_t>(i)].lower;
+  require_handed_law_fits(r, c.law, x0, c.problem.control_count());
+  if (r.sweep) return problem_sweep(r, c, o, progress);
+  VerifyOutcome outcome;
+  outcome.problem = verify_problem(c.problem, c.law, o);
+  outcome.law_note = c.law_note;
+  return outcome;
+}
+
+}  // namespace
+
+VerifyOutcome run_verify(const VerifyRequest& r, const ProgressCallback& progress) {
+  refuse_conflicts(r);
+  if (r.problem != "paper") return run_general(r, progress);
+  refuse_general_options(r);
+  const VerificationOptions o = paper_verification_options(r);
+  if (r.sweep) return paper_sweep(r, o, progress);
+  VerifyOutcome outcome;
+  outcome.paper = verify(o);
+  return outcome;
+}
+
+CheckStatus verdict(const VerifyOutcome& outcome) {
+  if (outcome.paper) return outcome.paper->verdict;
+  if (outcome.problem) return outcome.problem->verdict;
+  return summarize(*outcome.sweep).verdict;
+}
+
+std::string write_verify_files(const VerifyOutcome& outcome, const VerifyRequest& request) {
+  if (outcome.sweep) return write_sweep_files(*outcome.sweep, request.output, outcome.heat_maps);
+  if (request.report.empty()) return "";
+  write_file_atomically(request.report, outcome.paper ? markdown_report(*outcome.paper)
+                                                      : markdown_report(*outcome.problem, outcome.law_note));
+  return "";
+}
+
+nlohmann::json to_json(const VerifyOutcome& outcome, const std::string& sweep_csv) {
+  if (outcome.paper) return to_json(*outcome.paper);
+  if (outcome.sweep) return to_json(*outcome.sweep, sweep_csv, "verify --sweep");
+  nlohmann::json j = to_json(*outcome.problem);
+  j["law_note"] = outcome.law_note;
+  return j;
+}
+
+}  // namespace mintime
