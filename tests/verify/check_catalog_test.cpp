@@ -152,6 +152,24 @@ TEST(CheckCatalog, AStatusReadBackIsTrustedOnlyWhenSpelledExactly) {
   EXPECT_EQ(to_string(Verifier::PaperCase), "paper-case");
 }
 
+TEST(CheckCatalog, ANameBothVerifiersReportIsOneCheck) {
+  // One implementation per name: where both verifiers report a check of the same name, it has one
+  // tolerance, one rule and one measure (only its scope and its place in a sweep may differ).
+  int shared = 0;
+  for (const CheckDefinition& paper : check_catalog()) {
+    if (paper.verifier != Verifier::PaperCase) continue;
+    const CheckDefinition* general = find_check_definition(Verifier::General, paper.name);
+    if (general == nullptr) continue;
+    ++shared;
+    EXPECT_TRUE(std::isnan(paper.tolerance_value) ? std::isnan(general->tolerance_value)
+                                                  : paper.tolerance_value == general->tolerance_value)
+        << paper.name;
+    EXPECT_EQ(paper.tolerance, general->tolerance) << paper.name;
+    EXPECT_EQ(paper.measures, general->measures) << paper.name;
+  }
+  EXPECT_EQ(shared, 3);  // the claimed time-to-go's: at the target, its HJB residual, the law's
+}
+
 TEST(CheckCatalog, TheDocsCarryTheCatalogsTable) {
   std::ifstream in(std::string(MINTIME_SOURCE_DIR) + "/docs/verification.md");
   ASSERT_TRUE(in) << "docs/verification.md";

@@ -55,7 +55,8 @@ TEST(Verification, PaperLawPassesEveryCheck) {
        {"time.closed_loop_double_integrator", "time.closed_loop_arm", "time.collocation_trapezoidal",
         "time.collocation_hermite_simpson", "switch.closed_loop_double_integrator", "switch.closed_loop_arm",
         "switch.collocation", "switch.costate_root", "pontryagin.lambda1_constant", "pontryagin.lambda2_affine",
-        "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero", "hjb.closed_form", "hjb.law_attains_minimum",
+        "pontryagin.collocation_minimum_condition", "pontryagin.collocation_hamiltonian_zero", "hjb.closed_form",
+        "hjb.law_attains_minimum",
         "arm.collocation", "independent.nlopt_time", "independent.nlopt_switch", "torque_budget", "refined.time",
         "refined.switch", "refined.hamiltonian_zero", "refined.minimum_condition", "refined.switch_zero",
         "refined.switch_regular"})
@@ -143,20 +144,22 @@ std::vector<Mutant> mutants() {
   // scaled curve with scale U/U'.
   return {
       {"scaled-curve", make_scaled_curve_law({}, 1.3), {"time.closed_loop_double_integrator", "hjb.law_attains_minimum"}},
-      {"sign-error", make_sign_error_law({}), {"time.closed_loop_double_integrator", "coverage.closed_loop"}},
-      {"saturated-pd", make_saturated_pd_law({}, 1.0, 2.0), {"time.closed_loop_double_integrator", "coverage.closed_loop"}},
+      {"sign-error", make_sign_error_law({}),
+       {"time.closed_loop_double_integrator", "coverage.closed_loop_double_integrator"}},
+      {"saturated-pd", make_saturated_pd_law({}, 1.0, 2.0),
+       {"time.closed_loop_double_integrator", "coverage.closed_loop_double_integrator"}},
       {"curve for a bound 3% high", make_scaled_curve_law({}, 1.0 / 1.03), {"hjb.law_attains_minimum"}},
       {"curve for a bound 3% low", make_scaled_curve_law({}, 1.0 / 0.97), {"hjb.law_attains_minimum"}},
       {"curve for a bound 0.5% high", make_scaled_curve_law({}, 1.0 / 1.005), {"hjb.law_attains_minimum"}},
       {"curve for a bound 0.5% low", make_scaled_curve_law({}, 1.0 / 0.995), {"hjb.law_attains_minimum"}},
       {"flipped above |x2| = 2", flipped_in([](const Eigen::Vector2d& x) { return std::abs(x(1)) > 2.0; }),
-       {"coverage.closed_loop", "hjb.law_attains_minimum"}},
+       {"coverage.closed_loop_double_integrator", "hjb.law_attains_minimum"}},
       {"flipped beyond |x1| = 3.3", flipped_in([](const Eigen::Vector2d& x) { return std::abs(x(0)) > 3.3 && std::abs(x(1)) < 1.0; }),
-       {"coverage.closed_loop", "hjb.law_attains_minimum"}},
+       {"coverage.closed_loop_double_integrator", "hjb.law_attains_minimum"}},
       {"flipped where x1, x2 > 0.5", flipped_in([](const Eigen::Vector2d& x) { return x(0) > 0.5 && x(1) > 0.5; }),
-       {"coverage.closed_loop", "hjb.law_attains_minimum"}},
+       {"coverage.closed_loop_double_integrator", "hjb.law_attains_minimum"}},
       {"flipped where x1, x2 < -0.5", flipped_in([](const Eigen::Vector2d& x) { return x(0) < -0.5 && x(1) < -0.5; }),
-       {"coverage.closed_loop", "hjb.law_attains_minimum"}},
+       {"coverage.closed_loop_double_integrator", "hjb.law_attains_minimum"}},
   };
 }
 
@@ -208,7 +211,7 @@ TEST(Verification, AClaimedTimeToGoIsCheckedByHjb) {
   // The closed form's T, written once as a template and differentiated by AD, passes the four
   // claimed-value checks; 1.1·T vanishes at the target but fails HJB and is not the time-to-go.
   const std::vector<std::string> claimed = {"hjb.claimed_value_at_target", "hjb.claimed_value",
-                                            "hjb.law_attains_claimed_minimum", "hjb.claimed_value_is_time_to_go"};
+                                            "hjb.law_attains_claimed_minimum", "hjb.claimed_value_is_closed_form"};
   for (const double factor : {1.0, 1.1}) {
     VerificationOptions o;
     o.torque_budget = false;
@@ -287,7 +290,7 @@ TEST(Verification, AOneSampleDelayIsARealLossAtTheDoubleIntegratorsBand) {
   const VerificationReport r = verify(o);
   const std::set<std::string> failed = named(r, CheckStatus::Fail), passed = named(r, CheckStatus::Pass);
   EXPECT_EQ(failed, (std::set<std::string>{"time.closed_loop_double_integrator", "switch.closed_loop_double_integrator",
-                                           "coverage.closed_loop"}));
+                                           "coverage.closed_loop_double_integrator"}));
   EXPECT_TRUE(passed.count("time.closed_loop_arm"));
   EXPECT_TRUE(passed.count("hjb.law_attains_minimum"));
   for (const auto& j : r.joints)

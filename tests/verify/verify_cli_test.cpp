@@ -45,7 +45,7 @@ TEST(VerifyCli, MarkdownReport) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string text = read_file(path);
   EXPECT_EQ(text.rfind("# mintime verify: pass", 0), 0u);
-  EXPECT_NE(text.find("`pontryagin.hamiltonian_zero` | pass"), std::string::npos);
+  EXPECT_NE(text.find("`pontryagin.collocation_hamiltonian_zero` | pass"), std::string::npos);
   std::filesystem::remove(path);
 }
 

@@ -28,8 +28,9 @@ struct VerificationOptions {
   int hermite_simpson_intervals = 50;
   int hjb_grid = 21;                          ///< points per side of the HJB grid
   /// Seeded initial states, uniform over the HJB box [−4, 4] × [−3, 3], each run closed loop on
-  /// the double integrator against the closed form (coverage.closed_loop), and as many again for
-  /// the HJB checks: a law wrong only where the paper's two trajectories never go fails by default.
+  /// the double integrator against the closed form (coverage.closed_loop_double_integrator), and
+  /// as many again for the HJB checks: a law wrong only where the paper's two trajectories never
+  /// go fails by default.
   int coverage_samples = 64;
   std::uint64_t seed = 1;                     ///< of every random draw; printed and reported
   bool torque_budget = true;

@@ -14,6 +14,15 @@ constexpr bool sweep = true, once = false;
 // A tolerance the check derives per case (its rule says from what), not one number.
 constexpr double derived = std::numeric_limits<double>::quiet_NaN();
 
+// The checks of a claimed time-to-go that both verifiers make, with one implementation
+// (claimed_value_checks.cpp) over each verifier's HJB states.
+constexpr const char* claimed_at_target_rule = "1e-9: rounding";
+constexpr const char* claimed_at_target_measures = "the claimed V at the target";
+constexpr const char* claimed_value_rule = "1e-9 of 1 + |grad V| max|f|";
+constexpr const char* claimed_value_measures = "max |1 + min_u grad V . f| over the HJB states where V is defined";
+constexpr const char* claimed_minimum_rule = "1e-9, as hjb.claimed_value";
+constexpr const char* claimed_minimum_measures = "max |1 + grad V . f(x, law(x))| over the same states";
+
 // Paper case: report order of verify(); the sweep's columns are the in_sweep ones in this order.
 constexpr std::array catalog{
     CheckDefinition{V::PaperCase, "time.closed_loop_arm", "per joint", once, derived,
@@ -46,10 +55,11 @@ constexpr std::array catalog{
                     "lambda2's residual from a straight line over max |lambda2|"},
     CheckDefinition{V::PaperCase, "switch.costate_root", "per joint", sweep, derived, "1e-6 tf",
                     "lambda2's root minus the closed form's switch"},
-    CheckDefinition{V::PaperCase, "pontryagin.minimum_condition", "per joint", sweep, 1e-6,
+    CheckDefinition{V::PaperCase, "pontryagin.collocation_minimum_condition", "per joint", sweep, 1e-6,
                     "1e-6: Ipopt stays about 1e-8 inside an active bound",
                     "|u - (-sgn lambda2) bound| at nodes where lambda2 is clearly non-zero"},
-    CheckDefinition{V::PaperCase, "pontryagin.hamiltonian_zero", "per joint", sweep, 1e-6, "1e-6, as lambda1_constant",
+    CheckDefinition{V::PaperCase, "pontryagin.collocation_hamiltonian_zero", "per joint", sweep, 1e-6,
+                    "1e-6, as lambda1_constant",
                     "max |1 + lambda^T f| away from the switch (free tf: H = 0)"},
     CheckDefinition{V::PaperCase, "refined.time", "per joint", sweep, 1e-10,
                     "1e-10: the arc NLP's 1e-13 on x(tf) times |nu| up to 1000", "the refined tf minus T"},
@@ -71,16 +81,16 @@ constexpr std::array catalog{
                     "max |1 + min_u grad T . f| and T(0) over the HJB states"},
     CheckDefinition{V::PaperCase, "hjb.law_attains_minimum", "shared", once, 1e-9, "1e-9, as hjb.closed_form",
                     "max |1 + grad T . f(x, law(x))| over the HJB states"},
-    CheckDefinition{V::PaperCase, "hjb.claimed_value_at_target", "shared", once, 1e-9, "1e-9: rounding",
-                    "the claimed V at the target"},
-    CheckDefinition{V::PaperCase, "hjb.claimed_value", "shared", once, 1e-9, "1e-9, as hjb.closed_form",
-                    "max |1 + min_u grad V . f| over the HJB states where V is defined"},
-    CheckDefinition{V::PaperCase, "hjb.law_attains_claimed_minimum", "shared", once, 1e-9, "1e-9, as hjb.closed_form",
-                    "max |1 + grad V . f(x, law(x))|"},
-    CheckDefinition{V::PaperCase, "hjb.claimed_value_is_time_to_go", "shared", once, 1e-9, "1e-9 relative: rounding",
-                    "max |V - T| / max(1, T) against the closed form"},
-    CheckDefinition{V::PaperCase, "coverage.closed_loop", "shared", once, derived, "(2 + max/min) h, from each state",
-                    "the worst |arrival - T| of the seeded states"},
+    CheckDefinition{V::PaperCase, "hjb.claimed_value_at_target", "shared", once, 1e-9, claimed_at_target_rule,
+                    claimed_at_target_measures},
+    CheckDefinition{V::PaperCase, "hjb.claimed_value", "shared", once, 1e-9, claimed_value_rule, claimed_value_measures},
+    CheckDefinition{V::PaperCase, "hjb.law_attains_claimed_minimum", "shared", once, 1e-9, claimed_minimum_rule,
+                    claimed_minimum_measures},
+    CheckDefinition{V::PaperCase, "hjb.claimed_value_is_closed_form", "shared", once, 1e-9, "1e-9 relative: rounding",
+                    "max |V - T| / max(1, T) over the HJB states, against the closed form"},
+    CheckDefinition{V::PaperCase, "coverage.closed_loop_double_integrator", "shared", once, derived,
+                    "(2 + max/min) h, from each state",
+                    "the worst |arrival - T| of the seeded states, sampled as time.closed_loop_double_integrator"},
     CheckDefinition{V::PaperCase, "torque_budget", "shared", once, 1.0 + 1e-3,
                     "1 + 1e-3: the trapezoidal overestimate at N = 200",
                     "the minimum time with the law's peak torques as bounds over the law's time"},
@@ -118,13 +128,11 @@ constexpr std::array catalog{
     CheckDefinition{V::General, "pontryagin.state_bounds", "from x0", sweep, 0.0,
                     "0: the refinement treats them as inactive",
                     "the largest violation of a state bound along the refined optimum"},
-    CheckDefinition{V::General, "hjb.claimed_value_at_target", "from x0", once, 1e-9, "1e-9: rounding",
-                    "the claimed V at the target"},
-    CheckDefinition{V::General, "hjb.claimed_value", "from x0", once, 1e-9, "1e-9 of 1 + |grad V| max|f|",
-                    "|1 + min_u grad V . f| over seeded states, the first arc and beside every switch"},
-    CheckDefinition{V::General, "hjb.law_attains_claimed_minimum", "from x0", once, 1e-9,
-                    "1e-9, as hjb.claimed_value",
-                    "|1 + grad V . f(x, law(x))| over the same states"},
+    CheckDefinition{V::General, "hjb.claimed_value_at_target", "from x0", once, 1e-9, claimed_at_target_rule,
+                    claimed_at_target_measures},
+    CheckDefinition{V::General, "hjb.claimed_value", "from x0", once, 1e-9, claimed_value_rule, claimed_value_measures},
+    CheckDefinition{V::General, "hjb.law_attains_claimed_minimum", "from x0", once, 1e-9, claimed_minimum_rule,
+                    claimed_minimum_measures},
     CheckDefinition{V::General, "hjb.claimed_value_is_time_to_go", "from x0", once, derived,
                     "the optimum's own error plus 1e-9",
                     "V(x0) minus T*"},

@@ -70,22 +70,30 @@ std::vector<Eigen::VectorXd> hjb_states(const Problem& p, const OptimumSearch& s
 
 }  // namespace
 
+Check claimed_value_at_target_check(Verifier verifier, const LawUnderTest& law, const Eigen::VectorXd& target) {
+  Eigen::VectorXd gradient(target.size());
+  const std::optional<double> at_target = law.time_to_go(target, gradient);
+  return fixed_tolerance_check(verifier, "hjb.claimed_value_at_target", at_target ? *at_target : nan,
+                               at_target ? "" : "the claimed V is not defined at the target");
+}
+
 namespace {
 
-// hjb.claimed_value_at_target: the claimed V vanishes at the target (the refined optimum's final
-// state where the final condition is free).
-void add_value_at_target_check(const Problem& p, const LawUnderTest& law, const OptimumSearch& s,
-                               std::vector<Check>& checks) {
+// Whether every control has finite bounds: the minimum over u that HJB takes exists.
+bool bounded_controls(const Problem& p) {
+  return std::all_of(p.bounds.controls.begin(), p.bounds.controls.end(),
+                     [](const Bound& b) { return std::isfinite(b.lower) && std::isfinite(b.upper); });
+}
+
+// The target of the claimed V: the fixed final state, the refined optimum's where it is free.
+Eigen::VectorXd claimed_target(const Problem& p, const OptimumSearch& s) {
   const int n = p.state_count();
-  Eigen::VectorXd target(n), gradient(n);
+  Eigen::VectorXd target(n);
   for (int i = 0; i < n; ++i) {
     const BoundaryCondition& c = p.bounds.final[static_cast<std::size_t>(i)];
     target(i) = c.is_fixed() ? c.lower : s.refined.status == RefinementStatus::Refined ? s.refined.final_state(i) : 0.0;
   }
-  const std::optional<double> at_target = law.time_to_go(target, gradient);
-  checks.push_back(fixed_tolerance_check(Verifier::General, "hjb.claimed_value_at_target",
-                                         at_target ? *at_target : nan,
-                                         at_target ? "" : "the claimed V is not defined at the target"));
+  return target;
 }
 
 // The worst HJB residuals of the claimed V over the states, relative to 1 + |∇V|·max|f|: V's
@@ -158,34 +166,37 @@ void add_value_is_time_to_go_check(const Problem& p, const LawUnderTest& law, co
 
 }  // namespace
 
+void add_claimed_hjb_checks(Verifier verifier, const Problem& p, const LawUnderTest& law,
+                            const std::vector<Eigen::VectorXd>& states, const std::string& which,
+                            std::vector<Check>& checks) {
+  const char* names[] = {"hjb.claimed_value", "hjb.law_attains_claimed_minimum"};
+  if (!bounded_controls(p)) {  // no minimum over u to take
+    for (const char* name : names) checks.push_back(unverified_check(verifier, name, nan, "the control box is not bounded"));
+    return;
+  }
+  const HjbResiduals r = hjb_residuals(p, law, states);
+  if (r.points == 0) {
+    for (const char* name : names)
+      checks.push_back(unverified_check(verifier, name, nan, "the claimed V is defined at none of the states"));
+    return;
+  }
+  const std::string where = std::to_string(r.points) + " states where V is defined (" + std::to_string(r.undefined) +
+                            " where it is not): " + which;
+  checks.push_back(fixed_tolerance_check(verifier, names[0], r.worst_hjb, where));
+  checks.push_back(fixed_tolerance_check(verifier, names[1], r.worst_law,
+                                         !r.failure.empty()   ? r.failure
+                                         : r.worst_at.empty() ? where
+                                                              : where + "; " + r.worst_at));
+}
+
 void add_claimed_value_checks(const Problem& p, const LawUnderTest& law, const OptimumSearch& s,
                               const OptimumEstimate& optimum, const ProblemVerificationOptions& o,
                               std::vector<Check>& checks) {
   if (!law.time_to_go) return;
-  add_value_at_target_check(p, law, s, checks);
-  bool finite_box = true;
-  for (const Bound& b : p.bounds.controls) finite_box = finite_box && std::isfinite(b.lower) && std::isfinite(b.upper);
-  const char* names[] = {"hjb.claimed_value", "hjb.law_attains_claimed_minimum"};
-  if (!finite_box) {  // no minimum over u to take: the HJB checks and V(x0) are not made
-    for (const char* name : names)
-      checks.push_back(unverified_check(Verifier::General, name, nan, "the control box is not bounded"));
-    return;
-  }
-  const HjbResiduals r = hjb_residuals(p, law, hjb_states(p, s, o));
-  const std::string where =
-      std::to_string(r.points) + " states where V is defined (" + std::to_string(r.undefined) +
-      " where it is not): seeded in the box, along the optimum's first arc and beside its switches";
-  if (r.points == 0) {
-    for (const char* name : names)
-      checks.push_back(unverified_check(Verifier::General, name, nan, "the claimed V is defined at none of the states"));
-  } else {
-    checks.push_back(fixed_tolerance_check(Verifier::General, names[0], r.worst_hjb, where));
-    checks.push_back(fixed_tolerance_check(Verifier::General, names[1], r.worst_law,
-                                           !r.failure.empty()   ? r.failure
-                                           : r.worst_at.empty() ? where
-                                                                : where + "; " + r.worst_at));
-  }
-  add_value_is_time_to_go_check(p, law, optimum, checks);
+  checks.push_back(claimed_value_at_target_check(Verifier::General, law, claimed_target(p, s)));
+  add_claimed_hjb_checks(Verifier::General, p, law, hjb_states(p, s, o),
+                         "seeded in the box, along the optimum's first arc and beside its switches", checks);
+  if (bounded_controls(p)) add_value_is_time_to_go_check(p, law, optimum, checks);  // as the HJB checks, not made otherwise
 }
 
 }  // namespace mintime::detail

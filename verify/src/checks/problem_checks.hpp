@@ -1,6 +1,7 @@
 #pragma once
 // The general verifier's checks, one kind per file: closed_loop_checks.cpp, optimum_checks.cpp (the
-// optimum and the gap's judgement), claimed_value_checks.cpp, coverage_checks.cpp. Private to verify/.
+// optimum and the gap's judgement), claimed_value_checks.cpp (the claimed time-to-go's, which the
+// paper's case makes too), coverage_checks.cpp. Private to verify/.
 
 #include <Eigen/Core>
 #include <optional>
@@ -56,7 +57,17 @@ struct GapOutcome {
 };
 GapOutcome judge_gap(const std::optional<double>& law_arrival, const OptimumEstimate& optimum, double tolerance);
 
-/// The claimed time-to-go's HJB checks, when the law claims one.
+/// hjb.claimed_value_at_target: the claimed V at `target`, for either verifier.
+Check claimed_value_at_target_check(Verifier verifier, const LawUnderTest& law, const Eigen::VectorXd& target);
+
+/// hjb.claimed_value and hjb.law_attains_claimed_minimum of the law's claimed V over `states` of
+/// `problem` (`which` says what they are), for either verifier; unverified without a bounded
+/// control box or a state where V is defined.
+void add_claimed_hjb_checks(Verifier verifier, const Problem& problem, const LawUnderTest& law,
+                            const std::vector<Eigen::VectorXd>& states, const std::string& which,
+                            std::vector<Check>& checks);
+
+/// The claimed time-to-go's checks of the general verifier, when the law claims one.
 void add_claimed_value_checks(const Problem& problem, const LawUnderTest& law, const OptimumSearch& search,
                               const OptimumEstimate& optimum, const ProblemVerificationOptions& options,
                               std::vector<Check>& checks);

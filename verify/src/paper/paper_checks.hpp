@@ -54,10 +54,10 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
 /// hjb.closed_form and hjb.law_attains_minimum over the HJB states.
 void add_hjb_checks(const VerificationOptions& options, std::vector<Check>& checks);
 
-/// The four hjb.claimed_* checks, when the law claims a time-to-go.
+/// The claimed time-to-go's checks (three of them the general verifier's), when the law claims one.
 void add_claimed_value_checks(const VerificationOptions& options, std::vector<Check>& checks);
 
-/// coverage.closed_loop over the seeded states of the HJB box.
-void add_coverage_checks(const VerificationOptions& options, std::vector<Check>& checks);
+/// coverage.closed_loop_double_integrator over the seeded states of the HJB box, against the closed form.
+void add_closed_form_coverage_check(const VerificationOptions& options, std::vector<Check>& checks);
 
 }  // namespace mintime::paper_case

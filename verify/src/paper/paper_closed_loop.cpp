@@ -60,7 +60,7 @@ std::optional<double> fresh_control(ControlLaw& law, const Eigen::Vector2d& x, c
 
 // Seeded initial states over the HJB box, each run closed loop on the double integrator: a law
 // wrong only in a region the nominal trajectories never enter fails here.
-void add_coverage_checks(const VerificationOptions& o, std::vector<Check>& checks) {
+void add_closed_form_coverage_check(const VerificationOptions& o, std::vector<Check>& checks) {
   if (o.coverage_samples == 0) return;
   const double h = o.closed_loop_step;
   const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
@@ -82,7 +82,7 @@ void add_coverage_checks(const VerificationOptions& o, std::vector<Check>& check
                                       : run.failure);
     }
   }
-  checks.push_back(judged_check(Verifier::PaperCase, "coverage.closed_loop", worst <= tolerance, worst, tolerance,
+  checks.push_back(judged_check(Verifier::PaperCase, "coverage.closed_loop_double_integrator", worst <= tolerance, worst, tolerance,
                                 std::to_string(o.coverage_samples) + " states from seed " + std::to_string(o.seed) +
                                     " uniform over [-4, 4] x [-3, 3]; " + detail));
 }

@@ -81,7 +81,7 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
     worst_u = std::max(worst_u, std::abs(r.controls(p, 0) - expected));
     ++tested;
   }
-  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "pontryagin.minimum_condition", worst_u,
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "pontryagin.collocation_minimum_condition", worst_u,
                                          std::to_string(tested) + " nodes checked"));
   // H = 1 + λ1x2 + λ2u at every point, λ from the fitted lines. At the switch node u is between
   // the bounds (the control jumps there), and the midpoints on either side interpolate it, so the
@@ -93,7 +93,7 @@ void add_pontryagin_checks(const SolveResult& r, const VerificationOptions& o, s
     worst_h_all = std::max(worst_h_all, value);
     if (std::abs(t - root) > 0.75 * h) worst_h = std::max(worst_h, value);
   }
-  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "pontryagin.hamiltonian_zero", worst_h,
+  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, "pontryagin.collocation_hamiltonian_zero", worst_h,
                                          printf_string("%.2e including the switch's points", worst_h_all)));
 }
 
@@ -302,10 +302,18 @@ void add_collocation_checks(const Eigen::Vector2d& x0, const VerificationOptions
   // The mesh puts a node on the switch the independent method found (not the closed form's), and
   // starts from its tf. Without it the mesh cannot be aligned and the tolerances below, derived for
   // a node on the switch, do not apply.
-  const char* names[] = {"time.collocation_trapezoidal", "time.collocation_hermite_simpson", "switch.collocation",
-                         "switch.costate_root",          "pontryagin.lambda1_constant",      "pontryagin.lambda2_affine",
-                         "pontryagin.minimum_condition", "pontryagin.hamiltonian_zero",  "refined.time",
-                         "refined.switch",               "refined.hamiltonian_zero",         "refined.minimum_condition"};
+  const char* names[] = {"time.collocation_trapezoidal",
+                         "time.collocation_hermite_simpson",
+                         "switch.collocation",
+                         "switch.costate_root",
+                         "pontryagin.lambda1_constant",
+                         "pontryagin.lambda2_affine",
+                         "pontryagin.collocation_minimum_condition",
+                         "pontryagin.collocation_hamiltonian_zero",
+                         "refined.time",
+                         "refined.switch",
+                         "refined.hamiltonian_zero",
+                         "refined.minimum_condition"};
   if (!independent.converged) {
     for (const char* name : names)
       checks.push_back(unverified_check(

@@ -10,6 +10,7 @@
 #include "mintime/error.hpp"
 #include "mintime/printf_string.hpp"
 #include "mintime/random.hpp"
+#include "problem_checks.hpp"
 
 namespace mintime::paper_case {
 namespace {
@@ -72,46 +73,45 @@ void add_hjb_checks(const VerificationOptions& o, std::vector<Check>& checks) {
                               : where));
 }
 
-// The time-to-go the law claims, when it claims one, on the HJB checks' states: it vanishes at
-// the target, satisfies HJB (1 + min over u of ∇V·f = 0), the law attains that minimum, and it is
-// the true time-to-go T of the closed form.
+namespace {
+
+// hjb.claimed_value_is_closed_form: the claimed V is the closed form's T at every state where it
+// is defined, relative to max(1, T).
+Check claimed_value_is_closed_form_check(const VerificationOptions& o, const std::vector<Eigen::VectorXd>& states) {
+  Eigen::VectorXd gradient(2);
+  double worst = 0.0;
+  int points = 0;
+  for (const Eigen::VectorXd& x : states) {
+    const std::optional<double> v = o.law.time_to_go(x, gradient);
+    if (!v || !std::isfinite(*v)) continue;
+    const double t = time_to_go(Eigen::Vector2d(x), o.bounds);
+    worst = std::max(worst, std::abs(*v - t) / std::max(1.0, t));
+    ++points;
+  }
+  if (points == 0)
+    return unverified_check(Verifier::PaperCase, "hjb.claimed_value_is_closed_form", nan,
+                            "the claimed V is defined at none of the HJB states");
+  return fixed_tolerance_check(Verifier::PaperCase, "hjb.claimed_value_is_closed_form", worst,
+                               std::to_string(points) + " states where the claimed V is defined");
+}
+
+}  // namespace
+
+// The time-to-go the law claims, when it claims one, on the HJB checks' states (off the switching
+// curve): it vanishes at the target, satisfies HJB and the law attains its minimum (the general
+// verifier's checks, claimed_value_checks.cpp, on the double integrator), and it is the closed
+// form's time-to-go T.
 void add_claimed_value_checks(const VerificationOptions& o, std::vector<Check>& checks) {
   if (!o.law.time_to_go) return;
-  const char* names[] = {"hjb.claimed_value_at_target", "hjb.claimed_value", "hjb.law_attains_claimed_minimum",
-                         "hjb.claimed_value_is_time_to_go"};
-  const std::unique_ptr<ControlLaw> law = instantiate(o.law, 2, 1);
-  Eigen::VectorXd gradient(2);
-  const std::optional<double> at_target = o.law.time_to_go(Eigen::Vector2d::Zero(), gradient);
-  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, names[0], at_target ? *at_target : nan,
-                                         at_target ? "" : "the claimed V is not defined at the target"));
-  double worst_hjb = 0.0, worst_law = 0.0, worst_value = 0.0;
-  int points = 0, undefined = 0;
-  std::string failure;
-  for (const Eigen::Vector2d& x : hjb_states(o)) {
-    if (std::abs(switching_function(x, o.bounds)) <= 1e-3) continue;  // ∇T is singular on the curve
-    const std::optional<double> v = o.law.time_to_go(x, gradient);
-    if (!v || !std::isfinite(*v) || !gradient.allFinite()) {
-      ++undefined;
-      continue;
-    }
-    ++points;
-    const auto hamiltonian = [&](double u) { return 1.0 + gradient(0) * x(1) + gradient(1) * u; };
-    worst_hjb = std::max(worst_hjb, std::abs(std::min(hamiltonian(o.bounds.lower), hamiltonian(o.bounds.upper))));
-    worst_value = std::max(worst_value, std::abs(*v - time_to_go(x, o.bounds)) / std::max(1.0, time_to_go(x, o.bounds)));
-    const std::optional<double> u = fresh_control(*law, x, o.bounds, failure);
-    worst_law = std::max(worst_law, u ? std::abs(hamiltonian(*u)) : std::numeric_limits<double>::infinity());
-  }
-  const std::string where = std::to_string(points) + " states where the claimed V is defined (" +
-                            std::to_string(undefined) + " where it is not)";
-  if (points == 0) {
-    for (std::size_t k = 1; k < std::size(names); ++k)
-      checks.push_back(
-          unverified_check(Verifier::PaperCase, names[k], nan, "the claimed V is defined at none of the HJB states"));
-    return;
-  }
-  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, names[1], worst_hjb, where));
-  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, names[2], worst_law, failure.empty() ? where : failure));
-  checks.push_back(fixed_tolerance_check(Verifier::PaperCase, names[3], worst_value, where));
+  checks.push_back(detail::claimed_value_at_target_check(Verifier::PaperCase, o.law, Eigen::Vector2d::Zero()));
+  std::vector<Eigen::VectorXd> states;
+  for (const Eigen::Vector2d& x : hjb_states(o))
+    if (std::abs(switching_function(x, o.bounds)) > 1e-3) states.emplace_back(x);  // ∇T is singular on the curve
+  const Problem double_integrator = state_problem(Eigen::Vector2d(1.0, 0.0), o);  // its dynamics and control box
+  const std::string which = printf_string("the %d x %d grid, %d seeded states and 80 beside the switching curve",
+                                          o.hjb_grid, o.hjb_grid, o.coverage_samples);
+  detail::add_claimed_hjb_checks(Verifier::PaperCase, double_integrator, o.law, states, which, checks);
+  checks.push_back(claimed_value_is_closed_form_check(o, states));
 }
 
 }  // namespace mintime::paper_case

@@ -261,7 +261,7 @@ VerificationReport verify(const VerificationOptions& o) {
   // in closed loop from a seeded sample of states beyond the paper's two.
   add_hjb_checks(o, report.shared_checks);
   add_claimed_value_checks(o, report.shared_checks);
-  add_coverage_checks(o, report.shared_checks);
+  add_closed_form_coverage_check(o, report.shared_checks);
   if (o.torque_budget) add_torque_budget_check(o, arm.result, report.shared_checks);
   std::vector<Check> all = report.shared_checks;
   for (const auto& j : report.joints) all.insert(all.end(), j.checks.begin(), j.checks.end());

@@ -50,7 +50,7 @@ std::string format_table(const VerificationReport& r) {
                        r.options.bounds.lower, r.options.bounds.upper, static_cast<unsigned long long>(r.options.seed));
   const auto row = [&](const std::string& joint, const Check& c) {
     out << printf_string(
-        "  %-6s %-38s %-10s %11s  tol %-11s %s\n", joint.c_str(), c.name.c_str(), to_string(c.status).c_str(),
+        "  %-6s %-40s %-10s %11s  tol %-11s %s\n", joint.c_str(), c.name.c_str(), to_string(c.status).c_str(),
         std::isfinite(c.value) ? printf_string("%+.3e", c.value).c_str() : "-",
         std::isfinite(c.tolerance) ? printf_string("%.4g", c.tolerance).c_str() : "-", c.detail.c_str());
   };
