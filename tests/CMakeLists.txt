@@ -60,7 +60,8 @@ add_executable(mintime_verify_tests
   verify/report_exception_test.cpp
   verify/solve_request_test.cpp
   verify/reproduce_request_test.cpp
-  verify/verify_request_test.cpp)
+  verify/verify_request_test.cpp
+  verify/sampled_optimal_law_test.cpp)
 target_link_libraries(mintime_verify_tests PRIVATE mintime::verify mintime_command_line mintime_cached_getrusage
                                                    GTest::gtest_main mintime_warnings)
 target_include_directories(mintime_verify_tests PRIVATE ${MINTIME_VERIFY_PRIVATE_DIRS})  # its private helpers

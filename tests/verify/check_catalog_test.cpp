@@ -92,6 +92,16 @@ TEST(CheckCatalog, ThePaperCaseReportIsDefinedInOrder) {
   expect_defined_in_order(Verifier::PaperCase, first_appearances(r.shared_checks));
   expect_catalog_sources(Verifier::PaperCase, all);
   expect_catalog_sources(Verifier::PaperCase, r.shared_checks);
+  // Each joint's general checks are the general verifier's, in its order; its claimed V is the
+  // paper's shared checks', made once.
+  for (const auto& j : r.joints) {
+    ASSERT_FALSE(j.general_checks.empty());
+    expect_defined_in_order(Verifier::General, first_appearances(j.general_checks));
+    for (const Check& c : j.general_checks) {
+      EXPECT_EQ(c.tolerance_source, find_check_definition(Verifier::General, c.name)->tolerance) << c.name;
+      EXPECT_NE(c.name.rfind("hjb.", 0), 0u) << c.name;
+    }
+  }
 }
 
 TEST(CheckCatalog, TheGeneralReportIsDefinedInOrder) {

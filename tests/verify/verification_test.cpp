@@ -19,8 +19,9 @@ namespace {
 std::set<std::string> named(const VerificationReport& r, CheckStatus status) {
   std::set<std::string> names;
   for (const auto& j : r.joints)
-    for (const Check& c : j.checks)
-      if (c.status == status) names.insert(c.name);
+    for (const std::vector<Check>* checks : {&j.checks, &j.general_checks})
+      for (const Check& c : *checks)
+        if (c.status == status) names.insert(c.name);
   for (const Check& c : r.shared_checks)
     if (c.status == status) names.insert(c.name);
   return names;
@@ -289,8 +290,9 @@ TEST(Verification, AOneSampleDelayIsARealLossAtTheDoubleIntegratorsBand) {
   o.law = LawUnderTest{"delayed", [] { return std::unique_ptr<ControlLaw>(std::make_unique<DelayedLaw>()); }, {}};
   const VerificationReport r = verify(o);
   const std::set<std::string> failed = named(r, CheckStatus::Fail), passed = named(r, CheckStatus::Pass);
+  // The general verifier's gap.arrival, against the optimum sampled alike, finds the same loss.
   EXPECT_EQ(failed, (std::set<std::string>{"time.closed_loop_double_integrator", "switch.closed_loop_double_integrator",
-                                           "coverage.closed_loop_double_integrator"}));
+                                           "coverage.closed_loop_double_integrator", "gap.arrival"}));
   EXPECT_TRUE(passed.count("time.closed_loop_arm"));
   EXPECT_TRUE(passed.count("hjb.law_attains_minimum"));
   for (const auto& j : r.joints)

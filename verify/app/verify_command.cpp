@@ -29,8 +29,9 @@ std::string failed_check_names(const VerifyOutcome& outcome) {
       if (c.status == CheckStatus::Fail) names += " " + c.name;
   if (!outcome.paper) return names;
   for (const auto& j : outcome.paper->joints)
-    for (const Check& c : j.checks)
-      if (c.status == CheckStatus::Fail) names += " " + c.name + " (joint " + std::to_string(j.joint) + ")";
+    for (const std::vector<Check>* checks : {&j.checks, &j.general_checks})
+      for (const Check& c : *checks)
+        if (c.status == CheckStatus::Fail) names += " " + c.name + " (joint " + std::to_string(j.joint) + ")";
   for (const Check& c : outcome.paper->shared_checks)
     if (c.status == CheckStatus::Fail) names += " " + c.name;
   return names;

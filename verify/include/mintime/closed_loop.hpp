@@ -41,12 +41,17 @@ struct ClosedLoopRun {
   long samples = 0;              ///< law evaluations
 };
 
-/// 2·Ts·max|ẋᵢ| over the points of `optimum` and, when it has arcs, over every integrator step
-/// of `refined` (floored at 1e-9): a sampled law switches up to a period late at up to the
-/// optimum's rates, which puts it that far off the optimal motion near the target, so a
-/// narrower band makes an optimal sampled law chatter about the target before it counts as
-/// arrived (docs/verification.md, "The arrival band"). The refined arcs matter: a bang-bang
-/// optimum's peak rate is at a switch, which collocation points straddle.
+/// ρ: the largest ratio of a control's two bounds, max(−lower, upper) / min(−lower, upper), over
+/// the controls whose bounds straddle zero; 1 when none does (and for symmetric bounds).
+double control_bound_ratio(const Problem& problem);
+
+/// (1 + ρ)·Ts·max|ẋᵢ| over the points of `optimum` and, when it has arcs, over every integrator
+/// step of `refined` (floored at 1e-9), ρ = control_bound_ratio: a sampled law switches up to a
+/// period late at up to the optimum's rates, and the bound it brakes with carries that lateness
+/// to the target up to ρ times over (2·Ts·max|ẋᵢ| for symmetric bounds), so a narrower band makes
+/// an optimal sampled law miss it and arrive on a second approach (docs/verification.md, "The
+/// arrival band"). The refined arcs matter: a bang-bang optimum's peak rate is at a switch, which
+/// collocation points straddle.
 Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& optimum,
                                      const BangBangTrajectory& refined, double sample_period);
 

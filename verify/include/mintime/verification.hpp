@@ -42,7 +42,10 @@ struct JointVerification {
   Eigen::Vector2d initial_state;
   double closed_form_time;
   double closed_form_switch_time;
-  std::vector<Check> checks;
+  std::vector<Check> checks;  ///< the paper's case's own: against the closed form, on the full arm
+  /// The general verifier's (problem_verification.hpp) on this joint's double integrator from x0,
+  /// sampled every closed_loop_step: the law against the numerical optimum, as on any problem.
+  std::vector<Check> general_checks;
 };
 
 /// Everything verified, and the overall verdict: fail if any check failed, else unverified if

@@ -26,10 +26,7 @@ void add_closed_loop_checks(const ClosedLoopRun& run, const Problem& problem, do
 }
 
 double derived_gap_tolerance(const Problem& problem, int switches, double Ts) {
-  double rho = 1.0;
-  for (const Bound& b : problem.bounds.controls)
-    if (b.lower < 0.0 && b.upper > 0.0) rho = std::max(rho, std::max(-b.lower, b.upper) / std::min(-b.lower, b.upper));
-  return (switches + 1 + rho) * Ts;
+  return (switches + 1 + control_bound_ratio(problem)) * Ts;
 }
 
 }  // namespace mintime::detail

@@ -74,7 +74,14 @@ Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& 
     for (Eigen::Index k = 0; k < path.states.rows(); ++k) add(path.states.row(k).transpose(), arc.control);
     x = path.states.row(path.states.rows() - 1).transpose();
   }
-  return (2.0 * Ts * rate).cwiseMax(1e-9);
+  return ((1.0 + control_bound_ratio(problem)) * Ts * rate).cwiseMax(1e-9);
+}
+
+double control_bound_ratio(const Problem& problem) {
+  double rho = 1.0;
+  for (const Bound& b : problem.bounds.controls)
+    if (b.lower < 0.0 && b.upper > 0.0) rho = std::max(rho, std::max(-b.lower, b.upper) / std::min(-b.lower, b.upper));
+  return rho;
 }
 
 ClosedLoopRun run_closed_loop(const Problem& problem, ControlLaw& law, const Eigen::VectorXd& x0,

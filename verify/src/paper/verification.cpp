@@ -6,9 +6,11 @@
 
 #include "check_text.hpp"
 #include "mintime/arm_simulation.hpp"
+#include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/printf_string.hpp"
+#include "mintime/problem_verification.hpp"
 #include "mintime/switching_time_solver.hpp"
 #include "paper_checks.hpp"
 
@@ -206,6 +208,26 @@ void add_arm_collocation_check(const VerificationOptions& o, int i, double T, st
                                          printf_string("tf = %.10f", ar.final_time)));
 }
 
+// The general verifier on the double integrator from x0 (not the target): the law sampled every
+// closed_loop_step, against the optimum found by collocation and certified; its claimed V and the
+// coverage are checked once, over the phase plane (shared checks).
+std::vector<Check> general_joint_checks(const VerificationOptions& o, const Eigen::Vector2d& x0) {
+  if (x0.isZero(0.0)) return {};
+  DoubleIntegratorProblemOptions po;
+  po.start = x0;
+  po.bounds = o.bounds;
+  po.final_time_guess = std::max(1e-3, time_to_go(x0, o.bounds));  // the multi-start's scale
+  ProblemVerificationOptions g;
+  g.closed_loop.sample_period = o.closed_loop_step;
+  g.optimum.trapezoidal_meshes = o.trapezoidal_meshes;
+  g.optimum.hermite_simpson_intervals = o.hermite_simpson_intervals;
+  g.coverage_samples = 0;
+  g.seed = o.seed;
+  LawUnderTest law = o.law;
+  law.time_to_go = {};
+  return verify_problem(double_integrator_problem(po), law, g).checks;
+}
+
 // Every check of joint i: the closed-loop arm, the double integrator's, the arm's collocation.
 JointVerification verify_joint(const VerificationOptions& o, int i, const ArmRun& run) {
   JointVerification jv;
@@ -219,6 +241,7 @@ JointVerification verify_joint(const VerificationOptions& o, int i, const ArmRun
   const StateVerification state = verify_state_details(jv.initial_state, o);
   jv.checks.insert(jv.checks.end(), state.checks.begin(), state.checks.end());
   add_arm_collocation_check(o, i, jv.closed_form_time, state.switch_fraction, jv.checks);
+  jv.general_checks = general_joint_checks(o, jv.initial_state);
   return jv;
 }
 
@@ -264,7 +287,10 @@ VerificationReport verify(const VerificationOptions& o) {
   add_closed_form_coverage_check(o, report.shared_checks);
   if (o.torque_budget) add_torque_budget_check(o, arm.result, report.shared_checks);
   std::vector<Check> all = report.shared_checks;
-  for (const auto& j : report.joints) all.insert(all.end(), j.checks.begin(), j.checks.end());
+  for (const auto& j : report.joints) {
+    all.insert(all.end(), j.checks.begin(), j.checks.end());
+    all.insert(all.end(), j.general_checks.begin(), j.general_checks.end());
+  }
   report.verdict = verdict_of(all);
   return report;
 }

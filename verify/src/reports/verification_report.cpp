@@ -13,12 +13,19 @@ namespace mintime {
 
 nlohmann::json to_json(const VerificationReport& r) {
   nlohmann::json checks = nlohmann::json::array();
-  for (const auto& j : r.joints)
+  for (const auto& j : r.joints) {
     for (const Check& c : j.checks) {
       nlohmann::json item = to_json(c);
       item["joint"] = j.joint;
       checks.push_back(item);
     }
+    for (const Check& c : j.general_checks) {
+      nlohmann::json item = to_json(c);
+      item["joint"] = j.joint;
+      item["verifier"] = to_string(Verifier::General);
+      checks.push_back(item);
+    }
+  }
   for (const Check& c : r.shared_checks) checks.push_back(to_json(c));
   nlohmann::json joints = nlohmann::json::array();
   for (const auto& j : r.joints)
@@ -58,6 +65,7 @@ std::string format_table(const VerificationReport& r) {
     out << printf_string("joint %d: e0 = %.6f rad, closed form T = %.6f s, switch at %.6f s\n", j.joint,
                          j.initial_state(0), j.closed_form_time, j.closed_form_switch_time);
     for (const Check& c : j.checks) row("theta" + std::to_string(j.joint), c);
+    for (const Check& c : j.general_checks) row("theta" + std::to_string(j.joint), c);
   }
   for (const Check& c : r.shared_checks) row("both", c);
   out << "verdict: " << to_string(r.verdict) << "\n";
@@ -81,6 +89,9 @@ std::string markdown_report(const VerificationReport& r) {
                         j.closed_form_time) +
               printf_string(", switch at %.6f s", j.closed_form_switch_time),
           j.checks);
+  for (const auto& j : r.joints)
+    if (!j.general_checks.empty())
+      table(printf_string("Joint %d: the general verifier on its double integrator", j.joint), j.general_checks);
   table("Shared", r.shared_checks);
   return out.str();
 }

@@ -1,0 +1,104 @@
+// The general verifier's arrival band and gap tolerance (closed_loop.hpp, problem_checks.hpp)
+// against the one law whose optimum is known in closed form: the double integrator's switching
+// curve law, sampled every Ts. From 1000 seeded states per pair of bounds, symmetric or not, the
+// exactly optimal law arrives within the derived band no later than the derived tolerance after
+// the optimum's own entry into it (docs/verification.md, "The arrival band" and "The gap"); a
+// curve built for bounds 10 % too large is late from many of the same states.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "mintime/closed_loop.hpp"
+#include "mintime/double_integrator.hpp"
+#include "mintime/double_integrator_problem.hpp"
+#include "mintime/error.hpp"
+#include "mintime/joint_laws.hpp"
+#include "mintime/random.hpp"
+#include "problem_checks.hpp"
+
+namespace mintime {
+namespace {
+
+constexpr double Ts = 1e-3;  // the general verifier's default sample period
+
+// The closed form's optimum from x0 as arcs: its first arc, then its second where it has one.
+BangBangTrajectory closed_form_optimum(const Eigen::Vector2d& x0, const ControlBounds& bounds) {
+  const BangBangPlan<double> plan = bang_bang_plan(x0, bounds);
+  BangBangTrajectory t;
+  t.initial_state = x0;
+  // One step per arc: RK4 is exact on the double integrator's quadratic arcs.
+  t.arcs.push_back({Eigen::VectorXd::Constant(1, plan.first_control), plan.first_duration, 1});
+  if (plan.second_duration > 0.0)
+    t.arcs.push_back({Eigen::VectorXd::Constant(1, plan.second_control), plan.second_duration, 1});
+  return t;
+}
+
+// How many of `count` seeded states over [−4, 4] × [−3, 3] `law` reaches the target late: its
+// arrival more than the derived gap tolerance after the closed-form optimum's band entry, or never.
+int late_states(const JointLaw& law, const ControlBounds& bounds, int count, std::string& first_late) {
+  RandomEngine engine(20261222);
+  int late = 0;
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector2d x0{uniform(engine, -4.0, 4.0), uniform(engine, -3.0, 3.0)};
+    DoubleIntegratorProblemOptions po;
+    po.start = x0;
+    po.bounds = bounds;
+    const Problem problem = double_integrator_problem(po);
+    const BangBangTrajectory optimum = closed_form_optimum(x0, bounds);
+    ClosedLoopOptions o;
+    o.sample_period = Ts;
+    o.horizon = 3.0 * optimum.final_time() + 1.0;
+    o.arrival_band = derived_arrival_band(problem, SolveResult{}, optimum, Ts);
+    const std::unique_ptr<ControlLaw> instance = instantiate(joint_law_under_test("law", law), 2, 1);
+    const ClosedLoopRun run = run_closed_loop(problem, *instance, x0, o);
+    const std::optional<double> entry = band_entry_time(problem, optimum, o.arrival_band, Ts);
+    const int switches = optimum.arcs.size() > 1 ? 1 : 0;
+    const double tolerance = detail::derived_gap_tolerance(problem, switches, Ts);
+    EXPECT_TRUE(entry.has_value());
+    if (run.arrival && entry && *run.arrival - *entry <= tolerance) continue;
+    if (late++ == 0)
+      first_late = "from (" + std::to_string(x0(0)) + ", " + std::to_string(x0(1)) + "): " +
+                   (run.arrival ? "gap " + std::to_string(*run.arrival - *entry) + " s against " +
+                                      std::to_string(tolerance) + " s"
+                                : std::string("never arrives"));
+  }
+  return late;
+}
+
+// "from_minus2_to_1" for bounds (−2, 1): the test's name.
+std::string bounds_name(const ::testing::TestParamInfo<ControlBounds>& info) {
+  const auto shown = [](double v) {
+    std::string text = format_value(std::abs(v));
+    for (char& c : text) c = c == '.' ? 'p' : c;
+    return (v < 0.0 ? "minus" : "") + text;
+  };
+  return "from_" + shown(info.param.lower) + "_to_" + shown(info.param.upper);
+}
+
+class SampledOptimalLaw : public ::testing::TestWithParam<ControlBounds> {};
+
+TEST_P(SampledOptimalLaw, ArrivesWithinTheDerivedGapFromEveryState) {
+  const ControlBounds bounds = GetParam();
+  std::string first_late;
+  EXPECT_EQ(late_states(make_switching_curve_law(bounds), bounds, 1000, first_late), 0) << first_late;
+}
+
+TEST_P(SampledOptimalLaw, ACurveForBoundsTenPerCentTooLargeIsLate) {
+  // Its curve x1 + x2|x2|/(2·1.1·U) = 0 brakes too late: it overshoots and comes back, a loss far
+  // beyond a few samples from every state whose braking arc is long enough to show it.
+  const ControlBounds bounds = GetParam();
+  const ControlBounds misstated{1.1 * bounds.lower, 1.1 * bounds.upper};
+  std::string first_late;
+  EXPECT_GT(late_states(make_switching_curve_law(misstated), bounds, 200, first_late), 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bounds, SampledOptimalLaw,
+                         ::testing::Values(ControlBounds{-1.0, 1.0}, ControlBounds{-2.0, 1.0},
+                                           ControlBounds{-1.0, 3.0}, ControlBounds{-0.1, 1.0}),
+                         bounds_name);
+
+}  // namespace
+}  // namespace mintime
