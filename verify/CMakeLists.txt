@@ -32,6 +32,7 @@ mintime_add_library(mintime_verify verify
   src/requests/verification_laws.cpp
   src/requests/verify_request.cpp
   src/requests/verify_run.cpp
+  src/requests/merge_request.cpp
   src/reports/version.cpp
   src/paper/reproduction.cpp
   src/reports/solve_report.cpp

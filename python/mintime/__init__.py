@@ -28,7 +28,7 @@ from . import _mintime
 __version__ = _mintime.version  # the command line's --version
 
 __all__ = [
-    "solve", "verify", "reproduce", "laws", "InvalidArgument", "SolverError", "InternalError", "SolveResult",
+    "solve", "verify", "reproduce", "merge", "laws", "InvalidArgument", "SolverError", "InternalError", "SolveResult",
     "VerificationReport", "Check", "SweepReport", "Reproduction", "MonteCarlo",
 ]
 
@@ -291,11 +291,35 @@ def reproduce(**options):
     return MonteCarlo(run["json"]) if "trajectory" not in run else Reproduction(run["json"], run["trajectory"])
 
 
+# The options of mintime.merge, from the library's table: {name: (kind, default, doc, choices)}.
+_MERGE_OPTIONS = {name: (kind, default, doc, choices)
+                  for name, kind, default, doc, choices in _mintime.merge_options()}
+
+
+def merge(inputs, **options):
+    """Joins the sweep.csv files of one sweep's shards (``mintime merge``): ``inputs`` the files,
+    in any order (``verify(..., sweep=True, shard="K/N")`` wrote them), every other keyword an
+    option (below), None meaning its default. Writes ``output``/sweep.csv and its heat maps and
+    returns a SweepReport; raises InvalidArgument (parameter ``inputs``) for a file that cannot
+    be read or shards that are not one sweep's, naming what differs.
+    """
+    if isinstance(inputs, (str, bytes)) or not all(isinstance(path, str) for path in inputs):
+        raise InvalidArgument("inputs", repr(inputs), "must be a sequence of the shards' file paths")
+    _refuse_unknown("merge", options, _MERGE_OPTIONS)
+    run = _library_call(_mintime.merge, options, list(inputs))
+    return SweepReport(run["json"])
+
+
+_REQUIRED = object()  # a parameter of _signature's `first` without a default
+
+
 def _signature(options, first=()):
-    """A function's real signature: `first` (name, default) positional, then every option and the
-    outputs csv and plot as keywords defaulting to None (the request's own default)."""
+    """A function's real signature: `first` (name, default or _REQUIRED) positional, then every
+    option and the outputs csv and plot as keywords defaulting to None (the request's own default)."""
     import inspect
-    parameters = [inspect.Parameter(name, inspect.Parameter.POSITIONAL_OR_KEYWORD, default=default)
+    empty = inspect.Parameter.empty
+    parameters = [inspect.Parameter(name, inspect.Parameter.POSITIONAL_OR_KEYWORD,
+                                    default=empty if default is _REQUIRED else default)
                   for name, default in first]
     names = [name for name, _ in first]
     parameters += [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=None)
@@ -356,3 +380,5 @@ reproduce.__doc__ += _table_doc("reproduce", _REPRODUCE_OPTIONS, [
 verify.__signature__ = _signature(list(_VERIFY_OPTIONS),
                                   first=[("law", "switching-curve"), ("problem", "paper"), ("time_to_go", None)])
 verify.__doc__ += _table_doc("verify", _VERIFY_OPTIONS, [])
+merge.__signature__ = _signature(list(_MERGE_OPTIONS), first=[("inputs", _REQUIRED)])
+merge.__doc__ += _table_doc("merge", _MERGE_OPTIONS, [])

@@ -21,6 +21,7 @@
 #include "mintime/reproduce_request.hpp"
 #include "mintime/solve_request.hpp"
 #include "mintime/joint_laws.hpp"
+#include "mintime/merge_request.hpp"
 #include "mintime/verification_laws.hpp"
 #include "mintime/verify_request.hpp"
 #include "python_law.hpp"
@@ -239,6 +240,26 @@ py::dict verify_from_python(const py::dict& keywords, const py::object& law, con
   return result;
 }
 
+// mintime.merge: the keywords set the request's options (None: the default); the JSON of
+// `mintime merge --json`, the merged sweep.csv and heat maps written as the command's.
+py::dict merge_from_python(const py::dict& keywords, const std::vector<std::string>& inputs) {
+  MergeRequest request;
+  request.inputs = inputs;
+  SweepTable merged;
+  std::string csv;
+  try {
+    set_from_keywords(request, keywords, set_merge_option);
+    py::gil_scoped_release release;
+    merged = run_merge(request);
+    csv = write_merge_files(merged, request);
+  } catch (const InvalidInput& e) {
+    throw rendered(e, false);  // keywords, not flags
+  }
+  py::dict result;
+  result["json"] = to_python(to_json(merged, csv, "merge"));
+  return result;
+}
+
 // Each option of a request's table: (name, kind, default as text, doc, choices).
 template <class R>
 py::list option_table(const std::vector<RequestOption<R>>& options) {
@@ -298,6 +319,11 @@ void bind_requests(py::module_& m) {
   m.def(
       "verify_options", [] { return option_table(verify_options()); },
       "Each option of verify: (name, kind, default, doc, choices).");
+  m.def("merge", &merge_from_python, py::arg("keywords"), py::arg("inputs"),
+        "Joins a sweep's shards: the keywords are the options of merge_options(); returns json.");
+  m.def(
+      "merge_options", [] { return option_table(merge_options()); },
+      "Each option of merge: (name, kind, default, doc, choices).");
 }
 
 // The built-in joint laws as callable objects.

@@ -231,3 +231,28 @@ def test_an_option_that_needs_sweep_is_refused_by_its_keyword():
     assert raised.value.parameter == "x1_points"
     assert raised.value.requirement == "needs sweep"
     assert raised.value.value == "3"  # the keyword's value, not the library's "given"
+
+
+def test_merge_joins_the_shards_into_the_whole_sweep(tmp_path, cli):
+    # The shards of a 3 x 3 sweep, merged by mintime.merge, are the whole sweep the command line
+    # writes, byte for byte, with the same summary.
+    grid = dict(x1_points=3, x2_points=3, no_plot=True, workers=2)
+    parts = []
+    for k in (1, 2):
+        part = mintime.verify(sweep=True, shard=f"{k}/2", output=str(tmp_path / f"part{k}"), **grid)
+        parts.append(part.csv)
+    merged = mintime.merge(parts, output=str(tmp_path / "merged"), no_plot=True)
+    status, expected = cli("verify", "--sweep", "--output", str(tmp_path / "whole"), "--x1-points", "3",
+                           "--x2-points", "3", "--no-plot", "--workers", "2")
+    assert status == 0 and merged.verdict == expected["verdict"] == "pass"
+    assert merged.states == 9 and merged.command == "merge"
+    assert (tmp_path / "merged" / "sweep.csv").read_text() == (tmp_path / "whole" / "sweep.csv").read_text()
+    with pytest.raises(mintime.InvalidArgument) as raised:
+        mintime.merge([parts[0], str(tmp_path / "missing.csv")])
+    assert raised.value.parameter == "inputs"
+    assert list(inspect_signature(mintime.merge))[:2] == ["inputs", "output"]
+
+
+def inspect_signature(function):
+    import inspect
+    return inspect.signature(function).parameters

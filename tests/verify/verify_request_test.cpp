@@ -6,11 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include "flag_names.hpp"
 #include "mintime/error.hpp"
+#include "mintime/merge_request.hpp"
+#include "mintime/reproduce_request.hpp"
+#include "mintime/solve_request.hpp"
 
 namespace mintime {
 namespace {
@@ -93,6 +98,29 @@ TEST(VerifyRequest, ALibraryFieldIsReportedUnderItsOptionAndMentionsAsReferences
   EXPECT_EQ(named.field(), "x1_min");
   EXPECT_EQ(std::string(rendered(named, true).what()), "--x1-min = 5: must be below --x1-max");
   EXPECT_EQ(std::string(rendered(named, false).what()), "x1_min = 5: must be below x1_max");
+}
+
+TEST(RequestOptions, TheDocsCarryEveryCommandsTable) {
+  // docs/options.md is what `mintime COMMAND --list-options` prints, for every command.
+  std::ifstream in(std::string(MINTIME_SOURCE_DIR) + "/docs/options.md");
+  ASSERT_TRUE(in) << "docs/options.md";
+  std::stringstream docs;
+  docs << in.rdbuf();
+  const std::pair<const char*, std::string> tables[] = {{"solve", options_markdown(solve_options())},
+                                                        {"verify", options_markdown(verify_options())},
+                                                        {"reproduce", options_markdown(reproduce_options())},
+                                                        {"merge", options_markdown(merge_options())}};
+  for (const auto& [command, table] : tables)
+    EXPECT_NE(docs.str().find("## `mintime " + std::string(command) + "`\n\n" + table), std::string::npos)
+        << "docs/options.md lacks the current table of " << command << ": paste `mintime " << command
+        << " --list-options` into it";
+}
+
+TEST(RequestOptions, AMarkdownRowEscapesPipesAndRendersReferences) {
+  EXPECT_EQ(options_markdown_row("tau1_max", OptionKind::Number, {}, "30", "|tau1| bound, with {sweep}"),
+            "| `--tau1-max` (`tau1_max`) | number | `30` | \\|tau1\\| bound, with --sweep |\n");
+  EXPECT_EQ(options_markdown_row("sweep", OptionKind::Flag, {}, "", "a sweep"),
+            "| `--sweep` (`sweep`) | flag | off | a sweep |\n");
 }
 
 }  // namespace

@@ -76,6 +76,17 @@ int run_command_line(const std::vector<std::string>& arguments, CommandContext& 
   return run();
 }
 
+void add_list_options_flag(CLI::App& command, std::function<std::string()> markdown) {
+  command.add_flag_callback(
+      "--list-options",
+      [markdown = std::move(markdown)] {
+        std::cout << markdown();
+        throw CLI::Success();  // parsing ends here, exit status 0
+      },
+      "print this command's options (flag, Python keyword, kind, default, description) as a Markdown table, "
+      "and exit");
+}
+
 const char* cli_type_name(OptionKind kind) {
   switch (kind) {
     case OptionKind::Number:

@@ -4,6 +4,7 @@
 // conversion, and its errors under the flags' names.
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,9 +20,14 @@ using GivenOptions = std::vector<std::pair<std::string, OptionValue>>;
 /// CLI11's type name of a kind, as --help shows it: FLOAT, INT or TEXT.
 const char* cli_type_name(OptionKind kind);
 
-/// Adds every option of `table` to `command`, the values given going to `given`.
+/// Adds --list-options to `command`: prints `markdown()` to stdout and ends parsing with exit status 0.
+void add_list_options_flag(CLI::App& command, std::function<std::string()> markdown);
+
+/// Adds every option of `table` to `command`, the values given going to `given`, and
+/// --list-options, which prints the table as Markdown (options_markdown) and exits.
 template <class R>
 void add_request_options(CLI::App& command, const std::vector<RequestOption<R>>& table, GivenOptions& given) {
+  add_list_options_flag(command, [&table] { return options_markdown(table); });
   for (const RequestOption<R>& o : table) {
     const std::string flag = option_flag(o.name), name = o.name;
     if (o.kind == OptionKind::Flag) {

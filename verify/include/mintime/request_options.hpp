@@ -220,6 +220,18 @@ std::vector<RequestOption<R>> joined(std::initializer_list<std::vector<RequestOp
   return table;
 }
 
+/// One row of options_markdown: the option's flag and keyword, what it takes, its default, its doc.
+std::string options_markdown_row(const std::string& name, OptionKind kind, const std::vector<std::string>& choices,
+                                 const std::string& default_text, const std::string& doc);
+
+/// The options of `table` as a Markdown table (`mintime COMMAND --list-options`; docs/options.md).
+template <class R>
+std::string options_markdown(const std::vector<RequestOption<R>>& table) {
+  std::string out = "| option (Python keyword) | takes | default | description |\n|---|---|---|---|\n";
+  for (const RequestOption<R>& o : table) out += options_markdown_row(o.name, o.kind, o.choices, o.default_text, o.doc);
+  return out;
+}
+
 /// The option named `name` of `table`; InvalidInput naming it when there is none.
 template <class R>
 const RequestOption<R>& find_option(const std::vector<RequestOption<R>>& table, const std::string& name,

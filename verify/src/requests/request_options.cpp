@@ -51,6 +51,17 @@ InvalidInput rendered(const InvalidInput& error, bool as_flags) {
   return {named, error.value(), rendered(error.requirement(), as_flags)};
 }
 
+std::string options_markdown_row(const std::string& name, OptionKind kind, const std::vector<std::string>& choices,
+                                 const std::string& default_text, const std::string& doc) {
+  std::string takes(enum_name(kind));
+  for (std::size_t k = 0; k < choices.size(); ++k) takes += (k == 0 ? ": `" : "`, `") + choices[k];
+  if (!choices.empty()) takes += "`";
+  std::string described;
+  for (const char c : rendered(doc, true)) described += c == '|' ? std::string("\\|") : std::string(1, c);
+  const std::string shown = kind == OptionKind::Flag ? "off" : default_text.empty() ? "-" : "`" + default_text + "`";
+  return "| `" + option_flag(name) + "` (`" + name + "`) | " + takes + " | " + shown + " | " + described + " |\n";
+}
+
 void require_arm_scales(const ArmParameters& arm) {
   require_between("m1", arm.m1, 1e-3, 1e3, "kg");
   require_between("m2", arm.m2, 1e-3, 1e3, "kg");
