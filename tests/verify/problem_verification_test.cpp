@@ -158,6 +158,22 @@ INSTANTIATE_TEST_SUITE_P(ProblemVerification, WrongLaw, ::testing::Range<std::si
 
 // A law whose output leaves the control box fails closed_loop.control_bounds, although the
 // clamped control it is run with is the optimal one.
+TEST(ProblemVerification, WithoutABoxTheReportSaysTheLawWasCheckedFromX0Only) {
+  // A law flipped where x1 > 0.3, which the optimal path from (−5π/6, 0) never enters, passes from
+  // x0 alone: the report and its verdict line say that coverage was off, and why; with the box,
+  // the coverage sample catches it.
+  const JointLaw flipped = flipped_in([](const Eigen::Vector2d& x) { return x(0) > 0.3; });
+  const LawUnderTest law = joint_law_under_test("flipped right of the target", flipped);
+  const ProblemVerification off = verify_problem(double_integrator_from(paper_joint1), law);
+  EXPECT_EQ(off.verdict, CheckStatus::Pass);
+  EXPECT_EQ(off.coverage.rfind("off: no box of initial states given", 0), 0u) << off.coverage;
+  EXPECT_NE(format_table(off).find("verdict: pass (from x0 only: coverage off)"), std::string::npos);
+  EXPECT_EQ(to_json(off)["coverage"], off.coverage);
+  const ProblemVerification covered = verify_problem(double_integrator_from(paper_joint1), law, with_box());
+  EXPECT_EQ(by_name(covered).at("coverage.closed_loop").status, CheckStatus::Fail) << format_table(covered);
+  EXPECT_EQ(format_table(covered).find("coverage off"), std::string::npos);
+}
+
 TEST(ProblemVerification, ALawOutsideTheBoxFails) {
   const JointLaw optimal = make_switching_curve_law({});
   const LawUnderTest law =

@@ -51,6 +51,13 @@ TEST(VerifyRequest, OptionsOfOtherProblemsAreRefusedOnEachCase) {
   set_verify_option(integrator, "problem", OptionValue(std::string("double-integrator")));
   set_verify_option(integrator, "tau1_max", OptionValue(10.0));
   EXPECT_EQ(refusal(integrator), "--tau1-max = given: does not apply to --problem double-integrator");
+  for (const char* arm_only : {"m1", "g", "theta1_start", "coriolis"}) {  // the double integrator has no arm
+    VerifyRequest r;
+    set_verify_option(r, "problem", OptionValue(std::string("double-integrator")));
+    set_verify_option(r, arm_only,
+                      std::string(arm_only) == "coriolis" ? OptionValue(std::string("paper")) : OptionValue(1.0));
+    EXPECT_EQ(refusal(r), option_flag(arm_only) + " = given: does not apply to --problem double-integrator");
+  }
   VerifyRequest arm;
   set_verify_option(arm, "problem", OptionValue(std::string("arm-torque")));
   set_verify_option(arm, "v_max", OptionValue(2.0));  // the arm's bounds are its torque limits

@@ -28,7 +28,7 @@ struct ProblemVerificationOptions {
   /// switches and ρ the largest ratio of a control's two bounds (docs/verification.md, "The gap").
   double gap_tolerance = 0.0;
   /// The box of initial states the coverage sample and the HJB states are drawn from; empty:
-  /// none (the checks from x0 only).
+  /// none (the checks from x0 only, which the report and its verdict line say).
   Eigen::VectorXd sample_lower, sample_upper;
   int coverage_samples = 8;  ///< seeded initial states run closed loop against their optimum
   int hjb_samples = 64;      ///< seeded states for the claimed time-to-go's HJB checks
@@ -49,6 +49,7 @@ struct ProblemVerification {
   std::optional<double> optimum_arrival;  ///< the optimum's first sample in the band
   double gap_tolerance = 0.0;             ///< as used
   Eigen::VectorXd arrival_band;           ///< as used
+  std::string coverage;                   ///< which states the coverage sample covered, or why none
   std::vector<Check> checks;
   CheckStatus verdict = CheckStatus::Unverified;
 };

@@ -109,6 +109,19 @@ StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const Pr
 
 }  // namespace detail
 
+namespace {
+
+// Which states the coverage sample covers, or why it covers none.
+std::string coverage_statement(const ProblemVerificationOptions& o) {
+  if (o.coverage_samples == 0) return "off (coverage_samples = 0): the law is checked from x0 only";
+  if (o.sample_lower.size() == 0)
+    return "off: no box of initial states given (sample_lower, sample_upper): the law is checked from x0 only";
+  return std::to_string(o.coverage_samples) + " seeded states over the box " + detail::format_state(o.sample_lower) +
+         " to " + detail::format_state(o.sample_upper);
+}
+
+}  // namespace
+
 ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& law,
                                    const ProblemVerificationOptions& o) {
   validate(problem);
@@ -120,6 +133,7 @@ ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& l
   r.problem_name = problem.name;
   r.law_name = law.name;
   r.options = o;
+  r.coverage = coverage_statement(o);
   r.initial_state = detail::fixed_initial_state(problem);
   if (is_target(problem.bounds, r.initial_state))
     throw InvalidInput("x0", detail::format_state(r.initial_state), "is the target: nothing to verify");
@@ -161,6 +175,7 @@ nlohmann::json to_json(const ProblemVerification& r) {
           {"gap", r.law_arrival && r.optimum_arrival ? nlohmann::json(*r.law_arrival - *r.optimum_arrival)
                                                      : nlohmann::json(nullptr)},
           {"gap_tolerance", r.gap_tolerance},
+          {"coverage", r.coverage},
           {"parameters",
            {{"sample_period", o.closed_loop.sample_period},
             {"substeps", o.closed_loop.substeps},
@@ -193,7 +208,9 @@ std::string format_table(const ProblemVerification& r) {
                       std::isfinite(c.tolerance) ? printf_string("%.4g", c.tolerance).c_str() : "-", c.detail.c_str());
     out << line;
   }
-  out << "verdict: " << to_string(r.verdict) << "\n";
+  out << "coverage: " << r.coverage << "\n";
+  const bool off = r.coverage.rfind("off", 0) == 0;
+  out << "verdict: " << to_string(r.verdict) << (off ? " (from x0 only: coverage off)" : "") << "\n";
   return out.str();
 }
 

@@ -120,6 +120,9 @@ void refuse_options_not_of(const R& r) {
   for (const char* integrator_only : {"x1", "x2"})
     if (is_given(r, integrator_only) && r.problem != "double-integrator")
       throw InvalidInput(integrator_only, "given", what);
+  for (const char* arm_only : {"m1", "m2", "l1", "l2", "g", "theta1_start", "theta2_start", "theta1_target",
+                               "theta2_target", "coriolis"})
+    if (is_given(r, arm_only) && r.problem == "double-integrator") throw InvalidInput(arm_only, "given", what);
 }
 
 // A problem other than the paper's case, its law under test and the default box of the coverage sample.
