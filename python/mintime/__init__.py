@@ -28,8 +28,8 @@ from . import _mintime
 __version__ = _mintime.version  # the command line's --version
 
 __all__ = [
-    "solve", "verify", "reproduce", "merge", "laws", "InvalidArgument", "SolverError", "InternalError", "SolveResult",
-    "VerificationReport", "Check", "SweepReport", "Reproduction", "MonteCarlo",
+    "solve", "verify", "reproduce", "merge", "laws", "InvalidArgument", "SolverError", "InternalError",
+    "SolveResult", "VerificationReport", "Check", "SweepReport", "Reproduction", "MonteCarlo",
 ]
 
 

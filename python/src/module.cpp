@@ -1,4 +1,4 @@
-// mintime._mintime: the library's typed requests (solve, reproduce, verify) for the Python package
+// mintime._mintime: the library's typed requests (solve, reproduce, verify, merge) for the Python package
 // (python/mintime/__init__.py), with their reports as Python objects and NumPy arrays.
 
 #include <pybind11/eigen.h>

@@ -56,8 +56,11 @@ struct VerifyRequest {
   std::vector<std::string> given;  ///< the options a front end set, in order (set_verify_option)
 };
 
-/// The options of a verification, in --help order; group "Sweeps over the phase plane" needs
-/// `sweep`, group "Other problems (--problem)" a problem other than the paper's.
+/// The group of the options that need `sweep`, and of those of a problem other than the paper's.
+inline constexpr const char* verify_sweep_group = "Sweeps over the phase plane";
+inline constexpr const char* verify_problem_group = "Other problems (--problem)";
+
+/// The options of a verification, in --help order and in their groups.
 const std::vector<RequestOption<VerifyRequest>>& verify_options();
 
 /// Sets option `name` of `request` to `value` and records it as given; InvalidInput naming it.

@@ -17,8 +17,8 @@ using R = VerifyRequest;
 using Option = RequestOption<R>;
 namespace value = option_value;
 
-const char* const sweep_group = "Sweeps over the phase plane";
-const char* const problem_group = "Other problems (--problem)";
+const char* const sweep_group = verify_sweep_group;
+const char* const problem_group = verify_problem_group;
 
 // Whole numbers, a list or text of digits "50,100"; InvalidInput naming `name` otherwise.
 std::vector<int> whole_numbers(const std::string& name, const OptionValue& v) {

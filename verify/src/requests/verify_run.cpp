@@ -26,7 +26,7 @@ void refuse_conflicts(const R& r) {
     throw InvalidInput("law_library", "given", "excludes " + option_reference("law"));
   if (r.sweep && !r.report.empty()) throw InvalidInput("report", "given", "excludes " + option_reference("sweep"));
   for (const RequestOption<R>& o : verify_options())
-    if (o.group == "Sweeps over the phase plane" && o.name != "sweep" && !r.sweep && is_given(r, o.name))
+    if (o.group == verify_sweep_group && o.name != "sweep" && !r.sweep && is_given(r, o.name))
       throw InvalidInput(o.name, "given", "needs " + option_reference("sweep"));
   if (r.front_end_law && r.sweep)
     throw InvalidInput("law", "'" + r.front_end_law->name + "'",
