@@ -1,6 +1,6 @@
 #pragma once
-// The library validates every field of its option structs once, under the field's name; a command
-// reports the same error under the flag that set the field. This is that mapping.
+// The library validates every field of its option structs once, under the field's name; a typed
+// request reports the same error under the option that set the field. This is that mapping.
 
 #include <string>
 #include <utility>
@@ -10,7 +10,7 @@
 
 namespace mintime {
 
-/// Pairs (library field, flag) of one command, e.g. {"trapezoidal_meshes", "--meshes"}.
+/// Pairs (library field, option) of one request, e.g. {"trapezoidal_meshes", "meshes"}.
 using FlagNames = std::vector<std::pair<std::string, std::string>>;
 
 /// `error` under the flags' names: its field (exactly a listed field, or one with an index
@@ -18,22 +18,12 @@ using FlagNames = std::vector<std::pair<std::string, std::string>>;
 /// without a flag keep their names.
 InvalidInput under_flag_names(const InvalidInput& error, const FlagNames& flags);
 
-/// Runs `check` (a library validation, or a call that validates) and returns its result; its
-/// InvalidInput is rethrown under the flags' names.
-template <class Check>
-decltype(auto) validate_under_flags(const FlagNames& flags, Check&& check) {
-  try {
-    return std::forward<Check>(check)();
-  } catch (const InvalidInput& e) {
-    throw under_flag_names(e, flags);
-  }
-}
-
 /// `error` under a request's option names (request_options.hpp): its field an option's name, and
 /// every listed field its requirement mentions as a reference "{name}", for a front end to render.
 InvalidInput under_option_names(const InvalidInput& error, const FlagNames& options);
 
-/// Runs `check` and returns its result; its InvalidInput is rethrown under the options' names.
+/// Runs `check` (a library validation, or a call that validates) and returns its result; its
+/// InvalidInput is rethrown under the options' names.
 template <class Check>
 decltype(auto) validate_under_options(const FlagNames& options, Check&& check) {
   try {
