@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <functional>
 #include <map>
@@ -172,6 +174,18 @@ TEST(ProblemVerification, WithoutABoxTheReportSaysTheLawWasCheckedFromX0Only) {
   const ProblemVerification covered = verify_problem(double_integrator_from(paper_joint1), law, with_box());
   EXPECT_EQ(by_name(covered).at("coverage.closed_loop").status, CheckStatus::Fail) << format_table(covered);
   EXPECT_EQ(format_table(covered).find("coverage off"), std::string::npos);
+  // Every coverage state is reported, failures first, and the check's count of late states is theirs.
+  const std::vector<CoverageState>& states = covered.coverage_states;
+  ASSERT_EQ(states.size(), 8u);
+  const auto late = std::count_if(states.begin(), states.end(), [](const CoverageState& c) {
+    return c.status == CheckStatus::Fail;
+  });
+  ASSERT_GT(late, 0);
+  for (std::size_t k = 0; k < states.size(); ++k) EXPECT_EQ(states[k].status == CheckStatus::Fail, k < std::size_t(late));
+  EXPECT_NE(by_name(covered).at("coverage.closed_loop").detail.find("(" + std::to_string(late) + " late"),
+            std::string::npos);
+  EXPECT_EQ(to_json(covered)["coverage_states"].size(), 8u);
+  EXPECT_EQ(to_json(covered)["coverage_states"][0]["status"], "fail");
 }
 
 TEST(ProblemVerification, ALawOutsideTheBoxFails) {

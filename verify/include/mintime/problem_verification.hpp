@@ -39,6 +39,17 @@ struct ProblemVerificationOptions {
 void validate(const ProblemVerificationOptions& options, int n);
 
 /// One initial state: the law's arrival, the optimum's, and the checks.
+/// One state of the coverage sample: where the law started, and how it did against its optimum.
+struct CoverageState {
+  Eigen::VectorXd x0;
+  std::optional<double> law_arrival;      ///< first sample in the arrival band; none: never
+  std::optional<double> optimum_arrival;  ///< the optimum's, through the same band
+  double gap = 0.0;                       ///< law − optimum arrival; +∞ never arrived, NaN no optimum
+  double tolerance = 0.0;                 ///< the gap tolerance at this state
+  CheckStatus status = CheckStatus::Unverified;
+  std::string reason;                     ///< the gap's judgement
+};
+
 struct ProblemVerification {
   std::string problem_name;
   std::string law_name;
@@ -50,6 +61,8 @@ struct ProblemVerification {
   double gap_tolerance = 0.0;             ///< as used
   Eigen::VectorXd arrival_band;           ///< as used
   std::string coverage;                   ///< which states the coverage sample covered, or why none
+  /// Every coverage state but the target, failing first, then unverified, then by gap beyond tolerance.
+  std::vector<CoverageState> coverage_states;
   std::vector<Check> checks;
   CheckStatus verdict = CheckStatus::Unverified;
 };

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -6,8 +7,22 @@
 
 namespace mintime::detail {
 
+namespace {
+
+// Whether coverage state a is listed before b: failures first, then unverified states, then
+// passes; within each, the larger gap beyond the tolerance first (a gap that is NaN last).
+bool listed_before(const CoverageState& a, const CoverageState& b) {
+  const auto rank = [](CheckStatus s) { return s == CheckStatus::Fail ? 0 : s == CheckStatus::Unverified ? 1 : 2; };
+  if (rank(a.status) != rank(b.status)) return rank(a.status) < rank(b.status);
+  const double excess_a = a.gap - a.tolerance, excess_b = b.gap - b.tolerance;
+  if (std::isnan(excess_b)) return !std::isnan(excess_a);
+  return excess_a > excess_b;
+}
+
+}  // namespace
+
 void add_coverage_check(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& o,
-                        std::vector<Check>& checks) {
+                        std::vector<Check>& checks, std::vector<CoverageState>& states) {
   if (o.sample_lower.size() == 0 || o.coverage_samples == 0) return;
   // Hermite–Simpson and the refinement only: the trapezoidal sequence of x0 is not repeated.
   OptimumSearchOptions search = o.optimum;
@@ -23,6 +38,7 @@ void add_coverage_check(const Problem& problem, const LawUnderTest& law, const P
     if (is_target(at.bounds, x0)) continue;
     ++run;
     const StateOutcome s = run_state(at, law, o, search, nullptr);
+    states.push_back({x0, s.run.arrival, s.optimum.arrival, s.gap.gap, s.gap_tolerance, s.gap.status, s.gap.detail});
     failed += s.gap.status == CheckStatus::Fail ? 1 : 0;
     unverified += s.gap.status == CheckStatus::Unverified ? 1 : 0;
     // The worst state: a failure first, then the largest gap beyond its tolerance.
@@ -36,6 +52,7 @@ void add_coverage_check(const Problem& problem, const LawUnderTest& law, const P
       worst = "x0 = " + format_state(x0) + ": " + s.gap.detail;
     }
   }
+  std::stable_sort(states.begin(), states.end(), listed_before);
   const CheckStatus status = failed > 0 ? CheckStatus::Fail : unverified > 0 ? CheckStatus::Unverified : CheckStatus::Pass;
   std::string detail = std::to_string(run) + " states from seed " + std::to_string(o.seed) + " uniform over the box (" +
                        std::to_string(failed) + " late, " + std::to_string(unverified) + " unverified)";

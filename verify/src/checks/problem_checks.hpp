@@ -88,9 +88,10 @@ struct StateOutcome {
 StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& options,
                        const OptimumSearchOptions& search, std::vector<Check>* checks);
 
-/// coverage.closed_loop over the seeded sample of initial states, when there is a box.
+/// coverage.closed_loop over the seeded sample of initial states, when there is a box; each state
+/// into `states`, failing first.
 void add_coverage_check(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& options,
-                        std::vector<Check>& checks);
+                        std::vector<Check>& checks, std::vector<CoverageState>& states);
 
 /// The fixed initial state; InvalidInput naming problem.bounds.initial[i] for a free component.
 Eigen::VectorXd fixed_initial_state(const Problem& problem);

@@ -152,7 +152,7 @@ ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& l
                     o.gap_tolerance > 0.0 ? "tolerance given (gap_tolerance); " + s.gap.detail : s.gap.detail));
   detail::add_pontryagin_checks(s.search, r.checks);
   detail::add_claimed_value_checks(problem, law, s.search, s.optimum, o, r.checks);
-  detail::add_coverage_check(problem, law, o, r.checks);
+  detail::add_coverage_check(problem, law, o, r.checks, r.coverage_states);
   r.verdict = verdict_of(r.checks);
   return r;
 }
@@ -163,6 +163,16 @@ nlohmann::json to_json(const ProblemVerification& r) {
   for (const Check& c : r.checks) checks.push_back(to_json(c));
   const ProblemVerificationOptions& o = r.options;
   const auto vector = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json coverage_states = nlohmann::json::array();
+  for (const CoverageState& s : r.coverage_states)
+    coverage_states.push_back({{"x0", vector(s.x0)},
+                               {"law_arrival", optional(s.law_arrival)},
+                               {"optimum_arrival", optional(s.optimum_arrival)},
+                               {"gap", number(s.gap)},
+                               {"tolerance", s.tolerance},
+                               {"status", to_string(s.status)},
+                               {"reason", s.reason}});
   return {{"command", "verify"},
           {"problem", r.problem_name},
           {"law", r.law_name},
@@ -176,6 +186,7 @@ nlohmann::json to_json(const ProblemVerification& r) {
                                                      : nlohmann::json(nullptr)},
           {"gap_tolerance", r.gap_tolerance},
           {"coverage", r.coverage},
+          {"coverage_states", coverage_states},
           {"parameters",
            {{"sample_period", o.closed_loop.sample_period},
             {"substeps", o.closed_loop.substeps},
@@ -209,6 +220,11 @@ std::string format_table(const ProblemVerification& r) {
     out << line;
   }
   out << "coverage: " << r.coverage << "\n";
+  if (!r.coverage_states.empty()) out << "  " << "coverage states, failing first:\n";
+  for (const CoverageState& s : r.coverage_states)
+    out << printf_string("    %-10s %11s  tol %-9.4g ", to_string(s.status).c_str(),
+                         std::isfinite(s.gap) ? printf_string("%+.3e", s.gap).c_str() : "-", s.tolerance)
+        << "x0 = " << detail::format_state(s.x0) << ": " << s.reason << "\n";
   const bool off = r.coverage.rfind("off", 0) == 0;
   out << "verdict: " << to_string(r.verdict) << (off ? " (from x0 only: coverage off)" : "") << "\n";
   return out.str();
