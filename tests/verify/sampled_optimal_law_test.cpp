@@ -39,7 +39,7 @@ BangBangTrajectory closed_form_optimum(const Eigen::Vector2d& x0, const ControlB
 // How many of `count` seeded states over [−4, 4] × [−3, 3] `law` reaches the target late: its
 // arrival more than the derived gap tolerance after the closed-form optimum's band entry, or never.
 int late_states(const JointLaw& law, const ControlBounds& bounds, int count, std::string& first_late) {
-  RandomEngine engine(20261222);
+  RandomEngine engine(1);  // seeded: the same 1000 states every run
   int late = 0;
   for (int k = 0; k < count; ++k) {
     const Eigen::Vector2d x0{uniform(engine, -4.0, 4.0), uniform(engine, -3.0, 3.0)};
