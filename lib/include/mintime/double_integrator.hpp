@@ -10,6 +10,7 @@
 // eq. (22). Templates on the scalar type S serve double and automatic differentiation.
 
 #include <Eigen/Core>
+#include <algorithm>
 
 namespace mintime {
 
@@ -22,6 +23,12 @@ struct ControlBounds {
 
 /// Throws InvalidInput unless lower is finite and negative and upper is finite and positive.
 void validate(const ControlBounds& bounds, const char* prefix = "");
+
+/// ρ = max(−lower, upper) / min(−lower, upper) ≥ 1 for bounds lower < 0 < upper: how many times
+/// one bound's magnitude is the other's (1 when symmetric).
+inline double bound_ratio(const ControlBounds& b) {
+  return std::max(-b.lower, b.upper) / std::min(-b.lower, b.upper);
+}
 
 /// The optimal open-loop control from a state: first_control for first_duration, then
 /// second_control for second_duration, then rest at the origin.

@@ -5,6 +5,7 @@
 
 #include "dynamics_rate.hpp"
 #include "mintime/arc_integrator.hpp"
+#include "mintime/double_integrator.hpp"
 #include "mintime/error.hpp"
 
 namespace mintime {
@@ -80,7 +81,7 @@ Eigen::VectorXd derived_arrival_band(const Problem& problem, const SolveResult& 
 double control_bound_ratio(const Problem& problem) {
   double rho = 1.0;
   for (const Bound& b : problem.bounds.controls)
-    if (b.lower < 0.0 && b.upper > 0.0) rho = std::max(rho, std::max(-b.lower, b.upper) / std::min(-b.lower, b.upper));
+    if (b.lower < 0.0 && b.upper > 0.0) rho = std::max(rho, bound_ratio(ControlBounds{b.lower, b.upper}));
   return rho;
 }
 

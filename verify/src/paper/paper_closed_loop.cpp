@@ -63,8 +63,7 @@ std::optional<double> fresh_control(ControlLaw& law, const Eigen::Vector2d& x, c
 void add_closed_form_coverage_check(const VerificationOptions& o, std::vector<Check>& checks) {
   if (o.coverage_samples == 0) return;
   const double h = o.closed_loop_step;
-  const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
-  const double tolerance = (2.0 + ratio) * h;
+  const double tolerance = (2.0 + bound_ratio(o.bounds)) * h;
   RandomEngine engine(o.seed);
   double worst = 0.0;
   std::string detail;

@@ -31,9 +31,8 @@ struct StateVerification {
 void add_sampled_law_checks(ControlLaw& law, const Eigen::Vector2d& x0, const VerificationOptions& o, double T,
                             std::optional<double> closed_switch, std::vector<Check>& checks) {
   const double h = o.closed_loop_step;
-  const double ratio = std::max(-o.bounds.lower, o.bounds.upper) / std::min(-o.bounds.lower, o.bounds.upper);
   const SampledRun run = sampled_double_integrator(law, x0, o.bounds, h, 3.0 * T + 1.0);
-  const double tol_di = (2.0 + ratio) * h;
+  const double tol_di = (2.0 + bound_ratio(o.bounds)) * h;
   checks.push_back(judged_check(Verifier::PaperCase, "time.closed_loop_double_integrator",
                                 run.arrival && std::abs(*run.arrival - T) <= tol_di,
                                 run.arrival ? *run.arrival - T : nan, tol_di,
