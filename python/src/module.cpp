@@ -218,7 +218,7 @@ std::optional<FrontEndLaw> front_end_law(const py::object& law, const std::strin
 }
 
 // mintime.verify: the keywords set the request's options (None: the default), `law` replaces the
-// option law; the JSON of `mintime verify --json` (as Python objects) and the verdict. The
+// option law; the JSON of `mintime verify --json` (as Python objects). The
 // request's files (the report, a sweep's CSV and heat maps) are written as the command's.
 py::dict verify_from_python(const py::dict& keywords, const py::object& law, const std::string& law_name,
                             const py::object& time_to_go) {
@@ -236,7 +236,6 @@ py::dict verify_from_python(const py::dict& keywords, const py::object& law, con
   }
   py::dict result;
   result["json"] = to_python(to_json(outcome, csv));
-  result["verdict"] = to_string(verdict(outcome));
   return result;
 }
 
@@ -256,7 +255,7 @@ py::dict merge_from_python(const py::dict& keywords, const std::vector<std::stri
     throw rendered(e, false);  // keywords, not flags
   }
   py::dict result;
-  result["json"] = to_python(to_json(merged, csv, "merge"));
+  result["json"] = to_python(to_json(summarize(merged), merged.parameters, csv, "merge"));
   return result;
 }
 
@@ -315,7 +314,7 @@ void bind_requests(py::module_& m) {
   m.def("verify", &verify_from_python, py::arg("keywords"), py::arg("law") = py::none(), py::arg("law_name") = "python",
         py::arg("time_to_go") = py::none(),
         "Verifies a law: the keywords are the options of verify_options(), `law` a JointLaw or a callable in place "
-        "of the option law; returns json and verdict.");
+        "of the option law; returns json.");
   m.def(
       "verify_options", [] { return option_table(verify_options()); },
       "Each option of verify: (name, kind, default, doc, choices).");

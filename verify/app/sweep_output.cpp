@@ -11,7 +11,7 @@ namespace mintime::cli {
 int report_sweep(const SweepTable& table, const std::string& path, bool plot, bool json, const std::string& command,
                  CommandContext& context) {
   const SweepSummary s = summarize(table);
-  context.json = to_json(table, path, command);
+  context.json = to_json(s, table.parameters, path, command);
   if (json) {
     context.out() << context.json.dump(2) << "\n";
   } else {

@@ -70,8 +70,10 @@ int run_verify_command(const VerifyArguments& a, CommandContext& context) {
   for (const auto& [name, value] : a.given) under_flags([&] { set_verify_option(request, name, value); });
   const VerifyOutcome outcome = under_flags([&] { return run_verify(request, terminal_progress("sweep")); });
   const std::string csv = write_verify_files(outcome, request);
-  context.json = to_json(outcome, csv);
-  if (!outcome.sweep) return report_verification(outcome, a.json, context);
+  if (!outcome.sweep) {
+    context.json = to_json(outcome, csv);
+    return report_verification(outcome, a.json, context);
+  }
   const int status = report_sweep(*outcome.sweep, csv, outcome.heat_maps, a.json, "verify --sweep", context);
   if (!outcome.whole_sweep && !a.json)
     context.out() << "shard " << request.shard << ": join the shards' sweep.csv files with mintime merge\n";

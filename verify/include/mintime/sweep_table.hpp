@@ -116,8 +116,9 @@ void write_sweep_heat_maps(const SweepTable& table, const std::string& csv_path,
 /// together or not at all, an earlier sweep's files left as they were. Returns the CSV's path.
 std::string write_sweep_files(const SweepTable& table, const std::string& directory, bool heat_maps);
 
-/// A sweep's summary as `verify --sweep --json` and `merge --json` print it: `command`, the
-/// verdict, the CSV's path, the counts, the failed checks, the worst gaps and the parameter line.
-nlohmann::json to_json(const SweepTable& table, const std::string& csv_path, const std::string& command);
+/// A sweep's summary (summarize) as `verify --sweep --json` and `merge --json` print it: `command`,
+/// the verdict, the CSV's path, the counts, the failed checks, the worst gaps and the parameter line.
+nlohmann::json to_json(const SweepSummary& summary, const SweepParameters& parameters, const std::string& csv_path,
+                       const std::string& command);
 
 }  // namespace mintime

@@ -283,7 +283,8 @@ std::string write_verify_files(const VerifyOutcome& outcome, const VerifyRequest
 
 nlohmann::json to_json(const VerifyOutcome& outcome, const std::string& sweep_csv) {
   if (outcome.paper) return to_json(*outcome.paper);
-  if (outcome.sweep) return to_json(*outcome.sweep, sweep_csv, "verify --sweep");
+  if (outcome.sweep)
+    return to_json(summarize(*outcome.sweep), outcome.sweep->parameters, sweep_csv, "verify --sweep");
   nlohmann::json j = to_json(*outcome.problem);
   j["law_note"] = outcome.law_note;
   return j;

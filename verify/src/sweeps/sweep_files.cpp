@@ -17,9 +17,9 @@ std::string write_sweep_files(const SweepTable& table, const std::string& direct
   return path;
 }
 
-nlohmann::json to_json(const SweepTable& table, const std::string& csv_path, const std::string& command) {
-  const SweepSummary s = summarize(table);
-  const std::string line = sweep_parameter_line(table.parameters);
+nlohmann::json to_json(const SweepSummary& s, const SweepParameters& parameters, const std::string& csv_path,
+                       const std::string& command) {
+  const std::string line = sweep_parameter_line(parameters);
   return nlohmann::json{{"command", command},
                         {"verdict", to_string(s.verdict)},
                         {"csv", csv_path},
