@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "mintime/autodiff_point_functions.hpp"
 #include "mintime/problem_verification.hpp"
@@ -46,7 +47,7 @@ class OscillatorLaw : public mintime::ControlLaw {
   }
 };
 
-int main() {
+int main(int argc, char** argv) {
   using namespace mintime;
   ProblemBounds bounds;
   bounds.states = {Bound{}, Bound{}};
@@ -59,6 +60,7 @@ int main() {
   ProblemVerificationOptions options;  // Ts = 1 ms, 8 coverage states from seed 1
   options.sample_lower = Eigen::Vector2d(-3.0, -3.0);
   options.sample_upper = Eigen::Vector2d(3.0, 3.0);
+  if (argc > 1) options.coverage_samples = std::atoi(argv[1]);
   const ProblemVerification report = verify_problem(problem, law, options);
   std::printf("%s", format_table(report).c_str());
   std::printf("T* = %.9f s (known: pi + atan(1/2) = %.9f s)\n", report.optimum_time, M_PI + std::atan(0.5));

@@ -32,6 +32,9 @@ struct ProblemVerificationOptions {
   Eigen::VectorXd sample_lower, sample_upper;
   int coverage_samples = 8;  ///< seeded initial states run closed loop against their optimum
   int hjb_samples = 64;      ///< seeded states for the claimed time-to-go's HJB checks
+  /// Processes the coverage sample runs in (process_pool.hpp; the report does not depend on
+  /// it); 0: one per core; 1: this process, for a law that must not be forked (a Python callable).
+  unsigned workers = 0;
   std::uint64_t seed = 1;    ///< of every random draw; reported
 };
 

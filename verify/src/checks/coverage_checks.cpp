@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 
+#include "../processes/process_pool.hpp"
 #include "mintime/random.hpp"
 #include "problem_checks.hpp"
 
@@ -19,50 +21,97 @@ bool listed_before(const CoverageState& a, const CoverageState& b) {
   return excess_a > excess_b;
 }
 
-}  // namespace
-
-void add_coverage_check(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& o,
-                        std::vector<Check>& checks, std::vector<CoverageState>& states) {
-  if (o.sample_lower.size() == 0 || o.coverage_samples == 0) return;
-  // Hermite–Simpson and the refinement only: the trapezoidal sequence of x0 is not repeated.
-  OptimumSearchOptions search = o.optimum;
-  search.trapezoidal_meshes.clear();
+// The seeded states of the box, in the order drawn, the target itself left out.
+std::vector<Eigen::VectorXd> coverage_sample(const Problem& problem, const ProblemVerificationOptions& o) {
   RandomEngine engine(o.seed);
-  int failed = 0, unverified = 0, run = 0;
-  double worst_excess = -std::numeric_limits<double>::infinity(), worst_gap = 0.0, worst_tolerance = 0.0;
-  std::string worst;
+  std::vector<Eigen::VectorXd> states;
   for (int k = 0; k < o.coverage_samples; ++k) {
     Eigen::VectorXd x0(o.sample_lower.size());
     for (Eigen::Index i = 0; i < x0.size(); ++i) x0(i) = uniform(engine, o.sample_lower(i), o.sample_upper(i));
-    const Problem at = starting_at(problem, x0);
-    if (is_target(at.bounds, x0)) continue;
-    ++run;
-    const StateOutcome s = run_state(at, law, o, search, nullptr);
-    states.push_back({x0, s.run.arrival, s.optimum.arrival, s.gap.gap, s.gap_tolerance, s.gap.status, s.gap.detail});
-    failed += s.gap.status == CheckStatus::Fail ? 1 : 0;
-    unverified += s.gap.status == CheckStatus::Unverified ? 1 : 0;
-    // The worst state: a failure first, then the largest gap beyond its tolerance.
-    const double excess = s.gap.status == CheckStatus::Fail ? std::numeric_limits<double>::infinity()
-                          : std::isnan(s.gap.gap)           ? -std::numeric_limits<double>::infinity()
-                                                            : s.gap.gap - s.gap_tolerance;
-    if (worst.empty() || excess > worst_excess) {
-      worst_excess = excess;
-      worst_gap = s.gap.gap;
-      worst_tolerance = s.gap_tolerance;
-      worst = "x0 = " + format_state(x0) + ": " + s.gap.detail;
-    }
+    if (!is_target(problem.bounds, x0)) states.push_back(x0);
+  }
+  return states;
+}
+
+// What a worker process sends for one state (x0 is the parent's own).
+std::string encode_coverage_state(const CoverageState& s) {
+  const auto optional = [](const std::optional<double>& v) { return v ? exact_json(*v) : nlohmann::json(nullptr); };
+  return nlohmann::json{{"law_arrival", optional(s.law_arrival)},
+                        {"optimum_arrival", optional(s.optimum_arrival)},
+                        {"gap", exact_json(s.gap)},
+                        {"tolerance", exact_json(s.tolerance)},
+                        {"status", to_string(s.status)},
+                        {"reason", s.reason}}
+      .dump();
+}
+
+// The state encode_coverage_state wrote; NumericalFailure for any other text.
+CoverageState decode_coverage_state(const std::string& text, const Eigen::VectorXd& x0) {
+  const std::string what = "a coverage worker's result";
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    const auto optional = [&](const nlohmann::json& v) {
+      return v.is_null() ? std::nullopt : std::optional<double>(exact_number(v, what));
+    };
+    CoverageState s{x0,
+                    optional(j.at("law_arrival")),
+                    optional(j.at("optimum_arrival")),
+                    exact_number(j.at("gap"), what),
+                    exact_number(j.at("tolerance"), what),
+                    parse_check_status(j.at("status").get<std::string>()),
+                    j.at("reason").get<std::string>()};
+    return s;
+  } catch (const std::exception& e) {
+    throw NumericalFailure(what + " is malformed: " + e.what());
+  }
+}
+
+// One coverage state: Hermite–Simpson from the nominal state's optimum (a start next to this
+// state's own when the two are near), and from the problem's final-time guesses where that
+// start leaves the gap unverified (not converged, not certified, or slower than the law).
+CoverageState run_coverage_state(const Problem& at, const LawUnderTest& law, const ProblemVerificationOptions& o,
+                                 const OptimumSearchOptions& from_nominal, const OptimumSearchOptions& from_guesses) {
+  StateOutcome s = run_state(at, law, o, from_nominal.trajectory_starts.empty() ? from_guesses : from_nominal, nullptr);
+  if (s.gap.status == CheckStatus::Unverified && !from_nominal.trajectory_starts.empty())
+    s = run_state(at, law, o, from_guesses, nullptr);
+  return {fixed_initial_state(at), s.run.arrival, s.optimum.arrival, s.gap.gap, s.gap_tolerance, s.gap.status,
+          s.gap.detail};
+}
+
+}  // namespace
+
+void add_coverage_check(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& o,
+                        const SolveResult& nominal, std::vector<Check>& checks, std::vector<CoverageState>& states) {
+  if (o.sample_lower.size() == 0 || o.coverage_samples == 0) return;
+  // Hermite–Simpson and the refinement only: the trapezoidal sequence of x0 is not repeated.
+  OptimumSearchOptions from_guesses = o.optimum;
+  from_guesses.trapezoidal_meshes.clear();
+  OptimumSearchOptions from_nominal = from_guesses;
+  if (nominal.converged())
+    from_nominal.trajectory_starts = {{nominal.final_time, nominal.times, nominal.states, nominal.controls}};
+  const std::vector<Eigen::VectorXd> sample = coverage_sample(problem, o);
+  const std::vector<std::string> results = run_in_processes(sample.size(), o.workers, [&](std::size_t k) {
+    return encode_coverage_state(run_coverage_state(starting_at(problem, sample[k]), law, o, from_nominal, from_guesses));
+  });
+  int failed = 0, unverified = 0;
+  for (std::size_t k = 0; k < sample.size(); ++k) {
+    states.push_back(decode_coverage_state(results[k], sample[k]));
+    failed += states.back().status == CheckStatus::Fail ? 1 : 0;
+    unverified += states.back().status == CheckStatus::Unverified ? 1 : 0;
   }
   std::stable_sort(states.begin(), states.end(), listed_before);
   const CheckStatus status = failed > 0 ? CheckStatus::Fail : unverified > 0 ? CheckStatus::Unverified : CheckStatus::Pass;
-  std::string detail = std::to_string(run) + " states from seed " + std::to_string(o.seed) + " uniform over the box (" +
-                       std::to_string(failed) + " late, " + std::to_string(unverified) + " unverified)";
-  if (run == 0) {
+  const std::string detail = std::to_string(sample.size()) + " states from seed " + std::to_string(o.seed) +
+                             " uniform over the box (" + std::to_string(failed) + " late, " +
+                             std::to_string(unverified) + " unverified)";
+  if (sample.empty()) {
     checks.push_back(
         unverified_check(Verifier::General, "coverage.closed_loop", 0.0, detail + ": every state was the target"));
     return;
   }
-  checks.push_back(catalog_check(Verifier::General, "coverage.closed_loop", status, worst_gap, worst_tolerance,
-                                 detail + "; worst " + worst));
+  const CoverageState& worst = states.front();
+  checks.push_back(catalog_check(Verifier::General, "coverage.closed_loop", status, worst.gap, worst.tolerance,
+                                 detail + "; worst x0 = " + format_state(worst.x0) + ": " + worst.reason));
 }
 
 }  // namespace mintime::detail

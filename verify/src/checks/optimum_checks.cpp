@@ -10,10 +10,6 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-double collocation_time_tolerance(double final_time, int switches, int intervals) {
-  return (switches + 1) * final_time / (static_cast<double>(intervals) * intervals);
-}
-
 namespace {
 
 // The Hermite–Simpson mesh's intervals, and how reports name it.
@@ -86,7 +82,8 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
   OptimumEstimate e = optimum_estimate(s, problem, band, Ts, refined_tolerance);
   checks.push_back(r.certified()
                        ? judged_check(Verifier::General, "optimum.refined", true, r.final_time, refined_tolerance,
-                                      printf_string("tf = %.15f s from ", r.final_time) + hs_name +
+                                      printf_string("tf = %.15f s from Hermite-Simpson N = %d", r.final_time,
+                                                    s.refined_from_intervals) +
                                           printf_string("'s %.10f s", r.collocation_final_time))
                        : unverified_check(Verifier::General, "optimum.refined", refined_tolerance,
                                           r.status == RefinementStatus::Refined
@@ -101,14 +98,16 @@ OptimumEstimate add_optimum_checks(const OptimumSearch& s, const Problem& proble
   // local optima or a solve gone wrong: the optimum is then not trusted, and nothing passes.
   bool agree = r.certified();
   if (r.certified() && hs_converged) {
-    const double tol = collocation_time_tolerance(r.final_time, e.switches, n_hs) + 1e-8;
+    const double tol = hermite_simpson_agreement_tolerance(r.final_time, e.switches, n_hs);
     const double d = hs.final_time - r.final_time;
     const bool ok = std::abs(d) <= tol;
     agree = agree && ok;
     checks.push_back(catalog_check(Verifier::General, "optimum.hermite_simpson_agrees",
                                    ok ? CheckStatus::Pass : CheckStatus::Unverified, d, tol,
-                                   printf_string("tf = %.10f s, best of %d converged starts of %d", hs.final_time,
-                                                 s.hermite_simpson_converged, s.hermite_simpson_starts)));
+                                   printf_string("tf = %.10f s at N = %d, best of %d converged starts of %d",
+                                                 hs.final_time, n_hs, s.hermite_simpson_converged,
+                                                 s.hermite_simpson_starts) +
+                                       s.hermite_simpson_coarser));
   }
   if (!s.trapezoidal_meshes.empty()) agree = add_trapezoidal_agreement(s, e, checks) && agree;
   e.trusted = agree;

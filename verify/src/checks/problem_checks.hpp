@@ -27,10 +27,6 @@ struct OptimumEstimate {
   std::string source;           ///< "refined" or "Hermite-Simpson N = …"
 };
 
-/// The trapezoidal and Hermite–Simpson bang-bang overestimate, (s + 1)·T/N²: a switch inside an
-/// interval of h = T/N costs about h²/T of tf, once per switch, and the rest of the mesh as much.
-double collocation_time_tolerance(double final_time, int switches, int intervals);
-
 /// The run, its horizon and its two checks: closed_loop.arrives, closed_loop.control_bounds.
 void add_closed_loop_checks(const ClosedLoopRun& run, const Problem& problem, double horizon,
                             std::vector<Check>& checks);
@@ -88,10 +84,11 @@ struct StateOutcome {
 StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& options,
                        const OptimumSearchOptions& search, std::vector<Check>* checks);
 
-/// coverage.closed_loop over the seeded sample of initial states, when there is a box; each state
-/// into `states`, failing first.
+/// coverage.closed_loop over the seeded sample of initial states, when there is a box, in
+/// options.workers processes, each state's Hermite–Simpson starting from `nominal` (x0's, when it
+/// converged); each state into `states`, failing first.
 void add_coverage_check(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& options,
-                        std::vector<Check>& checks, std::vector<CoverageState>& states);
+                        const SolveResult& nominal, std::vector<Check>& checks, std::vector<CoverageState>& states);
 
 /// The fixed initial state; InvalidInput naming problem.bounds.initial[i] for a free component.
 Eigen::VectorXd fixed_initial_state(const Problem& problem);

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <span>
 
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/transcription.hpp"
+#include "mintime/warm_start.hpp"
 
 namespace mintime {
 
@@ -28,6 +31,14 @@ void validate(const OptimumSearchOptions& o, const std::string& prefix) {
   if (o.final_time_factors.empty()) throw InvalidInput(prefix + "final_time_factors", "[]", "needs at least one");
   for (std::size_t k = 0; k < o.final_time_factors.size(); ++k)
     require_positive(prefix + "final_time_factors[" + std::to_string(k) + "]", o.final_time_factors[k]);
+}
+
+double collocation_time_tolerance(double final_time, int switches, int intervals) {
+  return (switches + 1) * final_time / (static_cast<double>(intervals) * intervals);
+}
+
+double hermite_simpson_agreement_tolerance(double final_time, int switches, int intervals) {
+  return collocation_time_tolerance(final_time, switches, intervals) + 1e-8;
 }
 
 RichardsonEstimate richardson_extrapolation(const std::vector<double>& tf) {
@@ -56,6 +67,25 @@ std::vector<double> guesses(const Problem& p, const std::vector<double>& factors
   return g;
 }
 
+// Hermite–Simpson on meshes twice as fine, each from the coarser one's solution (warm_start.hpp),
+// while its tf lies outside its agreement tolerance of the refined tf: at most two doublings.
+void resolve_until_agreement(const Problem& problem, int intervals, OptimumSearch& s) {
+  int switches = 0;
+  for (const auto& times : s.refined.switch_times) switches += static_cast<int>(times.size());
+  for (int doubling = 0; doubling < 2; ++doubling, intervals *= 2) {
+    const double d = s.hermite_simpson.final_time - s.refined.final_time;
+    const double tol = hermite_simpson_agreement_tolerance(s.refined.final_time, switches, intervals);
+    if (std::abs(d) <= tol) return;
+    const Transcription finer(problem, MeshOptions{CollocationMethod::HermiteSimpson, 2 * intervals, {}});
+    SolveResult r = solve_with_ipopt(finer, {}, warm_start_point(finer, s.hermite_simpson));
+    if (!r.converged()) r = solve_multistart(finer, std::vector<double>{s.hermite_simpson.final_time}).result();
+    if (!r.converged()) return;
+    s.hermite_simpson_coarser += printf_string("; N = %d: tf = %.10f s, %+.3e from the refined (tolerance %.3g)",
+                                               intervals, s.hermite_simpson.final_time, d, tol);
+    s.hermite_simpson = std::move(r);
+  }
+}
+
 }  // namespace
 
 OptimumSearch search_optimum(const Problem& problem, const OptimumSearchOptions& o) {
@@ -63,15 +93,18 @@ OptimumSearch search_optimum(const Problem& problem, const OptimumSearchOptions&
   validate(problem);
   OptimumSearch s;
   s.trapezoidal_meshes = o.trapezoidal_meshes;
-  // Hermite–Simpson from every guess; the best is refined.
-  const MultiStartResult hs = solve_multistart(
-      Transcription(problem, MeshOptions{CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, {}}),
-      guesses(problem, o.final_time_factors));
+  // Hermite–Simpson from every start; the best is refined.
+  const Transcription hs_mesh(problem, MeshOptions{CollocationMethod::HermiteSimpson, o.hermite_simpson_intervals, {}});
+  const MultiStartResult hs = o.trajectory_starts.empty()
+                                  ? solve_multistart(hs_mesh, guesses(problem, o.final_time_factors))
+                                  : solve_multistart(hs_mesh, std::span<const TrajectoryGuess>(o.trajectory_starts));
   s.hermite_simpson = hs.result();
   s.hermite_simpson_starts = static_cast<int>(hs.attempts.size());
   for (const SolveResult& r : hs.attempts) s.hermite_simpson_converged += r.converged() ? 1 : 0;
+  s.refined_from_intervals = o.hermite_simpson_intervals;
   if (hs.best >= 0) s.refined = refine_switching_times(problem, s.hermite_simpson, o.refinement);
   else s.refined.reason = "Hermite-Simpson converged from none of its starts: " + s.hermite_simpson.solver_status;
+  if (s.refined.certified()) resolve_until_agreement(problem, o.hermite_simpson_intervals, s);
   // The trapezoidal sequence: the coarsest mesh from Hermite–Simpson's tf (every guess when it
   // did not converge), each finer one from the coarser one's solution, multipliers included
   // (warm_start.hpp), and from its tf alone where that does not converge. Only tf is shared with

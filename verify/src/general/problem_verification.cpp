@@ -152,7 +152,7 @@ ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& l
                     o.gap_tolerance > 0.0 ? "tolerance given (gap_tolerance); " + s.gap.detail : s.gap.detail));
   detail::add_pontryagin_checks(s.search, r.checks);
   detail::add_claimed_value_checks(problem, law, s.search, s.optimum, o, r.checks);
-  detail::add_coverage_check(problem, law, o, r.checks, r.coverage_states);
+  detail::add_coverage_check(problem, law, o, s.search.hermite_simpson, r.checks, r.coverage_states);
   r.verdict = verdict_of(r.checks);
   return r;
 }
