@@ -6,7 +6,7 @@
 // x1 axis about (1, 0), (3, 0), … and above it about (−1, 0), (−3, 0), …: u = −1 above the curve,
 // +1 below. Here that law is written as a mintime::ControlLaw and handed to the general verifier,
 // which finds the optimum numerically (collocation and switching-time refinement), runs the law
-// sampled every millisecond from x0 and from 8 seeded states of the box, and judges the gap.
+// sampled every millisecond from x0 and from 64 seeded states of the box, and judges the gap.
 //
 // From x0 = (−1, √5) the optimum is u = −1 on the circle of radius √5 about (−1, 0) until it meets
 // the last semicircle at (1, −1), an angle of π/2 + atan(1/2), then u = +1 for a quarter turn into
@@ -14,7 +14,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "mintime/autodiff_point_functions.hpp"
 #include "mintime/problem_verification.hpp"
@@ -47,7 +46,7 @@ class OscillatorLaw : public mintime::ControlLaw {
   }
 };
 
-int main(int argc, char** argv) {
+int main() {
   using namespace mintime;
   ProblemBounds bounds;
   bounds.states = {Bound{}, Bound{}};
@@ -57,10 +56,9 @@ int main(int argc, char** argv) {
   const Problem problem = make_problem("harmonic-oscillator", HarmonicOscillator{}, bounds, {.final_time = 4.0});
 
   const LawUnderTest law{"semicircle-switching-curve", [] { return std::make_unique<OscillatorLaw>(); }, {}};
-  ProblemVerificationOptions options;  // Ts = 1 ms, 8 coverage states from seed 1
+  ProblemVerificationOptions options;  // Ts = 1 ms, 64 coverage states from seed 1
   options.sample_lower = Eigen::Vector2d(-3.0, -3.0);
   options.sample_upper = Eigen::Vector2d(3.0, 3.0);
-  if (argc > 1) options.coverage_samples = std::atoi(argv[1]);
   const ProblemVerification report = verify_problem(problem, law, options);
   std::printf("%s", format_table(report).c_str());
   std::printf("T* = %.9f s (known: pi + atan(1/2) = %.9f s)\n", report.optimum_time, M_PI + std::atan(0.5));

@@ -160,23 +160,36 @@ INSTANTIATE_TEST_SUITE_P(ProblemVerification, WrongLaw, ::testing::Range<std::si
 
 // A law whose output leaves the control box fails closed_loop.control_bounds, although the
 // clamped control it is run with is the optimal one.
-TEST(ProblemVerification, WithoutABoxTheReportSaysTheLawWasCheckedFromX0Only) {
+TEST(ProblemVerification, WithoutABoxTheCoverageBoxIsDerivedAndOffOnlyWhenAskedFor) {
   // A law flipped where x1 > 0.3, which the optimal path from (−5π/6, 0) never enters, passes from
-  // x0 alone: the report and its verdict line say that coverage was off, and why; with the box,
-  // the coverage sample catches it.
+  // x0 alone (coverage_samples 0), and the report and its verdict line say so.
   const JointLaw flipped = flipped_in([](const Eigen::Vector2d& x) { return x(0) > 0.3; });
   const LawUnderTest law = joint_law_under_test("flipped right of the target", flipped);
-  const ProblemVerification off = verify_problem(double_integrator_from(paper_joint1), law);
+  ProblemVerificationOptions none;
+  none.coverage_samples = 0;
+  const ProblemVerification off = verify_problem(double_integrator_from(paper_joint1), law, none);
   EXPECT_EQ(off.verdict, CheckStatus::Pass);
-  EXPECT_EQ(off.coverage.rfind("off: no box of initial states given", 0), 0u) << off.coverage;
+  EXPECT_EQ(off.coverage.rfind("off (coverage_samples = 0)", 0), 0u) << off.coverage;
   EXPECT_NE(format_table(off).find("verdict: pass (from x0 only: coverage off)"), std::string::npos);
   EXPECT_EQ(to_json(off)["coverage"], off.coverage);
-  const ProblemVerification covered = verify_problem(double_integrator_from(paper_joint1), law, with_box());
+  // By default the box is the optimum's span widened by half on each side: x1 from −5π/6 to 0,
+  // so [−5π/4, 5π/12]; x2 from 0 to the peak speed √(5π/6) = 1.6180 at the switch, so
+  // [−√(5π/6)/2, 3√(5π/6)/2], the peak as Hermite–Simpson's points have it: the mesh places the
+  // switch within an interval h = T*/50 = 0.065, which moves the speed there by up to h·|u| = h.
+  // The flipped region lies inside the box, and the coverage sample catches the law.
+  const ProblemVerification covered = verify_problem(double_integrator_from(paper_joint1), law);
+  EXPECT_NE(covered.coverage.find("(derived: the span of the optimum from x0"), std::string::npos) << covered.coverage;
+  const double peak = std::sqrt(5.0 * M_PI / 6.0);
+  EXPECT_NEAR(covered.options.sample_lower(0), -5.0 * M_PI / 4.0, 1e-12);
+  EXPECT_NEAR(covered.options.sample_upper(0), 5.0 * M_PI / 12.0, 1e-12);
+  const double h = 2.0 * peak / 50.0;
+  EXPECT_NEAR(covered.options.sample_lower(1), -peak / 2.0, h / 2.0);
+  EXPECT_NEAR(covered.options.sample_upper(1), 1.5 * peak, 1.5 * h);
   EXPECT_EQ(by_name(covered).at("coverage.closed_loop").status, CheckStatus::Fail) << format_table(covered);
   EXPECT_EQ(format_table(covered).find("coverage off"), std::string::npos);
   // Every coverage state is reported, failures first, and the check's count of late states is theirs.
   const std::vector<CoverageState>& states = covered.coverage_states;
-  ASSERT_EQ(states.size(), 8u);
+  ASSERT_EQ(states.size(), 64u);
   const auto late = std::count_if(states.begin(), states.end(), [](const CoverageState& c) {
     return c.status == CheckStatus::Fail;
   });
@@ -184,7 +197,7 @@ TEST(ProblemVerification, WithoutABoxTheReportSaysTheLawWasCheckedFromX0Only) {
   for (std::size_t k = 0; k < states.size(); ++k) EXPECT_EQ(states[k].status == CheckStatus::Fail, k < std::size_t(late));
   EXPECT_NE(by_name(covered).at("coverage.closed_loop").detail.find("(" + std::to_string(late) + " late"),
             std::string::npos);
-  EXPECT_EQ(to_json(covered)["coverage_states"].size(), 8u);
+  EXPECT_EQ(to_json(covered)["coverage_states"].size(), 64u);
   EXPECT_EQ(to_json(covered)["coverage_states"][0]["status"], "fail");
 }
 
@@ -208,7 +221,9 @@ TEST(ProblemVerification, TorqueLimitedArmLawFailsItsGapAgainstACertifiedOptimum
       1e-3);
   EXPECT_LE(fitted.peak_torque.maxCoeff(), 0.99 * 30.0);
   arm.final_time_guess = 2.0;
-  const ProblemVerification r = verify_problem(arm_torque_problem(arm, limit), fitted.law);
+  ProblemVerificationOptions from_x0;  // the gap at x0 is what is checked here; the coverage sample elsewhere
+  from_x0.coverage_samples = 0;
+  const ProblemVerification r = verify_problem(arm_torque_problem(arm, limit), fitted.law, from_x0);
   const auto checks = by_name(r);
   EXPECT_EQ(r.verdict, CheckStatus::Fail);
   EXPECT_EQ(checks.at("gap.arrival").status, CheckStatus::Fail);

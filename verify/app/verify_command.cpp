@@ -81,11 +81,13 @@ int run_verify_command(const VerifyArguments& a, CommandContext& context) {
 }
 
 // --help's relations between options, which run_verify enforces as well: a sweep's options need
-// --sweep, which excludes --report; --law and --law-library exclude each other.
+// --sweep (but --workers, which a problem's coverage sample uses too), which excludes --report;
+// --law and --law-library exclude each other.
 void declare_relations(CLI::App& cmd) {
   CLI::Option* sweep = cmd.get_option("--sweep");
   for (const RequestOption<VerifyRequest>& o : verify_options())
-    if (o.group == sweep->get_group() && o.name != "sweep") cmd.get_option(option_flag(o.name))->needs(sweep);
+    if (o.group == sweep->get_group() && o.name != "sweep" && o.name != "workers")
+      cmd.get_option(option_flag(o.name))->needs(sweep);
   sweep->excludes(cmd.get_option("--report"));
   cmd.get_option("--law")->excludes(cmd.get_option("--law-library"));
 }

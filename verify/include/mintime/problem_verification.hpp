@@ -28,9 +28,12 @@ struct ProblemVerificationOptions {
   /// switches and ρ the largest ratio of a control's two bounds (docs/verification.md, "The gap").
   double gap_tolerance = 0.0;
   /// The box of initial states the coverage sample and the HJB states are drawn from; empty:
-  /// none (the checks from x0 only, which the report and its verdict line say).
+  /// derived from the problem, the span of the optimum from x0 widened by half of it on each side
+  /// within the state bounds (ProblemVerification::options holds the box used).
   Eigen::VectorXd sample_lower, sample_upper;
-  int coverage_samples = 8;  ///< seeded initial states run closed loop against their optimum
+  /// Seeded initial states run closed loop against their optimum; 0: coverage off (the checks
+  /// from x0 only, which the report and its verdict line say).
+  int coverage_samples = 64;
   int hjb_samples = 64;      ///< seeded states for the claimed time-to-go's HJB checks
   /// Processes the coverage sample runs in (process_pool.hpp; the report does not depend on
   /// it); 0: one per core; 1: this process, for a law that must not be forked (a Python callable).
@@ -56,7 +59,7 @@ struct CoverageState {
 struct ProblemVerification {
   std::string problem_name;
   std::string law_name;
-  ProblemVerificationOptions options;
+  ProblemVerificationOptions options;  ///< as used: the sample box derived when none was given
   Eigen::VectorXd initial_state;
   std::optional<double> law_arrival;      ///< first sample in the arrival band
   double optimum_time = 0.0;              ///< refined tf when certified, else the collocation's; NaN: none

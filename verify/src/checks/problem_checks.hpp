@@ -84,7 +84,7 @@ struct StateOutcome {
 StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& options,
                        const OptimumSearchOptions& search, std::vector<Check>* checks);
 
-/// coverage.closed_loop over the seeded sample of initial states, when there is a box, in
+/// coverage.closed_loop over the seeded sample of initial states, unless there are none, in
 /// options.workers processes, each state's Hermite–Simpson starting from `nominal` (x0's, when it
 /// converged); each state into `states`, failing first.
 void add_coverage_check(const Problem& problem, const LawUnderTest& law, const ProblemVerificationOptions& options,

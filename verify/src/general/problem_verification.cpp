@@ -1,5 +1,6 @@
 #include "mintime/problem_verification.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -112,12 +113,43 @@ StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const Pr
 namespace {
 
 // Which states the coverage sample covers, or why it covers none.
-std::string coverage_statement(const ProblemVerificationOptions& o) {
+std::string coverage_statement(const ProblemVerificationOptions& o, bool derived) {
   if (o.coverage_samples == 0) return "off (coverage_samples = 0): the law is checked from x0 only";
-  if (o.sample_lower.size() == 0)
-    return "off: no box of initial states given (sample_lower, sample_upper): the law is checked from x0 only";
   return std::to_string(o.coverage_samples) + " seeded states over the box " + detail::format_state(o.sample_lower) +
-         " to " + detail::format_state(o.sample_upper);
+         " to " + detail::format_state(o.sample_upper) +
+         (derived ? " (derived: the span of the optimum from x0, widened by half of it on each side)" : "");
+}
+
+// Where component i of the target is: its fixed value, or x0's clamped into its range.
+double target_component(const Problem& p, const Eigen::VectorXd& x0, int i) {
+  const BoundaryCondition& c = p.bounds.final[static_cast<std::size_t>(i)];
+  return std::clamp(x0(i), c.lower, c.upper);
+}
+
+// The coverage box when none is given: the span of the optimum's states (Hermite–Simpson's
+// points; x0 and the target without one), widened by half of it on each side (by half of the
+// widest span where a component does not move), within the state bounds.
+void derive_sample_box(const Problem& p, const OptimumSearch& search, const Eigen::VectorXd& x0,
+                       ProblemVerificationOptions& o) {
+  const int n = p.state_count();
+  Eigen::VectorXd lo = x0, hi = x0;
+  for (int i = 0; i < n; ++i) {
+    lo(i) = std::min(lo(i), target_component(p, x0, i));
+    hi(i) = std::max(hi(i), target_component(p, x0, i));
+  }
+  if (search.hermite_simpson_converged > 0) {
+    lo = lo.cwiseMin(search.hermite_simpson.states.colwise().minCoeff().transpose());
+    hi = hi.cwiseMax(search.hermite_simpson.states.colwise().maxCoeff().transpose());
+  }
+  const double widest = (hi - lo).maxCoeff();
+  for (int i = 0; i < n; ++i) {
+    const double pad = 0.5 * (hi(i) > lo(i) ? hi(i) - lo(i) : widest);
+    const Bound& b = p.bounds.states[static_cast<std::size_t>(i)];
+    lo(i) = std::max(lo(i) - pad, b.lower);
+    hi(i) = std::min(hi(i) + pad, b.upper);
+  }
+  o.sample_lower = lo;
+  o.sample_upper = hi;
 }
 
 }  // namespace
@@ -132,14 +164,16 @@ ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& l
   ProblemVerification r;
   r.problem_name = problem.name;
   r.law_name = law.name;
-  r.options = o;
-  r.coverage = coverage_statement(o);
   r.initial_state = detail::fixed_initial_state(problem);
   if (is_target(problem.bounds, r.initial_state))
     throw InvalidInput("x0", detail::format_state(r.initial_state), "is the target: nothing to verify");
 
   std::vector<Check> optimum_checks;
   const detail::StateOutcome s = detail::run_state(problem, law, o, o.optimum, &optimum_checks);
+  r.options = o;
+  const bool derived = o.sample_lower.size() == 0;
+  if (derived) derive_sample_box(problem, s.search, r.initial_state, r.options);
+  r.coverage = coverage_statement(r.options, derived);
   r.law_arrival = s.run.arrival;
   r.optimum_time = s.optimum.time;
   r.optimum_arrival = s.optimum.arrival;
@@ -151,8 +185,8 @@ ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& l
       catalog_check(Verifier::General, "gap.arrival", s.gap.status, s.gap.gap, s.gap_tolerance,
                     o.gap_tolerance > 0.0 ? "tolerance given (gap_tolerance); " + s.gap.detail : s.gap.detail));
   detail::add_pontryagin_checks(s.search, r.checks);
-  detail::add_claimed_value_checks(problem, law, s.search, s.optimum, o, r.checks);
-  detail::add_coverage_check(problem, law, o, s.search.hermite_simpson, r.checks, r.coverage_states);
+  detail::add_claimed_value_checks(problem, law, s.search, s.optimum, r.options, r.checks);
+  detail::add_coverage_check(problem, law, r.options, s.search.hermite_simpson, r.checks, r.coverage_states);
   r.verdict = verdict_of(r.checks);
   return r;
 }

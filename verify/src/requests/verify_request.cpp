@@ -135,7 +135,8 @@ std::vector<Option> sweep_options() {
                   [](auto& r) -> auto& { return r.shard; }),
       text_option("output", "directory for sweep.csv and the heat maps", "sweep",
                   [](auto& r) -> auto& { return r.output; }),
-      options::integer<R>("workers", "worker processes (0: one per core)", [](auto& r) -> auto& { return r.workers; }),
+      options::integer<R>("workers", "worker processes of a sweep, or of {problem}'s coverage sample (0: one per core)",
+                          [](auto& r) -> auto& { return r.workers; }),
       options::number<R>("state_timeout",
                          "seconds a state may take before its worker is killed and the state reported unverified "
                          "(0: no watchdog)",

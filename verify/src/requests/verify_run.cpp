@@ -25,8 +25,12 @@ void refuse_conflicts(const R& r) {
   if (is_given(r, "law") && is_given(r, "law_library"))
     throw InvalidInput("law_library", "given", "excludes " + option_reference("law"));
   if (r.sweep && !r.report.empty()) throw InvalidInput("report", "given", "excludes " + option_reference("sweep"));
+  // A general problem's coverage sample runs in worker processes too.
+  const auto needs_sweep = [&](const std::string& name) {
+    return name != "sweep" && !(name == "workers" && r.problem != "paper");
+  };
   for (const RequestOption<R>& o : verify_options())
-    if (o.group == verify_sweep_group && o.name != "sweep" && !r.sweep && is_given(r, o.name))
+    if (o.group == verify_sweep_group && needs_sweep(o.name) && !r.sweep && is_given(r, o.name))
       throw InvalidInput(o.name, "given", "needs " + option_reference("sweep"));
   if (r.front_end_law && r.sweep)
     throw InvalidInput("law", "'" + r.front_end_law->name + "'",
@@ -219,6 +223,8 @@ ProblemVerificationOptions general_options(const R& r, const GeneralCase& c) {
   };
   o.sample_lower = r.sample_lower.empty() ? c.sample_lower : Eigen::VectorXd(vector(r.sample_lower));
   o.sample_upper = r.sample_upper.empty() ? c.sample_upper : Eigen::VectorXd(vector(r.sample_upper));
+  // A front end's own law (a Python callable) runs in this process only.
+  o.workers = r.front_end_law ? 1 : r.workers;
   validate_under_options(general_fields, [&] { validate(o, c.problem.state_count()); });
   return o;
 }
