@@ -31,7 +31,8 @@ add_executable(mintime_solvers_tests
   solvers/pontryagin_certificate_test.cpp
   solvers/switching_time_refinement_test.cpp
   solvers/parameters_and_time_test.cpp
-  solvers/multiphase_problem_test.cpp)
+  solvers/multiphase_problem_test.cpp
+  solvers/refinement_sample_test.cpp)
 target_link_libraries(mintime_solvers_tests PRIVATE mintime::solvers GTest::gtest_main mintime_warnings)
 gtest_discover_tests(mintime_solvers_tests DISCOVERY_TIMEOUT 60)
 

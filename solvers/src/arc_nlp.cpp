@@ -180,6 +180,25 @@ ArcNlpSolution solve_with(const Problem& problem, const BangBangTrajectory& star
   return out;
 }
 
+// A solve that stopped because its L-BFGS step fell below machine precision, with a duration per arc.
+bool restartable(const ArcNlpSolution& out, const BangBangTrajectory& start) {
+  return !out.converged && out.status == "Search_Direction_Becomes_Too_Small" &&
+         out.durations.size() == static_cast<Eigen::Index>(start.arcs.size());
+}
+
+// Ipopt stopped short of the tolerances rather than on an infeasible or invalid problem.
+bool stopped_short(const std::string& status) {
+  return status == "Search_Direction_Becomes_Too_Small" || status == "Restoration_Failed" ||
+         status == "Error_In_Step_Computation" || status == "Maximum_Iterations_Exceeded";
+}
+
+// `start` with the durations of a solve.
+BangBangTrajectory with_durations(const BangBangTrajectory& start, const Eigen::VectorXd& durations) {
+  BangBangTrajectory from = start;
+  for (std::size_t k = 0; k < from.arcs.size(); ++k) from.arcs[k].duration = durations(static_cast<Eigen::Index>(k));
+  return from;
+}
+
 // One solve, through mintime's LDLᵀ, again through MUMPS where its fronts grew past the bound.
 ArcNlpSolution solve_arc_nlp_once(const Problem& problem, const BangBangTrajectory& start,
                                   const std::vector<FinalCondition>& conditions, double tolerance,
@@ -201,15 +220,25 @@ ArcNlpSolution solve_arc_nlp_once(const Problem& problem, const BangBangTrajecto
 ArcNlpSolution solve_arc_nlp(const Problem& problem, const BangBangTrajectory& start,
                              const std::vector<FinalCondition>& conditions, double tolerance,
                              double constraint_tolerance, int max_iterations) {
-  ArcNlpSolution out = solve_arc_nlp_once(problem, start, conditions, tolerance, constraint_tolerance, max_iterations);
-  if (out.converged || out.status != "Search_Direction_Becomes_Too_Small" ||
-      out.durations.size() != static_cast<Eigen::Index>(start.arcs.size()))
-    return out;
-  BangBangTrajectory from = start;
-  for (std::size_t k = 0; k < from.arcs.size(); ++k)
-    from.arcs[k].duration = out.durations(static_cast<Eigen::Index>(k));
-  const int spent = out.iterations;
-  out = solve_arc_nlp_once(problem, from, conditions, tolerance, constraint_tolerance, max_iterations);
+  const auto once = [&](const BangBangTrajectory& from, double tol, double constraint_tol) {
+    return solve_arc_nlp_once(problem, from, conditions, tol, constraint_tol, max_iterations);
+  };
+  ArcNlpSolution out = once(start, tolerance, constraint_tolerance);
+  int spent = 0;
+  if (restartable(out, start)) {
+    spent += out.iterations;
+    out = once(with_durations(start, out.durations), tolerance, constraint_tolerance);
+  }
+  if (restartable(out, start) || (!out.converged && stopped_short(out.status))) {
+    spent += out.iterations;
+    ArcNlpSolution loose = once(start, 1e3 * tolerance, 1e2 * constraint_tolerance);
+    spent += loose.iterations;
+    if (loose.converged) {
+      ArcNlpSolution polished = once(with_durations(start, loose.durations), tolerance, constraint_tolerance);
+      if (polished.converged) out = std::move(polished);
+      else spent += polished.iterations;
+    }
+  }
   out.iterations += spent;
   return out;
 }

@@ -42,7 +42,10 @@ struct ArcNlpSolution {
 /// Solves from the durations of `start`; tolerances and limits as given. A solve that stops with
 /// Search_Direction_Becomes_Too_Small (the L-BFGS step below machine precision while the dual
 /// infeasibility is still above `tolerance`) is restarted once from where it stopped, with fresh
-/// curvature pairs; the iterations add up, and only Solve_Succeeded counts as converged.
+/// curvature pairs. One that still stops short of the tolerances (that, a failed restoration, a
+/// step it could not compute, the iteration limit) is solved again from `start` to tolerances
+/// 1000 and 100 times looser, and polished from there to the tolerances asked for. The iterations
+/// add up, and only Solve_Succeeded at the tolerances asked for counts as converged.
 ArcNlpSolution solve_arc_nlp(const Problem& problem, const BangBangTrajectory& start,
                              const std::vector<FinalCondition>& conditions, double tolerance,
                              double constraint_tolerance, int max_iterations);

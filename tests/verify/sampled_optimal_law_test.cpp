@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "mintime/autodiff_point_functions.hpp"
 #include "mintime/closed_loop.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/double_integrator_problem.hpp"
@@ -99,6 +100,107 @@ INSTANTIATE_TEST_SUITE_P(Bounds, SampledOptimalLaw,
                          ::testing::Values(ControlBounds{-1.0, 1.0}, ControlBounds{-2.0, 1.0},
                                            ControlBounds{-1.0, 3.0}, ControlBounds{-0.1, 1.0}),
                          bounds_name);
+
+// The harmonic oscillator ẍ = −x + u, |u| ≤ U (U = 1 here), to rest at the origin in minimum
+// time (Pontryagin et al. 1962, §I.6; Athans & Falb 1966, §7.2).
+struct HarmonicOscillator {
+  static constexpr int state_count = 2;
+  static constexpr int control_count = 1;
+  template <class S>
+  Eigen::Matrix<S, 2, 1> dynamics(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
+    return {x(1), -x(0) + u(0)};
+  }
+};
+
+Problem oscillator_from(const Eigen::Vector2d& x0) {
+  ProblemBounds b;
+  b.states = {Bound{}, Bound{}};
+  b.controls = {Bound{-1.0, 1.0}};
+  b.initial = {BoundaryCondition::fixed(x0(0)), BoundaryCondition::fixed(x0(1))};
+  b.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
+  return make_problem("harmonic-oscillator", HarmonicOscillator{}, b, {.final_time = 4.0});
+}
+
+// The semicircle law for |u| ≤ U: arcs of u = ±U are circles about (±U, 0), and the switching
+// curve is the semicircles of radius U about ±U, ±3U, …, below the x1 axis for x1 > 0 and above it
+// for x1 < 0; u = −U above the curve, +U below, and on it the arc it rides.
+JointLaw semicircle_law(double U) {
+  return [U](const Eigen::Vector2d& x) {
+    const double a = std::abs(x(0)) / U;
+    const double centre = 2.0 * std::floor(a / 2.0) + 1.0;
+    const double height = U * std::sqrt(std::max(0.0, 1.0 - (a - centre) * (a - centre)));
+    const double above = x(1) - (x(0) > 0.0 ? -height : height);
+    return above > 0.0 ? -U : above < 0.0 ? U : (x(0) > 0.0 ? U : -U);
+  };
+}
+
+// An optimum built backward from the origin: the costate's λ₂ = A·sin(t + φ) has its zeros π
+// apart, so an extremal has a first arc of τ₁ ≤ π, then arcs of exactly π, then a last arc τ_L < π,
+// the control ±1 alternating; on a linear system with bounded control every extremal to the
+// origin is the time-optimal motion (Pontryagin et al. 1962, §III.14). Going back by τ on u
+// turns (x₁ − u, x₂) by τ counterclockwise. From 1 to 3 switches, durations drawn from `engine`:
+// a state with none left lies on the switching curve itself, a set of measure zero that a uniform
+// sample never draws, and where a sampled law chatters about the curve as it rides it.
+BangBangTrajectory backward_oscillator_optimum(RandomEngine& engine) {
+  const int switches = static_cast<int>(std::floor(uniform(engine, 1.0, 4.0)));
+  const double last_control = uniform(engine, -1.0, 1.0) < 0.0 ? -1.0 : 1.0;
+  std::vector<double> durations(static_cast<std::size_t>(switches) + 1, M_PI);
+  durations.back() = uniform(engine, 0.05, M_PI - 0.05);
+  durations.front() = uniform(engine, 0.05, M_PI - 0.05);
+  Eigen::Vector2d x = Eigen::Vector2d::Zero();
+  BangBangTrajectory t;
+  double u = last_control;
+  for (std::size_t k = durations.size(); k-- > 0; u = -u) {
+    const double c = std::cos(durations[k]), s = std::sin(durations[k]);
+    const Eigen::Vector2d z(x(0) - u, x(1));
+    x = Eigen::Vector2d(c * z(0) - s * z(1) + u, s * z(0) + c * z(1));
+    // RK4 at h ≤ 1e-3 on a circle: 1e-13 per unit of time, far below the band's millimetres.
+    const int steps = static_cast<int>(std::ceil(durations[k] / 1e-3));
+    t.arcs.insert(t.arcs.begin(), {Eigen::VectorXd::Constant(1, u), durations[k], steps});
+  }
+  t.initial_state = x;
+  return t;
+}
+
+// How many of `count` backward-built optima `law` does not reach within the derived tolerance.
+int late_oscillator_states(const JointLaw& law, int count, std::string& first_late) {
+  RandomEngine engine(1);  // seeded: the same states every run
+  int late = 0;
+  for (int k = 0; k < count; ++k) {
+    const BangBangTrajectory optimum = backward_oscillator_optimum(engine);
+    const Eigen::Vector2d x0 = optimum.initial_state;
+    const Problem problem = oscillator_from(x0);
+    ClosedLoopOptions o;
+    o.sample_period = Ts;
+    o.horizon = 3.0 * optimum.final_time() + 1.0;
+    o.arrival_band = derived_arrival_band(problem, SolveResult{}, optimum, Ts);
+    const std::unique_ptr<ControlLaw> instance = instantiate(joint_law_under_test("law", law), 2, 1);
+    const ClosedLoopRun run = run_closed_loop(problem, *instance, x0, o);
+    const std::optional<double> entry = band_entry_time(problem, optimum, o.arrival_band, Ts);
+    const double tolerance = detail::derived_gap_tolerance(problem, static_cast<int>(optimum.arcs.size()) - 1, Ts);
+    EXPECT_TRUE(entry.has_value());
+    if (run.arrival && entry && *run.arrival - *entry <= tolerance) continue;
+    if (late++ == 0)
+      first_late = "from (" + std::to_string(x0(0)) + ", " + std::to_string(x0(1)) + "), T* = " +
+                   std::to_string(optimum.final_time()) + ": " +
+                   (run.arrival ? "gap " + std::to_string(*run.arrival - *entry) + " s against " +
+                                      std::to_string(tolerance) + " s"
+                                : std::string("never arrives"));
+  }
+  return late;
+}
+
+TEST(SampledOptimalOscillatorLaw, ArrivesWithinTheDerivedGapFromEveryState) {
+  std::string first_late;
+  EXPECT_EQ(late_oscillator_states(semicircle_law(1.0), 1000, first_late), 0) << first_late;
+}
+
+TEST(SampledOptimalOscillatorLaw, ACurveForABoundTenPerCentTooLargeIsLate) {
+  // Its semicircles of radius 1.1 about ±1.1, ±3.3, … are not where the arcs of |u| = 1 meet
+  // the target: the law switches off the optimum's switching curve and comes back.
+  std::string first_late;
+  EXPECT_GT(late_oscillator_states(semicircle_law(1.1), 200, first_late), 100);
+}
 
 }  // namespace
 }  // namespace mintime
