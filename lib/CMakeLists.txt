@@ -8,6 +8,7 @@ mintime_add_library(mintime_core core
   src/arm_simulation.cpp
   src/joint_laws.cpp
   src/control_law.cpp
+  src/law_mutants.cpp
   src/feedback_linearized_law.cpp
   src/joint_observer.cpp
   src/measurement_noise.cpp

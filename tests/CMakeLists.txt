@@ -50,6 +50,7 @@ add_executable(mintime_verify_tests
   verify/sweep_cli_test.cpp
   verify/verification_test.cpp
   verify/verify_cli_test.cpp
+  verify/soundness_cli_test.cpp
   verify/law_library_cli_test.cpp
   verify/problem_verification_test.cpp
   verify/verify_problem_cli_test.cpp

@@ -49,6 +49,8 @@ mintime_add_library(mintime_verify verify
   src/general/closed_loop.cpp
   src/general/optimum_search.cpp
   src/general/problem_verification.cpp
+  src/general/soundness.cpp
+  src/general/optimal_replay_law.cpp
   src/checks/closed_loop_checks.cpp
   src/checks/optimum_checks.cpp
   src/checks/claimed_value_checks.cpp

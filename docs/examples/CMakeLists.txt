@@ -4,8 +4,10 @@ foreach(example 01_dubins_car 02_triple_integrator 04_minimum_energy 05_circle_t
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE mintime::solvers mintime_warnings)
 endforeach()
-add_executable(example_03_harmonic_oscillator 03_harmonic_oscillator.cpp)
-target_link_libraries(example_03_harmonic_oscillator PRIVATE mintime::verify mintime_warnings)
+foreach(example 03_harmonic_oscillator 09_asymmetric_double_integrator)
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE mintime::verify mintime_warnings)
+endforeach()
 if(MINTIME_BUILD_TESTS)
   # 2 + atan(4/3) = 2.927295; Hermite–Simpson at N = 40 is within 1e-5 of it; the straight
   # segment is singular, so the refinement declines.
@@ -15,11 +17,17 @@ if(MINTIME_BUILD_TESTS)
   # Exact up to the NLP tolerance: 4.000000 printed.
   add_test(NAME example_02_triple_integrator COMMAND example_02_triple_integrator)
   set_tests_properties(example_02_triple_integrator PROPERTIES PASS_REGULAR_EXPRESSION "tf = 4\\.000000")
-  # The semicircle law is the optimal feedback: every check passes (exit status 0), and the
-  # refined optimum is π + atan(1/2) = 3.605240263 s to its 1e-10.
+  # The semicircle law is the optimal feedback: every check passes, the refined optimum is
+  # π + atan(1/2) = 3.605240263 s to its 1e-10, and each of the five wrong laws fails (exit
+  # status 0 only when all of that holds).
   add_test(NAME example_03_harmonic_oscillator COMMAND example_03_harmonic_oscillator)
   set_tests_properties(example_03_harmonic_oscillator PROPERTIES PASS_REGULAR_EXPRESSION
-                       "verdict: pass.*T\\* = 3\\.605240263 s")
+                       "verdict: pass.*T\\* = 3\\.605240263 s.*sound: the correct law passes and every wrong one fails")
+  # The asymmetric double integrator's curve law passes, its optimum is √6 = 2.449489743 s to its
+  # 1e-10, and each of the five wrong laws fails.
+  add_test(NAME example_09_asymmetric_double_integrator COMMAND example_09_asymmetric_double_integrator)
+  set_tests_properties(example_09_asymmetric_double_integrator PROPERTIES PASS_REGULAR_EXPRESSION
+                       "verdict: pass.*T\\* = 2\\.449489743 s.*sound: the correct law passes and every wrong one fails")
   # The continuous optimum sampled (example's comment): J = 12, u(0) = 6, u(T) = -6 to 1e-6
   # either side (the NLP's tolerance is 1e-8).
   add_test(NAME example_04_minimum_energy COMMAND example_04_minimum_energy)

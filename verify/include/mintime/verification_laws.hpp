@@ -13,8 +13,9 @@ namespace mintime {
 /// The names the option `law` accepts, the paper's law first.
 std::vector<std::string> verification_law_names();
 
-/// The built-in law of that name for these bounds (the wrong ones with fixed parameters: scale
-/// 1.3, kp = 1, kd = 2); InvalidInput naming the option `law` for any other name.
+/// The built-in joint law of that name for these bounds (the wrong ones with fixed parameters:
+/// scale 1.3, kp = 1, kd = 2); InvalidInput naming the option `law` for any other name, and for
+/// "optimal-replay", which is made for its problem (optimal_replay_law.hpp).
 LawUnderTest verification_law(const std::string& name, const ControlBounds& bounds);
 
 /// A law that cannot declare its sizes (the C ABI, a Python callable) must give a control at the

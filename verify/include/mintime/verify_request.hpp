@@ -34,6 +34,7 @@ struct VerifyRequest {
   std::string law = "switching-curve";
   std::string law_library;                  ///< a shared library of the C ABI (law_abi.h) instead of `law`
   std::optional<FrontEndLaw> front_end_law;  ///< instead of `law`; not for a sweep
+  std::string mutant = "none";               ///< a MutantKind's name (law_mutants.hpp): a wrong version of the law
   /// The paper's case: its arm, start and target, bounds, steps, meshes, grids, coverage and seed;
   /// the general verifier takes its seed, and its meshes, intervals and coverage where given.
   VerificationOptions paper;

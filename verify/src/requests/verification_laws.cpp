@@ -6,7 +6,7 @@
 namespace mintime {
 
 std::vector<std::string> verification_law_names() {
-  return {"switching-curve", "scaled-curve", "sign-error", "saturated-pd"};
+  return {"switching-curve", "scaled-curve", "sign-error", "saturated-pd", "optimal-replay"};
 }
 
 LawUnderTest verification_law(const std::string& name, const ControlBounds& bounds) {
@@ -14,6 +14,8 @@ LawUnderTest verification_law(const std::string& name, const ControlBounds& boun
   if (name == "scaled-curve") return joint_law_under_test(name, make_scaled_curve_law(bounds, 1.3));
   if (name == "sign-error") return joint_law_under_test(name, make_sign_error_law(bounds));
   if (name == "saturated-pd") return joint_law_under_test(name, make_saturated_pd_law(bounds, 1.0, 2.0));
+  if (name == "optimal-replay")
+    throw InvalidInput("law", "'" + name + "'", "plays back a problem's optimum: it needs {problem} other than paper");
   throw InvalidInput("law", "'" + name + "'", "is not a known law");
 }
 

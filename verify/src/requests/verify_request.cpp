@@ -8,6 +8,7 @@
 #include "angle_parse.hpp"
 #include "flag_names.hpp"
 #include "mintime/error.hpp"
+#include "mintime/law_mutants.hpp"
 #include "mintime/verification_laws.hpp"
 
 namespace mintime {
@@ -77,12 +78,20 @@ Option choice_option(std::string name, std::string doc, std::vector<std::string>
 // The law, the arm and its bounds, the steps, meshes and grids of the paper's case.
 std::vector<Option> paper_options() {
   const std::vector<Option> laws = {
-      choice_option("law", "the law under test (the wrong ones must fail)", verification_law_names(),
+      choice_option("law",
+                    "the law under test: switching-curve (the paper's), optimal-replay (the optimum played back, with "
+                    "{problem} other than paper), or one of the wrong ones, which must fail",
+                    verification_law_names(),
                     [](auto& r) -> auto& { return r.law; }),
       text_option("law_library",
                   "verify the law of this shared library instead (the C ABI of mintime/law_abi.h, n = 2: (e, de/dt), "
                   "m = 1: v)",
                   "", [](auto& r) -> auto& { return r.law_library; }),
+      choice_option("mutant",
+                    "verify a wrong version of the law instead, which must fail: made for bounds believed 5% larger "
+                    "or smaller (switching-curve, optimal-replay), flipped where the state moves away from the target, "
+                    "half the control within 0.2 of it, or flipped everywhere",
+                    enum_name_list<MutantKind>(), [](auto& r) -> auto& { return r.mutant; }),
   };
   const std::vector<Option> arm = options::arm_case<R>([](auto& r) -> auto& { return r.paper.arm_case.arm; },
                                                        [](auto& r) -> auto& { return r.paper.arm_case.start; },

@@ -9,6 +9,8 @@
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
 #include "mintime/law_library.hpp"
+#include "mintime/law_mutants.hpp"
+#include "mintime/optimal_replay_law.hpp"
 #include "mintime/printf_string.hpp"
 #include "mintime/problem_sweep.hpp"
 #include "mintime/torque_feasible_law.hpp"
@@ -52,6 +54,62 @@ LawUnderTest law_under_test(const R& r, const ControlBounds& bounds, int n, int 
   return verification_law(r.law, bounds);
 }
 
+// The law of the request made for bounds believed `scale` times `bounds`: the law itself at 1, the
+// switching curve of the believed bounds (its control at the true ones) otherwise.
+LawForBounds joint_law_for_bounds(const R& r, const ControlBounds& bounds, int n, int m) {
+  return [&r, bounds, n, m](double scale) {
+    if (scale == 1.0) return law_under_test(r, bounds, n, m);
+    if (r.front_end_law || !r.law_library.empty() || r.law != "switching-curve")
+      throw InvalidInput("mutant", "'" + r.mutant + "'",
+                         "makes the law for misstated bounds: it needs {law} switching-curve or optimal-replay");
+    return joint_law_under_test(r.law, make_scaled_curve_law(bounds, 1.0 / scale));
+  };
+}
+
+// The request's mutant of the law law_for_bounds(1) (itself for "none") on a problem with this
+// target and control box.
+LawUnderTest with_mutant(const R& r, const LawForBounds& law_for_bounds, const Eigen::VectorXd& target,
+                         const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  return law_mutant(*parse_enum<MutantKind>(r.mutant), law_for_bounds, target, lower, upper);
+}
+
+// A joint law's mutant: target (0, 0), the box of v.
+LawUnderTest joint_law_with_mutant(const R& r, const ControlBounds& bounds) {
+  return with_mutant(r, joint_law_for_bounds(r, bounds, 2, 1), Eigen::Vector2d::Zero(),
+                     Eigen::VectorXd::Constant(1, bounds.lower), Eigen::VectorXd::Constant(1, bounds.upper));
+}
+
+// A general problem's target (a free final component: 0, or the nearest end of its range) and
+// control box, as a mutant needs them.
+Eigen::VectorXd target_of(const Problem& p) {
+  Eigen::VectorXd x(p.state_count());
+  for (int i = 0; i < p.state_count(); ++i) {
+    const BoundaryCondition& c = p.bounds.final[static_cast<std::size_t>(i)];
+    x(i) = std::clamp(0.0, c.lower, c.upper);
+  }
+  return x;
+}
+
+// A general problem's law `law_for_bounds(1)` with the request's mutant.
+LawUnderTest problem_law_with_mutant(const R& r, const Problem& p, const LawForBounds& law_for_bounds) {
+  Eigen::VectorXd lower(p.control_count()), upper(p.control_count());
+  for (int j = 0; j < p.control_count(); ++j) {
+    lower(j) = p.bounds.controls[static_cast<std::size_t>(j)].lower;
+    upper(j) = p.bounds.controls[static_cast<std::size_t>(j)].upper;
+  }
+  return with_mutant(r, law_for_bounds, target_of(p), lower, upper);
+}
+
+// optimal-replay on `p`, for bounds believed `scale` times its own the optimum of those bounds.
+LawUnderTest replay_with_mutant(const R& r, const Problem& p) {
+  const double Ts = r.general.closed_loop.sample_period;
+  return problem_law_with_mutant(r, p, [&](double scale) {
+    Problem believed = p;
+    for (Bound& b : believed.bounds.controls) b = {scale * b.lower, scale * b.upper};
+    return optimal_replay_law(r.law, believed, Ts);
+  });
+}
+
 // A law handed over without declared sizes gives a control at x0, or does not fit (InvalidInput).
 void require_handed_law_fits(const R& r, const LawUnderTest& law, const Eigen::VectorXd& x0, int m) {
   if (r.front_end_law) require_law_fits(law, x0, m, "law", "'" + law.name + "'");
@@ -66,7 +124,7 @@ VerificationOptions paper_verification_options(const R& r) {
   o.bounds = checked_bounds(o.bounds);
   o.torque_budget = !r.no_torque_budget;
   // The joint law: n = 2 (e, de/dt), m = 1 (v), each joint and run with a state of its own.
-  o.law = law_under_test(r, o.bounds, 2, 1);
+  o.law = joint_law_with_mutant(r, o.bounds);
   validate_under_options({{"trapezoidal_meshes", "meshes"},
                           {"hermite_simpson_intervals", "hs_intervals"},
                           {"closed_loop_step", "closed_loop_step"},
@@ -147,7 +205,9 @@ GeneralCase double_integrator_case(const R& r) {
     throw InvalidInput("x1", format_value(r.x1),
                        "and " + option_reference("x2") + " = 0 are the target: nothing to verify");
   GeneralCase c{double_integrator_problem(po), {}, Eigen::Vector2d(-4.0, -3.0), Eigen::Vector2d(4.0, 3.0), ""};
-  c.law = law_under_test(r, po.bounds, 2, 1);
+  c.law = r.law == "optimal-replay" && !r.front_end_law && r.law_library.empty()
+              ? replay_with_mutant(r, c.problem)
+              : joint_law_with_mutant(r, po.bounds);
   return c;
 }
 
@@ -165,11 +225,12 @@ ArmCase torque_arm_case(const R& r) {
   return arm;
 }
 
-// The built-in law fitted to the torque limits; InvalidInput naming both limits when none fits.
-TorqueFeasibleLaw fitted_law(const R& r, const ArmCase& arm, const Eigen::Vector2d& limit) {
+// The built-in law, made for joint bounds believed `scale` times those it is fitted to, fitted to
+// the torque limits; InvalidInput naming both limits when none fits.
+TorqueFeasibleLaw fitted_law(const R& r, const ArmCase& arm, const Eigen::Vector2d& limit, double scale) {
   try {
     return torque_feasible_law(
-        arm, limit, [&](const ControlBounds& b) { return verification_law(r.law, b); },
+        arm, limit, [&](const ControlBounds& b) { return joint_law_for_bounds(r, b, 2, 1)(scale); },
         r.general.closed_loop.sample_period);
   } catch (const InvalidInput& e) {
     if (e.field() != "torque_limit") throw;
@@ -184,14 +245,22 @@ GeneralCase arm_torque_case(const R& r) {
   c.sample_lower << arm.target - Eigen::Vector2d::Constant(0.5), -0.5, -0.5;
   c.sample_upper << arm.target + Eigen::Vector2d::Constant(0.5), 0.5, 0.5;
   if (r.front_end_law || !r.law_library.empty()) {
-    c.law = law_under_test(r, {}, 4, 2);
+    c.law = problem_law_with_mutant(r, c.problem, joint_law_for_bounds(r, {}, 4, 2));
+    return c;
+  }
+  if (r.law == "optimal-replay") {
+    c.law = replay_with_mutant(r, c.problem);
+    c.law_note = "the refined optimum from each run's first state, played back as its mean over each sample period";
     return c;
   }
   // The joint law inside the feedback linearization, with the largest |v| bound U that keeps
   // its own motion within the torque limits.
-  const TorqueFeasibleLaw fitted = fitted_law(r, arm, limit);
-  c.law = fitted.law;
-  c.law.name = "feedback-linearized " + r.law;
+  const TorqueFeasibleLaw fitted = fitted_law(r, arm, limit, 1.0);
+  c.law = problem_law_with_mutant(r, c.problem, [&](double scale) {
+    LawUnderTest law = scale == 1.0 ? fitted.law : fitted_law(r, arm, limit, scale).law;
+    law.name = "feedback-linearized " + r.law;
+    return law;
+  });
   c.law_note = printf_string("|v| <= %.6f rad/s^2 keeps |tau| <= 0.99 tau_max (peak %.3f, %.3f N*m)",
                              fitted.acceleration, fitted.peak_torque(0), fitted.peak_torque(1));
   return c;
