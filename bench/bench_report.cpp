@@ -349,6 +349,23 @@ void render_controllers(const nlohmann::json& controller) {
               "\"Benchmarks\". At this scale the machine's figures move by 10-30%% between runs.\n");
 }
 
+// A verification at default options, its 64 coverage states on 1 and 2 worker processes.
+void render_coverage(const std::vector<nlohmann::json>& rows) {
+  if (rows.empty()) return;
+  std::printf(
+      "\n### A verification's coverage sample (`BM_Coverage…`)\n\n"
+      "One whole `verify_problem` at default options on a 2-state problem (docs/examples/03 and 09), its\n"
+      "64 coverage states run in `workers` processes (`ProblemVerificationOptions::workers`, `--workers`),\n"
+      "each state's Hermite–Simpson solve starting from x0's optimum: wall time. The goal: at most 5 s\n"
+      "on 2 cores. [verification.md](verification.md), \"Coverage\".\n\n"
+      "| benchmark | s per verification | coverage states per second |\n|---|---|---|\n");
+  for (const nlohmann::json& b : rows) {
+    const double states_per_second = b.value("items_per_second", 0.0);
+    std::printf("| %s | %.2f | %.1f |\n", b["run_name"].get<std::string>().c_str(),
+                b.value("coverage_states", 64.0) / states_per_second, states_per_second);
+  }
+}
+
 // Verification's rates, and where a sweep state's first mesh starts.
 void render_verification(const nlohmann::json& verifier) {
   std::printf("\n## Verification (median of 3 repetitions)\n\n");
@@ -361,16 +378,22 @@ void render_verification(const nlohmann::json& verifier) {
       "in one run on this noisy machine: [verification.md](verification.md), \"Sweep throughput\"\n"
       "(4.7x). The others: one whole `verify --problem` run each.\n\n");
   std::printf("| benchmark | ms per item | items per second per core |\n|---|---|---|\n");
-  std::vector<nlohmann::json> starts;  // BM_SweepStart/start:K, tabled apart below
+  std::vector<nlohmann::json> starts;    // BM_SweepStart/start:K, tabled apart below
+  std::vector<nlohmann::json> coverage;  // BM_Coverage…/workers:K, likewise
   for (const auto& b : verifier["benchmarks"]) {
     if (b.value("aggregate_name", "") != "median") continue;
     if (b["run_name"].get<std::string>().rfind("BM_SweepStart/", 0) == 0) {
       starts.push_back(b);
       continue;
     }
+    if (b["run_name"].get<std::string>().rfind("BM_Coverage", 0) == 0) {
+      coverage.push_back(b);
+      continue;
+    }
     const double rate = b.value("items_per_second", 0.0);
     std::printf("| %s | %.1f | %.1f |\n", b["run_name"].get<std::string>().c_str(), 1e3 / rate, rate);
   }
+  render_coverage(coverage);
   if (!starts.empty()) {
     // The order of SweepStart in bench/verify_benchmark.cpp.
     const char* names[] = {"its own arcs and Pontryagin costates (verify_state's start)",

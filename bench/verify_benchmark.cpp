@@ -1,6 +1,7 @@
 // What verification costs: the paper-case checks of one initial state (what `verify --sweep`
-// repeats per state, so its inverse is the sweep's states per second per core), and a whole
-// general verification (`verify --problem`) of each built-in problem.
+// repeats per state, so its inverse is the sweep's states per second per core), a whole
+// general verification (`verify --problem`) of each built-in problem, and its coverage sample
+// on one and on two worker processes.
 
 #include <benchmark/benchmark.h>
 
@@ -14,6 +15,7 @@
 #include "benchmark_getrusage.hpp"  // this executable's getrusage: glibc's or the command line's
 #include "mintime/double_integrator.hpp"
 #include "mintime/double_integrator_problem.hpp"
+#include "mintime/harmonic_oscillator_problem.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/joint_laws.hpp"
 #include "mintime/problem_verification.hpp"
@@ -228,6 +230,38 @@ void BM_VerifyProblemArmTorque(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_VerifyProblemArmTorque)->Unit(benchmark::kMillisecond);
+
+// A whole verification at default options, whose 64 coverage states dominate it, on a 2-state
+// problem, in state.range(0) worker processes, Ipopt's timers answered as the command line does:
+// the oscillator from (−1, √5) under its semicircle law, and the double integrator with
+// −2 ≤ u ≤ 1 from (2, 0) under its switching curve (docs/examples/03 and 09).
+void coverage_sample(benchmark::State& state, const Problem& problem, const LawUnderTest& law) {
+  ProblemVerificationOptions o;
+  o.workers = static_cast<unsigned>(state.range(0));
+  const benchmark_getrusage::AsCommandLine scope(true);
+  for (auto _ : state) benchmark::DoNotOptimize(verify_problem(problem, law, o));
+  state.SetItemsProcessed(state.iterations() * o.coverage_samples);
+  state.counters["coverage_states"] = o.coverage_samples;
+}
+void BM_CoverageOscillator(benchmark::State& state) {
+  coverage_sample(state, harmonic_oscillator_problem(Eigen::Vector2d(-1.0, std::sqrt(5.0))),
+                  joint_law_under_test("semicircle", make_semicircle_law(1.0)));
+}
+BENCHMARK(BM_CoverageOscillator)->ArgName("workers")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_CoverageAsymmetricDoubleIntegrator(benchmark::State& state) {
+  DoubleIntegratorProblemOptions po;
+  po.start = {2.0, 0.0};
+  po.bounds = {-2.0, 1.0};
+  po.final_time_guess = time_to_go(po.start, po.bounds);
+  coverage_sample(state, double_integrator_problem(po),
+                  joint_law_under_test("switching-curve", make_switching_curve_law(po.bounds)));
+}
+BENCHMARK(BM_CoverageAsymmetricDoubleIntegrator)
+    ->ArgName("workers")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

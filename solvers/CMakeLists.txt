@@ -11,6 +11,7 @@ mintime_add_library(mintime_solvers solvers
   src/transcription.cpp
   src/multiphase_problem.cpp
   src/double_integrator_problem.cpp
+  src/harmonic_oscillator_problem.cpp
   src/arm_problems.cpp
   src/dubins_car_problem.cpp
   src/ipopt_solver.cpp

@@ -9,7 +9,8 @@ add_executable(mintime_lib_tests
   lib/controller_kernels_test.cpp
   lib/joint_observer_test.cpp
   lib/measurement_noise_test.cpp
-  lib/noisy_closed_loop_test.cpp)
+  lib/noisy_closed_loop_test.cpp
+  lib/law_mutants_test.cpp)
 target_link_libraries(mintime_lib_tests PRIVATE mintime::core GTest::gtest_main mintime_warnings)
 gtest_discover_tests(mintime_lib_tests DISCOVERY_TIMEOUT 60)
 

@@ -20,6 +20,16 @@ JointLaw make_sampled_switching_curve_law(const ControlBounds& bounds, double sa
 
 JointLaw make_switching_curve_law(const ControlBounds& bounds) { return make_sign_at_sample_law(bounds); }
 
+JointLaw make_semicircle_law(double bound) {
+  return [bound](const Eigen::Vector2d& x) {
+    const double a = std::abs(x(0)) / bound;
+    const double centre = 2.0 * std::floor(a / 2.0) + 1.0;  // the odd multiple of bound nearest |x1|
+    const double height = bound * std::sqrt(std::max(0.0, 1.0 - (a - centre) * (a - centre)));
+    const double above = x(1) - (x(0) > 0.0 ? -height : height);
+    return above > 0.0 ? -bound : above < 0.0 ? bound : (x(0) > 0.0 ? bound : -bound);
+  };
+}
+
 JointLaw make_scaled_curve_law(const ControlBounds& bounds, double scale) {
   return [bounds, scale](const Eigen::Vector2d& x) {
     const double x2 = x(1);

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <string>
 
-#include "mintime/autodiff_point_functions.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/double_integrator_problem.hpp"
+#include "mintime/harmonic_oscillator_problem.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/random.hpp"
 #include "mintime/switching_time_refinement.hpp"
@@ -19,25 +19,6 @@ namespace mintime {
 namespace {
 
 constexpr int states_per_problem = 100;
-
-// The harmonic oscillator ẍ = −x + u, |u| ≤ 1, to rest at the origin.
-struct HarmonicOscillator {
-  static constexpr int state_count = 2;
-  static constexpr int control_count = 1;
-  template <class S>
-  Eigen::Matrix<S, 2, 1> dynamics(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
-    return {x(1), -x(0) + u(0)};
-  }
-};
-
-Problem oscillator_from(const Eigen::Vector2d& x0) {
-  ProblemBounds b;
-  b.states = {Bound{}, Bound{}};
-  b.controls = {Bound{-1.0, 1.0}};
-  b.initial = {BoundaryCondition::fixed(x0(0)), BoundaryCondition::fixed(x0(1))};
-  b.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  return make_problem("harmonic-oscillator", HarmonicOscillator{}, b, {.final_time = 4.0});
-}
 
 // Hermite–Simpson N = 50 from the problem's tf guess; then the refinement where it converged.
 // Returns the states it converged from; every one must be refined and certified.
@@ -97,7 +78,8 @@ INSTANTIATE_TEST_SUITE_P(Bounds, AsymmetricDoubleIntegrator,
                          bounds_name);
 
 TEST(OscillatorRefinement, EveryConvergedStateIsRefinedAndCertified) {
-  EXPECT_EQ(refine_sample(oscillator_from, [](const Eigen::Vector2d&, const RefinementResult&) {}), states_per_problem);
+  const auto make = [](const Eigen::Vector2d& x0) { return harmonic_oscillator_problem(x0); };
+  EXPECT_EQ(refine_sample(make, [](const Eigen::Vector2d&, const RefinementResult&) {}), states_per_problem);
 }
 
 }  // namespace

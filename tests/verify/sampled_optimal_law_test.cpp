@@ -1,9 +1,11 @@
 // The general verifier's arrival band and gap tolerance (closed_loop.hpp, problem_checks.hpp)
-// against the one law whose optimum is known in closed form: the double integrator's switching
+// against the laws whose optimum is known in closed form: the double integrator's switching
 // curve law, sampled every Ts. From 1000 seeded states per pair of bounds, symmetric or not, the
 // exactly optimal law arrives within the derived band no later than the derived tolerance after
 // the optimum's own entry into it (docs/verification.md, "The arrival band" and "The gap"); a
-// curve built for bounds 10 % too large is late from many of the same states.
+// curve built for bounds 10 % too large is late from many of the same states. The same for the
+// harmonic oscillator ẍ = −x + u, |u| ≤ 1, and its semicircle law (make_semicircle_law), from
+// 1000 states whose optimum is built backward from the target (backward_oscillator_optimum).
 
 #include <gtest/gtest.h>
 
@@ -11,11 +13,11 @@
 #include <memory>
 #include <string>
 
-#include "mintime/autodiff_point_functions.hpp"
 #include "mintime/closed_loop.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/error.hpp"
+#include "mintime/harmonic_oscillator_problem.hpp"
 #include "mintime/joint_laws.hpp"
 #include "mintime/random.hpp"
 #include "problem_checks.hpp"
@@ -101,39 +103,6 @@ INSTANTIATE_TEST_SUITE_P(Bounds, SampledOptimalLaw,
                                            ControlBounds{-1.0, 3.0}, ControlBounds{-0.1, 1.0}),
                          bounds_name);
 
-// The harmonic oscillator ẍ = −x + u, |u| ≤ U (U = 1 here), to rest at the origin in minimum
-// time (Pontryagin et al. 1962, §I.6; Athans & Falb 1966, §7.2).
-struct HarmonicOscillator {
-  static constexpr int state_count = 2;
-  static constexpr int control_count = 1;
-  template <class S>
-  Eigen::Matrix<S, 2, 1> dynamics(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u) const {
-    return {x(1), -x(0) + u(0)};
-  }
-};
-
-Problem oscillator_from(const Eigen::Vector2d& x0) {
-  ProblemBounds b;
-  b.states = {Bound{}, Bound{}};
-  b.controls = {Bound{-1.0, 1.0}};
-  b.initial = {BoundaryCondition::fixed(x0(0)), BoundaryCondition::fixed(x0(1))};
-  b.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
-  return make_problem("harmonic-oscillator", HarmonicOscillator{}, b, {.final_time = 4.0});
-}
-
-// The semicircle law for |u| ≤ U: arcs of u = ±U are circles about (±U, 0), and the switching
-// curve is the semicircles of radius U about ±U, ±3U, …, below the x1 axis for x1 > 0 and above it
-// for x1 < 0; u = −U above the curve, +U below, and on it the arc it rides.
-JointLaw semicircle_law(double U) {
-  return [U](const Eigen::Vector2d& x) {
-    const double a = std::abs(x(0)) / U;
-    const double centre = 2.0 * std::floor(a / 2.0) + 1.0;
-    const double height = U * std::sqrt(std::max(0.0, 1.0 - (a - centre) * (a - centre)));
-    const double above = x(1) - (x(0) > 0.0 ? -height : height);
-    return above > 0.0 ? -U : above < 0.0 ? U : (x(0) > 0.0 ? U : -U);
-  };
-}
-
 // An optimum built backward from the origin: the costate's λ₂ = A·sin(t + φ) has its zeros π
 // apart, so an extremal has a first arc of τ₁ ≤ π, then arcs of exactly π, then a last arc τ_L < π,
 // the control ±1 alternating; on a linear system with bounded control every extremal to the
@@ -169,7 +138,7 @@ int late_oscillator_states(const JointLaw& law, int count, std::string& first_la
   for (int k = 0; k < count; ++k) {
     const BangBangTrajectory optimum = backward_oscillator_optimum(engine);
     const Eigen::Vector2d x0 = optimum.initial_state;
-    const Problem problem = oscillator_from(x0);
+    const Problem problem = harmonic_oscillator_problem(x0);
     ClosedLoopOptions o;
     o.sample_period = Ts;
     o.horizon = 3.0 * optimum.final_time() + 1.0;
@@ -192,14 +161,14 @@ int late_oscillator_states(const JointLaw& law, int count, std::string& first_la
 
 TEST(SampledOptimalOscillatorLaw, ArrivesWithinTheDerivedGapFromEveryState) {
   std::string first_late;
-  EXPECT_EQ(late_oscillator_states(semicircle_law(1.0), 1000, first_late), 0) << first_late;
+  EXPECT_EQ(late_oscillator_states(make_semicircle_law(1.0), 1000, first_late), 0) << first_late;
 }
 
 TEST(SampledOptimalOscillatorLaw, ACurveForABoundTenPerCentTooLargeIsLate) {
   // Its semicircles of radius 1.1 about ±1.1, ±3.3, … are not where the arcs of |u| = 1 meet
   // the target: the law switches off the optimum's switching curve and comes back.
   std::string first_late;
-  EXPECT_GT(late_oscillator_states(semicircle_law(1.1), 200, first_late), 100);
+  EXPECT_GT(late_oscillator_states(make_semicircle_law(1.1), 200, first_late), 100);
 }
 
 }  // namespace

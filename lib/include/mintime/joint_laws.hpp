@@ -35,6 +35,13 @@ JointLaw make_ptos_law(const ControlBounds& bounds, const PtosParameters& parame
 /// Law (22) as pure state feedback, lower/upper by the sign of σ: the law a verifier tests.
 JointLaw make_switching_curve_law(const ControlBounds& bounds);
 
+/// The time-optimal feedback of the harmonic oscillator ẍ = −x + u, |u| ≤ bound, to the origin
+/// (Pontryagin et al. 1962, §I.6): arcs of u = ±bound are circles about (±bound, 0), and the
+/// switching curve is the semicircles of radius bound about ±bound, ±3·bound, …, below the x1
+/// axis for x1 > 0 and above it for x1 < 0; u = −bound above the curve, +bound below, and on it
+/// the arc it rides (+bound on the lower semicircles, −bound on the upper).
+JointLaw make_semicircle_law(double bound);
+
 /// Deliberately wrong laws, which a verifier must reject.
 /// The switching curve scaled: −sgn(x1 + scale·x2|x2|/(2U)), switching early (scale > 1) or late.
 JointLaw make_scaled_curve_law(const ControlBounds& bounds, double scale);
