@@ -356,9 +356,10 @@ void render_coverage(const std::vector<nlohmann::json>& rows) {
       "\n### A verification's coverage sample (`BM_Coverage…`)\n\n"
       "One whole `verify_problem` at default options on a 2-state problem (docs/examples/03 and 09), its\n"
       "64 coverage states run in `workers` processes (`ProblemVerificationOptions::workers`, `--workers`),\n"
-      "each state's Hermite–Simpson solve starting from x0's optimum: wall time. The goal: at most 5 s\n"
-      "on 2 cores. [verification.md](verification.md), \"Coverage\".\n\n"
-      "| benchmark | s per verification | coverage states per second |\n|---|---|---|\n");
+      "each state's Hermite–Simpson solve starting from x0's optimum: wall time of the whole verification,\n"
+      "x0's own checks (collocation sequence, refinement, closed loop) included. The goal: 64 coverage\n"
+      "states of a 2-state problem in at most 5 s on 2 cores. [verification.md](verification.md), \"Coverage\".\n\n"
+      "| benchmark | s per verification | its 64 coverage states over that time, per second |\n|---|---|---|\n");
   for (const nlohmann::json& b : rows) {
     const double states_per_second = b.value("items_per_second", 0.0);
     std::printf("| %s | %.2f | %.1f |\n", b["run_name"].get<std::string>().c_str(),
@@ -376,7 +377,8 @@ void render_verification(const nlohmann::json& verifier) {
       "states per second per core (docs/solvers.md, \"Ipopt's timers, and the command line's getrusage\"). The goal, 4x\n"
       "the sweep's rate before the warm starts, is a ratio, measured with both binaries alternating\n"
       "in one run on this noisy machine: [verification.md](verification.md), \"Sweep throughput\"\n"
-      "(4.7x). The others: one whole `verify --problem` run each.\n\n");
+      "(4.7x). The others: one whole `verify --problem` run each, its 64 coverage states on one worker\n"
+      "process, Ipopt's timers answered by glibc.\n\n");
   std::printf("| benchmark | ms per item | items per second per core |\n|---|---|---|\n");
   std::vector<nlohmann::json> starts;    // BM_SweepStart/start:K, tabled apart below
   std::vector<nlohmann::json> coverage;  // BM_Coverage…/workers:K, likewise

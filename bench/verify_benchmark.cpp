@@ -206,6 +206,7 @@ void BM_VerifyProblemDoubleIntegrator(benchmark::State& state) {
   ProblemVerificationOptions o;
   o.sample_lower = Eigen::Vector2d(-4.0, -3.0);
   o.sample_upper = Eigen::Vector2d(4.0, 3.0);
+  o.workers = 1;  // one core, so that the CPU time measured is all of it (BM_Coverage… for more)
   for (auto _ : state) benchmark::DoNotOptimize(verify_problem(problem, law, o));
   state.SetItemsProcessed(state.iterations());
 }
@@ -221,6 +222,7 @@ void BM_VerifyProblemArmTorque(benchmark::State& state) {
   o.sample_upper.resize(4);
   o.sample_lower << arm.target.array() - 0.5, -0.5, -0.5;
   o.sample_upper << arm.target.array() + 0.5, 0.5, 0.5;
+  o.workers = 1;  // as above
   for (auto _ : state) {
     const TorqueFeasibleLaw fitted = torque_feasible_law(
         arm, limit, [](const ControlBounds& b) { return joint_law_under_test("switching-curve", make_switching_curve_law(b)); },

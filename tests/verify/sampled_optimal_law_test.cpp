@@ -39,8 +39,29 @@ BangBangTrajectory closed_form_optimum(const Eigen::Vector2d& x0, const ControlB
   return t;
 }
 
-// How many of `count` seeded states over [−4, 4] × [−3, 3] `law` reaches the target late: its
-// arrival more than the derived gap tolerance after the closed-form optimum's band entry, or never.
+// Why `law` sampled every Ts from the optimum's initial state is late on `problem`: its arrival
+// more than the derived gap tolerance after the optimum's own band entry, or never; empty when
+// it is not.
+std::string lateness(const Problem& problem, const JointLaw& law, const BangBangTrajectory& optimum) {
+  const Eigen::Vector2d x0 = optimum.initial_state;
+  ClosedLoopOptions o;
+  o.sample_period = Ts;
+  o.horizon = 3.0 * optimum.final_time() + 1.0;
+  o.arrival_band = derived_arrival_band(problem, SolveResult{}, optimum, Ts);
+  const std::unique_ptr<ControlLaw> instance = instantiate(joint_law_under_test("law", law), 2, 1);
+  const ClosedLoopRun run = run_closed_loop(problem, *instance, x0, o);
+  const std::optional<double> entry = band_entry_time(problem, optimum, o.arrival_band, Ts);
+  const double tolerance = detail::derived_gap_tolerance(problem, static_cast<int>(optimum.arcs.size()) - 1, Ts);
+  EXPECT_TRUE(entry.has_value());
+  if (run.arrival && entry && *run.arrival - *entry <= tolerance) return "";
+  return "from (" + std::to_string(x0(0)) + ", " + std::to_string(x0(1)) + "), T* = " +
+         std::to_string(optimum.final_time()) + ": " +
+         (run.arrival && entry ? "gap " + std::to_string(*run.arrival - *entry) + " s against " +
+                                     std::to_string(tolerance) + " s"
+                               : std::string("never arrives"));
+}
+
+// How many of `count` seeded states over [−4, 4] × [−3, 3] `law` reaches the target late.
 int late_states(const JointLaw& law, const ControlBounds& bounds, int count, std::string& first_late) {
   RandomEngine engine(1);  // seeded: the same 1000 states every run
   int late = 0;
@@ -49,24 +70,8 @@ int late_states(const JointLaw& law, const ControlBounds& bounds, int count, std
     DoubleIntegratorProblemOptions po;
     po.start = x0;
     po.bounds = bounds;
-    const Problem problem = double_integrator_problem(po);
-    const BangBangTrajectory optimum = closed_form_optimum(x0, bounds);
-    ClosedLoopOptions o;
-    o.sample_period = Ts;
-    o.horizon = 3.0 * optimum.final_time() + 1.0;
-    o.arrival_band = derived_arrival_band(problem, SolveResult{}, optimum, Ts);
-    const std::unique_ptr<ControlLaw> instance = instantiate(joint_law_under_test("law", law), 2, 1);
-    const ClosedLoopRun run = run_closed_loop(problem, *instance, x0, o);
-    const std::optional<double> entry = band_entry_time(problem, optimum, o.arrival_band, Ts);
-    const int switches = optimum.arcs.size() > 1 ? 1 : 0;
-    const double tolerance = detail::derived_gap_tolerance(problem, switches, Ts);
-    EXPECT_TRUE(entry.has_value());
-    if (run.arrival && entry && *run.arrival - *entry <= tolerance) continue;
-    if (late++ == 0)
-      first_late = "from (" + std::to_string(x0(0)) + ", " + std::to_string(x0(1)) + "): " +
-                   (run.arrival ? "gap " + std::to_string(*run.arrival - *entry) + " s against " +
-                                      std::to_string(tolerance) + " s"
-                                : std::string("never arrives"));
+    const std::string why = lateness(double_integrator_problem(po), law, closed_form_optimum(x0, bounds));
+    if (!why.empty() && late++ == 0) first_late = why;
   }
   return late;
 }
@@ -137,24 +142,8 @@ int late_oscillator_states(const JointLaw& law, int count, std::string& first_la
   int late = 0;
   for (int k = 0; k < count; ++k) {
     const BangBangTrajectory optimum = backward_oscillator_optimum(engine);
-    const Eigen::Vector2d x0 = optimum.initial_state;
-    const Problem problem = harmonic_oscillator_problem(x0);
-    ClosedLoopOptions o;
-    o.sample_period = Ts;
-    o.horizon = 3.0 * optimum.final_time() + 1.0;
-    o.arrival_band = derived_arrival_band(problem, SolveResult{}, optimum, Ts);
-    const std::unique_ptr<ControlLaw> instance = instantiate(joint_law_under_test("law", law), 2, 1);
-    const ClosedLoopRun run = run_closed_loop(problem, *instance, x0, o);
-    const std::optional<double> entry = band_entry_time(problem, optimum, o.arrival_band, Ts);
-    const double tolerance = detail::derived_gap_tolerance(problem, static_cast<int>(optimum.arcs.size()) - 1, Ts);
-    EXPECT_TRUE(entry.has_value());
-    if (run.arrival && entry && *run.arrival - *entry <= tolerance) continue;
-    if (late++ == 0)
-      first_late = "from (" + std::to_string(x0(0)) + ", " + std::to_string(x0(1)) + "), T* = " +
-                   std::to_string(optimum.final_time()) + ": " +
-                   (run.arrival ? "gap " + std::to_string(*run.arrival - *entry) + " s against " +
-                                      std::to_string(tolerance) + " s"
-                                : std::string("never arrives"));
+    const std::string why = lateness(harmonic_oscillator_problem(optimum.initial_state), law, optimum);
+    if (!why.empty() && late++ == 0) first_late = why;
   }
   return late;
 }

@@ -1,11 +1,10 @@
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <nlohmann/json.hpp>
 
-#include "../processes/process_pool.hpp"
 #include "mintime/random.hpp"
 #include "problem_checks.hpp"
+#include "process_pool.hpp"
 
 namespace mintime::detail {
 

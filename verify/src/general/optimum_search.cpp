@@ -7,8 +7,8 @@
 #include <span>
 
 #include "mintime/error.hpp"
-#include "mintime/printf_string.hpp"
 #include "mintime/ipopt_solver.hpp"
+#include "mintime/printf_string.hpp"
 #include "mintime/transcription.hpp"
 #include "mintime/warm_start.hpp"
 
