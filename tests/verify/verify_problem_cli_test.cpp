@@ -37,6 +37,30 @@ TEST(VerifyProblemCli, DoubleIntegratorPaperLawPasses) {
     EXPECT_EQ(status_of(j, name), "pass") << name;
 }
 
+TEST(VerifyProblemCli, TheMarkdownReportTablesEveryCoverageStateFailingFirst) {
+  // The law flipped where the state moves away from the target fails at coverage states only.
+  const std::string path = (mintime::testing::scratch_dir() / "coverage-report.md").string();
+  const Outcome r =
+      mintime("verify --problem double-integrator --mutant flipped-moving-away --report '" + path + "'");
+  ASSERT_EQ(r.status, 1) << r.err;
+  const std::string text = mintime::testing::read_file(path);
+  const auto table = text.find("\n| status | x0 | law arrives, s");
+  ASSERT_NE(table, std::string::npos) << text;
+  EXPECT_NE(text.find("## Coverage\n\n64 seeded states over the box (-4, -3) to (4, 3)."), std::string::npos);
+  // 64 rows after the header and its rule, failures first.
+  std::size_t rows = 0, at = text.find("|---|", table);
+  bool passed_seen = false;
+  while ((at = text.find("\n| ", at)) != std::string::npos) {
+    const std::string status = text.substr(at + 3, text.find(' ', at + 3) - at - 3);
+    EXPECT_FALSE(passed_seen && status == "fail") << "a failing state after a passing one";
+    passed_seen = passed_seen || status == "pass";
+    ++rows;
+    ++at;
+  }
+  EXPECT_EQ(rows, 64u);
+  EXPECT_NE(text.find("| fail | "), std::string::npos);
+}
+
 TEST(VerifyProblemCli, DoubleIntegratorWrongLawExitsOne) {
   const Outcome r = mintime("verify --problem double-integrator --law scaled-curve --x1 1 --x2 1");
   EXPECT_EQ(r.status, 1) << r.err;

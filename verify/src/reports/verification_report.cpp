@@ -96,6 +96,25 @@ std::string markdown_report(const VerificationReport& r) {
   return out.str();
 }
 
+namespace {
+
+// The coverage states as a Markdown table, failing first (ProblemVerification::coverage_states).
+std::string coverage_markdown(const ProblemVerification& r) {
+  std::ostringstream out;
+  out << "\n## Coverage\n\n" << r.coverage << ".\n";
+  if (r.coverage_states.empty()) return out.str();
+  const auto time = [](const std::optional<double>& t) { return t ? printf_string("%.6f", *t) : std::string("never"); };
+  out << "\n| status | x0 | law arrives, s | optimum arrives, s | gap, s | tolerance, s | why |\n"
+         "|---|---|---|---|---|---|---|\n";
+  for (const CoverageState& s : r.coverage_states)
+    out << "| " << to_string(s.status) << " | " << detail::format_state(s.x0) << " | " << time(s.law_arrival) << " | "
+        << time(s.optimum_arrival) << " | " << (std::isfinite(s.gap) ? printf_string("%+.3e", s.gap) : "-") << " | "
+        << printf_string("%.4g", s.tolerance) << " | " << s.reason << " |\n";
+  return out.str();
+}
+
+}  // namespace
+
 std::string markdown_report(const ProblemVerification& r, const std::string& law_note) {
   std::ostringstream out;
   out << "# mintime verify: " << to_string(r.verdict) << "\n\nProblem `" << r.problem_name << "`, law under test `"
@@ -103,7 +122,7 @@ std::string markdown_report(const ProblemVerification& r, const std::string& law
       << r.options.seed << ". mintime " << mintime_version() << ", Eigen " << eigen_version() << ", "
       << compiler_version() << ".\n\n```\n"
       << format_table(r) << "```\n\n## Checks\n\n"
-      << markdown_table(r.checks);
+      << markdown_table(r.checks) << coverage_markdown(r);
   return out.str();
 }
 
