@@ -113,7 +113,7 @@ JointLaw flipped_in(std::function<bool(const Eigen::Vector2d&)> region) {
   return [paper, region = std::move(region)](const Eigen::Vector2d& x) { return region(x) ? -paper(x) : paper(x); };
 }
 
-// Wrong laws at default options (Ts = 1 ms, 8 coverage states), each by a named check: curves
+// Wrong laws at default options (Ts = 1 ms, 64 coverage states), each by a named check: curves
 // for bounds 3 % off either way (about 20 ms late from the paper's joint 1, tolerance 3 ms), a
 // sign error (never arrives), a saturated PD (far too slow); and, caught by the coverage sample
 // alone, law (22) flipped in regions x0's trajectory never enters and curves 0.5 % off.
