@@ -33,7 +33,12 @@ bool stops_the_command(const py::error_already_set& e) {
 
 PythonLaw::PythonLaw(py::handle law, int n, int m) : n_(n), m_(m) {
   py::gil_scoped_acquire gil;
-  law_ = instance_of(law);
+  try {
+    law_ = instance_of(law);
+  } catch (py::error_already_set& e) {
+    if (stops_the_command(e)) throw;
+    throw LawFailure(std::string("the Python law class's constructor raised ") + e.what());
+  }
   if (py::hasattr(law_, "reset")) reset_ = law_.attr("reset");
 }
 
@@ -60,13 +65,14 @@ void PythonLaw::evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::R
     const py::object result = law_(t, to_array(x));
     if (m_ == 1 && PyFloat_Check(result.ptr())) {
       u(0) = PyFloat_AS_DOUBLE(result.ptr());  // the common case, without the checks below
-    } else if (m_ == 1 && PyNumber_Check(result.ptr()) && !py::isinstance<py::sequence>(result)) {
-      u(0) = result.cast<double>();
     } else {
-      const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(result);
-      if (!values || values.size() != m_)
+      // Real numbers only: not text NumPy would read as one ('-1'), not a bool.
+      const py::array raw = py::array::ensure(result);
+      const char kind = raw ? raw.dtype().kind() : 'O';
+      const auto values = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
+      if ((kind != 'f' && kind != 'i' && kind != 'u') || !values || values.size() != m_)
         throw LawFailure("the Python law returned " + std::string(py::repr(result)) + " at t = " + format_value(t) +
-                         ", not " + std::to_string(m_) + " number" + (m_ == 1 ? "" : "s"));
+                         ", not " + std::to_string(m_) + " real number" + (m_ == 1 ? "" : "s"));
       std::copy(values.data(), values.data() + m_, u.data());
     }
   } catch (py::error_already_set& e) {

@@ -142,13 +142,37 @@ def test_a_law_class_gets_a_fresh_instance_per_run():
     assert Remembering.instances > 2  # both joints and every coverage run
 
 
+class RaisingInInit:
+    def __init__(self):
+        raise ValueError("cannot be made")
+
+    def __call__(self, t, x):
+        return switching_curve(t, x)
+
+
+class RaisingInReset:
+    def reset(self):
+        raise ValueError("cannot be reset")
+
+    def __call__(self, t, x):
+        return switching_curve(t, x)
+
+
 @pytest.mark.parametrize(
     "law, keywords, parameter",
     [
         (lambda t, x: 1 / 0, {}, "law"),             # raises at the first state
         (lambda t, x: [1.0, 2.0], {}, "law"),        # two controls for a joint
         (lambda t, x: "up", {}, "law"),
+        (lambda t, x: "-1", {}, "law"),              # text NumPy would read as a number
+        (lambda t, x: True, {}, "law"),              # a bool is not a control
+        (lambda t, x: [True], {}, "law"),
         (lambda t, x: float("nan"), {}, "law"),
+        (RaisingInInit, {}, "law"),                  # a law class that cannot be made
+        (RaisingInReset, {}, "law"),                 # nor reset before the first run
+        (RaisingInReset(), {}, "law"),
+        ("switching\0curve", {}, "law"),              # a NUL would cut the text there
+        (switching_curve, dict(report="report\0.md"), "report"),
         (42, {}, "law"),
         ("no-such-law", {}, "law"),
         (switching_curve, dict(problem="dubins-car"), "problem"),

@@ -91,6 +91,24 @@ TEST(VerifyRequest, MeshesAreWholeNumbersAsTextOrAList) {
   }
 }
 
+TEST(VerifyRequest, TextWithANulIsRefusedNamingTheOption) {
+  // A file name or a choice would be cut at the NUL; the request is left as it was.
+  VerifyRequest r;
+  for (const char* name : {"report", "law", "output"}) {
+    try {
+      set_verify_option(r, name, OptionValue(std::string("a\0b", 3)));
+      ADD_FAILURE() << name;
+    } catch (const InvalidInput& e) {
+      EXPECT_EQ(e.field(), name);
+      EXPECT_EQ(e.value(), "'a\\0b'");
+      EXPECT_EQ(e.requirement(), "must not contain a NUL character");
+    }
+  }
+  EXPECT_TRUE(r.report.empty());
+  EXPECT_EQ(r.law, "switching-curve");
+  EXPECT_TRUE(r.given.empty());
+}
+
 TEST(VerifyRequest, TheSampleBoxTakesMultiplesOfPi) {
   VerifyRequest r;
   set_verify_option(r, "sample_lower", OptionValue(std::string("-pi,1")));

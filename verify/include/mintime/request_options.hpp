@@ -241,12 +241,18 @@ const RequestOption<R>& find_option(const std::vector<RequestOption<R>>& table, 
   throw InvalidInput(name, "given", "is not an option of " + command);
 }
 
+/// InvalidInput naming option `name` when `value` is text with a NUL character in it, which a file
+/// name or a choice would silently cut there.
+void refuse_nul(const std::string& name, const OptionValue& value);
+
 /// Sets option `name` of `request` (whose `given` lists the options set, in order) to `value`;
-/// InvalidInput naming the option (an unknown name, a value of the wrong kind).
+/// InvalidInput naming the option (an unknown name, a value of the wrong kind, text with a NUL).
 template <class R>
 void set_option(const std::vector<RequestOption<R>>& table, R& request, const std::string& name,
                 const OptionValue& value, const std::string& command) {
-  find_option(table, name, command).set(request, value);
+  const RequestOption<R>& option = find_option(table, name, command);
+  refuse_nul(name, value);
+  option.set(request, value);
   request.given.push_back(name);
 }
 

@@ -18,9 +18,10 @@ std::vector<std::string> verification_law_names();
 /// "optimal-replay", which is made for its problem (optimal_replay_law.hpp).
 LawUnderTest verification_law(const std::string& name, const ControlBounds& bounds);
 
-/// A law that cannot declare its sizes (the C ABI, a Python callable) must give a control at the
-/// first state it is given, x0: otherwise it does not fit the problem, which is bad input
-/// (InvalidInput naming `field` and `value`) rather than a failed check.
+/// A law that cannot declare its sizes (the C ABI, a Python callable) must be made, reset and give
+/// a control at the first state it is given, x0: otherwise (a LawFailure on the way) it does not
+/// fit the problem, which is bad input (InvalidInput naming `field` and `value`) rather than a
+/// failed check.
 void require_law_fits(const LawUnderTest& law, const Eigen::VectorXd& x0, int m, const std::string& field,
                       const std::string& value);
 

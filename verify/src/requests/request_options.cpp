@@ -183,4 +183,13 @@ std::vector<double> numbers(const std::string& name, const OptionValue& value) {
 }
 
 }  // namespace option_value
+
+void refuse_nul(const std::string& name, const OptionValue& value) {
+  const auto* text = std::get_if<std::string>(&value);
+  if (text == nullptr || text->find('\0') == std::string::npos) return;
+  std::string escaped;
+  for (const char c : *text) escaped += c == '\0' ? std::string("\\0") : std::string(1, c);
+  throw InvalidInput(name, "'" + escaped + "'", "must not contain a NUL character");
+}
+
 }  // namespace mintime

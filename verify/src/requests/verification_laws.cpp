@@ -22,9 +22,11 @@ LawUnderTest verification_law(const std::string& name, const ControlBounds& boun
 void require_law_fits(const LawUnderTest& law, const Eigen::VectorXd& x0, int m, const std::string& field,
                       const std::string& value) {
   const int n = static_cast<int>(x0.size());
-  const std::unique_ptr<ControlLaw> probe = instantiate(law, n, m);
   Eigen::VectorXd u(m);
   try {
+    // As a run starts it: a fresh instance, reset, then its first control.
+    const std::unique_ptr<ControlLaw> probe = instantiate(law, n, m);
+    probe->reset();
     probe->evaluate(0.0, x0, u);
   } catch (const LawFailure& e) {
     throw InvalidInput(field, value,

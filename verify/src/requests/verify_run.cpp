@@ -125,6 +125,9 @@ VerificationOptions paper_verification_options(const R& r) {
   o.torque_budget = !r.no_torque_budget;
   // The joint law: n = 2 (e, de/dt), m = 1 (v), each joint and run with a state of its own.
   o.law = joint_law_with_mutant(r, o.bounds);
+  // Before validate, which makes the law: a law handed over that cannot be made is named as such.
+  if (r.front_end_law)
+    require_handed_law_fits(r, o.law, Eigen::Vector2d(o.arm_case.start(0) - o.arm_case.target(0), 0.0), 1);
   validate_under_options({{"trapezoidal_meshes", "meshes"},
                           {"hermite_simpson_intervals", "hs_intervals"},
                           {"closed_loop_step", "closed_loop_step"},
@@ -134,8 +137,6 @@ VerificationOptions paper_verification_options(const R& r) {
                           {"arm_case.start[0]", "theta1_start"},
                           {"arm_case.start[1]", "theta2_start"}},
                          [&] { validate(o); });
-  if (r.front_end_law)
-    require_handed_law_fits(r, o.law, Eigen::Vector2d(o.arm_case.start(0) - o.arm_case.target(0), 0.0), 1);
   return o;
 }
 
