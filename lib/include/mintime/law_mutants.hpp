@@ -48,7 +48,8 @@ constexpr std::array<EnumName<MutantKind>, 6> enum_names(MutantKind) {
 }
 
 /// For a state x = (q, q̇) of n = 2k positions and their rates: d/dt ½‖q − q*‖² = (q − q*)·q̇ >
-/// 0.05, which no rest-to-rest optimum does (it closes on the target all the way); false for odd n.
+/// 0.05, which no rest-to-rest optimum of a double integrator does (it closes on the target all the
+/// way; a coupled system's may); false for odd n.
 bool moving_away(const Eigen::VectorXd& x, const Eigen::VectorXd& target);
 
 /// A law made for control bounds believed `scale` times the true ones (1: the law itself).
