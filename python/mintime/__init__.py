@@ -86,6 +86,10 @@ class SolveResult(_Fields):
 
     def __init__(self, report, arrays):
         super().__init__(report)
+        # What a solve that did not converge does not have: NaN, not a number that looks like one.
+        for name in ("final_time", "objective"):
+            if getattr(self, name, None) is None:
+                setattr(self, name, float("nan"))
         empty = _np.zeros((0, 0))
         self.times = arrays.get("times", _np.zeros(0))
         self.states = arrays.get("states", empty)

@@ -105,6 +105,10 @@ def test_unconverged_solve_raises_solver_error_with_ipopts_status(cli):
     assert raised.value.solver_status == expected["solver_status"] == "Maximum_Iterations_Exceeded"
     assert raised.value.result.status == expected["status"]
     assert "did not converge" in str(raised.value)
+    # It has no final time nor objective: NaN in Python, null in the JSON (not 0, which looks like one).
+    assert expected["final_time"] is None and expected["objective"] is None
+    assert math.isnan(raised.value.result.final_time) and math.isnan(raised.value.result.objective)
+    assert all(a["final_time"] is None for a in expected["attempts"])
 
 
 def test_csv_is_the_command_lines(tmp_path, cli):

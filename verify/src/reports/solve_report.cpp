@@ -11,12 +11,17 @@
 namespace mintime {
 namespace {
 
+// A converged solve's figure; null for one that did not converge, which has none.
+nlohmann::json if_converged(const SolveResult& r, double value) {
+  return r.converged() ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
 nlohmann::json attempt_json(double guess, const SolveResult& r) {
   return {{"final_time_guess", guess},
           {"status", to_string(r.status)},
           {"solver_status", r.solver_status},
           {"direct_attempt_status", r.direct_attempt_status},
-          {"final_time", r.final_time},
+          {"final_time", if_converged(r, r.final_time)},
           {"iterations", r.iterations},
           {"feasibility_iterations", r.feasibility_iterations},
           {"regularized_iterations", r.regularized_iterations},
@@ -60,8 +65,8 @@ nlohmann::json to_json(const SolveReport& report) {
       {"software", {{"mintime", mintime_version()}, {"eigen", eigen_version()}, {"compiler", compiler_version()}}},
       {"status", report.run.best >= 0 ? "converged" : to_string(r.status)},
       {"solver_status", r.solver_status},
-      {"final_time", r.final_time},
-      {"objective", r.objective},
+      {"final_time", if_converged(r, r.final_time)},
+      {"objective", if_converged(r, r.objective)},
       {"iterations", r.iterations},
       {"solve_seconds", r.solve_seconds},
       {"max_violation", r.max_violation},
@@ -79,8 +84,9 @@ std::string format_table(const SolveReport& report) {
                        std::string(to_string(report.mesh.method)).c_str(), report.mesh.intervals);
   for (std::size_t i = 0; i < report.run.attempts.size(); ++i) {
     const SolveResult& a = report.run.attempts[i];
-    out << printf_string("  guess tf = %-8g %-28s tf = %.9f  %4d iterations  %8.1f ms%s\n",
-                         report.run.final_time_guesses[i], a.solver_status.c_str(), a.final_time, a.iterations,
+    const std::string tf = a.converged() ? printf_string("%.9f", a.final_time) : std::string("-");
+    out << printf_string("  guess tf = %-8g %-28s tf = %-11s  %4d iterations  %8.1f ms%s\n",
+                         report.run.final_time_guesses[i], a.solver_status.c_str(), tf.c_str(), a.iterations,
                          a.solve_seconds * 1e3, static_cast<int>(i) == report.run.best ? "  <- kept" : "");
   }
   if (report.run.best < 0) {
