@@ -27,7 +27,11 @@ class MutatedLaw : public ControlLaw {
 LawUnderTest mutated(const LawUnderTest& law, std::string name, MutatedLaw::Change change) {
   ControlLawFactory make = law.make;
   return {std::move(name),
-          [make, change = std::move(change)] { return std::make_unique<MutatedLaw>(make(), change); },
+          [make, change = std::move(change)] {
+            std::unique_ptr<ControlLaw> inner = make();
+            if (!inner) throw LawFailure("the law's factory made no instance");
+            return std::make_unique<MutatedLaw>(std::move(inner), change);
+          },
           {}};
 }
 

@@ -6,6 +6,7 @@
 #include "mintime/printf_string.hpp"
 
 namespace mintime {
+
 std::vector<std::string> SoundnessRow::failed_checks() const {
   std::vector<std::string> names;
   for (const Check& c : report.checks)
