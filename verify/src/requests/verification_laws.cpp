@@ -22,16 +22,20 @@ LawUnderTest verification_law(const std::string& name, const ControlBounds& boun
 void require_law_fits(const LawUnderTest& law, const Eigen::VectorXd& x0, int m, const std::string& field,
                       const std::string& value) {
   const int n = static_cast<int>(x0.size());
+  const std::string sizes = " with n = " + std::to_string(n) + ", m = " + std::to_string(m);
   Eigen::VectorXd u(m);
+  std::unique_ptr<ControlLaw> probe;
+  // As a run starts it: a fresh instance, reset, then its first control.
   try {
-    // As a run starts it: a fresh instance, reset, then its first control.
-    const std::unique_ptr<ControlLaw> probe = instantiate(law, n, m);
+    probe = instantiate(law, n, m);
     probe->reset();
+  } catch (const LawFailure& e) {
+    throw InvalidInput(field, value, "cannot be made and reset" + sizes + ": " + e.what());
+  }
+  try {
     probe->evaluate(0.0, x0, u);
   } catch (const LawFailure& e) {
-    throw InvalidInput(field, value,
-                       "fails at the initial state with n = " + std::to_string(n) + ", m = " + std::to_string(m) +
-                           " (sizes that do not fit?): " + e.what());
+    throw InvalidInput(field, value, "fails at the initial state" + sizes + " (sizes that do not fit?): " + e.what());
   }
 }
 
