@@ -78,8 +78,6 @@ void PythonLaw::evaluate(double t, Eigen::Ref<const Eigen::VectorXd> x, Eigen::R
   } catch (py::error_already_set& e) {
     if (stops_the_command(e)) throw;
     throw LawFailure("the Python law raised at t = " + format_value(t) + ": " + e.what());
-  } catch (const py::cast_error& e) {
-    throw LawFailure("the Python law's value at t = " + format_value(t) + " is not a number: " + e.what());
   }
   for (int j = 0; j < m_; ++j)
     if (!std::isfinite(u(j)))

@@ -176,6 +176,14 @@ RequestOption<R> without_default(RequestOption<R> option) {
   return option;
 }
 
+/// Text, `default_text` shown as its default (empty: none).
+template <class R, class Field>
+RequestOption<R> text(std::string name, std::string doc, std::string default_text, Field field) {
+  RequestOption<R> o{name, OptionKind::Text, std::move(doc), {}, std::move(default_text), {}, {}};
+  o.set = [name, field](R& r, const OptionValue& v) { field(r) = option_value::text(name, v); };
+  return o;
+}
+
 /// True or false.
 template <class R, class Field>
 RequestOption<R> flag(std::string name, std::string doc, Field field) {

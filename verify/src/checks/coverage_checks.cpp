@@ -68,9 +68,10 @@ CoverageState decode_coverage_state(const std::string& text, const Eigen::Vector
 // One coverage state: Hermite–Simpson from the nominal state's optimum (a start next to this
 // state's own when the two are near), and from the problem's final-time guesses where that
 // start leaves the gap unverified (not converged, not certified, or slower than the law).
+// Without a nominal optimum, from_nominal is from_guesses: the guesses, once.
 CoverageState run_coverage_state(const Problem& at, const LawUnderTest& law, const ProblemVerificationOptions& o,
                                  const OptimumSearchOptions& from_nominal, const OptimumSearchOptions& from_guesses) {
-  StateOutcome s = run_state(at, law, o, from_nominal.trajectory_starts.empty() ? from_guesses : from_nominal, nullptr);
+  StateOutcome s = run_state(at, law, o, from_nominal, nullptr);
   if (s.gap.status == CheckStatus::Unverified && !from_nominal.trajectory_starts.empty())
     s = run_state(at, law, o, from_guesses, nullptr);
   return {fixed_initial_state(at), s.run.arrival, s.optimum.arrival, s.gap.gap, s.gap_tolerance, s.gap.status,

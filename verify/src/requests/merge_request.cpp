@@ -14,12 +14,10 @@ using Option = RequestOption<R>;
 }  // namespace
 
 const std::vector<RequestOption<MergeRequest>>& merge_options() {
-  static const std::vector<Option> table = [] {
-    Option output{"output", OptionKind::Text, "directory for the merged sweep.csv and heat maps", {}, "sweep", {}, {}};
-    output.set = [](R& r, const OptionValue& v) { r.output = option_value::text("output", v); };
-    return std::vector<Option>{
-        output, options::flag<R>("no_plot", "do not draw the heat maps", [](auto& r) -> auto& { return r.no_plot; })};
-  }();
+  static const std::vector<Option> table = {
+      options::text<R>("output", "directory for the merged sweep.csv and heat maps", "sweep",
+                       [](auto& r) -> auto& { return r.output; }),
+      options::flag<R>("no_plot", "do not draw the heat maps", [](auto& r) -> auto& { return r.no_plot; })};
   return table;
 }
 

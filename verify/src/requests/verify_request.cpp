@@ -59,14 +59,6 @@ std::vector<double> angles(const std::string& name, const OptionValue& v) {
   return values;
 }
 
-// An option taking text: `doc`, `default_text` and the field it sets.
-template <class Field>
-Option text_option(std::string name, std::string doc, std::string default_text, Field field) {
-  Option o{name, OptionKind::Text, std::move(doc), {}, std::move(default_text), {}, {}};
-  o.set = [name, field](R& r, const OptionValue& v) { field(r) = value::text(name, v); };
-  return o;
-}
-
 // An option that is one of `choices`.
 template <class Field>
 Option choice_option(std::string name, std::string doc, std::vector<std::string> choices, Field field) {
@@ -83,7 +75,7 @@ std::vector<Option> paper_options() {
                     "{problem} other than paper), or one of the wrong ones, which must fail",
                     verification_law_names(),
                     [](auto& r) -> auto& { return r.law; }),
-      text_option("law_library",
+      options::text<R>("law_library",
                   "verify the law of this shared library instead (the C ABI of mintime/law_abi.h, n = 2: (e, de/dt), "
                   "m = 1: v)",
                   "", [](auto& r) -> auto& { return r.law_library; }),
@@ -123,7 +115,7 @@ std::vector<Option> paper_options() {
                             [](auto& r) -> auto& { return r.paper.seed; }),
            options::flag<R>("no_torque_budget", "skip the torque-budget solve",
                             [](auto& r) -> auto& { return r.no_torque_budget; }),
-           text_option("report", "also write a Markdown report here", "", [](auto& r) -> auto& { return r.report; }),
+           options::text<R>("report", "also write a Markdown report here", "", [](auto& r) -> auto& { return r.report; }),
        }});
 }
 
@@ -140,9 +132,9 @@ std::vector<Option> sweep_options() {
       options::number<R>("x2_min", "box: lowest de/dt, rad/s", [](auto& r) -> auto& { return r.grid.x2_min; }),
       options::number<R>("x2_max", "box: highest de/dt, rad/s", [](auto& r) -> auto& { return r.grid.x2_max; }),
       options::integer<R>("x2_points", "grid points along de/dt", [](auto& r) -> auto& { return r.grid.x2_points; }),
-      text_option("shard", "run slice K of N (states i with i mod N = K-1); join with mintime merge", "1/1",
+      options::text<R>("shard", "run slice K of N (states i with i mod N = K-1); join with mintime merge", "1/1",
                   [](auto& r) -> auto& { return r.shard; }),
-      text_option("output", "directory for sweep.csv and the heat maps", "sweep",
+      options::text<R>("output", "directory for sweep.csv and the heat maps", "sweep",
                   [](auto& r) -> auto& { return r.output; }),
       options::integer<R>("workers", "worker processes of a sweep, or of {problem}'s coverage sample (0: one per core)",
                           [](auto& r) -> auto& { return r.workers; }),
