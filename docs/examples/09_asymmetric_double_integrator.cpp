@@ -5,10 +5,10 @@
 // (Athans & Falb 1966, §7.2) switches on the curve x1 = −x2|x2|/(2a), a the bound that brakes: 2
 // while x2 > 0 (braking with u = −2), 1 while x2 < 0: u = −2 above the curve, +1 below. The law
 // is written here as a mintime::ControlLaw; the general verifier checks it, and five wrong
-// versions of it, each of which must fail by named checks (docs/verification.md, "Soundness"):
-// the curve of bounds believed 5 % too large and 5 % too small, the law flipped where the state
-// moves away from the target (which the optimum from x0 never does), the law at half strength
-// near the target, and a sign error.
+// versions of it made by law_mutant, each of which must fail by named checks
+// (docs/verification.md, "Soundness"): the curve of bounds believed 5 % too large and 5 % too
+// small, the law flipped where the state moves away from the target (which the optimum from x0
+// never does), the law at half strength near the target, and a sign error.
 //
 // From x0 = (2, 0): u = −2 for t1, then +1 for 2·t1 (the speed 2·t1 braked at 1), covering
 // t1² + 2·t1² = 2: t1 = √(2/3), T* = 3·t1 = √6 = 2.449489743 s.
@@ -60,19 +60,16 @@ int main() {
   bounds.final = {BoundaryCondition::fixed(0.0), BoundaryCondition::fixed(0.0)};
   const Problem problem = make_problem("asymmetric-double-integrator", DoubleIntegrator{}, bounds, {.final_time = 2.0});
 
-  const LawUnderTest optimal = curve_law("time-optimal curve", 1.0);
+  // The law for any believed bounds is all law_mutant needs to make each kind of wrong law.
+  const LawForBounds law_for_bounds = [](double believed) { return curve_law("time-optimal curve", believed); };
+  const Eigen::VectorXd target = Eigen::Vector2d::Zero();
   const Eigen::VectorXd lower = Eigen::VectorXd::Constant(1, -2.0), upper = Eigen::VectorXd::Constant(1, 1.0);
-  const auto moving_away = [](const Eigen::VectorXd& x) { return x(0) * x(1) > 0.05; };
-  const auto everywhere = [](const Eigen::VectorXd&) { return true; };
-  const std::vector<LawUnderTest> wrong = {
-      curve_law("curve, bounds 5% high", 1.05),
-      curve_law("curve, bounds 5% low", 0.95),
-      flipped_where(optimal, "flipped moving away", moving_away, lower, upper),
-      slowed_near(optimal, "half strength near target", Eigen::Vector2d::Zero(), 0.2, 0.5),
-      flipped_where(optimal, "sign error", everywhere, lower, upper),
-  };
+  std::vector<LawUnderTest> wrong;
+  for (const MutantKind kind : {MutantKind::BoundHigh, MutantKind::BoundLow, MutantKind::FlippedMovingAway,
+                                MutantKind::SlowNearTarget, MutantKind::SignError})
+    wrong.push_back(law_mutant(kind, law_for_bounds, target, lower, upper));
   // Default options: Ts = 1 ms, 64 coverage states from seed 1 over a box derived from the optimum.
-  const std::vector<SoundnessRow> rows = soundness_rows(problem, optimal, wrong);
+  const std::vector<SoundnessRow> rows = soundness_rows(problem, law_for_bounds(1.0), wrong);
   const ProblemVerification& report = rows.front().report;
   std::printf("%s", format_table(report).c_str());
   std::printf("T* = %.9f s (known: sqrt(6) = %.9f s)\n\n", report.optimum_time, std::sqrt(6.0));

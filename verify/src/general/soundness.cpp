@@ -33,7 +33,7 @@ std::string format_soundness(const std::vector<SoundnessRow>& rows) {
       if (!failed.empty()) failed += ", ";
       failed += name;
     }
-    out << printf_string("  %-28s %-10s %-13s %s\n", r.report.law_name.c_str(), to_string(r.report.verdict).c_str(),
+    out << printf_string("  %-40s %-10s %-13s %s\n", r.report.law_name.c_str(), to_string(r.report.verdict).c_str(),
                          r.as_expected() ? "as expected" : "NOT EXPECTED", failed.empty() ? "-" : failed.c_str());
   }
   out << (sound(rows) ? "sound: the correct law passes and every wrong one fails\n"
