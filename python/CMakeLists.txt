@@ -5,15 +5,17 @@ find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 REQUIRED CONFIG)
 
 set(MINTIME_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/mintime)
-pybind11_add_module(mintime_python MODULE src/module.cpp src/python_law.cpp)
+pybind11_add_module(mintime_python MODULE src/module.cpp src/python_law.cpp src/python_problem.cpp)
 target_link_libraries(mintime_python PRIVATE mintime::verify mintime_warnings)
 # verify/'s private helpers (files written atomically, the version, option names), not its API.
 target_include_directories(mintime_python PRIVATE src ${MINTIME_VERIFY_PRIVATE_DIRS})
 set_target_properties(mintime_python PROPERTIES OUTPUT_NAME _mintime LIBRARY_OUTPUT_DIRECTORY ${MINTIME_PYTHON_DIR})
-configure_file(mintime/__init__.py ${MINTIME_PYTHON_DIR}/__init__.py COPYONLY)
+foreach(file __init__.py symbolic.py problem.py)
+  configure_file(mintime/${file} ${MINTIME_PYTHON_DIR}/${file} COPYONLY)
+endforeach()
 
 # The site-packages folder of the prefix, for the install test too (tests/install/check_install.cmake).
 set(MINTIME_PYTHON_SITE_DIR ${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
 set(MINTIME_PYTHON_SITE_DIR ${MINTIME_PYTHON_SITE_DIR} PARENT_SCOPE)
 install(TARGETS mintime_python LIBRARY DESTINATION ${MINTIME_PYTHON_SITE_DIR}/mintime)
-install(FILES mintime/__init__.py DESTINATION ${MINTIME_PYTHON_SITE_DIR}/mintime)
+install(FILES mintime/__init__.py mintime/symbolic.py mintime/problem.py DESTINATION ${MINTIME_PYTHON_SITE_DIR}/mintime)

@@ -8,6 +8,8 @@ find_package(Boost 1.74 REQUIRED)
 
 mintime_add_library(mintime_solvers solvers
   src/problem.cpp
+  src/expression_graph.cpp
+  src/expression_problem.cpp
   src/transcription.cpp
   src/multiphase_problem.cpp
   src/double_integrator_problem.cpp

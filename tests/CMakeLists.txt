@@ -33,7 +33,8 @@ add_executable(mintime_solvers_tests
   solvers/switching_time_refinement_test.cpp
   solvers/parameters_and_time_test.cpp
   solvers/multiphase_problem_test.cpp
-  solvers/refinement_sample_test.cpp)
+  solvers/refinement_sample_test.cpp
+  solvers/expression_problem_test.cpp)
 target_link_libraries(mintime_solvers_tests PRIVATE mintime::solvers GTest::gtest_main mintime_warnings)
 gtest_discover_tests(mintime_solvers_tests DISCOVERY_TIMEOUT 60)
 
@@ -97,7 +98,7 @@ add_test(NAME Install.ConsumerFindsLinksAndRuns
 # The Python package (python/), by pytest through CTest: one test per file, the package from the
 # build tree, the command line beside it to compare with (tests/python/conftest.py).
 if(MINTIME_BUILD_PYTHON)
-  foreach(suite solve verify reproduce)
+  foreach(suite solve verify reproduce problem)
     add_test(NAME Python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)

@@ -28,6 +28,7 @@ mintime_add_library(mintime_verify verify
   src/requests/flag_names.cpp
   src/requests/request_options.cpp
   src/requests/solve_request.cpp
+  src/requests/front_end_problem.cpp
   src/requests/reproduce_request.cpp
   src/requests/verification_laws.cpp
   src/requests/verify_request.cpp

@@ -28,7 +28,7 @@ os.makedirs(output, exist_ok=True)
 
 # %%
 result = mintime.solve("double-integrator", x1=math.pi, intervals=100, refine=True)
-print(f"collocation tf = {result.final_time:.6f} s, refined tf = {result.refinement['final_time']:.12f} s "
+print(f"collocation tf = {result.final_time:.6f} s, refined tf = {result.refinement.final_time:.12f} s "
       f"(closed form {2 * math.sqrt(math.pi):.12f})")
 
 fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(6, 5))

@@ -19,17 +19,22 @@ bug in mintime. The GIL is released while mintime computes; a Python law is call
 docs/python.md has the details.
 """
 
+import math as _math
 import numbers as _numbers
 
 import numpy as _np
 
 from . import _mintime
+from .problem import Problem
+from .symbolic import Symbol, acos, asin, atan, atan2, cos, cosh, exp, log, maximum, minimum, sin, sinh, sqrt, tan, tanh
 
 __version__ = _mintime.version  # the command line's --version
 
 __all__ = [
-    "solve", "verify", "reproduce", "merge", "laws", "InvalidArgument", "SolverError", "InternalError",
-    "SolveResult", "VerificationReport", "Check", "SweepReport", "Reproduction", "MonteCarlo",
+    "solve", "verify", "reproduce", "merge", "laws", "Problem", "InvalidArgument", "SolverError", "InternalError",
+    "SolveResult", "Refinement", "Certificate", "Condition", "Arc", "VerificationReport", "Check", "ClosedLoop",
+    "SweepReport", "Reproduction", "MonteCarlo", "Symbol", "sqrt", "exp", "log", "sin", "cos", "tan", "asin", "acos",
+    "atan", "atan2", "sinh", "cosh", "tanh", "minimum", "maximum",
 ]
 
 
@@ -76,10 +81,100 @@ class _Fields:
         return f"{type(self).__name__}({', '.join(f'{k}={v!r}' for k, v in shown.items())})"
 
 
+def _number(value):
+    """A JSON number as a float; NaN for null (what a result does not have)."""
+    return float("nan") if value is None else float(value)
+
+
+def _switch_times(by_name):
+    """Switch times by signal name, each a NumPy array: the one shape of every result's switch times."""
+    return {name: _np.asarray(times, dtype=float) for name, times in (by_name or {}).items()}
+
+
+class Condition:
+    """One of Pontryagin's conditions checked on a refined optimum: ``name``, ``passed``,
+    ``value``, ``tolerance`` and ``tolerance_source`` (where the tolerance comes from), ``detail``."""
+
+    def __init__(self, condition):
+        self.json = condition
+        self.name, self.passed, self.detail = condition["name"], condition["passed"], condition.get("detail", "")
+        self.value, self.tolerance = _number(condition.get("value")), _number(condition.get("tolerance"))
+        self.tolerance_source = condition.get("tolerance_source", "")
+
+    def __repr__(self):
+        return f"Condition({self.name!r}, passed={self.passed}, value={self.value!r}, tolerance={self.tolerance!r})"
+
+
+class Certificate:
+    """Pontryagin's conditions on the refined arcs: ``passed`` (all of them), ``conditions``
+    (each a Condition) and ``missing_switches`` (switches the switching functions call for that the
+    arcs do not have)."""
+
+    def __init__(self, certificate):
+        self.json = certificate
+        self.passed = certificate["passed"]
+        self.conditions = [Condition(c) for c in certificate["conditions"]]
+        self.missing_switches = list(certificate.get("missing_switches", []))
+
+    def __repr__(self):
+        return f"Certificate(passed={self.passed}, {len(self.conditions)} conditions)"
+
+
+class Arc:
+    """One arc of a refined bang-bang optimum: ``start`` and ``duration`` (s) and ``control``, the
+    value of each control on it by name."""
+
+    def __init__(self, arc):
+        self.start, self.duration, self.control = float(arc["start"]), float(arc["duration"]), dict(arc["control"])
+
+    def __repr__(self):
+        return f"Arc(start={self.start!r}, duration={self.duration!r}, control={self.control!r})"
+
+
+class Refinement:
+    """The switching-time refinement of a bang-bang optimum (``solve(..., refine=True)``):
+    ``status`` ("refined", "failed" or "not_applicable") and ``reason``; ``final_time`` (NaN
+    unless refined) beside ``collocation_final_time``; ``switch_times`` (by control, NumPy arrays);
+    ``arcs`` (each an Arc); ``certificate`` (a Certificate, None unless refined); the errors
+    ``final_time_error``, ``integrator_error``, ``terminal_defect``; ``iterations``, ``solves``,
+    ``seconds``; the whole JSON as ``json``."""
+
+    def __init__(self, refinement):
+        self.json = refinement
+        self.status, self.reason = refinement["status"], refinement.get("reason", "")
+        for name in ("final_time", "collocation_final_time", "final_time_change", "final_time_error",
+                     "integrator_error", "terminal_defect", "seconds"):
+            setattr(self, name, _number(refinement.get(name)))
+        self.iterations, self.solves = refinement.get("iterations", 0), refinement.get("solves", 0)
+        self.switch_times = _switch_times(refinement.get("switch_times"))
+        self.arcs = [Arc(a) for a in refinement.get("arcs") or []]
+        certificate = refinement.get("certificate")
+        self.certificate = Certificate(certificate) if certificate else None
+        self.terminal_multipliers = dict(refinement.get("terminal_multipliers") or {})
+
+    def __repr__(self):
+        return f"Refinement({self.status!r}, final_time={self.final_time!r}, {len(self.arcs)} arcs)"
+
+
+class ClosedLoop:
+    """The law's closed-loop run from the initial state, a row per sample period: ``times``,
+    ``states`` and ``controls`` (the control held from each sample; NaN in the last row, where the
+    run arrived or ended)."""
+
+    def __init__(self, arrays):
+        self.times = arrays["times"]
+        self.states = arrays["states"]
+        self.controls = arrays["controls"]
+
+    def __repr__(self):
+        return f"ClosedLoop({len(self.times)} samples)"
+
+
 class SolveResult(_Fields):
     """What ``mintime solve --json`` prints, as attributes (``status``, ``solver_status``,
-    ``final_time``, ``iterations``, ``solve_seconds``, ``max_violation``, ``switch_times``,
-    ``attempts``, ``parameters``, ``refinement``, ...) and as the dict ``json``; and the kept
+    ``final_time`` and ``objective`` (NaN unless converged), ``iterations``, ``solve_seconds``,
+    ``max_violation``, ``switch_times`` (by signal, NumPy arrays), ``attempts``, ``parameters``,
+    ``refinement`` (a Refinement, None without refine=True), ...) and as the dict ``json``; and the kept
     solution as NumPy arrays: ``times`` (every collocation point), ``states``, ``controls`` and
     ``path_values`` (a row per point), ``is_node`` (False at Hermite–Simpson midpoints),
     ``costate_times`` and ``costates`` (a row per interval), ``static_parameters``."""
@@ -90,6 +185,8 @@ class SolveResult(_Fields):
         for name in ("final_time", "objective"):
             if getattr(self, name, None) is None:
                 setattr(self, name, float("nan"))
+        self.switch_times = _switch_times(report.get("switch_times"))
+        self.refinement = Refinement(report["refinement"]) if report.get("refinement") else None
         empty = _np.zeros((0, 0))
         self.times = arrays.get("times", _np.zeros(0))
         self.states = arrays.get("states", empty)
@@ -120,12 +217,15 @@ class Check:
 class VerificationReport(_Fields):
     """What ``mintime verify --json`` prints, as attributes and as ``json``; ``verdict`` ("pass",
     "fail" or "unverified"), ``checks`` (every Check, in the report's order), ``failed`` (the
-    names of the failed checks, sorted)."""
+    names of the failed checks, sorted); and for a problem other than the paper's, the law's run
+    from its initial state as ``closed_loop`` (a ClosedLoop; None for the paper's case, whose runs
+    are the arm's: mintime.reproduce)."""
 
-    def __init__(self, report):
+    def __init__(self, report, closed_loop=None):
         super().__init__(report)
         self.checks = [Check(c, c.get("joint")) for c in report["checks"]]
         self.failed = sorted({c.name for c in self.checks if c.status == "fail"})
+        self.closed_loop = ClosedLoop(closed_loop) if closed_loop is not None else None
 
 
 class SweepReport(_Fields):
@@ -142,12 +242,15 @@ class Reproduction(_Fields):
     """What ``mintime reproduce --json`` prints (``joints``: per joint the switch and arrival
     times beside the closed form's and the paper's; ``parameters``), and the run as NumPy
     arrays, a row per sample: ``t``, ``theta``, ``theta_dot``, ``v``, ``tau``, ``measured_theta``,
-    ``estimated_theta``, ``estimated_theta_dot`` (two columns each: the joints)."""
+    ``estimated_theta``, ``estimated_theta_dot`` (two columns each: the joints); ``switch_times``,
+    each joint's by its control ("v1", "v2"), NumPy arrays."""
 
     def __init__(self, report, arrays):
         super().__init__(report)
         for key, value in arrays.items():
             setattr(self, key, value)
+        # Each joint's v switches, by the joint's control: the shape of every result's switch times.
+        self.switch_times = _switch_times({f"v{j['joint']}": j["switch_times"] for j in report["joints"]})
 
 
 class MonteCarlo(_Fields):
@@ -167,22 +270,26 @@ _SOLVE_OPTIONS = {name: (kind, default, doc, choices)
 
 
 def solve(problem="double-integrator", **options):
-    """Solves a built-in minimum-time problem by direct collocation with Ipopt (``mintime solve``).
+    """Solves an optimal-control problem by direct collocation with Ipopt (``mintime solve``).
 
-    ``problem`` is one of "double-integrator", "arm-acceleration", "arm-torque", "dubins-car";
-    every other keyword is an option of the solve (below), None meaning its default, and ``csv``
-    a file to write the solution and costates to (only when the solve converged).
+    ``problem`` is a mintime.Problem of your own, or a built-in one: "double-integrator",
+    "arm-acceleration", "arm-torque", "dubins-car". Every other keyword is an option of the solve
+    (below), None meaning its default, and ``csv`` a file to write the solution and costates to
+    (only when the solve converged). A Problem holds its own model and bounds (the built-in
+    problems' options and tf_max do not apply) and starts from its final_time_guess unless
+    tf_guess lists guesses.
     Returns a SolveResult; raises InvalidArgument naming a bad parameter, and SolverError (with
     ``solver_status`` and the unconverged ``result``) when the solver does not converge or the
     refinement asked for by ``refine=True`` fails. A refined trajectory that fails Pontryagin's
     conditions is a result (``result.refinement``), not an error.
     """
-    keywords = dict(problem=problem, **options)
+    own = problem if isinstance(problem, Problem) else None
+    keywords = dict(options) if own else dict(problem=problem, **options)
     csv = keywords.pop("csv", None)
     _refuse_unknown("solve", keywords, _SOLVE_OPTIONS)
     if csv is not None and (not isinstance(csv, str) or not csv):
         raise InvalidArgument("csv", repr(csv), "must be the path of a file to write")
-    run = _library_call(_mintime.solve, keywords, csv or "")
+    run = _library_call(_mintime.solve, keywords, csv or "", own._core if own else None)
     result = SolveResult(run["json"], run["solution"])
     status = result.json.get("solver_status")
     if not run["converged"]:
@@ -208,7 +315,9 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
       - a Python callable ``u = law(t, x)``, x a NumPy array of the problem's n states, u a number
         or a sequence of its m controls; with a ``reset()`` method, it is called before every
         closed-loop run. A class instead of an instance: a fresh instance per run and joint.
-    ``problem``: "paper" (each joint of the paper's arm a double integrator with x = (e, de/dt),
+    ``problem``: a mintime.Problem of your own (minimum time, its initial state fixed: the general
+    verifier, its coverage box derived from the optimum unless sample_lower and sample_upper are
+    given), or "paper" (each joint of the paper's arm a double integrator with x = (e, de/dt),
     n = 2, m = 1), "double-integrator" (the general verifier, n = 2, m = 1) or "arm-torque" (the
     general verifier on the arm with torque bounds, x = (θ1, θ2, θ̇1, θ̇2), n = 4, m = 2).
     ``time_to_go``: the time-to-go V the law claims, ``time_to_go(x)`` returning (V, ∇V) or None
@@ -218,7 +327,8 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
     exception. Raises InvalidArgument naming a bad parameter (a law that fails at the first
     state it is given does not fit: ``law``).
     """
-    keywords = dict(problem=problem, **options)
+    own = problem if isinstance(problem, Problem) else None
+    keywords = dict(options) if own else dict(problem=problem, **options)
     _refuse_unknown("verify", keywords, _VERIFY_OPTIONS)
     python_law, name = None, "python"
     if isinstance(law, str):
@@ -236,9 +346,9 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
             raise InvalidArgument("time_to_go", repr(time_to_go), "must be callable")
         if python_law is None or isinstance(law, _mintime.JointLaw):
             raise InvalidArgument("time_to_go", repr(time_to_go), "goes with a Python law, not a built-in one")
-    run = _library_call(_mintime.verify, keywords, python_law, name, time_to_go)
+    run = _library_call(_mintime.verify, keywords, python_law, name, time_to_go, own._core if own else None)
     report = run["json"]
-    return SweepReport(report) if keywords.get("sweep") else VerificationReport(report)
+    return SweepReport(report) if keywords.get("sweep") else VerificationReport(report, run.get("closed_loop"))
 
 
 # The options of mintime.reproduce, from the library's table: {name: (kind, default, doc, choices)}.

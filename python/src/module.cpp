@@ -15,6 +15,7 @@
 #include "atomic_file.hpp"
 #include "flag_names.hpp"
 #include "mintime/error.hpp"
+#include "mintime/front_end_problem.hpp"
 #include "mintime/monte_carlo.hpp"
 #include "mintime/output_transaction.hpp"
 #include "mintime/paper_figures.hpp"
@@ -25,6 +26,7 @@
 #include "mintime/verification_laws.hpp"
 #include "mintime/verify_request.hpp"
 #include "python_law.hpp"
+#include "python_problem.hpp"
 #include "version.hpp"
 
 namespace py = pybind11;
@@ -47,6 +49,15 @@ py::dict solution_arrays(const SolveReport& report) {
   d["costate_times"] = r.costate_times;
   d["costates"] = r.costates;
   d["parameters"] = r.parameters;
+  return d;
+}
+
+// The law's run from x0, a row per sample (closed_loop.hpp's ClosedLoopTrajectory).
+py::dict closed_loop_arrays(const ClosedLoopTrajectory& run) {
+  py::dict d;
+  d["times"] = run.times;
+  d["states"] = run.states;
+  d["controls"] = run.controls;
   return d;
 }
 
@@ -142,11 +153,12 @@ void set_from_keywords(R& request, const py::dict& keywords, const Set& set) {
 
 // mintime.solve: the keywords set the request's options (None: the default); the report as the
 // JSON of `mintime solve --json` (as Python objects) and the kept solution's arrays.
-py::dict solve_from_python(const py::dict& keywords, const std::string& csv) {
+py::dict solve_from_python(const py::dict& keywords, const std::string& csv, const py::object& problem) {
   SolveRequest request;
   SolveReport report;
   try {
     set_from_keywords(request, keywords, set_solve_option);
+    if (!problem.is_none()) request.front_end_problem = problem.cast<const FrontEndProblem&>();
     py::gil_scoped_release release;
     report = run_solve(request);
   } catch (const InvalidInput& e) {
@@ -221,13 +233,14 @@ std::optional<FrontEndLaw> front_end_law(const py::object& law, const std::strin
 // option law; the JSON of `mintime verify --json` (as Python objects). The
 // request's files (the report, a sweep's CSV and heat maps) are written as the command's.
 py::dict verify_from_python(const py::dict& keywords, const py::object& law, const std::string& law_name,
-                            const py::object& time_to_go) {
+                            const py::object& time_to_go, const py::object& problem) {
   VerifyRequest request;
   VerifyOutcome outcome;
   std::string csv;
   try {
     set_from_keywords(request, keywords, set_verify_option);
     request.front_end_law = front_end_law(law, law_name, time_to_go);
+    if (!problem.is_none()) request.front_end_problem = problem.cast<const FrontEndProblem&>();
     py::gil_scoped_release release;  // a Python law takes it back for each call
     outcome = run_verify(request);
     csv = write_verify_files(outcome, request);
@@ -236,6 +249,7 @@ py::dict verify_from_python(const py::dict& keywords, const py::object& law, con
   }
   py::dict result;
   result["json"] = to_python(to_json(outcome, csv));
+  if (outcome.problem) result["closed_loop"] = closed_loop_arrays(outcome.problem->closed_loop);
   return result;
 }
 
@@ -299,9 +313,9 @@ void register_exceptions(py::module_& m) {
 
 // solve and reproduce over their typed requests.
 void bind_requests(py::module_& m) {
-  m.def("solve", &solve_from_python, py::arg("keywords"), py::arg("csv") = "",
-        "Solves a built-in problem: the keywords are the options of solve_options(); returns json, converged, "
-        "solution.");
+  m.def("solve", &solve_from_python, py::arg("keywords"), py::arg("csv") = "", py::arg("problem") = py::none(),
+        "Solves a built-in problem, or `problem` (an ExpressionProblem): the keywords are the options of "
+        "solve_options(); returns json, converged, solution.");
   m.def(
       "solve_options", [] { return option_table(solve_options()); },
       "Each option of solve: (name, kind, default, doc, choices).");
@@ -312,7 +326,7 @@ void bind_requests(py::module_& m) {
       "reproduce_options", [] { return option_table(reproduce_options()); },
       "Each option of reproduce: (name, kind, default, doc, choices).");
   m.def("verify", &verify_from_python, py::arg("keywords"), py::arg("law") = py::none(), py::arg("law_name") = "python",
-        py::arg("time_to_go") = py::none(),
+        py::arg("time_to_go") = py::none(), py::arg("problem") = py::none(),
         "Verifies a law: the keywords are the options of verify_options(), `law` a JointLaw or a callable in place "
         "of the option law; returns json.");
   m.def(
@@ -361,4 +375,5 @@ PYBIND11_MODULE(_mintime, m) {
   register_exceptions(m);
   bind_requests(m);
   bind_joint_law(m);
+  python::bind_problem(m);
 }

@@ -10,9 +10,11 @@ CLI = os.environ.get("MINTIME_CLI", "mintime")
 
 
 def without_timings(value):
-    """The JSON with every field that measures time on the clock removed (they differ run to run)."""
+    """The JSON with every field that measures time on the clock removed (they differ run to run),
+    and reused_analyses, which counts hits of this thread's cache of KKT patterns and so depends
+    on what the process solved before."""
     if isinstance(value, dict):
-        return {k: without_timings(v) for k, v in value.items() if "seconds" not in k}
+        return {k: without_timings(v) for k, v in value.items() if "seconds" not in k and k != "reused_analyses"}
     if isinstance(value, list):
         return [without_timings(v) for v in value]
     return value

@@ -67,8 +67,9 @@ def test_arrays_are_the_double_integrators_optimum():
 
 def test_refine_gives_the_switch_to_rounding():
     result = mintime.solve("double-integrator", intervals=50, refine=True)
-    assert result.refinement["status"] == "refined"
-    assert result.refinement["final_time"] == pytest.approx(2.0 * math.sqrt(math.pi), abs=1e-12)
+    assert result.refinement.status == "refined" and result.refinement.certificate.passed
+    assert result.refinement.final_time == pytest.approx(2.0 * math.sqrt(math.pi), abs=1e-12)
+    assert result.refinement.switch_times["u"] == pytest.approx([math.sqrt(math.pi)], abs=1e-12)
 
 
 @pytest.mark.parametrize(

@@ -24,10 +24,20 @@ struct ClosedLoopOptions {
   /// ranged one: within its range widened by bandᵢ). run_closed_loop needs n values; empty, the
   /// general verifier derives it (derived_arrival_band).
   Eigen::VectorXd arrival_band;
+  /// Keep every sample's state and held control (ClosedLoopRun::trajectory).
+  bool record = false;
 };
 
 /// Throws InvalidInput naming the first bad field (prefix + name) for a problem with n states.
 void validate(const ClosedLoopOptions& options, int n, const std::string& prefix = "");
+
+/// A recorded run: one row per sample instant k·Ts, through the one it arrived at or ended at,
+/// with the state there and the control held from it (NaN in the last row, where none is).
+struct ClosedLoopTrajectory {
+  Eigen::VectorXd times;
+  Eigen::MatrixXd states;
+  Eigen::MatrixXd controls;
+};
 
 /// What one run did.
 struct ClosedLoopRun {
@@ -39,6 +49,7 @@ struct ClosedLoopRun {
   Eigen::VectorXd peak_control;  ///< per control, max |uⱼ| before arrival
   std::string failure;           ///< the LawFailure, or the non-finite state, that ended the run
   long samples = 0;              ///< law evaluations
+  ClosedLoopTrajectory trajectory;  ///< with ClosedLoopOptions::record; else empty
 };
 
 /// ρ: the largest ratio of a control's two bounds, max(−lower, upper) / min(−lower, upper), over

@@ -62,6 +62,7 @@ struct ProblemVerification {
   ProblemVerificationOptions options;  ///< as used: the sample box derived when none was given
   Eigen::VectorXd initial_state;
   std::optional<double> law_arrival;      ///< first sample in the arrival band
+  ClosedLoopTrajectory closed_loop;       ///< the law's run from x0, sample by sample
   double optimum_time = 0.0;              ///< refined tf when certified, else the collocation's; NaN: none
   std::optional<double> optimum_arrival;  ///< the optimum's first sample in the band
   double gap_tolerance = 0.0;             ///< as used

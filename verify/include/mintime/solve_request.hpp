@@ -4,11 +4,13 @@
 // Python (`mintime.solve`) are front ends over solve_options() and run_solve().
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mintime/arm_parameters.hpp"
 #include "mintime/arm_problems.hpp"
+#include "mintime/front_end_problem.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/paper_case.hpp"
 #include "mintime/request_options.hpp"
@@ -33,6 +35,10 @@ struct SolveRequest {
   double tf_max = 100.0;             ///< s
   IpoptOptions ipopt;                ///< tolerance, max_iterations, max_seconds, …
   bool refine = false;               ///< refine the switching times and certify them
+  /// Instead of `problem` and its options (a Python mintime.Problem); only a front end in the
+  /// same process gives it. Its final-time bounds are its own (tf_max does not apply), and
+  /// without tf_guess it starts from its InitialGuess::final_time alone.
+  std::optional<FrontEndProblem> front_end_problem;
   std::vector<std::string> given;    ///< the options a front end set, in order (set_solve_option)
 };
 

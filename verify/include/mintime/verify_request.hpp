@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mintime/front_end_problem.hpp"
 #include "mintime/parallel_for.hpp"
 #include "mintime/problem_verification.hpp"
 #include "mintime/request_options.hpp"
@@ -28,13 +29,17 @@ struct FrontEndLaw {
 };
 
 /// Everything a verification is given; each field is the option of its name (verify_options),
-/// but for front_end_law, which only a front end in the same process can give.
+/// but for front_end_law and front_end_problem, which only a front end in the same process can give.
 struct VerifyRequest {
   std::string problem = "paper";  ///< "paper", "double-integrator" or "arm-torque"
   std::string law = "switching-curve";
   std::string law_library;                  ///< a shared library of the C ABI (law_abi.h) instead of `law`
   std::optional<FrontEndLaw> front_end_law;  ///< instead of `law`; not for a sweep
   std::string mutant = "none";               ///< a MutantKind's name (law_mutants.hpp): a wrong version of the law
+  /// Instead of `problem` (a Python mintime.Problem), verified by the general verifier; only a
+  /// front end in the same process gives it. Without sample_lower and sample_upper its coverage
+  /// box is derived from its optimum.
+  std::optional<FrontEndProblem> front_end_problem;
   /// The paper's case: its arm, start and target, bounds, steps, meshes, grids, coverage and seed;
   /// the general verifier takes its seed, and its meshes, intervals and coverage where given.
   VerificationOptions paper;

@@ -85,6 +85,44 @@ double control_bound_ratio(const Problem& problem) {
   return rho;
 }
 
+namespace {
+
+// u clamped into the box as `held`, with the run's bound violation, peak controls and the switches
+// (crossings of the middle of a finite range; `side` is each control's last side of it) at t.
+void hold_control(const std::vector<Bound>& box, double t, const Eigen::VectorXd& u, Eigen::VectorXd& held,
+                  std::vector<int>& side, ClosedLoopRun& run) {
+  for (Eigen::Index j = 0; j < u.size(); ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    const Bound& b = box[jj];
+    held(j) = std::clamp(u(j), b.lower, b.upper);
+    run.bound_violation = std::max(run.bound_violation, std::abs(u(j) - held(j)));
+    run.peak_control(j) = std::max(run.peak_control(j), std::abs(u(j)));
+    if (!std::isfinite(b.lower) || !std::isfinite(b.upper)) continue;
+    const double middle = 0.5 * (b.lower + b.upper);
+    const int s = held(j) > middle ? 1 : held(j) < middle ? -1 : 0;
+    if (s == 0) continue;
+    if (side[jj] != 0 && s != side[jj]) run.switch_times[jj].push_back(t);
+    side[jj] = s;
+  }
+}
+
+// The recorded rows as the run's trajectory.
+ClosedLoopTrajectory packed_trajectory(const std::vector<double>& times, const std::vector<Eigen::VectorXd>& states,
+                                       const std::vector<Eigen::VectorXd>& controls, int n, int m) {
+  ClosedLoopTrajectory r;
+  const auto rows = static_cast<Eigen::Index>(times.size());
+  r.times = Eigen::Map<const Eigen::VectorXd>(times.data(), rows);
+  r.states.resize(rows, n);
+  r.controls.resize(rows, m);
+  for (Eigen::Index k = 0; k < rows; ++k) {
+    r.states.row(k) = states[static_cast<std::size_t>(k)].transpose();
+    r.controls.row(k) = controls[static_cast<std::size_t>(k)].transpose();
+  }
+  return r;
+}
+
+}  // namespace
+
 ClosedLoopRun run_closed_loop(const Problem& problem, ControlLaw& law, const Eigen::VectorXd& x0,
                               const ClosedLoopOptions& o) {
   const int n = problem.state_count(), m = problem.control_count();
@@ -93,24 +131,29 @@ ClosedLoopRun run_closed_loop(const Problem& problem, ControlLaw& law, const Eig
   if (o.arrival_band.size() != n)
     throw InvalidInput("arrival_band", std::to_string(o.arrival_band.size()) + " values",
                        "needs one per state (" + std::to_string(n) + ")");
-  const Eigen::VectorXd& band = o.arrival_band;
-  const std::vector<Bound>& box = problem.bounds.controls;
   ClosedLoopRun run;
   run.switch_times.resize(static_cast<std::size_t>(m));
   run.peak_control = Eigen::VectorXd::Zero(m);
   Rk4 rk4(problem);
-  Eigen::VectorXd x = x0, u(m), held(m);
+  Eigen::VectorXd x = x0, u(m), held = Eigen::VectorXd::Constant(m, std::nan(""));
   std::vector<int> side(static_cast<std::size_t>(m), 0);  // −1 below the middle of the range, +1 above
+  std::vector<double> times;
+  std::vector<Eigen::VectorXd> states, controls;
   law.reset();
   const double h = o.sample_period / o.substeps;
   const auto steps = static_cast<long>(std::floor(o.horizon / o.sample_period));
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * o.sample_period;
+    if (o.record) {
+      times.push_back(t);
+      states.push_back(x);
+      controls.push_back(Eigen::VectorXd::Constant(m, std::nan("")));  // the held control, once there is one
+    }
     if (!x.allFinite()) {
       run.failure = "the state became non-finite at t = " + format_value(t) + " s";
       break;
     }
-    if (in_arrival_band(problem.bounds, x, band)) {
+    if (in_arrival_band(problem.bounds, x, o.arrival_band)) {
       run.arrival = t;
       break;
     }
@@ -125,23 +168,11 @@ ClosedLoopRun run_closed_loop(const Problem& problem, ControlLaw& law, const Eig
       run.failure = "the law returned a non-finite control at t = " + format_value(t) + " s";
       break;
     }
-    for (int j = 0; j < m; ++j) {
-      const Bound& b = box[static_cast<std::size_t>(j)];
-      held(j) = std::clamp(u(j), b.lower, b.upper);
-      run.bound_violation = std::max(run.bound_violation, std::abs(u(j) - held(j)));
-      run.peak_control(j) = std::max(run.peak_control(j), std::abs(u(j)));
-      if (std::isfinite(b.lower) && std::isfinite(b.upper)) {
-        const double middle = 0.5 * (b.lower + b.upper);
-        const int s = held(j) > middle ? 1 : held(j) < middle ? -1 : 0;
-        if (s != 0) {
-          if (side[static_cast<std::size_t>(j)] != 0 && s != side[static_cast<std::size_t>(j)])
-            run.switch_times[static_cast<std::size_t>(j)].push_back(t);
-          side[static_cast<std::size_t>(j)] = s;
-        }
-      }
-    }
+    hold_control(problem.bounds.controls, t, u, held, side, run);
+    if (o.record) controls.back() = held;
     for (int s = 0; s < o.substeps; ++s) rk4.step(x, held, h);
   }
+  if (o.record) run.trajectory = packed_trajectory(times, states, controls, n, m);
   return run;
 }
 

@@ -169,12 +169,15 @@ ProblemVerification verify_problem(const Problem& problem, const LawUnderTest& l
     throw InvalidInput("x0", detail::format_state(r.initial_state), "is the target: nothing to verify");
 
   std::vector<Check> optimum_checks;
-  const detail::StateOutcome s = detail::run_state(problem, law, o, o.optimum, &optimum_checks);
+  ProblemVerificationOptions recorded = o;  // x0's run is kept, sample by sample
+  recorded.closed_loop.record = true;
+  const detail::StateOutcome s = detail::run_state(problem, law, recorded, o.optimum, &optimum_checks);
   r.options = o;
   const bool derived = o.sample_lower.size() == 0;
   if (derived) derive_sample_box(problem, s.search, r.initial_state, r.options);
   r.coverage = coverage_statement(r.options, derived);
   r.law_arrival = s.run.arrival;
+  r.closed_loop = s.run.trajectory;
   r.optimum_time = s.optimum.time;
   r.optimum_arrival = s.optimum.arrival;
   r.gap_tolerance = s.gap_tolerance;

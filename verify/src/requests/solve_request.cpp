@@ -234,12 +234,43 @@ Problem build(const SolveRequest& r, double tf_guess, SolveReport& report) {
   return build_arm(r, tf_guess, report);
 }
 
+// A front end's problem: the built-in problems' options, and tf_max, which its bounds hold, are refused.
+void refuse_built_in_options(const SolveRequest& r) {
+  const std::string what = "does not apply to a problem of your own, whose Problem holds its model and bounds";
+  for (const Option& o : problem_options())
+    if (o.name != "method" && o.name != "intervals" && is_given(r, o.name)) throw InvalidInput(o.name, "given", what);
+  if (is_given(r, "tf_max")) throw InvalidInput("tf_max", "given", what);
+}
+
+// A front end's problem solved from each guess (its own final-time guess without tf_guess).
+SolveReport solve_front_end_problem(const SolveRequest& r) {
+  refuse_built_in_options(r);
+  const FrontEndProblem p = named(*r.front_end_problem);
+  SolveReport report;
+  report.problem = p.problem.name;
+  report.mesh = {r.method, static_cast<int>(r.intervals), {}};
+  report.parameters = nlohmann::json::object();
+  report.state_names = p.state_names;
+  report.control_names = p.control_names;
+  report.path_names = p.path_names;
+  for (int j = 0; j < p.problem.control_count(); ++j)
+    report.signals.push_back({p.control_names[static_cast<std::size_t>(j)], false, j});
+  const std::vector<double> guesses = r.tf_guess.empty() ? std::vector<double>{p.problem.initial_guess.final_time}
+                                                         : r.tf_guess;
+  const Transcription transcription =
+      validate_under_options(solver_fields, [&] { return Transcription(p.problem, report.mesh); });
+  report.run = validate_under_options(solver_fields, [&] { return solve_multistart(transcription, guesses, r.ipopt); });
+  if (r.refine) report.refinement = refine_switching_times(p.problem, report.run.result());
+  return report;
+}
+
 }  // namespace
 
 SolveReport run_solve(const SolveRequest& r) {
-  refuse_other_problems_options(r);
   if (r.intervals < std::numeric_limits<int>::min() || r.intervals > std::numeric_limits<int>::max())
     throw InvalidInput("intervals", std::to_string(r.intervals), "must be between 1 and 1000000");
+  if (r.front_end_problem) return solve_front_end_problem(r);
+  refuse_other_problems_options(r);
   const std::vector<double> guesses = final_time_guesses(r);
   SolveReport report;
   report.problem = r.problem;

@@ -188,6 +188,20 @@ void refuse_options_not_of(const R& r) {
     if (is_given(r, arm_only) && r.problem == "double-integrator") throw InvalidInput(arm_only, "given", what);
 }
 
+// A front end's problem: the options of the built-in problems are refused by name (v_min and
+// v_max remain, the bounds a built-in joint law is made for).
+void refuse_built_in_problem_options(const R& r) {
+  const std::string what = "does not apply to a problem of your own, whose Problem holds its model and bounds";
+  for (const char* built_in : {"problem", "x1", "x2", "tau1_max", "tau2_max", "m1", "m2", "l1", "l2", "g",
+                               "theta1_start", "theta2_start", "theta1_target", "theta2_target", "coriolis",
+                               "no_torque_budget", "closed_loop_step", "arm_sample_period", "hjb_grid", "x1_min",
+                               "x1_max", "x1_points", "x2_min", "x2_max", "x2_points"})
+    if (is_given(r, built_in)) throw InvalidInput(built_in, "given", what);
+  for (const char* sweep_only : {"sweep_points", "sweep_samples"})
+    if (is_given(r, sweep_only) && !r.sweep)
+      throw InvalidInput(sweep_only, "given", "needs " + option_reference("sweep"));
+}
+
 // A problem other than the paper's case, its law under test and the default box of the coverage sample.
 struct GeneralCase {
   Problem problem;
@@ -267,6 +281,21 @@ GeneralCase arm_torque_case(const R& r) {
   return c;
 }
 
+// A front end's problem; its coverage box, unless given, derived from its optimum.
+GeneralCase front_end_case(const R& r) {
+  const FrontEndProblem p = named(*r.front_end_problem);
+  GeneralCase c{p.problem, {}, {}, {}, ""};
+  if (r.law == "optimal-replay" && !r.front_end_law && r.law_library.empty()) {
+    c.law = replay_with_mutant(r, c.problem);
+    c.law_note = "the refined optimum from each run's first state, played back as its mean over each sample period";
+    return c;
+  }
+  const ControlBounds bounds = checked_bounds(r.paper.bounds);  // a built-in joint law's
+  c.law = problem_law_with_mutant(r, c.problem,
+                                  joint_law_for_bounds(r, bounds, c.problem.state_count(), c.problem.control_count()));
+  return c;
+}
+
 // The general verifier's and its sweep's fields (problem_verification.hpp, problem_sweep.hpp) as options.
 const FlagNames general_fields = {{"closed_loop.sample_period", "sample_period"},
                                   {"closed_loop.substeps", "substeps"},
@@ -293,8 +322,9 @@ ProblemVerificationOptions general_options(const R& r, const GeneralCase& c) {
   };
   o.sample_lower = r.sample_lower.empty() ? c.sample_lower : Eigen::VectorXd(vector(r.sample_lower));
   o.sample_upper = r.sample_upper.empty() ? c.sample_upper : Eigen::VectorXd(vector(r.sample_upper));
-  // A front end's own law (a Python callable) runs in this process only.
-  o.workers = r.front_end_law ? 1 : r.workers;
+  // A front end's own law (a Python callable), or a problem that calls one, runs in this process only.
+  const bool in_process = r.front_end_law || (r.front_end_problem && r.front_end_problem->calls_python);
+  o.workers = in_process ? 1 : r.workers;
   validate_under_options(general_fields, [&] { validate(o, c.problem.state_count()); });
   return o;
 }
@@ -316,8 +346,14 @@ VerifyOutcome problem_sweep(const R& r, const GeneralCase& c, const ProblemVerif
 
 // The general verifier on a problem other than the paper's case.
 VerifyOutcome run_general(const R& r, const ProgressCallback& progress) {
-  refuse_options_not_of(r);
-  const GeneralCase c = r.problem == "double-integrator" ? double_integrator_case(r) : arm_torque_case(r);
+  if (r.front_end_problem) {
+    refuse_built_in_problem_options(r);
+  } else {
+    refuse_options_not_of(r);
+  }
+  const GeneralCase c = r.front_end_problem            ? front_end_case(r)
+                        : r.problem == "double-integrator" ? double_integrator_case(r)
+                                                           : arm_torque_case(r);
   const ProblemVerificationOptions o = general_options(r, c);
   const int n = c.problem.state_count();
   Eigen::VectorXd x0(n);
@@ -334,7 +370,7 @@ VerifyOutcome run_general(const R& r, const ProgressCallback& progress) {
 
 VerifyOutcome run_verify(const VerifyRequest& r, const ProgressCallback& progress) {
   refuse_conflicts(r);
-  if (r.problem != "paper") return run_general(r, progress);
+  if (r.problem != "paper" || r.front_end_problem) return run_general(r, progress);
   refuse_general_options(r);
   const VerificationOptions o = paper_verification_options(r);
   if (r.sweep) return paper_sweep(r, o, progress);
