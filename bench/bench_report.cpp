@@ -425,6 +425,52 @@ void render_verification(const nlohmann::json& verifier) {
   }
 }
 
+// A row of render_python_problems rather than of render_python.
+bool is_python_problem_row(const std::string& name) {
+  return name.rfind("BM_ArmTorqueSolve_", 0) == 0 || name.rfind("BM_PythonProblemTrace", 0) == 0;
+}
+
+// One arm-torque row of BM_ArmTorqueSolve: each side's median solve time, iterations and tf.
+struct ArmTorqueRow {
+  double builtin_ms = 0.0, python_ms = 0.0;
+  double builtin_iterations = 0.0, python_iterations = 0.0, builtin_tf = 0.0, python_tf = 0.0;
+};
+
+// The built-in arm-torque beside mintime.examples.torque_arm, its Python twin.
+void render_python_problems(const nlohmann::json& python) {
+  std::map<std::pair<int, int>, ArmTorqueRow> rows;  // (method, N)
+  double trace_ms = 0.0;
+  for (const auto& b : python["benchmarks"]) {
+    if (b.value("aggregate_name", "") != "median") continue;
+    const std::string name = b["run_name"].get<std::string>();
+    if (name.rfind("BM_PythonProblemTrace", 0) == 0) trace_ms = 1e3 / b.value("items_per_second", 1.0);
+    if (name.rfind("BM_ArmTorqueSolve_", 0) != 0) continue;
+    const std::size_t slash = name.find('/');
+    const bool is_python = name.substr(0, slash) == "BM_ArmTorqueSolve_python";
+    const std::string args = name.substr(slash + 1);  // "method/N"
+    ArmTorqueRow& row = rows[{std::stoi(args), std::stoi(args.substr(args.find('/') + 1))}];
+    (is_python ? row.python_ms : row.builtin_ms) = b.value("real_time", 0.0);
+    (is_python ? row.python_iterations : row.builtin_iterations) = b.value("ipopt_iterations", 0.0);
+    (is_python ? row.python_tf : row.builtin_tf) = b.value("final_time", 0.0);
+  }
+  if (rows.empty()) return;
+  std::printf("\n## Problems written in Python (median of 3 repetitions)\n\n");
+  std::printf(
+      "`mintime.examples.torque_arm()`, the built-in arm-torque written in Python with `mintime.Problem`\n"
+      "(recorded once into expression graphs that C++ differentiates with the same AD scalars),\n"
+      "beside `mintime.solve(\"arm-torque\")`, one solve each from tf guess 1, timed by the solver's\n"
+      "`solve_seconds`, row by row in one run (`BM_ArmTorqueSolve_*`). Recording the arm's\n"
+      "functions (`BM_PythonProblemTrace`): %.2f ms.\n\n",
+      trace_ms);
+  std::printf("| method | N | built-in | Python | Python / built-in | iterations | tf built-in − Python |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const auto& [row, r] : rows)
+    std::printf("| %s | %d | %.2f ms | %.2f ms | %.2f | %.0f / %.0f | %.1e |\n",
+                row.first == 0 ? "trapezoidal" : "hermite-simpson", row.second, r.builtin_ms, r.python_ms,
+                r.builtin_ms > 0.0 ? r.python_ms / r.builtin_ms : 0.0, r.builtin_iterations, r.python_iterations,
+                r.builtin_tf - r.python_tf);
+}
+
 // Python laws beside C++ ones.
 void render_python(const nlohmann::json& python) {
   // Per benchmark (without its _cpp or _python) the median time per item in each language.
@@ -434,6 +480,7 @@ void render_python(const nlohmann::json& python) {
   for (const auto& b : python["benchmarks"]) {
     if (b.value("aggregate_name", "") != "median") continue;
     const std::string name = b["run_name"].get<std::string>();
+    if (is_python_problem_row(name)) continue;  // render_python_problems
     const std::size_t split = name.rfind('_');
     const double seconds = 1.0 / b.value("items_per_second", 0.0);
     if (name.rfind("BM_PythonCallPart_", 0) == 0)
@@ -509,5 +556,6 @@ int main(int argc, char** argv) {
   if (loaded.size() >= 2) render_controllers(loaded[1]);
   if (loaded.size() >= 3) render_verification(loaded[2]);
   if (loaded.size() >= 4) render_python(loaded[3]);
+  if (loaded.size() >= 4) render_python_problems(loaded[3]);
   return 0;
 }

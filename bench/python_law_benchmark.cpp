@@ -1,6 +1,8 @@
 // What a law written in Python costs the verifier: one call from C++ into Python, and a whole
 // verification with the Python law beside the same law in C++, in one run (docs/benchmarks.md,
-// "Python laws"). The interpreter is embedded; the law is the adapter the Python module uses.
+// "Python laws"); and what a problem written in Python costs a solve beside the same problem
+// built in C++ ("Problems written in Python"). The interpreter is embedded; the law is the
+// adapter the Python module uses.
 
 #include <benchmark/benchmark.h>
 #include <pybind11/embed.h>
@@ -8,6 +10,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "mintime/double_integrator_problem.hpp"
 #include "mintime/joint_laws.hpp"
@@ -184,6 +187,80 @@ void BM_VerifyProblem_cpp(benchmark::State& state) { verify_double_integrator(st
 void BM_VerifyProblem_python(benchmark::State& state) { verify_double_integrator(state, python_law(), false); }
 BENCHMARK(BM_VerifyProblem_cpp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VerifyProblem_python)->Unit(benchmark::kMillisecond);
+
+// Problems written in Python: mintime.examples.torque_arm, the built-in arm-torque written with
+// mintime.Problem, recorded once into expression graphs. `solve` returns the solver's own
+// solve_seconds (what both rows are timed by, the Python call around it excluded), its
+// iterations and tf. The package is imported from PYTHONPATH (bench/run sets it).
+constexpr const char* problem_source = R"(
+import mintime, mintime.examples
+def solve(problem, method, intervals):
+    r = mintime.solve(problem, method=method, intervals=intervals, tf_guess=[1.0])
+    return r.solve_seconds, r.iterations, r.final_time
+)";
+
+// The package's functions, imported once; none (and `why`) when the package cannot be imported.
+struct PythonProblems {
+  py::object solve, torque_arm, problem;
+  std::string why;
+};
+
+PythonProblems& python_problems() {
+  static PythonProblems p = [] {
+    interpreter();
+    py::gil_scoped_acquire gil;
+    PythonProblems r;
+    try {
+      py::exec(problem_source);
+      r.solve = py::globals()["solve"];
+      r.torque_arm = py::module_::import("mintime.examples").attr("torque_arm");
+      r.problem = r.torque_arm();
+    } catch (const py::error_already_set& e) {
+      r.why = std::string("mintime could not be imported (bench/run sets PYTHONPATH): ") + e.what();
+    }
+    return r;
+  }();
+  return p;
+}
+
+// Recording the arm's functions: mintime.examples.torque_arm(), a Problem made from Python.
+void BM_PythonProblemTrace(benchmark::State& state) {
+  PythonProblems& p = python_problems();
+  if (!p.why.empty()) return state.SkipWithError(p.why.c_str());
+  py::gil_scoped_acquire gil;
+  for (auto _ : state) benchmark::DoNotOptimize(p.torque_arm().ptr());
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PythonProblemTrace)->Unit(benchmark::kMillisecond);
+
+// One solve from tf guess 1 of the built-in arm-torque or of its Python twin, timed by its
+// solve_seconds; args: method (0 trapezoidal, 1 Hermite–Simpson) and N.
+void arm_torque_solve(benchmark::State& state, bool python) {
+  PythonProblems& p = python_problems();
+  if (!p.why.empty()) return state.SkipWithError(p.why.c_str());
+  py::gil_scoped_acquire gil;
+  const py::object problem = python ? p.problem : py::str("arm-torque");
+  const char* method = state.range(0) == 0 ? "trapezoidal" : "hermite-simpson";
+  py::tuple r;
+  for (auto _ : state) {
+    r = p.solve(problem, method, state.range(1));
+    state.SetIterationTime(r[0].cast<double>());
+  }
+  state.counters["ipopt_iterations"] = r[1].cast<double>();
+  state.counters["final_time"] = r[2].cast<double>();
+}
+// Registered row by row, built-in then Python, so that both sides of a row run side by side in time.
+const bool arm_torque_rows = [] {
+  for (const int method : {0, 1})
+    for (const int intervals : {50, 200, 800})
+      for (const bool python : {false, true})
+        benchmark::RegisterBenchmark(python ? "BM_ArmTorqueSolve_python" : "BM_ArmTorqueSolve_builtin",
+                                     arm_torque_solve, python)
+            ->Args({method, intervals})
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
+  return true;
+}();
 
 }  // namespace
 

@@ -60,4 +60,15 @@ if(MINTIME_BUILD_TESTS AND MINTIME_BUILD_PYTHON)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/mpl"
     PASS_REGULAR_EXPRESSION
     "refined tf = 3\\.54490770181[0-9].*paper law: verdict: pass.*sign error: verdict: fail.*joint arrival 3\\.2[234] s.*joint arrival 3\\.5[456] s.*figures written: arm\\.png, double_integrator\\.png")
+  # A problem written in Python (docs/examples/10_python_problem.py): the compiled
+  # harmonic_oscillator_problem from the same start refines to tf = 4.747930311996 (arcs 0.5234,
+  # pi, 1.0829), which the recorded one must match to 1e-11; the semicircle law passes, velocity
+  # damping fails by the gap, and the figure is written.
+  add_test(NAME example_10_python_problem
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/10_python_problem.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/python-problem)
+  set_tests_properties(example_10_python_problem PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg;MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/mpl"
+    PASS_REGULAR_EXPRESSION
+    "refined tf = 4\\.7479303119[0-9]* s.*certificate: passed.*semicircle law: verdict: pass.*damping law: verdict: fail, failed: [a-z_., ]*gap\\.arrival.*figures written: oscillator\\.png")
 endif()

@@ -7,12 +7,13 @@ import numpy as np
 import pytest
 
 import mintime
+import mintime.examples
 
 INF = math.inf
 
 
 def oscillator():
-    """ẍ = −x + u, |u| ≤ 1, from (1, 0) to rest at the origin: the issue's surface."""
+    """ẍ = −x + u, |u| ≤ 1, from (1, 0) to rest at the origin, written as a user would."""
     def f(x, u):
         return [x[1], -x[0] + u[0]]
     return mintime.Problem(dynamics=f, initial_state=[1, 0], final_state=[0, 0], control_lower=[-1], control_upper=[1])
@@ -65,56 +66,12 @@ def test_a_python_law_on_a_python_problem_passes_and_a_slow_one_fails_by_the_gap
     assert slow.verdict == "fail" and "gap.arrival" in slow.failed
 
 
-# The torque-limited arm of the paper (point masses 1 kg, links 1 m, g = 9.81), written in Python
-# with the same operations as lib/include/mintime/arm_dynamics.hpp.
-START, TARGET = np.array([-math.pi / 3, math.pi / 2]), np.array([math.pi / 2, -math.pi / 2])
-
-
-def coriolis_and_gravity(theta, w, sin):
-    """C(θ, θ̇) (Euler–Lagrange) and G(θ), as arm_dynamics.hpp computes them."""
-    h = sin(theta[1])
-    c = [-h * (2.0 * w[0] * w[1] + w[1] * w[1]), h * w[0] * w[0]]
-    outer = 9.81 * sin(theta[0] + theta[1])
-    return c, [-2.0 * 9.81 * sin(theta[0]) - outer, -outer]
-
-
-def arm_acceleration(theta, w, tau, sin, cos):
-    """θ̈ = M⁻¹(τ − C − G) by Cramer's rule."""
-    coupling, d4 = cos(theta[1]), 1.0
-    d1, d2 = 2.0 + d4 + 2.0 * coupling, d4 + coupling
-    c, g = coriolis_and_gravity(theta, w, sin)
-    b = [tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]]
-    det = d1 * d4 - d2 * d2
-    return [(d4 * b[0] - d2 * b[1]) / det, (d1 * b[1] - d2 * b[0]) / det]
-
-
-def straight_line_guess(tf):
-    """The built-in arm's start: the straight line at constant rate, at rest at both ends, with
-    the torques of inverse dynamics for θ̈ = 0, τ = C + G."""
-    t = np.linspace(0.0, tf, 33)
-    theta = START + np.outer(t / tf, TARGET - START)
-    w = np.tile((TARGET - START) / tf, (33, 1))
-    w[0] = w[-1] = 0.0
-    tau = []
-    for th, wk in zip(theta, w):
-        c, g = coriolis_and_gravity(th, wk, math.sin)
-        tau.append([(0.0 + c[0]) + g[0], (0.0 + c[1]) + g[1]])
-    return t, np.hstack([theta, w]), np.array(tau)
-
-
-def python_arm():
-    def dynamics(x, u):
-        a = arm_acceleration(x[:2], x[2:], u, mintime.sin, mintime.cos)
-        return [x[2], x[3], a[0], a[1]]
-    return mintime.Problem(dynamics, initial_state=[*START, 0, 0], final_state=[*TARGET, 0, 0],
-                           control_lower=[-30, -30], control_upper=[30, 30], guess=straight_line_guess)
-
-
 @pytest.mark.parametrize("method", ["trapezoidal", "hermite-simpson"])
 def test_the_arm_written_in_python_solves_as_the_built_in_one(method):
-    # The same model through the same AD scalars and the same start: the same iterates, so the
-    # same iterations and tf to rounding (1e-12), from one guess and from the built-in's four.
-    p = python_arm()
+    # mintime.examples.torque_arm is the C++ arm_torque_problem written in Python: the same
+    # operations through the same AD scalars from the same start, so the same iterates, the same
+    # iterations and tf to rounding (1e-12), from one guess and from the built-in's four.
+    p = mintime.examples.torque_arm()
     for guesses in ([1.0], [1.0, 0.5, 0.25, 2.0]):
         built_in = mintime.solve("arm-torque", method=method, intervals=40, tf_guess=guesses)
         ours = mintime.solve(p, method=method, intervals=40, tf_guess=guesses)
