@@ -98,7 +98,7 @@ add_test(NAME Install.ConsumerFindsLinksAndRuns
 # The Python package (python/), by pytest through CTest: one test per file, the package from the
 # build tree, the command line beside it to compare with (tests/python/conftest.py).
 if(MINTIME_BUILD_PYTHON)
-  foreach(suite solve verify reproduce problem)
+  foreach(suite solve verify reproduce problem typing)
     add_test(NAME Python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)

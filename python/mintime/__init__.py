@@ -427,24 +427,59 @@ def merge(inputs, **options):
 _REQUIRED = object()  # a parameter of _signature's `first` without a default
 
 
-def _signature(options, first=()):
-    """A function's real signature: `first` (name, default or _REQUIRED) positional, then every
-    option and the outputs csv and plot as keywords defaulting to None (the request's own default)."""
+def _angle(text):
+    """An angle option's default text ("pi", "-5pi/6", "0") as radians."""
+    if "pi" not in text:
+        return float(text)
+    coefficient, _, divisor = text.partition("pi")
+    factor = {"": 1.0, "-": -1.0}.get(coefficient)
+    factor = float(coefficient) if factor is None else factor
+    return factor * _math.pi / (float(divisor.lstrip("/")) if divisor else 1.0)
+
+
+def _default(kind, text):
+    """An option's default as the Python value it stands for; None where the request decides
+    (an empty default: e.g. tf_guess's, which depends on the problem)."""
+    if kind == "flag":
+        return False
+    if text == "":
+        return None
+    return {"integer": int, "number": float, "angle": _angle,
+            "numbers": lambda t: [float(v) for v in t.split(",")]}.get(kind, str)(text)
+
+
+def _annotation(kind, choices):
+    """The type an option's keyword takes: a Literal of its choices, or its kind's type."""
+    import typing
+    if choices:
+        return typing.Literal[tuple(choices)]
+    return {"integer": int, "number": float, "angle": typing.Union[float, str], "flag": bool,
+            "numbers": typing.Sequence[float]}.get(kind, str)
+
+
+def _signature(options, first=(), outputs=()):
+    """A function's real signature: `first` (name, default or _REQUIRED, annotation) positional,
+    then every option as a keyword with its default and type, then the outputs (csv, plot) as
+    keywords defaulting to None. A keyword left out, or given as None, is the request's own default."""
     import inspect
     empty = inspect.Parameter.empty
     parameters = [inspect.Parameter(name, inspect.Parameter.POSITIONAL_OR_KEYWORD,
-                                    default=empty if default is _REQUIRED else default)
-                  for name, default in first]
-    names = [name for name, _ in first]
-    parameters += [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=None)
-                   for name in options if name not in names]
+                                    default=empty if default is _REQUIRED else default, annotation=annotation)
+                  for name, default, annotation in first]
+    names = {name for name, _, _ in first}
+    parameters += [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=_default(kind, default),
+                                     annotation=_annotation(kind, choices))
+                   for name, (kind, default, _, choices) in options.items() if name not in names]
+    parameters += [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=None, annotation=str)
+                   for name in outputs]
     return inspect.Signature(parameters)
 
 
 def _table_doc(command, options, outputs):
     """The options of a command as its docstring lists them."""
     lines = [f"\n    Options of mintime.{command} (keyword, default: description):"]
-    lines += [f"      {name} ({default or 'None'}): {doc}" for name, (_, default, doc, _) in options.items()]
+    lines += [f"      {name} ({default or 'None'}): {doc}" + (f" [{', '.join(choices)}]" if choices else "")
+              for name, (_, default, doc, choices) in options.items()]
     lines += [f"      {name} (None): {doc}" for name, doc in outputs]
     return "\n".join(lines) + "\n"
 
@@ -485,14 +520,18 @@ def _law(name, v_min, v_max):
         raise _request_error(error, {}) from None
 
 
-solve.__signature__ = _signature(list(_SOLVE_OPTIONS) + ["csv"], first=[("problem", "double-integrator")])
+import typing as _typing  # noqa: E402  (the signatures' annotations)
+
+_PROBLEM = _typing.Union[Problem, str]
+solve.__signature__ = _signature(_SOLVE_OPTIONS, first=[("problem", "double-integrator", _PROBLEM)], outputs=["csv"])
 solve.__doc__ += _table_doc("solve", _SOLVE_OPTIONS, [("csv", "write the solution and costates here (only when converged)")])
-reproduce.__signature__ = _signature(list(_REPRODUCE_OPTIONS) + ["csv", "plot"])
+reproduce.__signature__ = _signature(_REPRODUCE_OPTIONS, outputs=["csv", "plot"])
 reproduce.__doc__ += _table_doc("reproduce", _REPRODUCE_OPTIONS, [
     ("csv", "write the trajectory (true, measured and estimated state, v, tau) here"),
     ("plot", "write the paper's Figs. 2-6 (PNG and SVG, via gnuplot) and their CSV into this directory")])
-verify.__signature__ = _signature(list(_VERIFY_OPTIONS),
-                                  first=[("law", "switching-curve"), ("problem", "paper"), ("time_to_go", None)])
+verify.__signature__ = _signature(_VERIFY_OPTIONS, first=[
+    ("law", "switching-curve", _typing.Union[str, _typing.Callable[..., _typing.Any]]), ("problem", "paper", _PROBLEM),
+    ("time_to_go", None, _typing.Optional[_typing.Callable[..., _typing.Any]])])
 verify.__doc__ += _table_doc("verify", _VERIFY_OPTIONS, [])
-merge.__signature__ = _signature(list(_MERGE_OPTIONS), first=[("inputs", _REQUIRED)])
+merge.__signature__ = _signature(_MERGE_OPTIONS, first=[("inputs", _REQUIRED, _typing.Sequence[str])])
 merge.__doc__ += _table_doc("merge", _MERGE_OPTIONS, [])

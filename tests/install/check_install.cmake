@@ -2,7 +2,8 @@
 # then the model-only consumer (tests/install/core) where pkg-config finds no Ipopt and NLopt may
 # not be looked up: COMPONENTS core must configure, build and run, COMPONENTS solvers must fail
 # naming Ipopt. With PYTHON (the interpreter the package was built for), the installed Python
-# package is imported from the prefix's PYTHON_SITE_DIR and solves.
+# package is imported from the prefix's PYTHON_SITE_DIR, solves a built-in problem and one written
+# in Python (mintime.examples), and has its type stub and py.typed.
 # Usage: cmake -DBUILD=<build dir> -DSOURCE=<tests/install> -DWORK=<scratch dir>
 #              [-DPYTHON=<python3> -DPYTHON_SITE_DIR=<lib/pythonX.Y/site-packages>] -P check_install.cmake
 file(REMOVE_RECURSE "${WORK}")
@@ -36,10 +37,10 @@ endforeach()
 if(PYTHON)
   # From an empty working directory, so that nothing but the prefix can provide the package.
   execute_process(COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${WORK}/prefix/${PYTHON_SITE_DIR}" ${PYTHON} -c
-                          "import mintime; r = mintime.solve(intervals=20); print(mintime.__file__, r.status)"
+                          "import os, mintime, mintime.examples; r = mintime.solve(intervals=20); q = mintime.solve(mintime.examples.oscillator(), intervals=20); typed = all(os.path.isfile(os.path.join(os.path.dirname(mintime.__file__), f)) for f in ('__init__.pyi', 'py.typed')); print(mintime.__file__, r.status, q.status, 'typed' if typed else 'untyped')"
                   WORKING_DIRECTORY ${WORK}/no-pkgconfig
                   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT status EQUAL 0 OR NOT out MATCHES "^${WORK}/prefix/.*converged")
+  if(NOT status EQUAL 0 OR NOT out MATCHES "^${WORK}/prefix/.* converged converged typed")
     message(FATAL_ERROR "the installed Python package: ${status}\n${out}\n${err}")
   endif()
   message(STATUS "the installed Python package imported from the prefix and solved: ${out}")

@@ -73,8 +73,12 @@ def test_bad_arguments_raise_value_error_naming_the_parameter(keywords, paramete
 def test_reproduce_has_a_real_signature_with_every_option():
     import inspect
     parameters = inspect.signature(mintime.reproduce).parameters
-    for name in ("m1", "theta1_start", "law", "sample_period", "noise", "seed", "runs", "csv", "plot"):
-        assert parameters[name].default is None, name
+    # The documented defaults (docs/options.md) as Python values; None for the outputs and for
+    # runs, whose absence means one run.
+    expected = dict(m1=1.0, theta1_start=-math.pi / 3, law="switching-curve", noise=False, seed=1, csv=None, plot=None)
+    for name, default in expected.items():
+        assert parameters[name].default == default, name
+    assert "sample_period" in parameters and "runs" in parameters
     assert "json" not in parameters
 
 

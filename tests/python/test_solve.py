@@ -18,12 +18,26 @@ def test_the_version_is_the_command_lines():
 
 
 def test_solve_has_a_real_signature_with_every_option():
+    import typing
     parameters = inspect.signature(mintime.solve).parameters
     assert list(parameters)[0] == "problem" and parameters["problem"].default == "double-integrator"
-    for name in ("method", "intervals", "x1", "tf_guess", "tau1_max", "mu_oracle", "refine", "csv"):
-        assert parameters[name].default is None, name  # None: the request's own default
+    # The documented defaults (docs/options.md), as Python values; None where the problem decides.
+    expected = dict(method="trapezoidal", intervals=100, x1=math.pi, theta1_start=-math.pi / 3, tolerance=1e-10,
+                    tau1_max=30.0, refine=False, tf_guess=None, csv=None)
+    for name, default in expected.items():
+        assert parameters[name].default == default, name
+        assert parameters[name].kind == inspect.Parameter.KEYWORD_ONLY, name
+    assert typing.get_args(parameters["method"].annotation) == ("trapezoidal", "hermite-simpson")
+    assert parameters["intervals"].annotation is int and parameters["refine"].annotation is bool
     assert "json" not in parameters  # a result is always an object
-    assert "tf_guess" in mintime.solve.__doc__
+    assert "tf_guess" in mintime.solve.__doc__ and "[trapezoidal, hermite-simpson]" in mintime.solve.__doc__
+
+
+def test_the_signatures_defaults_given_explicitly_solve_as_left_out():
+    defaults = {name: p.default for name, p in inspect.signature(mintime.solve).parameters.items()
+                if p.default is not None and name in ("method", "intervals", "x1", "x2", "v_min", "v_max", "tolerance")}
+    implicit, explicit = mintime.solve(), mintime.solve(**defaults)
+    assert (explicit.final_time, explicit.iterations) == (implicit.final_time, implicit.iterations)
 
 
 def test_json_equals_the_command_lines(cli):

@@ -243,8 +243,12 @@ def test_verify_has_a_real_signature_with_every_option():
     parameters = inspect.signature(mintime.verify).parameters
     assert list(parameters)[:3] == ["law", "problem", "time_to_go"]
     assert parameters["law"].default == "switching-curve" and parameters["problem"].default == "paper"
-    for name in ("meshes", "coverage_samples", "seed", "sweep", "x1_points", "x1", "sample_lower", "report"):
-        assert parameters[name].default is None, name  # None: the request's own default
+    # The documented defaults (docs/options.md) as Python values; None where the request decides.
+    expected = dict(meshes=[50.0, 100.0, 200.0, 400.0], coverage_samples=64, seed=1, sweep=False, x1_points=21,
+                    x1=-5 * math.pi / 6, sample_lower=None, report=None, workers=0)
+    for name, default in expected.items():
+        assert parameters[name].default == pytest.approx(default) if isinstance(default, float) else \
+            parameters[name].default == default, name
     assert "json" not in parameters and "list_checks" not in parameters  # the command line's own
     assert "with sweep: do not draw the heat maps" in mintime.verify.__doc__  # keywords, not flags
 
