@@ -95,6 +95,13 @@ add_test(NAME Install.ConsumerFindsLinksAndRuns
           "-DPYTHON=$<$<BOOL:${MINTIME_BUILD_PYTHON}>:${Python3_EXECUTABLE}>" -DPYTHON_SITE_DIR=${MINTIME_PYTHON_SITE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 
+# `pip install .` into a fresh virtual environment, offline (tests/install/check_pip_install.cmake).
+if(MINTIME_BUILD_PYTHON)
+  add_test(NAME Install.PipInstallsIntoAFreshEnvironment
+    COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pip-check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_pip_install.cmake)
+endif()
+
 # The Python package (python/), by pytest through CTest: one test per file, the package from the
 # build tree, the command line beside it to compare with (tests/python/conftest.py).
 if(MINTIME_BUILD_PYTHON)
