@@ -1,6 +1,7 @@
 # lib/: the model and the laws. Eigen only; no solver here.
 mintime_add_library(mintime_core core
   src/error.cpp
+  src/call_control.cpp
   src/printf_string.cpp
   src/arm_parameters.cpp
   src/double_integrator.cpp

@@ -5,7 +5,8 @@ find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 REQUIRED CONFIG)
 
 set(MINTIME_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/mintime)
-pybind11_add_module(mintime_python MODULE src/module.cpp src/python_law.cpp src/python_problem.cpp)
+pybind11_add_module(mintime_python MODULE src/module.cpp src/python_law.cpp src/python_problem.cpp
+                    src/call_runner.cpp)
 target_link_libraries(mintime_python PRIVATE mintime::verify mintime_warnings)
 # verify/'s private helpers (files written atomically, the version, option names), not its API.
 target_include_directories(mintime_python PRIVATE src ${MINTIME_VERIFY_PRIVATE_DIRS})

@@ -42,6 +42,7 @@ add_executable(mintime_verify_tests
   verify/angle_parse_test.cpp
   verify/monte_carlo_test.cpp
   verify/process_pool_test.cpp
+  verify/call_control_test.cpp
   verify/atomic_file_test.cpp
   verify/output_transaction_test.cpp
   verify/reproduce_cli_test.cpp
@@ -105,7 +106,7 @@ endif()
 # The Python package (python/), by pytest through CTest: one test per file, the package from the
 # build tree, the command line beside it to compare with (tests/python/conftest.py).
 if(MINTIME_BUILD_PYTHON)
-  foreach(suite solve verify reproduce problem typing)
+  foreach(suite solve verify reproduce problem typing progress)
     add_test(NAME Python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mintime/arm_dynamics.hpp"
+#include "mintime/call_control.hpp"
 #include "mintime/control_law.hpp"
 #include "mintime/error.hpp"
 #include "mintime/feedback_linearization.hpp"
@@ -226,6 +227,7 @@ ArmSimulationResult simulate_arm(const ArmSimulationOptions& o, const std::array
   Eigen::Vector2d v = Eigen::Vector2d::Zero();  // the control held over the previous sample
   for (std::size_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * o.sample_period;
+    if (k % 1024 == 0) throw_if_interrupted();  // a caller's Ctrl-C (call_control.hpp)
     Eigen::Vector2d measured, theta, theta_dot;
     view.sense(k, x, v, measured, theta, theta_dot);
     for (int i = 0; i < 2; ++i) {

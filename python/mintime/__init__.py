@@ -285,11 +285,11 @@ def solve(problem="double-integrator", **options):
     """
     own = problem if isinstance(problem, Problem) else None
     keywords = dict(options) if own else dict(problem=problem, **options)
-    csv = keywords.pop("csv", None)
+    csv, progress = keywords.pop("csv", None), keywords.pop("progress", None)
     _refuse_unknown("solve", keywords, _SOLVE_OPTIONS)
     if csv is not None and (not isinstance(csv, str) or not csv):
         raise InvalidArgument("csv", repr(csv), "must be the path of a file to write")
-    run = _library_call(_mintime.solve, keywords, csv or "", own._core if own else None)
+    run = _library_call(_mintime.solve, keywords, csv or "", own._core if own else None, progress=progress)
     result = SolveResult(run["json"], run["solution"])
     status = result.json.get("solver_status")
     if not run["converged"]:
@@ -329,6 +329,7 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
     """
     own = problem if isinstance(problem, Problem) else None
     keywords = dict(options) if own else dict(problem=problem, **options)
+    progress = keywords.pop("progress", None)
     _refuse_unknown("verify", keywords, _VERIFY_OPTIONS)
     python_law, name = None, "python"
     if isinstance(law, str):
@@ -346,7 +347,8 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
             raise InvalidArgument("time_to_go", repr(time_to_go), "must be callable")
         if python_law is None or isinstance(law, _mintime.JointLaw):
             raise InvalidArgument("time_to_go", repr(time_to_go), "goes with a Python law, not a built-in one")
-    run = _library_call(_mintime.verify, keywords, python_law, name, time_to_go, own._core if own else None)
+    run = _library_call(_mintime.verify, keywords, python_law, name, time_to_go, own._core if own else None,
+                        progress=progress)
     report = run["json"]
     return SweepReport(report) if keywords.get("sweep") else VerificationReport(report, run.get("closed_loop"))
 
@@ -365,11 +367,49 @@ def _request_error(error, keywords):
     return InvalidArgument(parameter, value, requirement)
 
 
-def _library_call(function, keywords, *outputs):
+class _TextBar:
+    """A progress bar on stderr: ``[#####.....] 32/64`` redrawn in place, or the iteration count
+    where the total is unknown (a solve's); ended with a newline by ``close``."""
+
+    def __init__(self, stream):
+        self.stream, self.shown = stream, False
+
+    def __call__(self, done, total):
+        if total > 0:
+            filled = int(30 * done / total)
+            text = f"[{'#' * filled}{'.' * (30 - filled)}] {done}/{total}"
+        else:
+            text = f"iteration {done}"
+        self.stream.write("\r" + text.ljust(48))
+        self.stream.flush()
+        self.shown = True
+
+    def close(self):
+        if self.shown:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def _progress_of(progress):
+    """The progress argument as what the library calls: a callable, None (nothing), or for None
+    a text bar when stderr is a terminal."""
+    import sys
+    if progress is False:
+        return None
+    if progress is None:
+        stream = sys.stderr
+        return _TextBar(stream) if stream is not None and stream.isatty() else None
+    if not callable(progress):
+        raise InvalidArgument("progress", repr(progress), "must be a callable progress(done, total), None or False")
+    return progress
+
+
+def _library_call(function, keywords, *outputs, progress=None):
     """function(keywords, *outputs), a typed request of the library, with its errors as this
-    package's exceptions, naming the keywords given."""
+    package's exceptions, naming the keywords given; `progress` as _progress_of takes it."""
+    reporter = _progress_of(progress)
     try:
-        return function(keywords, *outputs)
+        return function(keywords, *outputs, progress=reporter)
     except _mintime.InvalidInput as error:
         raise _request_error(error, keywords) from None
     except _mintime.OutputError as error:
@@ -378,6 +418,9 @@ def _library_call(function, keywords, *outputs):
         raise SolverError(str(error)) from None
     except _mintime.InternalError as error:
         raise InternalError(f"{error} (a bug in mintime {__version__}; please report it)") from None
+    finally:
+        if isinstance(reporter, _TextBar):
+            reporter.close()
 
 
 def _output_path(keyword, value):
@@ -398,10 +441,11 @@ def reproduce(**options):
     """
     keywords = dict(options)
     csv, plot = _output_path("csv", keywords.pop("csv", None)), _output_path("plot", keywords.pop("plot", None))
+    progress = keywords.pop("progress", None)
     _refuse_unknown("reproduce", keywords, _REPRODUCE_OPTIONS)
     if plot and keywords.get("runs") is not None:
         raise InvalidArgument("plot", repr(plot), "excludes runs: the figures are of one run")
-    run = _library_call(_mintime.reproduce, keywords, csv, plot)
+    run = _library_call(_mintime.reproduce, keywords, csv, plot, progress=progress)
     return MonteCarlo(run["json"]) if "trajectory" not in run else Reproduction(run["json"], run["trajectory"])
 
 
@@ -419,8 +463,10 @@ def merge(inputs, **options):
     """
     if isinstance(inputs, (str, bytes)) or not all(isinstance(path, str) for path in inputs):
         raise InvalidArgument("inputs", repr(inputs), "must be a sequence of the shards' file paths")
+    options = dict(options)
+    progress = options.pop("progress", None)
     _refuse_unknown("merge", options, _MERGE_OPTIONS)
-    run = _library_call(_mintime.merge, options, list(inputs))
+    run = _library_call(_mintime.merge, options, list(inputs), progress=progress)
     return SweepReport(run["json"])
 
 
@@ -472,6 +518,9 @@ def _signature(options, first=(), outputs=()):
                    for name, (kind, default, _, choices) in options.items() if name not in names]
     parameters += [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=None, annotation=str)
                    for name in outputs]
+    import typing
+    parameters.append(inspect.Parameter("progress", inspect.Parameter.KEYWORD_ONLY, default=None,
+                                        annotation=typing.Union[typing.Callable[[int, int], typing.Any], bool, None]))
     return inspect.Signature(parameters)
 
 
@@ -481,6 +530,9 @@ def _table_doc(command, options, outputs):
     lines += [f"      {name} ({default or 'None'}): {doc}" + (f" [{', '.join(choices)}]" if choices else "")
               for name, (_, default, doc, choices) in options.items()]
     lines += [f"      {name} (None): {doc}" for name, doc in outputs]
+    lines += ["      progress (None): progress(done, total) called as the work goes (states, runs; a solve's "
+              "iteration with total 0); None: a text bar on stderr when it is a terminal; False: nothing. "
+              "Ctrl-C stops the call (KeyboardInterrupt), writing nothing"]
     return "\n".join(lines) + "\n"
 
 

@@ -14,6 +14,7 @@
 
 #include "atomic_file.hpp"
 #include "flag_names.hpp"
+#include "mintime/call_control.hpp"
 #include "mintime/error.hpp"
 #include "mintime/front_end_problem.hpp"
 #include "mintime/monte_carlo.hpp"
@@ -25,6 +26,7 @@
 #include "mintime/merge_request.hpp"
 #include "mintime/verification_laws.hpp"
 #include "mintime/verify_request.hpp"
+#include "call_runner.hpp"
 #include "python_law.hpp"
 #include "python_problem.hpp"
 #include "version.hpp"
@@ -153,14 +155,14 @@ void set_from_keywords(R& request, const py::dict& keywords, const Set& set) {
 
 // mintime.solve: the keywords set the request's options (None: the default); the report as the
 // JSON of `mintime solve --json` (as Python objects) and the kept solution's arrays.
-py::dict solve_from_python(const py::dict& keywords, const std::string& csv, const py::object& problem) {
+py::dict solve_from_python(const py::dict& keywords, const std::string& csv, const py::object& problem,
+                           const py::object& progress) {
   SolveRequest request;
   SolveReport report;
   try {
     set_from_keywords(request, keywords, set_solve_option);
     if (!problem.is_none()) request.front_end_problem = problem.cast<const FrontEndProblem&>();
-    py::gil_scoped_release release;
-    report = run_solve(request);
+    python::run_interruptibly([&] { report = run_solve(request); }, progress);
   } catch (const InvalidInput& e) {
     throw rendered(e, false);  // keywords, not flags
   }
@@ -175,7 +177,8 @@ py::dict solve_from_python(const py::dict& keywords, const std::string& csv, con
 
 // mintime.reproduce: the keywords set the request's options (None: the default); one run's JSON
 // and trajectory, or with `runs` the Monte Carlo study's JSON. `csv` and `plot` as the command's.
-py::dict reproduce_from_python(const py::dict& keywords, const std::string& csv, const std::string& plot) {
+py::dict reproduce_from_python(const py::dict& keywords, const std::string& csv, const std::string& plot,
+                               const py::object& progress) {
   ReproduceRequest request;
   py::dict result;
   try {
@@ -183,19 +186,13 @@ py::dict reproduce_from_python(const py::dict& keywords, const std::string& csv,
     if (is_monte_carlo(request)) {
       const MonteCarloRequest mc = monte_carlo_request(request);
       MonteCarloReport report;
-      {
-        py::gil_scoped_release release;
-        report = run_monte_carlo(mc);
-      }
+      python::run_interruptibly([&] { report = run_monte_carlo(mc); }, progress);
       result["json"] = to_python(to_json(report));
       return result;
     }
     const ReproductionRequest run = reproduction_request(request);
     ReproductionReport report;
-    {
-      py::gil_scoped_release release;
-      report = run_reproduction(run);
-    }
+    python::run_interruptibly([&] { report = run_reproduction(run); }, progress);
     write_reproduction_files(report, csv, plot);
     result["json"] = to_python(to_json(report));
     result["trajectory"] = trajectory_arrays(report);
@@ -233,7 +230,7 @@ std::optional<FrontEndLaw> front_end_law(const py::object& law, const std::strin
 // option law; the JSON of `mintime verify --json` (as Python objects). The
 // request's files (the report, a sweep's CSV and heat maps) are written as the command's.
 py::dict verify_from_python(const py::dict& keywords, const py::object& law, const std::string& law_name,
-                            const py::object& time_to_go, const py::object& problem) {
+                            const py::object& time_to_go, const py::object& problem, const py::object& progress) {
   VerifyRequest request;
   VerifyOutcome outcome;
   std::string csv;
@@ -241,9 +238,13 @@ py::dict verify_from_python(const py::dict& keywords, const py::object& law, con
     set_from_keywords(request, keywords, set_verify_option);
     request.front_end_law = front_end_law(law, law_name, time_to_go);
     if (!problem.is_none()) request.front_end_problem = problem.cast<const FrontEndProblem&>();
-    py::gil_scoped_release release;  // a Python law takes it back for each call
-    outcome = run_verify(request);
-    csv = write_verify_files(outcome, request);
+    python::run_interruptibly(  // a Python law takes the GIL back for each call
+        [&] {
+          outcome = run_verify(request);
+          throw_if_interrupted();  // no output for a call its caller stopped
+          csv = write_verify_files(outcome, request);
+        },
+        progress);
   } catch (const InvalidInput& e) {
     throw rendered(e, false);  // keywords, not flags
   }
@@ -255,16 +256,21 @@ py::dict verify_from_python(const py::dict& keywords, const py::object& law, con
 
 // mintime.merge: the keywords set the request's options (None: the default); the JSON of
 // `mintime merge --json`, the merged sweep.csv and heat maps written as the command's.
-py::dict merge_from_python(const py::dict& keywords, const std::vector<std::string>& inputs) {
+py::dict merge_from_python(const py::dict& keywords, const std::vector<std::string>& inputs,
+                           const py::object& progress) {
   MergeRequest request;
   request.inputs = inputs;
   SweepTable merged;
   std::string csv;
   try {
     set_from_keywords(request, keywords, set_merge_option);
-    py::gil_scoped_release release;
-    merged = run_merge(request);
-    csv = write_merge_files(merged, request);
+    python::run_interruptibly(
+        [&] {
+          merged = run_merge(request);
+          throw_if_interrupted();  // no output for a call its caller stopped
+          csv = write_merge_files(merged, request);
+        },
+        progress);
   } catch (const InvalidInput& e) {
     throw rendered(e, false);  // keywords, not flags
   }
@@ -301,6 +307,8 @@ void register_exceptions(py::module_& m) {
       output_error(e.what());
     } catch (const std::filesystem::filesystem_error& e) {
       output_error(e.what());
+    } catch (const Interrupted&) {
+      PyErr_SetNone(PyExc_KeyboardInterrupt);  // the caller's Ctrl-C stopped the work
     } catch (const NumericalFailure& e) {
       // A computation that could not be completed (the command line's exit status 3).
       computation_error(e.what());
@@ -314,25 +322,27 @@ void register_exceptions(py::module_& m) {
 // solve and reproduce over their typed requests.
 void bind_requests(py::module_& m) {
   m.def("solve", &solve_from_python, py::arg("keywords"), py::arg("csv") = "", py::arg("problem") = py::none(),
+        py::arg("progress") = py::none(),
         "Solves a built-in problem, or `problem` (an ExpressionProblem): the keywords are the options of "
         "solve_options(); returns json, converged, solution.");
   m.def(
       "solve_options", [] { return option_table(solve_options()); },
       "Each option of solve: (name, kind, default, doc, choices).");
   m.def("reproduce", &reproduce_from_python, py::arg("keywords"), py::arg("csv") = "", py::arg("plot") = "",
+        py::arg("progress") = py::none(),
         "Reproduces the paper's case: the keywords are the options of reproduce_options(); returns json and, "
         "without runs, trajectory.");
   m.def(
       "reproduce_options", [] { return option_table(reproduce_options()); },
       "Each option of reproduce: (name, kind, default, doc, choices).");
   m.def("verify", &verify_from_python, py::arg("keywords"), py::arg("law") = py::none(), py::arg("law_name") = "python",
-        py::arg("time_to_go") = py::none(), py::arg("problem") = py::none(),
+        py::arg("time_to_go") = py::none(), py::arg("problem") = py::none(), py::arg("progress") = py::none(),
         "Verifies a law: the keywords are the options of verify_options(), `law` a JointLaw or a callable in place "
         "of the option law; returns json.");
   m.def(
       "verify_options", [] { return option_table(verify_options()); },
       "Each option of verify: (name, kind, default, doc, choices).");
-  m.def("merge", &merge_from_python, py::arg("keywords"), py::arg("inputs"),
+  m.def("merge", &merge_from_python, py::arg("keywords"), py::arg("inputs"), py::arg("progress") = py::none(),
         "Joins a sweep's shards: the keywords are the options of merge_options(); returns json.");
   m.def(
       "merge_options", [] { return option_table(merge_options()); },

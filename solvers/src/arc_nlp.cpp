@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "ipopt_application.hpp"
+#include "mintime/call_control.hpp"
 #include "ipopt_status.hpp"
 #include "ma27_bridge.hpp"
 
@@ -171,6 +172,7 @@ ArcNlpSolution solve_with(const Problem& problem, const BangBangTrajectory& star
   }
   Ipopt::SmartPtr<ArcNlp> nlp = new ArcNlp(problem, start, conditions);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  throw_if_interrupted();  // the caller asked to stop (call_control.hpp)
   out.status = ipopt_status_name(status);
   out.converged = status == Ipopt::Solve_Succeeded;
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();

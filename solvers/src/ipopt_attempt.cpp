@@ -8,6 +8,7 @@
 
 #include "ipopt_application.hpp"
 #include "ipopt_status.hpp"
+#include "mintime/call_control.hpp"
 #include "mintime/error.hpp"
 #include "transcription_nlp.hpp"
 
@@ -124,6 +125,7 @@ bool feasibility_phase(Ipopt::IpoptApplication& app, const Transcription& t, con
   for (int step = 0;; ++step) {
     Ipopt::SmartPtr<TranscriptionNlp> phase1 = new TranscriptionNlp(t, guess, NlpPhase::Feasibility, nullptr, deadline);
     const Ipopt::ApplicationReturnStatus s1 = app.OptimizeTNLP(Ipopt::GetRawPtr(phase1));
+    throw_if_interrupted();  // the callback stopped Ipopt for the caller
     result.feasibility_iterations += iteration_count(app);
     result.regularized_iterations += phase1->regularized_iterations();
     if (s1 == Ipopt::Solve_Succeeded) {
@@ -167,6 +169,7 @@ SolveResult unrecorded_attempt(const Transcription& t, const IpoptOptions& o, st
   Ipopt::SmartPtr<TranscriptionNlp> nlp =
       new TranscriptionNlp(t, std::move(guess), NlpPhase::Minimize, dual_start, deadline);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  throw_if_interrupted();  // the callback stopped Ipopt for the caller
   result.solve_seconds = seconds();
   record_stop(*nlp, status, result);
   result.iterations = result.feasibility_iterations + iteration_count(*app);

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "mintime/call_control.hpp"
 #include "mintime/solve_result.hpp"
 #include "mintime/transcription.hpp"
 #include "mintime/warm_start.hpp"
@@ -30,12 +31,15 @@ class TranscriptionNlp final : public Ipopt::TNLP {
                    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max())
       : t_(t), start_(std::move(start)), phase_(phase), dual_start_(dual_start), deadline_(deadline) {}
 
-  // The wall-clock budget: asking Ipopt to stop is the only way in at every iteration; and the
+  // The wall-clock budget and the caller's interrupt (call_control.hpp): asking Ipopt to stop is
+  // the only way in at every iteration, which is reported as the call's progress; and the
   // iterations whose KKT matrix Ipopt regularized (δ_w > 0) are counted.
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iteration, Number, Number, Number, Number, Number,
                              Number regularization_size, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     if (regularization_size > 0.0) ++regularized_iterations_;
+    report_iteration(static_cast<std::size_t>(iteration), 0);
+    if (interrupt_requested()) return false;  // the caller throws Interrupted once Ipopt returns
     if (std::chrono::steady_clock::now() < deadline_) return true;
     out_of_time_ = true;
     return false;

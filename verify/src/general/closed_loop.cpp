@@ -5,6 +5,7 @@
 
 #include "dynamics_rate.hpp"
 #include "mintime/arc_integrator.hpp"
+#include "mintime/call_control.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/error.hpp"
 
@@ -144,6 +145,7 @@ ClosedLoopRun run_closed_loop(const Problem& problem, ControlLaw& law, const Eig
   const auto steps = static_cast<long>(std::floor(o.horizon / o.sample_period));
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * o.sample_period;
+    if (k % 1024 == 0) throw_if_interrupted();  // a caller's Ctrl-C (call_control.hpp)
     if (o.record) {
       times.push_back(t);
       states.push_back(x);

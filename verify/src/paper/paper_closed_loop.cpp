@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "check_text.hpp"
+#include "mintime/call_control.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/error.hpp"
 #include "mintime/printf_string.hpp"
@@ -22,6 +23,7 @@ SampledRun sampled_double_integrator(ControlLaw& law, const Eigen::Vector2d& x0,
   const auto steps = static_cast<long>(horizon / h);
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * h;
+    if (k % 1024 == 0) throw_if_interrupted();  // a caller's Ctrl-C (call_control.hpp)
     speed = std::max(speed, std::abs(x(1)));
     if (std::abs(x(0)) <= speed * h * (1.0 + big / small) + big * h * h && std::abs(x(1)) <= big * h) {
       run.arrival = t;

@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include "mintime/call_control.hpp"
+
 namespace mintime {
 
 unsigned thread_count(unsigned requested, std::size_t jobs) {
@@ -22,11 +24,14 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
   std::size_t done = 0;
   std::mutex mutex;  // guards done, progress and error
   std::exception_ptr error;
+  CallControl* const call = current_call();  // the caller's, for every thread of the work
   auto worker = [&] {
+    const CallScope scope(call);
     for (;;) {
       const std::size_t i = next.fetch_add(1);
       if (i >= count || failed.load()) return;
       try {
+        throw_if_interrupted();
         body(i);
       } catch (...) {
         const std::lock_guard lock(mutex);
@@ -37,6 +42,7 @@ void parallel_for(std::size_t count, unsigned threads, const std::function<void(
       const std::lock_guard lock(mutex);
       ++done;
       if (progress) progress(done, count);
+      report_progress(done, count);
     }
   };
   const unsigned n = thread_count(threads, count);

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "mintime/call_control.hpp"
 #include "mintime/error.hpp"
 
 namespace mintime {
@@ -82,6 +83,9 @@ struct JobError {
 
 using Clock = std::chrono::steady_clock;
 
+// How often the pool looks at an interruptible caller's flag while it waits for its workers.
+constexpr int interrupt_poll_ms = 50;
+
 // One worker process: its pipe, what it has sent and not yet been read, the job it is on.
 struct Worker {
   pid_t pid = -1;
@@ -105,8 +109,10 @@ class ProcessPool {
   // Every job's result by index; a job's exception rethrown of its class, a dead worker a NumericalFailure.
   std::vector<std::string> run() {
     for (unsigned w = 0; w < stride_; ++w) pool_.push_back(start(w));
-    while (wait_for_workers())
+    while (wait_for_workers()) {
+      if (interrupt_requested()) stop_all();  // throws Interrupted
       for (Worker& w : pool_) serve(w);
+    }
     if (error_.kind != 0) rethrow(error_);
     if (!died_.empty()) throw NumericalFailure(died_);
     if (done_ != count_)
@@ -149,6 +155,8 @@ class ProcessPool {
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
       wait_ms = static_cast<int>(std::clamp<long long>(left + 1, 0, 60000));
     }
+    // A caller that may interrupt is looked at every 50 ms.
+    if (current_call() != nullptr) wait_ms = wait_ms < 0 ? interrupt_poll_ms : std::min(wait_ms, interrupt_poll_ms);
     if (::poll(polled_.data(), polled_.size(), wait_ms) < 0 && errno != EINTR)
       throw std::system_error(errno, std::generic_category(), "poll");
     return true;
@@ -186,6 +194,18 @@ class ProcessPool {
     }
   }
 
+  // The caller asked to stop: every worker is killed and reaped, and nothing is returned.
+  [[noreturn]] void stop_all() {
+    for (Worker& w : pool_) {
+      if (!w.open) continue;
+      ::kill(w.pid, SIGKILL);
+      ::waitpid(w.pid, nullptr, 0);
+      ::close(w.fd);
+      w.open = false;
+    }
+    throw Interrupted();
+  }
+
   // A worker silent past its budget: its job is timed out, and a fresh worker takes the jobs after it.
   void time_out(Worker& w) {
     ::kill(w.pid, SIGKILL);
@@ -209,6 +229,7 @@ class ProcessPool {
     have_[index] = true;
     ++done_;
     if (progress_) progress_(done_, count_);
+    report_progress(done_, count_);
   }
 
   // Takes every complete record off the front of `buffer`; `last` is the index of the last one taken.
@@ -258,8 +279,10 @@ std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
   if (n == 0 || (n == 1 && budget.seconds == 0.0)) {  // in this process
     std::vector<std::string> results(count);
     for (std::size_t i = 0; i < count; ++i) {
+      throw_if_interrupted();
       results[i] = job(i);
       if (progress) progress(i + 1, count);
+      report_progress(i + 1, count);
     }
     return results;
   }

@@ -29,7 +29,7 @@ void refuse_conflicts(const R& r) {
   if (r.sweep && !r.report.empty()) throw InvalidInput("report", "given", "excludes " + option_reference("sweep"));
   // A general problem's coverage sample runs in worker processes too.
   const auto needs_sweep = [&](const std::string& name) {
-    return name != "sweep" && !(name == "workers" && r.problem != "paper");
+    return name != "sweep" && !(name == "workers" && (r.problem != "paper" || r.front_end_problem));
   };
   for (const RequestOption<R>& o : verify_options())
     if (o.group == verify_sweep_group && needs_sweep(o.name) && !r.sweep && is_given(r, o.name))
