@@ -434,7 +434,9 @@ def reproduce(**options):
     """Simulates the paper's case on the full nonlinear arm (``mintime reproduce``): feedback
     linearization, a joint law per joint, optionally noisy measurements and observers.
 
-    Every keyword is an option (below), None meaning its default: ``noise=True`` for the paper's
+    ``law`` is a built-in law's name, a ``mintime.laws`` object, or a Python callable
+    ``v = law(t, x)`` with x = (e, de/dt) of one joint (an instance per joint for a class; one run,
+    not a Monte Carlo study). Every keyword is an option (below), None meaning its default: ``noise=True`` for the paper's
     uniform ±0.03 rad noise and an observer, ``runs=N`` for a Monte Carlo study, ``plot=DIR`` for
     the paper's figures, ``csv=FILE`` for the trajectory. Returns a Reproduction (``runs``: a
     MonteCarlo); raises InvalidArgument naming a bad parameter.
@@ -442,10 +444,16 @@ def reproduce(**options):
     keywords = dict(options)
     csv, plot = _output_path("csv", keywords.pop("csv", None)), _output_path("plot", keywords.pop("plot", None))
     progress = keywords.pop("progress", None)
+    python_law, name = None, "python"
+    law = keywords.get("law")
+    if isinstance(law, _mintime.JointLaw) or (callable(law) and not isinstance(law, str)):
+        python_law = keywords.pop("law")
+        name = law.name if isinstance(law, _mintime.JointLaw) else "python:" + getattr(
+            law, "__qualname__", type(law).__qualname__)
     _refuse_unknown("reproduce", keywords, _REPRODUCE_OPTIONS)
     if plot and keywords.get("runs") is not None:
         raise InvalidArgument("plot", repr(plot), "excludes runs: the figures are of one run")
-    run = _library_call(_mintime.reproduce, keywords, csv, plot, progress=progress)
+    run = _library_call(_mintime.reproduce, keywords, csv, plot, python_law, name, progress=progress)
     return MonteCarlo(run["json"]) if "trajectory" not in run else Reproduction(run["json"], run["trajectory"])
 
 

@@ -175,33 +175,6 @@ py::dict solve_from_python(const py::dict& keywords, const std::string& csv, con
   return result;
 }
 
-// mintime.reproduce: the keywords set the request's options (None: the default); one run's JSON
-// and trajectory, or with `runs` the Monte Carlo study's JSON. `csv` and `plot` as the command's.
-py::dict reproduce_from_python(const py::dict& keywords, const std::string& csv, const std::string& plot,
-                               const py::object& progress) {
-  ReproduceRequest request;
-  py::dict result;
-  try {
-    set_from_keywords(request, keywords, set_reproduce_option);
-    if (is_monte_carlo(request)) {
-      const MonteCarloRequest mc = monte_carlo_request(request);
-      MonteCarloReport report;
-      python::run_interruptibly([&] { report = run_monte_carlo(mc); }, progress);
-      result["json"] = to_python(to_json(report));
-      return result;
-    }
-    const ReproductionRequest run = reproduction_request(request);
-    ReproductionReport report;
-    python::run_interruptibly([&] { report = run_reproduction(run); }, progress);
-    write_reproduction_files(report, csv, plot);
-    result["json"] = to_python(to_json(report));
-    result["trajectory"] = trajectory_arrays(report);
-  } catch (const InvalidInput& e) {
-    throw rendered(e, false);  // keywords, not flags
-  }
-  return result;
-}
-
 // One built-in joint law v = law(e, ė) for the bounds, callable from Python.
 struct BuiltInJointLaw {
   std::string name;
@@ -224,6 +197,34 @@ std::optional<FrontEndLaw> front_end_law(const py::object& law, const std::strin
   return FrontEndLaw{law_name, [law_name, callable, claimed](int n, int m) {
                        return python::python_law_under_test(law_name, callable, n, m, claimed);
                      }};
+}
+
+// mintime.reproduce: the keywords set the request's options (None: the default); one run's JSON
+// and trajectory, or with `runs` the Monte Carlo study's JSON. `csv` and `plot` as the command's.
+py::dict reproduce_from_python(const py::dict& keywords, const std::string& csv, const std::string& plot,
+                               const py::object& law, const std::string& law_name, const py::object& progress) {
+  ReproduceRequest request;
+  py::dict result;
+  try {
+    set_from_keywords(request, keywords, set_reproduce_option);
+    request.front_end_law = front_end_law(law, law_name, py::none());
+    if (is_monte_carlo(request)) {
+      const MonteCarloRequest mc = monte_carlo_request(request);
+      MonteCarloReport report;
+      python::run_interruptibly([&] { report = run_monte_carlo(mc); }, progress);
+      result["json"] = to_python(to_json(report));
+      return result;
+    }
+    const ReproductionRequest run = reproduction_request(request);
+    ReproductionReport report;
+    python::run_interruptibly([&] { report = run_reproduction(run); }, progress);
+    write_reproduction_files(report, csv, plot);
+    result["json"] = to_python(to_json(report));
+    result["trajectory"] = trajectory_arrays(report);
+  } catch (const InvalidInput& e) {
+    throw rendered(e, false);  // keywords, not flags
+  }
+  return result;
 }
 
 // mintime.verify: the keywords set the request's options (None: the default), `law` replaces the
@@ -329,7 +330,7 @@ void bind_requests(py::module_& m) {
       "solve_options", [] { return option_table(solve_options()); },
       "Each option of solve: (name, kind, default, doc, choices).");
   m.def("reproduce", &reproduce_from_python, py::arg("keywords"), py::arg("csv") = "", py::arg("plot") = "",
-        py::arg("progress") = py::none(),
+        py::arg("law") = py::none(), py::arg("law_name") = "python", py::arg("progress") = py::none(),
         "Reproduces the paper's case: the keywords are the options of reproduce_options(); returns json and, "
         "without runs, trajectory.");
   m.def(

@@ -88,3 +88,47 @@ def test_plot_with_runs_is_refused(tmp_path):
     assert raised.value.parameter == "plot"
     assert not (tmp_path / "figures").exists()
 
+
+
+def sign_at_sample(t, x):
+    """v = −sgn(e + ė|ė|/2) at each sample: the built-in law "sign-at-sample" for |v| ≤ 1, in Python."""
+    s = x[0] + 0.5 * x[1] * abs(x[1])
+    return -1.0 if s > 0 else (1.0 if s < 0 else 0.0)
+
+
+def test_a_python_law_on_the_full_arm_runs_as_the_same_built_in_law():
+    # The same decisions at every sample through the same simulation: the same run, bit for bit.
+    ours, built_in = mintime.reproduce(law=sign_at_sample), mintime.reproduce(law="sign-at-sample")
+    assert ours.parameters["law"] == "python:sign_at_sample"
+    for name in ("theta", "theta_dot", "v", "tau"):
+        np.testing.assert_array_equal(getattr(ours, name), getattr(built_in, name), err_msg=name)
+    assert [j["arrival_time"] for j in ours.joints] == [j["arrival_time"] for j in built_in.joints]
+
+
+def test_a_python_law_class_gets_an_instance_per_joint():
+    class Remembering:
+        """The same law, recording the states its instance was given."""
+        instances = []
+
+        def __init__(self):
+            self.seen = []
+            Remembering.instances.append(self)
+
+        def __call__(self, t, x):
+            self.seen.append(float(x[0]))
+            return sign_at_sample(t, x)
+
+    run = mintime.reproduce(law=Remembering)
+    joints = Remembering.instances[-2:]  # the two joints' (an earlier one checked that the law fits)
+    # Each instance starts at its own joint's error: θ(0) − θd = −5π/6 and π.
+    assert joints[0].seen[0] == pytest.approx(-5 * math.pi / 6) and joints[1].seen[0] == pytest.approx(math.pi)
+    assert [j["arrival_time"] for j in run.joints] == [j["arrival_time"] for j in mintime.reproduce(
+        law="sign-at-sample").joints]
+
+
+def test_a_python_law_that_does_not_fit_or_a_study_is_refused_naming_law():
+    for call in (lambda: mintime.reproduce(law=lambda t, x: 1 / 0),
+                 lambda: mintime.reproduce(law=sign_at_sample, runs=3, noise=True)):
+        with pytest.raises(mintime.InvalidArgument) as error:
+            call()
+        assert error.value.parameter == "law"

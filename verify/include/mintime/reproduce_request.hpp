@@ -5,9 +5,11 @@
 // reproduction_request(); run_reproduction and run_monte_carlo do the work.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "mintime/front_end_law.hpp"
 #include "mintime/monte_carlo.hpp"
 #include "mintime/reproduction.hpp"
 #include "mintime/request_options.hpp"
@@ -25,6 +27,9 @@ struct ReproduceRequest {
   std::uint64_t seed = 1;
   long long runs = 0;     ///< > 0: a Monte Carlo study of this many seeds, for the law and for ptos
   unsigned threads = 0;   ///< for the runs; 0: every core
+  /// Instead of `law`: a front end's law of (e, ė) (a Python callable), one run only; only a front
+  /// end in the same process gives it.
+  std::optional<FrontEndLaw> front_end_law;
   std::vector<std::string> given;  ///< the options a front end set, in order (set_reproduce_option)
 };
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mintime/arm_simulation.hpp"
+#include "mintime/control_law.hpp"
 
 namespace mintime {
 
@@ -17,7 +18,13 @@ struct ReproductionRequest {
   ArmSimulationOptions simulation;
   JointLawKind law = JointLawKind::SwitchingCurve;
   PtosParameters ptos;  ///< used when law is Ptos
+  /// Instead of `law`: a law of two states (e, ė) and one control v (a front end's, such as a
+  /// Python callable), an instance of its own per joint; the report names it by its name.
+  std::optional<LawUnderTest> custom_law;
 };
+
+/// The name of the request's law: the custom law's, or the built-in law's.
+std::string law_name(const ReproductionRequest& request);
 
 /// One joint's figures: closed form, simulated, printed in the paper.
 struct JointReproduction {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mintime/front_end_law.hpp"
 #include "mintime/front_end_problem.hpp"
 #include "mintime/parallel_for.hpp"
 #include "mintime/problem_verification.hpp"
@@ -20,13 +21,6 @@
 #include "mintime/verification.hpp"
 
 namespace mintime {
-
-/// A law a front end hands over in place of the option `law` (a Python callable): its name, and
-/// the law made for the problem's n states and m controls, which the request knows.
-struct FrontEndLaw {
-  std::string name;
-  std::function<LawUnderTest(int n, int m)> make;
-};
 
 /// Everything a verification is given; each field is the option of its name (verify_options),
 /// but for front_end_law and front_end_problem, which only a front end in the same process can give.

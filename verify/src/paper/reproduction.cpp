@@ -77,13 +77,41 @@ bool is_paper_case(const ArmSimulationOptions& o) {
          o.target == paper::target() && o.start_velocity.isZero(0.0);
 }
 
+std::string law_name(const ReproductionRequest& request) {
+  return request.custom_law ? request.custom_law->name : std::string(to_string(request.law));
+}
+
+namespace {
+
+// The custom law, an instance per joint, as the simulation's timed joint laws; its LawFailure
+// (a Python exception, a non-finite v) ends the run as the failure it is.
+std::array<TimedJointLaw, 2> custom_joint_laws(const LawUnderTest& law) {
+  std::array<TimedJointLaw, 2> laws;
+  for (TimedJointLaw& joint : laws) {
+    const std::shared_ptr<ControlLaw> instance = instantiate(law, 2, 1);  // InvalidInput when it does not fit
+    instance->reset();
+    joint = [instance](double t, const Eigen::Vector2d& x) {
+      Eigen::VectorXd v(1);
+      instance->evaluate(t, x, v);
+      if (!std::isfinite(v(0))) throw LawFailure("the law returned a non-finite v at t = " + format_value(t) + " s");
+      return v(0);
+    };
+  }
+  return laws;
+}
+
+}  // namespace
+
 ReproductionReport run_reproduction(const ReproductionRequest& request) {
   const ArmSimulationOptions& o = request.simulation;
   validate(o);
   if (request.law == JointLawKind::Ptos) validate(request.ptos, "ptos.");
-  const JointLaw law = make_law(request.law, o.bounds, o.sample_period, request.ptos);
-
-  ReproductionReport report{request, simulate_arm(o, law), {}};
+  ReproductionReport report{request, {}, {}};
+  if (request.custom_law) {
+    report.simulation = simulate_arm(o, custom_joint_laws(*request.custom_law));
+  } else {
+    report.simulation = simulate_arm(o, make_law(request.law, o.bounds, o.sample_period, request.ptos));
+  }
   const bool paper_case = is_paper_case(o);
   for (int i = 0; i < 2; ++i) {
     const auto u = static_cast<std::size_t>(i);
@@ -117,7 +145,7 @@ nlohmann::json parameters_json(const ReproductionRequest& request, double durati
       {"start_velocity", {o.start_velocity(0), o.start_velocity(1)}},
       {"target", {o.target(0), o.target(1)}},
       {"bounds", {{"lower", o.bounds.lower}, {"upper", o.bounds.upper}}},
-      {"law", to_string(request.law)},
+      {"law", law_name(request)},
       {"sample_period", o.sample_period},
       {"substeps", o.substeps},
       {"torque_evaluation", enum_name(o.torque_evaluation)},
@@ -168,7 +196,7 @@ std::string format_table(const ReproductionReport& report) {
   std::ostringstream out;
   out << printf_string("mintime reproduce: %s, law %s, Ts = %g s, plant C %s, controller C %s\n",
                        is_paper_case(o) ? "the paper's case" : "user case",
-                       std::string(to_string(report.request.law)).c_str(), o.sample_period,
+                       law_name(report.request).c_str(), o.sample_period,
                        std::string(to_string(o.plant_coriolis)).c_str(),
                        std::string(to_string(o.controller_coriolis)).c_str());
   const EstimationOptions& e = o.estimation;

@@ -24,7 +24,7 @@ namespace {
 std::string run_description(const ReproductionReport& report) {
   const ArmSimulationOptions& o = report.request.simulation;
   std::string what = (is_paper_case(o) ? "the paper's case" : "user case") + std::string(", law ") +
-                     std::string(to_string(report.request.law));
+                     law_name(report.request);
   if (!o.estimation.enabled) return what + ", exact measurements";
   return what + ", " + std::string(to_string(o.estimation.noise.distribution)) + " noise, " +
          std::string(to_string(o.estimation.observer.kind)) + " observer, seed " +

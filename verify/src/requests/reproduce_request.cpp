@@ -4,6 +4,7 @@
 
 #include "flag_names.hpp"
 #include "mintime/error.hpp"
+#include "mintime/verification_laws.hpp"
 
 namespace mintime {
 namespace {
@@ -158,11 +159,28 @@ void set_estimation(const R& r, ArmSimulationOptions& o) {
 
 }  // namespace
 
+namespace {
+
+// The front end's law for one joint (n = 2, m = 1), refused naming `law` when the option law was
+// given too, in a Monte Carlo study (which compares the built-in laws), or when it does not give
+// a v at joint 1's first state.
+LawUnderTest front_end_joint_law(const ReproduceRequest& r, const ArmSimulationOptions& o) {
+  const std::string name = "'" + r.front_end_law->name + "'";
+  if (is_given(r, "law")) throw InvalidInput("law", name, "is given twice: as a callable and as a built-in law's name");
+  if (is_monte_carlo(r))
+    throw InvalidInput("law", name, "is one run's: a Monte Carlo study (runs) compares the built-in laws");
+  LawUnderTest law = r.front_end_law->make(2, 1);
+  require_law_fits(law, Eigen::Vector2d(o.start(0) - o.target(0), o.start_velocity(0)), 1, "law", name);
+  return law;
+}
+
+}  // namespace
+
 ReproductionRequest reproduction_request(const ReproduceRequest& r) {
   refuse_noise_options_without_noise(r);
   if (is_monte_carlo(r) && (r.runs < 1 || r.runs > 1000000))
     throw InvalidInput("runs", std::to_string(r.runs), "must be between 1 and 1000000");
-  ReproductionRequest request{r.simulation, r.law, r.ptos};
+  ReproductionRequest request{r.simulation, r.law, r.ptos, {}};
   ArmSimulationOptions& o = request.simulation;
   require_arm_scales(o.plant);
   require_angle_scales(o.start, o.target);
@@ -179,6 +197,7 @@ ReproductionRequest reproduction_request(const ReproduceRequest& r) {
                        [&] { validate(r.ptos, "ptos."); });
   set_estimation(r, o);
   validate_under_options(simulation_fields, [&] { validate(o); });
+  if (r.front_end_law) request.custom_law = front_end_joint_law(r, o);
   return request;
 }
 
