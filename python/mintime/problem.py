@@ -138,8 +138,7 @@ class Problem:
 
     A solve starts from states interpolated linearly from the initial to the final conditions and
     controls in the middle of their bounds, or from guess(tf) where given: (times, states,
-    controls), k increasing times from 0 to tf and a row of states and of controls at each (a
-    problem with a guess runs in this process only: its verification's coverage is not forked)."""
+    controls), k increasing times from 0 to tf and a row of states and of controls at each."""
 
     def __init__(self, dynamics, initial_state, final_state=None, *, control_lower=None, control_upper=None,
                  state_lower=None, state_upper=None, running_cost=None, mayer_cost=None, path=None,

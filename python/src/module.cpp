@@ -27,6 +27,7 @@
 #include "mintime/verification_laws.hpp"
 #include "mintime/verify_request.hpp"
 #include "call_runner.hpp"
+#include "process_pool.hpp"
 #include "python_law.hpp"
 #include "python_problem.hpp"
 #include "version.hpp"
@@ -190,13 +191,16 @@ std::optional<FrontEndLaw> front_end_law(const py::object& law, const std::strin
   if (law.is_none()) return std::nullopt;
   if (py::isinstance<BuiltInJointLaw>(law)) {
     const LawUnderTest joint = law.cast<const BuiltInJointLaw&>().law;  // its sizes checked where it is used
-    return FrontEndLaw{joint.name, [joint](int, int) { return joint; }};
+    return FrontEndLaw{joint.name, [joint](int, int) { return joint; }, true};
   }
   // Handles, not objects: the verifier copies the factory without the GIL; the call holds both.
+  // The interpreter is kept consistent across the worker processes' forks (fork_hooks below).
   const py::handle callable = law, claimed = time_to_go;
-  return FrontEndLaw{law_name, [law_name, callable, claimed](int n, int m) {
+  return FrontEndLaw{law_name,
+                     [law_name, callable, claimed](int n, int m) {
                        return python::python_law_under_test(law_name, callable, n, m, claimed);
-                     }};
+                     },
+                     true};
 }
 
 // mintime.reproduce: the keywords set the request's options (None: the default); one run's JSON
@@ -380,6 +384,27 @@ void bind_joint_law(py::module_& m) {
 
 }  // namespace
 
+namespace {
+
+// The interpreter around each fork of a worker process, as os.fork keeps it: the GIL taken and
+// PyOS_BeforeFork before, PyOS_AfterFork_Parent or _Child after, the GIL given back; so that a
+// worker process can call a Python law (the forking thread is the only one in the child).
+thread_local PyGILState_STATE fork_gil;
+void before_fork() {
+  fork_gil = PyGILState_Ensure();
+  PyOS_BeforeFork();
+}
+void after_fork_in_parent() {
+  PyOS_AfterFork_Parent();
+  PyGILState_Release(fork_gil);
+}
+void after_fork_in_child() {
+  PyOS_AfterFork_Child();
+  PyGILState_Release(fork_gil);
+}
+
+}  // namespace
+
 PYBIND11_MODULE(_mintime, m) {
   m.doc() = "mintime's commands in-process; use the mintime package, which documents them.";
   m.attr("version") = mintime_version();
@@ -387,4 +412,5 @@ PYBIND11_MODULE(_mintime, m) {
   bind_requests(m);
   bind_joint_law(m);
   python::bind_problem(m);
+  set_fork_hooks({before_fork, after_fork_in_parent, after_fork_in_child});
 }

@@ -165,7 +165,6 @@ FrontEndProblem recorded_problem(const py::dict& spec) {
                     spec["path_names"].cast<std::vector<std::string>>()};
   if (const py::object guess = spec["guess"]; !guess.is_none()) {
     p.problem.guess = python_guess(guess, functions.state_count, functions.control_count);
-    p.calls_python = true;
   }
   return named(p);
 }

@@ -178,7 +178,6 @@ class RaisingInReset:
         (switching_curve, dict(problem="dubins-car"), "problem"),
         (switching_curve, dict(meshes="50,99"), "meshes"),
         (switching_curve, dict(seed=-1), "seed"),
-        (switching_curve, dict(sweep=True), "law"),  # worker processes cannot call this process's law
         (switching_curve, dict(time_to_go=3.0), "time_to_go"),
         ("switching-curve", dict(time_to_go=lambda x: None), "time_to_go"),
     ],
@@ -211,6 +210,23 @@ def test_sweep_of_a_builtin_law(tmp_path, cli):
     assert report.states == expected["states"] == 9
     assert (tmp_path / "python" / "sweep.csv").read_text() == (tmp_path / "cli" / "sweep.csv").read_text()
     assert len(report.table()) == 9
+
+
+def test_a_python_law_sweeps_in_worker_processes_as_the_same_built_in_law(tmp_path):
+    # The paper's law in Python makes the built-in law's decisions at every state: the same table,
+    # row for row (its first line names the law), from forked workers that call Python.
+    grid = dict(sweep=True, x1_points=4, x2_points=3, no_plot=True, workers=2)
+    ours = mintime.verify(switching_curve, output=str(tmp_path / "python"), **grid)
+    built_in = mintime.verify("switching-curve", output=str(tmp_path / "cpp"), **grid)
+    assert ours.verdict == built_in.verdict == "pass" and ours.states == 12
+    rows = [open(r.csv).read().splitlines() for r in (ours, built_in)]
+    assert "law python:switching_curve" in rows[0][0] and rows[0][1:] == rows[1][1:]
+
+
+def test_a_python_laws_coverage_in_worker_processes_equals_this_processs():
+    reports = [mintime.verify(switching_curve, problem="double-integrator", coverage_samples=8, workers=w).json
+               for w in (1, 2)]
+    assert without_timings(reports[0]) == without_timings(reports[1])
 
 
 def test_a_python_law_on_the_arm_sees_four_states_and_gives_two_torques():

@@ -13,6 +13,10 @@ namespace mintime {
 struct FrontEndLaw {
   std::string name;
   std::function<LawUnderTest(int n, int m)> make;
+  /// Its calls work in a fork of this process (the front end keeps its state consistent across
+  /// fork: process_pool's ForkHooks), so sweeps and coverage may run it in worker processes;
+  /// otherwise it runs in this process only, and a sweep of it is refused.
+  bool survives_fork = false;
 };
 
 }  // namespace mintime

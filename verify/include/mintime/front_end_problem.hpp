@@ -15,9 +15,6 @@ namespace mintime {
 struct FrontEndProblem {
   Problem problem;
   std::vector<std::string> state_names, control_names, path_names;
-  /// Its functions call back into the front end's interpreter (a Python guess): it runs in this
-  /// process only, never in forked workers.
-  bool calls_python = false;
 };
 
 /// The names of `problem`'s states, controls and path constraints: the given ones, or x1 …, u1 …,

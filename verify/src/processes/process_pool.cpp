@@ -21,6 +21,11 @@
 namespace mintime {
 namespace {
 
+ForkHooks& fork_hooks() {
+  static ForkHooks hooks;
+  return hooks;
+}
+
 // Records on a worker's pipe: "R <index> <size>\n<payload>", or for a job that threw "I", "N" or
 // "X" in place of "R" and the exception as the payload (JobError below).
 bool write_all(int fd, const std::string& data) {
@@ -128,9 +133,13 @@ class ProcessPool {
   Worker start(std::size_t first) {
     int fds[2];
     if (::pipe(fds) != 0) throw std::system_error(errno, std::generic_category(), "pipe");
+    const ForkHooks& hooks = fork_hooks();
+    if (hooks.before) hooks.before();
     const pid_t pid = ::fork();
+    if (pid != 0 && hooks.parent) hooks.parent();
     if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
     if (pid == 0) {
+      if (hooks.child) hooks.child();
       ::close(fds[0]);
       for (const Worker& other : pool_)
         if (other.open) ::close(other.fd);
@@ -269,6 +278,8 @@ class ProcessPool {
 };
 
 }  // namespace
+
+void set_fork_hooks(const ForkHooks& hooks) { fork_hooks() = hooks; }
 
 std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
                                           const std::function<std::string(std::size_t)>& job,

@@ -20,6 +20,18 @@ struct JobBudget {
   std::string timed_out = "timeout";
 };
 
+/// What runs around each fork of a worker process, for a front end whose state must stay
+/// consistent across it: the Python module sets the interpreter's own (PyOS_BeforeFork and the
+/// AfterFork pair, as os.fork calls them), so that a worker can run a Python law. Each may be null.
+struct ForkHooks {
+  void (*before)() = nullptr;  ///< in the parent, before fork
+  void (*parent)() = nullptr;  ///< in the parent, after fork
+  void (*child)() = nullptr;   ///< in the worker, first
+};
+
+/// Sets the hooks of every later fork (process-wide; the default: none).
+void set_fork_hooks(const ForkHooks& hooks);
+
 /// Runs job(i) for i in [0, count) in thread_count(workers, count) processes, worker w taking
 /// i ≡ w (mod workers), and returns the strings by index, so the result does not depend on the
 /// number of workers. With one worker and no budget the jobs run in this process (with a budget,

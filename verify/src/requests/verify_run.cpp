@@ -34,7 +34,7 @@ void refuse_conflicts(const R& r) {
   for (const RequestOption<R>& o : verify_options())
     if (o.group == verify_sweep_group && needs_sweep(o.name) && !r.sweep && is_given(r, o.name))
       throw InvalidInput(o.name, "given", "needs " + option_reference("sweep"));
-  if (r.front_end_law && r.sweep)
+  if (r.front_end_law && !r.front_end_law->survives_fork && r.sweep)
     throw InvalidInput("law", "'" + r.front_end_law->name + "'",
                        "is a law of this process, which a sweep's worker processes cannot call: sweep a built-in "
                        "law or a " + option_reference("law_library"));
@@ -322,9 +322,8 @@ ProblemVerificationOptions general_options(const R& r, const GeneralCase& c) {
   };
   o.sample_lower = r.sample_lower.empty() ? c.sample_lower : Eigen::VectorXd(vector(r.sample_lower));
   o.sample_upper = r.sample_upper.empty() ? c.sample_upper : Eigen::VectorXd(vector(r.sample_upper));
-  // A front end's own law (a Python callable), or a problem that calls one, runs in this process only.
-  const bool in_process = r.front_end_law || (r.front_end_problem && r.front_end_problem->calls_python);
-  o.workers = in_process ? 1 : r.workers;
+  // A front end's own law that does not survive a fork runs in this process only.
+  o.workers = r.front_end_law && !r.front_end_law->survives_fork ? 1 : r.workers;
   validate_under_options(general_fields, [&] { validate(o, c.problem.state_count()); });
   return o;
 }
