@@ -11,7 +11,7 @@ target_link_libraries(mintime_python PRIVATE mintime::verify mintime_warnings)
 # verify/'s private helpers (files written atomically, the version, option names), not its API.
 target_include_directories(mintime_python PRIVATE src ${MINTIME_VERIFY_PRIVATE_DIRS})
 set_target_properties(mintime_python PROPERTIES OUTPUT_NAME _mintime LIBRARY_OUTPUT_DIRECTORY ${MINTIME_PYTHON_DIR})
-set(MINTIME_PYTHON_SOURCES __init__.py symbolic.py problem.py examples.py py.typed)
+set(MINTIME_PYTHON_SOURCES __init__.py symbolic.py problem.py phases.py examples.py py.typed)
 foreach(file ${MINTIME_PYTHON_SOURCES})
   configure_file(mintime/${file} ${MINTIME_PYTHON_DIR}/${file} COPYONLY)
 endforeach()
@@ -29,5 +29,6 @@ add_custom_target(mintime_python_stub ALL DEPENDS ${MINTIME_PYTHON_DIR}/__init__
 set(MINTIME_PYTHON_SITE_DIR ${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
 set(MINTIME_PYTHON_SITE_DIR ${MINTIME_PYTHON_SITE_DIR} PARENT_SCOPE)
 install(TARGETS mintime_python LIBRARY DESTINATION ${MINTIME_PYTHON_SITE_DIR}/mintime)
-install(FILES mintime/__init__.py mintime/symbolic.py mintime/problem.py mintime/examples.py mintime/py.typed
+install(FILES mintime/__init__.py mintime/symbolic.py mintime/problem.py mintime/phases.py mintime/examples.py
+              mintime/py.typed
               ${MINTIME_PYTHON_DIR}/__init__.pyi DESTINATION ${MINTIME_PYTHON_SITE_DIR}/mintime)

@@ -51,6 +51,9 @@ ATTRIBUTES = {
                      "theta_dot": "Array", "v": "Array", "tau": "Array", "measured_theta": "Array",
                      "estimated_theta": "Array", "estimated_theta_dot": "Array", "switch_times": "dict[str, Array]"},
     "MonteCarlo": {"json": "dict[str, Any]"},
+    "Phases": {"problem": "Problem", "phases": "list[Phase]", "name": "str"},
+    "PhaseTrajectory": {"start_time": "float", "duration": "float", "times": "Array", "states": "Array",
+                        "controls": "Array", "parameters": "Array"},
     "Problem": {"state_count": "int", "control_count": "int", "parameter_count": "int", "name": "str",
                 "state_names": "list[str]", "control_names": "list[str]", "path_names": "list[str]",
                 "time_dependent": "bool", "node_count": "int"},
@@ -98,8 +101,11 @@ def class_stub(name):
     base = BASES.get(name, "")
     lines = [f"class {name}{f'({base})' if base else ''}:"]
     lines += [f"    {attribute}: {kind}" for attribute, kind in ATTRIBUTES.get(name, {}).items()]
-    if name == "Problem":
-        lines.append(f"    def __init__(self, {parameters(inspect.signature(cls.__init__), skip_self=True)}) -> None: ...")
+    if name in ("Problem", "Phase", "Phases"):
+        arguments = parameters(inspect.signature(cls.__init__), skip_self=True)
+        lines.append(f"    def __init__(self, {arguments}) -> None: ...")
+    if name == "Phases":
+        lines.append("    def trajectories(self, result: SolveResult) -> list[PhaseTrajectory]: ...")
     if name in ("SweepReport",):
         lines.append("    def table(self) -> numpy.ndarray: ...")
     lines.append("    def __getattr__(self, name: str) -> Any: ...  # the JSON's other fields" if "json" in

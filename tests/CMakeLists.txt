@@ -106,7 +106,7 @@ endif()
 # The Python package (python/), by pytest through CTest: one test per file, the package from the
 # build tree, the command line beside it to compare with (tests/python/conftest.py).
 if(MINTIME_BUILD_PYTHON)
-  foreach(suite solve verify reproduce problem typing progress)
+  foreach(suite solve verify reproduce problem phases typing progress)
     add_test(NAME Python.${suite}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py)

@@ -25,13 +25,15 @@ import numbers as _numbers
 import numpy as _np
 
 from . import _mintime
+from .phases import Phase, Phases, PhaseTrajectory
 from .problem import Problem
 from .symbolic import Symbol, acos, asin, atan, atan2, cos, cosh, exp, log, maximum, minimum, sin, sinh, sqrt, tan, tanh
 
 __version__ = _mintime.version  # the command line's --version
 
 __all__ = [
-    "solve", "verify", "reproduce", "merge", "laws", "Problem", "InvalidArgument", "SolverError", "InternalError",
+    "solve", "verify", "reproduce", "merge", "laws", "Problem", "Phase", "Phases", "PhaseTrajectory",
+    "InvalidArgument", "SolverError", "InternalError",
     "SolveResult", "Refinement", "Certificate", "Condition", "Arc", "VerificationReport", "Check", "ClosedLoop",
     "SweepReport", "Reproduction", "MonteCarlo", "Symbol", "sqrt", "exp", "log", "sin", "cos", "tan", "asin", "acos",
     "atan", "atan2", "sinh", "cosh", "tanh", "minimum", "maximum",
@@ -436,10 +438,10 @@ def reproduce(**options):
 
     ``law`` is a built-in law's name, a ``mintime.laws`` object, or a Python callable
     ``v = law(t, x)`` with x = (e, de/dt) of one joint (an instance per joint for a class; one run,
-    not a Monte Carlo study). Every keyword is an option (below), None meaning its default: ``noise=True`` for the paper's
-    uniform ±0.03 rad noise and an observer, ``runs=N`` for a Monte Carlo study, ``plot=DIR`` for
-    the paper's figures, ``csv=FILE`` for the trajectory. Returns a Reproduction (``runs``: a
-    MonteCarlo); raises InvalidArgument naming a bad parameter.
+    not a Monte Carlo study). Every keyword is an option (below), None meaning its default:
+    ``noise=True`` for the paper's uniform ±0.03 rad noise and an observer, ``runs=N`` for a Monte
+    Carlo study, ``plot=DIR`` for the paper's figures, ``csv=FILE`` for the trajectory. Returns a
+    Reproduction (``runs``: a MonteCarlo); raises InvalidArgument naming a bad parameter.
     """
     keywords = dict(options)
     csv, plot = _output_path("csv", keywords.pop("csv", None)), _output_path("plot", keywords.pop("plot", None))
@@ -584,8 +586,12 @@ import typing as _typing  # noqa: E402  (the signatures' annotations)
 
 _PROBLEM = _typing.Union[Problem, str]
 solve.__signature__ = _signature(_SOLVE_OPTIONS, first=[("problem", "double-integrator", _PROBLEM)], outputs=["csv"])
-solve.__doc__ += _table_doc("solve", _SOLVE_OPTIONS, [("csv", "write the solution and costates here (only when converged)")])
+solve.__doc__ += _table_doc("solve", _SOLVE_OPTIONS,
+                            [("csv", "write the solution and costates here (only when converged)")])
 reproduce.__signature__ = _signature(_REPRODUCE_OPTIONS, outputs=["csv", "plot"])
+reproduce.__signature__ = reproduce.__signature__.replace(parameters=[  # law: a name, or a callable
+    p.replace(annotation=_typing.Union[p.annotation, _typing.Callable[..., _typing.Any]]) if p.name == "law" else p
+    for p in reproduce.__signature__.parameters.values()])
 reproduce.__doc__ += _table_doc("reproduce", _REPRODUCE_OPTIONS, [
     ("csv", "write the trajectory (true, measured and estimated state, v, tau) here"),
     ("plot", "write the paper's Figs. 2-6 (PNG and SVG, via gnuplot) and their CSV into this directory")])

@@ -60,7 +60,8 @@ def _condition(parameter, value, n):
     if value is None:
         return [(-_math.inf, _math.inf)] * n
     if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
-        raise _invalid(parameter, value, "must be a sequence: a number (fixed), None (free) or (lower, upper) per state")
+        raise _invalid(parameter, value,
+                       "must be a sequence: a number (fixed), None (free) or (lower, upper) per state")
     items = list(value)
     if len(items) != n:
         raise _invalid(parameter, value, f"must hold {n} entries, one per state")
@@ -87,7 +88,8 @@ def _arguments_taken(function, parameter, parameter_count, endpoint=False):
     if endpoint:
         allowed = [3, 4] if parameter_count else [3]
         if len(names) not in allowed:
-            raise _invalid(parameter, function, "must take (x0, xf, tf)" + (" or (x0, xf, tf, p)" if parameter_count else ""))
+            raise _invalid(parameter, function,
+                           "must take (x0, xf, tf)" + (" or (x0, xf, tf, p)" if parameter_count else ""))
         return len(names) == 4
     if set(names) <= set(_POINT_ARGUMENTS) and {"x", "u"} <= set(names):
         taken = tuple(n for n in _POINT_ARGUMENTS if n in names)
@@ -235,7 +237,8 @@ class Problem:
         p, tf = _symbolic.symbols(recording, 2 * n, np_), _symbolic.symbols(recording, 2 * n + np_, 1)[0]
         nodes, k = [], 0
         if endpoint is not None:
-            values = _call(endpoint, "endpoint", [x0, xf, tf] + ([p] if _arguments_taken(endpoint, "endpoint", np_, True) else []))
+            with_p = _arguments_taken(endpoint, "endpoint", np_, True)
+            values = _call(endpoint, "endpoint", [x0, xf, tf] + ([p] if with_p else []))
             k = len(values)
             nodes += _nodes(recording, values, "endpoint", endpoint)
         elif endpoint_lower is not None or endpoint_upper is not None:

@@ -97,7 +97,8 @@ def test_numpy_functions_record_as_mintimes():
     def problem(sin):
         return mintime.Problem(lambda x, u: [x[1], -sin(x[0]) + u[0]], initial_state=[1, 0], final_state=[0, 0],
                                control_lower=[-1], control_upper=[1])
-    with_numpy, with_mintime = mintime.solve(problem(np.sin), intervals=40), mintime.solve(problem(mintime.sin), intervals=40)
+    with_numpy = mintime.solve(problem(np.sin), intervals=40)
+    with_mintime = mintime.solve(problem(mintime.sin), intervals=40)
     assert not problem(np.sin)._core.linear_dynamics
     assert with_numpy.final_time == with_mintime.final_time and with_numpy.iterations == with_mintime.iterations
 
