@@ -479,8 +479,9 @@ void render_python(const nlohmann::json& python) {
   std::map<std::string, double> parts;      // BM_PythonCallPart_*: ns
   for (const auto& b : python["benchmarks"]) {
     if (b.value("aggregate_name", "") != "median") continue;
-    const std::string name = b["run_name"].get<std::string>();
+    std::string name = b["run_name"].get<std::string>();
     if (is_python_problem_row(name)) continue;  // render_python_problems
+    if (const std::size_t real = name.find("/real_time"); real != std::string::npos) name.erase(real);
     const std::size_t split = name.rfind('_');
     const double seconds = 1.0 / b.value("items_per_second", 0.0);
     if (name.rfind("BM_PythonCallPart_", 0) == 0)

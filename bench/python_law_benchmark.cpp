@@ -30,11 +30,21 @@ def switching_curve(t, x):
     return -1.0 if s > 0 else (1.0 if s < 0 else 0.0)
 )";
 
+// The package's functions the problem benchmarks call (python_problems() imports them), or
+// why they could not be imported.
+struct PythonProblems {
+  py::object solve, torque_arm, problem;
+  std::string why;
+  bool loaded = false;
+};
+
 // The interpreter, started once for the whole run, its main thread's GIL released as the module
-// releases it around a command: every call below takes it back.
+// releases it around a command: every call below takes it back. Its Python objects are members,
+// so that they are released after the GIL is taken back and before the interpreter ends.
 struct Interpreter {
   py::scoped_interpreter interpreter;
   py::object law;
+  PythonProblems problems;
   std::unique_ptr<py::gil_scoped_release> released;
   Interpreter() {
     py::exec(python_source);
@@ -164,7 +174,8 @@ BENCHMARK(BM_VerifyPaper_python)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VerifyPaperDefaults_cpp)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VerifyPaperDefaults_python)->Unit(benchmark::kMillisecond);
 
-// `mintime.verify(law, problem="double-integrator")` with the defaults, as the command line runs it.
+// `mintime.verify(law, problem="double-integrator")` with the defaults, as the command line runs it
+// (its coverage in worker processes, for the Python law too).
 void verify_double_integrator(benchmark::State& state, const LawUnderTest& law, bool count) {
   DoubleIntegratorProblemOptions po;
   po.start = {-5.0 * M_PI / 6.0, 0.0};
@@ -180,13 +191,15 @@ void verify_double_integrator(benchmark::State& state, const LawUnderTest& law, 
   state.SetItemsProcessed(state.iterations());
   if (!count) return;
   long calls = 0;
+  o.workers = 1;  // counted in this process: a worker process's calls are its own
   verify_problem(problem, counting(law, calls), o);
   state.counters["law_calls"] = static_cast<double>(calls);
 }
 void BM_VerifyProblem_cpp(benchmark::State& state) { verify_double_integrator(state, cpp_law(), true); }
 void BM_VerifyProblem_python(benchmark::State& state) { verify_double_integrator(state, python_law(), false); }
-BENCHMARK(BM_VerifyProblem_cpp)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_VerifyProblem_python)->Unit(benchmark::kMillisecond);
+// Real time: the coverage sample runs in worker processes, whose CPU time is not this process's.
+BENCHMARK(BM_VerifyProblem_cpp)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_VerifyProblem_python)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Problems written in Python: mintime.examples.torque_arm, the built-in arm-torque written with
 // mintime.Problem, recorded once into expression graphs. `solve` returns the solver's own
@@ -195,32 +208,25 @@ BENCHMARK(BM_VerifyProblem_python)->Unit(benchmark::kMillisecond);
 constexpr const char* problem_source = R"(
 import mintime, mintime.examples
 def solve(problem, method, intervals):
-    r = mintime.solve(problem, method=method, intervals=intervals, tf_guess=[1.0])
+    r = mintime.solve(problem, method=method, intervals=intervals, tf_guess=[1.0], progress=False)
     return r.solve_seconds, r.iterations, r.final_time
 )";
 
 // The package's functions, imported once; none (and `why`) when the package cannot be imported.
-struct PythonProblems {
-  py::object solve, torque_arm, problem;
-  std::string why;
-};
-
 PythonProblems& python_problems() {
-  static PythonProblems p = [] {
-    interpreter();
-    py::gil_scoped_acquire gil;
-    PythonProblems r;
-    try {
-      py::exec(problem_source);
-      r.solve = py::globals()["solve"];
-      r.torque_arm = py::module_::import("mintime.examples").attr("torque_arm");
-      r.problem = r.torque_arm();
-    } catch (const py::error_already_set& e) {
-      r.why = std::string("mintime could not be imported (bench/run sets PYTHONPATH): ") + e.what();
-    }
-    return r;
-  }();
-  return p;
+  PythonProblems& r = interpreter().problems;
+  py::gil_scoped_acquire gil;
+  if (r.loaded) return r;
+  r.loaded = true;
+  try {
+    py::exec(problem_source);
+    r.solve = py::globals()["solve"];
+    r.torque_arm = py::module_::import("mintime.examples").attr("torque_arm");
+    r.problem = r.torque_arm();
+  } catch (const py::error_already_set& e) {
+    r.why = std::string("mintime could not be imported (bench/run sets PYTHONPATH): ") + e.what();
+  }
+  return r;
 }
 
 // Recording the arm's functions: mintime.examples.torque_arm(), a Problem made from Python.
