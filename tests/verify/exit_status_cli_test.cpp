@@ -92,6 +92,31 @@ TEST(ExitStatusCli, MergeRefusesACorruptIndexNamingFileAndLine) {
   EXPECT_NE(r.err.find("input 1 line 4"), std::string::npos) << r.err;
 }
 
+// What is not a sweep CSV is refused by its first bytes, quoted with every byte outside printable
+// ASCII escaped, and nothing is written: /dev/zero, endless, after its first chunk; a binary file;
+// a row of control bytes, never echoed raw.
+TEST(ExitStatusCli, MergeRefusesWhatIsNotASweepCsvByItsFirstBytesEscaped) {
+  const std::string d = scratch_dir().string();
+  const Outcome zeros = mintime("merge --no-plot --output '" + d + "/z' /dev/zero");
+  EXPECT_EQ(zeros.status, 2) << zeros.err;
+  EXPECT_NE(zeros.err.find("'/dev/zero': is not a mintime sweep CSV: it begins '\\x00\\x00"), std::string::npos)
+      << zeros.err;
+  std::ofstream(d + "/binary.dat") << "GIF89a\x01\xff\n";
+  const Outcome binary = mintime("merge --no-plot --output '" + d + "/b' '" + d + "/binary.dat'");
+  EXPECT_EQ(binary.status, 2) << binary.err;
+  EXPECT_NE(binary.err.find("it begins 'GIF89a\\x01\\xff\\x0a'"), std::string::npos) << binary.err;
+  ASSERT_EQ(mintime("verify --sweep --x1-points 2 --x2-points 2 --no-plot --output '" + d + "/s'").status, 0);
+  std::string csv = read_file(d + "/s/sweep.csv");
+  const std::size_t row = csv.find('\n', csv.find('\n') + 1) + 1;  // state 0's line
+  csv.replace(row, csv.find(',', row) - row, "\x01\x1b[31m");
+  std::ofstream(d + "/control.csv") << csv;
+  const Outcome control = mintime("merge --no-plot --output '" + d + "/c' '" + d + "/control.csv'");
+  EXPECT_EQ(control.status, 2) << control.err;
+  EXPECT_NE(control.err.find("has '\\x01\\x1b[31m' where a whole number belongs"), std::string::npos) << control.err;
+  EXPECT_EQ(control.err.find('\x1b'), std::string::npos) << "an escape byte echoed raw";
+  for (const char* output : {"/z", "/b", "/c"}) EXPECT_FALSE(std::filesystem::exists(d + output)) << output;
+}
+
 // Shards edited after the run: each corruption was merged to "pass" before; now exit 2 naming
 // the file and line.
 TEST(ExitStatusCli, MergeRefusesEveryCorruptionOfARow) {

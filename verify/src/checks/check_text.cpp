@@ -40,4 +40,20 @@ std::string format_state(const Eigen::VectorXd& x) {
   return out + ")";
 }
 
+std::string quoted_bytes(std::string_view text, std::size_t limit) {
+  std::string out = "'";
+  for (std::size_t k = 0; k < text.size() && k < limit; ++k) {
+    const auto byte = static_cast<unsigned char>(text[k]);
+    if (byte >= 0x20 && byte < 0x7f && byte != '\\') {
+      out += static_cast<char>(byte);
+    } else {
+      char escaped[5];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+      out += escaped;
+    }
+  }
+  out += text.size() > limit ? "'…" : "'";
+  return out;
+}
+
 }  // namespace mintime::detail

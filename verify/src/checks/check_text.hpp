@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace mintime::detail {
 
@@ -23,5 +24,9 @@ std::optional<double> csv_field_number(const std::string& field);
 
 /// "(x0, x1, …)" with format_value.
 std::string format_state(const Eigen::VectorXd& x);
+
+/// Bytes from an input, fit for a message: in single quotes, at most `limit` of them ("…" after
+/// a cut), printable ASCII as it is and every other byte (a control character, UTF-8, NUL) as \xNN.
+std::string quoted_bytes(std::string_view text, std::size_t limit = 20);
 
 }  // namespace mintime::detail

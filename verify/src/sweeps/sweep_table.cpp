@@ -208,7 +208,7 @@ std::size_t whole_number(const std::string& text, const std::string& where) {
   std::size_t v = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || ptr == text.data() || ptr != text.data() + text.size())
-    throw InvalidInput("inputs", where, "has '" + text.substr(0, 20) + "' where a whole number belongs");
+    throw InvalidInput("inputs", where, "has " + detail::quoted_bytes(text) + " where a whole number belongs");
   return v;
 }
 
@@ -217,13 +217,13 @@ std::size_t whole_number(const std::string& text, const std::string& where) {
 double number_field(const std::string& text, const std::string& column, const std::string& where) {
   const std::optional<double> v = detail::csv_field_number(text);
   if (!v || (std::isnan(*v) && !text.empty()))
-    throw InvalidInput("inputs", where, "has '" + text.substr(0, 20) + "' in " + column);
+    throw InvalidInput("inputs", where, "has " + detail::quoted_bytes(text) + " in " + column);
   return *v;
 }
 
 CheckStatus status_field(const std::string& text, const std::string& column, const std::string& where) {
   const std::optional<CheckStatus> status = parse_enum<CheckStatus>(text);
-  if (!status) throw InvalidInput("inputs", where, "has status '" + text.substr(0, 20) + "' in " + column);
+  if (!status) throw InvalidInput("inputs", where, "has status " + detail::quoted_bytes(text) + " in " + column);
   return *status;
 }
 
