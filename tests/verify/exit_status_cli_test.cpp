@@ -79,6 +79,33 @@ TEST(ExitStatusCli, ASolvePastItsWallClockBudgetEndsUnverified) {
   expect_bad_input("solve", {{"--max-seconds -1", "--max-seconds"}, {"--max-seconds nan", "--max-seconds"}});
 }
 
+// A legal-looking value whose derived quantities overflow (a horizon, a variance, a grid
+// coordinate, a time to the target past the final-time bound) is refused under the option the
+// user typed, first in the message, never under the internal field it overflowed.
+TEST(ExitStatusCli, AValueThatOverflowsWhatIsDerivedFromItIsRefusedUnderItsOwnOption) {
+  const std::string d = scratch_dir().string();
+  const struct {
+    std::string arguments;
+    const char* option;
+  } cases[] = {
+      {"verify --v-max 1e308", "--v-max"},
+      {"verify --problem double-integrator --v-min -1e308 --coverage-samples 0", "--v-min"},
+      {"reproduce --v-max 1e308", "--v-max"},
+      {"reproduce --noise --noise-bound 1e308", "--noise-bound"},
+      {"reproduce --noise --noise-distribution gaussian --noise-sigma 1e200", "--noise-sigma"},
+      {"verify --sweep --x1-min -1e308 --no-plot --output '" + d + "/x'", "--x1-min"},
+      {"verify --sweep --x2-max 1e300 --no-plot --output '" + d + "/y'", "--x2-max"},
+      {"verify --problem double-integrator --x1 1e6 --coverage-samples 0", "--x1"},
+      {"solve --v-max 1e308", "--v-max"},
+      {"solve --problem arm-acceleration --v-min -1e300", "--v-min"},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = mintime(c.arguments);
+    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind(std::string("mintime: error: ") + c.option + " = ", 0), 0u) << c.arguments << "\n" << r.err;
+  }
+}
+
 TEST(ExitStatusCli, MergeRefusesACorruptIndexNamingFileAndLine) {
   const std::string d = scratch_dir().string();
   ASSERT_EQ(mintime("verify --sweep --x1-points 2 --x2-points 2 --no-plot --shard 1/2 --output '" + d + "/c1'").status, 0);

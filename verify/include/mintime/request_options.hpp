@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "mintime/arm_parameters.hpp"
+#include "mintime/double_integrator.hpp"
 #include "mintime/enum_names.hpp"
 #include "mintime/error.hpp"
 
@@ -219,6 +220,10 @@ void require_arm_scales(const ArmParameters& arm);
 /// The joints' start and target angles within ±1e3 rad, under the options' names
 /// theta{1,2}_{start,target} (InvalidInput).
 void require_angle_scales(const Eigen::Vector2d& start, const Eigen::Vector2d& target);
+
+/// The bounds on v (or u) within ±1e6 under the options' names v_min and v_max (InvalidInput):
+/// the times derived from them (a run's horizon, its samples) stay finite.
+void require_acceleration_scales(const ControlBounds& bounds);
 
 /// The parts of a table as one, in order.
 template <class R>

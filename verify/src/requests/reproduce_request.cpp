@@ -149,8 +149,12 @@ void set_estimation(const R& r, ArmSimulationOptions& o) {
   e.enabled = r.noise;
   if (!r.noise) return;
   e.noise.seed = r.seed;
+  // An angle's noise beyond 10 rad (more than a turn and a half) is no measurement; its variance
+  // also stays finite for the observer's design.
   require_positive("noise_bound", e.noise.half_width);
   require_positive("noise_sigma", e.noise.standard_deviation);
+  require_between("noise_bound", e.noise.half_width, 0.0, 10.0, "rad");
+  require_between("noise_sigma", e.noise.standard_deviation, 0.0, 10.0, "rad");
   // Beyond these the Kalman design's Riccati recursion loses its precision (1e-20 did not converge).
   require_between("acceleration_intensity", e.observer.acceleration_intensity, 1e-12, 1e12, "rad^2/s^3");
   if (!is_given(r, "position_tolerance")) o.tolerance.position = noisy_position_tolerance;
@@ -191,6 +195,7 @@ ReproductionRequest reproduction_request(const ReproduceRequest& r) {
   if (is_given(r, "controller_l1")) o.controller_model.l1 = r.controller_l1;
   if (is_given(r, "controller_l2")) o.controller_model.l2 = r.controller_l2;
   validate_under_options({{"lower", "v_min"}, {"upper", "v_max"}}, [&] { validate(o.bounds); });
+  require_acceleration_scales(o.bounds);
   o.hold.enabled = !r.no_hold;
   // PTOS's tuning is checked whatever the law, so that a bad value given is never ignored.
   validate_under_options({{"ptos.bandwidth", "ptos_bandwidth"}, {"ptos.acceleration_fraction", "ptos_alpha"}},

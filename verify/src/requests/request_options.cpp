@@ -70,6 +70,11 @@ void require_arm_scales(const ArmParameters& arm) {
   require_between("g", arm.g, 0.0, 1e3, "m/s^2");
 }
 
+void require_acceleration_scales(const ControlBounds& bounds) {
+  require_between("v_min", bounds.lower, -1e6, 0.0, "rad/s^2");
+  require_between("v_max", bounds.upper, 0.0, 1e6, "rad/s^2");
+}
+
 void require_angle_scales(const Eigen::Vector2d& start, const Eigen::Vector2d& target) {
   const char* names[] = {"theta1_start", "theta2_start", "theta1_target", "theta2_target"};
   const double angles[] = {start(0), start(1), target(0), target(1)};

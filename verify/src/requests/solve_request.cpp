@@ -207,6 +207,7 @@ Problem build_arm(const SolveRequest& r, double tf_guess, SolveReport& report) {
 
 // The request's problem, and the report's names for it.
 Problem build(const SolveRequest& r, double tf_guess, SolveReport& report) {
+  if (r.problem == "double-integrator" || r.problem == "arm-acceleration") require_acceleration_scales({r.v_min, r.v_max});
   if (r.problem == "double-integrator") {
     DoubleIntegratorProblemOptions o;
     o.start = {r.x1, r.x2};

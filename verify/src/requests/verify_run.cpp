@@ -43,6 +43,7 @@ void refuse_conflicts(const R& r) {
 // The bounds on v, validated under the options' names.
 ControlBounds checked_bounds(const ControlBounds& bounds) {
   validate_under_options({{"lower", "v_min"}, {"upper", "v_max"}}, [&] { validate(bounds); });
+  require_acceleration_scales(bounds);
   return bounds;
 }
 
@@ -216,6 +217,11 @@ GeneralCase double_integrator_case(const R& r) {
   po.bounds = checked_bounds(r.paper.bounds);
   // tf of the closed form's scale: the multi-start's guesses are multiples of it.
   po.final_time_guess = std::max(1e-3, time_to_go(po.start, po.bounds));
+  if (!(po.final_time_guess <= po.final_time_max))
+    throw InvalidInput("x1", format_value(r.x1),
+                       "and " + option_reference("x2") + " = " + format_value(r.x2) + " take " +
+                           format_value(po.final_time_guess) + " s to the target at the bounds, beyond the final-time "
+                           "bound " + format_value(po.final_time_max) + " s");
   if (po.start.isZero(0.0))
     throw InvalidInput("x1", format_value(r.x1),
                        "and " + option_reference("x2") + " = 0 are the target: nothing to verify");

@@ -35,10 +35,11 @@ Shard parse_shard(std::string_view text, const std::string& field) {
 void validate(const SweepOptions& o) {
   validate(o.verification.bounds, "bounds.");
   const SweepGrid& g = o.grid;
-  require_finite("x1_min", g.x1_min);
-  require_finite("x1_max", g.x1_max);
-  require_finite("x2_min", g.x2_min);
-  require_finite("x2_max", g.x2_max);
+  // Within ±1e6 the grid's coordinates (x_min + span · i / (points − 1)) stay finite.
+  require_between("x1_min", g.x1_min, -1e6, 1e6, "rad");
+  require_between("x1_max", g.x1_max, -1e6, 1e6, "rad");
+  require_between("x2_min", g.x2_min, -1e6, 1e6, "rad/s");
+  require_between("x2_max", g.x2_max, -1e6, 1e6, "rad/s");
   if (!(g.x1_min < g.x1_max)) throw InvalidInput("x1_min", format_value(g.x1_min), "must be below x1_max");
   if (!(g.x2_min < g.x2_max)) throw InvalidInput("x2_min", format_value(g.x2_min), "must be below x2_max");
   if (g.x1_points < 2 || g.x1_points > 1001)
