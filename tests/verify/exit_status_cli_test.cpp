@@ -121,7 +121,7 @@ TEST(ExitStatusCli, MergeRefusesACorruptIndexNamingFileAndLine) {
 
 // What is not a sweep CSV is refused by its first bytes, quoted with every byte outside printable
 // ASCII escaped, and nothing is written: /dev/zero, endless, after its first chunk; a binary file;
-// a row of control bytes, never echoed raw.
+// a row of control bytes, never echoed raw; a directory, by what it is.
 TEST(ExitStatusCli, MergeRefusesWhatIsNotASweepCsvByItsFirstBytesEscaped) {
   const std::string d = scratch_dir().string();
   const Outcome zeros = mintime("merge --no-plot --output '" + d + "/z' /dev/zero");
@@ -141,7 +141,10 @@ TEST(ExitStatusCli, MergeRefusesWhatIsNotASweepCsvByItsFirstBytesEscaped) {
   EXPECT_EQ(control.status, 2) << control.err;
   EXPECT_NE(control.err.find("has '\\x01\\x1b[31m' where a whole number belongs"), std::string::npos) << control.err;
   EXPECT_EQ(control.err.find('\x1b'), std::string::npos) << "an escape byte echoed raw";
-  for (const char* output : {"/z", "/b", "/c"}) EXPECT_FALSE(std::filesystem::exists(d + output)) << output;
+  const Outcome directory = mintime("merge --no-plot --output '" + d + "/e' '" + d + "/s'");
+  EXPECT_EQ(directory.status, 2) << directory.err;
+  EXPECT_NE(directory.err.find("'" + d + "/s': is a directory: give its sweep.csv"), std::string::npos) << directory.err;
+  for (const char* output : {"/z", "/b", "/c", "/e"}) EXPECT_FALSE(std::filesystem::exists(d + output)) << output;
 }
 
 // Shards edited after the run: each corruption was merged to "pass" before; now exit 2 naming

@@ -1,6 +1,7 @@
 #include "mintime/merge_request.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ constexpr std::size_t max_sweep_line = std::size_t{1} << 20;
 // longer than max_sweep_line; so what is not a sweep CSV (/dev/zero, a binary) costs at most one
 // line's reading.
 std::string read_sweep_text(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw InvalidInput("inputs", "'" + path + "'", "is a directory: give its sweep.csv");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidInput("inputs", "'" + path + "'", "cannot be read");
   static const std::string magic = "# mintime sweep: ";
