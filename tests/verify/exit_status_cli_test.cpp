@@ -192,6 +192,37 @@ TEST(ExitStatusCli, MergeRefusesEveryCorruptionOfARow) {
   EXPECT_EQ(mintime("merge --no-plot --output '" + d + "/ok' '" + d + "/k1/sweep.csv' '" + d + "/k2/sweep.csv'").status, 0);
 }
 
+// Under --json stdout carries one JSON object on failure too: the class, the exit status, the
+// message and, for bad input, the option, its value and the requirement; a parse error and an
+// output error alike.
+TEST(ExitStatusCli, JsonPrintsOneObjectOnFailureToo) {
+  const struct {
+    std::string arguments;
+    int status;
+    const char* error_class;
+    const char* option;  // for bad input the option named; else null
+  } cases[] = {
+      {"verify --json --v-max 1e308", 2, "bad_input", "--v-max"},
+      {"solve --json --intervals 0", 2, "bad_input", "--intervals"},
+      {"merge --json /dev/zero", 2, "bad_input", "inputs"},
+      {"solve --json --no-such-flag", 2, "bad_input", nullptr},
+      {"solve --json --intervals 20 --csv /proc/no-such-dir/x.csv", 4, "output", nullptr},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = mintime(c.arguments);
+    EXPECT_EQ(r.status, c.status) << c.arguments << "\n" << r.err;
+    ASSERT_TRUE(nlohmann::json::accept(r.out)) << c.arguments << ": " << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "error") << c.arguments;
+    EXPECT_EQ(j["error"]["class"], c.error_class) << c.arguments;
+    EXPECT_EQ(j["error"]["exit_status"], c.status) << c.arguments;
+    EXPECT_FALSE(j["error"]["message"].get<std::string>().empty()) << c.arguments;
+    if (c.option) {
+      EXPECT_EQ(j["error"]["option"], c.option) << c.arguments << ": " << r.out;
+    }
+  }
+}
+
 // Ipopt's own output goes to stderr: stdout under --json is JSON only (it was Ipopt's text, three
 // times, for a bad options file, and the iteration log with --ipopt-print-level 3).
 TEST(ExitStatusCli, IpoptWritesToStderrAndABadOptionsFileIsBadInput) {
@@ -199,7 +230,8 @@ TEST(ExitStatusCli, IpoptWritesToStderrAndABadOptionsFileIsBadInput) {
   std::ofstream(options) << "nonsense_option 3\n";
   Outcome r = mintime("solve --json --ipopt-options '" + options + "'");
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out;
+  ASSERT_TRUE(nlohmann::json::accept(r.out)) << r.out;  // the failure's JSON object, and nothing of Ipopt's
+  EXPECT_EQ(nlohmann::json::parse(r.out)["error"]["option"], "--ipopt-options") << r.out;
   EXPECT_NE(r.err.find("--ipopt-options"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("nonsense_option"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("nonsense_option"), r.err.rfind("nonsense_option")) << "said more than once:\n" << r.err;

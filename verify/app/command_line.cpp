@@ -1,9 +1,11 @@
 // The `mintime` command line as one call: its subcommands, the checks every option shares, parsing.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "request_options_cli.hpp"
@@ -71,7 +73,9 @@ int run_command_line(const std::vector<std::string>& arguments, CommandContext& 
     app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::ParseError& error) {
     const int status = app.exit(error);  // prints help, version, or the error
-    return status == 0 ? exit_ok : exit_bad_input;
+    if (status == 0) return exit_ok;
+    if (wants_json(arguments)) std::cout << error_json(nullptr, exit_bad_input, error.what()) << std::endl;
+    return exit_bad_input;
   }
   return run();
 }
@@ -96,6 +100,43 @@ const char* cli_type_name(OptionKind kind) {
     default:
       return "TEXT";
   }
+}
+
+bool wants_json(const std::vector<std::string>& arguments) {
+  return std::find(arguments.begin(), arguments.end(), "--json") != arguments.end();
+}
+
+namespace {
+
+// The class of an exit status, as error_json names it.
+const char* error_class(int exit_status) {
+  switch (exit_status) {
+    case exit_bad_input: return "bad_input";
+    case exit_io_error: return "output";
+    case exit_solver_failed: return "numerical_failure";
+    default: return "internal";
+  }
+}
+
+}  // namespace
+
+std::string error_json(const std::exception_ptr& exception, int exit_status, const std::string& message) {
+  nlohmann::json error = {{"class", error_class(exit_status)}, {"exit_status", exit_status}, {"message", message}};
+  if (exception) {
+    try {
+      std::rethrow_exception(exception);
+    } catch (const InvalidInput& e) {
+      error["message"] = e.what();
+      error["option"] = e.field();
+      error["value"] = e.value();
+      error["requirement"] = e.requirement();
+    } catch (const std::exception& e) {
+      error["message"] = e.what();
+    } catch (...) {
+      error["message"] = "an exception of unknown type";
+    }
+  }
+  return nlohmann::json{{"status", "error"}, {"error", error}}.dump();
 }
 
 int report_exception(const std::exception_ptr& exception, std::ostream& err) {

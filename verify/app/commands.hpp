@@ -54,4 +54,12 @@ int run_command_line(const std::vector<std::string>& arguments, CommandContext& 
 /// NumericalFailure exit_solver_failed, anything else (a bug) exit_internal_error.
 int report_exception(const std::exception_ptr& exception, std::ostream& err);
 
+/// True when `arguments` ask for --json: then stdout carries one JSON object, on failure too.
+bool wants_json(const std::vector<std::string>& arguments);
+
+/// A failure as the JSON object --json prints in place of a result: {"status": "error",
+/// "error": {"class", "exit_status", "message", and for bad input "option", "value",
+/// "requirement"}}; `exception` null for a parse error, whose `message` is CLI11's.
+std::string error_json(const std::exception_ptr& exception, int exit_status, const std::string& message = "");
+
 }  // namespace mintime::cli

@@ -9,10 +9,15 @@
 
 int main(int argc, char** argv) {
   using namespace mintime::cli;
+  const std::vector<std::string> arguments(argv, argv + argc);
   try {
     CommandContext context;
-    return run_command_line(std::vector<std::string>(argv, argv + argc), context);
+    return run_command_line(arguments, context);
   } catch (...) {
-    return report_exception(std::current_exception(), std::cerr);
+    const std::exception_ptr exception = std::current_exception();
+    const int status = report_exception(exception, std::cerr);
+    // Under --json stdout carries one JSON object, on failure too.
+    if (wants_json(arguments)) std::cout << error_json(exception, status) << std::endl;
+    return status;
   }
 }
