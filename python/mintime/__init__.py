@@ -21,6 +21,7 @@ docs/python.md has the details.
 
 import math as _math
 import numbers as _numbers
+import typing as _typing
 
 import numpy as _np
 
@@ -306,6 +307,11 @@ def solve(problem="double-integrator", **options):
     return result
 
 
+def _law_name(law):
+    """A Python law's name in reports: "python:" and its qualified name (its class's for an instance)."""
+    return "python:" + getattr(law, "__qualname__", type(law).__qualname__)
+
+
 def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
     """Verifies a feedback law against the numerical optimum, a verdict per optimality condition
     (``mintime verify``).
@@ -340,8 +346,7 @@ def verify(law="switching-curve", problem="paper", time_to_go=None, **options):
         python_law = law
     elif callable(law):
         # Its n and m are the problem's, which the request knows.
-        python_law = law
-        name = "python:" + getattr(law, "__qualname__", type(law).__qualname__)
+        python_law, name = law, _law_name(law)
     else:
         raise InvalidArgument("law", repr(law), "must be a built-in law's name, a mintime.laws object or a callable")
     if time_to_go is not None:
@@ -450,8 +455,7 @@ def reproduce(**options):
     law = keywords.get("law")
     if isinstance(law, _mintime.JointLaw) or (callable(law) and not isinstance(law, str)):
         python_law = keywords.pop("law")
-        name = law.name if isinstance(law, _mintime.JointLaw) else "python:" + getattr(
-            law, "__qualname__", type(law).__qualname__)
+        name = law.name if isinstance(law, _mintime.JointLaw) else _law_name(law)
     _refuse_unknown("reproduce", keywords, _REPRODUCE_OPTIONS)
     if plot and keywords.get("runs") is not None:
         raise InvalidArgument("plot", repr(plot), "excludes runs: the figures are of one run")
@@ -506,11 +510,10 @@ def _default(kind, text):
 
 def _annotation(kind, choices):
     """The type an option's keyword takes: a Literal of its choices, or its kind's type."""
-    import typing
     if choices:
-        return typing.Literal[tuple(choices)]
-    return {"integer": int, "number": float, "angle": typing.Union[float, str], "flag": bool,
-            "numbers": typing.Sequence[float]}.get(kind, str)
+        return _typing.Literal[tuple(choices)]
+    return {"integer": int, "number": float, "angle": _typing.Union[float, str], "flag": bool,
+            "numbers": _typing.Sequence[float]}.get(kind, str)
 
 
 def _signature(options, first=(), outputs=()):
@@ -528,9 +531,8 @@ def _signature(options, first=(), outputs=()):
                    for name, (kind, default, _, choices) in options.items() if name not in names]
     parameters += [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=None, annotation=str)
                    for name in outputs]
-    import typing
-    parameters.append(inspect.Parameter("progress", inspect.Parameter.KEYWORD_ONLY, default=None,
-                                        annotation=typing.Union[typing.Callable[[int, int], typing.Any], bool, None]))
+    progress = _typing.Union[_typing.Callable[[int, int], _typing.Any], bool, None]
+    parameters.append(inspect.Parameter("progress", inspect.Parameter.KEYWORD_ONLY, default=None, annotation=progress))
     return inspect.Signature(parameters)
 
 
@@ -581,8 +583,6 @@ def _law(name, v_min, v_max):
     except _mintime.InvalidInput as error:
         raise _request_error(error, {}) from None
 
-
-import typing as _typing  # noqa: E402  (the signatures' annotations)
 
 _PROBLEM = _typing.Union[Problem, str]
 solve.__signature__ = _signature(_SOLVE_OPTIONS, first=[("problem", "double-integrator", _PROBLEM)], outputs=["csv"])

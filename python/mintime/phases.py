@@ -85,6 +85,12 @@ def _call_taking(function, taken, arguments):
     return function(*[arguments[a] for a in taken])
 
 
+def _untimed(timed, function):
+    """`function` (s, x, u, p) as the combined problem takes it: as is when a phase takes t, else
+    without s, which the combined problem then does not carry."""
+    return function if timed else (lambda x, u, p: function(None, x, u, p))
+
+
 def _flat(values):
     """A function's values as a flat list (one value: a list of it)."""
     if isinstance(values, (list, tuple, _np.ndarray)):
@@ -140,7 +146,7 @@ class Phases:
             for i in range(len(self.phases)):
                 out += [p[i] * v for v in self._point(i, "dynamics", s, x, u, p)]
             return out
-        return dynamics if timed else (lambda x, u, p: dynamics(None, x, u, p))
+        return _untimed(timed, dynamics)
 
     def _functions(self, timed, linkage):
         """The combined path constraints, running cost, Mayer cost and endpoint constraints."""
@@ -158,14 +164,11 @@ class Phases:
                                                                                           p)[0]
             return total
 
-        def untimed(f):
-            return f if timed else (lambda x, u, p: f(None, x, u, p))
-
         out = {"mayer_cost": self._mayer, "endpoint": self._endpoint(linkage)}
         if pathed:
-            out["path"] = untimed(path)
+            out["path"] = _untimed(timed, path)
         if costed:
-            out["running_cost"] = untimed(running_cost)
+            out["running_cost"] = _untimed(timed, running_cost)
         return out
 
     def _phase_endpoint(self, i, function, x0, xf, p):

@@ -44,16 +44,14 @@ class Recording:
 
     def output(self, value, what):
         """The node of one output: a symbol of this recording or a number (a constant)."""
-        if isinstance(value, Symbol):
-            if value._recording is not self:
-                raise TypeError(f"{what} returned a symbol of another function's recording")
-            return value._node
-        if isinstance(value, _numbers.Real) and not isinstance(value, bool):
-            if not _math.isfinite(value):
-                raise ValueError(f"{what} returned {value!r}, which is not a finite number")
-            return self.node("constant", value=float(value))
-        raise TypeError(f"{what} returned {value!r} ({type(value).__name__}), not a number or an expression "
-                        f"of its arguments")
+        try:
+            node = _node_of(self, value)
+        except (TypeError, ValueError) as error:
+            raise type(error)(f"{what} returned {value!r}: {error}") from None
+        if node is None:
+            raise TypeError(f"{what} returned {value!r} ({type(value).__name__}), not a number or an expression "
+                            f"of its arguments")
+        return node
 
     def graph(self, outputs):
         """The recording as the C++ core takes it: (input_count, operations, firsts, seconds, values, outputs)."""
@@ -63,7 +61,7 @@ class Recording:
 
 
 def _node_of(recording, value):
-    """The node of an operand: a symbol's, or a constant's."""
+    """The node of an operand or an output: a symbol's, or a constant's; None for anything else."""
     if isinstance(value, Symbol):
         if value._recording is not recording:
             raise TypeError("an expression mixes symbols of two recordings")

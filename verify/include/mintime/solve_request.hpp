@@ -49,7 +49,8 @@ const std::vector<RequestOption<SolveRequest>>& solve_options();
 /// option (an unknown name, a value of the wrong kind).
 void set_solve_option(SolveRequest& request, const std::string& name, const OptionValue& value);
 
-/// The final-time guesses a request starts from: its tf_guess, or its problem's default.
+/// The final-time guesses a request starts from: its tf_guess, or its problem's default (a front
+/// end's problem: its InitialGuess::final_time alone).
 std::vector<double> final_time_guesses(const SolveRequest& request);
 
 /// Builds the problem, validates everything before any solve (InvalidInput naming the option,

@@ -16,6 +16,9 @@
 
 namespace mintime {
 
+/// How a sweep CSV's first line, and so the file, begins.
+inline constexpr std::string_view sweep_parameter_line_prefix = "# mintime sweep: ";
+
 /// The paper's sweep: the double integrator's bounds, the grid of (e, ė), what each state is checked with.
 struct PaperSweepParameters {
   std::string law;

@@ -203,24 +203,24 @@ class ProcessPool {
     }
   }
 
+  // Kills an open worker, reaps it and closes its pipe.
+  static void kill_worker(Worker& w) {
+    ::kill(w.pid, SIGKILL);
+    ::waitpid(w.pid, nullptr, 0);
+    ::close(w.fd);
+    w.open = false;
+  }
+
   // The caller asked to stop: every worker is killed and reaped, and nothing is returned.
   [[noreturn]] void stop_all() {
-    for (Worker& w : pool_) {
-      if (!w.open) continue;
-      ::kill(w.pid, SIGKILL);
-      ::waitpid(w.pid, nullptr, 0);
-      ::close(w.fd);
-      w.open = false;
-    }
+    for (Worker& w : pool_)
+      if (w.open) kill_worker(w);
     throw Interrupted();
   }
 
   // A worker silent past its budget: its job is timed out, and a fresh worker takes the jobs after it.
   void time_out(Worker& w) {
-    ::kill(w.pid, SIGKILL);
-    ::waitpid(w.pid, nullptr, 0);
-    ::close(w.fd);
-    w.open = false;
+    kill_worker(w);
     if (w.next < count_ && !have_[w.next]) record(w.next, budget_.timed_out);
     if (w.next + stride_ < count_) w = start(w.next + stride_);
   }

@@ -8,6 +8,7 @@
 
 #include "check_text.hpp"
 #include "mintime/error.hpp"
+#include "mintime/sweep_parameter_line.hpp"
 
 namespace mintime {
 namespace {
@@ -44,7 +45,7 @@ std::string read_sweep_text(const std::string& path) {
     throw InvalidInput("inputs", "'" + path + "'", "is a directory: give its sweep.csv");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidInput("inputs", "'" + path + "'", "cannot be read");
-  static const std::string magic = "# mintime sweep: ";
+  const std::string_view magic = sweep_parameter_line_prefix;
   std::string text;
   std::vector<char> chunk(65536);
   std::size_t line_start = 0;
@@ -52,7 +53,7 @@ std::string read_sweep_text(const std::string& path) {
     const std::size_t scanned = text.size();
     text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
     const std::size_t head = std::min(text.size(), magic.size());
-    if (text.compare(0, head, magic, 0, head) != 0)
+    if (std::string_view(text).substr(0, head) != magic.substr(0, head))
       throw InvalidInput("inputs", "'" + path + "'", "is not a mintime sweep CSV: it begins " +
                                                         detail::quoted_bytes(text, 40));
     for (std::size_t k = text.find('\n', scanned); k != std::string::npos; k = text.find('\n', k + 1))

@@ -125,6 +125,7 @@ void set_solve_option(SolveRequest& request, const std::string& name, const Opti
 
 std::vector<double> final_time_guesses(const SolveRequest& r) {
   if (!r.tf_guess.empty()) return r.tf_guess;
+  if (r.front_end_problem) return {r.front_end_problem->problem.initial_guess.final_time};
   // A collocation optimum is local: where there is no closed form, several starts (docs/solvers.md).
   return r.problem == "double-integrator" ? std::vector<double>{1.0} : std::vector<double>{1.0, 0.5, 0.25, 2.0};
 }
@@ -243,26 +244,17 @@ void refuse_built_in_options(const SolveRequest& r) {
   if (is_given(r, "tf_max")) throw InvalidInput("tf_max", "given", what);
 }
 
-// A front end's problem solved from each guess (its own final-time guess without tf_guess).
-SolveReport solve_front_end_problem(const SolveRequest& r) {
-  refuse_built_in_options(r);
+// A front end's problem, its names in the report.
+Problem front_end_problem(const SolveRequest& r, SolveReport& report) {
   const FrontEndProblem p = named(*r.front_end_problem);
-  SolveReport report;
   report.problem = p.problem.name;
-  report.mesh = {r.method, static_cast<int>(r.intervals), {}};
   report.parameters = nlohmann::json::object();
   report.state_names = p.state_names;
   report.control_names = p.control_names;
   report.path_names = p.path_names;
   for (int j = 0; j < p.problem.control_count(); ++j)
     report.signals.push_back({p.control_names[static_cast<std::size_t>(j)], false, j});
-  const std::vector<double> guesses = r.tf_guess.empty() ? std::vector<double>{p.problem.initial_guess.final_time}
-                                                         : r.tf_guess;
-  const Transcription transcription =
-      validate_under_options(solver_fields, [&] { return Transcription(p.problem, report.mesh); });
-  report.run = validate_under_options(solver_fields, [&] { return solve_multistart(transcription, guesses, r.ipopt); });
-  if (r.refine) report.refinement = refine_switching_times(p.problem, report.run.result());
-  return report;
+  return p.problem;
 }
 
 }  // namespace
@@ -270,13 +262,18 @@ SolveReport solve_front_end_problem(const SolveRequest& r) {
 SolveReport run_solve(const SolveRequest& r) {
   if (r.intervals < std::numeric_limits<int>::min() || r.intervals > std::numeric_limits<int>::max())
     throw InvalidInput("intervals", std::to_string(r.intervals), "must be between 1 and 1000000");
-  if (r.front_end_problem) return solve_front_end_problem(r);
-  refuse_other_problems_options(r);
+  if (r.front_end_problem) {
+    refuse_built_in_options(r);
+  } else {
+    refuse_other_problems_options(r);
+  }
   const std::vector<double> guesses = final_time_guesses(r);
   SolveReport report;
   report.problem = r.problem;
   report.mesh = {r.method, static_cast<int>(r.intervals), {}};
-  const Problem problem = validate_under_options(solver_fields, [&] { return build(r, guesses.front(), report); });
+  const Problem problem = r.front_end_problem
+                              ? front_end_problem(r, report)
+                              : validate_under_options(solver_fields, [&] { return build(r, guesses.front(), report); });
   // The library validates every field (before any solve starts); the names are the options'.
   const Transcription transcription = validate_under_options(solver_fields, [&] { return Transcription(problem, report.mesh); });
   report.run = validate_under_options(solver_fields, [&] { return solve_multistart(transcription, guesses, r.ipopt); });

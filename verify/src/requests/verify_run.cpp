@@ -167,6 +167,13 @@ void refuse_general_options(const R& r) {
       throw InvalidInput(general, "given", "applies only with " + option_reference("problem") + " other than paper");
 }
 
+// A general sweep's own options given without a sweep: refused by name.
+void refuse_sweep_only_without_sweep(const R& r) {
+  for (const char* sweep_only : {"sweep_points", "sweep_samples"})
+    if (is_given(r, sweep_only) && !r.sweep)
+      throw InvalidInput(sweep_only, "given", "needs " + option_reference("sweep"));
+}
+
 // Options of the paper's case, of a sweep or of another problem, given for this one: refused by
 // name rather than ignored.
 void refuse_options_not_of(const R& r) {
@@ -176,9 +183,7 @@ void refuse_options_not_of(const R& r) {
     const bool allowed = r.problem == "double-integrator" && std::string(paper_only).rfind("v_", 0) == 0;
     if (is_given(r, paper_only) && !allowed) throw InvalidInput(paper_only, "given", what);
   }
-  for (const char* sweep_only : {"sweep_points", "sweep_samples"})
-    if (is_given(r, sweep_only) && !r.sweep)
-      throw InvalidInput(sweep_only, "given", "needs " + option_reference("sweep"));
+  refuse_sweep_only_without_sweep(r);
   for (const char* torque_only : {"tau1_max", "tau2_max"})
     if (is_given(r, torque_only) && r.problem != "arm-torque") throw InvalidInput(torque_only, "given", what);
   for (const char* integrator_only : {"x1", "x2"})
@@ -198,9 +203,7 @@ void refuse_built_in_problem_options(const R& r) {
                                "no_torque_budget", "closed_loop_step", "arm_sample_period", "hjb_grid", "x1_min",
                                "x1_max", "x1_points", "x2_min", "x2_max", "x2_points"})
     if (is_given(r, built_in)) throw InvalidInput(built_in, "given", what);
-  for (const char* sweep_only : {"sweep_points", "sweep_samples"})
-    if (is_given(r, sweep_only) && !r.sweep)
-      throw InvalidInput(sweep_only, "given", "needs " + option_reference("sweep"));
+  refuse_sweep_only_without_sweep(r);
 }
 
 // A problem other than the paper's case, its law under test and the default box of the coverage sample.
@@ -289,8 +292,7 @@ GeneralCase arm_torque_case(const R& r) {
 
 // A front end's problem; its coverage box, unless given, derived from its optimum.
 GeneralCase front_end_case(const R& r) {
-  const FrontEndProblem p = named(*r.front_end_problem);
-  GeneralCase c{p.problem, {}, {}, {}, ""};
+  GeneralCase c{r.front_end_problem->problem, {}, {}, {}, ""};
   if (r.law == "optimal-replay" && !r.front_end_law && r.law_library.empty()) {
     c.law = replay_with_mutant(r, c.problem);
     c.law_note = "the refined optimum from each run's first state, played back as its mean over each sample period";

@@ -13,7 +13,7 @@ namespace mintime {
 
 namespace {
 
-constexpr std::string_view prefix = "# mintime sweep: ";
+constexpr std::string_view prefix = sweep_parameter_line_prefix;
 constexpr std::string_view paper_tail = "deterministic grid, no random draws";
 
 std::string join(const std::vector<int>& values) {

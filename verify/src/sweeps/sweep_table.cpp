@@ -357,7 +357,7 @@ class RowRules {
 
 SweepTable parse_sweep_csv(const std::string& csv, const std::string& where) {
   const std::vector<std::string> lines = lines_of(csv);
-  if (lines.size() < 2 || lines[0].rfind("# mintime sweep: ", 0) != 0)
+  if (lines.size() < 2 || lines[0].rfind(sweep_parameter_line_prefix, 0) != 0)
     throw InvalidInput("inputs", where, "is not a mintime sweep CSV");
   SweepTable table{parse_sweep_parameter_line(lines[0], where + " line 1"), {}};
   const std::vector<std::string> header = header_columns(table.parameters);
