@@ -18,6 +18,16 @@ target_compile_definitions(bench_report PRIVATE
 add_executable(mintime_verify_benchmark verify_benchmark.cpp benchmark_getrusage.cpp)
 target_link_libraries(mintime_verify_benchmark PRIVATE mintime::verify mintime_cached_getrusage benchmark::benchmark
                                                        ${CMAKE_DL_LIBS} mintime_warnings)
+# Law (22) in C, as a user compiles it (tests/verify/laws/), for the isolation benchmarks; the
+# process pool's header (verify/'s private) runs it in a host process as `verify` does.
+enable_language(C)
+add_library(mintime_bench_law MODULE ${PROJECT_SOURCE_DIR}/tests/verify/laws/switching_curve_law.c)
+target_include_directories(mintime_bench_law PRIVATE ${PROJECT_SOURCE_DIR}/verify/include)
+target_link_libraries(mintime_bench_law PRIVATE m)
+set_target_properties(mintime_bench_law PROPERTIES PREFIX "")
+add_dependencies(mintime_verify_benchmark mintime_bench_law)
+target_compile_definitions(mintime_verify_benchmark PRIVATE MINTIME_BENCH_LAW="$<TARGET_FILE:mintime_bench_law>")
+target_include_directories(mintime_verify_benchmark PRIVATE ${MINTIME_VERIFY_PRIVATE_DIRS})
 # A law in Python (MINTIME_BUILD_PYTHON): the interpreter embedded, the Python module's adapter.
 if(MINTIME_BUILD_PYTHON)
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Embed)

@@ -367,6 +367,49 @@ void render_coverage(const std::vector<nlohmann::json>& rows) {
   }
 }
 
+// What running a law library in a host process of its own costs, beside running it in process.
+void render_isolation(const std::vector<nlohmann::json>& rows) {
+  std::map<std::string, nlohmann::json> by_name;
+  for (const nlohmann::json& b : rows) by_name[b["run_name"].get<std::string>()] = b;
+  const auto ms = [&](const std::string& name) { return by_name.count(name) ? by_name[name].value("real_time", 0.0) : 0.0; };
+  const double builtin = ms("BM_LawLibraryClosedLoop/variant:0/real_time");
+  const double in_process = ms("BM_LawLibraryClosedLoop/variant:1/real_time");
+  const double hosted = ms("BM_LawLibraryClosedLoop/variant:2/real_time");
+  const double calls = by_name.count("BM_LawLibraryClosedLoop/variant:1/real_time")
+                           ? by_name["BM_LawLibraryClosedLoop/variant:1/real_time"].value("law_calls", 1.0)
+                           : 1.0;
+  const double verify_in_process = ms("BM_VerifyLawLibrary/hosted:0/real_time");
+  const double verify_hosted = ms("BM_VerifyLawLibrary/hosted:1/real_time");
+  if (hosted == 0.0 || verify_hosted == 0.0) return;
+  std::printf(
+      "
+### A law library in its host process (`BM_LawLibraryClosedLoop`, `BM_VerifyLawLibrary`)
+
+"
+      "Law (22) compiled in C (tests/verify/laws/switching_curve_law.c), one closed-loop run on the double
+"
+      "integrator from the paper's first start at Ts = 1 ms (%.0f law calls), wall time, in one run:
+"
+      "[verification.md](verification.md), "A law of your own".
+
+"
+      "| run | ms per run | beside the row above |
+|---|---|---|
+"
+      "| the built-in law (22) | %.3f | |
+"
+      "| the library, in process (`--law-in-process`): each call through its guards | %.3f | %+.1f ns per call |
+"
+      "| the library in a host process of its own (the default): fork, load, result back | %.3f | %+.2f ms per run |
+"
+      "| `verify --problem double-integrator --coverage-samples 0`, in process | %.1f | |
+"
+      "| the same in its host process | %.1f | %.2fx |
+",
+      calls, builtin, in_process, 1e6 * (in_process - builtin) / calls, hosted, hosted - in_process,
+      verify_in_process, verify_hosted, verify_hosted / verify_in_process);
+}
+
 // Verification's rates, and where a sweep state's first mesh starts.
 void render_verification(const nlohmann::json& verifier) {
   std::printf("\n## Verification (median of 3 repetitions)\n\n");
@@ -382,8 +425,14 @@ void render_verification(const nlohmann::json& verifier) {
   std::printf("| benchmark | ms per item | items per second per core |\n|---|---|---|\n");
   std::vector<nlohmann::json> starts;    // BM_SweepStart/start:K, tabled apart below
   std::vector<nlohmann::json> coverage;  // BM_Coverage…/workers:K, likewise
+  std::vector<nlohmann::json> isolation;  // BM_LawLibraryClosedLoop, BM_VerifyLawLibrary, likewise
   for (const auto& b : verifier["benchmarks"]) {
     if (b.value("aggregate_name", "") != "median") continue;
+    const std::string name = b["run_name"].get<std::string>();
+    if (name.rfind("BM_LawLibraryClosedLoop", 0) == 0 || name.rfind("BM_VerifyLawLibrary", 0) == 0) {
+      isolation.push_back(b);
+      continue;
+    }
     if (b["run_name"].get<std::string>().rfind("BM_SweepStart/", 0) == 0) {
       starts.push_back(b);
       continue;
@@ -396,6 +445,7 @@ void render_verification(const nlohmann::json& verifier) {
     std::printf("| %s | %.1f | %.1f |\n", b["run_name"].get<std::string>().c_str(), 1e3 / rate, rate);
   }
   render_coverage(coverage);
+  render_isolation(isolation);
   if (!starts.empty()) {
     // The order of SweepStart in bench/verify_benchmark.cpp.
     const char* names[] = {"its own arcs and Pontryagin costates (verify_state's start)",

@@ -18,12 +18,15 @@
 #include "mintime/harmonic_oscillator_problem.hpp"
 #include "mintime/ipopt_solver.hpp"
 #include "mintime/joint_laws.hpp"
+#include "mintime/law_library.hpp"
 #include "mintime/problem_verification.hpp"
 #include "mintime/sweep.hpp"
 #include "mintime/switch_aligned_mesh.hpp"
 #include "mintime/torque_feasible_law.hpp"
 #include "mintime/verification.hpp"
+#include "mintime/verify_request.hpp"
 #include "mintime/warm_start.hpp"
+#include "process_pool.hpp"
 
 namespace {
 
@@ -264,6 +267,58 @@ BENCHMARK(BM_CoverageAsymmetricDoubleIntegrator)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// What isolating a law library costs (docs/verification.md, "A law of your own"): one closed-loop
+// run of law (22) on the double integrator from the paper's first start, Ts = 1 ms (3236 law
+// calls), by the built-in law (0), by the same law compiled in C and loaded in this process (1:
+// each call through the library's guards), and by that library in a host process of its own, as
+// `verify --law-library` runs it (2: a fork, the library loaded there, the result sent back).
+void BM_LawLibraryClosedLoop(benchmark::State& state) {
+  DoubleIntegratorProblemOptions po;
+  po.start = {-5.0 * M_PI / 6.0, 0.0};
+  const Problem problem = double_integrator_problem(po);
+  ClosedLoopOptions loop;
+  loop.horizon = 3.0 * time_to_go(po.start, po.bounds) + 1.0;
+  loop.arrival_band = Eigen::Vector2d::Constant(2e-3);
+  const int variant = static_cast<int>(state.range(0));
+  LawLibraryOptions library;
+  library.in_process = variant == 1;
+  library.call_seconds = 1e-3;
+  library.hang_seconds = variant == 2 ? 1.0 : 0.0;
+  const LawUnderTest law = variant == 0 ? joint_law_under_test("switching-curve", make_switching_curve_law({}))
+                                        : LawLibrary::open(MINTIME_BENCH_LAW, "law_library", library)->law(2, 1);
+  const auto run = [&] {
+    const std::unique_ptr<ControlLaw> instance = instantiate(law, 2, 1);
+    return run_closed_loop(problem, *instance, po.start, loop);
+  };
+  JobBudget host;
+  host.own_process = true;
+  long samples = 0;
+  for (auto _ : state) {
+    if (variant < 2) {
+      samples = run().samples;
+    } else {
+      const auto job = [&](std::size_t) { return std::to_string(run().samples); };
+      samples = std::stol(run_in_processes(1, 1, job, {}, host).at(0));
+    }
+  }
+  state.counters["law_calls"] = static_cast<double>(samples);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LawLibraryClosedLoop)->ArgName("variant")->DenseRange(0, 2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// A whole `verify --problem double-integrator --coverage-samples 0 --law-library` of that law,
+// in process (0, --law-in-process) and in its host process (1, the default), through the request.
+void BM_VerifyLawLibrary(benchmark::State& state) {
+  VerifyRequest request;
+  set_verify_option(request, "problem", std::string("double-integrator"));
+  set_verify_option(request, "law_library", std::string(MINTIME_BENCH_LAW));
+  set_verify_option(request, "coverage_samples", 0LL);
+  if (state.range(0) == 0) set_verify_option(request, "law_in_process", true);
+  for (auto _ : state) benchmark::DoNotOptimize(run_verify(request));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_VerifyLawLibrary)->ArgName("hosted")->DenseRange(0, 1)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -55,6 +55,8 @@ add_executable(mintime_verify_tests
   verify/verify_cli_test.cpp
   verify/soundness_cli_test.cpp
   verify/law_library_cli_test.cpp
+  verify/law_isolation_cli_test.cpp
+  verify/full_disk_cli_test.cpp
   verify/problem_verification_test.cpp
   verify/verify_problem_cli_test.cpp
   verify/problem_sweep_test.cpp
@@ -78,7 +80,8 @@ add_dependencies(mintime_verify_tests mintime)
 # Laws compiled elsewhere, as a user would: C against mintime/law_abi.h alone, each a shared
 # library that `mintime verify --law-library` loads (tests/verify/law_library_cli_test.cpp).
 enable_language(C)
-foreach(law switching_curve_law sign_error_law remembering_law no_law_symbol nan_law arm_pd_law stopping_law)
+foreach(law switching_curve_law sign_error_law remembering_law no_law_symbol nan_law arm_pd_law stopping_law
+            hostile_law data_symbol_law)
   add_library(test_law_${law} MODULE verify/laws/${law}.c)
   target_include_directories(test_law_${law} PRIVATE ${PROJECT_SOURCE_DIR}/verify/include)
   target_compile_options(test_law_${law} PRIVATE -Wall -Wextra -Wpedantic)
@@ -87,7 +90,8 @@ foreach(law switching_curve_law sign_error_law remembering_law no_law_symbol nan
                         LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-laws)
   add_dependencies(mintime_verify_tests test_law_${law})
 endforeach()
-gtest_discover_tests(mintime_verify_tests DISCOVERY_TIMEOUT 60)
+# A test that cannot run here (GTEST_SKIP: no tmpfs to mount) is reported skipped, never passed.
+gtest_discover_tests(mintime_verify_tests DISCOVERY_TIMEOUT 60 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # The installed package works from another project (find_package(mintime), link, run).
 add_test(NAME Install.ConsumerFindsLinksAndRuns

@@ -17,6 +17,7 @@ mintime_add_library(mintime_verify verify
   src/paper/monte_carlo.cpp
   src/reports/paper_figures.cpp
   src/processes/parallel_for.cpp
+  src/processes/call_note.cpp
   src/processes/process_pool.cpp
   src/sweeps/sweep.cpp
   src/sweeps/sweep_budget.cpp
@@ -32,11 +33,13 @@ mintime_add_library(mintime_verify verify
   src/requests/reproduce_request.cpp
   src/requests/verification_laws.cpp
   src/requests/verify_request.cpp
+  src/requests/verify_outcome_wire.cpp
   src/requests/verify_run.cpp
   src/requests/merge_request.cpp
   src/reports/version.cpp
   src/paper/reproduction.cpp
   src/reports/solve_report.cpp
+  src/general/law_file.cpp
   src/general/law_library.cpp
   src/reports/refinement_report.cpp
   src/checks/check.cpp
@@ -66,7 +69,7 @@ target_include_directories(mintime_verify PRIVATE ${MINTIME_VERIFY_PRIVATE_DIRS}
 
 # The command line's commands, a library of their own so that the terminal (app/main.cpp) and the
 # Python module (python/) run the same parsing and the same commands. Not installed.
-add_library(mintime_command_line STATIC app/command_line.cpp app/progress_bar.cpp app/sweep_output.cpp
+add_library(mintime_command_line STATIC app/command_line.cpp app/crash_report.cpp app/progress_bar.cpp app/sweep_output.cpp
   app/merge_command.cpp app/reproduce_command.cpp app/solve_command.cpp app/verify_command.cpp)
 target_link_libraries(mintime_command_line PUBLIC mintime::verify CLI11::CLI11 PRIVATE mintime_warnings)
 # The command line's helpers (angle parsing, files, worker processes, gnuplot, the version) are

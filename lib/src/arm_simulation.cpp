@@ -10,6 +10,7 @@
 #include "mintime/control_law.hpp"
 #include "mintime/error.hpp"
 #include "mintime/feedback_linearization.hpp"
+#include "mintime/printf_string.hpp"
 
 namespace mintime {
 namespace {
@@ -104,6 +105,18 @@ void validate(const ArmSimulationOptions& o) {
     throw InvalidInput("duration", format_value(horizon),
                        "needs more than 5e7 samples at sample_period " +
                            format_value(o.sample_period));
+  require_integration_budget(horizon, o.sample_period, o.substeps, {"sample_period", "substeps", 10});
+}
+
+void require_integration_budget(double horizon, double sample_period, int substeps, const IntegrationFields& fields) {
+  const double steps = std::ceil(horizon / sample_period) * substeps;
+  if (steps <= max_integration_steps) return;
+  const bool more_substeps = substeps > fields.default_substeps;
+  throw InvalidInput(more_substeps ? fields.substeps : fields.sample_period,
+                     more_substeps ? std::to_string(substeps) : format_value(sample_period),
+                     printf_string("gives %.3g integration steps over the %.4g s run (%d per period of %g s); at "
+                                   "most %.0e, some 30 s of the arm",
+                                   steps, horizon, substeps, sample_period, max_integration_steps));
 }
 
 double default_duration(const ArmSimulationOptions& o) {

@@ -261,10 +261,10 @@ class MonteCarlo(_Fields):
 
 
 # The options of mintime.verify, from the library's table: {name: (kind, default, doc, choices)};
-# `law` is the function's first parameter, and a law library is the command line's.
+# `law` is the function's first parameter, and a law library (with its limits) is the command line's.
 _VERIFY_OPTIONS = {name: (kind, default, doc, choices)
                    for name, kind, default, doc, choices in _mintime.verify_options()
-                   if name not in ("law", "law_library")}
+                   if name not in ("law", "law_library", "law_timeout", "law_in_process")}
 
 
 # The options of mintime.solve, from the library's table: {name: (kind, default, doc, choices)}.

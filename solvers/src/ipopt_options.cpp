@@ -1,11 +1,41 @@
+#include <IpIpoptApplication.hpp>
+
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "mintime/error.hpp"
 #include "mintime/ipopt_solver.hpp"
 
 namespace mintime {
+namespace {
+
+// Each line of an Ipopt options file read on its own by an application of Ipopt's registered
+// options (silent: no console; Ipopt throws OPTION_INVALID or returns false for a line it refuses), so that the first one Ipopt refuses is named with its number;
+// InvalidInput naming options_file, the file and that line.
+void check_options_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InvalidInput("options_file", "'" + path + "'", "cannot be read");
+  const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const std::string text = line.substr(0, line.find('#'));
+    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::istringstream one(text);
+    bool read = false;
+    try {
+      read = app->Options()->ReadFromStream(*app->Jnlst(), one);
+    } catch (const Ipopt::IpoptException&) {  // OPTION_INVALID: Ipopt's way of saying no
+    }
+    if (!read)
+      throw InvalidInput("options_file", "'" + path + "' line " + std::to_string(number),
+                         "'" + text + "': Ipopt refuses it (an option it does not have, or a value of the wrong "
+                         "type or outside its range)");
+  }
+}
+
+}  // namespace
 
 void validate(const IpoptOptions& o) {
   require_positive("tolerance", o.tolerance);
@@ -41,8 +71,7 @@ void validate(const IpoptOptions& o) {
   if (o.start.final_time_growth_steps < 0)
     throw InvalidInput("start.final_time_growth_steps", std::to_string(o.start.final_time_growth_steps),
                        "must not be negative");
-  if (!o.options_file.empty() && !std::ifstream(o.options_file))
-    throw InvalidInput("options_file", "'" + o.options_file + "'", "cannot be read");
+  if (!o.options_file.empty()) check_options_file(o.options_file);
 }
 
 }  // namespace mintime

@@ -177,7 +177,8 @@ TEST(CheckCatalog, ANameBothVerifiersReportIsOneCheck) {
     EXPECT_EQ(paper.tolerance, general->tolerance) << paper.name;
     EXPECT_EQ(paper.measures, general->measures) << paper.name;
   }
-  EXPECT_EQ(shared, 3);  // the claimed time-to-go's: at the target, its HJB residual, the law's
+  // The claimed time-to-go's three (at the target, its HJB residual, the law's), and law.host.
+  EXPECT_EQ(shared, 4);
 }
 
 TEST(CheckCatalog, TheDocsCarryTheCatalogsTable) {

@@ -4,13 +4,20 @@
 // failures reported as I/O, a corrupt shard index, a shard that verifies nothing.
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "cli_runner.hpp"
+
+extern char** environ;
 
 namespace {
 
@@ -82,6 +89,45 @@ TEST(ExitStatusCli, ASolvePastItsWallClockBudgetEndsUnverified) {
 // A legal-looking value whose derived quantities overflow (a horizon, a variance, a grid
 // coordinate, a time to the target past the final-time bound) is refused under the option the
 // user typed, first in the message, never under the internal field it overflowed.
+// A legal-looking value whose run would integrate past max_integration_steps (2e7, some 30 s of
+// the arm) is refused under the option typed, with the count: these ran for minutes.
+TEST(ExitStatusCli, ARunFinerThanItsIntegrationBudgetIsRefusedUnderItsOwnOption) {
+  const struct {
+    const char* arguments;
+    const char* option;
+  } cases[] = {
+      {"reproduce --substeps 10000", "--substeps"},
+      {"verify --closed-loop-step 1e-9", "--closed-loop-step"},
+      {"verify --arm-sample-period 1e-9", "--arm-sample-period"},
+      {"verify --problem double-integrator --sample-period 1e-9 --coverage-samples 0", "--sample-period"},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = mintime(c.arguments);
+    EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind(std::string("mintime: error: ") + c.option + " = ", 0), 0u) << c.arguments << "\n" << r.err;
+    EXPECT_NE(r.err.find("integration steps"), std::string::npos) << r.err;
+  }
+}
+
+// mintime itself faulting (a bug; here a SIGSEGV sent to it mid-run, as a fault would raise it)
+// is an internal error, exit 70, with its one JSON object under --json: never a death by signal.
+TEST(ExitStatusCli, ACrashOfMintimeItselfIsAnInternalErrorWithItsJson) {
+  const std::string out = (scratch_dir() / "crash.json").string();
+  const std::string command = "exec '" + std::string(MINTIME_CLI) + "' verify --json > '" + out + "' 2>/dev/null";
+  const char* argv[] = {"/bin/sh", "-c", command.c_str(), nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // inside the verification (1.5 s)
+  ::kill(pid, SIGSEGV);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 70);
+  const nlohmann::json j = nlohmann::json::parse(read_file(out));
+  EXPECT_EQ(j.at("error").at("class"), "internal");
+  EXPECT_EQ(j.at("error").at("message"), "killed by signal 11 (SIGSEGV)");
+}
+
 TEST(ExitStatusCli, AValueThatOverflowsWhatIsDerivedFromItIsRefusedUnderItsOwnOption) {
   const std::string d = scratch_dir().string();
   const struct {
@@ -235,6 +281,12 @@ TEST(ExitStatusCli, IpoptWritesToStderrAndABadOptionsFileIsBadInput) {
   EXPECT_NE(r.err.find("--ipopt-options"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("nonsense_option"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("nonsense_option"), r.err.rfind("nonsense_option")) << "said more than once:\n" << r.err;
+  // The line Ipopt refuses is named, with its number, after lines it takes and comments.
+  std::ofstream(options) << "# mine\nmax_iter 50  # fifty\n\ntol -5\n";
+  r = mintime("solve --ipopt-options '" + options + "'");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("--ipopt-options = '" + options + "' line 4: 'tol -5': Ipopt refuses it"), std::string::npos)
+      << r.err;
   r = mintime("solve --json --intervals 10 --ipopt-print-level 3");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out.substr(0, 200);

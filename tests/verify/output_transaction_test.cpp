@@ -74,6 +74,72 @@ TEST(OutputTransaction, AReservedFileNobodyWroteIsAnErrorAtCommit) {
   EXPECT_EQ(temporaries_in(dir), 0);
 }
 
+// A figure cut short (a full disk) is refused before anything is put in place: a PNG must end
+// with its IEND chunk and an SVG with </svg>; whole ones pass.
+TEST(OutputTransaction, AFigureNotWrittenWholeIsRefusedAndNothingIsPutInPlace) {
+  const auto dir = fresh_dir("transaction-whole");
+  const std::string png_start = "\x89PNG\r\n\x1a\n", png_end = std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  const std::pair<FileFormat, std::string> cut[] = {{FileFormat::Png, png_start + "IHDR…"},
+                                                    {FileFormat::Png, ""},
+                                                    {FileFormat::Svg, "<?xml?>\n<svg width='1'>\n<g>"},
+                                                    {FileFormat::Svg, "</svg>"}};
+  for (const auto& [format, bytes] : cut) {
+    OutputTransaction t;
+    t.stage(dir / "a.csv", "new a");
+    write(t.reserve(dir / "figure", format), bytes);
+    try {
+      t.commit();
+      ADD_FAILURE() << "a figure of " << bytes.size() << " bytes was put in place";
+    } catch (const OutputError& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + (dir / "figure").string() + "' was not written whole"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "a.csv"));  // nothing partial
+    EXPECT_EQ(temporaries_in(dir), 0);
+  }
+  OutputTransaction t;
+  std::ofstream(t.reserve(dir / "whole.png", FileFormat::Png), std::ios::binary) << png_start << "IHDR" << png_end;
+  write(t.reserve(dir / "whole.svg", FileFormat::Svg), "<?xml?>\n<svg>\n</svg>\n\n");
+  EXPECT_NO_THROW(t.commit());
+  EXPECT_TRUE(std::filesystem::exists(dir / "whole.png") && std::filesystem::exists(dir / "whole.svg"));
+}
+
+// The directories a transaction creates go with it when it is discarded; those that were there
+// stay, and a committed transaction keeps its own.
+TEST(OutputTransaction, TheDirectoriesItCreatedGoWhenItIsDiscarded) {
+  const auto dir = fresh_dir("transaction-directories");
+  {
+    OutputTransaction t;
+    t.create_directories(dir / "a" / "b");
+    t.stage(dir / "a" / "b" / "x.csv", "x");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "a"));
+  EXPECT_TRUE(std::filesystem::exists(dir));
+  OutputTransaction t;
+  t.create_directories(dir / "a" / "b");
+  t.stage(dir / "a" / "b" / "x.csv", "x");
+  t.commit();
+  EXPECT_EQ(read_file(dir / "a" / "b" / "x.csv"), "x");
+}
+
+// A write that fails names the target, never the temporary, with the system's reason: /dev/full,
+// a device, is written through at commit and refuses the first write (ENOSPC); where this user
+// may not create the temporary beside it in /dev, that open fails, and names the target too.
+TEST(OutputTransaction, AWriteThatFailsNamesTheTargetAndTheReason) {
+  try {
+    OutputTransaction device;
+    device.stage("/dev/full", "x");
+    device.commit();
+    ADD_FAILURE() << "a write to /dev/full succeeded";
+  } catch (const OutputError& e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(what == "cannot write '/dev/full': No space left on device" ||
+                what.rfind("cannot open for writing '/dev/full': ", 0) == 0)
+        << what;
+  }
+}
+
 TEST(OutputTransaction, ADirectoryTargetIsRefusedWhenStaged) {
   const auto dir = fresh_dir("transaction-directory");
   std::filesystem::create_directories(dir / "taken");

@@ -6,10 +6,12 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "crash_report.hpp"
 
 int main(int argc, char** argv) {
   using namespace mintime::cli;
   const std::vector<std::string> arguments(argv, argv + argc);
+  install_crash_report(wants_json(arguments));
   try {
     CommandContext context;
     return run_command_line(arguments, context);

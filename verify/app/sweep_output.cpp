@@ -31,6 +31,11 @@ int report_sweep(const SweepTable& table, const std::string& path, bool plot, bo
                   << (plot ? " and the heat maps collocation_gap, closed_loop_gap (.png, .svg)" : "")
                   << "\nverdict: " << to_string(s.verdict) << "\n";
   }
+  constexpr std::size_t listed = 10;
+  for (std::size_t k = 0; k < s.without_result.size() && k < listed; ++k)
+    context.err() << "mintime: " << s.without_result[k] << "\n";
+  if (s.without_result.size() > listed)
+    context.err() << "mintime: and " << s.without_result.size() - listed << " more states without a result\n";
   if (s.verdict == CheckStatus::Fail) {
     context.err() << "mintime: verification failed at " << s.failed << " of " << s.states << " states\n";
     return exit_check_failed;
@@ -40,7 +45,8 @@ int report_sweep(const SweepTable& table, const std::string& path, bool plot, bo
       context.err() << "mintime: unverified: no state was verified (a shard without states of its own?)\n";
     else
       context.err() << "mintime: unverified at " << s.unverified
-                    << " states: a solver did not converge, or a state ran out of its time (--state-timeout)\n";
+                    << " states: a solver did not converge, a state ran out of its time (--state-timeout), or its "
+                       "worker process died\n";
     return exit_solver_failed;
   }
   return exit_ok;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "mintime/arm_parameters.hpp"
@@ -109,6 +110,21 @@ struct ArmSimulationResult {
   std::array<JointOutcome, 2> joints;
   double duration;  ///< simulated horizon, s
 };
+
+/// The most integration steps (samples × substeps) one simulated run may take: some 30 s of the
+/// arm's dynamics on this kind of machine. A run that needs more is refused, naming the option
+/// that makes it so fine, rather than left to run for minutes.
+inline constexpr double max_integration_steps = 2e7;
+
+/// The fields of a run's sample period and substeps, and the substeps it has by default.
+struct IntegrationFields {
+  std::string sample_period, substeps;
+  int default_substeps = 1;
+};
+
+/// InvalidInput when `horizon` / `sample_period` × `substeps` passes max_integration_steps, naming
+/// the substeps where there are more than by default, else the sample period.
+void require_integration_budget(double horizon, double sample_period, int substeps, const IntegrationFields& fields);
 
 /// The horizon used when options.duration is 0: the slower joint's closed-form time plus 1 s.
 double default_duration(const ArmSimulationOptions& options);

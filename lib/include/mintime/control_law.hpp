@@ -25,6 +25,13 @@ class LawFailure : public NumericalFailure {
   using NumericalFailure::NumericalFailure;
 };
 
+/// A law's call past a limit it is held to (its CPU time, its buffers): a LawFailure that is
+/// never taken for a law refusing the problem's sizes.
+class LawLimitExceeded : public LawFailure {
+ public:
+  using LawFailure::LawFailure;
+};
+
 /// u = law(t, x) for a problem with n states and m controls.
 class ControlLaw {
  public:

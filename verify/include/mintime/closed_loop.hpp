@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "mintime/arm_simulation.hpp"
 #include "mintime/bang_bang_trajectory.hpp"
 #include "mintime/control_law.hpp"
 #include "mintime/problem.hpp"
@@ -27,6 +28,10 @@ struct ClosedLoopOptions {
   /// Keep every sample's state and held control (ClosedLoopRun::trajectory).
   bool record = false;
 };
+
+/// The fields of ClosedLoopOptions' period and substeps (named as the options that set them, since
+/// a run, not a validation, finds them too fine), for require_integration_budget (arm_simulation.hpp).
+extern const IntegrationFields closed_loop_fields;
 
 /// Throws InvalidInput naming the first bad field (prefix + name) for a problem with n states.
 void validate(const ClosedLoopOptions& options, int n, const std::string& prefix = "");

@@ -3,8 +3,10 @@
  *
  * mintime calls mintime_law_create once before every closed-loop run (and once per joint of the
  * arm), and mintime_law_destroy on what it returned when the run is over; a stateless law
- * defines neither and is passed a null state. Inside mintime the loaded law is an ordinary law
- * object: this boundary exists only for loading. */
+ * defines neither and is passed a null state. The library is loaded and called only in a host
+ * process of its own (unless `--law-in-process`): a crash, an exit, a hang or a call past its
+ * time (`--law-timeout`) ends that process and fails the verification by a named check; u and
+ * x are buffers of exactly m and n values, a write past either fails the run. */
 #ifndef MINTIME_LAW_ABI_H
 #define MINTIME_LAW_ABI_H
 

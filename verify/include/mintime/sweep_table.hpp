@@ -34,6 +34,9 @@ struct SweepTableRow {
   CheckStatus verdict = CheckStatus::Pass;        ///< over all of the state's checks
   std::vector<std::string> failed_checks;         ///< the names that failed, in report order
   std::vector<std::optional<SweepCell>> checks;   ///< one per sweep_check_columns; nullopt: not reported
+  /// Why the state has no result (its worker process died, or ran out of --state-timeout), as its
+  /// unverified checks say; "" where it has one. Not in the CSV: the run's summary carries it.
+  std::string note;
 };
 
 /// A sweep, or a shard of one: its rows in index order.
@@ -99,6 +102,7 @@ struct SweepSummary {
   double worst_collocation_gap = 0.0;      ///< max |relative_gap|: collocation against the optimum
   double worst_closed_loop_gap = 0.0;      ///< max |closed_loop_relative_gap| over states that arrived
   std::vector<std::string> failed_checks;  ///< names that failed somewhere, sorted
+  std::vector<std::string> without_result;  ///< "state INDEX: why" for each row with a note, by index
   CheckStatus verdict = CheckStatus::Pass;
 };
 

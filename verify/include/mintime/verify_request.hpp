@@ -28,6 +28,11 @@ struct VerifyRequest {
   std::string problem = "paper";  ///< "paper", "double-integrator" or "arm-torque"
   std::string law = "switching-curve";
   std::string law_library;                  ///< a shared library of the C ABI (law_abi.h) instead of `law`
+  /// With law_library: the CPU time one call of it may take, s; 0: derived, the sample period and
+  /// at least 1 ms. A call in progress for max(1 s, twice that) of wall time is hung.
+  double law_timeout = 0.0;
+  /// With law_library: load and call it in this process (trusted), not in a law host process.
+  bool law_in_process = false;
   std::optional<FrontEndLaw> front_end_law;  ///< instead of `law`; not for a sweep
   std::string mutant = "none";               ///< a MutantKind's name (law_mutants.hpp): a wrong version of the law
   /// Instead of `problem` (a Python mintime.Problem), verified by the general verifier; only a

@@ -23,6 +23,11 @@ constexpr const char* claimed_value_measures = "max |1 + min_u grad V . f| over 
 constexpr const char* claimed_minimum_rule = "1e-9, as hjb.claimed_value";
 constexpr const char* claimed_minimum_measures = "max |1 + grad V . f(x, law(x))| over the same states";
 
+// A law library's host process that ended before the verification did: the one check reported then.
+constexpr const char* law_host_rule = "none: reported only when the host ends early";
+constexpr const char* law_host_measures =
+    "how the law library's host process ended (a signal, an exit, a call past --law-timeout) and where";
+
 // Paper case: report order of verify(); the sweep's columns are the in_sweep ones in this order.
 constexpr std::array catalog{
     CheckDefinition{V::PaperCase, "time.closed_loop_arm", "per joint", once, derived,
@@ -94,6 +99,7 @@ constexpr std::array catalog{
     CheckDefinition{V::PaperCase, "torque_budget", "shared", once, 1.0 + 1e-3,
                     "1 + 1e-3: the trapezoidal overestimate at N = 200",
                     "the minimum time with the law's peak torques as bounds over the law's time"},
+    CheckDefinition{V::PaperCase, "law.host", "shared", once, derived, law_host_rule, law_host_measures},
     // General: report order of verify_problem(); a problem sweep's columns are the in_sweep ones.
     CheckDefinition{V::General, "closed_loop.arrives", "from x0", sweep, derived, "the horizon, 3 T* + 1 s",
                     "the first sample in the arrival band (the law sampled every Ts, RK4 on f)"},
@@ -138,6 +144,7 @@ constexpr std::array catalog{
                     "V(x0) minus T*"},
     CheckDefinition{V::General, "coverage.closed_loop", "from x0", once, derived, "as gap.arrival, per state",
                     "the worst gap over the seeded states of the box"},
+    CheckDefinition{V::General, "law.host", "from x0", once, derived, law_host_rule, law_host_measures},
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "mintime/random.hpp"
@@ -90,9 +91,18 @@ void add_coverage_check(const Problem& problem, const LawUnderTest& law, const P
   if (nominal.converged())
     from_nominal.trajectory_starts = {{nominal.final_time, nominal.times, nominal.states, nominal.controls}};
   const std::vector<Eigen::VectorXd> sample = coverage_sample(problem, o);
-  const std::vector<std::string> results = run_in_processes(sample.size(), o.workers, [&](std::size_t k) {
-    return encode_coverage_state(run_coverage_state(starting_at(problem, sample[k]), law, o, from_nominal, from_guesses));
-  });
+  // A state whose worker dies is unverified with how it died; the others keep their results.
+  JobBudget budget;
+  budget.lost = [](const LostJob& lost) {
+    return encode_coverage_state({{}, std::nullopt, std::nullopt, std::numeric_limits<double>::quiet_NaN(), 0.0, CheckStatus::Unverified,
+                                  "no result: its worker process " + lost.how});
+  };
+  const std::vector<std::string> results = run_in_processes(
+      sample.size(), o.workers,
+      [&](std::size_t k) {
+        return encode_coverage_state(run_coverage_state(starting_at(problem, sample[k]), law, o, from_nominal, from_guesses));
+      },
+      {}, budget);
   int failed = 0, unverified = 0;
   for (std::size_t k = 0; k < sample.size(); ++k) {
     states.push_back(decode_coverage_state(results[k], sample[k]));

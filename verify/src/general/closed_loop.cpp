@@ -5,11 +5,14 @@
 
 #include "dynamics_rate.hpp"
 #include "mintime/arc_integrator.hpp"
+#include "mintime/arm_simulation.hpp"
 #include "mintime/call_control.hpp"
 #include "mintime/double_integrator.hpp"
 #include "mintime/error.hpp"
 
 namespace mintime {
+
+const IntegrationFields closed_loop_fields{"sample_period", "substeps", ClosedLoopOptions{}.substeps};
 
 void validate(const ClosedLoopOptions& o, int n, const std::string& prefix) {
   require_positive(prefix + "sample_period", o.sample_period);
@@ -129,6 +132,7 @@ ClosedLoopRun run_closed_loop(const Problem& problem, ControlLaw& law, const Eig
   const int n = problem.state_count(), m = problem.control_count();
   validate(o, n);
   require_positive("horizon", o.horizon);
+  require_integration_budget(o.horizon, o.sample_period, o.substeps, closed_loop_fields);
   if (o.arrival_band.size() != n)
     throw InvalidInput("arrival_band", std::to_string(o.arrival_band.size()) + " values",
                        "needs one per state (" + std::to_string(n) + ")");

@@ -74,6 +74,11 @@ StateOutcome run_state(const Problem& problem, const LawUnderTest& law, const Pr
   StateOutcome s;
   const Eigen::VectorXd x0 = fixed_initial_state(problem);
   const double Ts = o.closed_loop.sample_period;
+  // Before the search, at the scale of the problem's final-time guess (the horizon is 3 T* + 1 s;
+  // the closed loop checks its own): a period too fine is refused before anything is sampled.
+  const double scale =
+      o.closed_loop.horizon > 0.0 ? o.closed_loop.horizon : 3.0 * problem.initial_guess.final_time + 1.0;
+  require_integration_budget(scale, Ts, o.closed_loop.substeps, closed_loop_fields);
   s.search = search_optimum(problem, search);
   // Without a band given, from the optimum's rates (collocation points and refined arcs); without
   // an optimum, from the rates at x0 under the box's upper bounds (the run still says whether

@@ -106,6 +106,15 @@ void validate(const VerificationOptions& o) {
   validate(o.arm_case.arm);
   require_positive("closed_loop_step", o.closed_loop_step);
   require_positive("arm_sample_period", o.arm_sample_period);
+  // The runs' horizons: 3 T + 1 s of the sampled double integrator, T + 1 s of the arm (T the
+  // slower joint's closed-form time).
+  double slowest = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector2d x0(o.arm_case.start(i) - o.arm_case.target(i), 0.0);
+    slowest = std::max(slowest, time_to_go(x0, o.bounds));
+  }
+  require_integration_budget(3.0 * slowest + 1.0, o.closed_loop_step, 1, {"closed_loop_step", "", 1});
+  require_integration_budget(slowest + 1.0, o.arm_sample_period, 1, {"arm_sample_period", "", 1});
   const std::vector<int>& meshes = o.trapezoidal_meshes;
   // Richardson's observed order takes three meshes; with fewer the check could never pass.
   if (meshes.size() < 3)

@@ -15,8 +15,10 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "call_note.hpp"
 #include "mintime/call_control.hpp"
 #include "mintime/error.hpp"
+#include "mintime/printf_string.hpp"
 
 namespace mintime {
 namespace {
@@ -88,10 +90,12 @@ struct JobError {
 
 using Clock = std::chrono::steady_clock;
 
-// How often the pool looks at an interruptible caller's flag while it waits for its workers.
-constexpr int interrupt_poll_ms = 50;
+// How often the pool looks at its workers' notes for a hung call of user code, and at an
+// interruptible caller's flag, while it waits for its workers.
+constexpr int hang_poll_ms = 20;
 
-// One worker process: its pipe, what it has sent and not yet been read, the job it is on.
+// One worker process: its pipe, what it has sent and not yet been read, the job it is on, its
+// note, and since when the call its note shows in progress has been.
 struct Worker {
   pid_t pid = -1;
   int fd = -1;
@@ -99,6 +103,9 @@ struct Worker {
   bool open = false;
   std::size_t next = 0;  // the job it is on: the first of its jobs not reported yet
   Clock::time_point heard;  // when it started or last reported
+  CallNote* note = nullptr;
+  std::uint64_t call = 0;  // the call in progress at the last look (its begun count), 0: none
+  Clock::time_point call_seen;  // when that call was first seen in progress
 };
 
 // The jobs [0, count) on `stride` worker processes, worker w doing w, w + stride, …, with a
@@ -110,6 +117,15 @@ class ProcessPool {
       : count_(count), stride_(stride), job_(job), progress_(progress), budget_(budget), results_(count),
         have_(count, false),
         limit_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget.seconds))) {}
+  ProcessPool(const ProcessPool&) = delete;
+  ProcessPool& operator=(const ProcessPool&) = delete;
+  // No worker outlives the pool, whatever ended it.
+  ~ProcessPool() {
+    for (Worker& w : pool_) {
+      if (w.open) kill_worker(w);
+      release_call_note(w.note);
+    }
+  }
 
   // Every job's result by index; a job's exception rethrown of its class, a dead worker a NumericalFailure.
   std::vector<std::string> run() {
@@ -133,6 +149,7 @@ class ProcessPool {
   Worker start(std::size_t first) {
     int fds[2];
     if (::pipe(fds) != 0) throw std::system_error(errno, std::generic_category(), "pipe");
+    CallNote* const note = map_call_note();
     const ForkHooks& hooks = fork_hooks();
     if (hooks.before) hooks.before();
     const pid_t pid = ::fork();
@@ -140,13 +157,23 @@ class ProcessPool {
     if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
     if (pid == 0) {
       if (hooks.child) hooks.child();
+      // A crash here is the worker's own death by its signal, which its parent reports.
+      for (const int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(s, SIG_DFL);
+      adopt_call_note(note);
       ::close(fds[0]);
       for (const Worker& other : pool_)
         if (other.open) ::close(other.fd);
       run_worker(fds[1], count_, first, stride_, job_);
     }
     ::close(fds[1]);
-    return {pid, fds[0], {}, true, first, Clock::now()};
+    Worker w;
+    w.pid = pid;
+    w.fd = fds[0];
+    w.open = true;
+    w.next = first;
+    w.heard = Clock::now();
+    w.note = note;
+    return w;
   }
 
   // Polls the open workers until one has something or a watchdog deadline passes; false when none is open.
@@ -164,8 +191,10 @@ class ProcessPool {
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
       wait_ms = static_cast<int>(std::clamp<long long>(left + 1, 0, 60000));
     }
-    // A caller that may interrupt is looked at every 50 ms.
-    if (current_call() != nullptr) wait_ms = wait_ms < 0 ? interrupt_poll_ms : std::min(wait_ms, interrupt_poll_ms);
+    // The workers' notes are looked at for a hung call every 20 ms (a worker declares its hang
+    // limit when it starts user code, which the parent cannot foresee), which also serves a
+    // caller that may interrupt.
+    wait_ms = wait_ms < 0 ? hang_poll_ms : std::min(wait_ms, hang_poll_ms);
     if (::poll(polled_.data(), polled_.size(), wait_ms) < 0 && errno != EINTR)
       throw std::system_error(errno, std::generic_category(), "poll");
     return true;
@@ -180,7 +209,31 @@ class ProcessPool {
       read_from(w);
     } else if (watched() && Clock::now() >= w.heard + limit_) {
       time_out(w);
+    } else {
+      look_for_hang(w);
     }
+  }
+
+  // A call of user code that the worker's note has shown in progress for longer than the hang
+  // limit the note declares: the worker is killed and its job lost.
+  void look_for_hang(Worker& w) {
+    const CallNote& note = *w.note;
+    const double hang = note.hang_seconds.load();
+    const std::uint64_t begun = note.begun.load();
+    if (hang <= 0.0 || begun == note.ended.load()) {
+      w.call = 0;
+      return;
+    }
+    const Clock::time_point now = Clock::now();
+    if (w.call != begun) {
+      w.call = begun;
+      w.call_seen = now;
+      return;
+    }
+    if (std::chrono::duration<double>(now - w.call_seen).count() < hang) return;
+    const std::string how = printf_string("did not return within %g s ", hang) + call_in_progress(note);
+    kill_worker(w);
+    lose_job(w, {how, false});
   }
 
   void read_from(Worker& w) {
@@ -193,6 +246,7 @@ class ProcessPool {
       reap(w);
       return;
     }
+    w.call = 0;
     w.buffer.append(chunk, static_cast<std::size_t>(got));
     std::size_t last = w.next;
     const std::size_t before = done_;
@@ -222,14 +276,30 @@ class ProcessPool {
   void time_out(Worker& w) {
     kill_worker(w);
     if (w.next < count_ && !have_[w.next]) record(w.next, budget_.timed_out);
-    if (w.next + stride_ < count_) w = start(w.next + stride_);
+    if (w.next + stride_ >= count_) return;
+    release_call_note(w.note);
+    w = start(w.next + stride_);
   }
 
-  void reap(const Worker& w) {
+  // A worker whose pipe closed: one that ended before its last job's result lost that job.
+  void reap(Worker& w) {
     int status = 0;
     ::waitpid(w.pid, &status, 0);
-    if (!WIFEXITED(status) && died_.empty())
-      died_ = "a worker process was killed by signal " + std::to_string(WTERMSIG(status));
+    if (error_.kind != 0 || w.next >= count_ || have_[w.next]) return;
+    lose_job(w, {describe_worker_end(status, w.note), killed_from_outside(status, w.note)});
+  }
+
+  // The job w was on ends as `lost` says: budget.lost's result, and a fresh worker for the jobs
+  // after it; without budget.lost, the run is a NumericalFailure.
+  void lose_job(Worker& w, const LostJob& lost) {
+    if (!budget_.lost) {
+      if (died_.empty()) died_ = "a worker process " + lost.how;
+      return;
+    }
+    record(w.next, budget_.lost(lost));
+    if (w.next + stride_ >= count_) return;
+    release_call_note(w.note);
+    w = start(w.next + stride_);
   }
 
   void record(std::size_t index, std::string payload) {
@@ -287,7 +357,8 @@ std::vector<std::string> run_in_processes(std::size_t count, unsigned workers,
   if (!(budget.seconds >= 0.0) || !std::isfinite(budget.seconds))
     throw std::invalid_argument("job budget: " + std::to_string(budget.seconds) + " s must be finite and >= 0");
   const unsigned n = thread_count(workers, count);
-  if (n == 0 || (n == 1 && budget.seconds == 0.0)) {  // in this process
+  const bool own_process = budget.own_process || budget.seconds > 0.0 || this_process_call_note() != nullptr;
+  if (n == 0 || (n == 1 && !own_process)) {  // in this process
     std::vector<std::string> results(count);
     for (std::size_t i = 0; i < count; ++i) {
       throw_if_interrupted();

@@ -27,15 +27,16 @@ void render_figure(const std::string& commands, const std::filesystem::path& ste
   struct Output {
     const char* extension;
     const char* terminal;
+    FileFormat format;
   };
   const Output formats[] = {
-      {".png", "set terminal pngcairo size 1100,750 enhanced font 'DejaVu Sans,11'"},
-      {".svg", "set terminal svg size 1100,750 dynamic enhanced font 'DejaVu Sans,11'"}};
+      {".png", "set terminal pngcairo size 1100,750 enhanced font 'DejaVu Sans,11'", FileFormat::Png},
+      {".svg", "set terminal svg size 1100,750 dynamic enhanced font 'DejaVu Sans,11'", FileFormat::Svg}};
   std::string script;
   for (const Output& o : formats) {
     std::filesystem::path final_path = stem;
     final_path += o.extension;
-    script += "reset\n" + std::string(o.terminal) + "\nset output " + gnuplot_quote(outputs.reserve(final_path).string()) +
+    script += "reset\n" + std::string(o.terminal) + "\nset output " + gnuplot_quote(outputs.reserve(final_path, o.format).string()) +
               "\n" + commands + "\nunset output\n";
   }
   // The script goes to a file of its own and gnuplot is spawned without a shell: no quoting of

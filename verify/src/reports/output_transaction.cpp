@@ -1,7 +1,10 @@
 #include "mintime/output_transaction.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <system_error>
@@ -34,12 +37,49 @@ std::filesystem::path temporary_beside(const std::filesystem::path& target, std:
   return temporary;
 }
 
-void write(const std::filesystem::path& path, const std::string& content) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw OutputError("cannot open '" + path.string() + "' for writing");
-  out << content;
-  out.flush();
-  if (!out) throw OutputError("cannot write '" + path.string() + "'");
+// `content` into `path` (a temporary of `target`, which errors name), through POSIX calls so that
+// the system's reason (a full disk: ENOSPC at a write or at close) is the message's.
+void write(const std::filesystem::path& path, const std::string& content, const std::filesystem::path& target) {
+  const auto fail = [&](const char* what) {
+    throw OutputError("cannot " + std::string(what) + " '" + target.string() + "': " + std::strerror(errno));
+  };
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) fail("open for writing");
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = ENOSPC;
+      const int saved = errno;
+      ::close(fd);
+      errno = saved;
+      fail("write");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) fail("write");
+}
+
+// Whether `bytes` are a whole file of `format`.
+bool is_whole(const std::string& bytes, FileFormat format) {
+  if (bytes.empty()) return false;
+  if (format == FileFormat::Png) {
+    static const std::string signature = "\x89PNG\r\n\x1a\n", end = std::string("IEND\xae\x42\x60\x82");
+    return bytes.size() >= signature.size() + end.size() && bytes.compare(0, signature.size(), signature) == 0 &&
+           bytes.compare(bytes.size() - end.size(), end.size(), end) == 0;
+  }
+  if (format == FileFormat::Svg) {
+    const std::size_t last = bytes.find_last_not_of(" \t\r\n");
+    return bytes.find("<svg") != std::string::npos && last != std::string::npos && last + 1 >= 6 &&
+           bytes.compare(last + 1 - 6, 6, "</svg>") == 0;
+  }
+  return true;
+}
+
+std::string read_all(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // An existing file that is not a regular one (a character device, a FIFO) is written through:
@@ -47,12 +87,9 @@ void write(const std::filesystem::path& path, const std::string& content) {
 void put_in_place(const std::filesystem::path& temporary, const std::filesystem::path& target) {
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(target, error);
-  if (!std::filesystem::exists(std::filesystem::symlink_status(temporary, error)))
-    throw OutputError("nothing was written for '" + target.string() + "'");
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
     if (std::filesystem::is_directory(status)) throw OutputError("'" + target.string() + "' is a directory");
-    std::ifstream in(temporary, std::ios::binary);
-    write(target, std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    write(target, read_all(temporary), target);
     std::filesystem::remove(temporary, error);
     return;
   }
@@ -66,25 +103,52 @@ void put_in_place(const std::filesystem::path& temporary, const std::filesystem:
 
 }  // namespace
 
+void OutputTransaction::require_whole(const Staged& staged) {
+  std::error_code error;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(staged.temporary, error)))
+    throw OutputError("nothing was written for '" + staged.target.string() + "'");
+  if (staged.format != FileFormat::Any && !is_whole(read_all(staged.temporary), staged.format))
+    throw OutputError("'" + staged.target.string() + "' was not written whole (" +
+                      (staged.format == FileFormat::Png ? "a PNG without its end" : "an SVG without its end") +
+                      "): is the disk full?");
+}
+
 OutputTransaction::~OutputTransaction() { discard(); }
 
 void OutputTransaction::discard() {
   std::error_code ignored;
   for (const Staged& s : staged_) std::filesystem::remove(s.temporary, ignored);
   staged_.clear();
+  // Innermost first; remove() leaves a directory that is not empty.
+  for (auto d = created_.rbegin(); d != created_.rend(); ++d) std::filesystem::remove(*d, ignored);
+  created_.clear();
 }
 
-std::filesystem::path OutputTransaction::reserve(const std::filesystem::path& path) {
+std::filesystem::path OutputTransaction::reserve(const std::filesystem::path& path, FileFormat format) {
   const std::filesystem::path target = resolved(path);
   refuse_directory(target);
-  staged_.push_back({temporary_beside(target, staged_.size()), target});
+  staged_.push_back({temporary_beside(target, staged_.size()), target, format});
   return staged_.back().temporary;
+}
+
+void OutputTransaction::create_directories(const std::filesystem::path& directory) {
+  std::vector<std::filesystem::path> missing;
+  std::error_code error;
+  for (std::filesystem::path d = directory; !d.empty() && !std::filesystem::exists(d, error); d = d.parent_path()) {
+    missing.push_back(d);
+    if (d == d.parent_path()) break;
+  }
+  for (auto d = missing.rbegin(); d != missing.rend(); ++d) {
+    if (!std::filesystem::create_directory(*d, error) && error)
+      throw OutputError("cannot create the directory '" + d->string() + "': " + error.message());
+    created_.push_back(*d);
+  }
 }
 
 std::filesystem::path OutputTransaction::stage(const std::filesystem::path& path, const std::string& content) {
   const std::filesystem::path temporary = reserve(path);
   try {
-    write(temporary, content);
+    write(temporary, content, staged_.back().target);
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);
@@ -95,6 +159,15 @@ std::filesystem::path OutputTransaction::stage(const std::filesystem::path& path
 }
 
 void OutputTransaction::commit() {
+  // Every file whole before any is put in place: a figure cut short leaves all outputs as they were.
+  for (const Staged& staged : staged_) {
+    try {
+      require_whole(staged);
+    } catch (...) {
+      discard();
+      throw;
+    }
+  }
   for (std::size_t k = 0; k < staged_.size(); ++k) {
     try {
       put_in_place(staged_[k].temporary, staged_[k].target);
@@ -105,6 +178,7 @@ void OutputTransaction::commit() {
     }
   }
   staged_.clear();
+  created_.clear();  // committed: the directories hold the outputs
 }
 
 }  // namespace mintime

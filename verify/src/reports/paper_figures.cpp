@@ -88,7 +88,7 @@ std::string errors_figure(const ArmSimulationOptions& o, const std::string& data
 std::vector<std::filesystem::path> write_paper_figures(const ReproductionReport& report,
                                                        const std::filesystem::path& directory,
                                                        OutputTransaction& outputs) {
-  std::filesystem::create_directories(directory);
+  outputs.create_directories(directory);
   const std::filesystem::path csv = directory / "trajectory.csv";
   // gnuplot reads the staged CSV: until the command commits, the one in place may be an earlier run's.
   const std::filesystem::path staged_csv = outputs.stage(csv, trajectory_csv(report));

@@ -34,6 +34,8 @@ void require_law_fits(const LawUnderTest& law, const Eigen::VectorXd& x0, int m,
   }
   try {
     probe->evaluate(0.0, x0, u);
+  } catch (const LawLimitExceeded&) {
+    throw;  // not a question of sizes
   } catch (const LawFailure& e) {
     throw InvalidInput(field, value, "fails at the initial state" + sizes + " (sizes that do not fit?): " + e.what());
   }

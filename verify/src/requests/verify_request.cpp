@@ -79,6 +79,14 @@ std::vector<Option> paper_options() {
                   "verify the law of this shared library instead (the C ABI of mintime/law_abi.h, n = 2: (e, de/dt), "
                   "m = 1: v)",
                   "", [](auto& r) -> auto& { return r.law_library; }),
+      options::number<R>("law_timeout",
+                         "with {law_library}: the CPU time one call of the law may take, s (0: the sample period, at "
+                         "least 1 ms); past it, or in progress for max(1 s, twice it), the run fails naming the call",
+                         [](auto& r) -> auto& { return r.law_timeout; }),
+      options::flag<R>("law_in_process",
+                       "with {law_library}: load and call the law in mintime's own process, not in a host process of "
+                       "its own (a law you trust: a crash in it then ends mintime)",
+                       [](auto& r) -> auto& { return r.law_in_process; }),
       choice_option("mutant",
                     "verify a wrong version of the law instead, which must fail: made for bounds believed 5% larger "
                     "or smaller (switching-curve, optimal-replay), flipped where the state moves away from the target, "

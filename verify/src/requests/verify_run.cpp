@@ -1,8 +1,11 @@
 // A verify request validated and run: the paper's case, or another problem by the general
 // verifier, once or as a sweep; its files and its JSON.
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "atomic_file.hpp"
 #include "flag_names.hpp"
@@ -16,6 +19,8 @@
 #include "mintime/torque_feasible_law.hpp"
 #include "mintime/verification_laws.hpp"
 #include "mintime/verify_request.hpp"
+#include "process_pool.hpp"
+#include "verify_outcome_wire.hpp"
 
 namespace mintime {
 namespace {
@@ -47,11 +52,24 @@ ControlBounds checked_bounds(const ControlBounds& bounds) {
   return bounds;
 }
 
+// Where the request's law library runs and how long a call of it may take: law_timeout, or the
+// sample period the law is verified at, at least 1 ms (the paper's case: the larger of its two).
+LawLibraryOptions library_options(const R& r) {
+  LawLibraryOptions o;
+  o.in_process = r.law_in_process;
+  const bool paper = r.problem == "paper" && !r.front_end_problem;
+  const double Ts = paper ? std::max(r.paper.arm_sample_period, r.paper.closed_loop_step)
+                          : r.general.closed_loop.sample_period;
+  o.call_seconds = r.law_timeout > 0.0 ? r.law_timeout : std::max(1e-3, Ts);
+  o.hang_seconds = o.in_process ? 0.0 : std::max(1.0, 2.0 * o.call_seconds);
+  return o;
+}
+
 // The law under test for n states and m controls: the front end's, the library's or a built-in
 // one fitted to `bounds`.
 LawUnderTest law_under_test(const R& r, const ControlBounds& bounds, int n, int m) {
   if (r.front_end_law) return r.front_end_law->make(n, m);
-  if (!r.law_library.empty()) return LawLibrary::open(r.law_library, "law_library")->law(n, m);
+  if (!r.law_library.empty()) return LawLibrary::open(r.law_library, "law_library", library_options(r))->law(n, m);
   return verification_law(r.law, bounds);
 }
 
@@ -373,10 +391,8 @@ VerifyOutcome run_general(const R& r, const ProgressCallback& progress) {
   return outcome;
 }
 
-}  // namespace
-
-VerifyOutcome run_verify(const VerifyRequest& r, const ProgressCallback& progress) {
-  refuse_conflicts(r);
+// The request run in this process.
+VerifyOutcome run_verify_here(const R& r, const ProgressCallback& progress) {
   if (r.problem != "paper" || r.front_end_problem) return run_general(r, progress);
   refuse_general_options(r);
   const VerificationOptions o = paper_verification_options(r);
@@ -384,6 +400,80 @@ VerifyOutcome run_verify(const VerifyRequest& r, const ProgressCallback& progres
   VerifyOutcome outcome;
   outcome.paper = verify(o);
   return outcome;
+}
+
+// The options of a law library given without one, or out of range: refused by name.
+void refuse_law_library_options(const R& r) {
+  for (const char* library_only : {"law_timeout", "law_in_process"})
+    if (is_given(r, library_only) && r.law_library.empty())
+      throw InvalidInput(library_only, "given", "needs " + option_reference("law_library"));
+  if (!(r.law_timeout >= 0.0 && r.law_timeout <= 1e6))
+    throw InvalidInput("law_timeout", format_value(r.law_timeout), "must be between 0 (derived) and 1e6 s");
+}
+
+// The law's host process ended before the verification did (`how`), or its law failed outside
+// a closed-loop run: the check law.host, failed (unverified where the host was stopped from
+// outside), in the report of the request's kind; a sweep's host is a NumericalFailure.
+VerifyOutcome host_failure_outcome(const R& r, const std::string& detail, CheckStatus status) {
+  if (r.sweep) throw NumericalFailure(detail);
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::string law = "library:" + r.law_library;
+  VerifyOutcome outcome;
+  if (r.problem == "paper" && !r.front_end_problem) {
+    VerificationReport report{r.paper, {}, {}, status};
+    report.options.law = {law, {}, {}};
+    report.options.torque_budget = !r.no_torque_budget;
+    report.shared_checks = {catalog_check(Verifier::PaperCase, "law.host", status, nan, nan, detail)};
+    outcome.paper = std::move(report);
+    return outcome;
+  }
+  ProblemVerification report;
+  report.problem_name = r.problem;
+  report.law_name = law;
+  report.options = r.general;
+  report.options.seed = r.paper.seed;
+  report.optimum_time = nan;
+  report.coverage = "not run: the verification did not complete";
+  report.checks = {catalog_check(Verifier::General, "law.host", status, nan, nan, detail)};
+  report.verdict = status;
+  outcome.problem = std::move(report);
+  return outcome;
+}
+
+// The request run in a law host process, the only one that loads the library: its file is
+// checked here first (exit 2 before any process starts), what the law prints goes to stderr, and
+// its outcome comes back typed (verify_outcome_wire.hpp), or how the host ended.
+VerifyOutcome run_in_law_host(const R& r, const ProgressCallback& progress) {
+  (void)LawLibrary::open(r.law_library, "law_library");
+  JobBudget budget;
+  budget.own_process = true;
+  budget.lost = [](const LostJob& lost) { return std::string(lost.from_outside ? "K" : "D") + lost.how; };
+  const std::string result = run_in_processes(
+      1, 1,
+      [&](std::size_t) -> std::string {
+        ::dup2(STDERR_FILENO, STDOUT_FILENO);  // stdout carries mintime's output alone
+        try {
+          return "O" + detail::encode_verify_outcome(run_verify_here(r, progress));
+        } catch (const LawFailure& e) {
+          return "L" + std::string(e.what());
+        }
+      },
+      {}, budget).at(0);
+  const std::string rest = result.substr(1);
+  if (result[0] == 'O') return detail::decode_verify_outcome(rest, r);
+  if (result[0] == 'L')
+    return host_failure_outcome(r, "the law failed outside a closed-loop run: " + rest, CheckStatus::Fail);
+  return host_failure_outcome(r, "the law's host process " + rest,
+                              result[0] == 'K' ? CheckStatus::Unverified : CheckStatus::Fail);
+}
+
+}  // namespace
+
+VerifyOutcome run_verify(const VerifyRequest& r, const ProgressCallback& progress) {
+  refuse_conflicts(r);
+  refuse_law_library_options(r);
+  if (!r.law_library.empty() && !r.law_in_process) return run_in_law_host(r, progress);
+  return run_verify_here(r, progress);
 }
 
 CheckStatus verdict(const VerifyOutcome& outcome) {

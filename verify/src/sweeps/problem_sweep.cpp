@@ -18,7 +18,7 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-using detail::timed_out_checks;
+using detail::state_budget;
 using detail::validate_state_seconds;
 
 // What the worker found at one state.
@@ -93,7 +93,6 @@ ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest&
     if (static_cast<int>(k % static_cast<std::size_t>(o.shard.count)) == o.shard.index - 1) mine.push_back(k);
   ProblemVerificationOptions per_state = o.verification;
   per_state.coverage_samples = 0;  // the sweep is the coverage
-  const detail::StateResult timed_out{.checks = timed_out_checks(Verifier::General, o.state_seconds)};
   const std::vector<std::string> results = run_in_processes(
       mine.size(), o.workers,
       [&](std::size_t m) -> std::string {
@@ -101,7 +100,7 @@ ProblemSweepReport run_problem_sweep(const Problem& problem, const LawUnderTest&
         if (is_target(at.bounds, states[mine[m]])) return detail::encode_state_result({.skipped = true});
         return detail::encode_state_result(state_result(verify_problem(at, law, per_state)));
       },
-      progress, JobBudget{o.state_seconds, detail::encode_state_result(timed_out)});
+      progress, state_budget(Verifier::General, o.state_seconds));
 
   ProblemSweepReport report{problem.name, law.name, o, states.size(), {}, CheckStatus::Pass};
   VerdictCounts counts;

@@ -14,7 +14,7 @@
 
 namespace mintime {
 
-using detail::timed_out_checks;
+using detail::state_budget;
 using detail::validate_state_seconds;
 
 Shard parse_shard(std::string_view text, const std::string& field) {
@@ -74,7 +74,6 @@ SweepReport run_sweep(const SweepOptions& o, const ProgressCallback& progress) {
   for (std::size_t k = 0; k < states.size(); ++k)
     if (static_cast<int>(k % static_cast<std::size_t>(o.shard.count)) == o.shard.index - 1) mine.push_back(k);
 
-  const detail::StateResult timed_out{.checks = timed_out_checks(Verifier::PaperCase, o.state_seconds)};
   const std::vector<std::string> results = run_in_processes(
       mine.size(), o.workers,
       [&](std::size_t m) -> std::string {
@@ -82,7 +81,7 @@ SweepReport run_sweep(const SweepOptions& o, const ProgressCallback& progress) {
         if (x0.isZero(0.0)) return detail::encode_state_result({.skipped = true});
         return detail::encode_state_result({.checks = verify_state(x0, o.verification)});
       },
-      progress, JobBudget{o.state_seconds, detail::encode_state_result(timed_out)});
+      progress, state_budget(Verifier::PaperCase, o.state_seconds));
 
   SweepReport report{o, {}, CheckStatus::Pass};
   VerdictCounts counts;

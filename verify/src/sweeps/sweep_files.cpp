@@ -8,9 +8,9 @@
 namespace mintime {
 
 std::string write_sweep_files(const SweepTable& table, const std::string& directory, bool heat_maps) {
-  std::filesystem::create_directories(directory);
   const std::string path = (std::filesystem::path(directory) / "sweep.csv").string();
   OutputTransaction outputs;
+  outputs.create_directories(directory);
   const std::filesystem::path staged = outputs.stage(path, write_sweep_csv(table));
   if (heat_maps) write_sweep_heat_maps(table, staged.string(), directory, outputs);
   outputs.commit();
@@ -29,6 +29,7 @@ nlohmann::json to_json(const SweepSummary& s, const SweepParameters& parameters,
                         {"unverified", s.unverified},
                         {"skipped", s.skipped},
                         {"failed_checks", s.failed_checks},
+                        {"without_result", s.without_result},
                         {"worst_collocation_relative_gap", s.worst_collocation_gap},
                         {"worst_closed_loop_relative_gap", s.worst_closed_loop_gap},
                         {"parameters", line.substr(2)}};

@@ -11,6 +11,7 @@
 #include "check_text.hpp"
 #include "mintime/check_catalog.hpp"
 #include "mintime/error.hpp"
+#include "sweep_budget.hpp"
 #include "version.hpp"
 
 namespace mintime {
@@ -114,7 +115,8 @@ SweepTable sweep_table(const SweepReport& report) {
                           r.skipped,
                           r.verdict,
                           failed_names(r.checks),
-                          check_cells(r.checks, columns)});
+                          check_cells(r.checks, columns),
+                          detail::lost_state_note(r.checks)});
   }
   return table;
 }
@@ -130,7 +132,8 @@ SweepTable sweep_table(const ProblemSweepReport& report) {
                            (r.hermite_simpson_time - T) / T, gap / T})
       figures.push_back(f);
     table.rows.push_back(
-        {r.index, std::move(figures), r.skipped, r.verdict, failed_names(r.checks), check_cells(r.checks, columns)});
+        {r.index, std::move(figures), r.skipped, r.verdict, failed_names(r.checks), check_cells(r.checks, columns),
+         detail::lost_state_note(r.checks)});
   }
   return table;
 }
@@ -417,6 +420,7 @@ SweepSummary summarize(const SweepTable& table) {
       continue;
     }
     names.insert(r.failed_checks.begin(), r.failed_checks.end());
+    if (!r.note.empty()) s.without_result.push_back("state " + std::to_string(r.index) + ": " + r.note);
     if (std::isfinite(r.figures[gap])) s.worst_collocation_gap = std::max(s.worst_collocation_gap, std::abs(r.figures[gap]));
     if (std::isfinite(r.figures[loop]))
       s.worst_closed_loop_gap = std::max(s.worst_closed_loop_gap, std::abs(r.figures[loop]));
