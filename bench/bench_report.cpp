@@ -367,11 +367,20 @@ void render_coverage(const std::vector<nlohmann::json>& rows) {
   }
 }
 
+// A row of render_isolation rather than of the verification table.
+bool is_isolation_row(const std::string& name) {
+  return name.rfind("BM_LawLibraryClosedLoop", 0) == 0 || name.rfind("BM_VerifyLawLibrary", 0) == 0;
+}
+
 // What running a law library in a host process of its own costs, beside running it in process.
-void render_isolation(const std::vector<nlohmann::json>& rows) {
+void render_isolation(const nlohmann::json& verifier) {
   std::map<std::string, nlohmann::json> by_name;
-  for (const nlohmann::json& b : rows) by_name[b["run_name"].get<std::string>()] = b;
-  const auto ms = [&](const std::string& name) { return by_name.count(name) ? by_name[name].value("real_time", 0.0) : 0.0; };
+  for (const auto& b : verifier["benchmarks"])
+    if (b.value("aggregate_name", "") == "median" && is_isolation_row(b["run_name"].get<std::string>()))
+      by_name[b["run_name"].get<std::string>()] = b;
+  const auto ms = [&](const std::string& name) {
+    return by_name.count(name) ? by_name[name].value("real_time", 0.0) : 0.0;
+  };
   const double builtin = ms("BM_LawLibraryClosedLoop/variant:0/real_time");
   const double in_process = ms("BM_LawLibraryClosedLoop/variant:1/real_time");
   const double hosted = ms("BM_LawLibraryClosedLoop/variant:2/real_time");
@@ -382,30 +391,16 @@ void render_isolation(const std::vector<nlohmann::json>& rows) {
   const double verify_hosted = ms("BM_VerifyLawLibrary/hosted:1/real_time");
   if (hosted == 0.0 || verify_hosted == 0.0) return;
   std::printf(
-      "
-### A law library in its host process (`BM_LawLibraryClosedLoop`, `BM_VerifyLawLibrary`)
-
-"
-      "Law (22) compiled in C (tests/verify/laws/switching_curve_law.c), one closed-loop run on the double
-"
-      "integrator from the paper's first start at Ts = 1 ms (%.0f law calls), wall time, in one run:
-"
-      "[verification.md](verification.md), "A law of your own".
-
-"
-      "| run | ms per run | beside the row above |
-|---|---|---|
-"
-      "| the built-in law (22) | %.3f | |
-"
-      "| the library, in process (`--law-in-process`): each call through its guards | %.3f | %+.1f ns per call |
-"
-      "| the library in a host process of its own (the default): fork, load, result back | %.3f | %+.2f ms per run |
-"
-      "| `verify --problem double-integrator --coverage-samples 0`, in process | %.1f | |
-"
-      "| the same in its host process | %.1f | %.2fx |
-",
+      "\n### A law library in its host process (`BM_LawLibraryClosedLoop`, `BM_VerifyLawLibrary`)\n\n"
+      "Law (22) compiled in C (tests/verify/laws/switching_curve_law.c), one closed-loop run on the double\n"
+      "integrator from the paper's first start at Ts = 1 ms (%.0f law calls), wall time, in one run:\n"
+      "[verification.md](verification.md), \"A law of your own\".\n\n"
+      "| run | ms per run | beside the row above |\n|---|---|---|\n"
+      "| the built-in law (22) | %.3f | |\n"
+      "| the library, in process (`--law-in-process`): each call through its guards | %.3f | %+.1f ns per call |\n"
+      "| the library in a host process of its own (the default): fork, load, result back | %.3f | %+.2f ms per run |\n"
+      "| `verify --problem double-integrator --coverage-samples 0`, in process | %.1f | |\n"
+      "| the same in its host process | %.1f | %.2fx |\n",
       calls, builtin, in_process, 1e6 * (in_process - builtin) / calls, hosted, hosted - in_process,
       verify_in_process, verify_hosted, verify_hosted / verify_in_process);
 }
@@ -425,14 +420,8 @@ void render_verification(const nlohmann::json& verifier) {
   std::printf("| benchmark | ms per item | items per second per core |\n|---|---|---|\n");
   std::vector<nlohmann::json> starts;    // BM_SweepStart/start:K, tabled apart below
   std::vector<nlohmann::json> coverage;  // BM_Coverage…/workers:K, likewise
-  std::vector<nlohmann::json> isolation;  // BM_LawLibraryClosedLoop, BM_VerifyLawLibrary, likewise
   for (const auto& b : verifier["benchmarks"]) {
-    if (b.value("aggregate_name", "") != "median") continue;
-    const std::string name = b["run_name"].get<std::string>();
-    if (name.rfind("BM_LawLibraryClosedLoop", 0) == 0 || name.rfind("BM_VerifyLawLibrary", 0) == 0) {
-      isolation.push_back(b);
-      continue;
-    }
+    if (b.value("aggregate_name", "") != "median" || is_isolation_row(b["run_name"].get<std::string>())) continue;
     if (b["run_name"].get<std::string>().rfind("BM_SweepStart/", 0) == 0) {
       starts.push_back(b);
       continue;
@@ -445,7 +434,7 @@ void render_verification(const nlohmann::json& verifier) {
     std::printf("| %s | %.1f | %.1f |\n", b["run_name"].get<std::string>().c_str(), 1e3 / rate, rate);
   }
   render_coverage(coverage);
-  render_isolation(isolation);
+  render_isolation(verifier);
   if (!starts.empty()) {
     // The order of SweepStart in bench/verify_benchmark.cpp.
     const char* names[] = {"its own arcs and Pontryagin costates (verify_state's start)",

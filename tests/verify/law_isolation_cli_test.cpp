@@ -190,6 +190,25 @@ TEST(LawIsolation, ASweepOutlivesALawThatCrashesAtSomeStates) {
       << r.err;
 }
 
+// A law that hangs at some coverage states (in the host's own worker processes) costs those
+// states only: each is unverified with the hang and where, the run from x0 keeps its checks
+// (the HJB states, which the host evaluates itself, are left out).
+TEST(LawIsolation, ALawThatHangsAtSomeCoverageStatesCostsThoseStatesOnly) {
+  const Outcome r = mintime("verify --json --problem double-integrator --coverage-samples 8 --hjb-samples 0 --workers 2 " +
+                                hostile_law,
+                            "HOSTILE_DOES=loop HOSTILE_AFTER=-1 HOSTILE_ABOVE=0.5");
+  EXPECT_EQ(r.status, 3) << r.err;  // unverified: states without a result
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  int hung = 0;
+  for (const auto& s : j.at("coverage_states"))
+    if (s.value("reason", "").find("did not return within 1 s in mintime_law at t = 0 s") != std::string::npos) {
+      EXPECT_EQ(s.at("status"), "unverified") << s;
+      ++hung;
+    }
+  EXPECT_GT(hung, 0) << j.at("coverage_states");
+  EXPECT_EQ(j.at("checks").at(0).at("status"), "pass") << j.at("checks").at(0);  // closed_loop.arrives from x0
+}
+
 // Fault injection: one worker of a sweep (of a built-in law) killed by SIGKILL from outside
 // costs the state it was on only; a fresh worker finishes the others and the CSV has every row.
 // (64 states of some 20 ms each: the kill, 100 ms in, finds the worker inside one.)

@@ -76,6 +76,8 @@ class LawCall {
  public:
   LawCall(const LawLibrary& library, LawEntryPoint entry, double t, CallTiming timing)
       : library_(library), note_(note_of_this_process()), entry_(entry), t_(t), timing_(timing) {
+    // Every call declares the hang limit: a worker forked after the library was loaded has a note of its own.
+    note_.hang_seconds.store(library.options_.hang_seconds, std::memory_order_relaxed);
     note_.entry_point.store(static_cast<int>(entry), std::memory_order_relaxed);
     note_.t.store(t, std::memory_order_relaxed);
     note_.begun.store(note_.begun.load(std::memory_order_relaxed) + 1, std::memory_order_release);
@@ -220,7 +222,6 @@ void LawLibrary::load() {
   destroy_ = reinterpret_cast<Destroy>(dlsym(handle, "mintime_law_destroy"));
   time_to_go_ = reinterpret_cast<TimeToGo>(dlsym(handle, "mintime_time_to_go"));
   if (evaluate_ == nullptr) throw InvalidInput(field_, path_, "does not define mintime_law");
-  if (note != nullptr) note->hang_seconds.store(options_.hang_seconds);
 }
 
 LawUnderTest LawLibrary::law(int n, int m) {
