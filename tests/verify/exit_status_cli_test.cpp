@@ -90,7 +90,7 @@ TEST(ExitStatusCli, ASolvePastItsWallClockBudgetEndsUnverified) {
 // coordinate, a time to the target past the final-time bound) is refused under the option the
 // user typed, first in the message, never under the internal field it overflowed.
 // A legal-looking value whose run would integrate past max_integration_steps (2e7, some 30 s of
-// the arm) is refused under the option typed, with the count: these ran for minutes.
+// the arm) is refused under the option typed, with the count, rather than run for minutes.
 TEST(ExitStatusCli, ARunFinerThanItsIntegrationBudgetIsRefusedUnderItsOwnOption) {
   const struct {
     const char* arguments;
