@@ -76,7 +76,7 @@ class LawCall {
  public:
   LawCall(const LawLibrary& library, LawEntryPoint entry, double t, CallTiming timing)
       : library_(library), note_(note_of_this_process()), entry_(entry), t_(t), timing_(timing) {
-    // Every call declares the hang limit: a worker forked after the library was loaded has a note of its own.
+    // Every call declares the hang limit: a worker forked after the library loaded has a note of its own.
     note_.hang_seconds.store(library.options_.hang_seconds, std::memory_order_relaxed);
     note_.entry_point.store(static_cast<int>(entry), std::memory_order_relaxed);
     note_.t.store(t, std::memory_order_relaxed);
@@ -85,7 +85,7 @@ class LawCall {
   }
 
   /// Marks the call returned and says whether it took longer than its limit by the wall clock;
-  /// LawFailure when it did in CPU time.
+  /// LawLimitExceeded when it did in CPU time.
   bool finish() {
     const double used = timing_ == CallTiming::None ? 0.0 : now() - start_;
     note_.ended.store(note_.begun.load(std::memory_order_relaxed), std::memory_order_release);
@@ -94,15 +94,16 @@ class LawCall {
     if (timing_ == CallTiming::Wall) return true;
     throw LawLimitExceeded(printf_string("%s took %.3g s of CPU time", entry_point_name(entry_), used) +
                            at_time(entry_, t_) +
-                     printf_string(", more than the %g s one call may take (--law-timeout)", limit));
+                           printf_string(", more than the %g s one call may take (--law-timeout)", limit));
   }
 
-  /// LawFailure when the call wrote into the guard after `buffer` (named so, of `size` values).
+  /// LawLimitExceeded when the call wrote into the guard after `buffer` (named so, of `size` values).
   void require_guard(const double* buffer, int size, const char* name) const {
     const int k = written_guard(buffer + size);
     if (k >= 0)
-      throw LawLimitExceeded(std::string(entry_point_name(entry_)) + " wrote " + name + "[" + std::to_string(size + k) +
-                       "], past the " + std::to_string(size) + " values it was given" + at_time(entry_, t_));
+      throw LawLimitExceeded(std::string(entry_point_name(entry_)) + " wrote " + name + "[" +
+                             std::to_string(size + k) + "], past the " + std::to_string(size) +
+                             " values it was given" + at_time(entry_, t_));
   }
 
  private:
