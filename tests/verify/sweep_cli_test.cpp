@@ -54,6 +54,24 @@ TEST(SweepCli, ShardsMergedEqualTheUnshardedSweep) {
   EXPECT_FALSE(std::filesystem::exists(dir / "merged-2" / "sweep.csv"));
 }
 
+// --shard slurm in array task 1 of --array=0-1 writes what --shard 2/2 writes, byte for byte;
+// outside an array task it is bad input naming --shard and the variable it lacks.
+TEST(SweepCli, ASlurmArrayTaskSweepsTheSliceItsEnvironmentGives) {
+  const auto dir = scratch_dir() / "sweep-slurm";
+  std::filesystem::remove_all(dir);
+  const std::string task = (dir / "task").string(), shard = (dir / "shard").string();
+  const std::string array = "SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_MAX=1 SLURM_ARRAY_TASK_COUNT=2";
+  ASSERT_EQ(mintime("verify --sweep --no-plot" + grid + " --shard slurm --output '" + task + "'", array).status, 0);
+  ASSERT_EQ(mintime("verify --sweep --no-plot" + grid + " --shard 2/2 --output '" + shard + "'").status, 0);
+  const std::string expected = read_file(dir / "shard" / "sweep.csv");
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(read_file(dir / "task" / "sweep.csv"), expected);
+  const Outcome outside = mintime("verify --sweep --no-plot" + grid + " --shard slurm --output '" + task + "-2'",
+                                  "env -u SLURM_ARRAY_TASK_ID");
+  EXPECT_EQ(outside.status, 2) << outside.err;
+  EXPECT_NE(outside.err.find("--shard = 'slurm': needs SLURM_ARRAY_TASK_ID"), std::string::npos) << outside.err;
+}
+
 TEST(SweepCli, AWrongLawFailsTheSweepNamingTheCheck) {
   const auto dir = scratch_dir() / "sweep-wrong";
   const Outcome r = mintime("verify --sweep --law saturated-pd --no-plot" + grid + " --output '" +

@@ -6,6 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "mintime/error.hpp"
 #include "mintime/random.hpp"
@@ -72,6 +76,46 @@ SweepOptions small_sweep(const LawUnderTest& law, Shard shard, unsigned workers)
   s.shard = shard;
   s.workers = workers;
   return s;
+}
+
+// A Slurm array task's slice, from the variables sbatch --array sets: --array=0-3 makes task 3
+// slice 4 of 4, --array=1-7:2 makes task 5 slice 3 of 4; a missing variable, a word, a list
+// (1,3,4: COUNT 3 over MIN 1 .. MAX 4) and an ID off the range are refused naming the shard.
+TEST(Sweep, ASlurmArrayTaskTakesItsSliceFromItsEnvironment) {
+  using Environment = std::map<std::string, std::string>;
+  const auto shard = [](const Environment& e) {
+    return slurm_array_shard(
+        [&e](const char* name) { return e.count(name) ? e.at(name).c_str() : nullptr; }, "shard");
+  };
+  const Environment range = {{"SLURM_ARRAY_TASK_ID", "3"}, {"SLURM_ARRAY_TASK_MIN", "0"},
+                             {"SLURM_ARRAY_TASK_MAX", "3"}, {"SLURM_ARRAY_TASK_COUNT", "4"}};
+  EXPECT_EQ(shard(range).index, 4);
+  EXPECT_EQ(shard(range).count, 4);
+  Environment stepped = {{"SLURM_ARRAY_TASK_ID", "5"}, {"SLURM_ARRAY_TASK_MIN", "1"}, {"SLURM_ARRAY_TASK_MAX", "7"},
+                         {"SLURM_ARRAY_TASK_COUNT", "4"}, {"SLURM_ARRAY_TASK_STEP", "2"}};
+  EXPECT_EQ(shard(stepped).index, 3);
+  EXPECT_EQ(shard(stepped).count, 4);
+  Environment missing = range;
+  missing.erase("SLURM_ARRAY_TASK_ID");
+  Environment word = range;
+  word["SLURM_ARRAY_TASK_MIN"] = "one";
+  Environment list = {{"SLURM_ARRAY_TASK_ID", "3"}, {"SLURM_ARRAY_TASK_MIN", "1"}, {"SLURM_ARRAY_TASK_MAX", "4"},
+                      {"SLURM_ARRAY_TASK_COUNT", "3"}};
+  Environment off = stepped;
+  off["SLURM_ARRAY_TASK_ID"] = "4";
+  for (const auto& [e, says] : std::vector<std::pair<Environment, std::string>>{
+           {missing, "needs SLURM_ARRAY_TASK_ID"},
+           {word, "SLURM_ARRAY_TASK_MIN = 'one' is not a whole number"},
+           {list, "needs an array of the form --array=MIN-MAX[:STEP]"},
+           {off, "needs an array of the form --array=MIN-MAX[:STEP]"}}) {
+    try {
+      (void)shard(e);
+      ADD_FAILURE() << says;
+    } catch (const InvalidInput& error) {
+      EXPECT_EQ(error.field(), "shard");
+      EXPECT_NE(error.requirement().find(says), std::string::npos) << error.what();
+    }
+  }
 }
 
 TEST(Sweep, ShardsMergeIntoTheWholeSweepWhateverTheWorkers) {

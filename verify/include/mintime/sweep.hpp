@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,8 +29,16 @@ struct Shard {
   int count = 1;
 };
 
-/// "K/N" with 1 ≤ K ≤ N; throws InvalidInput naming `field` otherwise.
+/// "K/N" with 1 ≤ K ≤ N, or "slurm": this Slurm array task's slice (slurm_array_shard of the
+/// process's environment); throws InvalidInput naming `field` otherwise.
 Shard parse_shard(std::string_view text, const std::string& field = "--shard");
+
+/// The slice of the array task whose environment `variable` reads (null: not set), as sbatch
+/// --array=MIN-MAX[:STEP] sets it: K = (SLURM_ARRAY_TASK_ID − MIN) / STEP + 1 of N =
+/// SLURM_ARRAY_TASK_COUNT, MIN and MAX from SLURM_ARRAY_TASK_MIN/MAX, STEP from
+/// SLURM_ARRAY_TASK_STEP (1 where unset). InvalidInput naming `field` and the variable where one
+/// is missing or not a whole number, or the array is not such a range (a list like 1,3,4).
+Shard slurm_array_shard(const std::function<const char*(const char*)>& variable, const std::string& field);
 
 /// What to sweep.
 struct SweepOptions {

@@ -140,7 +140,10 @@ std::vector<Option> sweep_options() {
       options::number<R>("x2_min", "box: lowest de/dt, rad/s", [](auto& r) -> auto& { return r.grid.x2_min; }),
       options::number<R>("x2_max", "box: highest de/dt, rad/s", [](auto& r) -> auto& { return r.grid.x2_max; }),
       options::integer<R>("x2_points", "grid points along de/dt", [](auto& r) -> auto& { return r.grid.x2_points; }),
-      options::text<R>("shard", "run slice K of N (states i with i mod N = K-1); join with mintime merge", "1/1",
+      options::text<R>("shard",
+                       "run slice K of N (states i with i mod N = K-1), or slurm: this Slurm array task's slice; "
+                       "join with mintime merge",
+                       "1/1",
                   [](auto& r) -> auto& { return r.shard; }),
       options::text<R>("output", "directory for sweep.csv and the heat maps", "sweep",
                   [](auto& r) -> auto& { return r.output; }),

@@ -1,9 +1,12 @@
 #include "mintime/sweep.hpp"
 
 #include <charconv>
+#include <cstdlib>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "check_text.hpp"
 #include "mintime/check_catalog.hpp"
 #include "mintime/error.hpp"
 #include "mintime/joint_laws.hpp"
@@ -17,7 +20,42 @@ namespace mintime {
 using detail::state_budget;
 using detail::validate_state_seconds;
 
+namespace {
+
+// A whole number from the Slurm variable `name`, or InvalidInput naming `field` and it.
+long slurm_number(const std::function<const char*(const char*)>& variable, const char* name,
+                  const std::string& field) {
+  const char* text = variable(name);
+  if (text == nullptr)
+    throw InvalidInput(field, "'slurm'", std::string("needs ") + name +
+                                             ", which sbatch --array sets in an array task: it is not set here");
+  long v = 0;
+  const std::string_view s(text);
+  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (error != std::errc() || end != s.data() + s.size() || v < 0)
+    throw InvalidInput(field, "'slurm'", std::string(name) + " = " + detail::quoted_bytes(s) + " is not a whole number");
+  return v;
+}
+
+}  // namespace
+
+Shard slurm_array_shard(const std::function<const char*(const char*)>& variable, const std::string& field) {
+  const long id = slurm_number(variable, "SLURM_ARRAY_TASK_ID", field);
+  const long min = slurm_number(variable, "SLURM_ARRAY_TASK_MIN", field);
+  const long max = slurm_number(variable, "SLURM_ARRAY_TASK_MAX", field);
+  const long count = slurm_number(variable, "SLURM_ARRAY_TASK_COUNT", field);
+  const long step = variable("SLURM_ARRAY_TASK_STEP") ? slurm_number(variable, "SLURM_ARRAY_TASK_STEP", field) : 1;
+  const bool range = step >= 1 && min <= max && (max - min) % step == 0 && (max - min) / step + 1 == count;
+  if (!range || id < min || id > max || (id - min) % step != 0 || count > 1000000)
+    throw InvalidInput(field, "'slurm'",
+                       "needs an array of the form --array=MIN-MAX[:STEP] (this task: ID " + std::to_string(id) +
+                           ", MIN " + std::to_string(min) + ", MAX " + std::to_string(max) + ", STEP " +
+                           std::to_string(step) + ", COUNT " + std::to_string(count) + ")");
+  return {static_cast<int>((id - min) / step + 1), static_cast<int>(count)};
+}
+
 Shard parse_shard(std::string_view text, const std::string& field) {
+  if (text == "slurm") return slurm_array_shard([](const char* name) { return std::getenv(name); }, field);
   const std::string value(text);
   const std::size_t slash = value.find('/');
   int k = 0, n = 0;
