@@ -26,7 +26,8 @@ constexpr const char* claimed_minimum_measures = "max |1 + grad V . f(x, law(x))
 // A law library's host process that ended before the verification did: the one check reported then.
 constexpr const char* law_host_rule = "none: reported only when the host ends early";
 constexpr const char* law_host_measures =
-    "how the law library's host process ended (a signal, an exit, a call past --law-timeout) and where";
+    "how the law library's host process ended (a signal, an exit, a hung call, the law failing outside a run) "
+    "and where";
 
 // Paper case: report order of verify(); the sweep's columns are the in_sweep ones in this order.
 constexpr std::array catalog{
