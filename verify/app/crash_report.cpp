@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "commands.hpp"
 #include "version.hpp"
@@ -15,7 +16,8 @@ namespace {
 constexpr int crash_signals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 constexpr int message_size = 320;
 
-// What the handler writes, formatted before any crash: a handler may only write(2) and _exit.
+// What the handler writes, formatted before any crash (the JSON by error_json, as for any other
+// failure): a handler may only write(2) and _exit.
 char stderr_text[std::size(crash_signals)][message_size];
 char stdout_text[std::size(crash_signals)][message_size];
 bool with_json = false;
@@ -57,10 +59,9 @@ void install_crash_report(bool json) {
     std::snprintf(stderr_text[k], message_size,
                   "mintime: internal error: killed by signal %d (SIG%s) (a bug in mintime %s)\n", s, name ? name : "?",
                   mintime_version().c_str());
-    std::snprintf(stdout_text[k], message_size,
-                  "{\"error\":{\"class\":\"internal\",\"exit_status\":%d,\"message\":\"killed by signal %d (SIG%s)\"},"
-                  "\"status\":\"error\"}\n",
-                  exit_internal_error, s, name ? name : "?");
+    const std::string json = error_json(nullptr, exit_internal_error,
+                                        "killed by signal " + std::to_string(s) + " (SIG" + (name ? name : "?") + ")");
+    std::snprintf(stdout_text[k], message_size, "%s\n", json.c_str());
     struct sigaction action {};
     action.sa_handler = on_crash;
     action.sa_flags = SA_ONSTACK | SA_RESETHAND;

@@ -276,6 +276,11 @@ class ProcessPool {
   void time_out(Worker& w) {
     kill_worker(w);
     if (w.next < count_ && !have_[w.next]) record(w.next, budget_.timed_out);
+    restart_after(w);
+  }
+
+  // A fresh worker, in w's place, for the jobs after the one w was on (none past the last).
+  void restart_after(Worker& w) {
     if (w.next + stride_ >= count_) return;
     release_call_note(w.note);
     w = start(w.next + stride_);
@@ -297,9 +302,7 @@ class ProcessPool {
       return;
     }
     record(w.next, budget_.lost(lost));
-    if (w.next + stride_ >= count_) return;
-    release_call_note(w.note);
-    w = start(w.next + stride_);
+    restart_after(w);
   }
 
   void record(std::size_t index, std::string payload) {
